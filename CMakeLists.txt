@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.16)
+# C as well as C++: ParaView's FindHDF5 runs a C try_compile when find_package(ParaView) runs.
+project(LaplaceBeltrami VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+# A ParaView plugin must be a shared library; a static build gives a .a ParaView cannot load.
+set(BUILD_SHARED_LIBS ON)
+
+include(GNUInstallDirs)
+include(CTest)
+
+find_package(ParaView 5.11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spectra 1.0 REQUIRED CONFIG)
+find_package(nanoflann REQUIRED CONFIG)
+if (BUILD_TESTING)
+  find_package(GTest REQUIRED)
+endif ()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+# The module's description is the top-level vtk.module, but VTK's module system builds a module
+# from the folder holding its vtk.module, added as a subdirectory, and the source root cannot be
+# added as its own subdirectory. Filters/vtk.module is therefore a relative symlink to
+# ../vtk.module, and the scan is given that path.
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES LaplaceBeltrami::Filters
+  PROVIDES_MODULES laplacebeltrami_modules
+  ENABLE_TESTS "${BUILD_TESTING}")
+
+vtk_module_build(
+  MODULES ${laplacebeltrami_modules}
+  INSTALL_EXPORT LaplaceBeltramiTargets
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LaplaceBeltrami"
+  TEST_DIRECTORY_NAME "../Testing")
+
+# Python: the package `laplacebeltrami`, in build/lib/python3/dist-packages.
+set(LaplaceBeltrami_PYTHON_DESTINATION "lib/python3/dist-packages")
+vtk_module_wrap_python(
+  MODULES ${laplacebeltrami_modules}
+  TARGET LaplaceBeltrami::Python
+  PYTHON_PACKAGE laplacebeltrami
+  MODULE_DESTINATION "${LaplaceBeltrami_PYTHON_DESTINATION}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  INSTALL_HEADERS OFF
+  BUILD_STATIC OFF)
+configure_file(Filters/Python/__init__.py
+  "${CMAKE_BINARY_DIR}/${LaplaceBeltrami_PYTHON_DESTINATION}/laplacebeltrami/__init__.py" COPYONLY)
+
+# ParaView plugin `LaplaceBeltrami`: build/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so
+paraview_plugin_scan(
+  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS laplacebeltrami_plugins
+  ENABLE_BY_DEFAULT ON
+  HIDE_PLUGINS_FROM_CACHE ON)
+paraview_plugin_build(
+  PLUGINS ${laplacebeltrami_plugins}
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION "lib"
+  LIBRARY_SUBDIRECTORY "paraview-plugins")
+
+if (BUILD_TESTING)
+  add_subdirectory(Examples)
+endif ()

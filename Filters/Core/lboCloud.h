@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file lboCloud.h
+ * @brief A point cloud with the neighbour structures every stage shares.
+ *
+ * A Cloud builds the k-d tree, the k-nearest-neighbour graph and the local spacing once; the
+ * stages (normals, area elements, operator assembly) then run from it without searching again
+ * for what an earlier stage found. This is the entry point the VTK filters and the examples use.
+ */
+#ifndef lboCloud_h
+#define lboCloud_h
+
+#include "lboAreaElements.h"
+#include "lboHeatKernel.h"
+#include "lboNeighbors.h"
+
+namespace lbo
+{
+class Cloud
+{
+public:
+  /// `points` must outlive the Cloud and hold at least 2 points; `numberOfNeighbors` is the k of
+  /// the k-NN graph (clamped to N - 1) used by the normals, the area neighbourhoods and the spacing.
+  Cloud(const Points& points, Index numberOfNeighbors, ParallelFor pfor = SerialFor);
+
+  const Points& GetPoints() const { return this->Search.GetPoints(); }
+  Index Size() const { return this->Search.Size(); }
+  const NeighborSearch& GetSearch() const { return this->Search; }
+  const KnnGraph& GetGraph() const { return this->Graph; }
+  /// h_p of every point (lboNeighbors.h).
+  const std::vector<double>& GetSpacing() const { return this->Spacing; }
+  const ParallelFor& GetSchedule() const { return this->Schedule; }
+
+  /// PCA normals over the k-NN graph (lboNormals.h).
+  Normals ComputeNormals() const;
+  /// AVD area elements (lboAreaElements.h).
+  std::vector<double> ComputeAreaElements(const Normals& normals, const AreaOptions& options = {}) const;
+  /// The kernel width t that `options` selects (an explicit one, or the spacing default).
+  double KernelWidth(const HeatKernelOptions& options) const;
+  /// The heat-kernel stiffness matrix S (lboHeatKernel.h).
+  SparseMatrix HeatKernelStiffness(const std::vector<double>& area, const HeatKernelOptions& options = {}) const;
+
+private:
+  ParallelFor Schedule;
+  NeighborSearch Search;
+  KnnGraph Graph;
+  std::vector<double> Spacing;
+};
+}
+
+#endif

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "lboEigensolver.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
+#include <Spectra/SymEigsShiftSolver.h>
+
+#include <sstream>
+
+namespace lbo
+{
+namespace
+{
+constexpr Index DenseLimit = 400;
+
+// y = (M - sigma I)^-1 x, the operation Spectra's shift-invert mode needs.
+class ShiftInvertLDLT
+{
+public:
+  using Scalar = double;
+
+  explicit ShiftInvertLDLT(const SparseMatrix& m)
+    : Matrix(m)
+  {
+  }
+  Index rows() const { return this->Matrix.rows(); }
+  Index cols() const { return this->Matrix.cols(); }
+  void set_shift(double sigma)
+  {
+    SparseMatrix shifted = this->Matrix;
+    for (Index i = 0; i < shifted.rows(); ++i)
+    {
+      shifted.coeffRef(i, i) -= sigma;
+    }
+    this->Solver.compute(shifted);
+  }
+  bool Ok() const { return this->Solver.info() == Eigen::Success; }
+  void perform_op(const double* in, double* out) const
+  {
+    Eigen::Map<const Eigen::VectorXd> x(in, this->rows());
+    Eigen::Map<Eigen::VectorXd> y(out, this->rows());
+    y = this->Solver.solve(x);
+  }
+
+private:
+  const SparseMatrix& Matrix;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> Solver;
+};
+
+void FixSigns(Eigen::MatrixXd& vectors)
+{
+  for (Index j = 0; j < vectors.cols(); ++j)
+  {
+    Index at = 0;
+    vectors.col(j).cwiseAbs().maxCoeff(&at);
+    if (vectors(at, j) < 0.0)
+    {
+      vectors.col(j) = -vectors.col(j);
+    }
+  }
+}
+}
+
+EigenResult SmallestEigenpairs(
+  const SparseMatrix& stiffness, const Eigen::VectorXd& mass, const EigenOptions& options)
+{
+  EigenResult result;
+  const Index n = stiffness.rows();
+  const Index nev = options.NumberOfEigenpairs;
+  if (nev < 1 || nev > n)
+  {
+    result.Outcome = Status::Failure("the number of eigenpairs must be between 1 and the number of "
+                                     "points");
+    return result;
+  }
+  const Eigen::VectorXd d = mass.cwiseSqrt().cwiseInverse();
+  const SparseMatrix m = d.asDiagonal() * stiffness * d.asDiagonal();
+
+  Eigen::VectorXd values;
+  Eigen::MatrixXd y;
+  if (n <= DenseLimit || nev >= n / 2)
+  {
+    const Eigen::MatrixXd full(m);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dense(full);
+    if (dense.info() != Eigen::Success)
+    {
+      result.Outcome = Status::Failure("the dense eigensolver did not converge");
+      return result;
+    }
+    values = dense.eigenvalues().head(nev);
+    y = dense.eigenvectors().leftCols(nev);
+  }
+  else
+  {
+    const double sigma = -1.0 / mass.sum();
+    ShiftInvertLDLT op(m);
+    const Index ncv = std::min(n, std::max<Index>(2 * nev + 1, nev + 20));
+    Spectra::SymEigsShiftSolver<ShiftInvertLDLT> solver(op, nev, ncv, sigma);
+    if (!op.Ok())
+    {
+      result.Outcome = Status::Failure("the factorization of the shifted operator failed (is the "
+                                       "stiffness matrix symmetric and the mass positive?)");
+      return result;
+    }
+    solver.init();
+    const Index converged = solver.compute(Spectra::SortRule::LargestMagn, options.MaxIterations,
+      options.Tolerance, Spectra::SortRule::SmallestAlge);
+    if (solver.info() != Spectra::CompInfo::Successful)
+    {
+      std::ostringstream msg;
+      msg << "the eigensolver converged on " << converged << " of " << nev << " eigenpairs in "
+          << solver.num_iterations() << " restarts (limit " << options.MaxIterations << ")";
+      result.Outcome = Status::Failure(msg.str());
+      return result;
+    }
+    values = solver.eigenvalues();
+    y = solver.eigenvectors();
+  }
+  result.Values = values;
+  result.Vectors = d.asDiagonal() * y;
+  FixSigns(result.Vectors);
+  return result;
+}
+}

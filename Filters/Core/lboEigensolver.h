@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file lboEigensolver.h
+ * @brief The smallest eigenpairs of the pencil S h = lambda A h with A diagonal and positive.
+ *
+ * With D = A^-1/2 the pencil is the standard symmetric problem M y = lambda y, M = D S D, and
+ * h = D y; orthonormal y give A-orthonormal h (sum_i A_i h_j(i) h_l(i) = delta_jl).
+ * Large problems use Spectra's Lanczos solver in shift-invert mode on M - sigma I, factorized by
+ * Eigen's SimplicialLDLT. S is positive semi-definite (its null space holds the constant
+ * function of each connected component), so the shift is taken below the spectrum,
+ * sigma = -1 / sum_i A_i (for the unit sphere -0.08, against lambda_1 = 2): M - sigma I is then
+ * positive definite and the singular constant mode cannot break the factorization. Small
+ * problems (N <= 400) are solved densely.
+ *
+ * Eigenvalues come out ascending. The sign of each eigenvector is fixed so that its entry of
+ * largest magnitude (the first such) is positive, so results are reproducible.
+ */
+#ifndef lboEigensolver_h
+#define lboEigensolver_h
+
+#include "lboHeatKernel.h"
+
+namespace lbo
+{
+struct EigenOptions
+{
+  Index NumberOfEigenpairs = 20;
+  double Tolerance = 1e-10;
+  Index MaxIterations = 1000;
+};
+
+struct EigenResult
+{
+  Status Outcome;
+  Eigen::VectorXd Values;  ///< ascending
+  Eigen::MatrixXd Vectors; ///< N x NumberOfEigenpairs, A-orthonormal columns
+};
+
+/// Requires 1 <= NumberOfEigenpairs <= N, S symmetric and every mass entry > 0.
+EigenResult SmallestEigenpairs(const SparseMatrix& stiffness, const Eigen::VectorXd& mass,
+  const EigenOptions& options = {});
+}
+
+#endif

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "lboNeighbors.h"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lbo
+{
+namespace
+{
+// The interface nanoflann reads the points through.
+struct PointsAdaptor
+{
+  const Points* Cloud;
+  std::size_t kdtree_get_point_count() const { return static_cast<std::size_t>(Cloud->cols()); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const
+  {
+    return (*Cloud)(static_cast<Index>(d), static_cast<Index>(i));
+  }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const
+  {
+    return false;
+  }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+  PointsAdaptor, 3, std::size_t>;
+}
+
+struct NeighborSearch::Impl
+{
+  PointsAdaptor Adaptor;
+  KdTree Kd;
+  explicit Impl(const Points& points)
+    : Adaptor{ &points }
+    , Kd(3, Adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16))
+  {
+    this->Kd.buildIndex();
+  }
+};
+
+NeighborSearch::NeighborSearch(const Points& points)
+  : Cloud(&points)
+  , Tree(std::make_unique<Impl>(points))
+{
+}
+
+NeighborSearch::~NeighborSearch() = default;
+
+void NeighborSearch::Nearest(
+  const Eigen::Vector3d& q, Index k, std::vector<Index>& ids, std::vector<double>& dist2) const
+{
+  const std::size_t want = static_cast<std::size_t>(std::min<Index>(std::max<Index>(k, 0), this->Size()));
+  std::vector<std::size_t> found(want);
+  dist2.resize(want);
+  const std::size_t n = want ? this->Tree->Kd.knnSearch(q.data(), want, found.data(), dist2.data()) : 0;
+  ids.assign(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(n));
+  dist2.resize(n);
+}
+
+void NeighborSearch::WithinRadius2(
+  const Eigen::Vector3d& q, double r2, std::vector<Index>& ids, std::vector<double>& dist2) const
+{
+  std::vector<std::pair<std::size_t, double>> matches;
+  nanoflann::SearchParams params;
+  params.sorted = true;
+  this->Tree->Kd.radiusSearch(q.data(), r2, matches, params);
+  ids.resize(matches.size());
+  dist2.resize(matches.size());
+  for (std::size_t j = 0; j < matches.size(); ++j)
+  {
+    ids[j] = static_cast<Index>(matches[j].first);
+    dist2[j] = matches[j].second;
+  }
+}
+
+KnnGraph BuildKnnGraph(const NeighborSearch& search, Index k, const ParallelFor& pfor)
+{
+  const Points& points = search.GetPoints();
+  const Index n = points.cols();
+  KnnGraph graph;
+  graph.K = std::max<Index>(0, std::min(k, n - 1));
+  if (graph.K == 0)
+  {
+    return graph;
+  }
+  graph.Ids.resize(static_cast<std::size_t>(n * graph.K));
+  graph.Dist2.resize(graph.Ids.size());
+  pfor(n, [&](Index begin, Index end) {
+    std::vector<Index> ids;
+    std::vector<double> d2;
+    for (Index i = begin; i < end; ++i)
+    {
+      search.Nearest(points.col(i), graph.K + 1, ids, d2);
+      // Drop the point itself; with duplicate points it need not come first.
+      Index out = i * graph.K;
+      bool skipped = false;
+      for (std::size_t j = 0; j < ids.size() && out < (i + 1) * graph.K; ++j)
+      {
+        if (!skipped && ids[j] == i)
+        {
+          skipped = true;
+          continue;
+        }
+        graph.Ids[out] = ids[j];
+        graph.Dist2[out] = d2[j];
+        ++out;
+      }
+    }
+  });
+  return graph;
+}
+
+std::vector<double> LocalSpacing(const KnnGraph& graph)
+{
+  const Index n = graph.Size();
+  std::vector<double> h(static_cast<std::size_t>(n));
+  const double factor = std::sqrt(M_PI / (static_cast<double>(graph.K) + 0.5));
+  for (Index i = 0; i < n; ++i)
+  {
+    h[i] = factor * std::sqrt(graph.FarthestDist2(i));
+  }
+  return h;
+}
+
+double Median(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>((values.size() - 1) / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+}

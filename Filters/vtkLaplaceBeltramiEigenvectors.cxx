@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiEigenvectors.h"
+
+#include "vtkLaplaceBeltramiInternals.h"
+
+#include "lboEigensolver.h"
+
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+
+#include <cstdio>
+
+namespace internals = vtkLaplaceBeltramiInternals;
+
+vtkStandardNewMacro(vtkLaplaceBeltramiEigenvectors);
+
+vtkLaplaceBeltramiEigenvectors::vtkLaplaceBeltramiEigenvectors()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+void vtkLaplaceBeltramiEigenvectors::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfEigenpairs: " << this->NumberOfEigenpairs << "\n";
+  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
+  os << indent << "KernelWidth: " << this->KernelWidth << "\n";
+  os << indent << "KernelWidthFactor: " << this->KernelWidthFactor << "\n";
+  os << indent << "KernelSupport: " << this->KernelSupport << "\n";
+}
+
+int vtkLaplaceBeltramiEigenvectors::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+int vtkLaplaceBeltramiEigenvectors::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+  if (!input)
+  {
+    return 0;
+  }
+  vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
+  if (!output || !output->IsA(input->GetClassName()))
+  {
+    vtkSmartPointer<vtkPointSet> made = vtk::TakeSmartPointer(input->NewInstance());
+    outputVector->GetInformationObject(0)->Set(vtkDataObject::DATA_OBJECT(), made);
+  }
+  if (!vtkTable::GetData(outputVector, 1))
+  {
+    vtkNew<vtkTable> table;
+    outputVector->GetInformationObject(1)->Set(vtkDataObject::DATA_OBJECT(), table);
+  }
+  return 1;
+}
+
+int vtkLaplaceBeltramiEigenvectors::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+  vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
+  internals::Geometry g;
+  const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
+  if (!why.empty())
+  {
+    vtkErrorMacro("Cannot compute eigenvectors: " << why << ".");
+    return 0;
+  }
+  const lbo::Index n = g.Cloud->Size();
+  lbo::EigenOptions eigenOptions;
+  eigenOptions.NumberOfEigenpairs = this->NumberOfEigenpairs;
+  if (eigenOptions.NumberOfEigenpairs > n)
+  {
+    vtkWarningMacro("NumberOfEigenpairs " << this->NumberOfEigenpairs << " exceeds the " << n
+                                          << " points; computing " << n << ".");
+    eigenOptions.NumberOfEigenpairs = n;
+  }
+  this->UpdateProgress(0.1);
+
+  lbo::AreaOptions areaOptions;
+  areaOptions.Radius = this->Radius;
+  areaOptions.RadiusFactor = this->RadiusFactor;
+  internals::EnsureAreaElements(this, input, areaOptions, g);
+  this->UpdateProgress(0.4);
+  if (this->GetAbortOutput())
+  {
+    return 1;
+  }
+
+  lbo::HeatKernelOptions kernelOptions;
+  kernelOptions.KernelWidth = this->KernelWidth;
+  kernelOptions.KernelWidthFactor = this->KernelWidthFactor;
+  kernelOptions.KernelSupport = this->KernelSupport;
+  const double t = g.Cloud->KernelWidth(kernelOptions);
+  const lbo::SparseMatrix stiffness = g.Cloud->HeatKernelStiffness(g.Area, kernelOptions);
+  this->UpdateProgress(0.6);
+  if (this->GetAbortOutput())
+  {
+    return 1;
+  }
+
+  const Eigen::Map<const Eigen::VectorXd> mass(g.Area.data(), n);
+  const lbo::EigenResult spectrum = lbo::SmallestEigenpairs(stiffness, mass, eigenOptions);
+  if (!spectrum.Outcome.Ok)
+  {
+    vtkErrorMacro("Cannot compute eigenvectors: " << spectrum.Outcome.Message
+                                                  << ". Try fewer eigenpairs or a larger "
+                                                     "KernelWidth.");
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+
+  internals::PassInput(input, output);
+  vtkPointData* pd = output->GetPointData();
+  if (g.NormalsComputed)
+  {
+    pd->SetNormals(internals::MakeNormalsArray(g.Normals));
+  }
+  if (g.AreaComputed)
+  {
+    pd->AddArray(internals::MakeScalarArray(internals::AreaElementName, g.Area.data(), n));
+  }
+  const lbo::Index count = spectrum.Values.size();
+  for (lbo::Index j = 0; j < count; ++j)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", static_cast<int>(j));
+    pd->AddArray(internals::MakeScalarArray(name, spectrum.Vectors.col(j).data(), n));
+  }
+  if (count > 0)
+  {
+    pd->SetActiveScalars(count > 1 ? "Eigenvector_001" : "Eigenvector_000");
+  }
+
+  // Field data of a shallow copy is shared with the input: give the output its own.
+  vtkNew<vtkFieldData> fieldData;
+  fieldData->PassData(input->GetFieldData());
+  fieldData->AddArray(internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
+  fieldData->AddArray(internals::MakeScalarArray("KernelWidth", &t, 1));
+  output->SetFieldData(fieldData);
+
+  vtkNew<vtkIntArray> index;
+  index->SetName("Index");
+  index->SetNumberOfTuples(count);
+  for (lbo::Index j = 0; j < count; ++j)
+  {
+    index->SetValue(j, static_cast<int>(j));
+  }
+  table->AddColumn(index);
+  table->AddColumn(internals::MakeScalarArray("Eigenvalue", spectrum.Values.data(), count));
+  this->UpdateProgress(1.0);
+  return 1;
+}

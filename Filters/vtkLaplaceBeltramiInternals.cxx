@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiInternals.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace vtkLaplaceBeltramiInternals
+{
+lbo::ParallelFor MakeSchedule(vtkAlgorithm* self)
+{
+  return [self](lbo::Index n, const lbo::RangeFunction& kernel) {
+    constexpr lbo::Index block = 1024;
+    std::atomic<bool> aborted(false);
+    vtkSMPTools::For(0, n, block, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType b = begin; b < end; b += block)
+      {
+        if (vtkSMPTools::GetSingleThread() && self->CheckAbort())
+        {
+          aborted = true;
+        }
+        if (aborted || self->GetAbortOutput())
+        {
+          aborted = true;
+          return;
+        }
+        kernel(b, std::min<vtkIdType>(end, b + block));
+      }
+    });
+    return !aborted;
+  };
+}
+
+std::string GetPoints(vtkPointSet* input, lbo::Points& points)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  points.resize(3, n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    input->GetPoint(i, points.col(i).data());
+    if (!points.col(i).allFinite())
+    {
+      return "point " + std::to_string(i) + " has a non-finite coordinate";
+    }
+  }
+  return {};
+}
+
+bool GetNormals(vtkPointSet* input, lbo::Normals& normals, std::string& why)
+{
+  vtkDataArray* array = input->GetPointData()->GetArray(NormalsName);
+  if (!array)
+  {
+    return false;
+  }
+  if (array->GetNumberOfComponents() != 3)
+  {
+    why = "the input array 'Normals' has " + std::to_string(array->GetNumberOfComponents()) +
+      " components instead of 3";
+    return false;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  normals.resize(3, n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    array->GetTuple(i, normals.col(i).data());
+    const double length = normals.col(i).norm();
+    if (!std::isfinite(length) || length < 1e-12)
+    {
+      why = "the input array 'Normals' has a zero or non-finite vector at point " + std::to_string(i);
+      return false;
+    }
+    normals.col(i) /= length;
+  }
+  return true;
+}
+
+bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& why)
+{
+  vtkDataArray* array = input->GetPointData()->GetArray(AreaElementName);
+  if (!array)
+  {
+    return false;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    why = "the input array 'AreaElement' has more than one component";
+    return false;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  area.resize(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    area[i] = array->GetComponent(i, 0);
+    if (!std::isfinite(area[i]) || area[i] <= 0.0)
+    {
+      why = "the input array 'AreaElement' has a zero, negative or non-finite value at point " +
+        std::to_string(i);
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (n < 4)
+  {
+    return "the input has " + std::to_string(n) +
+      " points, and a tangent plane needs at least 4; give a larger cloud";
+  }
+  const std::string bad = GetPoints(input, g.Points);
+  if (!bad.empty())
+  {
+    return bad + "; remove or repair such points first";
+  }
+  g.Cloud = std::make_unique<lbo::Cloud>(g.Points, numberOfNeighbors, MakeSchedule(self));
+  return {};
+}
+
+void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g)
+{
+  std::string why;
+  if (GetNormals(input, g.Normals, why))
+  {
+    return;
+  }
+  if (!why.empty())
+  {
+    vtkWarningWithObjectMacro(self, "Estimating normals instead of using the input's: " << why << ".");
+  }
+  g.Normals = g.Cloud->ComputeNormals();
+  g.NormalsComputed = true;
+}
+
+void EnsureAreaElements(vtkAlgorithm* self, vtkPointSet* input, const lbo::AreaOptions& options, Geometry& g)
+{
+  std::string why;
+  if (GetAreaElement(input, g.Area, why))
+  {
+    return;
+  }
+  if (!why.empty())
+  {
+    vtkWarningWithObjectMacro(self, "Computing area elements instead of using the input's: " << why << ".");
+  }
+  EnsureNormals(self, input, g);
+  self->UpdateProgress(0.3);
+  g.Area = g.Cloud->ComputeAreaElements(g.Normals, options);
+  g.AreaComputed = true;
+}
+
+vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(NormalsName);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(normals.cols());
+  std::copy(normals.data(), normals.data() + normals.size(), array->GetPointer(0));
+  return array;
+}
+
+vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* values, lbo::Index n)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(n);
+  std::copy(values, values + n, array->GetPointer(0));
+  return array;
+}
+
+void PassInput(vtkPointSet* input, vtkPointSet* output)
+{
+  output->ShallowCopy(input);
+  auto* poly = vtkPolyData::SafeDownCast(output);
+  if (poly && poly->GetNumberOfCells() == 0 && poly->GetNumberOfPoints() > 0)
+  {
+    const vtkIdType n = poly->GetNumberOfPoints();
+    vtkNew<vtkIdTypeArray> connectivity;
+    connectivity->SetNumberOfTuples(n);
+    vtkNew<vtkIdTypeArray> offsets;
+    offsets->SetNumberOfTuples(n + 1);
+    for (vtkIdType i = 0; i <= n; ++i)
+    {
+      if (i < n)
+      {
+        connectivity->SetValue(i, i);
+      }
+      offsets->SetValue(i, i);
+    }
+    vtkNew<vtkCellArray> verts;
+    verts->SetData(offsets, connectivity);
+    poly->SetVerts(verts);
+  }
+}
+}

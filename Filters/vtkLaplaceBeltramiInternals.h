@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkLaplaceBeltramiInternals.h
+ * @brief Glue shared by the LaplaceBeltrami filters (not wrapped, not installed): conversion of
+ * VTK data to and from the core's Eigen types, the vtkSMPTools schedule handed to the core, and
+ * the pass-through of the input.
+ */
+#ifndef vtkLaplaceBeltramiInternals_h
+#define vtkLaplaceBeltramiInternals_h
+
+#include "lboCloud.h"
+
+#include "vtkSmartPointer.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkDoubleArray;
+class vtkPointSet;
+
+namespace vtkLaplaceBeltramiInternals
+{
+/// The name of the normals array the filters write and read.
+constexpr const char* NormalsName = "Normals";
+/// The name of the area element array the filters write and read.
+constexpr const char* AreaElementName = "AreaElement";
+
+/// Runs core kernels with vtkSMPTools::For in blocks of about 1000 points; between blocks the
+/// single thread polls CheckAbort() and every thread stops once the filter is aborted.
+lbo::ParallelFor MakeSchedule(vtkAlgorithm* self);
+
+/// What the stages of a filter share: the points, their neighbour structures, and the normals and
+/// area elements, taken from the input or computed.
+struct Geometry
+{
+  lbo::Points Points;
+  std::unique_ptr<lbo::Cloud> Cloud;
+  lbo::Normals Normals;
+  bool NormalsComputed = false;
+  std::vector<double> Area;
+  bool AreaComputed = false;
+};
+
+/// Checks the input (at least 4 points, finite coordinates) and builds the cloud with k-NN
+/// graph of `numberOfNeighbors`. Returns an empty string on success, else what is wrong and
+/// what to do, for the caller's error message.
+std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g);
+
+/// Takes the input's "Normals" when usable, else computes PCA normals (with a warning if an
+/// unusable "Normals" array was present).
+void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g);
+
+/// Takes the input's "AreaElement" when usable, else computes AVD area elements (normals first),
+/// with a warning if an unusable "AreaElement" array was present.
+void EnsureAreaElements(vtkAlgorithm* self, vtkPointSet* input, const lbo::AreaOptions& options, Geometry& g);
+
+/// Copies the input points into `points`. Returns an empty string on success, otherwise why the
+/// points cannot be used (non-finite coordinates).
+std::string GetPoints(vtkPointSet* input, lbo::Points& points);
+
+/// The input's "Normals" array as unit vectors, if it is present and usable. `why` is set when
+/// an array of that name exists but cannot be used.
+bool GetNormals(vtkPointSet* input, lbo::Normals& normals, std::string& why);
+
+/// The input's "AreaElement" array, if it is present and every value is finite and positive.
+/// `why` is set when an array of that name exists but cannot be used.
+bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& why);
+
+vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals);
+vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* values, lbo::Index n);
+
+/// Output = input (points, cells, all data, shallow); a vtkPolyData without cells gets one vertex
+/// cell per point so that the cloud renders.
+void PassInput(vtkPointSet* input, vtkPointSet* output);
+}
+
+#endif

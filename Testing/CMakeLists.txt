@@ -1,0 +1,4 @@
+# Added by vtk_module_build as the test directory of LaplaceBeltrami::Filters.
+add_subdirectory(Core)
+add_subdirectory(Cxx)
+add_subdirectory(Python)

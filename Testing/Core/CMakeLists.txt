@@ -1,0 +1,10 @@
+# GoogleTest tests of the VTK-free core, with analytic ground truth.
+add_executable(lboCoreTests
+  lboTestAreaElements.cxx
+  lboTestEigensolver.cxx
+  lboTestNeighbors.cxx
+  lboTestSphereSpectrum.cxx)
+target_include_directories(lboCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(lboCoreTests PRIVATE LaplaceBeltramiCore GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(lboCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

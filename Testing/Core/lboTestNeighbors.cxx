@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "lboCloud.h"
+#include "lboTestShapes.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace lbo;
+
+TEST(Neighbors, KnnExcludesSelfAndIsSorted)
+{
+  const Points p = shapes::RandomSphere(2000, 1);
+  NeighborSearch search(p);
+  const KnnGraph g = BuildKnnGraph(search, 12);
+  ASSERT_EQ(g.K, 12);
+  ASSERT_EQ(g.Size(), 2000);
+  for (Index i = 0; i < g.Size(); ++i)
+  {
+    std::set<Index> seen;
+    for (Index j = 0; j < g.K; ++j)
+    {
+      EXPECT_NE(g.Row(i)[j], i);
+      seen.insert(g.Row(i)[j]);
+      if (j > 0)
+      {
+        EXPECT_LE(g.Dist2[i * g.K + j - 1], g.Dist2[i * g.K + j]);
+      }
+    }
+    EXPECT_EQ(seen.size(), 12u);
+  }
+}
+
+TEST(Neighbors, KnnMatchesBruteForce)
+{
+  const Points p = shapes::RandomSphere(500, 2);
+  NeighborSearch search(p);
+  const KnnGraph g = BuildKnnGraph(search, 8);
+  for (Index i = 0; i < p.cols(); i += 37)
+  {
+    std::vector<double> d2(static_cast<std::size_t>(p.cols()));
+    for (Index j = 0; j < p.cols(); ++j)
+    {
+      d2[j] = j == i ? 1e300 : (p.col(j) - p.col(i)).squaredNorm();
+    }
+    std::sort(d2.begin(), d2.end());
+    EXPECT_NEAR(g.FarthestDist2(i), d2[7], 1e-14);
+  }
+}
+
+TEST(Neighbors, KClampedToPointCount)
+{
+  const Points p = shapes::FibonacciSphere(6);
+  NeighborSearch search(p);
+  EXPECT_EQ(BuildKnnGraph(search, 20).K, 5);
+}
+
+// A disk of radius r holds about pi r^2 / h^2 points, up to the points near its rim: the band of
+// width h around the rim holds 2 pi r / h of them, and at most half of that band can fall on the
+// wrong side, so for k = 20 (r = 2.6 h) the count k + 1/2 is off by at most about pi r / h = 8
+// points: 40 % in r_k^2, 20 % in h_p at any single point. The rim errors average out over many
+// points: for the median 5 % is allowed.
+TEST(Neighbors, SpacingOfUniformSphere)
+{
+  const Index n = 8000;
+  const Points p = shapes::FibonacciSphere(n);
+  const Cloud cloud(p, 20);
+  const double expected = std::sqrt(4.0 * M_PI / static_cast<double>(n));
+  EXPECT_NEAR(Median(cloud.GetSpacing()) / expected, 1.0, 0.05);
+  for (const double h : cloud.GetSpacing())
+  {
+    EXPECT_NEAR(h / expected, 1.0, 0.20);
+  }
+}
+
+TEST(Neighbors, SpacingScalesWithCloud)
+{
+  const Points p = shapes::RandomSphere(3000, 3);
+  const Points q = 1e3 * p;
+  const Cloud a(p, 20), b(q, 20);
+  for (std::size_t i = 0; i < a.GetSpacing().size(); ++i)
+  {
+    EXPECT_NEAR(b.GetSpacing()[i] / (1e3 * a.GetSpacing()[i]), 1.0, 1e-12);
+  }
+}

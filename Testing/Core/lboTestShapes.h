@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file lboTestShapes.h
+ * @brief Point samplers of surfaces with known geometry, for the core tests and benchmarks.
+ */
+#ifndef lboTestShapes_h
+#define lboTestShapes_h
+
+#include "lboCommon.h"
+
+#include <cmath>
+#include <random>
+
+namespace lbo
+{
+namespace shapes
+{
+/// n points of the Fibonacci spiral on the sphere of the given radius: near-uniform spacing.
+inline Points FibonacciSphere(Index n, double radius = 1.0)
+{
+  Points p(3, n);
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (Index i = 0; i < n; ++i)
+  {
+    const double z = 1.0 - (2.0 * static_cast<double>(i) + 1.0) / static_cast<double>(n);
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double phi = golden * static_cast<double>(i);
+    p.col(i) = radius * Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
+  }
+  return p;
+}
+
+/// n i.i.d. uniform points on the unit sphere (seeded).
+inline Points RandomSphere(Index n, unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  Points p(3, n);
+  for (Index i = 0; i < n; ++i)
+  {
+    Eigen::Vector3d v(g(rng), g(rng), g(rng));
+    p.col(i) = v.normalized();
+  }
+  return p;
+}
+
+/// Unit normals of points on a sphere centred at the origin.
+inline Normals SphereNormals(const Points& p)
+{
+  return p.colwise().normalized();
+}
+}
+}
+
+#endif

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiAreaElements.h"
+#include "vtkLaplaceBeltramiNormals.h"
+
+#include "TestLaplaceBeltramiCloud.h"
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkMathUtilities.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+#include "vtkTestErrorObserver.h"
+
+#include <iostream>
+
+namespace
+{
+double Total(vtkDataArray* a)
+{
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    sum += a->GetComponent(i, 0);
+  }
+  return sum;
+}
+
+// Unit sphere, 8000 points: total area within 1 % of 4 pi (see Core.AreaElements).
+bool TestSphereArea()
+{
+  vtkNew<vtkLaplaceBeltramiAreaElements> filter;
+  LB_CHECK(filter->GetNumberOfNeighbors() == 20 && filter->GetRadius() == 0.0);
+  LB_CHECK(filter->GetRadiusFactor() == 3.0);
+  filter->SetInputData(MakeSphereCloud(8000));
+  filter->Update();
+  vtkPointSet* out = filter->GetOutput();
+  vtkDataArray* area = out->GetPointData()->GetArray("AreaElement");
+  LB_CHECK(area && area->GetNumberOfTuples() == 8000);
+  LB_CHECK(vtkMathUtilities::FuzzyCompare(Total(area), 4.0 * M_PI, 0.01 * 4.0 * M_PI));
+  LB_CHECK(out->GetPointData()->GetNormals());
+  LB_CHECK(out->GetPointData()->GetArray("Tag"));
+  return true;
+}
+
+// Scaling the cloud by s scales the areas by s^2.
+bool TestScale()
+{
+  vtkNew<vtkLaplaceBeltramiAreaElements> a, b;
+  a->SetInputData(MakeSphereCloud(2000, 1.0));
+  b->SetInputData(MakeSphereCloud(2000, 250.0));
+  a->Update();
+  b->Update();
+  const double ta = Total(a->GetOutput()->GetPointData()->GetArray("AreaElement"));
+  const double tb = Total(b->GetOutput()->GetPointData()->GetArray("AreaElement"));
+  LB_CHECK(vtkMathUtilities::FuzzyCompare(tb, 250.0 * 250.0 * ta, 1e-9 * tb));
+  return true;
+}
+
+// Input normals are used: the normals filter's output gives the same areas (up to the round-off
+// of normalising the input normals again).
+bool TestUsesInputNormals()
+{
+  vtkNew<vtkLaplaceBeltramiNormals> normals;
+  normals->SetInputData(MakeSphereCloud(2000));
+  vtkNew<vtkLaplaceBeltramiAreaElements> chained, direct;
+  chained->SetInputConnection(normals->GetOutputPort());
+  direct->SetInputData(MakeSphereCloud(2000));
+  chained->Update();
+  direct->Update();
+  vtkDataArray* x = chained->GetOutput()->GetPointData()->GetArray("AreaElement");
+  vtkDataArray* y = direct->GetOutput()->GetPointData()->GetArray("AreaElement");
+  for (vtkIdType i = 0; i < 2000; ++i)
+  {
+    LB_CHECK(vtkMathUtilities::FuzzyCompare(x->GetComponent(i, 0), y->GetComponent(i, 0), 1e-12 * y->GetComponent(i, 0)));
+  }
+  return true;
+}
+
+// A mesh input keeps its cells; only its points are used.
+bool TestMeshInput()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(40);
+  sphere->SetPhiResolution(40);
+  vtkNew<vtkLaplaceBeltramiAreaElements> filter;
+  filter->SetInputConnection(sphere->GetOutputPort());
+  filter->Update();
+  sphere->Update();
+  LB_CHECK(filter->GetOutput()->GetNumberOfCells() == sphere->GetOutput()->GetNumberOfCells());
+  LB_CHECK(filter->GetOutput()->GetPointData()->GetArray("AreaElement"));
+  return true;
+}
+
+bool TestNonFinitePoint()
+{
+  auto cloud = MakeSphereCloud(100);
+  cloud->GetPoints()->SetPoint(7, std::nan(""), 0.0, 0.0);
+  vtkNew<vtkLaplaceBeltramiAreaElements> filter;
+  vtkNew<vtkTest::ErrorObserver> observer;
+  filter->AddObserver(vtkCommand::ErrorEvent, observer);
+  filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  filter->SetInputData(cloud);
+  filter->Update();
+  LB_CHECK(observer->GetError());
+  LB_CHECK(observer->GetErrorMessage().find("non-finite") != std::string::npos);
+  LB_CHECK(filter->GetOutput()->GetNumberOfPoints() == 0);
+  return true;
+}
+}
+
+int TestLaplaceBeltramiAreaElements(int, char*[])
+{
+  const bool ok = TestSphereArea() && TestScale() && TestUsesInputNormals() && TestMeshInput() &&
+    TestNonFinitePoint();
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiEigenvectors.h"
+
+#include "TestLaplaceBeltramiCloud.h"
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkMathUtilities.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkTable.h"
+#include "vtkTestErrorObserver.h"
+
+#include <iostream>
+
+namespace
+{
+// Unit sphere, 4000 points, 16 eigenpairs: l(l+1) within 5 % for l = 1..3 (see
+// Core.SphereSpectrum), the arrays, the field data and the spectrum table.
+bool TestSphereSpectrum()
+{
+  vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
+  LB_CHECK(filter->GetNumberOfEigenpairs() == 20);
+  filter->SetNumberOfEigenpairs(16);
+  filter->SetInputData(MakeSphereCloud(4000));
+  filter->Update();
+  vtkPointSet* out = filter->GetOutput();
+  vtkPointData* pd = out->GetPointData();
+  LB_CHECK(pd->GetArray("Tag") && pd->GetArray("AreaElement") && pd->GetNormals());
+  LB_CHECK(pd->GetArray("Eigenvector_000") && pd->GetArray("Eigenvector_015"));
+  LB_CHECK(!pd->GetArray("Eigenvector_016"));
+  vtkDataArray* values = out->GetFieldData()->GetArray("Eigenvalues");
+  LB_CHECK(values && values->GetNumberOfTuples() == 16);
+  LB_CHECK(std::abs(values->GetComponent(0, 0)) < 1e-6 * values->GetComponent(1, 0));
+  int k = 1;
+  for (int l = 1; l <= 3; ++l)
+  {
+    for (int m = 0; m < 2 * l + 1; ++m, ++k)
+    {
+      LB_CHECK(vtkMathUtilities::FuzzyCompare(values->GetComponent(k, 0), l * (l + 1.0), 0.05 * l * (l + 1.0)));
+    }
+  }
+  vtkTable* table = vtkTable::SafeDownCast(filter->GetOutputDataObject(1));
+  LB_CHECK(table && table->GetNumberOfRows() == 16);
+  LB_CHECK(table->GetColumnByName("Index") && table->GetColumnByName("Eigenvalue"));
+  LB_CHECK(table->GetValueByName(5, "Eigenvalue").ToDouble() == values->GetComponent(5, 0));
+
+  // A-orthonormality of two eigenvectors.
+  vtkDataArray* a = pd->GetArray("AreaElement");
+  vtkDataArray* h1 = pd->GetArray("Eigenvector_001");
+  vtkDataArray* h2 = pd->GetArray("Eigenvector_002");
+  double n11 = 0.0, n12 = 0.0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    n11 += a->GetComponent(i, 0) * h1->GetComponent(i, 0) * h1->GetComponent(i, 0);
+    n12 += a->GetComponent(i, 0) * h1->GetComponent(i, 0) * h2->GetComponent(i, 0);
+  }
+  LB_CHECK(std::abs(n11 - 1.0) < 1e-8 && std::abs(n12) < 1e-8);
+  return true;
+}
+
+// More eigenpairs than points: a warning, and all of them.
+bool TestTooManyEigenpairs()
+{
+  vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
+  vtkNew<vtkTest::ErrorObserver> observer;
+  filter->AddObserver(vtkCommand::WarningEvent, observer);
+  filter->SetNumberOfEigenpairs(50);
+  filter->SetInputData(MakeSphereCloud(30));
+  filter->Update();
+  LB_CHECK(observer->GetWarning());
+  vtkDataArray* values = filter->GetOutput()->GetFieldData()->GetArray("Eigenvalues");
+  LB_CHECK(values && values->GetNumberOfTuples() == 30);
+  return true;
+}
+
+bool TestEmptyInput()
+{
+  vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
+  vtkNew<vtkPolyData> empty;
+  filter->SetInputData(empty);
+  filter->Update();
+  LB_CHECK(filter->GetOutput()->GetNumberOfPoints() == 0);
+  LB_CHECK(vtkTable::SafeDownCast(filter->GetOutputDataObject(1)));
+  return true;
+}
+}
+
+int TestLaplaceBeltramiEigenvectors(int, char*[])
+{
+  const bool ok = TestSphereSpectrum() && TestTooManyEigenpairs() && TestEmptyInput();
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
