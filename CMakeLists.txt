@@ -25,6 +25,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 
+# Where the Python package goes in the build tree (the tests need it too).
+set(LaplaceBeltrami_PYTHON_DESTINATION "lib/python3/dist-packages")
+
 # The module's description is the top-level vtk.module, but VTK's module system builds a module
 # from the folder holding its vtk.module, added as a subdirectory, and the source root cannot be
 # added as its own subdirectory. Filters/vtk.module is therefore a relative symlink to
@@ -42,7 +45,6 @@ vtk_module_build(
   TEST_DIRECTORY_NAME "../Testing")
 
 # Python: the package `laplacebeltrami`, in build/lib/python3/dist-packages.
-set(LaplaceBeltrami_PYTHON_DESTINATION "lib/python3/dist-packages")
 vtk_module_wrap_python(
   MODULES ${laplacebeltrami_modules}
   TARGET LaplaceBeltrami::Python

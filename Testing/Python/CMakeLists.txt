@@ -1,1 +1,19 @@
-# Python tests: see below
+# Python tests: the wrapped classes in plain VTK Python (/usr/bin/python3 with ParaView's
+# vtkmodules), and the plugin's proxies in pvpython.
+find_program(LaplaceBeltrami_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH
+  DOC "A python3 that can import ParaView's vtkmodules and numpy")
+find_program(LaplaceBeltrami_PVPYTHON NAMES pvpython DOC "ParaView's pvpython")
+set(python_path "${CMAKE_BINARY_DIR}/${LaplaceBeltrami_PYTHON_DESTINATION}")
+set(plugin_path "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so")
+set(work_dir "${CMAKE_CURRENT_BINARY_DIR}")
+
+add_test(NAME Python.VTKPipeline
+  COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestVTKPipeline.py")
+add_test(NAME Python.ParaViewPlugin
+  COMMAND "${LaplaceBeltrami_PVPYTHON}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewPlugin.py"
+          "${plugin_path}" "${PROJECT_SOURCE_DIR}/Plugin/LaplaceBeltrami.xml" "${work_dir}")
+set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${python_path}"
+  LABELS "Python"
+  TIMEOUT 300)

@@ -1,0 +1,99 @@
+"""pvpython: load the plugin, check the proxies against the C++ classes, and run the three
+proxies on a generated sphere.
+
+usage: pvpython TestParaViewPlugin.py PLUGIN.so PROXY.xml WORKDIR
+"""
+import math
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lbo_shapes  # noqa: E402
+
+import numpy as np  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from paraview.simple import LoadPlugin, XMLPolyDataReader  # noqa: E402
+from vtkmodules.util import numpy_support  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
+
+import laplacebeltrami as lb  # noqa: E402
+
+plugin, xml_path, workdir = sys.argv[1:4]
+failures = []
+checks = []
+
+
+def check(condition, what):
+    checks.append(what)
+    if not condition:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+LoadPlugin(plugin, remote=False, ns=globals())
+for name in ("LaplaceBeltramiNormals", "LaplaceBeltramiAreaElements", "LaplaceBeltramiEigenvectors"):
+    check(name in globals(), "paraview.simple offers " + name)
+
+# Every XML property: its default equals the C++ default, and the C++ setter clamps to the
+# XML range.
+for proxy in ET.parse(xml_path).getroot().iter("SourceProxy"):
+    cxx = getattr(lb, proxy.get("class"))()
+    check(proxy.get("name") == proxy.get("class")[3:], "proxy name of " + proxy.get("class"))
+    for prop in list(proxy.iter("IntVectorProperty")) + list(proxy.iter("DoubleVectorProperty")):
+        name = prop.get("name")
+        default = float(prop.get("default_values"))
+        check(getattr(cxx, "Get" + name)() == default, "%s.%s default %g" % (proxy.get("name"), name, default))
+        check(prop.find("Documentation") is not None, "%s.%s documented" % (proxy.get("name"), name))
+        domain = prop.find("IntRangeDomain")
+        if domain is None:
+            domain = prop.find("DoubleRangeDomain")
+        kind = int if prop.tag == "IntVectorProperty" else float
+        if domain is not None and domain.get("min") is not None:
+            low = kind(domain.get("min"))
+            getattr(cxx, "Set" + name)(low - 1)
+            check(getattr(cxx, "Get" + name)() == low, "%s.%s clamps to min %g" % (proxy.get("name"), name, low))
+        if domain is not None and domain.get("max") is not None:
+            high = kind(domain.get("max"))
+            getattr(cxx, "Set" + name)(high + 1)
+            check(getattr(cxx, "Get" + name)() == high, "%s.%s clamps to max %g" % (proxy.get("name"), name, high))
+
+# The three proxies on a generated sphere, read from a file as a user would.
+n = 3000
+path = os.path.join(workdir, "sphere_cloud.vtp")
+writer = vtkXMLPolyDataWriter()
+writer.SetFileName(path)
+# Inline (binary) data: this build of VTK cannot read back the appended-data files it writes.
+writer.SetDataModeToBinary()
+writer.SetInputData(lbo_shapes.to_polydata(lbo_shapes.fibonacci_sphere(n), Tag=np.arange(n)))
+check(writer.Write() == 1, "wrote the test cloud")
+
+reader = XMLPolyDataReader(FileName=[path])
+normals = LaplaceBeltramiNormals(Input=reader)  # noqa: F821
+areas = LaplaceBeltramiAreaElements(Input=normals)  # noqa: F821
+eigen = LaplaceBeltramiEigenvectors(Input=areas, NumberOfEigenpairs=9)  # noqa: F821
+check(eigen.NumberOfNeighbors == 20 and areas.Radius == 0.0, "proxy defaults")
+eigen.UpdatePipeline()
+
+out = servermanager.Fetch(eigen)
+pd = out.GetPointData()
+names = [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())]
+expected = ["Tag", "Normals", "AreaElement"] + ["Eigenvector_%03d" % j for j in range(9)]
+check(sorted(names) == sorted(expected), "arrays %s" % names)
+check(out.GetNumberOfPoints() == n, "points pass through")
+area = numpy_support.vtk_to_numpy(pd.GetArray("AreaElement"))
+check(abs(area.sum() / (4 * math.pi) - 1) < 0.01, "total area within 1 % of 4 pi")
+
+table = servermanager.Fetch(eigen, idx=1)
+check(table.IsA("vtkTable") and table.GetNumberOfRows() == 9, "spectrum table on port 1")
+values = numpy_support.vtk_to_numpy(table.GetColumnByName("Eigenvalue"))
+index = numpy_support.vtk_to_numpy(table.GetColumnByName("Index"))
+check(np.array_equal(index, np.arange(9)), "Index column")
+check(np.all(np.diff(values) >= 0), "eigenvalues ascending")
+exact = np.array([2.0] * 3 + [6.0] * 5)
+check(np.all(np.abs(values[1:] / exact - 1) < 0.05), "l(l+1) within 5 %%: %s" % values)
+field = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("Eigenvalues"))
+check(np.array_equal(field, values), "field data Eigenvalues equals the table")
+
+print("TestParaViewPlugin: %d of %d checks failed" % (len(failures), len(checks)))
+sys.exit(1 if failures else 0)

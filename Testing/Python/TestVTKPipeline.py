@@ -1,0 +1,68 @@
+"""The wrapped classes in a plain VTK Python pipeline (no ParaView server manager)."""
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lbo_shapes  # noqa: E402
+
+import laplacebeltrami as lb  # noqa: E402
+from vtkmodules.util import numpy_support  # noqa: E402
+
+failures = []
+checks = []
+
+
+def check(condition, what):
+    checks.append(what)
+    if not condition:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+# Every class of the module is exposed by the package.
+for name in ("vtkLaplaceBeltramiNormals", "vtkLaplaceBeltramiAreaElements", "vtkLaplaceBeltramiEigenvectors"):
+    check(hasattr(lb, name), "laplacebeltrami exposes " + name)
+check("Laplace-Beltrami" in (lb.vtkLaplaceBeltramiEigenvectors.__doc__ or ""), "docstrings come from the headers")
+
+n = 4000
+xyz = lbo_shapes.fibonacci_sphere(n)
+cloud = lbo_shapes.to_polydata(xyz, Tag=np.arange(n))
+
+normals = lb.vtkLaplaceBeltramiNormals()
+normals.SetInputData(cloud)
+areas = lb.vtkLaplaceBeltramiAreaElements()
+areas.SetInputConnection(normals.GetOutputPort())
+eigen = lb.vtkLaplaceBeltramiEigenvectors()
+eigen.SetInputConnection(areas.GetOutputPort())
+eigen.SetNumberOfEigenpairs(16)
+eigen.Update()
+
+out = eigen.GetOutput()
+pd = out.GetPointData()
+check(out.GetNumberOfPoints() == n, "all points pass through")
+check(np.array_equal(numpy_support.vtk_to_numpy(pd.GetArray("Tag")), np.arange(n)), "input arrays pass through")
+check(np.allclose(numpy_support.vtk_to_numpy(out.GetPoints().GetData()), xyz, rtol=0, atol=0), "points unchanged")
+
+area = numpy_support.vtk_to_numpy(pd.GetArray("AreaElement"))
+# Core.AreaElements.UnitSphereTotalArea derives the 1 % bound.
+check(abs(area.sum() / (4 * math.pi) - 1) < 0.01, "total area %.6f within 1 %% of 4 pi" % area.sum())
+
+values = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("Eigenvalues"))
+check(len(values) == 16 and np.all(np.diff(values) >= 0), "16 eigenvalues, ascending")
+exact = np.array([0.0] + [2.0] * 3 + [6.0] * 5 + [12.0] * 7)
+check(abs(values[0]) < 1e-6 * values[1], "constant mode has eigenvalue 0")
+check(np.all(np.abs(values[1:] / exact[1:] - 1) < 0.05), "l(l+1) within 5 %%: %s" % values)
+
+# Stack the eigenvectors into one matrix and check A-orthonormality.
+h = np.column_stack([numpy_support.vtk_to_numpy(pd.GetArray("Eigenvector_%03d" % j)) for j in range(16)])
+gram = h.T @ (area[:, None] * h)
+check(np.abs(gram - np.eye(16)).max() < 1e-8, "eigenvectors are A-orthonormal")
+
+table = eigen.GetOutputDataObject(1)
+check(table.GetNumberOfRows() == 16 and table.GetColumnByName("Eigenvalue") is not None, "spectrum table")
+
+print("TestVTKPipeline: %d of %d checks failed" % (len(failures), len(checks)))
+sys.exit(1 if failures else 0)
