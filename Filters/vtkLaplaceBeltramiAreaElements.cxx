@@ -45,7 +45,7 @@ int vtkLaplaceBeltramiAreaElements::RequestData(
   internals::EnsureNormals(this, input, g);
   this->UpdateProgress(0.4);
   g.Area = g.Cloud->ComputeAreaElements(g.Normals, options);
-  if (this->GetAbortOutput())
+  if (this->CheckAbort())
   {
     return 1;
   }

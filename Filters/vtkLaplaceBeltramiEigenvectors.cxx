@@ -105,7 +105,7 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
   areaOptions.RadiusFactor = this->RadiusFactor;
   internals::EnsureAreaElements(this, input, areaOptions, g);
   this->UpdateProgress(0.4);
-  if (this->GetAbortOutput())
+  if (this->CheckAbort())
   {
     return 1;
   }
@@ -117,7 +117,7 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
   const double t = g.Cloud->KernelWidth(kernelOptions);
   const lbo::SparseMatrix stiffness = g.Cloud->HeatKernelStiffness(g.Area, kernelOptions);
   this->UpdateProgress(0.6);
-  if (this->GetAbortOutput())
+  if (this->CheckAbort())
   {
     return 1;
   }

@@ -26,11 +26,9 @@ lbo::ParallelFor MakeSchedule(vtkAlgorithm* self)
     vtkSMPTools::For(0, n, block, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType b = begin; b < end; b += block)
       {
-        if (vtkSMPTools::GetSingleThread() && self->CheckAbort())
-        {
-          aborted = true;
-        }
-        if (aborted || self->GetAbortOutput())
+        // AbortExecute is atomic, so every thread may poll it. (vtkSMPTools::GetSingleThread()
+        // crashes in VTK 9.2's STDThread backend when For runs the range inline.)
+        if (aborted || self->GetAbortExecute())
         {
           aborted = true;
           return;

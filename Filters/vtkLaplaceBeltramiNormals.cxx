@@ -37,7 +37,7 @@ int vtkLaplaceBeltramiNormals::RequestData(
   }
   this->UpdateProgress(0.5);
   const lbo::Normals normals = g.Cloud->ComputeNormals();
-  if (this->GetAbortOutput())
+  if (this->CheckAbort())
   {
     return 1;
   }
