@@ -20,15 +20,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
 import laplacebeltrami as lb  # noqa: E402
 
 plugin, xml_path, workdir = sys.argv[1:4]
-failures = []
-checks = []
-
-
-def check(condition, what):
-    checks.append(what)
-    if not condition:
-        failures.append(what)
-        print("FAILED:", what)
+check = lbo_shapes.Checks("TestParaViewPlugin")
 
 
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -95,5 +87,4 @@ check(np.all(np.abs(values[1:] / exact - 1) < 0.05), "l(l+1) within 5 %%: %s" % 
 field = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("Eigenvalues"))
 check(np.array_equal(field, values), "field data Eigenvalues equals the table")
 
-print("TestParaViewPlugin: %d of %d checks failed" % (len(failures), len(checks)))
-sys.exit(1 if failures else 0)
+sys.exit(check.report())

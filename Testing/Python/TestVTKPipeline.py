@@ -11,15 +11,7 @@ import lbo_shapes  # noqa: E402
 import laplacebeltrami as lb  # noqa: E402
 from vtkmodules.util import numpy_support  # noqa: E402
 
-failures = []
-checks = []
-
-
-def check(condition, what):
-    checks.append(what)
-    if not condition:
-        failures.append(what)
-        print("FAILED:", what)
+check = lbo_shapes.Checks("TestVTKPipeline")
 
 
 # Every class of the module is exposed by the package.
@@ -64,5 +56,4 @@ check(np.abs(gram - np.eye(16)).max() < 1e-8, "eigenvectors are A-orthonormal")
 table = eigen.GetOutputDataObject(1)
 check(table.GetNumberOfRows() == 16 and table.GetColumnByName("Eigenvalue") is not None, "spectrum table")
 
-print("TestVTKPipeline: %d of %d checks failed" % (len(failures), len(checks)))
-sys.exit(1 if failures else 0)
+sys.exit(check.report())

@@ -1,4 +1,4 @@
-"""Generated point clouds for the Python tests and examples (vtkPolyData without cells)."""
+"""Generated point clouds and a small check collector for the Python tests and examples."""
 import math
 
 import numpy as np
@@ -39,3 +39,22 @@ def random_torus(n, major=1.0, minor=0.4, seed=0):
     u, v = u[keep][:n], v[keep][:n]
     ring = major + minor * np.cos(v)
     return np.column_stack((ring * np.cos(u), ring * np.sin(u), minor * np.sin(v)))
+
+
+class Checks:
+    """Collects named checks; report() prints the failures and gives the exit status."""
+
+    def __init__(self, name):
+        self.name = name
+        self.total = 0
+        self.failures = []
+
+    def __call__(self, condition, what):
+        self.total += 1
+        if not condition:
+            self.failures.append(what)
+            print("FAILED:", what)
+
+    def report(self):
+        print("%s: %d of %d checks failed" % (self.name, len(self.failures), self.total))
+        return 1 if self.failures else 0
