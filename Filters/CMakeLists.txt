@@ -1,9 +1,11 @@
 add_subdirectory(Core)
 
 set(classes
+  vtkLaplaceBeltramiAlgorithm
   vtkLaplaceBeltramiAreaElements
   vtkLaplaceBeltramiEigenvectors
-  vtkLaplaceBeltramiNormals)
+  vtkLaplaceBeltramiNormals
+  vtkLaplaceBeltramiOperatorAlgorithm)
 
 vtk_module_add_module(LaplaceBeltrami::Filters
   CLASSES ${classes}

@@ -3,7 +3,6 @@
 
 #include "vtkLaplaceBeltramiInternals.h"
 
-#include "vtkDoubleArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -15,9 +14,6 @@ vtkStandardNewMacro(vtkLaplaceBeltramiAreaElements);
 void vtkLaplaceBeltramiAreaElements::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
-  os << indent << "Radius: " << this->Radius << "\n";
-  os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
 }
 
 int vtkLaplaceBeltramiAreaElements::RequestData(
@@ -37,26 +33,16 @@ int vtkLaplaceBeltramiAreaElements::RequestData(
     return 0;
   }
   this->UpdateProgress(0.1);
-
-  lbo::AreaOptions options;
-  options.Radius = this->Radius;
-  options.RadiusFactor = this->RadiusFactor;
   // An AreaElement array on the input is not reused: this filter's job is to compute it.
-  internals::EnsureNormals(this, input, g);
-  this->UpdateProgress(0.4);
-  g.Area = g.Cloud->ComputeAreaElements(g.Normals, options);
+  internals::ComputeCells(this, input, g, false);
   if (this->CheckAbort())
   {
     return 1;
   }
 
   internals::PassInput(input, output);
-  if (g.NormalsComputed)
-  {
-    output->GetPointData()->SetNormals(internals::MakeNormalsArray(g.Normals));
-  }
-  output->GetPointData()->AddArray(internals::MakeScalarArray(
-    internals::AreaElementName, g.Area.data(), static_cast<lbo::Index>(g.Area.size())));
+  internals::AddComputedArrays(g, output->GetPointData());
+  internals::RecordSettings(this, g, input, output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -7,7 +7,6 @@
 
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -32,12 +31,6 @@ void vtkLaplaceBeltramiEigenvectors::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfEigenpairs: " << this->NumberOfEigenpairs << "\n";
-  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
-  os << indent << "Radius: " << this->Radius << "\n";
-  os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
-  os << indent << "KernelWidth: " << this->KernelWidth << "\n";
-  os << indent << "KernelWidthFactor: " << this->KernelWidthFactor << "\n";
-  os << indent << "KernelSupport: " << this->KernelSupport << "\n";
 }
 
 int vtkLaplaceBeltramiEigenvectors::FillOutputPortInformation(int port, vtkInformation* info)
@@ -100,22 +93,7 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
   }
   this->UpdateProgress(0.1);
 
-  lbo::AreaOptions areaOptions;
-  areaOptions.Radius = this->Radius;
-  areaOptions.RadiusFactor = this->RadiusFactor;
-  internals::EnsureAreaElements(this, input, areaOptions, g);
-  this->UpdateProgress(0.4);
-  if (this->CheckAbort())
-  {
-    return 1;
-  }
-
-  lbo::HeatKernelOptions kernelOptions;
-  kernelOptions.KernelWidth = this->KernelWidth;
-  kernelOptions.KernelWidthFactor = this->KernelWidthFactor;
-  kernelOptions.KernelSupport = this->KernelSupport;
-  const double t = g.Cloud->KernelWidth(kernelOptions);
-  const lbo::SparseMatrix stiffness = g.Cloud->HeatKernelStiffness(g.Area, kernelOptions);
+  const lbo::SparseMatrix stiffness = internals::BuildOperator(this, input, g);
   this->UpdateProgress(0.6);
   if (this->CheckAbort())
   {
@@ -135,14 +113,7 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
 
   internals::PassInput(input, output);
   vtkPointData* pd = output->GetPointData();
-  if (g.NormalsComputed)
-  {
-    pd->SetNormals(internals::MakeNormalsArray(g.Normals));
-  }
-  if (g.AreaComputed)
-  {
-    pd->AddArray(internals::MakeScalarArray(internals::AreaElementName, g.Area.data(), n));
-  }
+  internals::AddComputedArrays(g, pd);
   const lbo::Index count = spectrum.Values.size();
   for (lbo::Index j = 0; j < count; ++j)
   {
@@ -154,13 +125,8 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
   {
     pd->SetActiveScalars(count > 1 ? "Eigenvector_001" : "Eigenvector_000");
   }
-
-  // Field data of a shallow copy is shared with the input: give the output its own.
-  vtkNew<vtkFieldData> fieldData;
-  fieldData->PassData(input->GetFieldData());
-  fieldData->AddArray(internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
-  fieldData->AddArray(internals::MakeScalarArray("KernelWidth", &t, 1));
-  output->SetFieldData(fieldData);
+  internals::RecordSettings(this, g, input, output)
+    ->AddArray(internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
 
   vtkNew<vtkIntArray> index;
   index->SetName("Index");

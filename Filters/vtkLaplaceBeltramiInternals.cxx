@@ -5,12 +5,16 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <atomic>
@@ -143,21 +147,111 @@ void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g)
   g.NormalsComputed = true;
 }
 
-void EnsureAreaElements(vtkAlgorithm* self, vtkPointSet* input, const lbo::AreaOptions& options, Geometry& g)
+lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self)
+{
+  lbo::CellOptions options;
+  options.Method = self->GetAreaMethod() == vtkLaplaceBeltramiAlgorithm::PBMH ? lbo::AreaMethod::PBMH
+                                                                            : lbo::AreaMethod::AVD;
+  options.Radius = self->GetRadius();
+  options.RadiusFactor = self->GetRadiusFactor();
+  return options;
+}
+
+lbo::Cells ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, Geometry& g, bool couplings)
+{
+  EnsureNormals(self, input, g);
+  self->UpdateProgress(0.3);
+  lbo::CellOptions options = CellOptionsOf(self);
+  options.Couplings = couplings;
+  lbo::Cells cells = g.Cloud->ComputeCells(g.Normals, options);
+  g.Area = cells.Area;
+  g.AreaComputed = true;
+  g.Boundary = cells.Boundary;
+  return cells;
+}
+
+lbo::SparseMatrix BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g)
 {
   std::string why;
-  if (GetAreaElement(input, g.Area, why))
-  {
-    return;
-  }
+  std::vector<double> given;
+  const bool haveArea = GetAreaElement(input, given, why);
   if (!why.empty())
   {
     vtkWarningWithObjectMacro(self, "Computing area elements instead of using the input's: " << why << ".");
   }
-  EnsureNormals(self, input, g);
-  self->UpdateProgress(0.3);
-  g.Area = g.Cloud->ComputeAreaElements(g.Normals, options);
-  g.AreaComputed = true;
+  lbo::SparseMatrix stiffness;
+  if (self->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume)
+  {
+    const lbo::Cells cells = ComputeCells(self, input, g, true);
+    self->UpdateProgress(0.5);
+    stiffness = g.Cloud->FiniteVolumeStiffness(cells);
+  }
+  else if (!haveArea)
+  {
+    ComputeCells(self, input, g, false);
+  }
+  if (haveArea)
+  {
+    g.Area = std::move(given);
+    g.AreaComputed = false;
+  }
+  if (self->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
+  {
+    lbo::HeatKernelOptions options;
+    options.KernelWidth = self->GetKernelWidth();
+    options.KernelWidthFactor = self->GetKernelWidthFactor();
+    options.KernelSupport = self->GetKernelSupport();
+    g.KernelWidth = g.Cloud->KernelWidth(options);
+    self->UpdateProgress(0.5);
+    stiffness = g.Cloud->HeatKernelStiffness(g.Area, options);
+  }
+  return stiffness;
+}
+
+void AddComputedArrays(const Geometry& g, vtkPointData* pd)
+{
+  if (g.NormalsComputed)
+  {
+    pd->SetNormals(MakeNormalsArray(g.Normals));
+  }
+  if (g.AreaComputed)
+  {
+    pd->AddArray(MakeScalarArray(AreaElementName, g.Area.data(), static_cast<lbo::Index>(g.Area.size())));
+  }
+  if (!g.Boundary.empty())
+  {
+    vtkNew<vtkUnsignedCharArray> boundary;
+    boundary->SetName("BoundaryPoints");
+    boundary->SetNumberOfTuples(static_cast<vtkIdType>(g.Boundary.size()));
+    std::copy(g.Boundary.begin(), g.Boundary.end(), boundary->GetPointer(0));
+    pd->AddArray(boundary);
+  }
+}
+
+vtkFieldData* RecordSettings(vtkLaplaceBeltramiAlgorithm* self, const Geometry& g, vtkPointSet* input, vtkPointSet* output)
+{
+  vtkNew<vtkFieldData> fd;
+  fd->PassData(input->GetFieldData());
+  const auto addString = [&](const char* name, const char* value) {
+    vtkNew<vtkStringArray> array;
+    array->SetName(name);
+    array->InsertNextValue(value);
+    fd->AddArray(array);
+  };
+  if (!g.Boundary.empty())
+  {
+    addString("AreaMethod", self->GetAreaMethodAsString());
+  }
+  if (auto* op = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self))
+  {
+    addString("OperatorType", op->GetOperatorTypeAsString());
+    if (op->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
+    {
+      fd->AddArray(MakeScalarArray("KernelWidth", &g.KernelWidth, 1));
+    }
+  }
+  output->SetFieldData(fd);
+  return fd;
 }
 
 vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals)

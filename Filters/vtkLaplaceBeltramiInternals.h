@@ -18,6 +18,10 @@
 
 class vtkAlgorithm;
 class vtkDoubleArray;
+class vtkFieldData;
+class vtkLaplaceBeltramiAlgorithm;
+class vtkLaplaceBeltramiOperatorAlgorithm;
+class vtkPointData;
 class vtkPointSet;
 
 namespace vtkLaplaceBeltramiInternals
@@ -41,6 +45,8 @@ struct Geometry
   bool NormalsComputed = false;
   std::vector<double> Area;
   bool AreaComputed = false;
+  std::vector<unsigned char> Boundary; ///< set when the cells were computed
+  double KernelWidth = 0.0;            ///< set when a heat kernel was assembled
 };
 
 /// Checks the input (at least 4 points, finite coordinates) and builds the cloud with k-NN
@@ -52,9 +58,26 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
 /// unusable "Normals" array was present).
 void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g);
 
-/// Takes the input's "AreaElement" when usable, else computes AVD area elements (normals first),
-/// with a warning if an unusable "AreaElement" array was present.
-void EnsureAreaElements(vtkAlgorithm* self, vtkPointSet* input, const lbo::AreaOptions& options, Geometry& g);
+/// The cell settings of a filter.
+lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self);
+
+/// Computes the cells with the filter's settings (normals first, from the input or estimated);
+/// their areas and boundary flags go into g.
+lbo::Cells ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, Geometry& g, bool couplings);
+
+/// Assembles the stiffness matrix S of the filter's OperatorType. The mass A goes into g.Area:
+/// the input's "AreaElement" when it is usable (a warning when it is present but unusable),
+/// else the computed cells' areas.
+lbo::SparseMatrix BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g);
+
+/// Adds to `pd` the arrays the filter computed rather than took from its input: "Normals" (also
+/// the active normals), "AreaElement" and "BoundaryPoints".
+void AddComputedArrays(const Geometry& g, vtkPointData* pd);
+
+/// Gives `output` field data of its own (a shallow copy shares the input's) with the input's
+/// arrays and string arrays recording the settings used (AreaMethod; with an operator also
+/// OperatorType, and KernelWidth for the heat kernel).
+vtkFieldData* RecordSettings(vtkLaplaceBeltramiAlgorithm* self, const Geometry& g, vtkPointSet* input, vtkPointSet* output);
 
 /// Copies the input points into `points`. Returns an empty string on success, otherwise why the
 /// points cannot be used (non-finite coordinates).

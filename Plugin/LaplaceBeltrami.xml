@@ -1,4 +1,75 @@
 <ServerManagerConfiguration>
+  <!-- Properties shared by several filters, inherited through base_proxygroup/base_proxyname. -->
+  <ProxyGroup name="laplacebeltrami_base">
+    <SourceProxy name="CellSettings" class="vtkLaplaceBeltramiAlgorithm">
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Documentation>Any point set: a point cloud, a mesh or a grid. Its points are used, and its Normals and AreaElement arrays when present.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
+                         number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="3" max="1000"/>
+        <Documentation>Number k of nearest neighbours for the normals, the local point spacing and the minimum neighbourhood of a cell. Default 20, range 3-1000.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AreaMethod" command="SetAreaMethod"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="AVD"/>
+          <Entry value="1" text="PBMH"/>
+        </EnumerationDomain>
+        <Documentation>How neighbours are placed in the tangent plane to build a point's cell. AVD (default, Qin et al.): at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along the projection. PBMH (Liu et al. 2012): at the plain orthogonal projection.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Bound delta of a cell, in coordinate units. 0 (default) selects RadiusFactor times the local point spacing.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RadiusFactor" command="SetRadiusFactor"
+                            number_of_elements="1" default_values="3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="20"/>
+        <Documentation>delta in multiples of the local point spacing when Radius is 0. Default 3, range 1-20.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+
+    <SourceProxy name="OperatorSettings" class="vtkLaplaceBeltramiOperatorAlgorithm"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="CellSettings">
+      <IntVectorProperty name="OperatorType" command="SetOperatorType"
+                         number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="HeatKernel"/>
+          <Entry value="1" text="FiniteVolume"/>
+        </EnumerationDomain>
+        <Documentation>The discretisation. FiniteVolume (default): fluxes through the edges of the local cells, about 7 entries per row and the most accurate. HeatKernel: the paper's Gaussian-kernel operator (Eq. 5), about 110 entries per row.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="KernelWidth" command="SetKernelWidth"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>HeatKernel only: kernel width t in squared coordinate units. 0 (default) selects KernelWidthFactor times the squared median point spacing.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="KernelWidthFactor" command="SetKernelWidthFactor"
+                            number_of_elements="1" default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="100"/>
+        <Documentation>HeatKernel only: t in multiples of the squared median spacing when KernelWidth is 0. Default 1, range 0.1-100.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="KernelSupport" command="SetKernelSupport"
+                            number_of_elements="1" default_values="9"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="50"/>
+        <Documentation>HeatKernel only: pairs farther apart than sqrt(4 t KernelSupport) get no weight. Default 9, range 1-50.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
   <ProxyGroup name="filters">
     <!-- ================================================================== -->
     <SourceProxy name="LaplaceBeltramiNormals"
@@ -35,43 +106,20 @@
     <!-- ================================================================== -->
     <SourceProxy name="LaplaceBeltramiAreaElements"
                  class="vtkLaplaceBeltramiAreaElements"
-                 label="Laplace-Beltrami Area Elements">
+                 label="Laplace-Beltrami Area Elements"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="CellSettings">
       <Documentation
-        long_help="Area element of every point from the anisotropic Voronoi diagram (AVD) in its tangent plane."
+        long_help="Area element of every point from its Voronoi cell in the tangent plane (anisotropic Voronoi diagram, AVD, by default)."
         short_help="AVD area elements of a point cloud.">
         Computes the area element of every point as in Qin et al. (anisotropic Voronoi diagram):
-        the neighbours of p (its delta-ball and its k nearest neighbours) are placed in the
-        tangent plane of p at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2, and the
-        area of the Voronoi cell of p among them, bounded by the delta-disk, is the area
-        element. Uses the input Normals when present, else estimates them (PCA) and adds them.
-        Adds the point array AreaElement; its sum is the surface area.
+        the neighbours of p are placed in the tangent plane of p at the symmetric distance
+        (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2, and the area of the Voronoi cell of p among them,
+        bounded by the delta-disk and at boundary points by the hull of the neighbours, is the
+        area element (AreaMethod PBMH uses the plain projections). Uses the input Normals when
+        present, else estimates them (PCA) and adds them. Adds the point arrays AreaElement (its
+        sum is the surface area) and BoundaryPoints (1 on the boundary), and the field data
+        AreaMethod.
       </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPointSet"/>
-        </DataTypeDomain>
-        <Documentation>Any point set; its points, and its Normals array when present, are used.</Documentation>
-      </InputProperty>
-      <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
-                         number_of_elements="1" default_values="20">
-        <IntRangeDomain name="range" min="3" max="1000"/>
-        <Documentation>Number k of nearest neighbours that always take part in a cell (and in the normals when they are estimated). Default 20, range 3-1000.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="Radius" command="SetRadius"
-                            number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Neighbourhood radius delta in coordinate units. 0 (default) selects RadiusFactor times the local point spacing.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="RadiusFactor" command="SetRadiusFactor"
-                            number_of_elements="1" default_values="3"
-                            panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1" max="20"/>
-        <Documentation>delta in multiples of the local point spacing when Radius is 0. Default 3, range 1-20.</Documentation>
-      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami"/>
       </Hints>
@@ -80,28 +128,19 @@
     <!-- ================================================================== -->
     <SourceProxy name="LaplaceBeltramiEigenvectors"
                  class="vtkLaplaceBeltramiEigenvectors"
-                 label="Laplace-Beltrami Eigenvectors">
+                 label="Laplace-Beltrami Eigenvectors"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
       <Documentation
-        long_help="The smallest eigenpairs of the heat-kernel Laplace-Beltrami operator of a point cloud."
+        long_help="The smallest eigenpairs of the Laplace-Beltrami operator of a point cloud."
         short_help="Laplace-Beltrami eigenvectors of a point cloud.">
-        Assembles the heat-kernel Laplace-Beltrami operator (Qin et al., Eq. 5) with AVD area
-        elements in the symmetric form S h = lambda A h and computes its NumberOfEigenpairs
-        smallest eigenpairs (shift-invert Lanczos). Adds the point arrays Eigenvector_000,
-        Eigenvector_001, ... (A-orthonormal, ascending eigenvalue, 000 is the constant mode) and
-        the field data Eigenvalues; the second output is a table of Index and Eigenvalue for
-        plotting the spectrum. Uses the input AreaElement and Normals when present, else
-        computes and adds them.
+        Assembles the Laplace-Beltrami operator (finite volume on the local AVD cells by default,
+        or the paper's heat kernel) in the symmetric form S h = lambda A h and computes its
+        NumberOfEigenpairs smallest eigenpairs (shift-invert Lanczos). Adds the point arrays
+        Eigenvector_000, Eigenvector_001, ... (A-orthonormal, ascending eigenvalue, 000 is the
+        constant mode) and the field data Eigenvalues; the second output is a table of Index and
+        Eigenvalue for plotting the spectrum. Uses the input AreaElement and Normals when
+        present, else computes and adds them.
       </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources"/>
-          <Group name="filters"/>
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkPointSet"/>
-        </DataTypeDomain>
-        <Documentation>Any point set; its points, and its AreaElement and Normals arrays when present, are used.</Documentation>
-      </InputProperty>
       <OutputPort name="Output" index="0"/>
       <OutputPort name="Spectrum" index="1"/>
       <IntVectorProperty name="NumberOfEigenpairs" command="SetNumberOfEigenpairs"
@@ -109,40 +148,6 @@
         <IntRangeDomain name="range" min="1" max="10000"/>
         <Documentation>How many of the smallest eigenpairs to compute, the constant mode included. Default 20, range 1-10000.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
-                         number_of_elements="1" default_values="20">
-        <IntRangeDomain name="range" min="3" max="1000"/>
-        <Documentation>Number k of nearest neighbours for the normals, the area elements and the point spacing, when they are computed. Default 20, range 3-1000.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="Radius" command="SetRadius"
-                            number_of_elements="1" default_values="0"
-                            panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Area-element neighbourhood radius delta in coordinate units. 0 (default) selects RadiusFactor times the local point spacing.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="RadiusFactor" command="SetRadiusFactor"
-                            number_of_elements="1" default_values="3"
-                            panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1" max="20"/>
-        <Documentation>delta in multiples of the local point spacing when Radius is 0. Default 3, range 1-20.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="KernelWidth" command="SetKernelWidth"
-                            number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Heat kernel width t in squared coordinate units. 0 (default) selects KernelWidthFactor times the squared median point spacing.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="KernelWidthFactor" command="SetKernelWidthFactor"
-                            number_of_elements="1" default_values="1"
-                            panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0.1" max="100"/>
-        <Documentation>t in multiples of the squared median spacing when KernelWidth is 0. Default 1, range 0.1-100.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="KernelSupport" command="SetKernelSupport"
-                            number_of_elements="1" default_values="9"
-                            panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1" max="50"/>
-        <Documentation>Kernel cut-off: pairs farther apart than sqrt(4 t KernelSupport) get no weight. Default 9, range 1-50.</Documentation>
-      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami"/>
         <View type="XYChartView" port="1"/>

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboCloud.h"
 
+#include "lboFiniteVolume.h"
 #include "lboNormals.h"
 
 namespace lbo
@@ -18,9 +19,16 @@ Normals Cloud::ComputeNormals() const
   return PcaNormals(this->GetPoints(), this->Graph, this->Schedule);
 }
 
-std::vector<double> Cloud::ComputeAreaElements(const Normals& normals, const AreaOptions& options) const
+Cells Cloud::ComputeCells(const Normals& normals, const CellOptions& options) const
 {
-  return AvdAreaElements(this->Search, normals, this->Graph, this->Spacing, options, this->Schedule);
+  return lbo::ComputeCells(this->Search, normals, this->Graph, this->Spacing, options, this->Schedule);
+}
+
+std::vector<double> Cloud::ComputeAreaElements(const Normals& normals, const CellOptions& options) const
+{
+  CellOptions areaOnly = options;
+  areaOnly.Couplings = false;
+  return this->ComputeCells(normals, areaOnly).Area;
 }
 
 double Cloud::KernelWidth(const HeatKernelOptions& options) const
@@ -33,5 +41,13 @@ SparseMatrix Cloud::HeatKernelStiffness(const std::vector<double>& area, const H
 {
   return lbo::HeatKernelStiffness(
     this->Search, area, this->KernelWidth(options), options.KernelSupport, this->Schedule);
+}
+}
+
+namespace lbo
+{
+SparseMatrix Cloud::FiniteVolumeStiffness(const Cells& cells) const
+{
+  return lbo::FiniteVolumeStiffness(cells, this->Schedule);
 }
 }

@@ -10,7 +10,7 @@
 #ifndef lboCloud_h
 #define lboCloud_h
 
-#include "lboAreaElements.h"
+#include "lboCells.h"
 #include "lboHeatKernel.h"
 #include "lboNeighbors.h"
 
@@ -33,12 +33,16 @@ public:
 
   /// PCA normals over the k-NN graph (lboNormals.h).
   Normals ComputeNormals() const;
-  /// AVD area elements (lboAreaElements.h).
-  std::vector<double> ComputeAreaElements(const Normals& normals, const AreaOptions& options = {}) const;
+  /// The local cells: area elements and, on request, finite-volume couplings (lboCells.h).
+  Cells ComputeCells(const Normals& normals, const CellOptions& options = {}) const;
+  /// The area elements alone (ComputeCells(...).Area).
+  std::vector<double> ComputeAreaElements(const Normals& normals, const CellOptions& options = {}) const;
   /// The kernel width t that `options` selects (an explicit one, or the spacing default).
   double KernelWidth(const HeatKernelOptions& options) const;
   /// The heat-kernel stiffness matrix S (lboHeatKernel.h).
   SparseMatrix HeatKernelStiffness(const std::vector<double>& area, const HeatKernelOptions& options = {}) const;
+  /// The finite-volume stiffness matrix S (lboFiniteVolume.h) of cells with couplings.
+  SparseMatrix FiniteVolumeStiffness(const Cells& cells) const;
 
 private:
   ParallelFor Schedule;

@@ -24,62 +24,28 @@ SparseMatrix HeatKernelStiffness(const NeighborSearch& search, const std::vector
   // Rows are built independently (each by one thread), then packed. Row i lists j != i with
   // |p_i - p_j|^2 <= cutoff2, computed from the coordinates in the same order for (i, j) and
   // (j, i), so the pattern and the values are exactly symmetric.
-  std::vector<std::vector<std::pair<int, double>>> rows(static_cast<std::size_t>(n));
+  std::vector<SparseRow> rows(static_cast<std::size_t>(n));
   pfor(n, [&](Index begin, Index end) {
     std::vector<Index> ids;
     std::vector<double> d2;
+    SparseRow weights;
     for (Index i = begin; i < end; ++i)
     {
       const Eigen::Vector3d p = points.col(i);
       search.WithinRadius2(p, cutoff2 * (1.0 + 1e-12), ids, d2);
-      auto& row = rows[static_cast<std::size_t>(i)];
-      row.clear();
-      row.reserve(ids.size());
-      double diagonal = 0.0;
+      weights.clear();
       for (const Index j : ids)
       {
-        if (j == i)
-        {
-          continue;
-        }
         const double r2 = (points.col(j) - p).squaredNorm();
-        if (r2 > cutoff2)
+        if (j != i && r2 <= cutoff2)
         {
-          continue;
+          weights.emplace_back(static_cast<int>(j), c * area[i] * area[j] * std::exp(-r2 / (4.0 * t)));
         }
-        const double wij = c * area[i] * area[j] * std::exp(-r2 / (4.0 * t));
-        row.emplace_back(static_cast<int>(j), -wij);
-        diagonal += wij;
       }
-      row.emplace_back(static_cast<int>(i), diagonal);
-      std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      std::sort(weights.begin(), weights.end());
+      LaplacianRow(i, weights, rows[static_cast<std::size_t>(i)]);
     }
   });
-
-  // S is symmetric, so row i is also column i of the column-major matrix.
-  SparseMatrix s(n, n);
-  std::size_t nnz = 0;
-  for (const auto& row : rows)
-  {
-    nnz += row.size();
-  }
-  s.resizeNonZeros(static_cast<Index>(nnz));
-  int* outer = s.outerIndexPtr();
-  int* inner = s.innerIndexPtr();
-  double* values = s.valuePtr();
-  std::size_t k = 0;
-  for (Index i = 0; i < n; ++i)
-  {
-    outer[i] = static_cast<int>(k);
-    for (const auto& entry : rows[static_cast<std::size_t>(i)])
-    {
-      inner[k] = entry.first;
-      values[k] = entry.second;
-      ++k;
-    }
-    std::vector<std::pair<int, double>>().swap(rows[static_cast<std::size_t>(i)]);
-  }
-  outer[n] = static_cast<int>(k);
-  return s;
+  return PackSymmetricRows(rows);
 }
 }

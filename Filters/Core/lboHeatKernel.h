@@ -21,15 +21,12 @@
 #define lboHeatKernel_h
 
 #include "lboNeighbors.h"
-
-#include <Eigen/SparseCore>
+#include "lboSparse.h"
 
 #include <vector>
 
 namespace lbo
 {
-using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
-
 struct HeatKernelOptions
 {
   /// t; 0 selects DefaultKernelWidth(spacing, KernelWidthFactor).

@@ -1,7 +1,8 @@
 # GoogleTest tests of the VTK-free core, with analytic ground truth.
 add_executable(lboCoreTests
-  lboTestAreaElements.cxx
+  lboTestCells.cxx
   lboTestEigensolver.cxx
+  lboTestFiniteVolume.cxx
   lboTestNeighbors.cxx
   lboTestSphereSpectrum.cxx)
 target_include_directories(lboCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -44,6 +44,22 @@ inline Points RandomSphere(Index n, unsigned seed)
   return p;
 }
 
+/// An n x n grid of spacing 1 / (n - 1) covering the unit square [0, 1]^2 in the plane z = 0;
+/// point (i, j) has index i * n + j and coordinates (i h, j h).
+inline Points UnitSquareGrid(Index n)
+{
+  Points p(3, n * n);
+  const double h = 1.0 / static_cast<double>(n - 1);
+  for (Index i = 0; i < n; ++i)
+  {
+    for (Index j = 0; j < n; ++j)
+    {
+      p.col(i * n + j) = Eigen::Vector3d(h * static_cast<double>(i), h * static_cast<double>(j), 0.0);
+    }
+  }
+  return p;
+}
+
 /// Unit normals of points on a sphere centred at the origin.
 inline Normals SphereNormals(const Points& p)
 {

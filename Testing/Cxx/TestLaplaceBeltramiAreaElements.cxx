@@ -7,6 +7,8 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkAbstractArray.h"
 #include "vtkMathUtilities.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -41,6 +43,22 @@ bool TestSphereArea()
   LB_CHECK(vtkMathUtilities::FuzzyCompare(Total(area), 4.0 * M_PI, 0.01 * 4.0 * M_PI));
   LB_CHECK(out->GetPointData()->GetNormals());
   LB_CHECK(out->GetPointData()->GetArray("Tag"));
+  vtkDataArray* boundary = out->GetPointData()->GetArray("BoundaryPoints");
+  LB_CHECK(boundary && boundary->GetRange()[1] == 0.0); // a sphere has no boundary
+  LB_CHECK(out->GetFieldData()->GetAbstractArray("AreaMethod"));
+  return true;
+}
+
+// PBMH on the same sphere: also within 1 % (see Core.Cells.PbmhSphereArea), and recorded.
+bool TestPbmh()
+{
+  vtkNew<vtkLaplaceBeltramiAreaElements> filter;
+  filter->SetAreaMethodToPBMH();
+  filter->SetInputData(MakeSphereCloud(8000));
+  filter->Update();
+  vtkPointSet* out = filter->GetOutput();
+  LB_CHECK(vtkMathUtilities::FuzzyCompare(Total(out->GetPointData()->GetArray("AreaElement")), 4.0 * M_PI, 0.01 * 4.0 * M_PI));
+  LB_CHECK(out->GetFieldData()->GetAbstractArray("AreaMethod")->GetVariantValue(0).ToString() == "PBMH");
   return true;
 }
 
@@ -112,7 +130,7 @@ bool TestNonFinitePoint()
 
 int TestLaplaceBeltramiAreaElements(int, char*[])
 {
-  const bool ok = TestSphereArea() && TestScale() && TestUsesInputNormals() && TestMeshInput() &&
+  const bool ok = TestSphereArea() && TestPbmh() && TestScale() && TestUsesInputNormals() && TestMeshInput() &&
     TestNonFinitePoint();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -3,6 +3,7 @@
 
 #include "TestLaplaceBeltramiCloud.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
@@ -17,18 +18,26 @@
 
 namespace
 {
-// Unit sphere, 4000 points, 16 eigenpairs: l(l+1) within 5 % for l = 1..3 (see
-// Core.SphereSpectrum), the arrays, the field data and the spectrum table.
-bool TestSphereSpectrum()
+// Unit sphere, 4000 points, 16 eigenpairs, each operator: l(l+1) within 5 % for l = 1..3 (the
+// heat kernel's bound, see Core.SphereSpectrum; the finite-volume operator is far closer), the
+// arrays, the field data and the spectrum table.
+bool TestSphereSpectrum(int operatorType)
 {
   vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
   LB_CHECK(filter->GetNumberOfEigenpairs() == 20);
+  LB_CHECK(filter->GetOperatorType() == vtkLaplaceBeltramiEigenvectors::FiniteVolume);
+  filter->SetOperatorType(operatorType);
   filter->SetNumberOfEigenpairs(16);
   filter->SetInputData(MakeSphereCloud(4000));
   filter->Update();
   vtkPointSet* out = filter->GetOutput();
   vtkPointData* pd = out->GetPointData();
   LB_CHECK(pd->GetArray("Tag") && pd->GetArray("AreaElement") && pd->GetNormals());
+  LB_CHECK(pd->GetArray("BoundaryPoints"));
+  vtkAbstractArray* type = out->GetFieldData()->GetAbstractArray("OperatorType");
+  LB_CHECK(type && type->GetVariantValue(0).ToString() == filter->GetOperatorTypeAsString());
+  LB_CHECK((out->GetFieldData()->GetArray("KernelWidth") != nullptr) ==
+    (operatorType == vtkLaplaceBeltramiEigenvectors::HeatKernel));
   LB_CHECK(pd->GetArray("Eigenvector_000") && pd->GetArray("Eigenvector_015"));
   LB_CHECK(!pd->GetArray("Eigenvector_016"));
   vtkDataArray* values = out->GetFieldData()->GetArray("Eigenvalues");
@@ -90,6 +99,8 @@ bool TestEmptyInput()
 
 int TestLaplaceBeltramiEigenvectors(int, char*[])
 {
-  const bool ok = TestSphereSpectrum() && TestTooManyEigenpairs() && TestEmptyInput();
+  const bool ok = TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::FiniteVolume) &&
+    TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel) && TestTooManyEigenpairs() &&
+    TestEmptyInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -27,16 +27,32 @@ LoadPlugin(plugin, remote=False, ns=globals())
 for name in ("LaplaceBeltramiNormals", "LaplaceBeltramiAreaElements", "LaplaceBeltramiEigenvectors"):
     check(name in globals(), "paraview.simple offers " + name)
 
-# Every XML property: its default equals the C++ default, and the C++ setter clamps to the
-# XML range.
-for proxy in ET.parse(xml_path).getroot().iter("SourceProxy"):
+# Every XML property (own or inherited from a base proxy): its default equals the C++ default,
+# it is documented, and the C++ setter clamps to the XML range.
+root = ET.parse(xml_path).getroot()
+definitions = {(group.get("name"), proxy.get("name")): proxy
+               for group in root.iter("ProxyGroup") for proxy in group.iter("SourceProxy")}
+
+
+def properties(proxy):
+    base = proxy.get("base_proxyname")
+    inherited = properties(definitions[(proxy.get("base_proxygroup"), base)]) if base else []
+    own = [p for p in proxy if p.tag in ("IntVectorProperty", "DoubleVectorProperty")]
+    return inherited + own
+
+
+filters = [p for (group, _), p in definitions.items() if group == "filters"]
+check(len(filters) == 3, "three filter proxies")
+for proxy in filters:
     cxx = getattr(lb, proxy.get("class"))()
-    check(proxy.get("name") == proxy.get("class")[3:], "proxy name of " + proxy.get("class"))
-    for prop in list(proxy.iter("IntVectorProperty")) + list(proxy.iter("DoubleVectorProperty")):
+    label = proxy.get("name")
+    check(label == proxy.get("class")[3:], "proxy name of " + proxy.get("class"))
+    check(proxy.find("Documentation") is not None, label + " documented")
+    for prop in properties(proxy):
         name = prop.get("name")
         default = float(prop.get("default_values"))
-        check(getattr(cxx, "Get" + name)() == default, "%s.%s default %g" % (proxy.get("name"), name, default))
-        check(prop.find("Documentation") is not None, "%s.%s documented" % (proxy.get("name"), name))
+        check(getattr(cxx, "Get" + name)() == default, "%s.%s default %g" % (label, name, default))
+        check(prop.find("Documentation") is not None, "%s.%s documented" % (label, name))
         domain = prop.find("IntRangeDomain")
         if domain is None:
             domain = prop.find("DoubleRangeDomain")
@@ -44,11 +60,19 @@ for proxy in ET.parse(xml_path).getroot().iter("SourceProxy"):
         if domain is not None and domain.get("min") is not None:
             low = kind(domain.get("min"))
             getattr(cxx, "Set" + name)(low - 1)
-            check(getattr(cxx, "Get" + name)() == low, "%s.%s clamps to min %g" % (proxy.get("name"), name, low))
+            check(getattr(cxx, "Get" + name)() == low, "%s.%s clamps to min %g" % (label, name, low))
         if domain is not None and domain.get("max") is not None:
             high = kind(domain.get("max"))
             getattr(cxx, "Set" + name)(high + 1)
-            check(getattr(cxx, "Get" + name)() == high, "%s.%s clamps to max %g" % (proxy.get("name"), name, high))
+            check(getattr(cxx, "Get" + name)() == high, "%s.%s clamps to max %g" % (label, name, high))
+        enum = prop.find("EnumerationDomain")
+        if enum is not None:
+            values = sorted(int(e.get("value")) for e in enum.iter("Entry"))
+            getattr(cxx, "Set" + name)(values[-1] + 1)
+            check(getattr(cxx, "Get" + name)() == values[-1], "%s.%s clamps to its last entry" % (label, name))
+            for e in enum.iter("Entry"):
+                getattr(cxx, "Set%sTo%s" % (name, e.get("text")))()
+                check(getattr(cxx, "Get" + name)() == int(e.get("value")), "%s.Set%sTo%s" % (label, name, e.get("text")))
 
 # The three proxies on a generated sphere, read from a file as a user would.
 n = 3000
@@ -65,12 +89,13 @@ normals = LaplaceBeltramiNormals(Input=reader)  # noqa: F821
 areas = LaplaceBeltramiAreaElements(Input=normals)  # noqa: F821
 eigen = LaplaceBeltramiEigenvectors(Input=areas, NumberOfEigenpairs=9)  # noqa: F821
 check(eigen.NumberOfNeighbors == 20 and areas.Radius == 0.0, "proxy defaults")
+check(eigen.OperatorType == "FiniteVolume" and areas.AreaMethod == "AVD", "enumeration defaults")
 eigen.UpdatePipeline()
 
 out = servermanager.Fetch(eigen)
 pd = out.GetPointData()
 names = [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())]
-expected = ["Tag", "Normals", "AreaElement"] + ["Eigenvector_%03d" % j for j in range(9)]
+expected = ["Tag", "Normals", "AreaElement", "BoundaryPoints"] + ["Eigenvector_%03d" % j for j in range(9)]
 check(sorted(names) == sorted(expected), "arrays %s" % names)
 check(out.GetNumberOfPoints() == n, "points pass through")
 area = numpy_support.vtk_to_numpy(pd.GetArray("AreaElement"))

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 
 using namespace lbo;
@@ -120,20 +121,67 @@ TEST(AreaElements, FlatGridCellsAreSquares)
   }
 }
 
-// Areas follow a scaling by s as s^2 and are unchanged by rigid motions, to round-off. The
-// rigid motion is checked on a regular sampling: on an i.i.d. cloud an occasional large cell reaches
-// past half the neighbourhood radius, and there a neighbour exactly at that radius enters or leaves
-// the neighbourhood with the rounding of its distance (a known limit of the delta-ball cell).
-TEST(AreaElements, Scale)
+// Areas follow a scaling by s as s^2 and are unchanged by rigid motions, to round-off: the cells
+// are exact bounded Voronoi cells, so no neighbour at the edge of a search radius can enter or
+// leave with the rounding of its distance.
+TEST(Cells, Scale)
 {
   const Points p = shapes::RandomSphere(3000, 5);
   CheckCongruent(p, 37.0 * p, 37.0 * 37.0);
   CheckCongruent(p, 1e-4 * p, 1e-8);
 }
 
-TEST(AreaElements, RigidMotion)
+TEST(Cells, RigidMotion)
 {
-  const Points p = shapes::FibonacciSphere(3000);
+  const Points p = shapes::RandomSphere(3000, 5);
   const Eigen::Matrix3d r = Eigen::AngleAxisd(1.1, Eigen::Vector3d(-1, 2, 0.5).normalized()).toRotationMatrix();
   CheckCongruent(p, (r * p).colwise() + Eigen::Vector3d(4.0, -2.0, 9.0), 1.0);
+}
+
+// On a grid of the unit square the bounded Voronoi cells are exact: squares inside, halves on
+// the edges, quarters at the corners, so the areas sum to 1 and exactly the edge points are
+// flagged as boundary. AVD and PBMH agree on a plane.
+TEST(Cells, SquareGridBoundary)
+{
+  const Index n = 31;
+  const Points p = shapes::UnitSquareGrid(n);
+  const Cloud cloud(p, 20);
+  const Normals normals = cloud.ComputeNormals();
+  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::PBMH })
+  {
+    CellOptions options;
+    options.Method = method;
+    const Cells cells = cloud.ComputeCells(normals, options);
+    EXPECT_NEAR(Sum(cells.Area), 1.0, 1e-12);
+    const double h2 = 1.0 / static_cast<double>((n - 1) * (n - 1));
+    for (Index i = 0; i < n; ++i)
+    {
+      for (Index j = 0; j < n; ++j)
+      {
+        const int onEdges = (i == 0 || i == n - 1) + (j == 0 || j == n - 1);
+        EXPECT_EQ(cells.Boundary[i * n + j], onEdges > 0 ? 1 : 0) << i << " " << j;
+        EXPECT_NEAR(cells.Area[i * n + j], h2 / (1 << onEdges), 1e-12 * h2) << i << " " << j;
+      }
+    }
+  }
+}
+
+// PBMH projects orthogonally, so on a sphere its cells are those of AVD up to the second-order
+// difference of the placed distances: its total area is also within 1 % of 4 pi.
+TEST(Cells, PbmhSphereArea)
+{
+  const Points p = shapes::FibonacciSphere(8000);
+  const Cloud cloud(p, 20);
+  CellOptions options;
+  options.Method = AreaMethod::PBMH;
+  EXPECT_NEAR(Sum(cloud.ComputeCells(cloud.ComputeNormals(), options).Area) / (4.0 * M_PI), 1.0, 0.01);
+}
+
+// A closed surface has no boundary points.
+TEST(Cells, SphereHasNoBoundary)
+{
+  const Points p = shapes::RandomSphere(4000, 8);
+  const Cloud cloud(p, 20);
+  const Cells cells = cloud.ComputeCells(cloud.ComputeNormals());
+  EXPECT_EQ(std::count(cells.Boundary.begin(), cells.Boundary.end(), 1), 0);
 }

@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "lboCells.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lbo
+{
+namespace
+{
+constexpr int DiskSides = 64;
+constexpr int DiskLabel = -1; // edges on the bounding disk or the samples' hull: no flux
+
+// A convex polygon in the plane, clipped by half-planes to build a Voronoi cell. Edge k runs from
+// vertex k to vertex k+1 and carries the label of the site whose bisector it lies on.
+class CellClipper
+{
+public:
+  void Reset(double radius)
+  {
+    // Circumradius of the regular polygon whose area equals pi r^2.
+    const double angle = 2.0 * M_PI / DiskSides;
+    const double rc = radius * std::sqrt(2.0 * M_PI / (DiskSides * std::sin(angle)));
+    this->Poly.resize(DiskSides);
+    this->Label.assign(DiskSides, DiskLabel);
+    for (int k = 0; k < DiskSides; ++k)
+    {
+      this->Poly[k] = rc * Eigen::Vector2d(std::cos(k * angle), std::sin(k * angle));
+    }
+    this->MaxNorm2 = rc * rc;
+  }
+
+  /// Keeps {x : x.s <= |s|^2/2}; the new edge gets `label`.
+  void Clip(const Eigen::Vector2d& s, int label)
+  {
+    const double s2 = s.squaredNorm();
+    if (s2 >= 4.0 * this->MaxNorm2 || s2 <= 0.0)
+    {
+      return; // the bisector lies beyond every vertex
+    }
+    this->ClipHalfPlane(s, 0.5 * s2, label);
+  }
+
+  /// Keeps {x : x.a <= b}; the new edge gets `label`.
+  void ClipHalfPlane(const Eigen::Vector2d& s, double b, int label)
+  {
+    this->NextPoly.clear();
+    this->NextLabel.clear();
+    const std::size_t m = this->Poly.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const Eigen::Vector2d& a = this->Poly[k];
+      const Eigen::Vector2d& c = this->Poly[(k + 1) % m];
+      const double fa = a.dot(s) - b;
+      const double fc = c.dot(s) - b;
+      if (fa <= 0.0)
+      {
+        this->NextPoly.push_back(a);
+        if (fc > 0.0)
+        {
+          // Leaving: the edge's inside part, then the new edge along the bisector.
+          this->NextLabel.push_back(this->Label[k]);
+          this->NextPoly.push_back(a + (fa / (fa - fc)) * (c - a));
+          this->NextLabel.push_back(label);
+        }
+        else
+        {
+          this->NextLabel.push_back(this->Label[k]);
+        }
+      }
+      else if (fc < 0.0)
+      {
+        // Entering: the rest of this edge keeps its label.
+        this->NextPoly.push_back(a + (fa / (fa - fc)) * (c - a));
+        this->NextLabel.push_back(this->Label[k]);
+      }
+    }
+    this->Poly.swap(this->NextPoly);
+    this->Label.swap(this->NextLabel);
+    this->MaxNorm2 = 0.0;
+    for (const auto& v : this->Poly)
+    {
+      this->MaxNorm2 = std::max(this->MaxNorm2, v.squaredNorm());
+    }
+  }
+
+  /// The squared distance from the origin to the farthest vertex.
+  double GetMaxNorm2() const { return this->MaxNorm2; }
+
+  double Area() const
+  {
+    double twice = 0.0;
+    const std::size_t m = this->Poly.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const Eigen::Vector2d& a = this->Poly[k];
+      const Eigen::Vector2d& c = this->Poly[(k + 1) % m];
+      twice += a.x() * c.y() - a.y() * c.x();
+    }
+    return 0.5 * twice;
+  }
+
+  /// Calls f(label, length) for every edge that lies on a site's bisector.
+  template <class F>
+  void ForEachSiteEdge(F&& f) const
+  {
+    const std::size_t m = this->Poly.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      if (this->Label[k] != DiskLabel)
+      {
+        f(this->Label[k], (this->Poly[(k + 1) % m] - this->Poly[k]).norm());
+      }
+    }
+  }
+
+private:
+  std::vector<Eigen::Vector2d> Poly, NextPoly;
+  std::vector<int> Label, NextLabel;
+  double MaxNorm2 = 0.0;
+};
+
+// The convex hull of the origin and the sites (Andrew's monotone chain), counter-clockwise, with
+// collinear points dropped. Returns whether the origin lies on the hull's boundary, that is
+// whether some half-plane through p holds every placed neighbour: then p is a boundary point.
+bool HullWithOrigin(std::vector<Eigen::Vector2d>& pts, std::vector<Eigen::Vector2d>& hull, double tiny)
+{
+  pts.emplace_back(0.0, 0.0);
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  const auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  hull.assign(2 * pts.size(), Eigen::Vector2d::Zero());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0)
+    {
+      --k;
+    }
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;)
+  {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0)
+    {
+      --k;
+    }
+    hull[k++] = pts[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  // The origin is on the boundary when its distance to some hull edge is (up to round-off) zero.
+  const std::size_t m = hull.size();
+  for (std::size_t e = 0; e < m; ++e)
+  {
+    const Eigen::Vector2d& a = hull[e];
+    const Eigen::Vector2d& b = hull[(e + 1) % m];
+    const double length = (b - a).norm();
+    if (length > 0.0 && cross(a, b, Eigen::Vector2d::Zero()) <= tiny * length)
+    {
+      return true;
+    }
+  }
+  return m < 3;
+}
+
+// An orthonormal basis (u, w) of the plane orthogonal to the unit vector n.
+void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& u, Eigen::Vector3d& w)
+{
+  const Eigen::Vector3d axis = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  u = n.cross(axis).normalized();
+  w = n.cross(u);
+}
+}
+
+double ClippedCellArea(const Eigen::Matrix2Xd& sites, double radius, std::vector<double>* edgeLengths)
+{
+  CellClipper clipper;
+  clipper.Reset(radius);
+  for (Index j = 0; j < sites.cols(); ++j)
+  {
+    clipper.Clip(sites.col(j), static_cast<int>(j));
+  }
+  if (edgeLengths)
+  {
+    edgeLengths->assign(static_cast<std::size_t>(sites.cols()), 0.0);
+    clipper.ForEachSiteEdge([&](int label, double length) { (*edgeLengths)[label] += length; });
+  }
+  return clipper.Area();
+}
+
+Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const KnnGraph& graph,
+  const std::vector<double>& spacing, const CellOptions& options, const ParallelFor& pfor)
+{
+  const Points& points = search.GetPoints();
+  const Index n = points.cols();
+  Cells cells;
+  cells.Area.assign(static_cast<std::size_t>(n), 0.0);
+  cells.Boundary.assign(static_cast<std::size_t>(n), 0);
+  // Couplings are gathered per point, then packed.
+  std::vector<std::vector<std::pair<Index, double>>> edges(options.Couplings ? n : 0);
+  pfor(n, [&](Index begin, Index end) {
+    CellClipper clipper;
+    std::vector<Index> ids, placedIds;
+    std::vector<double> d2, placedDist;
+    std::vector<Eigen::Vector2d> placedAt, hull;
+    Eigen::Vector3d u, w;
+    for (Index i = begin; i < end; ++i)
+    {
+      const double delta = options.Radius > 0.0 ? options.Radius : options.RadiusFactor * spacing[i];
+      const Eigen::Vector3d p = points.col(i);
+      const Eigen::Vector3d np = normals.col(i);
+      const double tiny = 1e-9 * spacing[i];
+      TangentBasis(np, u, w);
+      // A site farther than twice the farthest cell vertex cannot clip the cell. Start from the
+      // delta-ball (or the k-NN, if they reach farther) and widen the search until it holds every
+      // site that could, up to 2 delta (the cell never leaves the delta-disk): the cell is then
+      // the exact bounded Voronoi cell, whatever the sampling.
+      const double cap2 = 4.0 * delta * delta * (1.0 + 1e-9);
+      double reach2 = std::max(delta * delta, graph.K > 0 ? graph.FarthestDist2(i) : 0.0);
+      for (;;)
+      {
+        search.WithinRadius2(p, reach2, ids, d2);
+        clipper.Reset(delta);
+        placedIds.clear();
+        placedDist.clear();
+        placedAt.clear();
+        for (const Index j : ids)
+        {
+          if (j == i)
+          {
+            continue;
+          }
+          const Eigen::Vector3d v = points.col(j) - p;
+          const Eigen::Vector3d vp = v - v.dot(np) * np;
+          const double dp = vp.norm();
+          if (dp <= tiny)
+          {
+            continue;
+          }
+          double placed = dp;
+          if (options.Method == AreaMethod::AVD)
+          {
+            const Eigen::Vector3d nq = normals.col(j);
+            placed = 0.5 * (dp + (v - v.dot(nq) * nq).norm());
+          }
+          const Eigen::Vector2d site = (placed / dp) * Eigen::Vector2d(vp.dot(u), vp.dot(w));
+          clipper.Clip(site, static_cast<int>(placedIds.size()));
+          placedIds.push_back(j);
+          placedDist.push_back(placed);
+          placedAt.push_back(site);
+        }
+        const double needed2 = 4.0 * clipper.GetMaxNorm2();
+        if (needed2 <= reach2 || reach2 >= cap2)
+        {
+          break;
+        }
+        reach2 = std::min(cap2, needed2 * (1.0 + 1e-9));
+      }
+      // At a boundary, p lies on the convex hull of its placed neighbours, and the cell is bounded
+      // by that hull (the samples' extent) instead of bulging out to the delta-disk. Inside, the
+      // hull is not used: next to a void it can pass closer to p than the cell's true extent.
+      if (HullWithOrigin(placedAt, hull, tiny))
+      {
+        cells.Boundary[i] = 1;
+        for (std::size_t e = 0; e < hull.size(); ++e)
+        {
+          const Eigen::Vector2d& a = hull[e];
+          const Eigen::Vector2d& b = hull[(e + 1) % hull.size()];
+          const Eigen::Vector2d outward(b.y() - a.y(), a.x() - b.x());
+          if (outward.squaredNorm() > 0.0)
+          {
+            clipper.ClipHalfPlane(outward, outward.dot(a), DiskLabel);
+          }
+        }
+      }
+      cells.Area[i] = clipper.Area();
+      if (options.Couplings)
+      {
+        auto& row = edges[i];
+        row.clear();
+        clipper.ForEachSiteEdge([&](int label, double length) {
+          if (length > tiny)
+          {
+            row.emplace_back(placedIds[label], length / placedDist[label]);
+          }
+        });
+      }
+    }
+  });
+  if (options.Couplings)
+  {
+    cells.Offsets.resize(static_cast<std::size_t>(n) + 1, 0);
+    for (Index i = 0; i < n; ++i)
+    {
+      cells.Offsets[i + 1] = cells.Offsets[i] + static_cast<Index>(edges[i].size());
+    }
+    cells.Neighbor.reserve(static_cast<std::size_t>(cells.Offsets[n]));
+    cells.Coupling.reserve(static_cast<std::size_t>(cells.Offsets[n]));
+    for (auto& row : edges)
+    {
+      for (const auto& e : row)
+      {
+        cells.Neighbor.push_back(e.first);
+        cells.Coupling.push_back(e.second);
+      }
+      std::vector<std::pair<Index, double>>().swap(row);
+    }
+  }
+  return cells;
+}
+}

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file lboCells.h
+ * @brief The local Voronoi cell of every point in its tangent plane: its area (the area element)
+ * and, on request, the length of each of its edges (the finite-volume couplings).
+ *
+ * For a point p with unit normal n_p and tangent plane T_p:
+ * 1. Neighbours: at least the union of the delta-ball around p and its k nearest neighbours,
+ *    every q with |q - p| <= max(delta_p, r_k(p)); widened, when the cell reaches farther than
+ *    half that radius, until it holds every point that could bound the cell (twice the distance
+ *    of the farthest cell vertex), up to 2 delta_p. Cells are therefore exact Voronoi cells of
+ *    the placed neighbours (within the delta-disk) on any sampling, and change continuously as
+ *    points move.
+ * 2. Placement: q is put in T_p along the direction of its orthogonal projection q_p, at
+ *    - AVD (Qin et al., Eqs. 11-12): the symmetric distance 1/2 (|proj_Tp(q - p)| + |proj_Tq(q - p)|),
+ *      the estimated geodesic p-q split at the midpoint into halves measured in T_p and T_q; it is
+ *      the same seen from p and from q, which keeps cells well-formed across sharp creases;
+ *    - PBMH (Liu et al. 2012): the plain projected distance |proj_Tp(q - p)|.
+ * 3. Cell: the Voronoi cell of p among the placed neighbours, intersected with the disk of radius
+ *    delta_p (a 64-gon of the same area), built by clipping that polygon with the bisector
+ *    half-plane of each placed neighbour. Every edge remembers the neighbour whose bisector it
+ *    lies on (or the disk). The area element is the polygon's area.
+ *
+ * Boundaries: when p lies on the convex hull of its placed neighbours (some half-plane through p
+ * holds them all), p is a boundary point, flagged in Cells::Boundary, and its cell is also
+ * clipped by that hull, so that it stops at the samples' extent instead of bulging out to the
+ * delta-disk (a disk-bounded cell inflates the total area of an open surface by several per
+ * cent). On a regular grid an edge point gets half a cell and a corner a quarter, exactly as the
+ * Voronoi diagram restricted to the domain. Interior cells are not clipped by the hull: next to a
+ * void it can pass closer to p than the cell's true extent.
+ *
+ * Finite-volume couplings: for the edge of length l_pq on the bisector of the placed neighbour
+ * q-hat at distance d_pq = |q-hat - p|, the coupling is l_pq / d_pq (the flux of a linear function
+ * through that edge per unit difference). Edges on the disk carry no flux. Edges shorter than
+ * 1e-9 h_p, round-off slivers where several neighbours are co-circular, are dropped.
+ *
+ * Defaults: delta_p = 3 h_p, with h_p the local spacing (lboNeighbors.h). delta_p only bounds
+ * the cell: a Voronoi cell of a well-spread sample reaches about one spacing from p, and the
+ * elongated cells of random clouds up to about two; the widened search above finds what bounds
+ * them. (A fixed neighbourhood of 3 h_p, as the paper's delta-ball, clips random cells: on an
+ * i.i.d. 8000-point sphere it moved the total area by 0.1 % and the largest eigenvalue error from
+ * 0.6 % to 1.3 %.) Neighbours whose tangential offset is below 1e-9 h_p
+ * (duplicates, or points straight above p) give no direction and are skipped.
+ *
+ * Cost: O(N m) with m the neighbourhood size (about 30-40 at the defaults).
+ */
+#ifndef lboCells_h
+#define lboCells_h
+
+#include "lboNeighbors.h"
+
+#include <vector>
+
+namespace lbo
+{
+enum class AreaMethod
+{
+  AVD,
+  PBMH
+};
+
+struct CellOptions
+{
+  AreaMethod Method = AreaMethod::AVD;
+  /// delta_p = RadiusFactor * h_p when Radius is 0.
+  double RadiusFactor = 3.0;
+  /// An absolute delta used for every point when > 0.
+  double Radius = 0.0;
+  /// Also record the finite-volume couplings.
+  bool Couplings = false;
+};
+
+struct Cells
+{
+  std::vector<double> Area; ///< the area element of every point
+  std::vector<unsigned char> Boundary; ///< 1 where p lies on the hull of its placed neighbours
+  /// With CellOptions::Couplings: the edges of the cell of point i are entries
+  /// Offsets[i] .. Offsets[i+1]-1 of Neighbor (the neighbour's index) and Coupling (l / d).
+  std::vector<Index> Offsets;
+  std::vector<Index> Neighbor;
+  std::vector<double> Coupling;
+};
+
+/// The cell of every point. `normals` must be unit length; `spacing` is LocalSpacing().
+Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const KnnGraph& graph,
+  const std::vector<double>& spacing, const CellOptions& options = {},
+  const ParallelFor& pfor = SerialFor);
+
+/// Area of the cell of the origin in the plane: the regular 64-gon of area pi r^2 clipped by the
+/// half-planes {x : x.s <= |s|^2 / 2} of the given sites (2 x m). Sites at the origin are ignored.
+/// `edgeLengths`, when given, receives for each site the length of the cell edge on its bisector.
+double ClippedCellArea(const Eigen::Matrix2Xd& sites, double radius, std::vector<double>* edgeLengths = nullptr);
+}
+
+#endif

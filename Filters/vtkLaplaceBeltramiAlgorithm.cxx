@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiAlgorithm.h"
+
+void vtkLaplaceBeltramiAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "AreaMethod: " << this->GetAreaMethodAsString() << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
+}
+
+const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
+{
+  return this->AreaMethod == PBMH ? "PBMH" : "AVD";
+}

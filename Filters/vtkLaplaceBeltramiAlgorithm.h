@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkLaplaceBeltramiAlgorithm
+ * @brief Superclass of the LaplaceBeltrami filters that build local cells: the neighbourhood
+ * and area-element settings they share.
+ *
+ * Every such filter estimates, when its input lacks them, the unit `Normals` (PCA over the
+ * NumberOfNeighbors nearest neighbours) and the local cell of every point in its tangent plane,
+ * whose area is the point's `AreaElement`:
+ * - AreaMethod AVD (default): the anisotropic Voronoi cell of Qin et al. (Eqs. 9-12): each
+ *   neighbour q is placed in the tangent plane T_p along its projection, at the symmetric distance
+ *   (|proj_Tp(q - p)| + |proj_Tq(q - p)|) / 2;
+ * - AreaMethod PBMH: the Voronoi cell among the plain orthogonal projections of the neighbours on
+ *   T_p (Liu, Prabhakaran, Guo 2012).
+ * The cell is the Voronoi cell of p among its placed neighbours, bounded by the disk of radius
+ * delta (Radius, or RadiusFactor times the local spacing, default 3) and, at boundary points
+ * (p on the convex hull of its neighbours), by that hull. The neighbour search widens until it
+ * holds every point that could bound the cell, so the cell is exact on any sampling.
+ *
+ * The local spacing of p is h_p = r_k sqrt(pi / (k + 1/2)), r_k the distance to its k-th nearest
+ * neighbour (k = NumberOfNeighbors); unlike the 1-NN distance it is nearly the same on lattices
+ * and random clouds of equal density, and it scales with the data, so every default follows the
+ * scale: a cloud scaled by s gets areas scaled by s^2.
+ *
+ * The per-point stages run in parallel with vtkSMPTools; results do not depend on the backend or
+ * the thread count.
+ *
+ * @sa vtkLaplaceBeltramiAreaElements vtkLaplaceBeltramiOperatorAlgorithm
+ */
+#ifndef vtkLaplaceBeltramiAlgorithm_h
+#define vtkLaplaceBeltramiAlgorithm_h
+
+#include "LaplaceBeltramiFiltersModule.h"
+#include "vtkPointSetAlgorithm.h"
+
+class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiAlgorithm : public vtkPointSetAlgorithm
+{
+public:
+  vtkTypeMacro(vtkLaplaceBeltramiAlgorithm, vtkPointSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum AreaMethods
+  {
+    AVD = 0,
+    PBMH = 1
+  };
+
+  ///@{
+  /**
+   * The number k of nearest neighbours for the normals, the local spacing and the minimum
+   * neighbourhood of a cell. Default 20, range 3-1000.
+   */
+  vtkSetClampMacro(NumberOfNeighbors, int, 3, 1000);
+  vtkGetMacro(NumberOfNeighbors, int);
+  ///@}
+
+  ///@{
+  /**
+   * How neighbours are placed in the tangent plane to build a cell: AVD (0, default) or PBMH (1).
+   */
+  vtkSetClampMacro(AreaMethod, int, AVD, PBMH);
+  vtkGetMacro(AreaMethod, int);
+  void SetAreaMethodToAVD() { this->SetAreaMethod(AVD); }
+  void SetAreaMethodToPBMH() { this->SetAreaMethod(PBMH); }
+  const char* GetAreaMethodAsString() const;
+  ///@}
+
+  ///@{
+  /**
+   * The bound delta of a cell, in coordinate units; 0 (the default) selects RadiusFactor times
+   * the local spacing at each point. Range 0 and above.
+   */
+  vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /**
+   * delta in multiples of the local point spacing when Radius is 0. Default 3, range 1-20.
+   */
+  vtkSetClampMacro(RadiusFactor, double, 1.0, 20.0);
+  vtkGetMacro(RadiusFactor, double);
+  ///@}
+
+protected:
+  vtkLaplaceBeltramiAlgorithm() = default;
+  ~vtkLaplaceBeltramiAlgorithm() override = default;
+
+  int NumberOfNeighbors = 20;
+  int AreaMethod = AVD;
+  double Radius = 0.0;
+  double RadiusFactor = 3.0;
+
+private:
+  vtkLaplaceBeltramiAlgorithm(const vtkLaplaceBeltramiAlgorithm&) = delete;
+  void operator=(const vtkLaplaceBeltramiAlgorithm&) = delete;
+};
+
+#endif

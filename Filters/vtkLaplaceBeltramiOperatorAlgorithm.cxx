@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+
+void vtkLaplaceBeltramiOperatorAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "OperatorType: " << this->GetOperatorTypeAsString() << "\n";
+  os << indent << "KernelWidth: " << this->KernelWidth << "\n";
+  os << indent << "KernelWidthFactor: " << this->KernelWidthFactor << "\n";
+  os << indent << "KernelSupport: " << this->KernelSupport << "\n";
+}
+
+const char* vtkLaplaceBeltramiOperatorAlgorithm::GetOperatorTypeAsString() const
+{
+  return this->OperatorType == HeatKernel ? "HeatKernel" : "FiniteVolume";
+}
