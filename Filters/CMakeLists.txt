@@ -9,5 +9,6 @@ set(classes
 
 vtk_module_add_module(LaplaceBeltrami::Filters
   CLASSES ${classes}
-  PRIVATE_CLASSES vtkLaplaceBeltramiInternals)
+  PRIVATE_CLASSES vtkLaplaceBeltramiInternals
+  PRIVATE_HEADERS vtkLaplaceBeltramiSchedule.h)
 vtk_module_link(LaplaceBeltrami::Filters PRIVATE LaplaceBeltramiCore)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiSchedule.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
@@ -22,28 +23,6 @@
 
 namespace vtkLaplaceBeltramiInternals
 {
-lbo::ParallelFor MakeSchedule(vtkAlgorithm* self)
-{
-  return [self](lbo::Index n, const lbo::RangeFunction& kernel) {
-    constexpr lbo::Index block = 1024;
-    std::atomic<bool> aborted(false);
-    vtkSMPTools::For(0, n, block, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType b = begin; b < end; b += block)
-      {
-        // AbortExecute is atomic, so every thread may poll it. (vtkSMPTools::GetSingleThread()
-        // crashes in VTK 9.2's STDThread backend when For runs the range inline.)
-        if (aborted || self->GetAbortExecute())
-        {
-          aborted = true;
-          return;
-        }
-        kernel(b, std::min<vtkIdType>(end, b + block));
-      }
-    });
-    return !aborted;
-  };
-}
-
 std::string GetPoints(vtkPointSet* input, lbo::Points& points)
 {
   const vtkIdType n = input->GetNumberOfPoints();

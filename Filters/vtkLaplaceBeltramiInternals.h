@@ -31,10 +31,6 @@ constexpr const char* NormalsName = "Normals";
 /// The name of the area element array the filters write and read.
 constexpr const char* AreaElementName = "AreaElement";
 
-/// Runs core kernels with vtkSMPTools::For in blocks of 1024 points; before each block a thread
-/// polls the filter's AbortExecute flag, and once it is set every thread stops.
-lbo::ParallelFor MakeSchedule(vtkAlgorithm* self);
-
 /// What the stages of a filter share: the points, their neighbour structures, and the normals and
 /// area elements, taken from the input or computed.
 struct Geometry

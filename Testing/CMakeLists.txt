@@ -2,3 +2,4 @@
 add_subdirectory(Core)
 add_subdirectory(Cxx)
 add_subdirectory(Python)
+add_subdirectory(Benchmark)

@@ -16,3 +16,17 @@ target_include_directories(LaplaceBeltramiCore PUBLIC "${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(LaplaceBeltramiCore
   PUBLIC Eigen3::Eigen
   PRIVATE Spectra::Spectra nanoflann::nanoflann)
+
+# CHOLMOD (SuiteSparse) factorizes the shifted operator several times faster than Eigen's
+# SimplicialLDLT on surface-like graphs; without it the core falls back to SimplicialLDLT.
+find_path(LaplaceBeltrami_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(LaplaceBeltrami_CHOLMOD_LIBRARY cholmod)
+option(LaplaceBeltrami_USE_CHOLMOD "Factorize with CHOLMOD (SuiteSparse) when it is found" ON)
+if (LaplaceBeltrami_USE_CHOLMOD AND LaplaceBeltrami_CHOLMOD_INCLUDE_DIR AND LaplaceBeltrami_CHOLMOD_LIBRARY)
+  target_compile_definitions(LaplaceBeltramiCore PRIVATE LBO_HAVE_CHOLMOD)
+  target_include_directories(LaplaceBeltramiCore PRIVATE "${LaplaceBeltrami_CHOLMOD_INCLUDE_DIR}")
+  target_link_libraries(LaplaceBeltramiCore PRIVATE "${LaplaceBeltrami_CHOLMOD_LIBRARY}")
+  message(STATUS "LaplaceBeltrami: factorizing with CHOLMOD (${LaplaceBeltrami_CHOLMOD_LIBRARY})")
+else ()
+  message(STATUS "LaplaceBeltrami: CHOLMOD not used; factorizing with Eigen's SimplicialLDLT")
+endif ()

@@ -18,18 +18,29 @@ constexpr int DiskLabel = -1; // edges on the bounding disk or the samples' hull
 class CellClipper
 {
 public:
+  CellClipper()
+  {
+    // The regular polygon of area pi: circumradius sqrt(2 pi / (sides sin(2 pi / sides))).
+    const double angle = 2.0 * M_PI / DiskSides;
+    const double rc = std::sqrt(2.0 * M_PI / (DiskSides * std::sin(angle)));
+    this->UnitDisk.resize(DiskSides);
+    for (int k = 0; k < DiskSides; ++k)
+    {
+      this->UnitDisk[k] = rc * Eigen::Vector2d(std::cos(k * angle), std::sin(k * angle));
+    }
+    this->UnitMaxNorm2 = rc * rc;
+  }
+
+  /// Starts from the polygon of area pi r^2.
   void Reset(double radius)
   {
-    // Circumradius of the regular polygon whose area equals pi r^2.
-    const double angle = 2.0 * M_PI / DiskSides;
-    const double rc = radius * std::sqrt(2.0 * M_PI / (DiskSides * std::sin(angle)));
     this->Poly.resize(DiskSides);
     this->Label.assign(DiskSides, DiskLabel);
     for (int k = 0; k < DiskSides; ++k)
     {
-      this->Poly[k] = rc * Eigen::Vector2d(std::cos(k * angle), std::sin(k * angle));
+      this->Poly[k] = radius * this->UnitDisk[k];
     }
-    this->MaxNorm2 = rc * rc;
+    this->MaxNorm2 = radius * radius * this->UnitMaxNorm2;
   }
 
   /// Keeps {x : x.s <= |s|^2/2}; the new edge gets `label`.
@@ -117,7 +128,8 @@ public:
   }
 
 private:
-  std::vector<Eigen::Vector2d> Poly, NextPoly;
+  std::vector<Eigen::Vector2d> UnitDisk, Poly, NextPoly;
+  double UnitMaxNorm2 = 0.0;
   std::vector<int> Label, NextLabel;
   double MaxNorm2 = 0.0;
 };

@@ -4,7 +4,11 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <Spectra/SymEigsShiftSolver.h>
+#ifdef LBO_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 
+#include <chrono>
 #include <sstream>
 
 namespace lbo
@@ -13,13 +17,15 @@ namespace
 {
 constexpr Index DenseLimit = 400;
 
-// y = (M - sigma I)^-1 x, the operation Spectra's shift-invert mode needs.
-class ShiftInvertLDLT
+// y = (M - sigma I)^-1 x, the operation Spectra's shift-invert mode needs, with a sparse
+// Cholesky factorization of M - sigma I (positive definite for sigma below the spectrum).
+template <class Factorization>
+class ShiftInvert
 {
 public:
   using Scalar = double;
 
-  explicit ShiftInvertLDLT(const SparseMatrix& m)
+  explicit ShiftInvert(const SparseMatrix& m)
     : Matrix(m)
   {
   }
@@ -44,8 +50,46 @@ public:
 
 private:
   const SparseMatrix& Matrix;
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> Solver;
+  Factorization Solver;
 };
+
+// Lanczos in shift-invert mode around sigma: the nev eigenpairs of m nearest sigma.
+template <class Factorization>
+Status ShiftInvertLanczos(const SparseMatrix& m, double sigma, const EigenOptions& options,
+  Eigen::VectorXd& values, Eigen::MatrixXd& vectors, EigenStatistics& stats)
+{
+  const Index n = m.rows();
+  const Index nev = options.NumberOfEigenpairs;
+  auto t0 = std::chrono::steady_clock::now();
+  ShiftInvert<Factorization> op(m);
+  // 2 nev + 1 Lanczos vectors: fewer restart more often, more cost more orthogonalisation (at
+  // 128k points and 36 pairs, 1.5 nev, 2 nev and 3 nev took 138, 132 and 157 solves).
+  const Index ncv = std::min(n, std::max<Index>(2 * nev + 1, nev + 20));
+  Spectra::SymEigsShiftSolver<ShiftInvert<Factorization>> solver(op, nev, ncv, sigma);
+  if (!op.Ok())
+  {
+    return Status::Failure("the factorization of the shifted operator failed (is the stiffness "
+                           "matrix symmetric and the mass positive?)");
+  }
+  auto t1 = std::chrono::steady_clock::now();
+  solver.init();
+  const Index converged = solver.compute(Spectra::SortRule::LargestMagn, options.MaxIterations,
+    options.Tolerance, Spectra::SortRule::SmallestAlge);
+  if (solver.info() != Spectra::CompInfo::Successful)
+  {
+    std::ostringstream msg;
+    msg << "the eigensolver converged on " << converged << " of " << nev << " eigenpairs in "
+        << solver.num_iterations() << " restarts (limit " << options.MaxIterations << ")";
+    return Status::Failure(msg.str());
+  }
+  values = solver.eigenvalues();
+  vectors = solver.eigenvectors();
+  stats.FactorizationSeconds = std::chrono::duration<double>(t1 - t0).count();
+  stats.IterationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  stats.Operations = solver.num_operations();
+  stats.Restarts = solver.num_iterations();
+  return Status::Success();
+}
 
 void FixSigns(Eigen::MatrixXd& vectors)
 {
@@ -59,6 +103,15 @@ void FixSigns(Eigen::MatrixXd& vectors)
     }
   }
 }
+}
+
+bool HaveCholmod()
+{
+#ifdef LBO_HAVE_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
 }
 
 EigenResult SmallestEigenpairs(
@@ -93,28 +146,24 @@ EigenResult SmallestEigenpairs(
   else
   {
     const double sigma = -1.0 / mass.sum();
-    ShiftInvertLDLT op(m);
-    const Index ncv = std::min(n, std::max<Index>(2 * nev + 1, nev + 20));
-    Spectra::SymEigsShiftSolver<ShiftInvertLDLT> solver(op, nev, ncv, sigma);
-    if (!op.Ok())
+    bool cholmod = false;
+#ifdef LBO_HAVE_CHOLMOD
+    cholmod = options.Factorization != FactorizationType::SimplicialLDLT;
+    if (cholmod)
     {
-      result.Outcome = Status::Failure("the factorization of the shifted operator failed (is the "
-                                       "stiffness matrix symmetric and the mass positive?)");
+      result.Outcome = ShiftInvertLanczos<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>(
+        m, sigma, options, values, y, result.Statistics);
+    }
+#endif
+    if (!cholmod)
+    {
+      result.Outcome = ShiftInvertLanczos<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
+        m, sigma, options, values, y, result.Statistics);
+    }
+    if (!result.Outcome.Ok)
+    {
       return result;
     }
-    solver.init();
-    const Index converged = solver.compute(Spectra::SortRule::LargestMagn, options.MaxIterations,
-      options.Tolerance, Spectra::SortRule::SmallestAlge);
-    if (solver.info() != Spectra::CompInfo::Successful)
-    {
-      std::ostringstream msg;
-      msg << "the eigensolver converged on " << converged << " of " << nev << " eigenpairs in "
-          << solver.num_iterations() << " restarts (limit " << options.MaxIterations << ")";
-      result.Outcome = Status::Failure(msg.str());
-      return result;
-    }
-    values = solver.eigenvalues();
-    y = solver.eigenvectors();
   }
   result.Values = values;
   result.Vectors = d.asDiagonal() * y;

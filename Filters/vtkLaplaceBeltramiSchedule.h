@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkLaplaceBeltramiSchedule.h
+ * @brief The vtkSMPTools schedule the LaplaceBeltrami filters hand to the core (header only, so
+ * that the benchmark runs the per-point stages exactly as the filters do).
+ *
+ * The core's per-point kernels run with vtkSMPTools::For in blocks of 1024 points. Before each
+ * block a thread polls the filter's AbortExecute flag (atomic); once it is set every thread stops.
+ * (vtkSMPTools::GetSingleThread() is not used: VTK 9.2's STDThread backend crashes in it when For
+ * runs a short range inline.)
+ *
+ * Threads: this ParaView's default SMP backend is Sequential, one thread. Unless the user chose a
+ * backend (the environment variable VTK_SMP_BACKEND_IN_USE, or vtkSMPTools::SetBackend() with
+ * anything but Sequential), the loops run with the STDThread backend on all cores. Results do
+ * not depend on the backend or the thread count: every index writes only its own slot.
+ */
+#ifndef vtkLaplaceBeltramiSchedule_h
+#define vtkLaplaceBeltramiSchedule_h
+
+#include "lboCommon.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+
+namespace vtkLaplaceBeltramiInternals
+{
+/// Whether the schedule switches to the STDThread backend (see the file comment).
+inline bool UseThreadBackend()
+{
+  return std::getenv("VTK_SMP_BACKEND_IN_USE") == nullptr &&
+    std::strcmp(vtkSMPTools::GetBackend(), "Sequential") == 0;
+}
+
+/// The schedule; `self` (may be null) is polled for abort.
+inline lbo::ParallelFor MakeSchedule(vtkAlgorithm* self)
+{
+  return [self](lbo::Index n, const lbo::RangeFunction& kernel) {
+    constexpr lbo::Index block = 1024;
+    std::atomic<bool> aborted(false);
+    const auto loop = [&]() {
+      vtkSMPTools::For(0, n, block, [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType b = begin; b < end; b += block)
+        {
+          if (aborted || (self && self->GetAbortExecute()))
+          {
+            aborted = true;
+            return;
+          }
+          kernel(b, std::min<vtkIdType>(end, b + block));
+        }
+      });
+    };
+    if (UseThreadBackend())
+    {
+      vtkSMPTools::LocalScope(vtkSMPTools::Config(std::string("STDThread")), loop);
+    }
+    else
+    {
+      loop();
+    }
+    return !aborted;
+  };
+}
+}
+
+#endif

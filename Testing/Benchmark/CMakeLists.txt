@@ -1,0 +1,5 @@
+# The benchmark (not a test): build/bin/lboBenchmark prints per-stage figures.
+add_executable(lboBenchmark lboBenchmark.cxx)
+target_include_directories(lboBenchmark PRIVATE
+  "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_link_libraries(lboBenchmark PRIVATE LaplaceBeltramiCore VTK::CommonCore)
