@@ -5,7 +5,9 @@ set(classes
   vtkLaplaceBeltramiAreaElements
   vtkLaplaceBeltramiEigenvectors
   vtkLaplaceBeltramiNormals
-  vtkLaplaceBeltramiOperatorAlgorithm)
+  vtkLaplaceBeltramiOperator
+  vtkLaplaceBeltramiOperatorAlgorithm
+  vtkLaplaceBeltramiReconstruction)
 
 vtk_module_add_module(LaplaceBeltrami::Filters
   CLASSES ${classes}

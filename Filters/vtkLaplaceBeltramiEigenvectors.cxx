@@ -3,8 +3,6 @@
 
 #include "vtkLaplaceBeltramiInternals.h"
 
-#include "lboEigensolver.h"
-
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
@@ -83,30 +81,17 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
     return 0;
   }
   const lbo::Index n = g.Cloud->Size();
-  lbo::EigenOptions eigenOptions;
-  eigenOptions.NumberOfEigenpairs = this->NumberOfEigenpairs;
-  if (eigenOptions.NumberOfEigenpairs > n)
-  {
-    vtkWarningMacro("NumberOfEigenpairs " << this->NumberOfEigenpairs << " exceeds the " << n
-                                          << " points; computing " << n << ".");
-    eigenOptions.NumberOfEigenpairs = n;
-  }
   this->UpdateProgress(0.1);
-
-  const lbo::SparseMatrix stiffness = internals::BuildOperator(this, input, g);
-  this->UpdateProgress(0.6);
+  lbo::EigenResult spectrum;
+  const std::string failure =
+    internals::ComputeSpectrum(this, input, g, this->NumberOfEigenpairs, spectrum);
   if (this->CheckAbort())
   {
     return 1;
   }
-
-  const Eigen::Map<const Eigen::VectorXd> mass(g.Area.data(), n);
-  const lbo::EigenResult spectrum = lbo::SmallestEigenpairs(stiffness, mass, eigenOptions);
-  if (!spectrum.Outcome.Ok)
+  if (!failure.empty())
   {
-    vtkErrorMacro("Cannot compute eigenvectors: " << spectrum.Outcome.Message
-                                                  << ". Try fewer eigenpairs or a larger "
-                                                     "KernelWidth.");
+    vtkErrorMacro("Cannot compute eigenvectors: " << failure << ". Try fewer eigenpairs.");
     return 0;
   }
   this->UpdateProgress(0.9);

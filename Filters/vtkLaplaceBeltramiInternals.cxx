@@ -113,6 +113,10 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
 
 void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g)
 {
+  if (g.Normals.cols() == g.Points.cols())
+  {
+    return; // already taken or computed
+  }
   std::string why;
   if (GetNormals(input, g.Normals, why))
   {
@@ -185,6 +189,28 @@ lbo::SparseMatrix BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPo
     stiffness = g.Cloud->HeatKernelStiffness(g.Area, options);
   }
   return stiffness;
+}
+
+std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
+  Geometry& g, int numberOfEigenpairs, lbo::EigenResult& spectrum)
+{
+  const lbo::Index n = g.Cloud->Size();
+  lbo::EigenOptions options;
+  options.NumberOfEigenpairs = numberOfEigenpairs;
+  if (options.NumberOfEigenpairs > n)
+  {
+    vtkWarningWithObjectMacro(self, "Asked for " << numberOfEigenpairs << " eigenpairs of " << n
+                                                 << " points; computing " << n << ".");
+    options.NumberOfEigenpairs = n;
+  }
+  const lbo::SparseMatrix stiffness = BuildOperator(self, input, g);
+  self->UpdateProgress(0.6);
+  if (self->CheckAbort())
+  {
+    return "cancelled";
+  }
+  spectrum = lbo::SmallestEigenpairs(stiffness, Eigen::Map<const Eigen::VectorXd>(g.Area.data(), n), options);
+  return spectrum.Outcome.Ok ? std::string() : spectrum.Outcome.Message;
 }
 
 void AddComputedArrays(const Geometry& g, vtkPointData* pd)

@@ -9,6 +9,7 @@
 #define vtkLaplaceBeltramiInternals_h
 
 #include "lboCloud.h"
+#include "lboEigensolver.h"
 
 #include "vtkSmartPointer.h"
 
@@ -65,6 +66,12 @@ lbo::Cells ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, G
 /// the input's "AreaElement" when it is usable (a warning when it is present but unusable),
 /// else the computed cells' areas.
 lbo::SparseMatrix BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g);
+
+/// The NumberOfEigenpairs smallest eigenpairs of the filter's operator (reduced to N with a
+/// warning when larger). Returns an empty string on success, else what went wrong, for the
+/// caller's error message.
+std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
+  Geometry& g, int numberOfEigenpairs, lbo::EigenResult& spectrum);
 
 /// Adds to `pd` the arrays the filter computed rather than took from its input: "Normals" (also
 /// the active normals), "AreaElement" and "BoundaryPoints".

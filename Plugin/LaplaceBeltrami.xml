@@ -10,6 +10,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPointSet"/>
         </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" optional="1"/>
         <Documentation>Any point set: a point cloud, a mesh or a grid. Its points are used, and its Normals and AreaElement arrays when present.</Documentation>
       </InputProperty>
       <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
@@ -151,6 +152,95 @@
       <Hints>
         <ShowInMenu category="Laplace-Beltrami"/>
         <View type="XYChartView" port="1"/>
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiOperator"
+                 class="vtkLaplaceBeltramiOperator"
+                 label="Laplace-Beltrami Operator"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation
+        long_help="Applies the Laplace-Beltrami operator to a point array, and to the coordinates for the mean curvature."
+        short_help="Laplace-Beltrami of a point array; mean curvature.">
+        Computes Delta f for the selected point array (each component on its own) and adds
+        NAME_Laplacian. With ComputeMeanCurvature on it also applies the operator to the
+        coordinates (Delta x = -2 H n) and adds MeanCurvatureNormal (-Delta x / 2) and
+        MeanCurvature (signed by the normals). With the finite-volume operator the result is
+        averaged once with a narrow Gaussian (Smoothing), which makes the pointwise values
+        converge on irregular clouds.
+      </Documentation>
+      <StringVectorProperty name="SelectInputArray" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 0 None">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <FieldDataDomain name="field_list">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </FieldDataDomain>
+        <Documentation>The point array to apply the operator to (any number of components), or None for the mean curvature alone.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ComputeMeanCurvature" command="SetComputeMeanCurvature"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also apply the operator to the coordinates and add MeanCurvature and MeanCurvatureNormal. Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Smoothing" command="SetSmoothing"
+                         number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>FiniteVolume only: average the result once with a Gaussian of width SmoothingWidthFactor times the squared median spacing, which makes pointwise values convergent. Default on.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SmoothingWidthFactor" command="SetSmoothingWidthFactor"
+                            number_of_elements="1" default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="10"/>
+        <Documentation>Smoothing width in multiples of the squared median spacing. Default 1, range 0.1-10.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiReconstruction"
+                 class="vtkLaplaceBeltramiReconstruction"
+                 label="Laplace-Beltrami Reconstruction"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation
+        long_help="Spectral reconstruction of the points (and optionally a point array) from the first eigenvectors."
+        short_help="Spectral reconstruction of a point cloud.">
+        Replaces the points by their A-orthogonal projection on the first NumberOfBases
+        eigenvectors of the Laplace-Beltrami operator (Qin et al., Eq. 18): few bases keep the
+        coarse shape, all bases reproduce the input. Uses the input's Eigenvector_000... and
+        AreaElement arrays when it has enough of them, else computes them. Adds
+        ReconstructionError (distance to the input point) and, for a selected array,
+        NAME_Reconstruction.
+      </Documentation>
+      <IntVectorProperty name="NumberOfBases" command="SetNumberOfBases"
+                         number_of_elements="1" default_values="50">
+        <IntRangeDomain name="range" min="1" max="10000"/>
+        <Documentation>How many eigenvectors, the constant mode included, span the reconstruction. Default 50, range 1-10000.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SelectInputArray" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 0 None">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>A point array to reconstruct as well, or None.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

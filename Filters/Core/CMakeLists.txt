@@ -2,6 +2,7 @@
 # A static, position-independent library linked privately into the VTK module and used directly
 # by the core tests.
 add_library(LaplaceBeltramiCore STATIC
+  lboApply.cxx
   lboCells.cxx
   lboCloud.cxx
   lboEigensolver.cxx

@@ -1,5 +1,6 @@
 # GoogleTest tests of the VTK-free core, with analytic ground truth.
 add_executable(lboCoreTests
+  lboTestApply.cxx
   lboTestCells.cxx
   lboTestEigensolver.cxx
   lboTestFiniteVolume.cxx

@@ -2,5 +2,7 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestLaplaceBeltramiAreaElements.cxx
   TestLaplaceBeltramiEigenvectors.cxx
-  TestLaplaceBeltramiNormals.cxx)
+  TestLaplaceBeltramiNormals.cxx
+  TestLaplaceBeltramiOperator.cxx
+  TestLaplaceBeltramiReconstruction.cxx)
 vtk_test_cxx_executable(LaplaceBeltramiFiltersCxxTests tests)

@@ -42,7 +42,7 @@ def properties(proxy):
 
 
 filters = [p for (group, _), p in definitions.items() if group == "filters"]
-check(len(filters) == 3, "three filter proxies")
+check(len(filters) == 5, "five filter proxies")
 for proxy in filters:
     cxx = getattr(lb, proxy.get("class"))()
     label = proxy.get("name")

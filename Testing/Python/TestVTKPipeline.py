@@ -16,6 +16,7 @@ check = lbo_shapes.Checks("TestVTKPipeline")
 
 # Every class of the module is exposed by the package.
 for name in ("vtkLaplaceBeltramiNormals", "vtkLaplaceBeltramiAreaElements", "vtkLaplaceBeltramiEigenvectors",
+             "vtkLaplaceBeltramiOperator", "vtkLaplaceBeltramiReconstruction",
              "vtkLaplaceBeltramiAlgorithm", "vtkLaplaceBeltramiOperatorAlgorithm"):
     check(hasattr(lb, name), "laplacebeltrami exposes " + name)
 check("Laplace-Beltrami" in (lb.vtkLaplaceBeltramiEigenvectors.__doc__ or ""), "docstrings come from the headers")

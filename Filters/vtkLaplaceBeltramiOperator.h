@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkLaplaceBeltramiOperator
+ * @brief Applies the Laplace-Beltrami operator of a point cloud to a point array, and to the
+ * coordinates for the mean curvature.
+ *
+ * Assembles the operator chosen by OperatorType (see vtkLaplaceBeltramiOperatorAlgorithm) and
+ * computes Delta f = -A^-1 S f for the point array selected with SetInputArrayToProcess(0, ...)
+ * (any number of components; each is processed on its own), adding `<name>_Laplacian`.
+ *
+ * Pointwise finite volume: the plain finite-volume Delta f is exact only where the tangential
+ * Hessian of f is isotropic, and on irregular cells its pointwise error does not vanish as the
+ * cloud is refined (it averages out, which is why its spectrum converges). With Smoothing on (the
+ * default) the finite-volume result is averaged once with an area-weighted, row-normalised
+ * Gaussian of width t_s = SmoothingWidthFactor * h^2 (h the median spacing), which makes it
+ * convergent: on a random 8000-point unit sphere the relative L2 error of Delta x^2 falls from
+ * 14 % to 1.5 % (heat kernel: 70 %), at the price of a smoothing bias of about lambda t_s
+ * (0.3 % for Delta x on the unit sphere at 8000 points). Smoothing is not applied to the heat
+ * kernel, which is smooth already.
+ *
+ * With ComputeMeanCurvature on (default) the operator is also applied to the coordinates:
+ * Delta x = -2 H n, so the filter adds `MeanCurvatureNormal` (-Delta x / 2, 3 components) and
+ * `MeanCurvature` (H = -Delta x . n / 2, signed by the normals: 1 on the unit sphere with outward
+ * normals).
+ *
+ * Normals and area elements come from the input `Normals` and `AreaElement` when present, else
+ * they are computed and added, as in vtkLaplaceBeltramiEigenvectors. All input arrays pass
+ * through.
+ *
+ * @sa vtkLaplaceBeltramiEigenvectors vtkLaplaceBeltramiOperatorAlgorithm
+ */
+#ifndef vtkLaplaceBeltramiOperator_h
+#define vtkLaplaceBeltramiOperator_h
+
+#include "LaplaceBeltramiFiltersModule.h"
+#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+
+class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiOperator
+  : public vtkLaplaceBeltramiOperatorAlgorithm
+{
+public:
+  static vtkLaplaceBeltramiOperator* New();
+  vtkTypeMacro(vtkLaplaceBeltramiOperator, vtkLaplaceBeltramiOperatorAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Also apply the operator to the coordinates and add MeanCurvature and MeanCurvatureNormal.
+   * Default on.
+   */
+  vtkSetMacro(ComputeMeanCurvature, bool);
+  vtkGetMacro(ComputeMeanCurvature, bool);
+  vtkBooleanMacro(ComputeMeanCurvature, bool);
+  ///@}
+
+  ///@{
+  /**
+   * FiniteVolume only: average the result once with a Gaussian of width
+   * SmoothingWidthFactor * h^2 (the pointwise mode). Default on.
+   */
+  vtkSetMacro(Smoothing, bool);
+  vtkGetMacro(Smoothing, bool);
+  vtkBooleanMacro(Smoothing, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The smoothing width t_s in multiples of the squared median spacing. Default 1, range 0.1-10:
+   * wider removes more of the cell-to-cell error on irregular clouds and adds more bias
+   * (measured on 8000-point unit spheres, relative L2 error of Delta x^2: random cloud 2.8 %,
+   * 1.5 %, 1.9 % and Fibonacci 0.5 %, 0.9 %, 1.8 % for 0.5, 1 and 2).
+   */
+  vtkSetClampMacro(SmoothingWidthFactor, double, 0.1, 10.0);
+  vtkGetMacro(SmoothingWidthFactor, double);
+  ///@}
+
+protected:
+  vtkLaplaceBeltramiOperator();
+  ~vtkLaplaceBeltramiOperator() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool ComputeMeanCurvature = true;
+  bool Smoothing = true;
+  double SmoothingWidthFactor = 1.0;
+
+private:
+  vtkLaplaceBeltramiOperator(const vtkLaplaceBeltramiOperator&) = delete;
+  void operator=(const vtkLaplaceBeltramiOperator&) = delete;
+};
+
+#endif

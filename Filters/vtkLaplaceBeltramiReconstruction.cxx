@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiReconstruction.h"
+
+#include "vtkLaplaceBeltramiInternals.h"
+
+#include "lboApply.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+
+#include <cstdio>
+
+namespace internals = vtkLaplaceBeltramiInternals;
+
+vtkStandardNewMacro(vtkLaplaceBeltramiReconstruction);
+
+void vtkLaplaceBeltramiReconstruction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfBases: " << this->NumberOfBases << "\n";
+}
+
+namespace
+{
+// The first m input eigenvectors as columns, if the input has them all and valid areas.
+bool InputBasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vector<double>& area)
+{
+  std::string why;
+  if (!internals::GetAreaElement(input, area, why))
+  {
+    return false;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  basis.resize(n, m);
+  for (int k = 0; k < m; ++k)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", k);
+    vtkDataArray* h = input->GetPointData()->GetArray(name);
+    if (!h || h->GetNumberOfComponents() != 1)
+    {
+      return false;
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      basis(i, k) = h->GetComponent(i, 0);
+    }
+  }
+  return basis.allFinite();
+}
+}
+
+int vtkLaplaceBeltramiReconstruction::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+  vtkPointSet* output = vtkPointSet::GetData(outputVector);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
+  internals::Geometry g;
+  const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
+  if (!why.empty())
+  {
+    vtkErrorMacro("Cannot reconstruct: " << why << ".");
+    return 0;
+  }
+  const lbo::Index n = g.Cloud->Size();
+  const int m = static_cast<int>(std::min<lbo::Index>(this->NumberOfBases, n));
+  Eigen::MatrixXd basis;
+  if (!InputBasis(input, m, basis, g.Area))
+  {
+    lbo::EigenResult spectrum;
+    const std::string failure = internals::ComputeSpectrum(this, input, g, m, spectrum);
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+    if (!failure.empty())
+    {
+      vtkErrorMacro("Cannot reconstruct: " << failure << ". Try fewer bases.");
+      return 0;
+    }
+    basis = std::move(spectrum.Vectors);
+  }
+  this->UpdateProgress(0.9);
+
+  // An array is reconstructed only when one was selected.
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  vtkDataArray* selected = selection->Has(vtkDataObject::FIELD_NAME()) ||
+      selection->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE())
+    ? this->GetInputArrayToProcess(0, inputVector)
+    : nullptr;
+  const int components = selected ? selected->GetNumberOfComponents() : 0;
+  Eigen::MatrixXd f(n, 3 + components);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    f.row(i).head<3>() = g.Points.col(i).transpose();
+    for (int c = 0; c < components; ++c)
+    {
+      f(i, 3 + c) = selected->GetComponent(i, c);
+    }
+  }
+  const Eigen::MatrixXd r = lbo::Reconstruct(basis, g.Area, f);
+
+  internals::PassInput(input, output);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkDoubleArray> error;
+  error->SetName("ReconstructionError");
+  error->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, r(i, 0), r(i, 1), r(i, 2));
+    error->SetValue(i, (r.row(i).head<3>() - f.row(i).head<3>()).norm());
+  }
+  output->SetPoints(points);
+  vtkPointData* pd = output->GetPointData();
+  internals::AddComputedArrays(g, pd);
+  pd->AddArray(error);
+  if (selected)
+  {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName((std::string(selected->GetName() ? selected->GetName() : "Array") + "_Reconstruction").c_str());
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      for (int c = 0; c < components; ++c)
+      {
+        array->SetTypedComponent(i, c, r(i, 3 + c));
+      }
+    }
+    pd->AddArray(array);
+  }
+  internals::RecordSettings(this, g, input, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkLaplaceBeltramiReconstruction
+ * @brief Spectral reconstruction of a point cloud (and optionally of a point array) from the
+ * first eigenvectors of its Laplace-Beltrami operator (Qin et al., Eq. 18).
+ *
+ * With h_0 ... h_{m-1} the first m = NumberOfBases eigenvectors, A-orthonormal, a function f on
+ * the points is replaced by its A-orthogonal projection sum_k <f, h_k>_A h_k, with
+ * <f, g>_A = sum_i A_i f_i g_i. Few bases keep the coarse shape (a low-pass filter of the
+ * geometry); all N bases reproduce the input exactly.
+ *
+ * The eigenvectors are taken from the input arrays `Eigenvector_000` ... and `AreaElement` when
+ * the input holds at least NumberOfBases of them (the output of vtkLaplaceBeltramiEigenvectors);
+ * otherwise they are computed with this filter's operator settings.
+ *
+ * Output: the input's cells and all its point data, with the points replaced by the
+ * reconstruction, plus the point array `ReconstructionError` (distance from each reconstructed
+ * point to its input point). With an array selected by SetInputArrayToProcess(0, ...), that
+ * array is reconstructed too and added as `<name>_Reconstruction`.
+ *
+ * @sa vtkLaplaceBeltramiEigenvectors
+ */
+#ifndef vtkLaplaceBeltramiReconstruction_h
+#define vtkLaplaceBeltramiReconstruction_h
+
+#include "LaplaceBeltramiFiltersModule.h"
+#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+
+class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiReconstruction
+  : public vtkLaplaceBeltramiOperatorAlgorithm
+{
+public:
+  static vtkLaplaceBeltramiReconstruction* New();
+  vtkTypeMacro(vtkLaplaceBeltramiReconstruction, vtkLaplaceBeltramiOperatorAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * How many eigenvectors (the constant mode included) span the reconstruction. Default 50,
+   * range 1-10000; more than the number of points is reduced to it.
+   */
+  vtkSetClampMacro(NumberOfBases, int, 1, 10000);
+  vtkGetMacro(NumberOfBases, int);
+  ///@}
+
+protected:
+  vtkLaplaceBeltramiReconstruction() = default;
+  ~vtkLaplaceBeltramiReconstruction() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfBases = 50;
+
+private:
+  vtkLaplaceBeltramiReconstruction(const vtkLaplaceBeltramiReconstruction&) = delete;
+  void operator=(const vtkLaplaceBeltramiReconstruction&) = delete;
+};
+
+#endif

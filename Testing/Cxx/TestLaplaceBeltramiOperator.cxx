@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiOperator.h"
+
+#include "TestLaplaceBeltramiCloud.h"
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkExecutive.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkTestErrorObserver.h"
+
+#include <iostream>
+
+namespace
+{
+// Mean curvature of the unit sphere (8000 points) is 1 everywhere with outward normals. The
+// smoothed finite-volume Delta x is within 7/6 lambda h^2 = 0.37 % in L2 (see
+// Core.Apply.SmoothedFiniteVolumeOnUniformSphere); pointwise 1 % is required.
+bool TestSphereMeanCurvature()
+{
+  vtkNew<vtkLaplaceBeltramiOperator> filter;
+  LB_CHECK(filter->GetComputeMeanCurvature() && filter->GetSmoothing());
+  filter->SetInputData(MakeSphereCloud(8000));
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Tag");
+  filter->Update();
+  vtkPointData* pd = filter->GetOutput()->GetPointData();
+  vtkDataArray* h = pd->GetArray("MeanCurvature");
+  vtkDataArray* hn = pd->GetArray("MeanCurvatureNormal");
+  LB_CHECK(h && hn && hn->GetNumberOfComponents() == 3);
+  LB_CHECK(pd->GetArray("Tag_Laplacian") && pd->GetArray("Tag"));
+  for (vtkIdType i = 0; i < h->GetNumberOfTuples(); ++i)
+  {
+    LB_CHECK(std::abs(h->GetComponent(i, 0) - 1.0) < 0.01);
+  }
+  return true;
+}
+
+// Scaling the sphere by s divides the mean curvature by s. At 2000 points the smoothing bias
+// bound 7/6 lambda h^2 (lambda = 2, h^2 = 4 pi / 2000) is 1.5 %.
+bool TestScale()
+{
+  vtkNew<vtkLaplaceBeltramiOperator> filter;
+  filter->SetInputData(MakeSphereCloud(2000, 20.0));
+  filter->Update();
+  vtkDataArray* h = filter->GetOutput()->GetPointData()->GetArray("MeanCurvature");
+  double mean = 0.0;
+  for (vtkIdType i = 0; i < h->GetNumberOfTuples(); ++i)
+  {
+    mean += h->GetComponent(i, 0) / h->GetNumberOfTuples();
+  }
+  LB_CHECK(std::abs(mean * 20.0 - 1.0) < 7.0 / 6.0 * 2.0 * 4.0 * M_PI / 2000.0);
+  return true;
+}
+
+bool TestNothingToDo()
+{
+  vtkNew<vtkLaplaceBeltramiOperator> filter;
+  vtkNew<vtkTest::ErrorObserver> observer;
+  filter->AddObserver(vtkCommand::ErrorEvent, observer);
+  filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  filter->ComputeMeanCurvatureOff();
+  filter->SetInputData(MakeSphereCloud(100));
+  filter->Update();
+  LB_CHECK(observer->GetError());
+  return true;
+}
+}
+
+int TestLaplaceBeltramiOperator(int, char*[])
+{
+  const bool ok = TestSphereMeanCurvature() && TestScale() && TestNothingToDo();
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
