@@ -16,6 +16,10 @@ void vtkLaplaceBeltramiNormals::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "RobustIterations: " << this->RobustIterations << "\n";
+  os << indent << "RobustScale: " << this->RobustScale << "\n";
+  os << indent << "Orientation: " << this->Orientation << "\n";
+  os << indent << "KeepInputNormals: " << this->KeepInputNormals << "\n";
 }
 
 int vtkLaplaceBeltramiNormals::RequestData(
@@ -36,7 +40,22 @@ int vtkLaplaceBeltramiNormals::RequestData(
     return 0;
   }
   this->UpdateProgress(0.5);
-  const lbo::Normals normals = g.Cloud->ComputeNormals();
+  lbo::Normals normals;
+  std::string unusable;
+  if (!this->KeepInputNormals || !internals::GetNormals(input, normals, unusable))
+  {
+    if (this->KeepInputNormals)
+    {
+      vtkWarningMacro("Estimating normals: " << (unusable.empty() ? std::string("the input has no 'Normals' array") : unusable) << ".");
+    }
+    lbo::NormalOptions options;
+    options.RobustIterations = this->RobustIterations;
+    options.RobustScale = this->RobustScale;
+    options.Orientation = this->Orientation == Centroid ? lbo::NormalOrientation::Centroid
+      : this->Orientation == NoOrientation             ? lbo::NormalOrientation::None
+                                                       : lbo::NormalOrientation::Consistent;
+    normals = g.Cloud->ComputeNormals(options);
+  }
   if (this->CheckAbort())
   {
     return 1;

@@ -1,20 +1,33 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkLaplaceBeltramiNormals
- * @brief Unit normals of a raw point cloud by PCA over the k nearest neighbours.
+ * @brief Unit normals of a raw point cloud: PCA, a robust refinement, consistent orientation.
  *
- * For every point p, the normal is the eigenvector of the smallest eigenvalue of the covariance
- * of p and its NumberOfNeighbors nearest neighbours [Pauly, Gross, Kobbelt 2002]. Its sign is
- * chosen so that it points away from the centroid of the whole cloud (outwards on closed,
- * star-shaped surfaces).
+ * For every point p:
+ * 1. PCA over p and its NumberOfNeighbors nearest neighbours [Pauly, Gross, Kobbelt 2002];
+ * 2. with RobustIterations > 0 (default 20), an iteratively reweighted plane fit, in the spirit
+ *    of the mean-shift refinement the paper cites (section 3.5): neighbours far from p's current
+ *    tangent plane (across a crease, outliers) get weights exp(-(r / sigma)^2) with
+ *    sigma = RobustScale times the local spacing, until the normal stops moving. Measured on a
+ *    41 x 41 square folded by 70 / 90 / 120 degrees, the worst normal error 1.5 spacings or more
+ *    from the crease falls from 7 / 17 / 65 degrees (PCA) to 0.9 / 0.7 / 1.2 degrees. It does
+ *    not help against plain noise: on a unit sphere of 8000 points with radial noise of 0.5 % /
+ *    1 % of the radius the mean error is 1.58 / 3.88 degrees against 1.54 / 3.11 for PCA (set
+ *    RobustScale to 0.75 for 1.55 / 3.31, at some cost at creases, or RobustIterations to 0);
+ * 3. Orientation: Consistent (default) propagates the sign along a minimum spanning tree of the
+ *    k-NN graph (Hoppe et al. 1992) from the highest point of each connected component, turned to
+ *    +z, so closed surfaces come out outward; Centroid points away from the cloud's centroid;
+ *    None keeps the eigensolver's sign.
+ * With KeepInputNormals on, valid input `Normals` (3 components, finite, non-zero) are passed
+ * through (normalised) instead.
  *
- * Input: any vtkPointSet (a vtkPolyData cloud, a mesh, an unstructured grid). Only the points are
- * used. Output: the input, shallow-copied with all its cells and point data, plus the point array
- * `Normals` (3 components, unit length, double), which is also set as the active normals. A
- * vtkPolyData without cells gets one vertex cell per point so that it renders.
+ * Input: any vtkPointSet; only the points are used. Output: the input, shallow-copied with all
+ * its cells and point data, plus the point array `Normals` (3 components, unit, double), which
+ * is also set as the active normals. A vtkPolyData without cells gets one vertex cell per point.
+ * The other LaplaceBeltrami filters estimate missing normals the same way, with the defaults.
  *
- * Cost: one k-d tree and one k-NN query per point, O(N k log N); the per-point work runs in
- * parallel with vtkSMPTools.
+ * Cost: one k-d tree and one k-NN query per point, a few 3 x 3 eigenproblems per point in
+ * parallel (vtkSMPTools), and a serial O(N k log N) spanning tree for the orientation.
  *
  * Errors: an empty input gives an empty output. Fewer than 4 points or non-finite coordinates
  * give an error and an empty output.
@@ -42,6 +55,49 @@ public:
   vtkGetMacro(NumberOfNeighbors, int);
   ///@}
 
+  ///@{
+  /**
+   * Iterations of the robust refinement after PCA; 0 gives plain PCA. Default 20, range 0-100.
+   */
+  vtkSetClampMacro(RobustIterations, int, 0, 100);
+  vtkGetMacro(RobustIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Width of the robust weights in local point spacings. Default 0.5, range 0.05-10.
+   */
+  vtkSetClampMacro(RobustScale, double, 0.05, 10.0);
+  vtkGetMacro(RobustScale, double);
+  ///@}
+
+  enum Orientations
+  {
+    Consistent = 0,
+    Centroid = 1,
+    NoOrientation = 2
+  };
+
+  ///@{
+  /**
+   * How the sign of the normals is chosen: Consistent (0, default), Centroid (1) or None (2).
+   */
+  vtkSetClampMacro(Orientation, int, Consistent, NoOrientation);
+  vtkGetMacro(Orientation, int);
+  void SetOrientationToConsistent() { this->SetOrientation(Consistent); }
+  void SetOrientationToCentroid() { this->SetOrientation(Centroid); }
+  void SetOrientationToNone() { this->SetOrientation(NoOrientation); }
+  ///@}
+
+  ///@{
+  /**
+   * Pass valid input Normals through instead of estimating them. Default off.
+   */
+  vtkSetMacro(KeepInputNormals, bool);
+  vtkGetMacro(KeepInputNormals, bool);
+  vtkBooleanMacro(KeepInputNormals, bool);
+  ///@}
+
 protected:
   vtkLaplaceBeltramiNormals() = default;
   ~vtkLaplaceBeltramiNormals() override = default;
@@ -49,6 +105,10 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfNeighbors = 20;
+  int RobustIterations = 20;
+  double RobustScale = 0.5;
+  int Orientation = Consistent;
+  bool KeepInputNormals = false;
 
 private:
   vtkLaplaceBeltramiNormals(const vtkLaplaceBeltramiNormals&) = delete;

@@ -77,12 +77,13 @@
                  class="vtkLaplaceBeltramiNormals"
                  label="Laplace-Beltrami Normals">
       <Documentation
-        long_help="Unit normals of a raw point cloud by PCA over the k nearest neighbours."
-        short_help="PCA normals of a point cloud.">
-        Estimates a unit normal at every point as the direction of least variance of the point
-        and its NumberOfNeighbors nearest neighbours (principal component analysis), oriented
-        away from the centroid of the cloud. Adds the point array Normals (also the active
-        normals); all input arrays and cells pass through.
+        long_help="Unit normals of a raw point cloud: PCA, a robust refinement at creases and outliers, consistent orientation."
+        short_help="Robust normals of a point cloud.">
+        Estimates a unit normal at every point by PCA over its NumberOfNeighbors nearest
+        neighbours, refines it by an iteratively reweighted plane fit that down-weights
+        neighbours across creases and outliers, and orients all normals consistently along the
+        neighbour graph (outwards on closed surfaces). Adds the point array Normals (also the
+        active normals); all input arrays and cells pass through.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -92,13 +93,39 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPointSet"/>
         </DataTypeDomain>
-        <Documentation>Any point set: a point cloud, a mesh or a grid; only its points are used.</Documentation>
+        <Documentation>Any point set: a point cloud, a mesh or a grid; only its points are used (and its Normals with KeepInputNormals).</Documentation>
       </InputProperty>
       <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
                          number_of_elements="1" default_values="20">
         <IntRangeDomain name="range" min="3" max="1000"/>
-        <Documentation>Number k of nearest neighbours in each PCA. Default 20, range 3-1000.</Documentation>
+        <Documentation>Number k of nearest neighbours of each fit. Default 20, range 3-1000.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Orientation" command="SetOrientation"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Consistent"/>
+          <Entry value="1" text="Centroid"/>
+          <Entry value="2" text="None"/>
+        </EnumerationDomain>
+        <Documentation>How the sign is chosen. Consistent (default): neighbours agree, propagated along a spanning tree of the neighbour graph from the highest point (outwards on closed surfaces). Centroid: away from the cloud's centroid. None: as the eigensolver gives.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="KeepInputNormals" command="SetKeepInputNormals"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Pass valid input Normals through instead of estimating them. Default off.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RobustIterations" command="SetRobustIterations"
+                         number_of_elements="1" default_values="20"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Iterations of the robust refinement after PCA; 0 gives plain PCA. Default 20, range 0-100.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RobustScale" command="SetRobustScale"
+                            number_of_elements="1" default_values="0.5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.05" max="10"/>
+        <Documentation>Width of the robust weights in local point spacings. Default 0.5, range 0.05-10; larger tolerates more noise, smaller separates creases better.</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami"/>
       </Hints>

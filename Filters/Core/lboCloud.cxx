@@ -14,9 +14,9 @@ Cloud::Cloud(const Points& points, Index numberOfNeighbors, ParallelFor pfor)
 {
 }
 
-Normals Cloud::ComputeNormals() const
+Normals Cloud::ComputeNormals(const NormalOptions& options) const
 {
-  return PcaNormals(this->GetPoints(), this->Graph, this->Schedule);
+  return EstimateNormals(this->GetPoints(), this->Graph, this->Spacing, options, this->Schedule);
 }
 
 Cells Cloud::ComputeCells(const Normals& normals, const CellOptions& options) const

@@ -13,6 +13,7 @@
 #include "lboCells.h"
 #include "lboHeatKernel.h"
 #include "lboNeighbors.h"
+#include "lboNormals.h"
 
 namespace lbo
 {
@@ -31,8 +32,8 @@ public:
   const std::vector<double>& GetSpacing() const { return this->Spacing; }
   const ParallelFor& GetSchedule() const { return this->Schedule; }
 
-  /// PCA normals over the k-NN graph (lboNormals.h).
-  Normals ComputeNormals() const;
+  /// Normals over the k-NN graph: PCA, robust refinement and orientation (lboNormals.h).
+  Normals ComputeNormals(const NormalOptions& options = {}) const;
   /// The local cells: area elements and, on request, finite-volume couplings (lboCells.h).
   Cells ComputeCells(const Normals& normals, const CellOptions& options = {}) const;
   /// The area elements alone (ComputeCells(...).Area).

@@ -3,9 +3,32 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
 namespace lbo
 {
-Normals PcaNormals(const Points& points, const KnnGraph& graph, const ParallelFor& pfor)
+namespace
+{
+// The least-variance direction of sum_j w_j (q_j - o)(q_j - o)^T over p and its neighbours.
+template <class Weight>
+Eigen::Vector3d FitNormal(const Points& points, Index i, const Index* row, Index k,
+  const Eigen::Vector3d& origin, Weight&& weight, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& solver)
+{
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (Index j = -1; j < k; ++j)
+  {
+    const Eigen::Vector3d d = points.col(j < 0 ? i : row[j]) - origin;
+    cov.noalias() += weight(d) * (d * d.transpose());
+  }
+  solver.compute(cov);
+  return solver.eigenvectors().col(0);
+}
+}
+
+Normals EstimateNormals(const Points& points, const KnnGraph& graph,
+  const std::vector<double>& spacing, const NormalOptions& options, const ParallelFor& pfor)
 {
   const Index n = points.cols();
   Normals normals(3, n);
@@ -15,28 +38,142 @@ Normals PcaNormals(const Points& points, const KnnGraph& graph, const ParallelFo
     for (Index i = begin; i < end; ++i)
     {
       const Index* row = graph.Row(i);
+      // The refinement starts from the plane of the nearest few neighbours, which lie on p's
+      // own side of a nearby crease more often than all k do; plain PCA uses all k.
+      const Index k0 = options.RobustIterations > 0 ? std::min<Index>(graph.K, 8) : graph.K;
       Eigen::Vector3d mean = points.col(i);
-      for (Index j = 0; j < graph.K; ++j)
+      for (Index j = 0; j < k0; ++j)
       {
         mean += points.col(row[j]);
       }
-      mean /= static_cast<double>(graph.K + 1);
-      Eigen::Vector3d d = points.col(i) - mean;
-      Eigen::Matrix3d cov = d * d.transpose();
-      for (Index j = 0; j < graph.K; ++j)
+      mean /= static_cast<double>(k0 + 1);
+      Eigen::Vector3d normal = FitNormal(points, i, row, k0, mean, [](const Eigen::Vector3d&) { return 1.0; }, solver);
+      const double sigma2 = std::pow(options.RobustScale * spacing[i], 2);
+      for (int it = 0; it < options.RobustIterations && sigma2 > 0.0; ++it)
       {
-        d = points.col(row[j]) - mean;
-        cov.noalias() += d * d.transpose();
+        const Eigen::Vector3d previous = normal;
+        const auto weight = [&](const Eigen::Vector3d& d) {
+          const double r = d.dot(previous);
+          return std::exp(-r * r / sigma2);
+        };
+        // Weights from the distance to p's current plane; the fit through their weighted centroid.
+        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+        double total = 0.0;
+        for (Index j = -1; j < graph.K; ++j)
+        {
+          const Eigen::Vector3d q = points.col(j < 0 ? i : row[j]);
+          const double w = weight(q - points.col(i));
+          centroid += w * q;
+          total += w;
+        }
+        centroid /= total;
+        const Eigen::Vector3d p = points.col(i);
+        normal = FitNormal(points, i, row, graph.K, centroid,
+          [&](const Eigen::Vector3d& d) { return weight(d + centroid - p); }, solver);
+        // Keep the previous normal if the weighted samples have collapsed onto a line (a row
+        // of points along a boundary or a crease): no plane is defined by them.
+        if (solver.eigenvalues()(1) < 1e-2 * solver.eigenvalues()(2))
+        {
+          normal = previous;
+          break;
+        }
+        if (normal.dot(previous) < 0.0)
+        {
+          normal = -normal;
+        }
+        if ((normal - previous).norm() < 1e-13)
+        {
+          break;
+        }
       }
-      solver.compute(cov);
-      Eigen::Vector3d normal = solver.eigenvectors().col(0);
-      if (normal.dot(points.col(i) - center) < 0.0)
+      if (options.Orientation == NormalOrientation::Centroid && normal.dot(points.col(i) - center) < 0.0)
       {
         normal = -normal;
       }
       normals.col(i) = normal;
     }
   });
+  if (options.Orientation == NormalOrientation::Consistent)
+  {
+    OrientConsistently(points, graph, normals);
+  }
   return normals;
+}
+
+void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& normals)
+{
+  const Index n = points.cols();
+  // The symmetrised k-NN graph: the graph's rows plus, by counting sort, its reverse edges.
+  std::vector<Index> reverseOffsets(static_cast<std::size_t>(n) + 1, 0);
+  for (const Index j : graph.Ids)
+  {
+    ++reverseOffsets[j + 1];
+  }
+  for (Index i = 0; i < n; ++i)
+  {
+    reverseOffsets[i + 1] += reverseOffsets[i];
+  }
+  std::vector<Index> reverse(graph.Ids.size());
+  {
+    std::vector<Index> fill(reverseOffsets.begin(), reverseOffsets.end() - 1);
+    for (Index i = 0; i < n; ++i)
+    {
+      for (Index k = 0; k < graph.K; ++k)
+      {
+        reverse[fill[graph.Row(i)[k]]++] = i;
+      }
+    }
+  }
+  // Seeds: the points in order of decreasing z, so each component starts from its highest point.
+  std::vector<Index> order(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i)
+  {
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return points(2, a) > points(2, b); });
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  // Prim's algorithm: (cost, point, parent), cheapest first; ties by index for determinism.
+  using Item = std::tuple<double, Index, Index>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (const Index seed : order)
+  {
+    if (done[seed])
+    {
+      continue;
+    }
+    if (normals(2, seed) < 0.0)
+    {
+      normals.col(seed) = -normals.col(seed);
+    }
+    heap.emplace(0.0, seed, seed);
+    while (!heap.empty())
+    {
+      const auto [cost, i, parent] = heap.top();
+      heap.pop();
+      if (done[i])
+      {
+        continue;
+      }
+      done[i] = 1;
+      if (normals.col(i).dot(normals.col(parent)) < 0.0)
+      {
+        normals.col(i) = -normals.col(i);
+      }
+      const auto visit = [&](Index j) {
+        if (!done[j])
+        {
+          heap.emplace(1.0 - std::abs(normals.col(i).dot(normals.col(j))), j, i);
+        }
+      };
+      for (Index k = 0; k < graph.K; ++k)
+      {
+        visit(graph.Row(i)[k]);
+      }
+      for (Index e = reverseOffsets[i]; e < reverseOffsets[i + 1]; ++e)
+      {
+        visit(reverse[e]);
+      }
+    }
+  }
 }
 }

@@ -1,12 +1,27 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file lboNormals.h
- * @brief Unit normals of a point cloud by principal component analysis.
+ * @brief Unit normals of a point cloud: PCA, a robust iterative refinement, and orientation.
  *
- * The normal of p is the eigenvector of the smallest eigenvalue of the covariance of p and its
- * k nearest neighbours (about their centroid) [Pauly, Gross, Kobbelt 2002]. PCA leaves the sign
- * free; it is chosen so that the normal points away from the centroid of the whole cloud, which
- * orients closed, star-shaped surfaces outwards and is deterministic otherwise.
+ * 1. PCA [Pauly, Gross, Kobbelt 2002]: the eigenvector of the smallest eigenvalue of the
+ *    covariance of p and its k nearest neighbours about their centroid.
+ * 2. Robust refinement (the paper's section 3.5 asks for a robust, iterative, convergent filter
+ *    after PCA): an iteratively reweighted plane fit through p, in the spirit of mean shift.
+ *    Each neighbour q gets the weight exp(-(r_q / sigma)^2) from its distance r_q = |(q - p).n| to
+ *    the current tangent plane of p, with sigma = RobustScale * h_p (h_p the local spacing), and the
+ *    normal becomes the least-variance direction of the weighted covariance about the weighted
+ *    centroid (about the centroid, not p, so that curvature does not tilt it). Neighbours
+ *    across a crease or off-surface outliers sit far from p's plane and fade out; samples of p's
+ *    own smooth sheet (noise and curvature residuals well below a spacing) keep weights near 1.
+ *    The weights are anchored at p's plane, and the iteration starts from the PCA plane of the
+ *    8 nearest neighbours, so a point next to a crease converges to its own side. Iterated until the normal moves by less than 1e-13, at most RobustIterations times.
+ * 3. Orientation. PCA leaves the sign free:
+ *    - Consistent (default): propagated along a minimum spanning tree of the symmetrised k-NN
+ *      graph with costs 1 - |n_p . n_q| (Hoppe et al. 1992), so that neighbours agree, from the
+ *      highest point (largest z) of each connected component, whose normal is turned to +z;
+ *      closed surfaces come out oriented outwards;
+ *    - Centroid: away from the centroid of the cloud (outwards on star-shaped closed surfaces);
+ *    - None: the sign the eigensolver gives.
  */
 #ifndef lboNormals_h
 #define lboNormals_h
@@ -15,8 +30,29 @@
 
 namespace lbo
 {
-/// PCA normals over the graph's K nearest neighbours of each point (plus the point itself).
-Normals PcaNormals(const Points& points, const KnnGraph& graph, const ParallelFor& pfor = SerialFor);
+enum class NormalOrientation
+{
+  Consistent,
+  Centroid,
+  None
+};
+
+struct NormalOptions
+{
+  /// 0 gives plain PCA.
+  int RobustIterations = 20;
+  /// sigma of the robust weights in local spacings.
+  double RobustScale = 0.5;
+  NormalOrientation Orientation = NormalOrientation::Consistent;
+};
+
+/// Unit normals over the graph's K nearest neighbours of each point (plus the point itself).
+Normals EstimateNormals(const Points& points, const KnnGraph& graph,
+  const std::vector<double>& spacing, const NormalOptions& options = {},
+  const ParallelFor& pfor = SerialFor);
+
+/// Flips normals so that neighbours agree (the Consistent orientation above).
+void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& normals);
 }
 
 #endif

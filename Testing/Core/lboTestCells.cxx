@@ -185,3 +185,64 @@ TEST(Cells, SphereHasNoBoundary)
   const Cells cells = cloud.ComputeCells(cloud.ComputeNormals());
   EXPECT_EQ(std::count(cells.Boundary.begin(), cells.Boundary.end(), 1), 0);
 }
+
+// Normals at a crease: a square folded by 70, 90 and 120 degrees. A point whose k nearest
+// neighbours all lie on its own face has an exact normal with either method; closer to the
+// crease PCA mixes the two faces, and the robust refinement down-weights the other face. Compared
+// beyond 1.5 spacings from the crease (closer, both faces are legitimately in play).
+TEST(Normals, RobustRefinementAtCreases)
+{
+  const Index n = 41;
+  const double h = 1.0 / static_cast<double>(n - 1);
+  const Points grid = shapes::UnitSquareGrid(n);
+  for (const double degrees : { 70.0, 90.0, 120.0 })
+  {
+    Normals truth;
+    const Points p = shapes::FoldedSquare(n, degrees * M_PI / 180.0, &truth);
+    const Cloud cloud(p, 20);
+    NormalOptions pca;
+    pca.RobustIterations = 0;
+    const Normals plain = cloud.ComputeNormals(pca);
+    const Normals robust = cloud.ComputeNormals();
+    double worstPlain = 0.0, worstRobust = 0.0;
+    for (Index i = 0; i < p.cols(); ++i)
+    {
+      const double fromCrease = std::abs(grid(0, i) - 0.5);
+      const double ePlain = std::acos(std::min(1.0, std::abs(plain.col(i).dot(truth.col(i)))));
+      const double eRobust = std::acos(std::min(1.0, std::abs(robust.col(i).dot(truth.col(i)))));
+      bool ownFace = true;
+      for (Index k = 0; k < cloud.GetGraph().K; ++k)
+      {
+        ownFace = ownFace && (grid(0, cloud.GetGraph().Row(i)[k]) > 0.5) == (grid(0, i) > 0.5);
+      }
+      if (ownFace)
+      {
+        EXPECT_LT(eRobust, 1e-6) << degrees << " point " << i;
+        EXPECT_LT(ePlain, 1e-6) << degrees << " point " << i;
+      }
+      if (fromCrease >= 1.5 * h)
+      {
+        worstPlain = std::max(worstPlain, ePlain);
+        worstRobust = std::max(worstRobust, eRobust);
+      }
+    }
+    EXPECT_LT(worstRobust, worstPlain / 5.0) << degrees << " degrees";
+  }
+}
+
+// Consistent orientation: on a sphere every normal points outwards; on a plane all agree.
+TEST(Normals, ConsistentOrientation)
+{
+  const Points sphere = shapes::RandomSphere(3000, 31);
+  const Normals ns = Cloud(sphere, 20).ComputeNormals();
+  for (Index i = 0; i < sphere.cols(); ++i)
+  {
+    EXPECT_GT(ns.col(i).dot(sphere.col(i)), 0.0) << i;
+  }
+  const Points fold = shapes::FoldedSquare(31, 1.0);
+  const Normals nf = Cloud(fold, 20).ComputeNormals();
+  for (Index i = 0; i < fold.cols(); ++i)
+  {
+    EXPECT_GT(nf(2, i), 0.0) << i; // both faces face up (+z side) for a 57 degree fold
+  }
+}

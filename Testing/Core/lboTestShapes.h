@@ -60,6 +60,32 @@ inline Points UnitSquareGrid(Index n)
   return p;
 }
 
+/// The grid of UnitSquareGrid(n) folded along the line x = 1/2: the half x > 1/2 is turned about
+/// that line by `angle` (radians; 0 is flat), so the crease has dihedral angle pi - angle.
+/// `normals`, if given, receives the exact normals of the two faces (+z side up).
+inline Points FoldedSquare(Index n, double angle, Normals* normals = nullptr)
+{
+  Points p = UnitSquareGrid(n);
+  if (normals)
+  {
+    normals->resize(3, p.cols());
+  }
+  for (Index i = 0; i < p.cols(); ++i)
+  {
+    const double x = p(0, i) - 0.5;
+    if (x > 0.0)
+    {
+      p(0, i) = 0.5 + x * std::cos(angle);
+      p(2, i) = x * std::sin(angle);
+    }
+    if (normals)
+    {
+      normals->col(i) = x > 0.0 ? Eigen::Vector3d(-std::sin(angle), 0.0, std::cos(angle)) : Eigen::Vector3d(0, 0, 1);
+    }
+  }
+  return p;
+}
+
 /// Unit normals of points on a sphere centred at the origin.
 inline Normals SphereNormals(const Points& p)
 {
