@@ -12,5 +12,5 @@ void vtkLaplaceBeltramiAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 
 const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
 {
-  return this->AreaMethod == PBMH ? "PBMH" : "AVD";
+  return this->AreaMethod == PBMH ? "PBMH" : this->AreaMethod == BSW ? "BSW" : "AVD";
 }

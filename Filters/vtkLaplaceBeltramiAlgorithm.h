@@ -11,7 +11,11 @@
  *   neighbour q is placed in the tangent plane T_p along its projection, at the symmetric distance
  *   (|proj_Tp(q - p)| + |proj_Tq(q - p)|) / 2;
  * - AreaMethod PBMH: the Voronoi cell among the plain orthogonal projections of the neighbours on
- *   T_p (Liu, Prabhakaran, Guo 2012).
+ *   T_p (Liu, Prabhakaran, Guo 2012);
+ * - AreaMethod BSW: a third of the area of the triangles around p in the local Delaunay
+ *   triangulation of the projected neighbours (Belkin, Sun, Wang 2009), read off the Voronoi cell
+ *   (each cell vertex is dual to a Delaunay polygon, shared by its corners), which keeps it
+ *   well-posed on regular grids where co-circular neighbours make a triangulated star ambiguous.
  * The cell is the Voronoi cell of p among its placed neighbours, bounded by the disk of radius
  * delta (Radius, or RadiusFactor times the local spacing, default 3) and, at boundary points
  * (p on the convex hull of its neighbours), by that hull. The neighbour search widens until it
@@ -42,7 +46,8 @@ public:
   enum AreaMethods
   {
     AVD = 0,
-    PBMH = 1
+    PBMH = 1,
+    BSW = 2
   };
 
   ///@{
@@ -56,12 +61,13 @@ public:
 
   ///@{
   /**
-   * How neighbours are placed in the tangent plane to build a cell: AVD (0, default) or PBMH (1).
+   * The area element: AVD (0, default), PBMH (1) or BSW (2); see the class description.
    */
-  vtkSetClampMacro(AreaMethod, int, AVD, PBMH);
+  vtkSetClampMacro(AreaMethod, int, AVD, BSW);
   vtkGetMacro(AreaMethod, int);
   void SetAreaMethodToAVD() { this->SetAreaMethod(AVD); }
   void SetAreaMethodToPBMH() { this->SetAreaMethod(PBMH); }
+  void SetAreaMethodToBSW() { this->SetAreaMethod(BSW); }
   const char* GetAreaMethodAsString() const;
   ///@}
 

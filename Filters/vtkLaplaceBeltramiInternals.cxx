@@ -133,8 +133,10 @@ void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g)
 lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self)
 {
   lbo::CellOptions options;
-  options.Method = self->GetAreaMethod() == vtkLaplaceBeltramiAlgorithm::PBMH ? lbo::AreaMethod::PBMH
-                                                                            : lbo::AreaMethod::AVD;
+  const int method = self->GetAreaMethod();
+  options.Method = method == vtkLaplaceBeltramiAlgorithm::PBMH ? lbo::AreaMethod::PBMH
+    : method == vtkLaplaceBeltramiAlgorithm::BSW               ? lbo::AreaMethod::BSW
+                                                               : lbo::AreaMethod::AVD;
   options.Radius = self->GetRadius();
   options.RadiusFactor = self->GetRadiusFactor();
   return options;

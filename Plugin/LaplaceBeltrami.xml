@@ -23,8 +23,9 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="AVD"/>
           <Entry value="1" text="PBMH"/>
+          <Entry value="2" text="BSW"/>
         </EnumerationDomain>
-        <Documentation>How neighbours are placed in the tangent plane to build a point's cell. AVD (default, Qin et al.): at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along the projection. PBMH (Liu et al. 2012): at the plain orthogonal projection.</Documentation>
+        <Documentation>The area element. AVD (default, Qin et al.): Voronoi cell of the neighbours placed at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along their projection. PBMH (Liu et al. 2012): Voronoi cell of the plain orthogonal projections. BSW (Belkin et al. 2009): a third of the local Delaunay star of the projections.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius"
                             number_of_elements="1" default_values="0"

@@ -113,6 +113,74 @@ public:
     return 0.5 * twice;
   }
 
+  /// The Belkin-Sun-Wang area: each Voronoi vertex v of the cell (consecutive vertices closer
+  /// than `tiny` are one vertex) is dual to the Delaunay polygon of p and the sites on the circle
+  /// about v through p; p gets 1 / (number of its corners) of that polygon's area.
+  /// Vertices on the bound (disk or hull) have no Delaunay dual and give nothing.
+  double DelaunayStarArea(const std::vector<Eigen::Vector2d>& sites, double tiny) const
+  {
+    const std::size_t m = this->Poly.size();
+    if (m < 3)
+    {
+      return 0.0;
+    }
+    // Start after a real vertex: find an edge longer than tiny to begin the walk.
+    std::size_t start = 0;
+    while (start < m && (this->Poly[(start + 1) % m] - this->Poly[start]).norm() <= tiny)
+    {
+      ++start;
+    }
+    if (start == m)
+    {
+      return 0.0;
+    }
+    double area = 0.0;
+    std::vector<int> incident;
+    std::vector<std::pair<double, Eigen::Vector2d>> corners;
+    // Edge e runs from vertex e to e+1; a Voronoi vertex gathers the edges that end in it.
+    std::size_t e = (start + 1) % m;
+    for (std::size_t visited = 0; visited < m;)
+    {
+      incident.assign(1, this->Label[(e + m - 1) % m]);
+      const Eigen::Vector2d v = this->Poly[e];
+      while (visited < m && (this->Poly[(e + 1) % m] - this->Poly[e]).norm() <= tiny)
+      {
+        incident.push_back(this->Label[e]);
+        e = (e + 1) % m;
+        ++visited;
+      }
+      incident.push_back(this->Label[e]);
+      e = (e + 1) % m;
+      ++visited;
+      if (std::find(incident.begin(), incident.end(), DiskLabel) != incident.end())
+      {
+        continue;
+      }
+      // The Delaunay polygon dual to v: p and every site on the circle about v through p (the
+      // sites whose bisectors meet at v, including co-circular ones that left no edge).
+      corners.clear();
+      corners.emplace_back(std::atan2(-v.y(), -v.x()), Eigen::Vector2d::Zero());
+      const double radius = v.norm();
+      for (const Eigen::Vector2d& site : sites)
+      {
+        if (std::abs((site - v).norm() - radius) <= 1e-9 * radius + tiny)
+        {
+          corners.emplace_back(std::atan2(site.y() - v.y(), site.x() - v.x()), site);
+        }
+      }
+      std::sort(corners.begin(), corners.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      double twice = 0.0;
+      for (std::size_t k = 0; k < corners.size(); ++k)
+      {
+        const Eigen::Vector2d& a = corners[k].second;
+        const Eigen::Vector2d& b = corners[(k + 1) % corners.size()].second;
+        twice += a.x() * b.y() - a.y() * b.x();
+      }
+      area += 0.5 * twice / static_cast<double>(corners.size());
+    }
+    return area;
+  }
+
   /// Calls f(label, length) for every edge that lies on a site's bisector.
   template <class F>
   void ForEachSiteEdge(F&& f) const
@@ -273,6 +341,11 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
         }
         reach2 = std::min(cap2, needed2 * (1.0 + 1e-9));
       }
+      double starArea = 0.0;
+      if (options.Method == AreaMethod::BSW)
+      {
+        starArea = clipper.DelaunayStarArea(placedAt, tiny);
+      }
       // At a boundary, p lies on the convex hull of its placed neighbours, and the cell is bounded
       // by that hull (the samples' extent) instead of bulging out to the delta-disk. Inside, the
       // hull is not used: next to a void it can pass closer to p than the cell's true extent.
@@ -290,7 +363,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           }
         }
       }
-      cells.Area[i] = clipper.Area();
+      cells.Area[i] = options.Method == AreaMethod::BSW ? starArea : clipper.Area();
       if (options.Couplings)
       {
         auto& row = edges[i];

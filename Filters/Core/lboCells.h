@@ -15,7 +15,18 @@
  *    - AVD (Qin et al., Eqs. 11-12): the symmetric distance 1/2 (|proj_Tp(q - p)| + |proj_Tq(q - p)|),
  *      the estimated geodesic p-q split at the midpoint into halves measured in T_p and T_q; it is
  *      the same seen from p and from q, which keeps cells well-formed across sharp creases;
- *    - PBMH (Liu et al. 2012): the plain projected distance |proj_Tp(q - p)|.
+ *    - PBMH (Liu et al. 2012) and BSW (Belkin, Sun, Wang 2009): the plain projection.
+ *
+ * BSW area: a third of the area of the triangles around p in the local Delaunay triangulation of
+ * the projected neighbours. The Delaunay triangles at p are dual to the vertices of p's Voronoi
+ * cell, so the star is read off the cell: each cell vertex v contributes the area of the
+ * Delaunay polygon of p and the sites whose bisectors meet at v, divided by its number of
+ * corners (3 for a triangle). This is what makes the star well-posed on regular grids, where four
+ * or more neighbours are co-circular and a triangulated star would depend on arbitrary diagonal
+ * choices that need not agree between neighbouring points: a square grid gives each point
+ * four quarter squares, h^2, instead of 2/3 h^2 or 4/3 h^2. Cell vertices on the bound (disk or
+ * hull) have no Delaunay dual; a boundary point sums only its inner vertices (half a square on
+ * an edge of a grid). Its finite-volume couplings are those of the PBMH cell.
  * 3. Cell: the Voronoi cell of p among the placed neighbours, intersected with the disk of radius
  *    delta_p (a 64-gon of the same area), built by clipping that polygon with the bisector
  *    half-plane of each placed neighbour. Every edge remembers the neighbour whose bisector it
@@ -56,7 +67,8 @@ namespace lbo
 enum class AreaMethod
 {
   AVD,
-  PBMH
+  PBMH,
+  BSW
 };
 
 struct CellOptions

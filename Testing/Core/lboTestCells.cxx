@@ -140,14 +140,15 @@ TEST(Cells, RigidMotion)
 
 // On a grid of the unit square the bounded Voronoi cells are exact: squares inside, halves on
 // the edges, quarters at the corners, so the areas sum to 1 and exactly the edge points are
-// flagged as boundary. AVD and PBMH agree on a plane.
+// flagged as boundary. AVD and PBMH agree on a plane, and so does BSW: each grid square is the
+// Delaunay polygon dual to one cell vertex, shared by its four corners.
 TEST(Cells, SquareGridBoundary)
 {
   const Index n = 31;
   const Points p = shapes::UnitSquareGrid(n);
   const Cloud cloud(p, 20);
   const Normals normals = cloud.ComputeNormals();
-  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::PBMH })
+  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW })
   {
     CellOptions options;
     options.Method = method;
@@ -167,14 +168,19 @@ TEST(Cells, SquareGridBoundary)
 }
 
 // PBMH projects orthogonally, so on a sphere its cells are those of AVD up to the second-order
-// difference of the placed distances: its total area is also within 1 % of 4 pi.
-TEST(Cells, PbmhSphereArea)
+// difference of the placed distances, and the Delaunay stars of BSW tile the projected
+// neighbourhood like the cells do: both total areas are also within 1 % of 4 pi.
+TEST(Cells, PbmhAndBswSphereArea)
 {
   const Points p = shapes::FibonacciSphere(8000);
   const Cloud cloud(p, 20);
-  CellOptions options;
-  options.Method = AreaMethod::PBMH;
-  EXPECT_NEAR(Sum(cloud.ComputeCells(cloud.ComputeNormals(), options).Area) / (4.0 * M_PI), 1.0, 0.01);
+  const Normals normals = cloud.ComputeNormals();
+  for (const AreaMethod method : { AreaMethod::PBMH, AreaMethod::BSW })
+  {
+    CellOptions options;
+    options.Method = method;
+    EXPECT_NEAR(Sum(cloud.ComputeCells(normals, options).Area) / (4.0 * M_PI), 1.0, 0.01);
+  }
 }
 
 // A closed surface has no boundary points.
