@@ -5,7 +5,7 @@
  *
  * For every point p:
  * 1. PCA over p and its NumberOfNeighbors nearest neighbours [Pauly, Gross, Kobbelt 2002];
- * 2. with RobustIterations > 0 (default 20), an iteratively reweighted plane fit, in the spirit
+ * 2. with RobustIterations > 0 (default 0), an iteratively reweighted plane fit, in the spirit
  *    of the mean-shift refinement the paper cites (section 3.5): neighbours far from p's current
  *    tangent plane (across a crease, outliers) get weights exp(-(r / sigma)^2) with
  *    sigma = RobustScale times the local spacing, until the normal stops moving. Measured on a
@@ -13,7 +13,11 @@
  *    from the crease falls from 7 / 17 / 65 degrees (PCA) to 0.9 / 0.7 / 1.2 degrees. It does
  *    not help against plain noise: on a unit sphere of 8000 points with radial noise of 0.5 % /
  *    1 % of the radius the mean error is 1.58 / 3.88 degrees against 1.54 / 3.11 for PCA (set
- *    RobustScale to 0.75 for 1.55 / 3.31, at some cost at creases, or RobustIterations to 0);
+ *    RobustScale to 0.75 for 1.55 / 3.31, at some cost at creases). It is off by default because
+ *    at the crease itself it picks one face, where the PCA bisector is the better tangent plane
+ *    for the cells: on a 101 x 101 square folded by 120 degrees, cells on refined normals lose
+ *    1.3 % of the area and move the first ten eigenvalues by 5.0 %, against 0.5 % and 3.2 % on
+ *    PCA normals. Turn it on for normals in their own right (shading, orientation-sensitive use);
  * 3. Orientation: Consistent (default) propagates the sign along a minimum spanning tree of the
  *    k-NN graph (Hoppe et al. 1992) from the highest point of each connected component, turned to
  *    +z, so closed surfaces come out outward; Centroid points away from the cloud's centroid;
@@ -57,7 +61,8 @@ public:
 
   ///@{
   /**
-   * Iterations of the robust refinement after PCA; 0 gives plain PCA. Default 20, range 0-100.
+   * Iterations of the robust refinement after PCA; 0 gives plain PCA. Default 0, range 0-100
+   * (20 is plenty: it stops when the normal no longer moves).
    */
   vtkSetClampMacro(RobustIterations, int, 0, 100);
   vtkGetMacro(RobustIterations, int);
@@ -105,7 +110,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfNeighbors = 20;
-  int RobustIterations = 20;
+  int RobustIterations = 0;
   double RobustScale = 0.5;
   int Orientation = Consistent;
   bool KeepInputNormals = false;

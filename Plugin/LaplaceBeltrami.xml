@@ -81,9 +81,9 @@
         long_help="Unit normals of a raw point cloud: PCA, a robust refinement at creases and outliers, consistent orientation."
         short_help="Robust normals of a point cloud.">
         Estimates a unit normal at every point by PCA over its NumberOfNeighbors nearest
-        neighbours, refines it by an iteratively reweighted plane fit that down-weights
-        neighbours across creases and outliers, and orients all normals consistently along the
-        neighbour graph (outwards on closed surfaces). Adds the point array Normals (also the
+        neighbours, optionally refines it by an iteratively reweighted plane fit that
+        down-weights neighbours across creases and outliers (RobustIterations), and orients all
+        normals consistently along the neighbour graph (outwards on closed surfaces). Adds the point array Normals (also the
         active normals); all input arrays and cells pass through.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -116,10 +116,9 @@
         <Documentation>Pass valid input Normals through instead of estimating them. Default off.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RobustIterations" command="SetRobustIterations"
-                         number_of_elements="1" default_values="20"
-                         panel_visibility="advanced">
+                         number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Iterations of the robust refinement after PCA; 0 gives plain PCA. Default 20, range 0-100.</Documentation>
+        <Documentation>Iterations of the robust refinement after PCA (try 20): down-weights neighbours across creases and outliers, which gives better normals next to creases. 0 (default) gives plain PCA, whose bisecting normals at a crease suit the area elements better. Range 0-100.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RobustScale" command="SetRobustScale"
                             number_of_elements="1" default_values="0.5"

@@ -97,6 +97,12 @@ public:
     }
   }
 
+  /// Whether an edge of the cell lies on its bound (the disk) rather than on a bisector.
+  bool TouchesBound() const
+  {
+    return std::find(this->Label.begin(), this->Label.end(), DiskLabel) != this->Label.end();
+  }
+
   /// The squared distance from the origin to the farthest vertex.
   double GetMaxNorm2() const { return this->MaxNorm2; }
 
@@ -346,12 +352,16 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       {
         starArea = clipper.DelaunayStarArea(placedAt, tiny);
       }
-      // At a boundary, p lies on the convex hull of its placed neighbours, and the cell is bounded
-      // by that hull (the samples' extent) instead of bulging out to the delta-disk. Inside, the
-      // hull is not used: next to a void it can pass closer to p than the cell's true extent.
-      if (HullWithOrigin(placedAt, hull, tiny))
+      // At a boundary p lies on the convex hull of its placed neighbours; near one (a point a row
+      // in, between two boundary points) its cell still reaches the delta-disk. In both cases the
+      // cell is bounded by that hull, the samples' extent, instead of bulging out to the disk;
+      // the search then already holds every neighbour within 2 delta. A cell that stays inside
+      // the disk is left alone: next to a void the hull can pass closer to p than the cell's
+      // true extent.
+      const bool onHull = HullWithOrigin(placedAt, hull, tiny);
+      cells.Boundary[i] = onHull ? 1 : 0;
+      if (onHull || clipper.TouchesBound())
       {
-        cells.Boundary[i] = 1;
         for (std::size_t e = 0; e < hull.size(); ++e)
         {
           const Eigen::Vector2d& a = hull[e];

@@ -33,12 +33,12 @@
  *    lies on (or the disk). The area element is the polygon's area.
  *
  * Boundaries: when p lies on the convex hull of its placed neighbours (some half-plane through p
- * holds them all), p is a boundary point, flagged in Cells::Boundary, and its cell is also
- * clipped by that hull, so that it stops at the samples' extent instead of bulging out to the
- * delta-disk (a disk-bounded cell inflates the total area of an open surface by several per
- * cent). On a regular grid an edge point gets half a cell and a corner a quarter, exactly as the
- * Voronoi diagram restricted to the domain. Interior cells are not clipped by the hull: next to a
- * void it can pass closer to p than the cell's true extent.
+ * holds them all), p is a boundary point, flagged in Cells::Boundary. Its cell, and that of any
+ * point whose cell still reaches the delta-disk (a point just inside an irregular boundary), is
+ * also clipped by that hull, so that it stops at the samples' extent instead of bulging out to
+ * the delta-disk (disk-bounded cells inflated the total area of an open cone by 6 %). On a regular grid an edge point gets half a cell and a corner a quarter, exactly as the
+ * Voronoi diagram restricted to the domain. Cells inside the disk are not clipped by the hull:
+ * next to a void it can pass closer to p than the cell's true extent.
  *
  * Finite-volume couplings: for the edge of length l_pq on the bisector of the placed neighbour
  * q-hat at distance d_pq = |q-hat - p|, the coupling is l_pq / d_pq (the flux of a linear function

@@ -15,6 +15,10 @@
  *    own smooth sheet (noise and curvature residuals well below a spacing) keep weights near 1.
  *    The weights are anchored at p's plane, and the iteration starts from the PCA plane of the
  *    8 nearest neighbours, so a point next to a crease converges to its own side. Iterated until the normal moves by less than 1e-13, at most RobustIterations times.
+ *    Not the default: it gives better normals next to creases, but at the crease itself it picks
+ *    one face, where the PCA bisector is the better tangent plane for a cell. On a 101 x 101
+ *    square folded by 120 degrees, cells on robust normals lose 1.3 % of the area and move the
+ *    first ten eigenvalues by 5.0 %, against 0.5 % and 3.2 % with PCA normals.
  * 3. Orientation. PCA leaves the sign free:
  *    - Consistent (default): propagated along a minimum spanning tree of the symmetrised k-NN
  *      graph with costs 1 - |n_p . n_q| (Hoppe et al. 1992), so that neighbours agree, from the
@@ -39,8 +43,8 @@ enum class NormalOrientation
 
 struct NormalOptions
 {
-  /// 0 gives plain PCA.
-  int RobustIterations = 20;
+  /// 0 (the default) gives plain PCA; see the file comment for why.
+  int RobustIterations = 0;
   /// sigma of the robust weights in local spacings.
   double RobustScale = 0.5;
   NormalOrientation Orientation = NormalOrientation::Consistent;

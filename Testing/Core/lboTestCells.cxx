@@ -209,7 +209,9 @@ TEST(Normals, RobustRefinementAtCreases)
     NormalOptions pca;
     pca.RobustIterations = 0;
     const Normals plain = cloud.ComputeNormals(pca);
-    const Normals robust = cloud.ComputeNormals();
+    NormalOptions refined;
+    refined.RobustIterations = 20;
+    const Normals robust = cloud.ComputeNormals(refined);
     double worstPlain = 0.0, worstRobust = 0.0;
     for (Index i = 0; i < p.cols(); ++i)
     {

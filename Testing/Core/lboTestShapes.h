@@ -86,6 +86,72 @@ inline Points FoldedSquare(Index n, double angle, Normals* normals = nullptr)
   return p;
 }
 
+/// n near-uniform points on the open cone of base radius 1 and height 1 (apex at z = 1): a
+/// Fibonacci spiral in the unrolled sector, area pi sqrt(2).
+inline Points FibonacciCone(Index n)
+{
+  Points p(3, n);
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (Index i = 0; i < n; ++i)
+  {
+    const double r = std::sqrt((static_cast<double>(i) + 0.5) / static_cast<double>(n));
+    const double phi = golden * static_cast<double>(i);
+    p.col(i) = Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), 1.0 - r);
+  }
+  return p;
+}
+
+/// n i.i.d. points on the unit sphere with density proportional to 1 + 9 (1 + z) / 2 (ten times
+/// denser at the north pole than at the south pole), seeded.
+inline Points NonUniformSphere(Index n, unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  Points p(3, n);
+  for (Index i = 0; i < n;)
+  {
+    const Eigen::Vector3d v = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    if (u(rng) < 1.0 + 4.5 * (1.0 + v.z()))
+    {
+      p.col(i++) = v;
+    }
+  }
+  return p;
+}
+
+/// The Fibonacci sphere with Gaussian noise of `fraction` spacings, independently in the normal
+/// and in the two tangent directions (the paper's noisy sphere uses 5 %), seeded.
+inline Points NoisySphere(Index n, double fraction, unsigned seed)
+{
+  Points p = FibonacciSphere(n);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, fraction * std::sqrt(4.0 * M_PI / static_cast<double>(n)));
+  for (Index i = 0; i < n; ++i)
+  {
+    p.col(i) += Eigen::Vector3d(g(rng), g(rng), g(rng));
+  }
+  return p;
+}
+
+/// A torus around the z axis (radii major and minor), i.i.d. uniform by area, seeded.
+inline Points RandomTorus(Index n, double major, double minor, unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), u(0.0, major + minor);
+  Points p(3, n);
+  for (Index i = 0; i < n;)
+  {
+    const double a = angle(rng), b = angle(rng);
+    if (u(rng) < major + minor * std::cos(b))
+    {
+      const double ring = major + minor * std::cos(b);
+      p.col(i++) = Eigen::Vector3d(ring * std::cos(a), ring * std::sin(a), minor * std::sin(b));
+    }
+  }
+  return p;
+}
+
 /// Unit normals of points on a sphere centred at the origin.
 inline Normals SphereNormals(const Points& p)
 {

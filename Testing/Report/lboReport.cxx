@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The accuracy report: the paper's experiments for every area method and both operators, against
+// analytic values. Prints Markdown tables, and with --csv FILE the series the plots need.
+//
+// usage: lboReport [--quick] [--csv series.csv]
+#include "lboApply.h"
+#include "lboCloud.h"
+#include "lboEigensolver.h"
+#include "lboTestShapes.h"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace lbo;
+
+namespace
+{
+struct Method
+{
+  const char* Name;
+  bool FiniteVolume;
+  AreaMethod Area;
+};
+
+const std::vector<Method> Methods = {
+  { "HeatKernel+AVD", false, AreaMethod::AVD },
+  { "HeatKernel+PBMH", false, AreaMethod::PBMH },
+  { "HeatKernel+BSW", false, AreaMethod::BSW },
+  { "FiniteVolume+AVD", true, AreaMethod::AVD },
+  { "FiniteVolume+PBMH", true, AreaMethod::PBMH },
+};
+
+struct Operator
+{
+  std::vector<double> Area;
+  SparseMatrix S;
+};
+
+Operator Build(const Cloud& cloud, const Normals& normals, const Method& m)
+{
+  CellOptions options;
+  options.Method = m.Area;
+  options.Couplings = m.FiniteVolume;
+  Cells cells = cloud.ComputeCells(normals, options);
+  Operator op;
+  op.S = m.FiniteVolume ? cloud.FiniteVolumeStiffness(cells) : cloud.HeatKernelStiffness(cells.Area);
+  op.Area = std::move(cells.Area);
+  return op;
+}
+
+Eigen::VectorXd Spectrum(const Operator& op, Index nev, Eigen::MatrixXd* vectors = nullptr)
+{
+  EigenOptions options;
+  options.NumberOfEigenpairs = nev;
+  EigenResult r = SmallestEigenpairs(op.S, Eigen::Map<const Eigen::VectorXd>(op.Area.data(), op.S.rows()), options);
+  if (!r.Outcome.Ok)
+  {
+    std::fprintf(stderr, "eigensolver: %s\n", r.Outcome.Message.c_str());
+    return Eigen::VectorXd::Constant(nev, std::nan(""));
+  }
+  if (vectors)
+  {
+    *vectors = std::move(r.Vectors);
+  }
+  return r.Values;
+}
+
+// Mean and max relative error of eigenvalues 1..35 against l(l+1).
+std::pair<double, double> SphereErrors(const Eigen::VectorXd& values)
+{
+  double mean = 0.0, worst = 0.0;
+  for (Index k = 1; k < 36; ++k)
+  {
+    const int l = static_cast<int>(std::floor(std::sqrt(static_cast<double>(k))));
+    const double e = std::abs(values[k] / (l * (l + 1.0)) - 1.0);
+    mean += e / 35.0;
+    worst = std::max(worst, e);
+  }
+  return { mean, worst };
+}
+
+double Sum(const std::vector<double>& v)
+{
+  double s = 0.0;
+  for (const double x : v)
+  {
+    s += x;
+  }
+  return s;
+}
+
+std::string Percent(double x)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g %%", 100.0 * x);
+  return buffer;
+}
+
+void Header(const char* title, const std::vector<std::string>& columns)
+{
+  std::printf("\n### %s\n\n| method |", title);
+  for (const auto& c : columns)
+  {
+    std::printf(" %s |", c.c_str());
+  }
+  std::printf("\n|---|");
+  for (std::size_t i = 0; i < columns.size(); ++i)
+  {
+    std::printf("---|");
+  }
+  std::printf("\n");
+}
+
+void Row(const char* name, const std::vector<std::string>& cells)
+{
+  std::printf("| %s |", name);
+  for (const auto& c : cells)
+  {
+    std::printf(" %s |", c.c_str());
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  bool quick = false;
+  std::ofstream csv;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
+      csv.open(argv[++i]);
+  }
+  const Index n = 8000;
+  std::printf("All clouds generated; k = 20 and every other parameter at its default. Errors are relative.\n");
+
+  // Total area (Fig. 4, and the boundary-aware cells on open surfaces).
+  {
+    Header("Total area error", { "sphere 8k", "open cone 8k", "square", "square folded 30°", "70°", "120°" });
+    const Points sphere = shapes::FibonacciSphere(n), cone = shapes::FibonacciCone(n);
+    const Cloud cs(sphere, 20), cc(cone, 20);
+    const Normals ns = cs.ComputeNormals(), nc = cc.ComputeNormals();
+    std::vector<Points> folds;
+    for (const double deg : { 0.0, 30.0, 70.0, 120.0 })
+    {
+      folds.push_back(shapes::FoldedSquare(101, deg * M_PI / 180.0));
+    }
+    for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW })
+    {
+      CellOptions o;
+      o.Method = method;
+      std::vector<std::string> row = { Percent(Sum(cs.ComputeCells(ns, o).Area) / (4.0 * M_PI) - 1.0),
+        Percent(Sum(cc.ComputeCells(nc, o).Area) / (M_PI * std::sqrt(2.0)) - 1.0) };
+      for (const Points& f : folds)
+      {
+        const Cloud cf(f, 20);
+        row.push_back(Percent(Sum(cf.ComputeCells(cf.ComputeNormals(), o).Area) - 1.0));
+      }
+      Row(method == AreaMethod::AVD ? "AVD" : method == AreaMethod::PBMH ? "PBMH" : "BSW", row);
+    }
+  }
+
+  // Delta f on the uniform sphere (Table 1): relative L2 / Linf.
+  {
+    Header("Delta f on the unit sphere, 8k uniform points (relative L2 / Linf)", { "f = x", "f = x^2", "f = e^x" });
+    const Points p = shapes::FibonacciSphere(n);
+    const Cloud cloud(p, 20);
+    const Normals normals = cloud.ComputeNormals();
+    Eigen::MatrixXd f(n, 3), exact(n, 3);
+    for (Index i = 0; i < n; ++i)
+    {
+      const double x = p(0, i);
+      f.row(i) << x, x * x, std::exp(x);
+      exact.row(i) << -2.0 * x, 2.0 - 6.0 * x * x, std::exp(x) * (1.0 - x * x - 2.0 * x);
+    }
+    const double h = Median(cloud.GetSpacing());
+    for (const Method& m : Methods)
+    {
+      const Operator op = Build(cloud, normals, m);
+      Eigen::MatrixXd d = ApplyLaplacian(op.S, op.Area, f);
+      if (m.FiniteVolume)
+      {
+        d = GaussianSmooth(cloud.GetSearch(), op.Area, h * h, 9.0, d, cloud.GetSchedule());
+      }
+      std::vector<std::string> row;
+      for (int c = 0; c < 3; ++c)
+      {
+        double e2 = 0.0, n2 = 0.0;
+        for (Index i = 0; i < n; ++i)
+        {
+          e2 += op.Area[i] * std::pow(d(i, c) - exact(i, c), 2);
+          n2 += op.Area[i] * exact(i, c) * exact(i, c);
+        }
+        row.push_back(Percent(std::sqrt(e2 / n2)) + " / " +
+          Percent((d.col(c) - exact.col(c)).cwiseAbs().maxCoeff() / exact.col(c).cwiseAbs().maxCoeff()));
+      }
+      Row(m.Name, row);
+    }
+    std::printf("\n(finite volume: the pointwise mode, smoothed once with t_s = h^2)\n");
+  }
+
+  // Sphere eigenvalues (Figs. 5 and 7): mean / max relative error of l = 1..5.
+  {
+    std::vector<Index> sizes = { 2000, 8000 };
+    if (!quick)
+    {
+      sizes.push_back(32000);
+    }
+    std::vector<std::string> columns;
+    for (const Index s : sizes)
+    {
+      columns.push_back("uniform " + std::to_string(s / 1000) + "k");
+    }
+    for (const char* c : { "random 8k", "non-uniform 8k", "noisy 8k (5 % of spacing)" })
+    {
+      columns.push_back(c);
+    }
+    Header("Sphere eigenvalues l = 1..5 (mean / max relative error)", columns);
+    std::vector<Points> clouds;
+    for (const Index s : sizes)
+    {
+      clouds.push_back(shapes::FibonacciSphere(s));
+    }
+    clouds.push_back(shapes::RandomSphere(n, 7));
+    clouds.push_back(shapes::NonUniformSphere(n, 8));
+    clouds.push_back(shapes::NoisySphere(n, 0.05, 9));
+    std::vector<std::unique_ptr<Cloud>> prepared;
+    std::vector<Normals> normals;
+    for (const Points& p : clouds)
+    {
+      prepared.push_back(std::make_unique<Cloud>(p, 20));
+      normals.push_back(prepared.back()->ComputeNormals());
+    }
+    for (const Method& m : Methods)
+    {
+      std::vector<std::string> row;
+      for (std::size_t c = 0; c < clouds.size(); ++c)
+      {
+        const auto [mean, worst] = SphereErrors(Spectrum(Build(*prepared[c], normals[c], m), 36));
+        row.push_back(Percent(mean) + " / " + Percent(worst));
+        if (csv.is_open() && c < sizes.size())
+        {
+          csv << "convergence," << m.Name << "," << sizes[c] << "," << mean << "," << worst << "\n";
+        }
+      }
+      Row(m.Name, row);
+    }
+  }
+
+  // Folded squares (Figs. 8-9): isometric, so the spectrum should not move.
+  {
+    Header("Square folded by 30° / 70° / 120°: largest drift of eigenvalues 1..10 from the flat square",
+      { "30°", "70°", "120°" });
+    const Points flat = shapes::FoldedSquare(101, 0.0);
+    const Cloud cflat(flat, 20);
+    const Normals nflat = cflat.ComputeNormals();
+    std::vector<std::unique_ptr<Cloud>> folds;
+    std::vector<Points> points;
+    for (const double deg : { 30.0, 70.0, 120.0 })
+    {
+      points.push_back(shapes::FoldedSquare(101, deg * M_PI / 180.0));
+    }
+    for (const Points& p : points)
+    {
+      folds.push_back(std::make_unique<Cloud>(p, 20));
+    }
+    for (const Method& m : Methods)
+    {
+      const Eigen::VectorXd reference = Spectrum(Build(cflat, nflat, m), 11);
+      std::vector<std::string> row;
+      for (const auto& c : folds)
+      {
+        const Eigen::VectorXd values = Spectrum(Build(*c, c->ComputeNormals(), m), 11);
+        double drift = 0.0;
+        for (Index k = 1; k < 11; ++k)
+        {
+          drift = std::max(drift, std::abs(values[k] / reference[k] - 1.0));
+        }
+        row.push_back(Percent(drift));
+      }
+      Row(m.Name, row);
+    }
+  }
+
+  // Spectral reconstruction (Figs. 10-11) of a random torus.
+  {
+    Header("Spectral reconstruction of an 8k random torus (R = 1, r = 0.4): mean / max distance to the input",
+      { "10 bases", "50 bases", "200 bases" });
+    const Points p = shapes::RandomTorus(n, 1.0, 0.4, 3);
+    const Cloud cloud(p, 20);
+    const Normals normals = cloud.ComputeNormals();
+    const Eigen::MatrixXd x = p.transpose();
+    for (const Method& m : Methods)
+    {
+      const Operator op = Build(cloud, normals, m);
+      Eigen::MatrixXd basis;
+      Spectrum(op, quick ? 50 : 200, &basis);
+      std::vector<std::string> row;
+      for (const Index b : { 10, 50, 200 })
+      {
+        if (b > basis.cols())
+        {
+          row.push_back("-");
+          continue;
+        }
+        const Eigen::VectorXd d = (Reconstruct(basis.leftCols(b), op.Area, x) - x).rowwise().norm();
+        char buffer[64];
+        std::snprintf(buffer, sizeof(buffer), "%.4f / %.4f", d.mean(), d.maxCoeff());
+        row.push_back(buffer);
+        if (csv.is_open())
+        {
+          csv << "reconstruction," << m.Name << "," << b << "," << d.mean() << "," << d.maxCoeff() << "\n";
+        }
+      }
+      Row(m.Name, row);
+    }
+  }
+  return 0;
+}
