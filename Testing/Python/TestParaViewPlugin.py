@@ -13,7 +13,8 @@ import lbo_shapes  # noqa: E402
 
 import numpy as np  # noqa: E402
 from paraview import servermanager  # noqa: E402
-from paraview.simple import LoadPlugin, XMLPolyDataReader  # noqa: E402
+from paraview.simple import (  # noqa: E402
+    CreateView, GetColorTransferFunction, LoadPlugin, OutputPort, Show, XMLPolyDataReader)
 from vtkmodules.util import numpy_support  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
 
@@ -40,6 +41,17 @@ def properties(proxy):
     own = [p for p in proxy if p.tag in ("IntVectorProperty", "DoubleVectorProperty")]
     return inherited + own
 
+
+# Every proxy (filters, their base proxies, the spectrum representation) and every property of each
+# is documented.
+for group in root.iter("ProxyGroup"):
+    for proxy in group:
+        if proxy.tag.endswith("Proxy"):
+            check(proxy.find("Documentation") is not None, "proxy %s documented" % proxy.get("name"))
+            for prop in proxy:
+                if prop.tag.endswith("Property"):
+                    check(prop.find("Documentation") is not None,
+                          "%s.%s documented" % (proxy.get("name"), prop.get("name")))
 
 filters = [p for (group, _), p in definitions.items() if group == "filters"]
 check(len(filters) == 3, "three filter proxies")
@@ -111,5 +123,19 @@ exact = np.array([2.0] * 3 + [6.0] * 5)
 check(np.all(np.abs(values[1:] / exact - 1) < 0.05), "l(l+1) within 5 %%: %s" % values)
 field = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("Eigenvalues"))
 check(np.array_equal(field, values), "field data Eigenvalues equals the table")
+
+# Shown as the GUI shows them on Apply: the spectrum in a line chart of Eigenvalue against the
+# Index column, and the points coloured by Eigenvector_001 on a Cool to Warm map centred on 0.
+chart = Show(OutputPort(eigen, 1), CreateView("XYChartView"))
+check(chart.GetXMLName() == "LaplaceBeltramiSpectrumRepresentation", "spectrum representation " + chart.GetXMLName())
+check(chart.UseIndexForXAxis == 0 and chart.GetProperty("XArrayName").GetElement(0) == "Index", "X axis is Index")
+check(list(chart.SeriesVisibility) == ["Eigenvalue", "1", "Index", "0"], "only Eigenvalue plotted")
+display = Show(eigen, CreateView("RenderView"))
+check(list(display.ColorArrayName) == ["POINTS", "Eigenvector_001"], "coloured by Eigenvector_001")
+points = np.array(GetColorTransferFunction("Eigenvector_001").RGBPoints).reshape(-1, 4)
+bound = np.abs(numpy_support.vtk_to_numpy(pd.GetArray("Eigenvector_001"))).max()
+check(abs(points[0, 0] + bound) <= 1e-9 * bound and abs(points[-1, 0] - bound) <= 1e-9 * bound,
+      "colour map range [-m, m], m = max |Eigenvector_001|: %s" % points[[0, -1], 0])
+check(np.abs(points[[0, -1], 1:] - [[0.231, 0.299, 0.754], [0.706, 0.016, 0.150]]).max() < 0.01, "Cool to Warm")
 
 sys.exit(check.report())
