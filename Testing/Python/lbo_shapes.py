@@ -41,6 +41,70 @@ def random_torus(n, major=1.0, minor=0.4, seed=0):
     return np.column_stack((ring * np.cos(u), ring * np.sin(u), minor * np.sin(v)))
 
 
+def folded_square(n=101, angle=0.0):
+    """An n x n grid of the unit square folded along its middle line x = 1/2 by `angle` degrees
+    (0: flat), as an (n*n, 3) array; the half x > 1/2 is rotated about that line."""
+    u, v = np.meshgrid(np.linspace(0.0, 1.0, n), np.linspace(0.0, 1.0, n), indexing="ij")
+    u, v = u.ravel(), v.ravel()
+    t = math.radians(angle)
+    right = u > 0.5
+    x = np.where(right, 0.5 + (u - 0.5) * math.cos(t), u)
+    z = np.where(right, (u - 0.5) * math.sin(t), 0.0)
+    return np.column_stack((x, v, z))
+
+
+# The 'Eight': two tori (major radius 1, minor radius 0.4) around the z axis through (-1.15, 0, 0)
+# and (1.15, 0, 0), joined by a smooth union of their signed distances with blend width 0.3.
+EIGHT_CENTRES = (-1.15, 1.15)
+EIGHT_MAJOR, EIGHT_MINOR, EIGHT_BLEND = 1.0, 0.4, 0.3
+
+
+def eight_function(xyz):
+    """The implicit function of the Eight and its gradient at the points xyz (n x 3): negative
+    inside, zero on the surface, close to the signed distance near it."""
+    x, y, z = xyz[:, 0], xyz[:, 1], xyz[:, 2]
+    d, grad = [], []
+    for c in EIGHT_CENTRES:
+        rho = np.hypot(x - c, y)                 # distance from the torus axis
+        q = np.hypot(rho - EIGHT_MAJOR, z)       # distance from the core circle
+        d.append(q - EIGHT_MINOR)
+        radial = (rho - EIGHT_MAJOR) / (q * rho)
+        grad.append(np.column_stack(((x - c) * radial, y * radial, z / q)))
+    # Smooth union min(d0, d1) ~ (d0 + d1 - sqrt((d0 - d1)^2 + blend^2)) / 2, smooth everywhere.
+    s = np.sqrt((d[0] - d[1]) ** 2 + EIGHT_BLEND ** 2)
+    w0 = 0.5 * (1.0 - (d[0] - d[1]) / s)
+    return 0.5 * (d[0] + d[1] - s), w0[:, None] * grad[0] + (1.0 - w0)[:, None] * grad[1]
+
+
+def eight(n, density_ratio=2.0, seed=0):
+    """n random points on the Eight, the two-hole torus of the paper's 'Eight' model, as an (n, 3)
+    array. The right handle (x > 0) is sampled density_ratio times as densely as the left one,
+    with a smooth change of density across the middle (x = 0).
+
+    Candidates are drawn uniformly by area on both tori, those inside the other torus dropped,
+    and projected on the surface by Newton steps along the gradient; thinning with probability
+    proportional to the wanted density then gives the non-uniform sampling."""
+    rng = np.random.default_rng(seed)
+    points = np.empty((0, 3))
+    while len(points) < n:
+        m = 4 * n
+        candidates = np.vstack([random_torus(m // 2, EIGHT_MAJOR, EIGHT_MINOR, rng.integers(2**32))
+                                + (c, 0.0, 0.0) for c in EIGHT_CENTRES])
+        # Drop the candidates inside the other torus: that part of each torus is not on the union.
+        f, _ = eight_function(candidates)
+        outside = f > -0.5 * EIGHT_BLEND
+        candidates = candidates[outside]
+        for _ in range(8):
+            f, g = eight_function(candidates)
+            candidates -= (f / np.einsum("ij,ij->i", g, g))[:, None] * g
+        f, _ = eight_function(candidates)
+        keep = np.abs(f) < 1e-10
+        density = 1.0 + (density_ratio - 1.0) / (1.0 + np.exp(-candidates[:, 0] / 0.2))
+        keep &= rng.uniform(0.0, density_ratio, len(candidates)) < density
+        points = np.vstack((points, candidates[keep]))
+    return points[rng.permutation(len(points))[:n]]
+
+
 class Checks:
     """Collects named checks; report() prints the failures and gives the exit status."""
 
