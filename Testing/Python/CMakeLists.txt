@@ -17,3 +17,16 @@ set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin PROPERTIES
   ENVIRONMENT "PYTHONPATH=${python_path}"
   LABELS "Python"
   TIMEOUT 300)
+
+# The real ParaView GUI under Xvfb (a few seconds to start, about 10 s in all): label GUI, like the
+# other tests that need Xvfb. The script kills the GUI after 240 s; ctest's TIMEOUT is above that.
+find_program(LaplaceBeltrami_XVFB_RUN NAMES xvfb-run DOC "xvfb-run, for the rendering tests")
+find_program(LaplaceBeltrami_PARAVIEW NAMES paraview DOC "ParaView's GUI executable")
+if (LaplaceBeltrami_XVFB_RUN AND LaplaceBeltrami_PARAVIEW)
+  add_test(NAME Python.ParaViewGUI
+    COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewGUI.py"
+            "${plugin_path}" "${work_dir}/gui" "${LaplaceBeltrami_PARAVIEW}")
+  set_tests_properties(Python.ParaViewGUI PROPERTIES LABELS "GUI" TIMEOUT 300)
+else ()
+  message(WARNING "xvfb-run or paraview not found: the GUI test is not run.")
+endif ()
