@@ -13,7 +13,9 @@ add_test(NAME Python.ParaViewPlugin
   COMMAND "${LaplaceBeltrami_PVPYTHON}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewPlugin.py"
           "${plugin_path}" "${PROJECT_SOURCE_DIR}/Plugin/LaplaceBeltrami.xml" "${work_dir}")
-set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin PROPERTIES
+add_test(NAME Python.Shapes
+  COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestShapes.py")
+set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin Python.Shapes PROPERTIES
   ENVIRONMENT "PYTHONPATH=${python_path}"
   LABELS "Python"
   TIMEOUT 300)

@@ -68,8 +68,9 @@ def eight_function(xyz):
         rho = np.hypot(x - c, y)                 # distance from the torus axis
         q = np.hypot(rho - EIGHT_MAJOR, z)       # distance from the core circle
         d.append(q - EIGHT_MINOR)
-        radial = (rho - EIGHT_MAJOR) / (q * rho)
-        grad.append(np.column_stack(((x - c) * radial, y * radial, z / q)))
+        with np.errstate(divide="ignore", invalid="ignore"):  # no gradient on the axis and core
+            radial = (rho - EIGHT_MAJOR) / (q * rho)
+            grad.append(np.column_stack(((x - c) * radial, y * radial, z / q)))
     # Smooth union min(d0, d1) ~ (d0 + d1 - sqrt((d0 - d1)^2 + blend^2)) / 2, smooth everywhere.
     s = np.sqrt((d[0] - d[1]) ** 2 + EIGHT_BLEND ** 2)
     w0 = 0.5 * (1.0 - (d[0] - d[1]) / s)
