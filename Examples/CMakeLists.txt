@@ -1,8 +1,16 @@
-# Examples, each run as a smoke test.
+# Examples, each run as a smoke test on a small generated cloud.
 add_executable(LaplaceBeltramiSphere LaplaceBeltramiSphere.cxx)
 target_link_libraries(LaplaceBeltramiSphere PRIVATE LaplaceBeltrami::Filters VTK::IOXML)
 add_test(NAME Example.CxxSphere
   COMMAND LaplaceBeltramiSphere "${CMAKE_CURRENT_BINARY_DIR}/sphere_eigenvectors.vtp" 4000)
+
+# Spectral computations in plain VTK Python (/usr/bin/python3, no ParaView server manager).
+add_test(NAME Example.SpectralVTK
+  COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/spectral_vtk.py"
+          --points 3000 --eigenpairs 30 --output "${CMAKE_CURRENT_BINARY_DIR}/eight_spectral.vtp")
+set_tests_properties(Example.SpectralVTK PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${LaplaceBeltrami_PYTHON_DESTINATION}"
+  TIMEOUT 300)
 
 # The README demo (pvbatch under Xvfb): writes its .vtp files, a CSV and a PNG.
 find_program(LaplaceBeltrami_XVFB_RUN NAMES xvfb-run DOC "xvfb-run, for the rendering tests")
@@ -13,7 +21,20 @@ if (LaplaceBeltrami_XVFB_RUN AND LaplaceBeltrami_PVBATCH)
             "${CMAKE_CURRENT_SOURCE_DIR}/demo.py" --points 4000
             --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so"
             --output "${CMAKE_CURRENT_BINARY_DIR}/demo")
-  set_tests_properties(Example.Demo PROPERTIES LABELS "GUI" TIMEOUT 300)
+  # A pvbatch pipeline on a PLY file it writes: screenshots of eigenvectors and the spectrum chart.
+  add_test(NAME Example.PipelinePvbatch
+    COMMAND "${LaplaceBeltrami_XVFB_RUN}" -a "${LaplaceBeltrami_PVBATCH}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_pvbatch.py" --points 3000
+            --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so"
+            --output "${CMAKE_CURRENT_BINARY_DIR}/pipeline")
+  # The gallery's PNGs, on small clouds.
+  add_test(NAME Example.Gallery
+    COMMAND "${LaplaceBeltrami_XVFB_RUN}" -a "${LaplaceBeltrami_PVBATCH}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/gallery.py" "${CMAKE_CURRENT_BINARY_DIR}/gallery"
+            --points 1500 --grid 31
+            --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so")
+  set_tests_properties(Example.Demo Example.PipelinePvbatch Example.Gallery PROPERTIES
+    LABELS "GUI" TIMEOUT 300)
 else ()
   message(WARNING "xvfb-run or pvbatch not found: the demo is not tested.")
 endif ()
