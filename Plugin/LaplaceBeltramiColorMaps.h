@@ -14,7 +14,10 @@
  * is created, it applies the preset "Cool to Warm" and sets the symmetric range [-m, m], m the
  * largest |value| of that array over the outputs of the LaplaceBeltramiEigenvectors filters of
  * the session. ParaView's default rescale mode ("Grow and update on Apply") then keeps it
- * centred while the data stays within [-m, m]; "Rescale to data range" gives [min, max] as usual.
+ * centred while the data stays within [-m, m], also when the array is picked in the toolbar;
+ * "Rescale to data range" gives [min, max] as usual, and so does paraview.simple.ColorBy(), which
+ * rescales to the data range after creating the map (call RescaleTransferFunction(-m, m) after it).
+ * 5.11 has no symmetric rescale mode, so later explicit rescales are not re-centred.
  *
  * Nothing is changed when the user saved defaults for that array name (settings
  * `array_lookup_tables.<name>` or `standard_presets.<name>`), nor while a state file loads. The
