@@ -132,10 +132,15 @@ check(chart.UseIndexForXAxis == 0 and chart.GetProperty("XArrayName").GetElement
 check(list(chart.SeriesVisibility) == ["Eigenvalue", "1", "Index", "0"], "only Eigenvalue plotted")
 display = Show(eigen, CreateView("RenderView"))
 check(list(display.ColorArrayName) == ["POINTS", "Eigenvector_001"], "coloured by Eigenvector_001")
-points = np.array(GetColorTransferFunction("Eigenvector_001").RGBPoints).reshape(-1, 4)
-bound = np.abs(numpy_support.vtk_to_numpy(pd.GetArray("Eigenvector_001"))).max()
+# Eigenvector_004 (l = 2, even, so its range is not symmetric on this antipodal cloud), picked as
+# the toolbar does: its new colour map is Cool to Warm on [-m, m], m = max |Eigenvector_004|.
+display.SetScalarColoring("Eigenvector_004", servermanager.GetAssociationFromString("POINTS"))
+points = np.array(GetColorTransferFunction("Eigenvector_004").RGBPoints).reshape(-1, 4)
+values = numpy_support.vtk_to_numpy(pd.GetArray("Eigenvector_004"))
+bound = np.abs(values).max()
+check(abs(values.max() + values.min()) > 1e-3 * bound, "Eigenvector_004 has an asymmetric range")
 check(abs(points[0, 0] + bound) <= 1e-9 * bound and abs(points[-1, 0] - bound) <= 1e-9 * bound,
-      "colour map range [-m, m], m = max |Eigenvector_001|: %s" % points[[0, -1], 0])
+      "colour map range [-m, m], m = max |Eigenvector_004| = %g: %s" % (bound, points[[0, -1], 0]))
 check(np.abs(points[[0, -1], 1:] - [[0.231, 0.299, 0.754], [0.706, 0.016, 0.150]]).max() < 0.01, "Cool to Warm")
 
 sys.exit(check.report())
