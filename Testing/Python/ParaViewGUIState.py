@@ -24,7 +24,8 @@ try:
                 continue
             if view.GetXMLName() == "XYChartView" and port_of(rep) == 1:
                 state["chart"] = {"representation": rep.GetXMLName(), "UseIndexForXAxis": rep.UseIndexForXAxis,
-                                  "XArrayName": rep.GetProperty("XArrayName").GetElement(0), "SeriesVisibility": list(rep.SeriesVisibility)}
+                                  "XArrayName": rep.GetProperty("XArrayName").GetElement(0),
+                                  "SeriesVisibility": list(rep.SeriesVisibility)}
                 SaveScreenshot(OUTPUT + "_chart.png", view, ImageResolution=[600, 400])  # noqa: F821
             if view.GetXMLName() == "RenderView" and port_of(rep) == 0:
                 association, name = rep.ColorArrayName

@@ -97,7 +97,8 @@ def check_render(stage, array):
     data = state.get("data_range") or (1.0, -1.0)
     bound = max(abs(data[0]), abs(data[1]))
     check(hi > 0 and abs(lo + hi) <= 1e-9 * hi, "%s: colour map centred on 0: [%g, %g]" % (stage, lo, hi))
-    check(bound > 0 and abs(hi - bound) <= 1e-9 * bound, "%s: colour map range is the largest |value| %g" % (stage, bound))
+    check(bound > 0 and abs(hi - bound) <= 1e-9 * bound,
+          "%s: colour map range is the largest |value| %g" % (stage, bound))
     cool, warm = np.array((0.231, 0.299, 0.754)), np.array((0.706, 0.016, 0.150))
     ends = np.array(state.get("lut_ends") or np.zeros((2, 3)))
     check(np.abs(ends - (cool, warm)).max() < 0.01, "%s: Cool to Warm colour map: ends %s" % (stage, ends.tolist()))
@@ -123,7 +124,8 @@ def check_render(stage, array):
 
 
 applied = load("applied")
-check(applied.get("views") == ["RenderView", "XYChartView"], "Apply opened a line chart beside the render view: %s" % applied.get("views"))
+check(applied.get("views") == ["RenderView", "XYChartView"],
+      "Apply opened a line chart beside the render view: %s" % applied.get("views"))
 chart = applied.get("chart", {})
 check(chart.get("representation") == "LaplaceBeltramiSpectrumRepresentation", "spectrum representation: %s" % chart)
 check(chart.get("UseIndexForXAxis") == 0 and chart.get("XArrayName") == "Index", "X axis is the Index column")
