@@ -9,6 +9,8 @@ usage: xvfb-run -a pvbatch Examples/gallery.py OUTPUT_DIR [--plugin PATH] [--poi
                                 values), and the Eight
   eight_eigenvectors.png        eigenvectors 1-4 of the Eight (two-hole torus, right handle twice
                                 as dense)
+  eight_reconstruction.png      the Eight rebuilt from its first 10, 50 and 200 eigenvectors
+                                (Eq. 18), coloured by the distance to the input points
 """
 import argparse
 import math
@@ -56,7 +58,7 @@ def spectrum(eigen):
     return numpy_support.vtk_to_numpy(table.GetColumnByName("Eigenvalue"))
 
 
-def panel(eigen, name, path, direction, title="", zoom=1.4, flip=False):
+def panel(eigen, name, path, direction, title="", zoom=1.4, flip=False, centred=True, bound=None):
     """Saves the points of `eigen` seen from `direction` (towards the centre), coloured by point
     array `name` on a Cool to Warm map centred on 0, reversed when `flip` (an eigenvector's sign
     is arbitrary)."""
@@ -65,9 +67,9 @@ def panel(eigen, name, path, direction, title="", zoom=1.4, flip=False):
     display = Show(eigen, view, Representation="Points", PointSize=5, RenderPointsAsSpheres=1,
                    UseSeparateColorMap=1)
     ColorBy(display, ("POINTS", name))
-    bound = max(abs(v) for v in eigen.PointData[name].GetRange())
-    display.LookupTable.ApplyPreset("Cool to Warm", True)
-    display.LookupTable.RescaleTransferFunction(-bound, bound)
+    bound = bound or max(abs(v) for v in eigen.PointData[name].GetRange())
+    display.LookupTable.ApplyPreset("Cool to Warm" if centred else "Viridis (matplotlib)", True)
+    display.LookupTable.RescaleTransferFunction(-bound if centred else 0.0, bound)
     if flip:
         display.LookupTable.InvertTransferFunction()
     bounds = eigen.GetDataInformation().GetBounds()
@@ -137,6 +139,15 @@ eight = eigenvectors(lbo_shapes.eight(args.points), 13)
 tile([panel(eight, "Eigenvector_%03d" % j, temp("eight%d" % j), (0.0, -3.0, 6.0), "Eigenvector %d" % j)
       for j in range(1, 5)], 2, os.path.join(args.output, "eight_eigenvectors.png"))
 
+# Spectral reconstruction of the Eight (the paper's Fig. 13): coarse shape from few bases.
+bases = min(200, args.points)
+basis = eigenvectors(lbo_shapes.eight(args.points), bases)
+rebuilt = [LaplaceBeltramiReconstruction(Input=basis, NumberOfBases=b) for b in (10, 50, bases)]  # noqa: F821
+worst = max(abs(v) for v in rebuilt[0].PointData["ReconstructionError"].GetRange())  # one scale for all
+tile([panel(r, "ReconstructionError", temp("rebuilt%d" % r.NumberOfBases), (0.0, -3.0, 6.0),
+            "%d bases" % r.NumberOfBases, centred=False, bound=worst) for r in rebuilt],
+     3, os.path.join(args.output, "eight_reconstruction.png"))
+
 # The spectra, with the exact values of the sphere, l(l+1), and of the square, pi^2 (p^2 + q^2).
 sphere_exact = [l * (l + 1) for l in range(3) for _ in range(2 * l + 1)]
 square_exact = sorted(math.pi ** 2 * (p * p + q * q) for p in range(3) for q in range(3))[:len(square_values)]
@@ -156,6 +167,6 @@ figure.savefig(os.path.join(args.output, "spectrum.png"))
 print("wrote", os.path.join(args.output, "spectrum.png"))
 
 written = set(name for name in os.listdir(args.output) if os.path.getsize(os.path.join(args.output, name)) > 0)
-expected = {"sphere_eigenvectors.png", "spectrum.png", "eight_eigenvectors.png"}
+expected = {"sphere_eigenvectors.png", "spectrum.png", "eight_eigenvectors.png", "eight_reconstruction.png"}
 expected |= {"folded_square_%s.png" % m for m in sphere.GetProperty("AreaMethod").Available}
 sys.exit("missing: %s" % sorted(expected - written) if expected - written else 0)
