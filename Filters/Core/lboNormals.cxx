@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <tuple>
 
 namespace lbo
 {
@@ -103,24 +104,30 @@ Normals EstimateNormals(const Points& points, const KnnGraph& graph,
 void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& normals)
 {
   const Index n = points.cols();
+  // The tree runs over the 10 nearest neighbours of each point (and the reverse edges): enough
+  // to connect a sampled surface, and a third of the heap work of all k = 20.
+  const Index k = std::min<Index>(graph.K, 10);
   // The symmetrised k-NN graph: the graph's rows plus, by counting sort, its reverse edges.
   std::vector<Index> reverseOffsets(static_cast<std::size_t>(n) + 1, 0);
-  for (const Index j : graph.Ids)
+  for (Index i = 0; i < n; ++i)
   {
-    ++reverseOffsets[j + 1];
+    for (Index e = 0; e < k; ++e)
+    {
+      ++reverseOffsets[graph.Row(i)[e] + 1];
+    }
   }
   for (Index i = 0; i < n; ++i)
   {
     reverseOffsets[i + 1] += reverseOffsets[i];
   }
-  std::vector<Index> reverse(graph.Ids.size());
+  std::vector<Index> reverse(static_cast<std::size_t>(reverseOffsets[n]));
   {
     std::vector<Index> fill(reverseOffsets.begin(), reverseOffsets.end() - 1);
     for (Index i = 0; i < n; ++i)
     {
-      for (Index k = 0; k < graph.K; ++k)
+      for (Index e = 0; e < k; ++e)
       {
-        reverse[fill[graph.Row(i)[k]]++] = i;
+        reverse[fill[graph.Row(i)[e]]++] = i;
       }
     }
   }
@@ -132,8 +139,9 @@ void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& no
   }
   std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return points(2, a) > points(2, b); });
   std::vector<char> done(static_cast<std::size_t>(n), 0);
+  std::vector<float> best(static_cast<std::size_t>(n), 2.0f); // cheapest known edge into each point
   // Prim's algorithm: (cost, point, parent), cheapest first; ties by index for determinism.
-  using Item = std::tuple<double, Index, Index>;
+  using Item = std::tuple<float, Index, Index>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
   for (const Index seed : order)
   {
@@ -160,14 +168,16 @@ void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& no
         normals.col(i) = -normals.col(i);
       }
       const auto visit = [&](Index j) {
-        if (!done[j])
+        const float cost = static_cast<float>(1.0 - std::abs(normals.col(i).dot(normals.col(j))));
+        if (!done[j] && cost < best[j])
         {
-          heap.emplace(1.0 - std::abs(normals.col(i).dot(normals.col(j))), j, i);
+          best[j] = cost;
+          heap.emplace(cost, j, i);
         }
       };
-      for (Index k = 0; k < graph.K; ++k)
+      for (Index e = 0; e < k; ++e)
       {
-        visit(graph.Row(i)[k]);
+        visit(graph.Row(i)[e]);
       }
       for (Index e = reverseOffsets[i]; e < reverseOffsets[i + 1]; ++e)
       {

@@ -20,7 +20,7 @@
  *    square folded by 120 degrees, cells on robust normals lose 1.3 % of the area and move the
  *    first ten eigenvalues by 5.0 %, against 0.5 % and 3.2 % with PCA normals.
  * 3. Orientation. PCA leaves the sign free:
- *    - Consistent (default): propagated along a minimum spanning tree of the symmetrised k-NN
+ *    - Consistent (default): propagated along a minimum spanning tree of the symmetrised 10-NN
  *      graph with costs 1 - |n_p . n_q| (Hoppe et al. 1992), so that neighbours agree, from the
  *      highest point (largest z) of each connected component, whose normal is turned to +z;
  *      closed surfaces come out oriented outwards;
