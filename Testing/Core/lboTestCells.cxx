@@ -254,3 +254,17 @@ TEST(Normals, ConsistentOrientation)
     EXPECT_GT(nf(2, i), 0.0) << i; // both faces face up (+z side) for a 57 degree fold
   }
 }
+
+// Surfaces with boundary: an open cone (its rim a boundary) and the square folded by 120 degrees.
+// Rim cells stop at the hull of the samples, so the total area must be as accurate as on the
+// closed sphere; the project's target, 0.6 %, is what a disk-bounded cell misses by ten times
+// (+6 % on this cone).
+TEST(Cells, OpenSurfaceTotalArea)
+{
+  const Points cone = shapes::FibonacciCone(8000);
+  const Cloud cc(cone, 20);
+  EXPECT_NEAR(Sum(cc.ComputeCells(cc.ComputeNormals()).Area) / (M_PI * std::sqrt(2.0)), 1.0, 0.006);
+  const Points fold = shapes::FoldedSquare(101, 120.0 * M_PI / 180.0);
+  const Cloud cf(fold, 20);
+  EXPECT_NEAR(Sum(cf.ComputeCells(cf.ComputeNormals()).Area), 1.0, 0.006);
+}

@@ -153,3 +153,57 @@ TEST(FiniteVolume, SquareGridNeumannSpectrum)
     EXPECT_NEAR(r.Values[k] / exact[k], 1.0, 1e-9) << "eigenvalue " << k;
   }
 }
+
+// A strongly non-uniform sampling (density 1 + 4.5 (1 + z), ten times denser at one pole): the
+// second-order bound lambda h^2 / 6 of the uniform test, with h^2 the area per point where the
+// sampling is sparsest, 5.5 times the mean (4 pi / N).
+TEST(FiniteVolume, NonUniformSphereEigenvalues)
+{
+  const Index n = 8000;
+  const EigenResult r = Spectrum(Build(shapes::NonUniformSphere(n, 8)), 36);
+  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+  const double h2 = 5.5 * 4.0 * M_PI / static_cast<double>(n);
+  Index k = 1;
+  for (int l = 1; l <= 5; ++l)
+  {
+    const double exact = l * (l + 1.0);
+    for (int m = 0; m < 2 * l + 1; ++m, ++k)
+    {
+      EXPECT_NEAR(r.Values[k] / exact, 1.0, exact * h2 / 6.0) << "eigenvalue " << k;
+    }
+  }
+}
+
+// Folding is an isometry: the spectrum of the folded square should be that of the flat one. Only
+// the row of cells along the crease changes, a fraction h = 1/100 of the area, so a moderate fold
+// (30 degrees) may move the eigenvalues by at most about h relative; at 120 degrees the
+// anisotropic placement of AVD keeps the cells across the crease far better than the plain
+// projection of PBMH (the paper's Figs. 8-9).
+TEST(FiniteVolume, FoldedSquareIsometry)
+{
+  const Index n = 101;
+  const double h = 1.0 / static_cast<double>(n - 1);
+  const auto drift = [&](double degrees, AreaMethod method) {
+    std::vector<Eigen::VectorXd> values;
+    for (const double angle : { 0.0, degrees })
+    {
+      const Points p = shapes::FoldedSquare(n, angle * M_PI / 180.0);
+      const Cloud cloud(p, 20);
+      CellOptions options;
+      options.Method = method;
+      options.Couplings = true;
+      Operator op;
+      op.Cell = cloud.ComputeCells(cloud.ComputeNormals(), options);
+      op.S = cloud.FiniteVolumeStiffness(op.Cell);
+      values.push_back(Spectrum(op, 11).Values);
+    }
+    double worst = 0.0;
+    for (Index k = 1; k < 11; ++k)
+    {
+      worst = std::max(worst, std::abs(values[1][k] / values[0][k] - 1.0));
+    }
+    return worst;
+  };
+  EXPECT_LT(drift(30.0, AreaMethod::AVD), h);
+  EXPECT_LT(drift(120.0, AreaMethod::AVD), drift(120.0, AreaMethod::PBMH) / 2.0);
+}
