@@ -63,6 +63,23 @@ t = 4.0 * np.log(10.0) / values[-1]
 hks = (np.exp(-values * t) * H ** 2).sum(axis=1)
 print("heat kernel signature at t = %.3f: %.4f to %.4f" % (t, hks.min(), hks.max()))
 
+# The operator itself as a sparse matrix: vtkLaplaceBeltramiOperator with ExportOperator on puts the
+# symmetric stiffness S in compressed-row form into field data; -Delta = A^-1 S.
+operator = lb.vtkLaplaceBeltramiOperator()
+operator.SetInputConnection(areas.GetOutputPort())
+operator.ExportOperatorOn()
+operator.Update()
+fd = operator.GetOutput().GetFieldData()
+csr = [numpy_support.vtk_to_numpy(fd.GetArray(name)) for name in
+       ("StiffnessValues", "StiffnessColumns", "StiffnessRowOffsets")]
+try:
+    from scipy.sparse import csr_matrix
+    S = csr_matrix(tuple(csr), shape=(len(area), len(area)))
+    residual = np.abs(S @ H - (area[:, None] * H) * values).max()  # S h = lambda A h
+    print("S from field data: %d nonzeros, max |S h - lambda A h| = %.1e" % (S.nnz, residual))
+except ImportError:
+    print("S from field data: %d nonzeros (install python3-scipy to use it as a matrix)" % len(csr[0]))
+
 out.PointData.append(hks, "HeatKernelSignature")
 out.PointData.append(H[:, :15] @ coefficients[:15], "Projection15")
 writer = vtkXMLPolyDataWriter()

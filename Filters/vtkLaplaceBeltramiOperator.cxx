@@ -9,6 +9,8 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -33,6 +35,7 @@ void vtkLaplaceBeltramiOperator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeMeanCurvature: " << this->ComputeMeanCurvature << "\n";
   os << indent << "Smoothing: " << this->Smoothing << "\n";
   os << indent << "SmoothingWidthFactor: " << this->SmoothingWidthFactor << "\n";
+  os << indent << "ExportOperator: " << this->ExportOperator << "\n";
 }
 
 namespace
@@ -64,10 +67,10 @@ int vtkLaplaceBeltramiOperator::RequestData(
     return 1;
   }
   vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector);
-  if (!selected && !this->ComputeMeanCurvature)
+  if (!selected && !this->ComputeMeanCurvature && !this->ExportOperator)
   {
-    vtkErrorMacro("Nothing to compute: select a point array with SetInputArrayToProcess(0, ...) "
-                  "or turn ComputeMeanCurvature on.");
+    vtkErrorMacro("Nothing to compute: select a point array with SetInputArrayToProcess(0, ...), "
+                  "or turn ComputeMeanCurvature or ExportOperator on.");
     return 0;
   }
   internals::Geometry g;
@@ -140,7 +143,27 @@ int vtkLaplaceBeltramiOperator::RequestData(
     pd->AddArray(MakeArray("MeanCurvatureNormal", hn));
     pd->AddArray(MakeArray("MeanCurvature", h));
   }
-  internals::RecordSettings(this, g, input, output);
+  vtkFieldData* fd = internals::RecordSettings(this, g, input, output);
+  if (this->ExportOperator)
+  {
+    // Column-major storage of the symmetric S is its compressed-row form.
+    vtkNew<vtkIdTypeArray> offsets, columns;
+    offsets->SetName("StiffnessRowOffsets");
+    columns->SetName("StiffnessColumns");
+    offsets->SetNumberOfTuples(n + 1);
+    columns->SetNumberOfTuples(stiffness.nonZeros());
+    for (lbo::Index i = 0; i <= n; ++i)
+    {
+      offsets->SetValue(i, stiffness.outerIndexPtr()[i]);
+    }
+    for (lbo::Index k = 0; k < stiffness.nonZeros(); ++k)
+    {
+      columns->SetValue(k, stiffness.innerIndexPtr()[k]);
+    }
+    fd->AddArray(offsets);
+    fd->AddArray(columns);
+    fd->AddArray(internals::MakeScalarArray("StiffnessValues", stiffness.valuePtr(), stiffness.nonZeros()));
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

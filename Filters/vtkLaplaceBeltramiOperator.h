@@ -74,6 +74,18 @@ public:
   vtkGetMacro(SmoothingWidthFactor, double);
   ///@}
 
+  ///@{
+  /**
+   * Also add the stiffness matrix S in compressed-row form as field data: `StiffnessRowOffsets`
+   * (N + 1 ids), `StiffnessColumns` (ids) and `StiffnessValues` (doubles). S is symmetric and
+   * -Delta = A^-1 S with A = diag(AreaElement), so for example in SciPy
+   * `scipy.sparse.csr_matrix((values, columns, offsets))` rebuilds it. Default off.
+   */
+  vtkSetMacro(ExportOperator, bool);
+  vtkGetMacro(ExportOperator, bool);
+  vtkBooleanMacro(ExportOperator, bool);
+  ///@}
+
 protected:
   vtkLaplaceBeltramiOperator();
   ~vtkLaplaceBeltramiOperator() override = default;
@@ -83,6 +95,7 @@ protected:
   bool ComputeMeanCurvature = true;
   bool Smoothing = true;
   double SmoothingWidthFactor = 1.0;
+  bool ExportOperator = false;
 
 private:
   vtkLaplaceBeltramiOperator(const vtkLaplaceBeltramiOperator&) = delete;

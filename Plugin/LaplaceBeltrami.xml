@@ -240,6 +240,12 @@
         <DoubleRangeDomain name="range" min="0.1" max="10"/>
         <Documentation>Smoothing width in multiples of the squared median spacing. Default 1, range 0.1-10.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ExportOperator" command="SetExportOperator"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also add the stiffness matrix S (symmetric; -Delta = A^-1 S, A = diag(AreaElement)) in compressed-row form as field data StiffnessRowOffsets, StiffnessColumns, StiffnessValues, e.g. for scipy.sparse.csr_matrix. Default off.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami"/>
       </Hints>

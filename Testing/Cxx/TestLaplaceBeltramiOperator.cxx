@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkTestErrorObserver.h"
@@ -54,6 +55,40 @@ bool TestScale()
   return true;
 }
 
+// The exported matrix: symmetric CSR with zero row sums, and A^-1 S x reproduces -Delta x.
+bool TestExport()
+{
+  vtkNew<vtkLaplaceBeltramiOperator> filter;
+  filter->ExportOperatorOn();
+  filter->SmoothingOff();
+  filter->SetInputData(MakeSphereCloud(500));
+  filter->Update();
+  vtkPointSet* out = filter->GetOutput();
+  vtkDataArray* offsets = out->GetFieldData()->GetArray("StiffnessRowOffsets");
+  vtkDataArray* columns = out->GetFieldData()->GetArray("StiffnessColumns");
+  vtkDataArray* values = out->GetFieldData()->GetArray("StiffnessValues");
+  vtkDataArray* area = out->GetPointData()->GetArray("AreaElement");
+  vtkDataArray* hn = out->GetPointData()->GetArray("MeanCurvatureNormal");
+  LB_CHECK(offsets && columns && values && area && hn);
+  LB_CHECK(offsets->GetNumberOfTuples() == 501);
+  for (vtkIdType i = 0; i < 500; ++i)
+  {
+    double rowSum = 0.0, diagonal = 0.0, sx = 0.0;
+    for (vtkIdType k = static_cast<vtkIdType>(offsets->GetComponent(i, 0));
+         k < static_cast<vtkIdType>(offsets->GetComponent(i + 1, 0)); ++k)
+    {
+      const vtkIdType j = static_cast<vtkIdType>(columns->GetComponent(k, 0));
+      rowSum += values->GetComponent(k, 0);
+      diagonal = j == i ? values->GetComponent(k, 0) : diagonal;
+      sx += values->GetComponent(k, 0) * out->GetPoint(j)[0];
+    }
+    LB_CHECK(std::abs(rowSum) < 1e-12 * diagonal);
+    // MeanCurvatureNormal = -Delta x / 2 = A^-1 S x / 2 without smoothing.
+    LB_CHECK(std::abs(sx / area->GetComponent(i, 0) / 2.0 - hn->GetComponent(i, 0)) < 1e-9 * (1.0 + std::abs(hn->GetComponent(i, 0))));
+  }
+  return true;
+}
+
 bool TestNothingToDo()
 {
   vtkNew<vtkLaplaceBeltramiOperator> filter;
@@ -70,6 +105,6 @@ bool TestNothingToDo()
 
 int TestLaplaceBeltramiOperator(int, char*[])
 {
-  const bool ok = TestSphereMeanCurvature() && TestScale() && TestNothingToDo();
+  const bool ok = TestSphereMeanCurvature() && TestScale() && TestExport() && TestNothingToDo();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
