@@ -8,6 +8,8 @@ add_library(LaplaceBeltramiCore STATIC
   lboEigensolver.cxx
   lboFiniteVolume.cxx
   lboHeatKernel.cxx
+  lboMemory.cxx
+  lboMerge.cxx
   lboNeighbors.cxx
   lboNormals.cxx
   lboSparse.cxx)

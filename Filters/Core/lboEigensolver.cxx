@@ -17,6 +17,11 @@ namespace
 {
 constexpr Index DenseLimit = 400;
 
+// Thrown by the shift-invert operation when EigenOptions::Abort asks to stop.
+struct Cancelled
+{
+};
+
 // y = (M - sigma I)^-1 x, the operation Spectra's shift-invert mode needs, with a sparse
 // Cholesky factorization of M - sigma I (positive definite for sigma below the spectrum).
 template <class Factorization>
@@ -25,8 +30,9 @@ class ShiftInvert
 public:
   using Scalar = double;
 
-  explicit ShiftInvert(const SparseMatrix& m)
+  ShiftInvert(const SparseMatrix& m, const std::function<bool()>& abort)
     : Matrix(m)
+    , Abort(abort)
   {
   }
   Index rows() const { return this->Matrix.rows(); }
@@ -43,6 +49,10 @@ public:
   bool Ok() const { return this->Solver.info() == Eigen::Success; }
   void perform_op(const double* in, double* out) const
   {
+    if (this->Abort && this->Abort())
+    {
+      throw Cancelled(); // Spectra cannot be stopped otherwise; caught in ShiftInvertLanczos
+    }
     Eigen::Map<const Eigen::VectorXd> x(in, this->rows());
     Eigen::Map<Eigen::VectorXd> y(out, this->rows());
     y = this->Solver.solve(x);
@@ -50,6 +60,7 @@ public:
 
 private:
   const SparseMatrix& Matrix;
+  const std::function<bool()>& Abort;
   Factorization Solver;
 };
 
@@ -61,7 +72,7 @@ Status ShiftInvertLanczos(const SparseMatrix& m, double sigma, const EigenOption
   const Index n = m.rows();
   const Index nev = options.NumberOfEigenpairs;
   auto t0 = std::chrono::steady_clock::now();
-  ShiftInvert<Factorization> op(m);
+  ShiftInvert<Factorization> op(m, options.Abort);
   // 2 nev + 1 Lanczos vectors: fewer restart more often, more cost more orthogonalisation (at
   // 128k points and 36 pairs, 1.5 nev, 2 nev and 3 nev took 138, 132 and 157 solves).
   const Index ncv = std::min(n, std::max<Index>(2 * nev + 1, nev + 20));
@@ -72,9 +83,17 @@ Status ShiftInvertLanczos(const SparseMatrix& m, double sigma, const EigenOption
                            "matrix symmetric and the mass positive?)");
   }
   auto t1 = std::chrono::steady_clock::now();
-  solver.init();
-  const Index converged = solver.compute(Spectra::SortRule::LargestMagn, options.MaxIterations,
-    options.Tolerance, Spectra::SortRule::SmallestAlge);
+  Index converged = 0;
+  try
+  {
+    solver.init();
+    converged = solver.compute(Spectra::SortRule::LargestMagn, options.MaxIterations,
+      options.Tolerance, Spectra::SortRule::SmallestAlge);
+  }
+  catch (const Cancelled&)
+  {
+    return Status::Failure("cancelled");
+  }
   if (solver.info() != Spectra::CompInfo::Successful)
   {
     std::ostringstream msg;
@@ -126,7 +145,16 @@ EigenResult SmallestEigenpairs(
                                      "points");
     return result;
   }
-  const Eigen::VectorXd d = mass.cwiseSqrt().cwiseInverse();
+  if (mass.size() != n || !(mass.array() > 0.0).all() || !mass.allFinite())
+  {
+    result.Outcome = Status::Failure("every area element must be finite and positive");
+    return result;
+  }
+  // The mass is scaled to mean 1 (eigenvalues times `unit`): Spectra's convergence test floors
+  // the Ritz values of the shift-inverted operator at eps^(2/3) = 4e-11, so a cloud of size 1e-6
+  // (eigenvalues ~1e12) would converge to 1e-4 instead of the tolerance.
+  const double unit = mass.mean();
+  const Eigen::VectorXd d = (mass / unit).cwiseSqrt().cwiseInverse();
   const SparseMatrix m = d.asDiagonal() * stiffness * d.asDiagonal();
 
   Eigen::VectorXd values;
@@ -145,7 +173,7 @@ EigenResult SmallestEigenpairs(
   }
   else
   {
-    const double sigma = -1.0 / mass.sum();
+    const double sigma = -1.0 / static_cast<double>(n); // -1 / sum of the scaled mass
     bool cholmod = false;
 #ifdef LBO_HAVE_CHOLMOD
     cholmod = options.Factorization != FactorizationType::SimplicialLDLT;
@@ -165,8 +193,8 @@ EigenResult SmallestEigenpairs(
       return result;
     }
   }
-  result.Values = values;
-  result.Vectors = d.asDiagonal() * y;
+  result.Values = values / unit;
+  result.Vectors = (d / std::sqrt(unit)).asDiagonal() * y;
   FixSigns(result.Vectors);
   return result;
 }

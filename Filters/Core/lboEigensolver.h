@@ -10,7 +10,8 @@
  * SimplicialLDLT. S is positive semi-definite (its null space holds the constant
  * function of each connected component), so the shift is taken below the spectrum,
  * sigma = -1 / sum_i A_i (for the unit sphere -0.08, against lambda_1 = 2): M - sigma I is then
- * positive definite and the singular constant mode cannot break the factorization. Small
+ * positive definite and the singular constant mode cannot break the factorization. The mass is
+ * scaled to mean 1 for the solve, so the convergence test is relative at any scale. Small
  * problems (N <= 400) are solved densely.
  *
  * Eigenvalues come out ascending. The sign of each eigenvector is fixed so that its entry of
@@ -38,6 +39,9 @@ struct EigenOptions
   FactorizationType Factorization = FactorizationType::Automatic;
   double Tolerance = 1e-10;
   Index MaxIterations = 1000;
+  /// Polled before every solve with the factorization (the iterative path); when it returns
+  /// true the solve stops and the outcome says "cancelled".
+  std::function<bool()> Abort;
 };
 
 /// Where an iterative solve spent its time (zero for the dense path).
@@ -57,7 +61,8 @@ struct EigenResult
   Eigen::MatrixXd Vectors; ///< N x NumberOfEigenpairs, A-orthonormal columns
 };
 
-/// Requires 1 <= NumberOfEigenpairs <= N, S symmetric and every mass entry > 0.
+/// Requires 1 <= NumberOfEigenpairs <= N, S symmetric and every mass entry finite and > 0 (the
+/// counts and the mass are checked: a violation gives a failed outcome, not a crash).
 EigenResult SmallestEigenpairs(const SparseMatrix& stiffness, const Eigen::VectorXd& mass,
   const EigenOptions& options = {});
 }

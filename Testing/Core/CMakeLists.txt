@@ -4,7 +4,9 @@ add_executable(lboCoreTests
   lboTestCells.cxx
   lboTestEigensolver.cxx
   lboTestFiniteVolume.cxx
+  lboTestMerge.cxx
   lboTestNeighbors.cxx
+  lboTestRobustness.cxx
   lboTestSphereSpectrum.cxx)
 target_include_directories(lboCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(lboCoreTests PRIVATE LaplaceBeltramiCore GTest::gtest GTest::gtest_main)

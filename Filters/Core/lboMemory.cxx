@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "lboMemory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <unistd.h>
+
+namespace lbo
+{
+double HeatKernelEntriesPerRow(double t, double support, double h, Index n)
+{
+  const double disk = h > 0.0 ? 4.0 * M_PI * support * t / (h * h) : static_cast<double>(n);
+  return std::min(static_cast<double>(n), 1.0 + disk);
+}
+
+MemoryEstimate EstimateOperatorMemory(Index n, double entriesPerRow)
+{
+  MemoryEstimate m;
+  m.Operator = 48.0 * static_cast<double>(n) * entriesPerRow;
+  return m;
+}
+
+MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Index outputPoints)
+{
+  const double nd = static_cast<double>(n);
+  MemoryEstimate m = EstimateOperatorMemory(n, entriesPerRow);
+  if (n <= 400 || nev >= n / 2)
+  {
+    m.Factorization = 3.0 * 8.0 * nd * nd;
+  }
+  else
+  {
+    m.Factorization = 10.0 * 0.6 * entriesPerRow * nd * std::log2(nd);
+    const Index ncv = std::min(n, std::max<Index>(2 * nev + 1, nev + 20));
+    m.Basis = 8.0 * nd * static_cast<double>(ncv);
+  }
+  m.Vectors = 8.0 * static_cast<double>(nev) * (2.0 * nd + static_cast<double>(outputPoints));
+  return m;
+}
+
+double PhysicalMemory()
+{
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGE_SIZE)
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long size = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && size > 0)
+  {
+    return static_cast<double>(pages) * static_cast<double>(size);
+  }
+#endif
+  return 0.0;
+}
+
+std::string FormatBytes(double bytes)
+{
+  const char* units[] = { "bytes", "kB", "MB", "GB", "TB", "PB" };
+  int u = 0;
+  while (bytes >= 1000.0 && u < 5)
+  {
+    bytes /= 1000.0;
+    ++u;
+  }
+  char text[32];
+  std::snprintf(text, sizeof(text), bytes < 10.0 && u > 0 ? "%.1f %s" : "%.0f %s", bytes, units[u]);
+  return text;
+}
+}

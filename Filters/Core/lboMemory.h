@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file lboMemory.h
+ * @brief How much memory an operator and an eigensolve need, estimated before anything is
+ * allocated, so that requests no machine can serve are refused up front.
+ *
+ * With N points, nev eigenpairs and e entries per row of S:
+ * - operator: S, its scaled copy D S D, the shifted copy that is factorized and CHOLMOD's view
+ *   of it, about 12 bytes per entry each: 48 N e bytes;
+ * - factorization: the sparse Cholesky factor of a surface-like graph has about
+ *   0.5 e N log2 N entries with nested-dissection orderings (measured with CHOLMOD on random
+ *   spheres of 8 000 to 96 000 points: 0.45-0.47 for the finite-volume operator, e = 7, and for
+ *   the heat kernel, e = 110); 0.6 with 10 bytes per entry (value and index) is used;
+ * - Lanczos basis: N ncv doubles, ncv = min(N, max(2 nev + 1, nev + 20));
+ * - eigenvectors: N nev doubles, twice (the solver's Ritz vectors and the A-scaled result), plus
+ *   the output arrays, one per input point;
+ * - the dense path (N <= 400 or nev >= N / 2) instead holds three N x N matrices.
+ * Entries per row: about 7 for the finite-volume operator, 4 pi KernelSupport t / h^2 for the
+ * heat kernel (at most N).
+ */
+#ifndef lboMemory_h
+#define lboMemory_h
+
+#include "lboCommon.h"
+
+#include <string>
+
+namespace lbo
+{
+struct MemoryEstimate
+{
+  double Operator = 0.0;      ///< bytes for S and its copies
+  double Factorization = 0.0; ///< bytes for the sparse Cholesky factor, or the dense matrices
+  double Basis = 0.0;         ///< bytes for the Lanczos basis
+  double Vectors = 0.0;       ///< bytes for the eigenvectors (solver, result, output)
+
+  double Total() const { return this->Operator + this->Factorization + this->Basis + this->Vectors; }
+};
+
+/// Entries per row of the finite-volume stiffness matrix (a hexagonal cell and its centre, with
+/// a margin for irregular clouds).
+constexpr double FiniteVolumeEntriesPerRow = 8.0;
+
+/// Entries per row of the heat-kernel stiffness matrix of width t and support s_c on a surface
+/// of median spacing h, at most n.
+double HeatKernelEntriesPerRow(double t, double support, double h, Index n);
+
+/// The memory of the operator alone (for applying it).
+MemoryEstimate EstimateOperatorMemory(Index n, double entriesPerRow);
+
+/// The memory of computing nev eigenpairs of an operator on n points, whose eigenvectors are
+/// then written for outputPoints points (see the file comment).
+MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Index outputPoints);
+
+/// The physical memory of this machine in bytes (0 when it cannot be determined).
+double PhysicalMemory();
+
+/// "1.5 GB", "320 MB", "12 kB": bytes for a message.
+std::string FormatBytes(double bytes);
+}
+
+#endif

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The core on hard input: cancelling and failing eigensolves, the memory estimate, tiny and huge
+// scales and large offsets.
+#include "lboCloud.h"
+#include "lboEigensolver.h"
+#include "lboMemory.h"
+#include "lboTestShapes.h"
+
+#include <gtest/gtest.h>
+
+using namespace lbo;
+
+namespace
+{
+SparseMatrix PathLaplacian(Index n)
+{
+  std::vector<Eigen::Triplet<double>> t;
+  for (Index i = 0; i + 1 < n; ++i)
+  {
+    t.emplace_back(i, i + 1, -1.0);
+    t.emplace_back(i + 1, i, -1.0);
+    t.emplace_back(i, i, 1.0);
+    t.emplace_back(i + 1, i + 1, 1.0);
+  }
+  SparseMatrix s(n, n);
+  s.setFromTriplets(t.begin(), t.end());
+  return s;
+}
+
+struct Spectrum
+{
+  std::vector<double> Area;
+  EigenResult Result;
+};
+
+Spectrum Solve(const Points& p, bool heatKernel, Index nev = 10)
+{
+  const Cloud cloud(p, 20);
+  CellOptions options;
+  options.Couplings = true;
+  const Cells cells = cloud.ComputeCells(cloud.ComputeNormals(), options);
+  const SparseMatrix s = heatKernel ? cloud.HeatKernelStiffness(cells.Area) : cloud.FiniteVolumeStiffness(cells);
+  EigenOptions eigen;
+  eigen.NumberOfEigenpairs = nev;
+  return { cells.Area,
+    SmallestEigenpairs(s, Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), p.cols()), eigen) };
+}
+}
+
+// The abort callback is polled before every solve: the solve stops at the first poll that says
+// so, with the outcome "cancelled".
+TEST(EigensolverRobustness, AbortStopsAtTheNextSolve)
+{
+  EigenOptions options;
+  options.NumberOfEigenpairs = 10;
+  int polls = 0;
+  options.Abort = [&polls]() { return ++polls > 5; };
+  const EigenResult r = SmallestEigenpairs(PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
+  EXPECT_FALSE(r.Outcome.Ok);
+  EXPECT_EQ(r.Outcome.Message, "cancelled");
+  EXPECT_EQ(polls, 6);
+}
+
+// Out of restarts: the message says how many pairs converged and how many restarts were made.
+TEST(EigensolverRobustness, NonConvergenceSaysWhatWasReached)
+{
+  EigenOptions options;
+  options.NumberOfEigenpairs = 12;
+  options.MaxIterations = 1;
+  options.Tolerance = 1e-15;
+  const EigenResult r = SmallestEigenpairs(PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
+  ASSERT_FALSE(r.Outcome.Ok);
+  EXPECT_NE(r.Outcome.Message.find("converged on"), std::string::npos) << r.Outcome.Message;
+  EXPECT_NE(r.Outcome.Message.find("of 12 eigenpairs in"), std::string::npos) << r.Outcome.Message;
+  EXPECT_NE(r.Outcome.Message.find("(limit 1)"), std::string::npos) << r.Outcome.Message;
+}
+
+// A zero, negative or NaN mass, or one of the wrong size, is refused, on both paths.
+TEST(EigensolverRobustness, RejectsBadMass)
+{
+  for (const Index n : { 50, 3000 })
+  {
+    const SparseMatrix s = PathLaplacian(n);
+    for (const double bad : { 0.0, -1.0, std::nan("") })
+    {
+      Eigen::VectorXd mass = Eigen::VectorXd::Ones(n);
+      mass[n / 2] = bad;
+      EXPECT_FALSE(SmallestEigenpairs(s, mass).Outcome.Ok) << n << " " << bad;
+    }
+    EXPECT_FALSE(SmallestEigenpairs(s, Eigen::VectorXd::Ones(n - 1)).Outcome.Ok);
+  }
+}
+
+// Scaling by s: areas times s^2 and eigenvalues times 1/s^2, at s = 1e-6 and 1e6 and for both
+// operators. s p is s times p up to one rounding (relative 1e-16, which moves the cells by about
+// that much: 1e-12 with a margin for near-degenerate Voronoi vertices); the solver converges to
+// 1e-10 relative, which was 1e-4 at s = 1e-6 before the mass was normalised.
+TEST(ScaleAndOffset, ScaleLaw)
+{
+  const Points p = shapes::RandomSphere(3000, 9);
+  for (const bool heat : { false, true })
+  {
+    const Spectrum base = Solve(p, heat);
+    ASSERT_TRUE(base.Result.Outcome.Ok);
+    for (const double s : { 1e-6, 1e6 })
+    {
+      const Spectrum scaled = Solve(s * p, heat);
+      ASSERT_TRUE(scaled.Result.Outcome.Ok) << scaled.Result.Outcome.Message;
+      for (std::size_t i = 0; i < base.Area.size(); ++i)
+      {
+        EXPECT_NEAR(scaled.Area[i] / (s * s * base.Area[i]), 1.0, 1e-12) << "point " << i;
+      }
+      for (Index k = 1; k < 10; ++k)
+      {
+        EXPECT_NEAR(scaled.Result.Values[k] * s * s / base.Result.Values[k], 1.0, 1e-9) << s << " " << k;
+      }
+    }
+  }
+}
+
+// A cloud translated by 1e6 (times its scale) gives the results of the same points translated
+// back: the offset costs nothing beyond the rounding of the translated coordinates themselves.
+// q - T is exact (Sterbenz), so both clouds hold the same geometry; differences of nearby points
+// are exact in both, and what remains is the round-off of sums like the PCA centroid, relative
+// eps |T| / h = 2.2e-16 1.7e6 / 0.065 = 6e-9 in the worst case (measured: 5e-15).
+TEST(ScaleAndOffset, LargeOffsets)
+{
+  const Points p = shapes::RandomSphere(3000, 9);
+  for (const double s : { 1e-6, 1.0, 1e6 })
+  {
+    const Eigen::Vector3d offset = 1e6 * s * Eigen::Vector3d(1.0, -1.0, 1.0);
+    const Points q = (s * p).colwise() + offset;
+    const Points back = q.colwise() - offset;
+    for (const bool heat : { false, true })
+    {
+      const Spectrum a = Solve(q, heat), b = Solve(back, heat);
+      ASSERT_TRUE(a.Result.Outcome.Ok && b.Result.Outcome.Ok);
+      for (std::size_t i = 0; i < a.Area.size(); ++i)
+      {
+        EXPECT_NEAR(a.Area[i] / b.Area[i], 1.0, 1e-8) << "point " << i;
+      }
+      for (Index k = 1; k < 10; ++k)
+      {
+        EXPECT_NEAR(a.Result.Values[k] / b.Result.Values[k], 1.0, 1e-8) << s << " " << k;
+      }
+    }
+  }
+}
+
+// Thousands of eigenvectors of a million points: every part as lboMemory.h states it.
+TEST(Memory, MillionPointsThousandsOfEigenpairs)
+{
+  const MemoryEstimate m = EstimateEigenMemory(1000000, 2000, FiniteVolumeEntriesPerRow, 1000000);
+  EXPECT_DOUBLE_EQ(m.Vectors, 8.0 * 2000 * 3e6);
+  EXPECT_DOUBLE_EQ(m.Basis, 8.0 * 1e6 * 4001);
+  EXPECT_DOUBLE_EQ(m.Operator, 48.0 * 1e6 * FiniteVolumeEntriesPerRow);
+  EXPECT_NEAR(m.Factorization, 10.0 * 0.6 * 8.0 * 1e6 * std::log2(1e6), 1.0);
+  EXPECT_GT(m.Total(), 80e9);
+  // Twenty pairs of the same cloud fit in a few GB.
+  EXPECT_LT(EstimateEigenMemory(1000000, 20, FiniteVolumeEntriesPerRow, 1000000).Total(), 3e9);
+}
+
+// Small problems and nev >= N / 2 take the dense path: three N x N matrices.
+TEST(Memory, DensePath)
+{
+  EXPECT_DOUBLE_EQ(EstimateEigenMemory(400, 5, 8.0, 400).Factorization, 3.0 * 8.0 * 400 * 400);
+  EXPECT_DOUBLE_EQ(EstimateEigenMemory(20000, 10000, 8.0, 20000).Factorization, 3.0 * 8.0 * 4e8);
+  EXPECT_DOUBLE_EQ(EstimateEigenMemory(20000, 10000, 8.0, 20000).Basis, 0.0);
+}
+
+// The heat kernel's entries per row: the points in the disk of radius^2 4 t s_c, 4 pi s_c t / h^2
+// of them on a flat sampling of spacing h, plus the diagonal. On the unit sphere the cap within
+// chord r has area pi r^2 exactly (Archimedes), so the count is off only by the spacing estimate
+// h (within 5 %, see Core.Neighbors.SpacingOfUniformSphere): 10 % in h^2.
+TEST(Memory, HeatKernelEntriesPerRow)
+{
+  const Points p = shapes::FibonacciSphere(8000);
+  const Cloud cloud(p, 20);
+  const double h = Median(cloud.GetSpacing());
+  const double t = h * h;
+  const std::vector<double> area(8000, 4.0 * M_PI / 8000.0);
+  const SparseMatrix s = cloud.HeatKernelStiffness(area);
+  const double measured = static_cast<double>(s.nonZeros()) / 8000.0;
+  EXPECT_NEAR(HeatKernelEntriesPerRow(t, 9.0, h, 8000) / measured, 1.0, 0.1);
+  EXPECT_EQ(HeatKernelEntriesPerRow(1e9, 9.0, h, 8000), 8000.0);
+}
+
+TEST(Memory, PhysicalMemoryAndFormat)
+{
+  EXPECT_GT(PhysicalMemory(), 1e8); // any machine that runs the tests has more than 100 MB
+  EXPECT_EQ(FormatBytes(512.0), "512 bytes");
+  EXPECT_EQ(FormatBytes(1.5e9), "1.5 GB");
+  EXPECT_EQ(FormatBytes(96e9), "96 GB");
+}
