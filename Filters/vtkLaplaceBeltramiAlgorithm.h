@@ -23,7 +23,37 @@
  * scale: a cloud scaled by s gets areas scaled by s^2.
  *
  * The per-point stages run in parallel with vtkSMPTools; results do not depend on the backend or
- * the thread count.
+ * the thread count, bit for bit.
+ *
+ * Hard input (shared by every LaplaceBeltrami filter, see Filters/Core/lboMerge.h):
+ * - Nothing is lost: every input point, cell and point-data array is in the output unchanged;
+ *   the filters add arrays (an input array of the name they write, such as an unusable `Normals`,
+ *   is replaced). An empty input gives an empty output and no message.
+ * - Errors (one message saying what is wrong and what to do; the output stays empty): fewer than
+ *   4 points or 4 distinct positions (all points identical), NaN or infinite coordinates, all
+ *   points on one straight line, or no point with a two-dimensional neighbourhood.
+ * - Coincident points (closer than 1e-6 times their local spacing, exact copies included) count
+ *   as one point for the neighbour structures; its cell's area is shared equally among them, and
+ *   they all take its normal and values, so areas still sum to the surface area (a warning says
+ *   how many).
+ * - Isolated outliers (a k-th neighbour distance more than 4 + 8/k times the median of their
+ *   neighbours', which catches points farther than about 12 spacings from the surface at k = 20)
+ *   and points whose neighbours lie on a line through them (filaments, scan lines) are left out of
+ *   the operator: they get area element 0 and the values of their nearest remaining point (a
+ *   warning says how many). Left in, each would add a spurious near-zero eigenvalue or a zero mass.
+ * - NumberOfNeighbors larger than the other points is reduced to them (a warning).
+ * - Unusable input `Normals` (not 3 components, a zero or non-finite vector) or `AreaElement`
+ *   (not 1 component, a negative or non-finite value, or no area for a point) give a warning and
+ *   are computed instead.
+ * - Several disconnected components give one zero eigenvalue each. A hole narrower than about
+ *   two cell radii (2 delta) is partly covered by the cells of its rim: the rim is concave, so its
+ *   points are not on the hull of their neighbours (lboCells.h).
+ * - Coordinates are centred on their bounding box first: offsets cost no precision beyond the
+ *   input's own rounding; float32 and float64 points give the same results for the same values.
+ * - Cancelling (SetAbortExecute, ParaView's Cancel) stops the parallel stages within one block
+ *   of 1024 points and the eigensolve within one solve (it reports progress while it runs);
+ *   serial steps such as building the k-d tree or factorizing run to their end. The output is left
+ *   empty (or complete, when the work was done).
  *
  * @sa vtkLaplaceBeltramiAreaElements vtkLaplaceBeltramiOperatorAlgorithm
  */

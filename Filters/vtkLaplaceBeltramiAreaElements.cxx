@@ -25,8 +25,16 @@ int vtkLaplaceBeltramiAreaElements::RequestData(
   {
     return 1;
   }
+  if (this->CheckAbort())
+  {
+    return 1; // cancelled before it started
+  }
   internals::Geometry g;
   const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
   if (!why.empty())
   {
     vtkErrorMacro("Cannot compute area elements: " << why << ".");
@@ -34,10 +42,16 @@ int vtkLaplaceBeltramiAreaElements::RequestData(
   }
   this->UpdateProgress(0.1);
   // An AreaElement array on the input is not reused: this filter's job is to compute it.
-  internals::ComputeCells(this, input, g, false);
+  lbo::Cells cells;
+  const std::string failure = internals::ComputeCells(this, input, g, false, cells);
   if (this->CheckAbort())
   {
     return 1;
+  }
+  if (!failure.empty())
+  {
+    vtkErrorMacro("Cannot compute area elements: " << failure << ".");
+    return 0;
   }
 
   internals::PassInput(input, output);

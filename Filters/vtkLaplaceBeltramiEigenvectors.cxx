@@ -73,25 +73,32 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
   {
     return 1;
   }
+  if (this->CheckAbort())
+  {
+    return 1; // cancelled before it started
+  }
   internals::Geometry g;
   const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
   if (!why.empty())
   {
     vtkErrorMacro("Cannot compute eigenvectors: " << why << ".");
     return 0;
   }
-  const lbo::Index n = g.Cloud->Size();
   this->UpdateProgress(0.1);
   lbo::EigenResult spectrum;
   const std::string failure =
-    internals::ComputeSpectrum(this, input, g, this->NumberOfEigenpairs, spectrum);
+    internals::ComputeSpectrum(this, input, g, this->NumberOfEigenpairs, "eigenpairs", spectrum);
   if (this->CheckAbort())
   {
     return 1;
   }
   if (!failure.empty())
   {
-    vtkErrorMacro("Cannot compute eigenvectors: " << failure << ". Try fewer eigenpairs.");
+    vtkErrorMacro("Cannot compute eigenvectors: " << failure << ".");
     return 0;
   }
   this->UpdateProgress(0.9);
@@ -99,6 +106,12 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
   internals::PassInput(input, output);
   vtkPointData* pd = output->GetPointData();
   internals::AddComputedArrays(g, pd);
+  // One entry per input point: coincident and detached points take their distinct point's.
+  if (!g.Map().IsIdentity())
+  {
+    spectrum.Vectors = lbo::ExpandRows(spectrum.Vectors, g.Map());
+  }
+  const lbo::Index n = g.InputSize();
   const lbo::Index count = spectrum.Values.size();
   for (lbo::Index j = 0; j < count; ++j)
   {

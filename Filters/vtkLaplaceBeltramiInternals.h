@@ -10,6 +10,7 @@
 
 #include "lboCloud.h"
 #include "lboEigensolver.h"
+#include "lboMerge.h"
 
 #include "vtkSmartPointer.h"
 
@@ -31,24 +32,42 @@ namespace vtkLaplaceBeltramiInternals
 constexpr const char* NormalsName = "Normals";
 /// The name of the area element array the filters write and read.
 constexpr const char* AreaElementName = "AreaElement";
+/// The environment variable that caps the memory a filter plans for (bytes; default: the
+/// machine's physical memory).
+constexpr const char* MemoryLimitVariable = "LAPLACEBELTRAMI_MEMORY_LIMIT";
 
 /// What the stages of a filter share: the points, their neighbour structures, and the normals and
 /// area elements, taken from the input or computed.
+///
+/// The core works on the distinct points of the input (lboMerge.h: coincident points merged,
+/// isolated outliers and degenerate points detached), centred on the middle of their bounding box
+/// so that large coordinate offsets cost no precision. Normals, Area and Boundary hold one value
+/// per distinct point; the Map gives every input point its distinct point and its area share.
 struct Geometry
 {
-  lbo::Points Points;
-  std::unique_ptr<lbo::Cloud> Cloud;
+  lbo::Points InputPoints;  ///< every input point, minus Center
+  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
+  std::unique_ptr<lbo::MergedCloud> Merged;
+  const lbo::Cloud* Cloud = nullptr; ///< the distinct points' neighbour structures (in Merged)
   lbo::Normals Normals;
   bool NormalsComputed = false;
   std::vector<double> Area;
   bool AreaComputed = false;
   std::vector<unsigned char> Boundary; ///< set when the cells were computed
   double KernelWidth = 0.0;            ///< set when a heat kernel was assembled
+
+  const lbo::PointMap& Map() const { return this->Merged->GetMap(); }
+  /// The number of distinct points.
+  lbo::Index Size() const { return this->Cloud->Size(); }
+  /// The number of input points.
+  lbo::Index InputSize() const { return this->InputPoints.cols(); }
 };
 
-/// Checks the input (at least 4 points, finite coordinates) and builds the cloud with k-NN
-/// graph of `numberOfNeighbors`. Returns an empty string on success, else what is wrong and
-/// what to do, for the caller's error message.
+/// Checks the input (at least 4 distinct points, finite coordinates, not all on one line), merges
+/// coincident points and detaches isolated outliers (a warning says how many), and builds the
+/// cloud with k-NN graph of `numberOfNeighbors` (a warning when it exceeds the other points).
+/// Returns an empty string on success, else what is wrong and what to do, for the caller's error
+/// message.
 std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g);
 
 /// Takes the input's "Normals" when usable, else computes PCA normals (with a warning if an
@@ -59,22 +78,33 @@ void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g);
 lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self);
 
 /// Computes the cells with the filter's settings (normals first, from the input or estimated);
-/// their areas and boundary flags go into g.
-lbo::Cells ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, Geometry& g, bool couplings);
+/// their areas and boundary flags go into g. Points whose cell has no area are detached and the
+/// cells rebuilt (a warning says how many). Returns an empty string on success (or when aborted),
+/// else what went wrong.
+std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, Geometry& g,
+  bool couplings, lbo::Cells& cells);
 
 /// Assembles the stiffness matrix S of the filter's OperatorType. The mass A goes into g.Area:
 /// the input's "AreaElement" when it is usable (a warning when it is present but unusable),
-/// else the computed cells' areas.
-lbo::SparseMatrix BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g);
+/// else the computed cells' areas. Returns an empty string on success, else what went wrong.
+std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g,
+  lbo::SparseMatrix& stiffness);
 
-/// The NumberOfEigenpairs smallest eigenpairs of the filter's operator (reduced to N with a
-/// warning when larger). Returns an empty string on success, else what went wrong, for the
-/// caller's error message.
+/// Refuses (returns why and what to do) when the operator of the filter, and with
+/// numberOfEigenpairs > 0 the eigensolve, would need more memory than the machine has (or
+/// LAPLACEBELTRAMI_MEMORY_LIMIT allows). Estimates by lboMemory.h; call after PrepareCloud.
+std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometry& g,
+  lbo::Index numberOfEigenpairs, const char* countName);
+
+/// The NumberOfEigenpairs smallest eigenpairs of the filter's operator on the distinct points
+/// (reduced to their number with a warning when larger). Returns an empty string on success,
+/// else what went wrong and what to do ("ask for fewer <countName>"), for the caller's error
+/// message.
 std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
-  Geometry& g, int numberOfEigenpairs, lbo::EigenResult& spectrum);
+  Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum);
 
 /// Adds to `pd` the arrays the filter computed rather than took from its input: "Normals" (also
-/// the active normals), "AreaElement" and "BoundaryPoints".
+/// the active normals), "AreaElement" and "BoundaryPoints", one value per input point.
 void AddComputedArrays(const Geometry& g, vtkPointData* pd);
 
 /// Gives `output` field data of its own (a shallow copy shares the input's) with the input's
@@ -82,16 +112,18 @@ void AddComputedArrays(const Geometry& g, vtkPointData* pd);
 /// OperatorType, and KernelWidth for the heat kernel).
 vtkFieldData* RecordSettings(vtkLaplaceBeltramiAlgorithm* self, const Geometry& g, vtkPointSet* input, vtkPointSet* output);
 
-/// Copies the input points into `points`. Returns an empty string on success, otherwise why the
-/// points cannot be used (non-finite coordinates).
-std::string GetPoints(vtkPointSet* input, lbo::Points& points);
+/// Copies the input points, minus the middle of their bounding box (returned in `center`), into
+/// `points`. Returns an empty string on success, otherwise why the points cannot be used
+/// (non-finite coordinates).
+std::string GetPoints(vtkPointSet* input, lbo::Points& points, Eigen::Vector3d& center);
 
 /// The input's "Normals" array as unit vectors, if it is present and usable. `why` is set when
 /// an array of that name exists but cannot be used.
 bool GetNormals(vtkPointSet* input, lbo::Normals& normals, std::string& why);
 
-/// The input's "AreaElement" array, if it is present and every value is finite and positive.
-/// `why` is set when an array of that name exists but cannot be used.
+/// The input's "AreaElement" array (one value per input point), if it is present and every value
+/// is finite and not negative (zeros are allowed: detached points have no area). `why` is set when
+/// an array of that name exists but cannot be used.
 bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& why);
 
 vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals);

@@ -28,8 +28,16 @@ int vtkLaplaceBeltramiNormals::RequestData(
   {
     return 1;
   }
+  if (this->CheckAbort())
+  {
+    return 1; // cancelled before it started
+  }
   internals::Geometry g;
   const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
   if (!why.empty())
   {
     vtkErrorMacro("Cannot estimate normals: " << why << ".");
@@ -43,7 +51,7 @@ int vtkLaplaceBeltramiNormals::RequestData(
   }
 
   internals::PassInput(input, output);
-  output->GetPointData()->SetNormals(internals::MakeNormalsArray(normals));
+  output->GetPointData()->SetNormals(internals::MakeNormalsArray(lbo::ExpandColumns(normals, g.Map())));
   this->UpdateProgress(1.0);
   return 1;
 }

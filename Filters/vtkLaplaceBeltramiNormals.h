@@ -16,8 +16,10 @@
  * Cost: one k-d tree and one k-NN query per point, O(N k log N); the per-point work runs in
  * parallel with vtkSMPTools.
  *
- * Errors: an empty input gives an empty output. Fewer than 4 points or non-finite coordinates
- * give an error and an empty output.
+ * Errors: an empty input gives an empty output. Fewer than 4 distinct points, non-finite
+ * coordinates or all points on a line give an error and an empty output. Coincident points and
+ * isolated outliers are handled as described in vtkLaplaceBeltramiAlgorithm (coincident points
+ * and outliers take the normal of their representative, or their nearest other point).
  *
  * @sa vtkLaplaceBeltramiAreaElements vtkLaplaceBeltramiEigenvectors
  */

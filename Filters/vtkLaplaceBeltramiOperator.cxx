@@ -70,17 +70,46 @@ int vtkLaplaceBeltramiOperator::RequestData(
                   "or turn ComputeMeanCurvature on.");
     return 0;
   }
+  // The selected array's components, one row per input point.
+  const int components = selected ? selected->GetNumberOfComponents() : 0;
+  Eigen::MatrixXd given(input->GetNumberOfPoints(), components);
+  for (vtkIdType i = 0; i < given.rows(); ++i)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      given(i, c) = selected->GetComponent(i, c);
+    }
+  }
+  if (!given.allFinite())
+  {
+    vtkErrorMacro("Cannot apply the operator: the array '"
+      << (selected->GetName() ? selected->GetName() : "") << "' holds non-finite values (NaN or infinite), which have no "
+                                "Laplacian; repair them or select another array.");
+    return 0;
+  }
+  if (this->CheckAbort())
+  {
+    return 1; // cancelled before it started
+  }
   internals::Geometry g;
   const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
   if (!why.empty())
   {
     vtkErrorMacro("Cannot apply the operator: " << why << ".");
     return 0;
   }
-  const lbo::Index n = g.Cloud->Size();
   this->UpdateProgress(0.1);
-  const lbo::SparseMatrix stiffness = internals::BuildOperator(this, input, g);
-  if (this->ComputeMeanCurvature)
+  std::string failure = internals::CheckMemory(this, g, 0, "");
+  lbo::SparseMatrix stiffness;
+  if (failure.empty())
+  {
+    failure = internals::BuildOperator(this, input, g, stiffness);
+  }
+  if (this->ComputeMeanCurvature && failure.empty())
   {
     internals::EnsureNormals(this, input, g); // for the sign of H
   }
@@ -88,26 +117,24 @@ int vtkLaplaceBeltramiOperator::RequestData(
   {
     return 1;
   }
-  this->UpdateProgress(0.7);
-
-  // The functions to differentiate, side by side: the selected array's components, then x y z.
-  const int components = selected ? selected->GetNumberOfComponents() : 0;
-  Eigen::MatrixXd f(n, components + (this->ComputeMeanCurvature ? 3 : 0));
-  for (vtkIdType i = 0; i < n; ++i)
+  if (!failure.empty())
   {
-    for (int c = 0; c < components; ++c)
-    {
-      f(i, c) = selected->GetComponent(i, c);
-    }
-    if (this->ComputeMeanCurvature)
-    {
-      f.row(i).tail<3>() = g.Points.col(i).transpose();
-    }
-  }
-  if (!f.allFinite())
-  {
-    vtkErrorMacro("The array '" << selected->GetName() << "' holds non-finite values; repair them first.");
+    vtkErrorMacro("Cannot apply the operator: " << failure << ".");
     return 0;
+  }
+  this->UpdateProgress(0.7);
+  const lbo::Index n = g.Size(); // the distinct points, after any degenerate one was detached
+
+  // The functions to differentiate, side by side: the selected array's components (per input
+  // point, then averaged over coincident points), then x y z of the distinct points.
+  Eigen::MatrixXd f(n, components + (this->ComputeMeanCurvature ? 3 : 0));
+  if (components > 0)
+  {
+    f.leftCols(components) = g.Map().IsIdentity() ? given : lbo::ReduceRows(given, g.Map());
+  }
+  if (this->ComputeMeanCurvature)
+  {
+    f.rightCols(3) = g.Merged->GetPoints().transpose();
   }
   Eigen::MatrixXd laplacian = lbo::ApplyLaplacian(stiffness, g.Area, f);
   if (this->Smoothing && this->OperatorType == FiniteVolume)
@@ -124,10 +151,13 @@ int vtkLaplaceBeltramiOperator::RequestData(
   internals::PassInput(input, output);
   vtkPointData* pd = output->GetPointData();
   internals::AddComputedArrays(g, pd);
+  const auto perInput = [&](const Eigen::MatrixXd& values) {
+    return g.Map().IsIdentity() ? values : lbo::ExpandRows(values, g.Map());
+  };
   if (selected)
   {
     const std::string name = std::string(selected->GetName() ? selected->GetName() : "Array") + "_Laplacian";
-    pd->AddArray(MakeArray(name.c_str(), laplacian.leftCols(components)));
+    pd->AddArray(MakeArray(name.c_str(), perInput(laplacian.leftCols(components))));
   }
   if (this->ComputeMeanCurvature)
   {
@@ -137,8 +167,8 @@ int vtkLaplaceBeltramiOperator::RequestData(
     {
       h(i, 0) = hn.row(i).dot(g.Normals.col(i).transpose());
     }
-    pd->AddArray(MakeArray("MeanCurvatureNormal", hn));
-    pd->AddArray(MakeArray("MeanCurvature", h));
+    pd->AddArray(MakeArray("MeanCurvatureNormal", perInput(hn)));
+    pd->AddArray(MakeArray("MeanCurvature", perInput(h)));
   }
   internals::RecordSettings(this, g, input, output);
   this->UpdateProgress(1.0);

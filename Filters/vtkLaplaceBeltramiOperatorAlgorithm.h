@@ -22,6 +22,13 @@
  * The finite-volume operator is the default because it is 5-10 times more accurate on every
  * measured cloud and 15 times sparser; the heat kernel stays available as the paper's method.
  *
+ * Memory: before anything is assembled, the memory of the operator (and of the eigensolve, for
+ * the eigenvector filters) is estimated (Filters/Core/lboMemory.h: eigenvectors N nev doubles,
+ * Lanczos basis N (2 nev + 1), the operator and its sparse factorization); a request that needs
+ * more than the machine's physical memory, or than the environment variable
+ * LAPLACEBELTRAMI_MEMORY_LIMIT (bytes) allows, is refused with an error giving the amount. An
+ * eigensolve that does not converge is reported with the number of pairs reached.
+ *
  * @sa vtkLaplaceBeltramiEigenvectors vtkLaplaceBeltramiAlgorithm
  */
 #ifndef vtkLaplaceBeltramiOperatorAlgorithm_h

@@ -28,7 +28,8 @@ void vtkLaplaceBeltramiReconstruction::PrintSelf(ostream& os, vtkIndent indent)
 
 namespace
 {
-// The first m input eigenvectors as columns, if the input has them all and valid areas.
+// The first m input eigenvectors as columns, if the input has them all and valid areas (both per
+// input point).
 bool InputBasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vector<double>& area)
 {
   std::string why;
@@ -65,30 +66,42 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
   {
     return 1;
   }
+  if (this->CheckAbort())
+  {
+    return 1; // cancelled before it started
+  }
   internals::Geometry g;
   const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
   if (!why.empty())
   {
     vtkErrorMacro("Cannot reconstruct: " << why << ".");
     return 0;
   }
-  const lbo::Index n = g.Cloud->Size();
-  const int m = static_cast<int>(std::min<lbo::Index>(this->NumberOfBases, n));
+  // The reconstruction runs over the input points, with their area shares.
+  const lbo::Index n = g.InputSize();
+  const int m = static_cast<int>(std::min<lbo::Index>(this->NumberOfBases, g.Size()));
   Eigen::MatrixXd basis;
-  if (!InputBasis(input, m, basis, g.Area))
+  std::vector<double> area;
+  if (!InputBasis(input, m, basis, area))
   {
     lbo::EigenResult spectrum;
-    const std::string failure = internals::ComputeSpectrum(this, input, g, m, spectrum);
+    const std::string failure =
+      internals::ComputeSpectrum(this, input, g, this->NumberOfBases, "bases", spectrum);
     if (this->CheckAbort())
     {
       return 1;
     }
     if (!failure.empty())
     {
-      vtkErrorMacro("Cannot reconstruct: " << failure << ". Try fewer bases.");
+      vtkErrorMacro("Cannot reconstruct: " << failure << ".");
       return 0;
     }
-    basis = std::move(spectrum.Vectors);
+    basis = g.Map().IsIdentity() ? std::move(spectrum.Vectors) : lbo::ExpandRows(spectrum.Vectors, g.Map());
+    area = lbo::ExpandArea(g.Area, g.Map());
   }
   this->UpdateProgress(0.9);
 
@@ -102,13 +115,21 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
   Eigen::MatrixXd f(n, 3 + components);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    f.row(i).head<3>() = g.Points.col(i).transpose();
+    f.row(i).head<3>() = g.InputPoints.col(i).transpose();
     for (int c = 0; c < components; ++c)
     {
       f(i, 3 + c) = selected->GetComponent(i, c);
     }
   }
-  const Eigen::MatrixXd r = lbo::Reconstruct(basis, g.Area, f);
+  if (!f.allFinite())
+  {
+    vtkErrorMacro("Cannot reconstruct: the array '"
+      << (selected->GetName() ? selected->GetName() : "") << "' holds non-finite values (NaN or "
+                                                            "infinite); repair them or select "
+                                                            "another array.");
+    return 0;
+  }
+  const Eigen::MatrixXd r = lbo::Reconstruct(basis, area, f);
 
   internals::PassInput(input, output);
   vtkNew<vtkPoints> points;
@@ -119,7 +140,7 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
   error->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    points->SetPoint(i, r(i, 0), r(i, 1), r(i, 2));
+    points->SetPoint(i, r(i, 0) + g.Center.x(), r(i, 1) + g.Center.y(), r(i, 2) + g.Center.z());
     error->SetValue(i, (r.row(i).head<3>() - f.row(i).head<3>()).norm());
   }
   output->SetPoints(points);

@@ -37,7 +37,8 @@ public:
   ///@{
   /**
    * How many eigenvectors (the constant mode included) span the reconstruction. Default 50,
-   * range 1-10000; more than the number of points is reduced to it.
+   * range 1-10000; more than the number of (distinct) points is reduced to it, with a warning
+   * when the bases are computed.
    */
   vtkSetClampMacro(NumberOfBases, int, 1, 10000);
   vtkGetMacro(NumberOfBases, int);

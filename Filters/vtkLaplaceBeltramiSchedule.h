@@ -11,8 +11,10 @@
  *
  * Threads: this ParaView's default SMP backend is Sequential, one thread. Unless the user chose a
  * backend (the environment variable VTK_SMP_BACKEND_IN_USE, or vtkSMPTools::SetBackend() with
- * anything but Sequential), the loops run with the STDThread backend on all cores. Results do
- * not depend on the backend or the thread count: every index writes only its own slot.
+ * anything but Sequential), the loops run with the STDThread backend, on all cores or on the
+ * number of threads set with vtkSMPTools::Initialize(n). Results do not depend on the backend or
+ * the thread count, bit for bit: every index writes only its own slot (checked by
+ * TestLaplaceBeltramiRobustness).
  */
 #ifndef vtkLaplaceBeltramiSchedule_h
 #define vtkLaplaceBeltramiSchedule_h
@@ -57,7 +59,11 @@ inline lbo::ParallelFor MakeSchedule(vtkAlgorithm* self)
     };
     if (UseThreadBackend())
     {
-      vtkSMPTools::LocalScope(vtkSMPTools::Config(std::string("STDThread")), loop);
+      // The current settings with the backend changed: a thread count set with
+      // vtkSMPTools::Initialize(n) is kept (Config("STDThread") alone would reset it to all cores).
+      vtkSMPTools::Config config(vtk::detail::smp::vtkSMPToolsAPI::GetInstance());
+      config.Backend = "STDThread";
+      vtkSMPTools::LocalScope(config, loop);
     }
     else
     {

@@ -290,6 +290,10 @@ MergedCloud::MergedCloud(const Points& points, Index numberOfNeighbors, Parallel
   // Exact copies first, so that the local spacing that scales the tolerance is not shrunk by them.
   this->Map = ExactDuplicates(points);
   this->Rebuild(GatherPoints(points, this->Map));
+  if (this->Cancelled())
+  {
+    return;
+  }
   const PointMap near =
     NearDuplicates(this->Distinct->GetGraph(), this->Distinct->GetSpacing(), tolerance);
   if (!near.IsIdentity())
@@ -319,6 +323,12 @@ MergedCloud::MergedCloud(const Points& points, Index numberOfNeighbors, Parallel
 }
 
 MergedCloud::~MergedCloud() = default;
+
+bool MergedCloud::Cancelled() const
+{
+  // The schedule reports a cancellation by returning false, even for an empty kernel.
+  return !this->Schedule(1, [](Index, Index) {});
+}
 
 bool MergedCloud::DetachDegenerate(const std::vector<Index>& points)
 {

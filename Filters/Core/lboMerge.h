@@ -129,7 +129,9 @@ struct MergeSummary
 class MergedCloud
 {
 public:
-  /// `points` (finite) must outlive this object; k is the Cloud's number of neighbours.
+  /// `points` (finite) must outlive this object; k is the Cloud's number of neighbours. When the
+  /// schedule reports a cancellation, construction stops early, leaving incomplete structures for
+  /// the caller to discard.
   MergedCloud(const Points& points, Index numberOfNeighbors, ParallelFor pfor = SerialFor,
     double tolerance = DuplicateTolerance, bool detachOutliers = true);
   ~MergedCloud();
@@ -149,6 +151,7 @@ public:
 
 private:
   bool Detach(const std::vector<Index>& points, Index& count, Index& first);
+  bool Cancelled() const;
   void Rebuild(Points points);
 
   const Points* Input;

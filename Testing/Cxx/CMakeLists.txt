@@ -1,8 +1,17 @@
 vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestLaplaceBeltramiAreaElements.cxx
+  TestLaplaceBeltramiBadInput.cxx
+  TestLaplaceBeltramiCancel.cxx
+  TestLaplaceBeltramiDeterminism.cxx
   TestLaplaceBeltramiEigenvectors.cxx
   TestLaplaceBeltramiNormals.cxx
   TestLaplaceBeltramiOperator.cxx
-  TestLaplaceBeltramiReconstruction.cxx)
+  TestLaplaceBeltramiReconstruction.cxx
+  TestLaplaceBeltramiRobustness.cxx)
 vtk_test_cxx_executable(LaplaceBeltramiFiltersCxxTests tests)
+# The determinism test runs the filters' SMP schedule (Filters/vtkLaplaceBeltramiSchedule.h, a
+# private header on the core's types) directly, to check the thread counts it compares.
+target_include_directories(LaplaceBeltramiFiltersCxxTests PRIVATE
+  "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(LaplaceBeltramiFiltersCxxTests PRIVATE Eigen3::Eigen)
