@@ -39,7 +39,8 @@ SparseMatrix HeatKernelStiffness(const NeighborSearch& search, const std::vector
         const double r2 = (points.col(j) - p).squaredNorm();
         if (j != i && r2 <= cutoff2)
         {
-          weights.emplace_back(static_cast<int>(j), c * area[i] * area[j] * std::exp(-r2 / (4.0 * t)));
+          // A_i A_j first: the product commutes exactly, so (i, j) and (j, i) get the same bits.
+          weights.emplace_back(static_cast<int>(j), c * (area[i] * area[j]) * std::exp(-r2 / (4.0 * t)));
         }
       }
       std::sort(weights.begin(), weights.end());

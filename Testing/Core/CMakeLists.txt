@@ -6,6 +6,7 @@ add_executable(lboCoreTests
   lboTestFiniteVolume.cxx
   lboTestMerge.cxx
   lboTestNeighbors.cxx
+  lboTestProperties.cxx
   lboTestRobustness.cxx
   lboTestSphereSpectrum.cxx)
 target_include_directories(lboCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
