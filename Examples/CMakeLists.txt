@@ -13,25 +13,25 @@ set_tests_properties(Example.SpectralVTK PROPERTIES
   TIMEOUT 300)
 
 # The README demo (pvbatch under Xvfb): writes its .vtp files, a CSV and a PNG. Each rendering
-# test starts its display search at its own number (-n): with plain -a, a test could pick the
-# display of the previous test's Xvfb while that server is still shutting down.
+# test runs through Testing/xvfb-run-retry, which starts its display search at the test's own
+# number and repeats a run only when Xvfb failed to come up.
 find_program(LaplaceBeltrami_XVFB_RUN NAMES xvfb-run DOC "xvfb-run, for the rendering tests")
 find_program(LaplaceBeltrami_PVBATCH NAMES pvbatch DOC "ParaView's pvbatch")
 if (LaplaceBeltrami_XVFB_RUN AND LaplaceBeltrami_PVBATCH)
   add_test(NAME Example.Demo
-    COMMAND "${LaplaceBeltrami_XVFB_RUN}" -a -n 111 "${LaplaceBeltrami_PVBATCH}"
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-retry" 111 "${LaplaceBeltrami_PVBATCH}"
             "${CMAKE_CURRENT_SOURCE_DIR}/demo.py" --points 4000
             --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so"
             --output "${CMAKE_CURRENT_BINARY_DIR}/demo")
   # A pvbatch pipeline on a PLY file it writes: screenshots of eigenvectors and the spectrum chart.
   add_test(NAME Example.PipelinePvbatch
-    COMMAND "${LaplaceBeltrami_XVFB_RUN}" -a -n 121 "${LaplaceBeltrami_PVBATCH}"
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-retry" 121 "${LaplaceBeltrami_PVBATCH}"
             "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_pvbatch.py" --points 3000
             --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so"
             --output "${CMAKE_CURRENT_BINARY_DIR}/pipeline")
   # The gallery's PNGs, on small clouds.
   add_test(NAME Example.Gallery
-    COMMAND "${LaplaceBeltrami_XVFB_RUN}" -a -n 131 "${LaplaceBeltrami_PVBATCH}"
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-retry" 131 "${LaplaceBeltrami_PVBATCH}"
             "${CMAKE_CURRENT_SOURCE_DIR}/gallery.py" "${CMAKE_CURRENT_BINARY_DIR}/gallery"
             --points 1500 --grid 31
             --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so")

@@ -50,7 +50,8 @@ with open(events, "w") as f:
 # --dr: no user settings, so the test sees ParaView's defaults. The plugin is loaded at startup as
 # with Tools > Manage Plugins > Auto Load. --exit ends the GUI after the events; the timeout is
 # below the ctest TIMEOUT so that a hung GUI is killed here, with its Xvfb.
-command = ["xvfb-run", "-a", "-n", "141", "-s", "-screen 0 1600x1000x24", paraview, "--dr",
+retry = os.path.join(here, "..", "xvfb-run-retry")  # repeats only when Xvfb failed to come up
+command = [retry, "141", paraview, "--dr",
            "--plugin-search-paths=" + os.path.dirname(plugin), "--plugins=LaplaceBeltrami",
            "--test-script=" + events, "--exit"]
 start = time.time()
