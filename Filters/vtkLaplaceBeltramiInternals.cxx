@@ -74,8 +74,8 @@ std::string GetPoints(vtkPointSet* input, lbo::Points& points, Eigen::Vector3d& 
   {
     return std::to_string(bad) + " of the " + std::to_string(n) +
       (bad == 1 ? " points has" : " points have") +
-      " a non-finite coordinate (NaN or infinite; the first is point " +
-      std::to_string(first) + "), and such a point has no neighbours";
+      " a non-finite coordinate (NaN or infinite; the first is point " + std::to_string(first) +
+      "), and such a point has no neighbours";
   }
   // The middle of the bounding box: the core then works on coordinates of the size of the cloud,
   // so that a large offset does not cost digits in sums (the differences of nearby points are
@@ -155,7 +155,8 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
   {
     return bad + "; remove or repair such points first";
   }
-  g.Merged = std::make_unique<lbo::MergedCloud>(g.InputPoints, numberOfNeighbors, MakeSchedule(self));
+  g.Merged =
+    std::make_unique<lbo::MergedCloud>(g.InputPoints, numberOfNeighbors, MakeSchedule(self));
   g.Cloud = &g.Merged->GetCloud();
   if (self->GetAbortExecute())
   {
@@ -185,15 +186,17 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
   const lbo::MergeSummary& merged = g.Merged->GetSummary();
   if (merged.Coincident > 0)
   {
-    vtkWarningWithObjectMacro(self, << merged.Coincident << " of the " << n
-      << " points coincide with another point (closer than " << lbo::DuplicateTolerance
-      << " times their spacing; the first is point " << merged.FirstCoincident
-      << "). Each group of coincident points is treated as one point whose area element is "
-         "shared equally among them and whose values they all take.");
+    vtkWarningWithObjectMacro(
+      self, << merged.Coincident << " of the " << n
+            << " points coincide with another point (closer than " << lbo::DuplicateTolerance
+            << " times their spacing; the first is point " << merged.FirstCoincident
+            << "). Each group of coincident points is treated as one point whose area element is "
+               "shared equally among them and whose values they all take.");
   }
   if (merged.Outliers > 0)
   {
-    vtkWarningWithObjectMacro(self, << merged.Outliers << " of the " << n
+    vtkWarningWithObjectMacro(self,
+      << merged.Outliers << " of the " << n
       << " points are isolated outliers (their neighbourhood is more than "
       << lbo::OutlierFactor(g.Cloud->GetGraph().K)
       << " times wider than their neighbours'; the first is point " << merged.FirstOutlier
@@ -203,7 +206,8 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
   if (numberOfNeighbors > m - 1)
   {
     vtkWarningWithObjectMacro(self, << "NumberOfNeighbors is " << numberOfNeighbors
-      << " but each point has only " << m - 1 << " other distinct points; using " << m - 1 << ".");
+                                    << " but each point has only " << m - 1
+                                    << " other distinct points; using " << m - 1 << ".");
   }
   return {};
 }
@@ -270,8 +274,10 @@ std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, 
     }
     if (pass + 1 == passes || !g.Merged->DetachDegenerate(degenerate))
     {
-      return std::to_string(degenerate.size()) + " points have no two-dimensional neighbourhood "
-        "(the first is point " + std::to_string(g.Map().Source[degenerate[0]]) +
+      return std::to_string(degenerate.size()) +
+        " points have no two-dimensional neighbourhood "
+        "(the first is point " +
+        std::to_string(g.Map().Source[degenerate[0]]) +
         ") and too few others remain; give a cloud that samples a surface";
     }
     g.Cloud = &g.Merged->GetCloud();
@@ -279,9 +285,11 @@ std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, 
   const lbo::MergeSummary& merged = g.Merged->GetSummary();
   if (merged.Degenerate > 0)
   {
-    vtkWarningWithObjectMacro(self, << merged.Degenerate << " of the " << g.InputSize()
+    vtkWarningWithObjectMacro(self,
+      << merged.Degenerate << " of the " << g.InputSize()
       << " points have no two-dimensional neighbourhood (their neighbours lie on a line through "
-         "them, as on a filament or a scan line; the first is point " << merged.FirstDegenerate
+         "them, as on a filament or a scan line; the first is point "
+      << merged.FirstDegenerate
       << "). They are left out of the operator: each gets area element 0 and the values of the "
          "nearest other point.");
   }
@@ -291,8 +299,8 @@ std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, 
   return {};
 }
 
-std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g,
-  lbo::SparseMatrix& stiffness)
+std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
+  Geometry& g, lbo::SparseMatrix& stiffness)
 {
   std::string why;
   std::vector<double> given;
@@ -322,7 +330,8 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
   }
   if (!why.empty())
   {
-    vtkWarningWithObjectMacro(self, "Computing area elements instead of using the input's: " << why << ".");
+    vtkWarningWithObjectMacro(
+      self, "Computing area elements instead of using the input's: " << why << ".");
   }
   if (!haveArea && !haveCells)
   {
@@ -365,8 +374,8 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
     options.KernelWidth = self->GetKernelWidth();
     options.KernelWidthFactor = self->GetKernelWidthFactor();
     options.KernelSupport = self->GetKernelSupport();
-    entries = lbo::HeatKernelEntriesPerRow(g.Cloud->KernelWidth(options), options.KernelSupport,
-      lbo::Median(g.Cloud->GetSpacing()), m);
+    entries = lbo::HeatKernelEntriesPerRow(
+      g.Cloud->KernelWidth(options), options.KernelSupport, lbo::Median(g.Cloud->GetSpacing()), m);
   }
   const lbo::MemoryEstimate need = numberOfEigenpairs > 0
     ? lbo::EstimateEigenMemory(m, numberOfEigenpairs, entries, g.InputSize())
@@ -384,8 +393,7 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
         << lbo::FormatBytes(need.Total()) << " of memory (eigenvectors "
         << lbo::FormatBytes(need.Vectors) << ", Lanczos basis " << lbo::FormatBytes(need.Basis)
         << ", operator and factorization " << lbo::FormatBytes(need.Operator + need.Factorization)
-        << "), more than " << what << "; ask for fewer " << countName
-        << " or subsample the cloud";
+        << "), more than " << what << "; ask for fewer " << countName << " or subsample the cloud";
   }
   else
   {
@@ -402,8 +410,8 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
 {
   // The memory check comes first, with the distinct points before any degenerate one is detached
   // (an upper bound).
-  const std::string memory = CheckMemory(self, g,
-    std::min<lbo::Index>(numberOfEigenpairs, g.Size()), countName);
+  const std::string memory =
+    CheckMemory(self, g, std::min<lbo::Index>(numberOfEigenpairs, g.Size()), countName);
   if (!memory.empty())
   {
     return memory;
@@ -419,8 +427,9 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
   options.NumberOfEigenpairs = numberOfEigenpairs;
   if (options.NumberOfEigenpairs > n)
   {
-    vtkWarningWithObjectMacro(self, "Asked for " << numberOfEigenpairs << " " << countName << " of "
-      << n << (n < g.InputSize() ? " distinct" : "") << " points; computing " << n << ".");
+    vtkWarningWithObjectMacro(self,
+      "Asked for " << numberOfEigenpairs << " " << countName << " of " << n
+                   << (n < g.InputSize() ? " distinct" : "") << " points; computing " << n << ".");
     options.NumberOfEigenpairs = n;
   }
   self->UpdateProgress(0.6);
@@ -432,7 +441,8 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
   // (0.7: the number of solves is not known in advance), so that an observer, or ParaView's
   // Cancel, can stop the longest stage while it runs.
   int solves = 0;
-  options.Abort = [self, &solves]() {
+  options.Abort = [self, &solves]()
+  {
     if (++solves % 16 == 0)
     {
       self->UpdateProgress(0.7);
@@ -457,7 +467,8 @@ void AddComputedArrays(const Geometry& g, vtkPointData* pd)
   if (g.AreaComputed)
   {
     const std::vector<double> area = lbo::ExpandArea(g.Area, map);
-    pd->AddArray(MakeScalarArray(AreaElementName, area.data(), static_cast<lbo::Index>(area.size())));
+    pd->AddArray(
+      MakeScalarArray(AreaElementName, area.data(), static_cast<lbo::Index>(area.size())));
   }
   if (!g.Boundary.empty())
   {

@@ -45,7 +45,7 @@ constexpr const char* MemoryLimitVariable = "LAPLACEBELTRAMI_MEMORY_LIMIT";
 /// per distinct point; the Map gives every input point its distinct point and its area share.
 struct Geometry
 {
-  lbo::Points InputPoints;  ///< every input point, minus Center
+  lbo::Points InputPoints; ///< every input point, minus Center
   Eigen::Vector3d Center = Eigen::Vector3d::Zero();
   std::unique_ptr<lbo::MergedCloud> Merged;
   const lbo::Cloud* Cloud = nullptr; ///< the distinct points' neighbour structures (in Merged)
@@ -87,8 +87,8 @@ std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, 
 /// Assembles the stiffness matrix S of the filter's OperatorType. The mass A goes into g.Area:
 /// the input's "AreaElement" when it is usable (a warning when it is present but unusable),
 /// else the computed cells' areas. Returns an empty string on success, else what went wrong.
-std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g,
-  lbo::SparseMatrix& stiffness);
+std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
+  Geometry& g, lbo::SparseMatrix& stiffness);
 
 /// Refuses (returns why and what to do) when the operator of the filter, and with
 /// numberOfEigenpairs > 0 the eigensolve, would need more memory than the machine has (or

@@ -51,7 +51,8 @@ int vtkLaplaceBeltramiNormals::RequestData(
   }
 
   internals::PassInput(input, output);
-  output->GetPointData()->SetNormals(internals::MakeNormalsArray(lbo::ExpandColumns(normals, g.Map())));
+  output->GetPointData()->SetNormals(
+    internals::MakeNormalsArray(lbo::ExpandColumns(normals, g.Map())));
   this->UpdateProgress(1.0);
   return 1;
 }

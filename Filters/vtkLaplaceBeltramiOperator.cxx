@@ -83,8 +83,9 @@ int vtkLaplaceBeltramiOperator::RequestData(
   if (!given.allFinite())
   {
     vtkErrorMacro("Cannot apply the operator: the array '"
-      << (selected->GetName() ? selected->GetName() : "") << "' holds non-finite values (NaN or infinite), which have no "
-                                "Laplacian; repair them or select another array.");
+      << (selected->GetName() ? selected->GetName() : "")
+      << "' holds non-finite values (NaN or infinite), which have no "
+         "Laplacian; repair them or select another array.");
     return 0;
   }
   if (this->CheckAbort())
@@ -151,9 +152,8 @@ int vtkLaplaceBeltramiOperator::RequestData(
   internals::PassInput(input, output);
   vtkPointData* pd = output->GetPointData();
   internals::AddComputedArrays(g, pd);
-  const auto perInput = [&](const Eigen::MatrixXd& values) {
-    return g.Map().IsIdentity() ? values : lbo::ExpandRows(values, g.Map());
-  };
+  const auto perInput = [&](const Eigen::MatrixXd& values)
+  { return g.Map().IsIdentity() ? values : lbo::ExpandRows(values, g.Map()); };
   if (selected)
   {
     const std::string name = std::string(selected->GetName() ? selected->GetName() : "Array") + "_Laplacian";

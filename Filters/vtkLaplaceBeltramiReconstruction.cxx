@@ -100,7 +100,8 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
       vtkErrorMacro("Cannot reconstruct: " << failure << ".");
       return 0;
     }
-    basis = g.Map().IsIdentity() ? std::move(spectrum.Vectors) : lbo::ExpandRows(spectrum.Vectors, g.Map());
+    basis = g.Map().IsIdentity() ? std::move(spectrum.Vectors)
+                                 : lbo::ExpandRows(spectrum.Vectors, g.Map());
     area = lbo::ExpandArea(g.Area, g.Map());
   }
   this->UpdateProgress(0.9);
@@ -124,9 +125,10 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
   if (!f.allFinite())
   {
     vtkErrorMacro("Cannot reconstruct: the array '"
-      << (selected->GetName() ? selected->GetName() : "") << "' holds non-finite values (NaN or "
-                                                            "infinite); repair them or select "
-                                                            "another array.");
+      << (selected->GetName() ? selected->GetName() : "")
+      << "' holds non-finite values (NaN or "
+         "infinite); repair them or select "
+         "another array.");
     return 0;
   }
   const Eigen::MatrixXd r = lbo::Reconstruct(basis, area, f);

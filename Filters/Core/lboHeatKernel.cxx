@@ -40,7 +40,8 @@ SparseMatrix HeatKernelStiffness(const NeighborSearch& search, const std::vector
         if (j != i && r2 <= cutoff2)
         {
           // A_i A_j first: the product commutes exactly, so (i, j) and (j, i) get the same bits.
-          weights.emplace_back(static_cast<int>(j), c * (area[i] * area[j]) * std::exp(-r2 / (4.0 * t)));
+          weights.emplace_back(
+            static_cast<int>(j), c * (area[i] * area[j]) * std::exp(-r2 / (4.0 * t)));
         }
       }
       std::sort(weights.begin(), weights.end());

@@ -34,7 +34,10 @@ struct MemoryEstimate
   double Basis = 0.0;         ///< bytes for the Lanczos basis
   double Vectors = 0.0;       ///< bytes for the eigenvectors (solver, result, output)
 
-  double Total() const { return this->Operator + this->Factorization + this->Basis + this->Vectors; }
+  double Total() const
+  {
+    return this->Operator + this->Factorization + this->Basis + this->Vectors;
+  }
 };
 
 /// Entries per row of the finite-volume stiffness matrix (a hexagonal cell and its centre, with

@@ -95,7 +95,8 @@ PointMap ExactDuplicates(const Points& points)
   const Index n = points.cols();
   std::vector<Index> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), Index(0));
-  const auto less = [&](Index a, Index b) {
+  const auto less = [&](Index a, Index b)
+  {
     for (int d = 0; d < 3; ++d)
     {
       if (points(d, a) != points(d, b))
@@ -148,19 +149,21 @@ std::vector<Index> IsolatedOutliers(const KnnGraph& graph, const ParallelFor& pf
   const Index n = graph.Size();
   std::vector<unsigned char> flag(static_cast<std::size_t>(n), 0);
   const double factor2 = OutlierFactor(graph.K) * OutlierFactor(graph.K);
-  pfor(n, [&](Index begin, Index end) {
-    std::vector<double> r2(static_cast<std::size_t>(graph.K));
-    for (Index i = begin; i < end; ++i)
+  pfor(n,
+    [&](Index begin, Index end)
     {
-      for (Index k = 0; k < graph.K; ++k)
+      std::vector<double> r2(static_cast<std::size_t>(graph.K));
+      for (Index i = begin; i < end; ++i)
       {
-        r2[k] = graph.FarthestDist2(graph.Row(i)[k]);
+        for (Index k = 0; k < graph.K; ++k)
+        {
+          r2[k] = graph.FarthestDist2(graph.Row(i)[k]);
+        }
+        const auto mid = r2.begin() + static_cast<std::ptrdiff_t>(r2.size() / 2);
+        std::nth_element(r2.begin(), mid, r2.end());
+        flag[i] = graph.FarthestDist2(i) > factor2 * *mid;
       }
-      const auto mid = r2.begin() + static_cast<std::ptrdiff_t>(r2.size() / 2);
-      std::nth_element(r2.begin(), mid, r2.end());
-      flag[i] = graph.FarthestDist2(i) > factor2 * *mid;
-    }
-  });
+    });
   std::vector<Index> outliers;
   for (Index i = 0; i < n; ++i)
   {
@@ -172,8 +175,8 @@ std::vector<Index> IsolatedOutliers(const KnnGraph& graph, const ParallelFor& pf
   return outliers;
 }
 
-std::vector<Index> DegenerateCells(const std::vector<double>& area, const std::vector<double>& spacing,
-  double tolerance)
+std::vector<Index> DegenerateCells(
+  const std::vector<double>& area, const std::vector<double>& spacing, double tolerance)
 {
   std::vector<Index> degenerate;
   for (std::size_t i = 0; i < area.size(); ++i)
@@ -237,7 +240,8 @@ Eigen::MatrixXd ExpandRows(const Eigen::MatrixXd& perDistinct, const PointMap& m
   return out;
 }
 
-std::vector<unsigned char> ExpandValues(const std::vector<unsigned char>& perDistinct, const PointMap& map)
+std::vector<unsigned char> ExpandValues(
+  const std::vector<unsigned char>& perDistinct, const PointMap& map)
 {
   std::vector<unsigned char> out(map.Target.size());
   for (Index i = 0; i < map.InputSize(); ++i)
@@ -314,7 +318,8 @@ MergedCloud::MergedCloud(const Points& points, Index numberOfNeighbors, Parallel
   }
   if (detachOutliers)
   {
-    const std::vector<Index> outliers = IsolatedOutliers(this->Distinct->GetGraph(), this->Schedule);
+    const std::vector<Index> outliers =
+      IsolatedOutliers(this->Distinct->GetGraph(), this->Schedule);
     if (2 * static_cast<Index>(outliers.size()) <= this->Map.Size())
     {
       this->Detach(outliers, this->Summary.Outliers, this->Summary.FirstOutlier);
@@ -361,7 +366,8 @@ bool MergedCloud::Detach(const std::vector<Index>& points, Index& count, Index& 
       step.Source.push_back(j);
     }
   }
-  const Points lost = [&] {
+  const Points lost = [&]
+  {
     Points p(3, detached);
     for (Index k = 0; k < detached; ++k)
     {
@@ -391,6 +397,7 @@ void MergedCloud::Rebuild(Points points)
 {
   this->Distinct.reset();
   this->DistinctPoints = std::move(points);
-  this->Distinct = std::make_unique<Cloud>(this->DistinctPoints, this->NumberOfNeighbors, this->Schedule);
+  this->Distinct =
+    std::make_unique<Cloud>(this->DistinctPoints, this->NumberOfNeighbors, this->Schedule);
 }
 }

@@ -27,8 +27,8 @@
  *   remaining point and no area. The ratio is at most 1.9 on i.i.d. random, noisy (5 %) and
  *   bounded clouds at k = 20 and at most 5.9 for k = 3 (100 000 random points); an outlier at
  *   distance D from a surface of spacing h has a ratio of about D / (2.6 h) at k = 20, so outliers
- *   farther than about 12 h are caught. A cluster of fewer than k points far from the rest counts as
- *   outliers; a larger one is a component of its own. Nothing is detached when more than half of
+ *   farther than about 12 h are caught. A cluster of fewer than k points far from the rest counts
+ * as outliers; a larger one is a component of its own. Nothing is detached when more than half of
  *   the points would be, or fewer than 4 would remain.
  * - Degenerate points. A point whose neighbours all lie on a line through it in its tangent plane
  *   (a filament, a scan line) gets a cell of zero area and no coupling: a zero mass that makes the
@@ -83,14 +83,15 @@ PointMap Compose(const PointMap& first, const PointMap& second);
 PointMap ExactDuplicates(const Points& points);
 
 /// Groups points closer than tolerance * min(h_p, h_q) along the k-NN graph (h the local spacing).
-PointMap NearDuplicates(const KnnGraph& graph, const std::vector<double>& spacing, double tolerance);
+PointMap NearDuplicates(
+  const KnnGraph& graph, const std::vector<double>& spacing, double tolerance);
 
 /// The isolated outliers of the graph's points, ascending (see the file comment).
 std::vector<Index> IsolatedOutliers(const KnnGraph& graph, const ParallelFor& pfor = SerialFor);
 
 /// The points whose cell area is below (tolerance h_p)^2, or not finite, ascending.
-std::vector<Index> DegenerateCells(const std::vector<double>& area, const std::vector<double>& spacing,
-  double tolerance = DuplicateTolerance);
+std::vector<Index> DegenerateCells(const std::vector<double>& area,
+  const std::vector<double>& spacing, double tolerance = DuplicateTolerance);
 
 /// The standard deviations of the points along their principal axes, descending (0 for < 2 points).
 Eigen::Vector3d PrincipalExtents(const Points& points);
@@ -104,7 +105,8 @@ Normals ExpandColumns(const Normals& perDistinct, const PointMap& map);
 /// Per input point, the row of its distinct point (M x c -> N x c).
 Eigen::MatrixXd ExpandRows(const Eigen::MatrixXd& perDistinct, const PointMap& map);
 /// Per input point, the value of its distinct point.
-std::vector<unsigned char> ExpandValues(const std::vector<unsigned char>& perDistinct, const PointMap& map);
+std::vector<unsigned char> ExpandValues(
+  const std::vector<unsigned char>& perDistinct, const PointMap& map);
 /// Per input point, its share of its distinct point's area.
 std::vector<double> ExpandArea(const std::vector<double>& perDistinct, const PointMap& map);
 /// Per distinct point, the sum of its input points' areas.

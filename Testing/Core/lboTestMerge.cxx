@@ -160,8 +160,8 @@ TEST(Merge, OrdinaryCloudsAreUnchanged)
     for (const Points& p : clouds)
     {
       const MergedCloud merged(p, k);
-      EXPECT_TRUE(merged.GetMap().IsIdentity()) << "k = " << k << ", " << merged.GetSummary().Outliers
-                                                << " outliers";
+      EXPECT_TRUE(merged.GetMap().IsIdentity())
+        << "k = " << k << ", " << merged.GetSummary().Outliers << " outliers";
     }
   }
 }
@@ -193,10 +193,12 @@ TEST(Merge, IsolatedOutliersAreDetached)
 TEST(Merge, SmallClustersAreOutliersLargeOnesComponents)
 {
   const Points sphere = shapes::FibonacciSphere(2000);
-  const Points small = (0.05 * shapes::FibonacciSphere(8)).colwise() + Eigen::Vector3d(4.0, 0.0, 0.0);
+  const Points small =
+    (0.05 * shapes::FibonacciSphere(8)).colwise() + Eigen::Vector3d(4.0, 0.0, 0.0);
   const MergedCloud a(Append(sphere, small), 20);
   EXPECT_EQ(a.GetSummary().Outliers, 8);
-  const Points large = (0.3 * shapes::FibonacciSphere(300)).colwise() + Eigen::Vector3d(4.0, 0.0, 0.0);
+  const Points large =
+    (0.3 * shapes::FibonacciSphere(300)).colwise() + Eigen::Vector3d(4.0, 0.0, 0.0);
   MergedCloud b(Append(sphere, large), 20);
   EXPECT_EQ(b.GetSummary().Outliers, 0);
   const Result r = Solve(b, 3);

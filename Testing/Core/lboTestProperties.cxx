@@ -96,10 +96,11 @@ Case MakeCase(unsigned seed)
   }
   // A random size, orientation and position.
   const double scale = LogUniform(rng, 1e-4, 1e4);
-  const Eigen::Matrix3d r =
-    Eigen::AngleAxisd(2.0 * M_PI * u(rng), Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized())
-      .toRotationMatrix();
-  const Eigen::Vector3d offset = scale * LogUniform(rng, 1e-3, 1e4) * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(
+    2.0 * M_PI * u(rng), Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized())
+                              .toRotationMatrix();
+  const Eigen::Vector3d offset =
+    scale * LogUniform(rng, 1e-3, 1e4) * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
   c.Input = (scale * r * q).colwise() + offset;
 
   c.Neighbors = static_cast<Index>(3 + u(rng) * 57);
@@ -112,12 +113,12 @@ Case MakeCase(unsigned seed)
   c.Pairs = 1 + static_cast<Index>(u(rng) * 40);
   std::ostringstream text;
   text << "seed " << seed << ": shape " << shape << ", " << c.Input.cols() << " points (" << copies
-       << " copies, " << outliers << " outliers), noise " << noise / spacing << " h, scale " << scale
-       << ", k " << c.Neighbors << ", " << (c.Cells.Method == AreaMethod::AVD ? "AVD" : "PBMH")
-       << ", radius factor " << c.Cells.RadiusFactor << ", "
-       << (c.HeatKernel ? "heat kernel" : "finite volume") << " (width factor "
-       << c.Kernel.KernelWidthFactor << ", support " << c.Kernel.KernelSupport << "), "
-       << c.Pairs << " pairs";
+       << " copies, " << outliers << " outliers), noise " << noise / spacing << " h, scale "
+       << scale << ", k " << c.Neighbors << ", "
+       << (c.Cells.Method == AreaMethod::AVD ? "AVD" : "PBMH") << ", radius factor "
+       << c.Cells.RadiusFactor << ", " << (c.HeatKernel ? "heat kernel" : "finite volume")
+       << " (width factor " << c.Kernel.KernelWidthFactor << ", support " << c.Kernel.KernelSupport
+       << "), " << c.Pairs << " pairs";
   c.Description = text.str();
   return c;
 }
@@ -132,7 +133,8 @@ void CheckCase(const Case& c)
   {
     normals = merged.GetCloud().ComputeNormals();
     cells = merged.GetCloud().ComputeCells(normals, c.Cells);
-    const std::vector<Index> degenerate = DegenerateCells(cells.Area, merged.GetCloud().GetSpacing());
+    const std::vector<Index> degenerate =
+      DegenerateCells(cells.Area, merged.GetCloud().GetSpacing());
     if (degenerate.empty())
     {
       break;
@@ -165,8 +167,8 @@ void CheckCase(const Case& c)
   }
   EXPECT_NEAR(inputTotal, total, 1e-12 * total);
 
-  const SparseMatrix s =
-    c.HeatKernel ? cloud.HeatKernelStiffness(cells.Area, c.Kernel) : cloud.FiniteVolumeStiffness(cells);
+  const SparseMatrix s = c.HeatKernel ? cloud.HeatKernelStiffness(cells.Area, c.Kernel)
+                                      : cloud.FiniteVolumeStiffness(cells);
   ASSERT_EQ(s.rows(), m);
   // S is symmetric by construction (both halves of a pair add the same numbers): exactly.
   const SparseMatrix transposed = s.transpose();
@@ -198,8 +200,8 @@ void CheckCase(const Case& c)
   }
   for (Index k = 0; k < r.Values.size(); ++k)
   {
-    const double tolerance = 1e-9 * (std::abs(r.Values[k]) + shift) +
-      static_cast<double>(m) * 2.2e-16 * gershgorin;
+    const double tolerance =
+      1e-9 * (std::abs(r.Values[k]) + shift) + static_cast<double>(m) * 2.2e-16 * gershgorin;
     EXPECT_GE(r.Values[k], -tolerance) << k;
     if (k > 0)
     {

@@ -39,7 +39,8 @@ Spectrum Solve(const Points& p, bool heatKernel, Index nev = 10)
   CellOptions options;
   options.Couplings = true;
   const Cells cells = cloud.ComputeCells(cloud.ComputeNormals(), options);
-  const SparseMatrix s = heatKernel ? cloud.HeatKernelStiffness(cells.Area) : cloud.FiniteVolumeStiffness(cells);
+  const SparseMatrix s =
+    heatKernel ? cloud.HeatKernelStiffness(cells.Area) : cloud.FiniteVolumeStiffness(cells);
   EigenOptions eigen;
   eigen.NumberOfEigenpairs = nev;
   return { cells.Area,
@@ -55,7 +56,8 @@ TEST(EigensolverRobustness, AbortStopsAtTheNextSolve)
   options.NumberOfEigenpairs = 10;
   int polls = 0;
   options.Abort = [&polls]() { return ++polls > 5; };
-  const EigenResult r = SmallestEigenpairs(PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
+  const EigenResult r =
+    SmallestEigenpairs(PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
   EXPECT_FALSE(r.Outcome.Ok);
   EXPECT_EQ(r.Outcome.Message, "cancelled");
   EXPECT_EQ(polls, 6);
@@ -68,7 +70,8 @@ TEST(EigensolverRobustness, NonConvergenceSaysWhatWasReached)
   options.NumberOfEigenpairs = 12;
   options.MaxIterations = 1;
   options.Tolerance = 1e-15;
-  const EigenResult r = SmallestEigenpairs(PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
+  const EigenResult r =
+    SmallestEigenpairs(PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
   ASSERT_FALSE(r.Outcome.Ok);
   EXPECT_NE(r.Outcome.Message.find("converged on"), std::string::npos) << r.Outcome.Message;
   EXPECT_NE(r.Outcome.Message.find("of 12 eigenpairs in"), std::string::npos) << r.Outcome.Message;
@@ -112,7 +115,8 @@ TEST(ScaleAndOffset, ScaleLaw)
       }
       for (Index k = 1; k < 10; ++k)
       {
-        EXPECT_NEAR(scaled.Result.Values[k] * s * s / base.Result.Values[k], 1.0, 1e-9) << s << " " << k;
+        EXPECT_NEAR(scaled.Result.Values[k] * s * s / base.Result.Values[k], 1.0, 1e-9)
+          << s << " " << k;
       }
     }
   }

@@ -73,7 +73,8 @@ bool TestFewerPointsThanNeighbors()
     vtkNew<vtkTest::ErrorObserver> observer;
     RunObserved(filter, cloud, observer);
     LB_CHECK(!observer->GetError());
-    LB_CHECK(observer->GetWarningMessage().find("only 9 other distinct points; using 9") != std::string::npos);
+    LB_CHECK(observer->GetWarningMessage().find("only 9 other distinct points; using 9") !=
+      std::string::npos);
     vtkPointSet* out = vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));
     LB_CHECK(out->GetNumberOfPoints() == 10 && AllFinite(out->GetPointData()->GetNormals()));
   }
@@ -195,7 +196,8 @@ bool TestBadAreaElement()
 {
   for (int kind = 0; kind < 4; ++kind)
   {
-    for (const int type : { vtkLaplaceBeltramiEigenvectors::FiniteVolume, vtkLaplaceBeltramiEigenvectors::HeatKernel })
+    for (const int type :
+      { vtkLaplaceBeltramiEigenvectors::FiniteVolume, vtkLaplaceBeltramiEigenvectors::HeatKernel })
     {
       auto cloud = MakeSphereCloud(2000);
       vtkNew<vtkDoubleArray> area;
@@ -211,7 +213,8 @@ bool TestBadAreaElement()
       vtkNew<vtkTest::ErrorObserver> observer;
       RunObserved(filter, cloud, observer);
       LB_CHECK(!observer->GetError());
-      LB_CHECK(observer->GetWarningMessage().find("Computing area elements instead") != std::string::npos);
+      LB_CHECK(
+        observer->GetWarningMessage().find("Computing area elements instead") != std::string::npos);
       vtkPointSet* out = filter->GetOutput();
       vtkDataArray* computed = out->GetPointData()->GetArray("AreaElement");
       LB_CHECK(computed && computed->GetNumberOfComponents() == 1 && computed->GetRange()[0] > 0.0);
@@ -230,12 +233,14 @@ bool TestNonFiniteArray()
   tag->SetComponent(5, 0, std::nan(""));
   vtkNew<vtkLaplaceBeltramiOperator> op;
   vtkNew<vtkLaplaceBeltramiReconstruction> reconstruction;
-  for (vtkAlgorithm* filter : { static_cast<vtkAlgorithm*>(op), static_cast<vtkAlgorithm*>(reconstruction) })
+  for (vtkAlgorithm* filter :
+    { static_cast<vtkAlgorithm*>(op), static_cast<vtkAlgorithm*>(reconstruction) })
   {
     filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Tag");
     vtkNew<vtkTest::ErrorObserver> observer;
     RunObserved(filter, cloud, observer);
-    LB_CHECK(observer->GetErrorMessage().find("'Tag' holds non-finite values") != std::string::npos);
+    LB_CHECK(
+      observer->GetErrorMessage().find("'Tag' holds non-finite values") != std::string::npos);
     LB_CHECK(vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfPoints() == 0);
   }
   return true;

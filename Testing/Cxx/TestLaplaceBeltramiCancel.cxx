@@ -109,7 +109,8 @@ bool TestCancelEveryStage()
     LB_CHECK(filter->GetOutput()->GetNumberOfPoints() == 20000);
     LB_CHECK(filter->GetOutput()->GetPointData()->GetNumberOfArrays() == arrays);
     // The eigensolve reports progress while it runs (0.7), so it can be cancelled midway.
-    if (filter->IsA("vtkLaplaceBeltramiEigenvectors") || filter->IsA("vtkLaplaceBeltramiReconstruction"))
+    if (filter->IsA("vtkLaplaceBeltramiEigenvectors") ||
+      filter->IsA("vtkLaplaceBeltramiReconstruction"))
     {
       LB_CHECK(full->Seen.count(0.7) == 1);
     }

@@ -45,7 +45,8 @@ Snapshot RunAll(int threads)
     if (auto* op = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(filter))
     {
       // Both operators: the finite volume in the eigenvectors, the heat kernel elsewhere.
-      op->SetOperatorType(op->IsA("vtkLaplaceBeltramiEigenvectors") ? op->FiniteVolume : op->HeatKernel);
+      op->SetOperatorType(
+        op->IsA("vtkLaplaceBeltramiEigenvectors") ? op->FiniteVolume : op->HeatKernel);
     }
     filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Tag");
     filter->SetInputData(cloud);
@@ -63,11 +64,13 @@ std::size_t ThreadsUsed(int threads)
   vtkSMPTools::Initialize(threads);
   std::set<std::thread::id> ids;
   std::mutex mutex;
-  vtkLaplaceBeltramiInternals::MakeSchedule(nullptr)(64 * 1024, [&](lbo::Index, lbo::Index) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    std::lock_guard<std::mutex> lock(mutex);
-    ids.insert(std::this_thread::get_id());
-  });
+  vtkLaplaceBeltramiInternals::MakeSchedule(nullptr)(64 * 1024,
+    [&](lbo::Index, lbo::Index)
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      std::lock_guard<std::mutex> lock(mutex);
+      ids.insert(std::this_thread::get_id());
+    });
   return ids.size();
 }
 

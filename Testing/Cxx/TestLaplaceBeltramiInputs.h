@@ -40,8 +40,8 @@ inline vtkSmartPointer<vtkPolyData> MakeRandomSphereCloud(vtkIdType n, unsigned 
   {
     double v[3] = { g(rng), g(rng), g(rng) };
     const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    cloud->GetPoints()->SetPoint(i, centre[0] + radius * v[0] / norm, centre[1] + radius * v[1] / norm,
-      centre[2] + radius * v[2] / norm);
+    cloud->GetPoints()->SetPoint(i, centre[0] + radius * v[0] / norm,
+      centre[1] + radius * v[1] / norm, centre[2] + radius * v[2] / norm);
   }
   return cloud;
 }
@@ -59,8 +59,8 @@ inline vtkSmartPointer<vtkPolyData> MakeCloud(const std::vector<std::array<doubl
 
 /// The cloud's points followed by copies of points [first, first + count) of `from`, each moved
 /// by `offset`.
-inline vtkSmartPointer<vtkPolyData> AppendCopies(vtkPolyData* cloud, vtkPolyData* from, vtkIdType first,
-  vtkIdType count, const std::array<double, 3>& offset = { 0.0, 0.0, 0.0 })
+inline vtkSmartPointer<vtkPolyData> AppendCopies(vtkPolyData* cloud, vtkPolyData* from,
+  vtkIdType first, vtkIdType count, const std::array<double, 3>& offset = { 0.0, 0.0, 0.0 })
 {
   const vtkIdType n = cloud->GetNumberOfPoints();
   auto out = MakeSphereCloud(n + count);
@@ -88,7 +88,8 @@ inline std::vector<vtkSmartPointer<vtkPointSetAlgorithm>> AllFilters()
 }
 
 /// Runs `filter` on `input` with an observer on its errors and warnings.
-inline void RunObserved(vtkAlgorithm* filter, vtkDataObject* input, vtkTest::ErrorObserver* observer)
+inline void RunObserved(
+  vtkAlgorithm* filter, vtkDataObject* input, vtkTest::ErrorObserver* observer)
 {
   observer->Clear();
   filter->AddObserver(vtkCommand::ErrorEvent, observer);
@@ -107,7 +108,8 @@ inline bool PassesThrough(vtkPointSet* input, vtkPointSet* output, bool pointsMo
 {
   if (output->GetNumberOfPoints() != input->GetNumberOfPoints())
   {
-    std::cerr << "points: " << output->GetNumberOfPoints() << " instead of " << input->GetNumberOfPoints() << "\n";
+    std::cerr << "points: " << output->GetNumberOfPoints() << " instead of "
+              << input->GetNumberOfPoints() << "\n";
     return false;
   }
   for (vtkIdType i = 0; i < input->GetNumberOfPoints() && !pointsMoved; ++i)

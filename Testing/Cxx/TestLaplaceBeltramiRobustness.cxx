@@ -58,14 +58,16 @@ vtkSmartPointer<vtkPolyData> SquareGrid(int n, double hole = 0.0)
 bool TestDuplicates()
 {
   auto clean = MakeSphereCloud(2000);
-  auto copies = AppendCopies(AppendCopies(clean, clean, 0, 300), clean, 500, 100, { 1e-9, 0.0, 0.0 });
+  auto copies =
+    AppendCopies(AppendCopies(clean, clean, 0, 300), clean, 500, 100, { 1e-9, 0.0, 0.0 });
   vtkNew<vtkLaplaceBeltramiEigenvectors> a, b;
   a->SetNumberOfEigenpairs(10);
   b->SetNumberOfEigenpairs(10);
   vtkNew<vtkTest::ErrorObserver> observer;
   RunObserved(b, copies, observer);
   LB_CHECK(!observer->GetError());
-  LB_CHECK(observer->GetWarningMessage().find("400 of the 2400 points coincide") != std::string::npos);
+  LB_CHECK(
+    observer->GetWarningMessage().find("400 of the 2400 points coincide") != std::string::npos);
   vtkPointSet* with = b->GetOutput();
   vtkPointSet* without = Run(a, clean);
   LB_CHECK(PassesThrough(copies, with));
@@ -110,7 +112,8 @@ bool TestOutliers()
   vtkNew<vtkLaplaceBeltramiEigenvectors> a, b;
   vtkNew<vtkTest::ErrorObserver> observer;
   RunObserved(b, cloud, observer);
-  LB_CHECK(observer->GetWarningMessage().find("5 of the 2005 points are isolated outliers") != std::string::npos);
+  LB_CHECK(observer->GetWarningMessage().find("5 of the 2005 points are isolated outliers") !=
+    std::string::npos);
   vtkPointSet* with = b->GetOutput();
   vtkPointSet* without = Run(a, clean);
   LB_CHECK(PassesThrough(cloud, with));
@@ -121,8 +124,8 @@ bool TestOutliers()
   }
   vtkDataArray* area = with->GetPointData()->GetArray("AreaElement");
   vtkDataArray* h5 = with->GetPointData()->GetArray("Eigenvector_005");
-  LB_CHECK(vtkMathUtilities::FuzzyCompare(Total(area),
-    Total(without->GetPointData()->GetArray("AreaElement")), 1e-12 * 4.0 * M_PI));
+  LB_CHECK(vtkMathUtilities::FuzzyCompare(
+    Total(area), Total(without->GetPointData()->GetArray("AreaElement")), 1e-12 * 4.0 * M_PI));
   for (vtkIdType i = 2000; i < 2005; ++i)
   {
     LB_CHECK(area->GetComponent(i, 0) == 0.0);
@@ -166,11 +169,13 @@ bool TestFilament()
     LB_CHECK(out->GetNumberOfPoints() == 2099);
     for (int a = 0; a < out->GetPointData()->GetNumberOfArrays(); ++a)
     {
-      LB_CHECK(out->GetPointData()->GetArray(a) == nullptr || AllFinite(out->GetPointData()->GetArray(a)));
+      LB_CHECK(
+        out->GetPointData()->GetArray(a) == nullptr || AllFinite(out->GetPointData()->GetArray(a)));
     }
     if (vtkDataArray* area = out->GetPointData()->GetArray("AreaElement"))
     {
-      LB_CHECK(observer->GetWarningMessage().find("no two-dimensional neighbourhood") != std::string::npos);
+      LB_CHECK(observer->GetWarningMessage().find("no two-dimensional neighbourhood") !=
+        std::string::npos);
       LB_CHECK(area->GetRange()[0] == 0.0 && area->GetComponent(2098, 0) == 0.0);
     }
     if (vtkDataArray* values = Values(out))
@@ -196,7 +201,8 @@ bool TestComponents()
     b->GetPoints()->SetPoint(i, p[0] + 3.0, p[1], p[2]);
   }
   auto both = AppendCopies(a, b, 0, 2000);
-  for (const int type : { vtkLaplaceBeltramiEigenvectors::FiniteVolume, vtkLaplaceBeltramiEigenvectors::HeatKernel })
+  for (const int type :
+    { vtkLaplaceBeltramiEigenvectors::FiniteVolume, vtkLaplaceBeltramiEigenvectors::HeatKernel })
   {
     vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
     filter->SetOperatorType(type);
@@ -208,10 +214,12 @@ bool TestComponents()
     vtkDataArray* values = Values(out);
     LB_CHECK(values && values->GetNumberOfTuples() == 8);
     // Zero to the solver's accuracy, about 1e-10 |sigma| (lboEigensolver.h).
-    LB_CHECK(std::abs(values->GetComponent(0, 0)) < 1e-9 && std::abs(values->GetComponent(1, 0)) < 1e-9);
+    LB_CHECK(
+      std::abs(values->GetComponent(0, 0)) < 1e-9 && std::abs(values->GetComponent(1, 0)) < 1e-9);
     for (vtkIdType k = 2; k < 8; ++k)
     {
-      LB_CHECK(vtkMathUtilities::FuzzyCompare(values->GetComponent(k, 0), 2.0, type == 1 ? 0.02 : 0.05));
+      LB_CHECK(
+        vtkMathUtilities::FuzzyCompare(values->GetComponent(k, 0), 2.0, type == 1 ? 0.02 : 0.05));
     }
     for (const char* name : { "Eigenvector_000", "Eigenvector_001" })
     {
@@ -256,7 +264,8 @@ bool TestNonManifold()
   vtkNew<vtkTest::ErrorObserver> observer;
   RunObserved(filter, cloud, observer);
   LB_CHECK(!observer->GetError());
-  LB_CHECK(observer->GetWarningMessage().find("41 of the 3362 points coincide") != std::string::npos);
+  LB_CHECK(
+    observer->GetWarningMessage().find("41 of the 3362 points coincide") != std::string::npos);
   vtkPointSet* out = filter->GetOutput();
   vtkDataArray* area = out->GetPointData()->GetArray("AreaElement");
   LB_CHECK(AllFinite(area) && area->GetRange()[0] > 0.0);
@@ -306,7 +315,8 @@ bool TestBoundaryAndHoles()
   const double h = 1.0 / 60.0;
   vtkNew<vtkLaplaceBeltramiAreaElements> square;
   vtkPointSet* out = Run(square, SquareGrid(61));
-  LB_CHECK(vtkMathUtilities::FuzzyCompare(Total(out->GetPointData()->GetArray("AreaElement")), 1.0, 1e-12));
+  LB_CHECK(vtkMathUtilities::FuzzyCompare(
+    Total(out->GetPointData()->GetArray("AreaElement")), 1.0, 1e-12));
   LB_CHECK(Total(out->GetPointData()->GetArray("BoundaryPoints")) == 4 * 60);
 
   const double radius = 15.0 * h;
@@ -364,13 +374,14 @@ bool TestScaleAndOffset()
     {
       LB_CHECK(vtkMathUtilities::FuzzyCompare(areaScaled->GetComponent(i, 0) / (s * s),
         baseArea->GetComponent(i, 0), 1e-12 * baseArea->GetComponent(i, 0)));
-      LB_CHECK(vtkMathUtilities::FuzzyCompare(areaMoved->GetComponent(i, 0), areaBack->GetComponent(i, 0),
-        1e-12 * areaBack->GetComponent(i, 0)));
+      LB_CHECK(vtkMathUtilities::FuzzyCompare(areaMoved->GetComponent(i, 0),
+        areaBack->GetComponent(i, 0), 1e-12 * areaBack->GetComponent(i, 0)));
     }
     for (vtkIdType k = 1; k < 8; ++k)
     {
       const double v = Values(base)->GetComponent(k, 0);
-      LB_CHECK(vtkMathUtilities::FuzzyCompare(Values(outScaled)->GetComponent(k, 0) * s * s, v, 1e-9 * v));
+      LB_CHECK(
+        vtkMathUtilities::FuzzyCompare(Values(outScaled)->GetComponent(k, 0) * s * s, v, 1e-9 * v));
       const double w = Values(outBack)->GetComponent(k, 0);
       LB_CHECK(vtkMathUtilities::FuzzyCompare(Values(outMoved)->GetComponent(k, 0), w, 1e-9 * w));
     }
@@ -467,8 +478,8 @@ bool TestPointSetTypes()
 // A request over the memory the filters may use (capped here by LAPLACEBELTRAMI_MEMORY_LIMIT, as
 // the physical memory of any machine cannot be exceeded in a test): refused up front, with the
 // amount, and an empty output. 1000 eigenpairs of 4000 points need about 164 MB (vectors 96 MB,
-// basis 64 MB, operator and factor 4 MB; lboMemory.h); the heat kernel of width 100 on the unit sphere couples all 4000 x 4000 pairs
-// (770 MB); the limit is 100 MB.
+// basis 64 MB, operator and factor 4 MB; lboMemory.h); the heat kernel of width 100 on the unit
+// sphere couples all 4000 x 4000 pairs (770 MB); the limit is 100 MB.
 bool TestMemoryRefusal()
 {
   auto cloud = MakeSphereCloud(4000);
@@ -480,8 +491,11 @@ bool TestMemoryRefusal()
   vtkNew<vtkLaplaceBeltramiOperator> op;
   op->SetOperatorTypeToHeatKernel();
   op->SetKernelWidth(100.0);
-  const std::pair<vtkPointSetAlgorithm*, const char*> cases[] = { { eigen, "1000 eigenpairs of 4000 points need about 164 MB" },
-    { reconstruction, "1000 bases of 4000 points need about 164 MB" }, { op, "choose a smaller KernelWidth" } };
+  const std::pair<vtkPointSetAlgorithm*, const char*> cases[] = {
+    { eigen, "1000 eigenpairs of 4000 points need about 164 MB" },
+    { reconstruction, "1000 bases of 4000 points need about 164 MB" },
+    { op, "choose a smaller KernelWidth" }
+  };
   bool ok = true;
   for (const auto& test : cases)
   {
@@ -489,7 +503,8 @@ bool TestMemoryRefusal()
     RunObserved(test.first, cloud, observer);
     const std::string message = observer->GetErrorMessage();
     if (message.find(test.second) == std::string::npos ||
-      message.find("the limit of 100 MB set by LAPLACEBELTRAMI_MEMORY_LIMIT") == std::string::npos ||
+      message.find("the limit of 100 MB set by LAPLACEBELTRAMI_MEMORY_LIMIT") ==
+        std::string::npos ||
       test.first->GetOutput()->GetNumberOfPoints() != 0)
     {
       std::cerr << "memory refusal: '" << message << "'\n";
@@ -508,8 +523,8 @@ bool TestMemoryRefusal()
 
 int TestLaplaceBeltramiRobustness(int, char*[])
 {
-  const bool ok = TestDuplicates() && TestOutliers() && TestFilament() && TestComponents() && TestNonManifold() &&
-    TestBoundaryAndHoles() && TestScaleAndOffset() && TestFloatPoints() && TestPointSetTypes() &&
-    TestMemoryRefusal();
+  const bool ok = TestDuplicates() && TestOutliers() && TestFilament() && TestComponents() &&
+    TestNonManifold() && TestBoundaryAndHoles() && TestScaleAndOffset() && TestFloatPoints() &&
+    TestPointSetTypes() && TestMemoryRefusal();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -55,7 +55,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const double h = Median(merged.GetCloud().GetSpacing());
-  if (PrincipalExtents(merged.GetPoints())[1] <= std::max(DuplicateTolerance * h, 16.0 * 2.2e-16 * 128.0))
+  if (PrincipalExtents(merged.GetPoints())[1] <=
+    std::max(DuplicateTolerance * h, 16.0 * 2.2e-16 * 128.0))
   {
     return 0;
   }
@@ -68,7 +69,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     normals = merged.GetCloud().ComputeNormals();
     cells = merged.GetCloud().ComputeCells(normals, options);
-    const std::vector<Index> degenerate = DegenerateCells(cells.Area, merged.GetCloud().GetSpacing());
+    const std::vector<Index> degenerate =
+      DegenerateCells(cells.Area, merged.GetCloud().GetSpacing());
     if (degenerate.empty())
     {
       break;
@@ -89,7 +91,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     Require(std::isfinite(a) && a >= 0.0);
   }
-  const SparseMatrix s = flags & 2 ? cloud.HeatKernelStiffness(cells.Area) : cloud.FiniteVolumeStiffness(cells);
+  const SparseMatrix s =
+    flags & 2 ? cloud.HeatKernelStiffness(cells.Area) : cloud.FiniteVolumeStiffness(cells);
   Require(s.rows() == m && s.cols() == m);
   const Eigen::VectorXd rowSums = s * Eigen::VectorXd::Ones(m);
   Require(rowSums.allFinite());
