@@ -14,7 +14,7 @@
  * anything but Sequential), the loops run with the STDThread backend, on all cores or on the
  * number of threads set with vtkSMPTools::Initialize(n). Results do not depend on the backend or
  * the thread count, bit for bit: every index writes only its own slot (checked by
- * TestLaplaceBeltramiRobustness).
+ * TestLaplaceBeltramiDeterminism).
  */
 #ifndef vtkLaplaceBeltramiSchedule_h
 #define vtkLaplaceBeltramiSchedule_h
