@@ -156,7 +156,9 @@ void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& no
     heap.emplace(0.0, seed, seed);
     while (!heap.empty())
     {
-      const auto [cost, i, parent] = heap.top();
+      // (No structured binding: lambdas below capture i, which C++17 does not allow for bindings.)
+      const Index i = std::get<1>(heap.top());
+      const Index parent = std::get<2>(heap.top());
       heap.pop();
       if (done[i])
       {
