@@ -25,20 +25,12 @@ int vtkLaplaceBeltramiAreaElements::RequestData(
   {
     return 1;
   }
-  if (this->CheckAbort())
-  {
-    return 1; // cancelled before it started
-  }
   internals::Geometry g;
-  const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
-  if (this->CheckAbort())
+  int status = 1;
+  if (!internals::StartRequest(
+        this, input, this->NumberOfNeighbors, "Cannot compute area elements", g, status))
   {
-    return 1;
-  }
-  if (!why.empty())
-  {
-    vtkErrorMacro("Cannot compute area elements: " << why << ".");
-    return 0;
+    return status;
   }
   this->UpdateProgress(0.1);
   // An AreaElement array on the input is not reused: this filter's job is to compute it.

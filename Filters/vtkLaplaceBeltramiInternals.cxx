@@ -142,6 +142,28 @@ bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& 
   return true;
 }
 
+bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, const char* what,
+  Geometry& g, int& status)
+{
+  status = 1;
+  if (self->CheckAbort())
+  {
+    return false; // cancelled before it started
+  }
+  const std::string why = PrepareCloud(self, input, numberOfNeighbors, g);
+  if (self->CheckAbort())
+  {
+    return false;
+  }
+  if (!why.empty())
+  {
+    vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+    status = 0;
+    return false;
+  }
+  return true;
+}
+
 std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g)
 {
   const vtkIdType n = input->GetNumberOfPoints();

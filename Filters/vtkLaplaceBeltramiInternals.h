@@ -70,6 +70,12 @@ struct Geometry
 /// message.
 std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g);
 
+/// The start every filter's RequestData shares: PrepareCloud, with the abort checks before and
+/// after it. Returns true to go on; otherwise `status` is what RequestData returns (1 when
+/// cancelled; 0 after one error "<what>: <why>.").
+bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, const char* what,
+  Geometry& g, int& status);
+
 /// Takes the input's "Normals" when usable, else computes PCA normals (with a warning if an
 /// unusable "Normals" array was present).
 void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g);

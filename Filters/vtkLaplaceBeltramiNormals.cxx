@@ -32,20 +32,12 @@ int vtkLaplaceBeltramiNormals::RequestData(
   {
     return 1;
   }
-  if (this->CheckAbort())
-  {
-    return 1; // cancelled before it started
-  }
   internals::Geometry g;
-  const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
-  if (this->CheckAbort())
+  int status = 1;
+  if (!internals::StartRequest(
+        this, input, this->NumberOfNeighbors, "Cannot estimate normals", g, status))
   {
-    return 1;
-  }
-  if (!why.empty())
-  {
-    vtkErrorMacro("Cannot estimate normals: " << why << ".");
-    return 0;
+    return status;
   }
   this->UpdateProgress(0.5);
   lbo::Normals normals;

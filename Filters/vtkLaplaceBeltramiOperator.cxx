@@ -91,20 +91,12 @@ int vtkLaplaceBeltramiOperator::RequestData(
          "Laplacian; repair them or select another array.");
     return 0;
   }
-  if (this->CheckAbort())
-  {
-    return 1; // cancelled before it started
-  }
   internals::Geometry g;
-  const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
-  if (this->CheckAbort())
+  int status = 1;
+  if (!internals::StartRequest(
+        this, input, this->NumberOfNeighbors, "Cannot apply the operator", g, status))
   {
-    return 1;
-  }
-  if (!why.empty())
-  {
-    vtkErrorMacro("Cannot apply the operator: " << why << ".");
-    return 0;
+    return status;
   }
   this->UpdateProgress(0.1);
   std::string failure = internals::CheckMemory(this, g, 0, "");

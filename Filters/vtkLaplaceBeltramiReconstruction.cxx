@@ -66,20 +66,12 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
   {
     return 1;
   }
-  if (this->CheckAbort())
-  {
-    return 1; // cancelled before it started
-  }
   internals::Geometry g;
-  const std::string why = internals::PrepareCloud(this, input, this->NumberOfNeighbors, g);
-  if (this->CheckAbort())
+  int status = 1;
+  if (!internals::StartRequest(
+        this, input, this->NumberOfNeighbors, "Cannot reconstruct", g, status))
   {
-    return 1;
-  }
-  if (!why.empty())
-  {
-    vtkErrorMacro("Cannot reconstruct: " << why << ".");
-    return 0;
+    return status;
   }
   // The reconstruction runs over the input points, with their area shares.
   const lbo::Index n = g.InputSize();
