@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboEigensolver.h"
 
+#include "lboTestShapes.h"
+
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -9,25 +11,10 @@ using namespace lbo;
 
 namespace
 {
-// The graph Laplacian of a path of n nodes: eigenvalues 2 - 2 cos(pi k / n), k = 0..n-1.
-SparseMatrix PathLaplacian(Index n)
-{
-  std::vector<Eigen::Triplet<double>> t;
-  for (Index i = 0; i + 1 < n; ++i)
-  {
-    t.emplace_back(i, i + 1, -1.0);
-    t.emplace_back(i + 1, i, -1.0);
-    t.emplace_back(i, i, 1.0);
-    t.emplace_back(i + 1, i + 1, 1.0);
-  }
-  SparseMatrix s(n, n);
-  s.setFromTriplets(t.begin(), t.end());
-  return s;
-}
 
 void CheckPath(Index n, Index nev, double massScale)
 {
-  const SparseMatrix s = PathLaplacian(n);
+  const SparseMatrix s = shapes::PathLaplacian(n);
   const Eigen::VectorXd mass = Eigen::VectorXd::Constant(n, massScale);
   EigenOptions options;
   options.NumberOfEigenpairs = nev;
@@ -63,7 +50,7 @@ TEST(Eigensolver, DisconnectedComponentsGiveSeveralZeros)
 {
   // Two paths side by side: two zero eigenvalues.
   const Index n = 1000;
-  const SparseMatrix a = PathLaplacian(n);
+  const SparseMatrix a = shapes::PathLaplacian(n);
   std::vector<Eigen::Triplet<double>> t;
   for (int k = 0; k < a.outerSize(); ++k)
   {
@@ -86,7 +73,7 @@ TEST(Eigensolver, DisconnectedComponentsGiveSeveralZeros)
 
 TEST(Eigensolver, RejectsBadCounts)
 {
-  const SparseMatrix s = PathLaplacian(10);
+  const SparseMatrix s = shapes::PathLaplacian(10);
   EigenOptions options;
   options.NumberOfEigenpairs = 0;
   EXPECT_FALSE(SmallestEigenpairs(s, Eigen::VectorXd::Ones(10), options).Outcome.Ok);
@@ -96,7 +83,7 @@ TEST(Eigensolver, RejectsBadCounts)
 
 TEST(Eigensolver, SignIsFixed)
 {
-  const EigenResult r = SmallestEigenpairs(PathLaplacian(500), Eigen::VectorXd::Ones(500));
+  const EigenResult r = SmallestEigenpairs(shapes::PathLaplacian(500), Eigen::VectorXd::Ones(500));
   ASSERT_TRUE(r.Outcome.Ok);
   for (Index j = 0; j < r.Vectors.cols(); ++j)
   {

@@ -12,20 +12,6 @@ using namespace lbo;
 
 namespace
 {
-SparseMatrix PathLaplacian(Index n)
-{
-  std::vector<Eigen::Triplet<double>> t;
-  for (Index i = 0; i + 1 < n; ++i)
-  {
-    t.emplace_back(i, i + 1, -1.0);
-    t.emplace_back(i + 1, i, -1.0);
-    t.emplace_back(i, i, 1.0);
-    t.emplace_back(i + 1, i + 1, 1.0);
-  }
-  SparseMatrix s(n, n);
-  s.setFromTriplets(t.begin(), t.end());
-  return s;
-}
 
 struct Spectrum
 {
@@ -57,7 +43,7 @@ TEST(EigensolverRobustness, AbortStopsAtTheNextSolve)
   int polls = 0;
   options.Abort = [&polls]() { return ++polls > 5; };
   const EigenResult r =
-    SmallestEigenpairs(PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
+    SmallestEigenpairs(shapes::PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
   EXPECT_FALSE(r.Outcome.Ok);
   EXPECT_EQ(r.Outcome.Message, "cancelled");
   EXPECT_EQ(polls, 6);
@@ -71,7 +57,7 @@ TEST(EigensolverRobustness, NonConvergenceSaysWhatWasReached)
   options.MaxIterations = 1;
   options.Tolerance = 1e-15;
   const EigenResult r =
-    SmallestEigenpairs(PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
+    SmallestEigenpairs(shapes::PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
   ASSERT_FALSE(r.Outcome.Ok);
   EXPECT_NE(r.Outcome.Message.find("converged on"), std::string::npos) << r.Outcome.Message;
   EXPECT_NE(r.Outcome.Message.find("of 12 eigenpairs in"), std::string::npos) << r.Outcome.Message;
@@ -83,7 +69,7 @@ TEST(EigensolverRobustness, RejectsBadMass)
 {
   for (const Index n : { 50, 3000 })
   {
-    const SparseMatrix s = PathLaplacian(n);
+    const SparseMatrix s = shapes::PathLaplacian(n);
     for (const double bad : { 0.0, -1.0, std::nan("") })
     {
       Eigen::VectorXd mass = Eigen::VectorXd::Ones(n);

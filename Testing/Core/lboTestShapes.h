@@ -7,6 +7,7 @@
 #define lboTestShapes_h
 
 #include "lboCommon.h"
+#include "lboSparse.h"
 
 #include <cmath>
 #include <random>
@@ -150,6 +151,22 @@ inline Points RandomTorus(Index n, double major, double minor, unsigned seed)
     }
   }
   return p;
+}
+
+/// The graph Laplacian of a path of n nodes: eigenvalues 2 - 2 cos(pi k / n), k = 0..n-1.
+inline SparseMatrix PathLaplacian(Index n)
+{
+  std::vector<Eigen::Triplet<double>> t;
+  for (Index i = 0; i + 1 < n; ++i)
+  {
+    t.emplace_back(i, i + 1, -1.0);
+    t.emplace_back(i + 1, i, -1.0);
+    t.emplace_back(i, i, 1.0);
+    t.emplace_back(i + 1, i + 1, 1.0);
+  }
+  SparseMatrix s(n, n);
+  s.setFromTriplets(t.begin(), t.end());
+  return s;
 }
 
 /// Unit normals of points on a sphere centred at the origin.
