@@ -256,6 +256,18 @@ void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g)
   g.NormalsComputed = true;
 }
 
+lbo::HeatKernelOptions HeatKernelOptionsOf(vtkLaplaceBeltramiOperatorAlgorithm* self)
+{
+  lbo::HeatKernelOptions options;
+  options.KernelWidth = self->GetKernelWidth();
+  options.KernelWidthFactor = self->GetKernelWidthFactor();
+  options.KernelSupport = self->GetKernelSupport();
+  options.AdaptiveWidth = self->GetAdaptiveKernelWidth() != 0;
+  options.NormalizeKernel = self->GetNormalizeKernel() != 0;
+  options.CreaseAwareDistance = self->GetCreaseAwareDistance() != 0;
+  return options;
+}
+
 lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self)
 {
   lbo::CellOptions options;
@@ -377,12 +389,13 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
   }
   else
   {
-    lbo::HeatKernelOptions options;
-    options.KernelWidth = self->GetKernelWidth();
-    options.KernelWidthFactor = self->GetKernelWidthFactor();
-    options.KernelSupport = self->GetKernelSupport();
+    const lbo::HeatKernelOptions options = HeatKernelOptionsOf(self);
+    if (options.CreaseAwareDistance)
+    {
+      EnsureNormals(self, input, g);
+    }
     g.KernelWidth = g.Cloud->KernelWidth(options);
-    stiffness = g.Cloud->HeatKernelStiffness(g.Area, options);
+    stiffness = g.Cloud->HeatKernelStiffness(g.Area, options, &g.Normals);
   }
   return {};
 }
@@ -394,10 +407,7 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
   double entries = lbo::FiniteVolumeEntriesPerRow;
   if (self->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
   {
-    lbo::HeatKernelOptions options;
-    options.KernelWidth = self->GetKernelWidth();
-    options.KernelWidthFactor = self->GetKernelWidthFactor();
-    options.KernelSupport = self->GetKernelSupport();
+    const lbo::HeatKernelOptions options = HeatKernelOptionsOf(self);
     entries = lbo::HeatKernelEntriesPerRow(
       g.Cloud->KernelWidth(options), options.KernelSupport, lbo::Median(g.Cloud->GetSpacing()), m);
   }
@@ -525,6 +535,12 @@ vtkFieldData* RecordSettings(vtkLaplaceBeltramiAlgorithm* self, const Geometry& 
     if (op->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
     {
       fd->AddArray(MakeScalarArray("KernelWidth", &g.KernelWidth, 1));
+      const double flags[3] = { static_cast<double>(op->GetAdaptiveKernelWidth() != 0),
+        static_cast<double>(op->GetNormalizeKernel() != 0),
+        static_cast<double>(op->GetCreaseAwareDistance() != 0) };
+      fd->AddArray(MakeScalarArray("AdaptiveKernelWidth", flags, 1));
+      fd->AddArray(MakeScalarArray("NormalizeKernel", flags + 1, 1));
+      fd->AddArray(MakeScalarArray("CreaseAwareDistance", flags + 2, 1));
     }
   }
   output->SetFieldData(fd);

@@ -80,6 +80,9 @@ bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors,
 /// unusable "Normals" array was present).
 void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g);
 
+/// The heat-kernel settings of a filter.
+lbo::HeatKernelOptions HeatKernelOptionsOf(vtkLaplaceBeltramiOperatorAlgorithm* self);
+
 /// The cell settings of a filter.
 lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self);
 

@@ -8,6 +8,9 @@ void vtkLaplaceBeltramiOperatorAlgorithm::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "KernelWidth: " << this->KernelWidth << "\n";
   os << indent << "KernelWidthFactor: " << this->KernelWidthFactor << "\n";
   os << indent << "KernelSupport: " << this->KernelSupport << "\n";
+  os << indent << "AdaptiveKernelWidth: " << this->AdaptiveKernelWidth << "\n";
+  os << indent << "NormalizeKernel: " << this->NormalizeKernel << "\n";
+  os << indent << "CreaseAwareDistance: " << this->CreaseAwareDistance << "\n";
 }
 
 const char* vtkLaplaceBeltramiOperatorAlgorithm::GetOperatorTypeAsString() const

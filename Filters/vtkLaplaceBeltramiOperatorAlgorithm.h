@@ -16,8 +16,21 @@
  *   w_ij = c A_i A_j exp(-|p_i - p_j|^2 / 4t), c = 1 / (4 pi t^2) corrected for the cut-off of
  *   the kernel at |p_i - p_j|^2 = 4 t KernelSupport; about 110 entries per row at the defaults.
  *   t defaults to KernelWidthFactor times the squared median spacing (factor 1): the kernel's
- *   smoothing lowers eigenvalues by about lambda t / 3, the quadrature noise of irregular
- *   samplings grows as t shrinks, and 1 balances the two (Fibonacci sphere 2.1 %, random 4.9 %).
+ *   smoothing lowers eigenvalues by about lambda t / 3, the quadrature error of irregular
+ *   samplings grows as t shrinks, and 1 balances the two. Two refinements, both on by default,
+ *   make it hold on irregular clouds (Filters/Core/lboHeatKernel.h has the derivations):
+ *   AdaptiveKernelWidth gives every point its own t from its local spacing (smoothed over the
+ *   kernel radius; pair width the harmonic mean), and NormalizeKernel takes c per point from the
+ *   samples so that every row is exact on quadratics. Measured on 8000-point unit spheres,
+ *   eigenvalues l = 1..5, mean error: Fibonacci 1.24 % -> 1.18 %, i.i.d. random 3.18 % -> 1.95 %,
+ *   ten-to-one density 10.3 % -> 2.3 % (the paper's operator -> the defaults); Delta x, x^2, e^x
+ *   unchanged (0.75 / 0.45 / 0.64 % relative L2). Both off give the paper's operator exactly.
+ *   CreaseAwareDistance (off by default) measures pairs along a two-segment path through the
+ *   surface near their midpoint instead of the straight line: on a square folded by 30 / 70 /
+ *   120 degrees it cuts the Delta f error along the crease 9 / 5 / 2 times and the spectrum's drift
+ *   from the flat square from 0.13 / 1.0 / 5.7 % to 0.06 / 0.31 / 3.4 %, but on smooth surfaces it
+ *   is slightly worse (8k sphere eigenvalues 1.18 -> 1.27 %, with 5 % noise 1.31 -> 1.66 %:
+ *   the nearest sample's normal jitters the path), so it is left to the user.
  *
  * The finite-volume operator is the default because it is 5-10 times more accurate on every
  * measured cloud and 15 times sparser; the heat kernel stays available as the paper's method.
@@ -63,8 +76,10 @@ public:
 
   ///@{
   /**
-   * HeatKernel only: the kernel width t, in squared coordinate units. 0 (the default) selects
-   * KernelWidthFactor times the squared median point spacing.
+   * HeatKernel only: the kernel width t, in squared coordinate units, the same for every point.
+   * 0 (the default) selects KernelWidthFactor times the squared point spacing: per point with
+   * AdaptiveKernelWidth, else the median one. The field data array KernelWidth of the output
+   * holds the t used (the median one with AdaptiveKernelWidth).
    */
   vtkSetClampMacro(KernelWidth, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(KernelWidth, double);
@@ -89,6 +104,41 @@ public:
   vtkGetMacro(KernelSupport, double);
   ///@}
 
+  ///@{
+  /**
+   * HeatKernel only, when KernelWidth is 0: one kernel width per point, KernelWidthFactor times
+   * its squared local spacing (smoothed over the kernel radius), instead of one for the whole
+   * cloud. Default on; off gives the paper's single t.
+   */
+  vtkSetMacro(AdaptiveKernelWidth, vtkTypeBool);
+  vtkGetMacro(AdaptiveKernelWidth, vtkTypeBool);
+  vtkBooleanMacro(AdaptiveKernelWidth, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * HeatKernel only: the kernel's constant c per point from the samples, so that the operator is
+   * exact on quadratic functions at every point (kept within 15 % of the analytic value, which
+   * is used at boundaries). Default on; off gives the paper's analytic c.
+   */
+  vtkSetMacro(NormalizeKernel, vtkTypeBool);
+  vtkGetMacro(NormalizeKernel, vtkTypeBool);
+  vtkBooleanMacro(NormalizeKernel, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * HeatKernel only: the distance of a pair is the length of the path through the midpoint
+   * projected on the tangent plane of the sample nearest to it, which follows the surface
+   * across sharp creases where the straight line cuts them. Uses the normals (the input's
+   * "Normals" or estimated ones) and one extra neighbour query per pair. Default off (see the
+   * class description for the measurements).
+   */
+  vtkSetMacro(CreaseAwareDistance, vtkTypeBool);
+  vtkGetMacro(CreaseAwareDistance, vtkTypeBool);
+  vtkBooleanMacro(CreaseAwareDistance, vtkTypeBool);
+  ///@}
+
 protected:
   vtkLaplaceBeltramiOperatorAlgorithm() = default;
   ~vtkLaplaceBeltramiOperatorAlgorithm() override = default;
@@ -97,6 +147,9 @@ protected:
   double KernelWidth = 0.0;
   double KernelWidthFactor = 1.0;
   double KernelSupport = 9.0;
+  vtkTypeBool AdaptiveKernelWidth = 1;
+  vtkTypeBool NormalizeKernel = 1;
+  vtkTypeBool CreaseAwareDistance = 0;
 
 private:
   vtkLaplaceBeltramiOperatorAlgorithm(const vtkLaplaceBeltramiOperatorAlgorithm&) = delete;

@@ -63,7 +63,7 @@
                             number_of_elements="1" default_values="0"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>HeatKernel only: kernel width t in squared coordinate units. 0 (default) selects KernelWidthFactor times the squared median point spacing.</Documentation>
+        <Documentation>HeatKernel only: kernel width t in squared coordinate units, the same for every point. 0 (default) selects KernelWidthFactor times the squared point spacing: per point with AdaptiveKernelWidth, else the median one.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="KernelWidthFactor" command="SetKernelWidthFactor"
                             number_of_elements="1" default_values="1"
@@ -77,6 +77,24 @@
         <DoubleRangeDomain name="range" min="1" max="50"/>
         <Documentation>HeatKernel only: pairs farther apart than sqrt(4 t KernelSupport) get no weight. Default 9, range 1-50.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="AdaptiveKernelWidth" command="SetAdaptiveKernelWidth"
+                         number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>HeatKernel only, when KernelWidth is 0: every point gets its own kernel width from its local spacing (smoothed over the kernel radius; a pair takes the harmonic mean), so that clouds of varying density are neither over-smoothed where dense nor under-sampled where sparse. 8000-point sphere with ten-to-one density, eigenvalues l = 1..5: 2.3 % mean error instead of 7 %. Off gives the paper's single t.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NormalizeKernel" command="SetNormalizeKernel"
+                         number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>HeatKernel only: the kernel constant per point from the samples, so that every row is exact on quadratic functions (within 15 % of the analytic constant, which boundaries keep). Removes the 2 % low bias of the eigenvalues on random clouds. Off gives the paper's analytic constant.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CreaseAwareDistance" command="SetCreaseAwareDistance"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>HeatKernel only: pair distances along a two-segment path through the surface near the midpoint (using the normals) instead of the straight line, which cuts sharp creases. Lowers the Delta f error along a 30-120 degree fold 2-9 times; slightly less accurate on smooth or noisy surfaces, hence off by default.</Documentation>
+      </IntVectorProperty>
     </SourceProxy>
   </ProxyGroup>
 

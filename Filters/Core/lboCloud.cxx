@@ -4,6 +4,8 @@
 #include "lboFiniteVolume.h"
 #include "lboNormals.h"
 
+#include <stdexcept>
+
 namespace lbo
 {
 Cloud::Cloud(const Points& points, Index numberOfNeighbors, ParallelFor pfor)
@@ -33,14 +35,24 @@ std::vector<double> Cloud::ComputeAreaElements(const Normals& normals, const Cel
 
 double Cloud::KernelWidth(const HeatKernelOptions& options) const
 {
-  return options.KernelWidth > 0.0 ? options.KernelWidth
-                                   : DefaultKernelWidth(this->Spacing, options.KernelWidthFactor);
+  if (options.KernelWidth > 0.0 || !options.AdaptiveWidth)
+  {
+    return options.KernelWidth > 0.0 ? options.KernelWidth
+                                     : DefaultKernelWidth(this->Spacing, options.KernelWidthFactor);
+  }
+  return Median(KernelWidths(this->Graph, this->Spacing, options, this->Schedule));
 }
 
-SparseMatrix Cloud::HeatKernelStiffness(const std::vector<double>& area, const HeatKernelOptions& options) const
+SparseMatrix Cloud::HeatKernelStiffness(
+  const std::vector<double>& area, const HeatKernelOptions& options, const Normals* normals) const
 {
-  return lbo::HeatKernelStiffness(
-    this->Search, area, this->KernelWidth(options), options.KernelSupport, this->Schedule);
+  if (options.CreaseAwareDistance && (!normals || normals->cols() != this->Size()))
+  {
+    throw std::invalid_argument("the crease-aware kernel distance needs a normal for every point");
+  }
+  return lbo::HeatKernelStiffness(this->Search, area,
+    KernelWidths(this->Graph, this->Spacing, options, this->Schedule), options.KernelSupport,
+    options.NormalizeKernel, options.CreaseAwareDistance ? normals : nullptr, this->Schedule);
 }
 }
 

@@ -38,10 +38,13 @@ public:
   Cells ComputeCells(const Normals& normals, const CellOptions& options = {}) const;
   /// The area elements alone (ComputeCells(...).Area).
   std::vector<double> ComputeAreaElements(const Normals& normals, const CellOptions& options = {}) const;
-  /// The kernel width t that `options` selects (an explicit one, or the spacing default).
+  /// The kernel width t that `options` selects (an explicit one, or the spacing default; for the
+  /// adaptive width the median of the per-point widths).
   double KernelWidth(const HeatKernelOptions& options) const;
-  /// The heat-kernel stiffness matrix S (lboHeatKernel.h).
-  SparseMatrix HeatKernelStiffness(const std::vector<double>& area, const HeatKernelOptions& options = {}) const;
+  /// The heat-kernel stiffness matrix S (lboHeatKernel.h). `normals` are needed, and only used,
+  /// when options.CreaseAwareDistance is on.
+  SparseMatrix HeatKernelStiffness(const std::vector<double>& area,
+    const HeatKernelOptions& options = {}, const Normals* normals = nullptr) const;
   /// The finite-volume stiffness matrix S (lboFiniteVolume.h) of cells with couplings.
   SparseMatrix FiniteVolumeStiffness(const Cells& cells) const;
 

@@ -111,6 +111,9 @@ Case MakeCase(unsigned seed)
   c.Kernel.KernelWidthFactor = LogUniform(rng, 0.1, 4.0);
   c.Kernel.KernelSupport = LogUniform(rng, 1.0, 16.0);
   c.Pairs = 1 + static_cast<Index>(u(rng) * 40);
+  c.Kernel.AdaptiveWidth = u(rng) < 0.5;
+  c.Kernel.NormalizeKernel = u(rng) < 0.5;
+  c.Kernel.CreaseAwareDistance = u(rng) < 0.5;
   std::ostringstream text;
   text << "seed " << seed << ": shape " << shape << ", " << c.Input.cols() << " points (" << copies
        << " copies, " << outliers << " outliers), noise " << noise / spacing << " h, scale "
@@ -118,7 +121,8 @@ Case MakeCase(unsigned seed)
        << (c.Cells.Method == AreaMethod::AVD ? "AVD" : "PBMH") << ", radius factor "
        << c.Cells.RadiusFactor << ", " << (c.HeatKernel ? "heat kernel" : "finite volume")
        << " (width factor " << c.Kernel.KernelWidthFactor << ", support " << c.Kernel.KernelSupport
-       << "), " << c.Pairs << " pairs";
+       << ", adaptive " << c.Kernel.AdaptiveWidth << ", normalized " << c.Kernel.NormalizeKernel
+       << ", crease-aware " << c.Kernel.CreaseAwareDistance << "), " << c.Pairs << " pairs";
   c.Description = text.str();
   return c;
 }
@@ -167,7 +171,7 @@ void CheckCase(const Case& c)
   }
   EXPECT_NEAR(inputTotal, total, 1e-12 * total);
 
-  const SparseMatrix s = c.HeatKernel ? cloud.HeatKernelStiffness(cells.Area, c.Kernel)
+  const SparseMatrix s = c.HeatKernel ? cloud.HeatKernelStiffness(cells.Area, c.Kernel, &normals)
                                       : cloud.FiniteVolumeStiffness(cells);
   ASSERT_EQ(s.rows(), m);
   // S is symmetric by construction (both halves of a pair add the same numbers): exactly.

@@ -20,13 +20,15 @@ namespace
 {
 // Unit sphere, 4000 points, 16 eigenpairs, each operator: l(l+1) within 5 % for l = 1..3 (the
 // heat kernel's bound, see Core.SphereSpectrum; the finite-volume operator is far closer), the
-// arrays, the field data and the spectrum table.
-bool TestSphereSpectrum(int operatorType)
+// arrays, the field data and the spectrum table. `creaseAware` turns on the heat kernel's
+// crease-aware distance, which on a smooth sphere must not leave that bound (Core.HeatKernel).
+bool TestSphereSpectrum(int operatorType, bool creaseAware = false)
 {
   vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
   LB_CHECK(filter->GetNumberOfEigenpairs() == 20);
   LB_CHECK(filter->GetOperatorType() == vtkLaplaceBeltramiEigenvectors::FiniteVolume);
   filter->SetOperatorType(operatorType);
+  filter->SetCreaseAwareDistance(creaseAware);
   filter->SetNumberOfEigenpairs(16);
   filter->SetInputData(MakeSphereCloud(4000));
   filter->Update();
@@ -38,6 +40,16 @@ bool TestSphereSpectrum(int operatorType)
   LB_CHECK(type && type->GetVariantValue(0).ToString() == filter->GetOperatorTypeAsString());
   LB_CHECK((out->GetFieldData()->GetArray("KernelWidth") != nullptr) ==
     (operatorType == vtkLaplaceBeltramiEigenvectors::HeatKernel));
+  if (operatorType == vtkLaplaceBeltramiEigenvectors::HeatKernel)
+  {
+    // The refinements' settings are recorded: adaptive width and normalisation on by default.
+    vtkDataArray* adaptive = out->GetFieldData()->GetArray("AdaptiveKernelWidth");
+    vtkDataArray* normalize = out->GetFieldData()->GetArray("NormalizeKernel");
+    vtkDataArray* crease = out->GetFieldData()->GetArray("CreaseAwareDistance");
+    LB_CHECK(adaptive && adaptive->GetComponent(0, 0) == 1.0);
+    LB_CHECK(normalize && normalize->GetComponent(0, 0) == 1.0);
+    LB_CHECK(crease && crease->GetComponent(0, 0) == (creaseAware ? 1.0 : 0.0));
+  }
   LB_CHECK(pd->GetArray("Eigenvector_000") && pd->GetArray("Eigenvector_015"));
   LB_CHECK(!pd->GetArray("Eigenvector_016"));
   vtkDataArray* values = out->GetFieldData()->GetArray("Eigenvalues");
@@ -100,7 +112,8 @@ bool TestEmptyInput()
 int TestLaplaceBeltramiEigenvectors(int, char*[])
 {
   const bool ok = TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::FiniteVolume) &&
-    TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel) && TestTooManyEigenpairs() &&
+    TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel) &&
+    TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel, true) && TestTooManyEigenpairs() &&
     TestEmptyInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
