@@ -50,36 +50,11 @@ double SphereMeanError(const Sampled& s, const HeatKernelOptions& options)
   return mean;
 }
 
-// The intrinsic coordinate across the fold of shapes::FoldedSquare: x on the flat half, 1/2 plus
-// the distance from the crease on the turned half.
-double Unfolded(const Eigen::Vector3d& p)
-{
-  return p.x() <= 0.5 && p.z() == 0.0 ? p.x() : 0.5 + std::hypot(p.x() - 0.5, p.z());
-}
-
-// RMS error of Delta u^2 = 2 over the points within one kernel radius of the crease (and away
-// from the square's other edges), relative to 2.
+// The crease error of shapes::FoldCreaseError within one kernel radius of the crease.
 double CreaseError(const Sampled& s, const HeatKernelOptions& options)
 {
-  const Points& p = s.Cloud.GetPoints();
-  Eigen::VectorXd f(p.cols());
-  for (Index i = 0; i < p.cols(); ++i)
-  {
-    f[i] = std::pow(Unfolded(p.col(i)), 2);
-  }
-  const Eigen::MatrixXd d = ApplyLaplacian(s.Stiffness(options), s.Area, f);
   const double radius = 2.0 * std::sqrt(options.KernelSupport * s.Cloud.KernelWidth(options));
-  double sum = 0.0;
-  int count = 0;
-  for (Index i = 0; i < p.cols(); ++i)
-  {
-    if (std::abs(Unfolded(p.col(i)) - 0.5) <= radius && p(1, i) > 0.3 && p(1, i) < 0.7)
-    {
-      sum += std::pow(d(i, 0) - 2.0, 2);
-      ++count;
-    }
-  }
-  return std::sqrt(sum / count) / 2.0;
+  return shapes::FoldCreaseError(s.Input, s.Stiffness(options), s.Area, radius);
 }
 }
 

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file lboTestShapes.h
- * @brief Point samplers of surfaces with known geometry, for the core tests and benchmarks.
+ * @brief Point samplers of surfaces with known geometry (and their exact quantities), for the
+ * core tests, the report and the benchmark.
  */
 #ifndef lboTestShapes_h
 #define lboTestShapes_h
 
+#include "lboApply.h"
 #include "lboCommon.h"
 #include "lboSparse.h"
 
@@ -85,6 +87,39 @@ inline Points FoldedSquare(Index n, double angle, Normals* normals = nullptr)
     }
   }
   return p;
+}
+
+/// The intrinsic coordinate across the fold of FoldedSquare: x on the flat half, 1/2 plus the
+/// distance from the crease on the turned half.
+inline double UnfoldedCoordinate(const Eigen::Vector3d& p)
+{
+  return p.x() <= 0.5 && p.z() == 0.0 ? p.x() : 0.5 + std::hypot(p.x() - 0.5, p.z());
+}
+
+/// For a FoldedSquare and an operator (stiffness S, area elements): the RMS error of
+/// Delta u^2 = 2 (u = UnfoldedCoordinate) over the points within `radius` of the crease and
+/// 0.3 < y < 0.7 (away from the other edges), relative to 2.
+inline double FoldCreaseError(
+  const Points& p, const SparseMatrix& s, const std::vector<double>& area, double radius)
+{
+  Eigen::VectorXd f(p.cols()), u(p.cols());
+  for (Index i = 0; i < p.cols(); ++i)
+  {
+    u[i] = UnfoldedCoordinate(p.col(i));
+    f[i] = u[i] * u[i];
+  }
+  const Eigen::MatrixXd d = ApplyLaplacian(s, area, f);
+  double sum = 0.0;
+  int count = 0;
+  for (Index i = 0; i < p.cols(); ++i)
+  {
+    if (std::abs(u[i] - 0.5) <= radius && p(1, i) > 0.3 && p(1, i) < 0.7)
+    {
+      sum += std::pow(d(i, 0) - 2.0, 2);
+      ++count;
+    }
+  }
+  return count > 0 ? std::sqrt(sum / count) / 2.0 : 0.0;
 }
 
 /// n near-uniform points on the open cone of base radius 1 and height 1 (apex at z = 1): a

@@ -24,12 +24,30 @@ struct Method
   const char* Name;
   bool FiniteVolume;
   AreaMethod Area;
+  HeatKernelOptions Kernel = {};
 };
+
+HeatKernelOptions PaperKernel()
+{
+  HeatKernelOptions o;
+  o.AdaptiveWidth = false;
+  o.NormalizeKernel = false;
+  return o;
+}
+
+HeatKernelOptions CreaseAwareKernel()
+{
+  HeatKernelOptions o;
+  o.CreaseAwareDistance = true;
+  return o;
+}
 
 const std::vector<Method> Methods = {
   { "HeatKernel+AVD", false, AreaMethod::AVD },
   { "HeatKernel+PBMH", false, AreaMethod::PBMH },
   { "HeatKernel+BSW", false, AreaMethod::BSW },
+  { "HeatKernel+AVD (the paper's t and c)", false, AreaMethod::AVD, PaperKernel() },
+  { "HeatKernel+AVD (crease-aware)", false, AreaMethod::AVD, CreaseAwareKernel() },
   { "FiniteVolume+AVD", true, AreaMethod::AVD },
   { "FiniteVolume+PBMH", true, AreaMethod::PBMH },
 };
@@ -47,7 +65,8 @@ Operator Build(const Cloud& cloud, const Normals& normals, const Method& m)
   options.Couplings = m.FiniteVolume;
   Cells cells = cloud.ComputeCells(normals, options);
   Operator op;
-  op.S = m.FiniteVolume ? cloud.FiniteVolumeStiffness(cells) : cloud.HeatKernelStiffness(cells.Area);
+  op.S = m.FiniteVolume ? cloud.FiniteVolumeStiffness(cells)
+                        : cloud.HeatKernelStiffness(cells.Area, m.Kernel, &normals);
   op.Area = std::move(cells.Area);
   return op;
 }
@@ -284,6 +303,36 @@ int main(int argc, char* argv[])
           drift = std::max(drift, std::abs(values[k] / reference[k] - 1.0));
         }
         row.push_back(Percent(drift));
+      }
+      Row(m.Name, row);
+    }
+  }
+
+  // Delta f along the crease of the folded squares: f = u^2 in the unfolded coordinate u across
+  // the fold, Delta f = 2; RMS error relative to 2 within one heat-kernel radius of the crease.
+  {
+    Header("Delta u^2 (u across the fold) within one kernel radius of the crease: RMS relative error",
+      { "flat", "30°", "70°", "120°" });
+    std::vector<Points> points;
+    for (const double deg : { 0.0, 30.0, 70.0, 120.0 })
+    {
+      points.push_back(shapes::FoldedSquare(101, deg * M_PI / 180.0));
+    }
+    std::vector<std::unique_ptr<Cloud>> folds;
+    std::vector<Normals> normals;
+    for (const Points& p : points)
+    {
+      folds.push_back(std::make_unique<Cloud>(p, 20));
+      normals.push_back(folds.back()->ComputeNormals());
+    }
+    const double radius = 2.0 * std::sqrt(9.0 * folds[0]->KernelWidth(PaperKernel()));
+    for (const Method& m : Methods)
+    {
+      std::vector<std::string> row;
+      for (std::size_t c = 0; c < folds.size(); ++c)
+      {
+        const Operator op = Build(*folds[c], normals[c], m);
+        row.push_back(Percent(shapes::FoldCreaseError(points[c], op.S, op.Area, radius)));
       }
       Row(m.Name, row);
     }
