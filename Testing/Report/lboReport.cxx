@@ -273,6 +273,49 @@ int main(int argc, char* argv[])
     }
   }
 
+  // The heat kernel's one free parameter: t = KernelWidthFactor h^2 trades the smoothing bias
+  // (grows with t) against the quadrature error of irregular samplings (shrinks with t).
+  {
+    Header("Heat kernel (defaults otherwise) against its width t = factor h^2: eigenvalues l = 1..5 "
+           "mean error, and Delta x relative L2, 8k spheres",
+      { "uniform eigenvalues", "random eigenvalues", "non-uniform eigenvalues", "uniform Delta x" });
+    std::vector<Points> clouds = { shapes::FibonacciSphere(n), shapes::RandomSphere(n, 7),
+      shapes::NonUniformSphere(n, 8) };
+    std::vector<std::unique_ptr<Cloud>> prepared;
+    std::vector<Normals> normals;
+    for (const Points& p : clouds)
+    {
+      prepared.push_back(std::make_unique<Cloud>(p, 20));
+      normals.push_back(prepared.back()->ComputeNormals());
+    }
+    for (const double factor : { 0.5, 1.0, 2.0 })
+    {
+      Method m = Methods[0];
+      m.Kernel.KernelWidthFactor = factor;
+      std::vector<std::string> row;
+      for (std::size_t c = 0; c < clouds.size(); ++c)
+      {
+        row.push_back(Percent(SphereErrors(Spectrum(Build(*prepared[c], normals[c], m), 36)).first));
+      }
+      const Operator op = Build(*prepared[0], normals[0], m);
+      const Eigen::VectorXd x = clouds[0].row(0).transpose();
+      const Eigen::VectorXd d = ApplyLaplacian(op.S, op.Area, x).col(0);
+      double e2 = 0.0, n2 = 0.0;
+      for (Index i = 0; i < n; ++i)
+      {
+        e2 += op.Area[i] * std::pow(d[i] + 2.0 * x[i], 2);
+        n2 += op.Area[i] * 4.0 * x[i] * x[i];
+      }
+      row.push_back(Percent(std::sqrt(e2 / n2)));
+      Row(factor == 0.5 ? "factor 0.5" : factor == 1.0 ? "factor 1 (default)" : "factor 2", row);
+    }
+    std::printf("\n(the trade the width makes: a larger t averages the pointwise quadrature noise out of "
+                "Delta f but adds smoothing bias to the eigenvalues, about lambda t / 3; a smaller t "
+                "lowers that bias on the uniform cloud while the irregular clouds' quadrature error "
+                "grows faster. Factor 1 is the best compromise for the spectrum, which is what the "
+                "filters mostly compute; the finite-volume operator has no such parameter)\n");
+  }
+
   // Folded squares (Figs. 8-9): isometric, so the spectrum should not move.
   {
     Header("Square folded by 30° / 70° / 120°: largest drift of eigenvalues 1..10 from the flat square",
