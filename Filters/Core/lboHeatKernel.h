@@ -34,9 +34,11 @@
  * by the quadrature error of the area elements, about 2 % (standard deviation 2-3 % from point to
  * point) on i.i.d. random clouds, which lowers every eigenvalue by as much. With this option c is
  * chosen per point, c_i = 4 / sum_j A_j K_ij |p_i - p_j|^2 (K_ij the unit-mass Gaussian), so that
- * every row is exact on quadratics, and the pair takes the mean (c_i + c_j) / 2. c_i is kept within
- * 15 % of the analytic value (about five standard deviations of the quadrature error): a larger
- * deficit means missing surface (a boundary), not quadrature error, and is not compensated.
+ * every row is exact on quadratics, and the pair takes the mean (c_i + c_j) / 2; the cut-off
+ * correction of c is then implicit. c_i is kept within 15 % of the analytic value (about five
+ * standard deviations of the quadrature error): a larger deficit means missing surface (a
+ * boundary, where half the kernel is empty), not quadrature error, and is compensated only up to
+ * that bound.
  *
  * Crease-aware distance (CreaseAwareDistance). The Gaussian of the straight-line distance
  * |p_i - p_j| weights pairs across a sharp fold as if they were closer than along the surface.
