@@ -394,8 +394,9 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
     {
       EnsureNormals(self, input, g);
     }
-    g.KernelWidth = g.Cloud->KernelWidth(options);
-    stiffness = g.Cloud->HeatKernelStiffness(g.Area, options, &g.Normals);
+    const std::vector<double> widths = g.Cloud->KernelWidths(options);
+    g.KernelWidth = lbo::Median(widths);
+    stiffness = g.Cloud->HeatKernelStiffness(g.Area, widths, options, &g.Normals);
   }
   return {};
 }

@@ -33,25 +33,30 @@ std::vector<double> Cloud::ComputeAreaElements(const Normals& normals, const Cel
   return this->ComputeCells(normals, areaOnly).Area;
 }
 
+std::vector<double> Cloud::KernelWidths(const HeatKernelOptions& options) const
+{
+  return lbo::KernelWidths(this->Graph, this->Spacing, options, this->Schedule);
+}
+
 double Cloud::KernelWidth(const HeatKernelOptions& options) const
 {
-  if (options.KernelWidth > 0.0 || !options.AdaptiveWidth)
-  {
-    return options.KernelWidth > 0.0 ? options.KernelWidth
-                                     : DefaultKernelWidth(this->Spacing, options.KernelWidthFactor);
-  }
-  return Median(KernelWidths(this->Graph, this->Spacing, options, this->Schedule));
+  return Median(this->KernelWidths(options));
 }
 
 SparseMatrix Cloud::HeatKernelStiffness(
   const std::vector<double>& area, const HeatKernelOptions& options, const Normals* normals) const
 {
+  return this->HeatKernelStiffness(area, this->KernelWidths(options), options, normals);
+}
+
+SparseMatrix Cloud::HeatKernelStiffness(const std::vector<double>& area,
+  const std::vector<double>& widths, const HeatKernelOptions& options, const Normals* normals) const
+{
   if (options.CreaseAwareDistance && (!normals || normals->cols() != this->Size()))
   {
     throw std::invalid_argument("the crease-aware kernel distance needs a normal for every point");
   }
-  return lbo::HeatKernelStiffness(this->Search, area,
-    KernelWidths(this->Graph, this->Spacing, options, this->Schedule), options.KernelSupport,
+  return lbo::HeatKernelStiffness(this->Search, area, widths, options.KernelSupport,
     options.NormalizeKernel, options.CreaseAwareDistance ? normals : nullptr, this->Schedule);
 }
 }

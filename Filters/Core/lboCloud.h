@@ -38,13 +38,18 @@ public:
   Cells ComputeCells(const Normals& normals, const CellOptions& options = {}) const;
   /// The area elements alone (ComputeCells(...).Area).
   std::vector<double> ComputeAreaElements(const Normals& normals, const CellOptions& options = {}) const;
-  /// The kernel width t that `options` selects (an explicit one, or the spacing default; for the
-  /// adaptive width the median of the per-point widths).
+  /// The kernel width t_i of every point that `options` selects (lbo::KernelWidths).
+  std::vector<double> KernelWidths(const HeatKernelOptions& options) const;
+  /// The median of KernelWidths(options): the t of a fixed width, or the typical adaptive one.
   double KernelWidth(const HeatKernelOptions& options) const;
   /// The heat-kernel stiffness matrix S (lboHeatKernel.h). `normals` are needed, and only used,
   /// when options.CreaseAwareDistance is on.
   SparseMatrix HeatKernelStiffness(const std::vector<double>& area,
     const HeatKernelOptions& options = {}, const Normals* normals = nullptr) const;
+  /// The same with the widths already computed (KernelWidths(options)).
+  SparseMatrix HeatKernelStiffness(const std::vector<double>& area,
+    const std::vector<double>& widths, const HeatKernelOptions& options,
+    const Normals* normals) const;
   /// The finite-volume stiffness matrix S (lboFiniteVolume.h) of cells with couplings.
   SparseMatrix FiniteVolumeStiffness(const Cells& cells) const;
 
