@@ -71,6 +71,43 @@ Operator Build(const Cloud& cloud, const Normals& normals, const Method& m)
   return op;
 }
 
+// A cloud ready for the operators: its points (owned, the Cloud refers to them), neighbour
+// structures and normals.
+struct Prepared
+{
+  explicit Prepared(Points p)
+    : P(std::move(p))
+    , C(this->P, 20)
+    , N(this->C.ComputeNormals())
+  {
+  }
+  Points P;
+  Cloud C;
+  Normals N;
+};
+
+std::vector<std::unique_ptr<Prepared>> Prepare(std::vector<Points> clouds)
+{
+  std::vector<std::unique_ptr<Prepared>> prepared;
+  for (Points& p : clouds)
+  {
+    prepared.push_back(std::make_unique<Prepared>(std::move(p)));
+  }
+  return prepared;
+}
+
+// The relative error of `value` against `exact` in the A-weighted L2 norm.
+double RelativeL2(const std::vector<double>& area, const Eigen::VectorXd& value, const Eigen::VectorXd& exact)
+{
+  double e2 = 0.0, n2 = 0.0;
+  for (Index i = 0; i < exact.size(); ++i)
+  {
+    e2 += area[i] * std::pow(value[i] - exact[i], 2);
+    n2 += area[i] * exact[i] * exact[i];
+  }
+  return std::sqrt(e2 / n2);
+}
+
 Eigen::VectorXd Spectrum(const Operator& op, Index nev, Eigen::MatrixXd* vectors = nullptr)
 {
   EigenOptions options;
@@ -211,13 +248,7 @@ int main(int argc, char* argv[])
       std::vector<std::string> row;
       for (int c = 0; c < 3; ++c)
       {
-        double e2 = 0.0, n2 = 0.0;
-        for (Index i = 0; i < n; ++i)
-        {
-          e2 += op.Area[i] * std::pow(d(i, c) - exact(i, c), 2);
-          n2 += op.Area[i] * exact(i, c) * exact(i, c);
-        }
-        row.push_back(Percent(std::sqrt(e2 / n2)) + " / " +
+        row.push_back(Percent(RelativeL2(op.Area, d.col(c), exact.col(c))) + " / " +
           Percent((d.col(c) - exact.col(c)).cwiseAbs().maxCoeff() / exact.col(c).cwiseAbs().maxCoeff()));
       }
       Row(m.Name, row);
@@ -250,19 +281,13 @@ int main(int argc, char* argv[])
     clouds.push_back(shapes::RandomSphere(n, 7));
     clouds.push_back(shapes::NonUniformSphere(n, 8));
     clouds.push_back(shapes::NoisySphere(n, 0.05, 9));
-    std::vector<std::unique_ptr<Cloud>> prepared;
-    std::vector<Normals> normals;
-    for (const Points& p : clouds)
-    {
-      prepared.push_back(std::make_unique<Cloud>(p, 20));
-      normals.push_back(prepared.back()->ComputeNormals());
-    }
+    const auto prepared = Prepare(std::move(clouds));
     for (const Method& m : Methods)
     {
       std::vector<std::string> row;
-      for (std::size_t c = 0; c < clouds.size(); ++c)
+      for (std::size_t c = 0; c < prepared.size(); ++c)
       {
-        const auto [mean, worst] = SphereErrors(Spectrum(Build(*prepared[c], normals[c], m), 36));
+        const auto [mean, worst] = SphereErrors(Spectrum(Build(prepared[c]->C, prepared[c]->N, m), 36));
         row.push_back(Percent(mean) + " / " + Percent(worst));
         if (csv.is_open() && c < sizes.size())
         {
@@ -279,34 +304,25 @@ int main(int argc, char* argv[])
     Header("Heat kernel (defaults otherwise) against its width t = factor h^2: eigenvalues l = 1..5 "
            "mean error, and Delta x relative L2, 8k spheres",
       { "uniform eigenvalues", "random eigenvalues", "non-uniform eigenvalues", "uniform Delta x" });
-    std::vector<Points> clouds = { shapes::FibonacciSphere(n), shapes::RandomSphere(n, 7),
-      shapes::NonUniformSphere(n, 8) };
-    std::vector<std::unique_ptr<Cloud>> prepared;
-    std::vector<Normals> normals;
-    for (const Points& p : clouds)
-    {
-      prepared.push_back(std::make_unique<Cloud>(p, 20));
-      normals.push_back(prepared.back()->ComputeNormals());
-    }
+    const auto prepared =
+      Prepare({ shapes::FibonacciSphere(n), shapes::RandomSphere(n, 7), shapes::NonUniformSphere(n, 8) });
     for (const double factor : { 0.5, 1.0, 2.0 })
     {
       Method m = Methods[0];
       m.Kernel.KernelWidthFactor = factor;
       std::vector<std::string> row;
-      for (std::size_t c = 0; c < clouds.size(); ++c)
+      double deltaX = 0.0;
+      for (std::size_t c = 0; c < prepared.size(); ++c)
       {
-        row.push_back(Percent(SphereErrors(Spectrum(Build(*prepared[c], normals[c], m), 36)).first));
+        const Operator op = Build(prepared[c]->C, prepared[c]->N, m);
+        row.push_back(Percent(SphereErrors(Spectrum(op, 36)).first));
+        if (c == 0)
+        {
+          const Eigen::VectorXd x = prepared[c]->P.row(0).transpose();
+          deltaX = RelativeL2(op.Area, ApplyLaplacian(op.S, op.Area, x).col(0), -2.0 * x);
+        }
       }
-      const Operator op = Build(*prepared[0], normals[0], m);
-      const Eigen::VectorXd x = clouds[0].row(0).transpose();
-      const Eigen::VectorXd d = ApplyLaplacian(op.S, op.Area, x).col(0);
-      double e2 = 0.0, n2 = 0.0;
-      for (Index i = 0; i < n; ++i)
-      {
-        e2 += op.Area[i] * std::pow(d[i] + 2.0 * x[i], 2);
-        n2 += op.Area[i] * 4.0 * x[i] * x[i];
-      }
-      row.push_back(Percent(std::sqrt(e2 / n2)));
+      row.push_back(Percent(deltaX));
       Row(factor == 0.5 ? "factor 0.5" : factor == 1.0 ? "factor 1 (default)" : "factor 2", row);
     }
     std::printf("\n(the trade the width makes: a larger t averages the pointwise quadrature noise out of "
@@ -316,30 +332,22 @@ int main(int argc, char* argv[])
                 "filters mostly compute; the finite-volume operator has no such parameter)\n");
   }
 
-  // Folded squares (Figs. 8-9): isometric, so the spectrum should not move.
+  // Folded squares (Figs. 8-9): isometric, so the spectrum should not move; and Delta f along the
+  // crease: f = u^2 in the unfolded coordinate u across the fold, Delta f = 2, RMS error relative
+  // to 2 within one heat-kernel radius of the crease.
   {
+    const auto folds = Prepare({ shapes::FoldedSquare(101, 0.0),
+      shapes::FoldedSquare(101, 30.0 * M_PI / 180.0), shapes::FoldedSquare(101, 70.0 * M_PI / 180.0),
+      shapes::FoldedSquare(101, 120.0 * M_PI / 180.0) });
     Header("Square folded by 30° / 70° / 120°: largest drift of eigenvalues 1..10 from the flat square",
       { "30°", "70°", "120°" });
-    const Points flat = shapes::FoldedSquare(101, 0.0);
-    const Cloud cflat(flat, 20);
-    const Normals nflat = cflat.ComputeNormals();
-    std::vector<std::unique_ptr<Cloud>> folds;
-    std::vector<Points> points;
-    for (const double deg : { 30.0, 70.0, 120.0 })
-    {
-      points.push_back(shapes::FoldedSquare(101, deg * M_PI / 180.0));
-    }
-    for (const Points& p : points)
-    {
-      folds.push_back(std::make_unique<Cloud>(p, 20));
-    }
     for (const Method& m : Methods)
     {
-      const Eigen::VectorXd reference = Spectrum(Build(cflat, nflat, m), 11);
+      const Eigen::VectorXd reference = Spectrum(Build(folds[0]->C, folds[0]->N, m), 11);
       std::vector<std::string> row;
-      for (const auto& c : folds)
+      for (std::size_t c = 1; c < folds.size(); ++c)
       {
-        const Eigen::VectorXd values = Spectrum(Build(*c, c->ComputeNormals(), m), 11);
+        const Eigen::VectorXd values = Spectrum(Build(folds[c]->C, folds[c]->N, m), 11);
         double drift = 0.0;
         for (Index k = 1; k < 11; ++k)
         {
@@ -349,33 +357,17 @@ int main(int argc, char* argv[])
       }
       Row(m.Name, row);
     }
-  }
 
-  // Delta f along the crease of the folded squares: f = u^2 in the unfolded coordinate u across
-  // the fold, Delta f = 2; RMS error relative to 2 within one heat-kernel radius of the crease.
-  {
     Header("Delta u^2 (u across the fold) within one kernel radius of the crease: RMS relative error",
       { "flat", "30°", "70°", "120°" });
-    std::vector<Points> points;
-    for (const double deg : { 0.0, 30.0, 70.0, 120.0 })
-    {
-      points.push_back(shapes::FoldedSquare(101, deg * M_PI / 180.0));
-    }
-    std::vector<std::unique_ptr<Cloud>> folds;
-    std::vector<Normals> normals;
-    for (const Points& p : points)
-    {
-      folds.push_back(std::make_unique<Cloud>(p, 20));
-      normals.push_back(folds.back()->ComputeNormals());
-    }
-    const double radius = 2.0 * std::sqrt(9.0 * folds[0]->KernelWidth(PaperKernel()));
+    const double radius = 2.0 * std::sqrt(9.0 * folds[0]->C.KernelWidth(PaperKernel()));
     for (const Method& m : Methods)
     {
       std::vector<std::string> row;
-      for (std::size_t c = 0; c < folds.size(); ++c)
+      for (const auto& f : folds)
       {
-        const Operator op = Build(*folds[c], normals[c], m);
-        row.push_back(Percent(shapes::FoldCreaseError(points[c], op.S, op.Area, radius)));
+        const Operator op = Build(f->C, f->N, m);
+        row.push_back(Percent(shapes::FoldCreaseError(f->P, op.S, op.Area, radius)));
       }
       Row(m.Name, row);
     }
