@@ -31,6 +31,17 @@ vtkDataArray* Values(vtkPointSet* out)
   return out->GetFieldData()->GetArray("Eigenvalues");
 }
 
+// The first `count` eigenvalues of `with` are those of `without`, to the eigensolver's 1e-9.
+bool SameEigenvalues(vtkPointSet* with, vtkPointSet* without, vtkIdType count)
+{
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    LB_CHECK(vtkMathUtilities::FuzzyCompare(Values(with)->GetComponent(k, 0),
+      Values(without)->GetComponent(k, 0), 1e-9 * (1.0 + Values(without)->GetComponent(k, 0))));
+  }
+  return true;
+}
+
 // The grid (i h, j h) of the unit square, n x n, minus the points within `hole` of its centre.
 vtkSmartPointer<vtkPolyData> SquareGrid(int n, double hole = 0.0)
 {
@@ -71,11 +82,7 @@ bool TestDuplicates()
   vtkPointSet* with = b->GetOutput();
   vtkPointSet* without = Run(a, clean);
   LB_CHECK(PassesThrough(copies, with));
-  for (vtkIdType k = 0; k < 10; ++k)
-  {
-    LB_CHECK(vtkMathUtilities::FuzzyCompare(Values(with)->GetComponent(k, 0),
-      Values(without)->GetComponent(k, 0), 1e-9 * (1.0 + Values(without)->GetComponent(k, 0))));
-  }
+  LB_CHECK(SameEigenvalues(with, without, 10));
   vtkDataArray* area = with->GetPointData()->GetArray("AreaElement");
   vtkDataArray* with3 = with->GetPointData()->GetArray("Eigenvector_003");
   vtkDataArray* cleanArea = without->GetPointData()->GetArray("AreaElement");
@@ -117,11 +124,7 @@ bool TestOutliers()
   vtkPointSet* with = b->GetOutput();
   vtkPointSet* without = Run(a, clean);
   LB_CHECK(PassesThrough(cloud, with));
-  for (vtkIdType k = 0; k < 20; ++k)
-  {
-    LB_CHECK(vtkMathUtilities::FuzzyCompare(Values(with)->GetComponent(k, 0),
-      Values(without)->GetComponent(k, 0), 1e-9 * (1.0 + Values(without)->GetComponent(k, 0))));
-  }
+  LB_CHECK(SameEigenvalues(with, without, 20));
   vtkDataArray* area = with->GetPointData()->GetArray("AreaElement");
   vtkDataArray* h5 = with->GetPointData()->GetArray("Eigenvector_005");
   LB_CHECK(vtkMathUtilities::FuzzyCompare(
