@@ -121,12 +121,7 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
   }
   const double tEigen = Seconds(t);
   // The largest relative error of eigenvalues l = 1..5 (those computed) against l(l+1).
-  double worst = 0.0;
-  for (Index k = 1; k < std::min<Index>(36, r.Values.size()); ++k)
-  {
-    const int l = static_cast<int>(std::floor(std::sqrt(static_cast<double>(k))));
-    worst = std::max(worst, std::abs(r.Values[k] / (l * (l + 1.0)) - 1.0));
-  }
+  const double worst = shapes::SphereEigenvalueErrors(r.Values).second;
   const double build = tNeighbors + tNormals + tCells + tAssembly;
   std::printf("%-8s %8ld %3d %4ld | %6.2f %6.2f %6.2f %6.2f | %7.2f %s| %6.2f %6.2f %5ld | %6.1f | %+.4f%% %.3f%%\n",
     kind.c_str(), n, threads, nev, tNeighbors, tNormals, tCells, tAssembly, build,

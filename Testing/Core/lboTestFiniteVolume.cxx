@@ -35,21 +35,6 @@ EigenResult Spectrum(const Operator& op, Index nev)
   options.NumberOfEigenpairs = nev;
   return SmallestEigenpairs(op.S, Eigen::Map<const Eigen::VectorXd>(op.Cell.Area.data(), op.S.rows()), options);
 }
-
-// The largest relative error of eigenvalues 1..35 against l(l+1), l = 1..5.
-double SphereError(const EigenResult& r)
-{
-  double worst = 0.0;
-  Index k = 1;
-  for (int l = 1; l <= 5; ++l)
-  {
-    for (int m = 0; m < 2 * l + 1; ++m, ++k)
-    {
-      worst = std::max(worst, std::abs(r.Values[k] / (l * (l + 1.0)) - 1.0));
-    }
-  }
-  return worst;
-}
 }
 
 // S is a symmetric M-matrix with zero row sums; each row holds p and its Voronoi neighbours. A
@@ -111,7 +96,7 @@ TEST(FiniteVolume, ConvergesOnRandomSpheres)
   {
     const EigenResult r = Spectrum(Build(shapes::RandomSphere(n, 21)), 36);
     ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
-    const double error = SphereError(r);
+    const double error = shapes::SphereEigenvalueErrors(r.Values).second; // the largest
     if (previous > 0.0)
     {
       EXPECT_LT(error, previous / 2.5) << n << " points";

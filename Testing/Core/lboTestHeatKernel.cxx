@@ -41,13 +41,7 @@ double SphereMeanError(const Sampled& s, const HeatKernelOptions& options)
   const EigenResult r = SmallestEigenpairs(s.Stiffness(options),
     Eigen::Map<const Eigen::VectorXd>(s.Area.data(), s.Cloud.Size()), eigen);
   EXPECT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
-  double mean = 0.0;
-  for (Index k = 1; k < 36; ++k)
-  {
-    const double l = std::floor(std::sqrt(static_cast<double>(k)));
-    mean += std::abs(r.Values[k] / (l * (l + 1.0)) - 1.0) / 35.0;
-  }
-  return mean;
+  return shapes::SphereEigenvalueErrors(r.Values).first;
 }
 
 // The crease error of shapes::FoldCreaseError within one kernel radius of the crease.

@@ -11,8 +11,10 @@
 #include "lboCommon.h"
 #include "lboSparse.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 namespace lbo
 {
@@ -202,6 +204,22 @@ inline SparseMatrix PathLaplacian(Index n)
   SparseMatrix s(n, n);
   s.setFromTriplets(t.begin(), t.end());
   return s;
+}
+
+/// Mean and largest relative error of the unit sphere's eigenvalues 1..35 (l = 1..5, each with
+/// multiplicity 2l + 1) against l (l + 1); fewer if `values` holds fewer than 36.
+inline std::pair<double, double> SphereEigenvalueErrors(const Eigen::VectorXd& values)
+{
+  const Index last = std::min<Index>(36, values.size());
+  double mean = 0.0, worst = 0.0;
+  for (Index k = 1; k < last; ++k)
+  {
+    const int l = static_cast<int>(std::floor(std::sqrt(static_cast<double>(k))));
+    const double e = std::abs(values[k] / (l * (l + 1.0)) - 1.0);
+    mean += e / static_cast<double>(last - 1);
+    worst = std::max(worst, e);
+  }
+  return { mean, worst };
 }
 
 /// Unit normals of points on a sphere centred at the origin.

@@ -125,20 +125,6 @@ Eigen::VectorXd Spectrum(const Operator& op, Index nev, Eigen::MatrixXd* vectors
   return r.Values;
 }
 
-// Mean and max relative error of eigenvalues 1..35 against l(l+1).
-std::pair<double, double> SphereErrors(const Eigen::VectorXd& values)
-{
-  double mean = 0.0, worst = 0.0;
-  for (Index k = 1; k < 36; ++k)
-  {
-    const int l = static_cast<int>(std::floor(std::sqrt(static_cast<double>(k))));
-    const double e = std::abs(values[k] / (l * (l + 1.0)) - 1.0);
-    mean += e / 35.0;
-    worst = std::max(worst, e);
-  }
-  return { mean, worst };
-}
-
 double Sum(const std::vector<double>& v)
 {
   double s = 0.0;
@@ -287,7 +273,7 @@ int main(int argc, char* argv[])
       std::vector<std::string> row;
       for (std::size_t c = 0; c < prepared.size(); ++c)
       {
-        const auto [mean, worst] = SphereErrors(Spectrum(Build(prepared[c]->C, prepared[c]->N, m), 36));
+        const auto [mean, worst] = shapes::SphereEigenvalueErrors(Spectrum(Build(prepared[c]->C, prepared[c]->N, m), 36));
         row.push_back(Percent(mean) + " / " + Percent(worst));
         if (csv.is_open() && c < sizes.size())
         {
@@ -315,7 +301,7 @@ int main(int argc, char* argv[])
       for (std::size_t c = 0; c < prepared.size(); ++c)
       {
         const Operator op = Build(prepared[c]->C, prepared[c]->N, m);
-        row.push_back(Percent(SphereErrors(Spectrum(op, 36)).first));
+        row.push_back(Percent(shapes::SphereEigenvalueErrors(Spectrum(op, 36)).first));
         if (c == 0)
         {
           const Eigen::VectorXd x = prepared[c]->P.row(0).transpose();
