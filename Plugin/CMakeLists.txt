@@ -1,12 +1,31 @@
+# The proxies: LaplaceBeltrami.xml with its shared base proxies expanded into the filters
+# (FlattenProxies.py), so that the generated help pages list every property of a filter and no
+# base proxy. Regenerated when either file changes (they are configure dependencies).
+find_program(LaplaceBeltrami_XML_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH
+  DOC "A python3 to expand the plugin's base proxies")
+set(flat_xml "${CMAKE_CURRENT_BINARY_DIR}/LaplaceBeltrami.xml")
+execute_process(
+  COMMAND "${LaplaceBeltrami_XML_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/FlattenProxies.py"
+          "${CMAKE_CURRENT_SOURCE_DIR}/LaplaceBeltrami.xml" "${flat_xml}"
+  RESULT_VARIABLE flatten_result)
+if (NOT flatten_result EQUAL 0)
+  message(FATAL_ERROR "FlattenProxies.py failed on Plugin/LaplaceBeltrami.xml: ${flatten_result}")
+endif ()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/LaplaceBeltrami.xml" "${CMAKE_CURRENT_SOURCE_DIR}/FlattenProxies.py")
+
 paraview_add_plugin(LaplaceBeltrami
   VERSION "${PROJECT_VERSION}"
   MODULES LaplaceBeltrami::Filters
-  SERVER_MANAGER_XML LaplaceBeltrami.xml
-  # Centred diverging colour maps for the eigenvector arrays (see LaplaceBeltramiColorMaps.h).
+  SERVER_MANAGER_XML "${flat_xml}"
+  # Centred diverging colour maps for the eigenvector arrays (LaplaceBeltramiColorMaps.h), and how
+  # outputs are first shown: clouds, colouring, camera, spectrum series (LaplaceBeltramiDisplay.h).
   SOURCES LaplaceBeltramiColorMaps.cxx LaplaceBeltramiColorMaps.h
-  INITIALIZERS LaplaceBeltramiColorMapsInitialize
-  EXTRA_INCLUDES LaplaceBeltramiColorMaps.h)
+          LaplaceBeltramiDisplay.cxx LaplaceBeltramiDisplay.h
+  INITIALIZERS LaplaceBeltramiColorMapsInitialize LaplaceBeltramiDisplayInitialize
+  EXTRA_INCLUDES LaplaceBeltramiColorMaps.h LaplaceBeltramiDisplay.h)
 target_link_libraries(LaplaceBeltrami
   PRIVATE
     ParaView::RemotingServerManager
-    ParaView::RemotingViews)
+    ParaView::RemotingViews
+    VTK::CommonDataModel)

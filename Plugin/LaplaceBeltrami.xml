@@ -234,12 +234,11 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <FieldDataDomain name="field_list">
-          <RequiredProperties>
-            <Property name="Input" function="Input"/>
-          </RequiredProperties>
-        </FieldDataDomain>
-        <Documentation>The point array to apply the operator to (any number of components), or None for the mean curvature alone.</Documentation>
+        <Documentation>The point array to apply the operator to (any number of components), or None (default) for the mean curvature alone.</Documentation>
+        <Hints>
+          <!-- Start at None, not at the input's active array (often an eigenvector). -->
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="ComputeMeanCurvature" command="SetComputeMeanCurvature"
                          number_of_elements="1" default_values="1">
@@ -298,7 +297,10 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>A point array to reconstruct as well, or None.</Documentation>
+        <Documentation>A point array to reconstruct as well, or None (default).</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami"/>

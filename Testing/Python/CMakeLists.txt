@@ -9,8 +9,10 @@ set(work_dir "${CMAKE_CURRENT_BINARY_DIR}")
 
 add_test(NAME Python.VTKPipeline
   COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestVTKPipeline.py")
+# pvpython through ParaViewMessages.py: fails on any error or warning ParaView prints.
 add_test(NAME Python.ParaViewPlugin
-  COMMAND "${LaplaceBeltrami_PVPYTHON}" --force-offscreen-rendering
+  COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewMessages.py" --
+          "${LaplaceBeltrami_PVPYTHON}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewPlugin.py"
           "${plugin_path}" "${PROJECT_SOURCE_DIR}/Plugin/LaplaceBeltrami.xml" "${work_dir}")
 add_test(NAME Python.Shapes
@@ -25,9 +27,11 @@ set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin Python.Shapes PROP
 find_program(LaplaceBeltrami_XVFB_RUN NAMES xvfb-run DOC "xvfb-run, for the rendering tests")
 find_program(LaplaceBeltrami_PARAVIEW NAMES paraview DOC "ParaView's GUI executable")
 if (LaplaceBeltrami_XVFB_RUN AND LaplaceBeltrami_PARAVIEW)
+  # The input is the real dragon scan (.ci/fetch-scans), given to ParaView without its faces.
   add_test(NAME Python.ParaViewGUI
     COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewGUI.py"
-            "${plugin_path}" "${work_dir}/gui" "${LaplaceBeltrami_PARAVIEW}")
+            "${plugin_path}" "${work_dir}/gui" "${PROJECT_SOURCE_DIR}/Testing/Data/scans/dragon_23k.ply"
+            "${LaplaceBeltrami_PARAVIEW}")
   set_tests_properties(Python.ParaViewGUI PROPERTIES LABELS "GUI" TIMEOUT 300)
 else ()
   message(WARNING "xvfb-run or paraview not found: the GUI test is not run.")
