@@ -7,9 +7,15 @@ set(flat_xml "${CMAKE_CURRENT_BINARY_DIR}/LaplaceBeltrami.xml")
 execute_process(
   COMMAND "${LaplaceBeltrami_XML_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/FlattenProxies.py"
           "${CMAKE_CURRENT_SOURCE_DIR}/LaplaceBeltrami.xml" "${flat_xml}"
-  RESULT_VARIABLE flatten_result)
+  RESULT_VARIABLE flatten_result
+  OUTPUT_VARIABLE flatten_output)
 if (NOT flatten_result EQUAL 0)
   message(FATAL_ERROR "FlattenProxies.py failed on Plugin/LaplaceBeltrami.xml: ${flatten_result}")
+endif ()
+# ParaView 5.11's help rule depends on the list of XML files, not on their contents: drop its
+# output when the proxies changed, so that the help pages are regenerated.
+if (flatten_output MATCHES "changed")
+  file(REMOVE "${CMAKE_CURRENT_BINARY_DIR}/paraview_help/LaplaceBeltrami_doc.xslt")
 endif ()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/LaplaceBeltrami.xml" "${CMAKE_CURRENT_SOURCE_DIR}/FlattenProxies.py")

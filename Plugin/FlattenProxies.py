@@ -9,7 +9,7 @@ into the filters that use it (the base's first, in their order, as ParaView orde
 the base_proxy attributes that point into the base group, and drops that group. The result defines
 the same proxies with the same properties, and the help pages show all of them.
 
-usage: python3 FlattenProxies.py IN.xml OUT.xml
+usage: python3 FlattenProxies.py IN.xml OUT.xml   (prints "changed" when it rewrote OUT.xml)
 """
 import copy
 import sys
@@ -68,6 +68,7 @@ def main(source, target):
         pass
     with open(target, "w") as f:
         f.write(text)
+    print("changed")  # CMakeLists.txt then has the help pages regenerated
     return 0
 
 

@@ -14,7 +14,8 @@ add_test(NAME Python.ParaViewPlugin
   COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewMessages.py" --
           "${LaplaceBeltrami_PVPYTHON}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewPlugin.py"
-          "${plugin_path}" "${PROJECT_SOURCE_DIR}/Plugin/LaplaceBeltrami.xml" "${work_dir}")
+          "${plugin_path}" "${PROJECT_SOURCE_DIR}/Plugin/LaplaceBeltrami.xml" "${work_dir}"
+          "${CMAKE_BINARY_DIR}/Plugin/paraview_help")
 add_test(NAME Python.Shapes
   COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestShapes.py")
 set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin Python.Shapes PROPERTIES

@@ -1,7 +1,10 @@
 """pvpython: load the plugin, check the proxies against the C++ classes, and run the three
 proxies on a generated sphere.
 
-usage: pvpython TestParaViewPlugin.py PLUGIN.so PROXY.xml WORKDIR
+usage: pvpython TestParaViewPlugin.py PLUGIN.so PROXY.xml WORKDIR [HELPDIR]
+
+HELPDIR: the plugin's generated help pages (build/Plugin/paraview_help): each filter's page must
+list every property, the inherited ones too, and no base proxy may have a page.
 """
 import math
 import os
@@ -21,6 +24,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
 import laplacebeltrami as lb  # noqa: E402
 
 plugin, xml_path, workdir = sys.argv[1:4]
+helpdir = sys.argv[4] if len(sys.argv) > 4 else None
 check = lbo_shapes.Checks("TestParaViewPlugin")
 
 
@@ -54,6 +58,19 @@ for group in root.iter("ProxyGroup"):
                           "%s.%s documented" % (proxy.get("name"), prop.get("name")))
 
 filters = [p for (group, _), p in definitions.items() if group == "filters"]
+
+# The help pages (Plugin/FlattenProxies.py expands the base proxies for them): one per filter,
+# listing the label of each of its properties, and none for the base proxies.
+if helpdir:
+    pages = sorted(os.listdir(helpdir))
+    check(not [p for p in pages if "base" in p], "no help page of a base proxy: %s" % pages)
+    for proxy in filters:
+        page = os.path.join(helpdir, "filters.%s.html" % proxy.get("name"))
+        text = open(page).read() if os.path.exists(page) else ""
+        names = [p.get("name") for p in properties(proxy)]
+        missing = [n for n in names if "<th>%s</th>" % n not in text]
+        check(text and not missing, "help page of %s lists all %d properties; missing %s"
+              % (proxy.get("name"), len(names), missing))
 check(len(filters) == 5, "five filter proxies")
 for proxy in filters:
     cxx = getattr(lb, proxy.get("class"))()
