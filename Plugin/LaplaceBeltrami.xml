@@ -43,6 +43,15 @@
         <DoubleRangeDomain name="range" min="1" max="20"/>
         <Documentation>delta in multiples of the local point spacing when Radius is 0. Default 3, range 1-20.</Documentation>
       </DoubleVectorProperty>
+      <!-- Panel sections; groups refer to properties by name and are copied into the filters. -->
+      <PropertyGroup label="Neighbourhood">
+        <Property name="NumberOfNeighbors"/>
+      </PropertyGroup>
+      <PropertyGroup label="Cells">
+        <Property name="AreaMethod"/>
+        <Property name="Radius"/>
+        <Property name="RadiusFactor"/>
+      </PropertyGroup>
     </SourceProxy>
 
     <SourceProxy name="OperatorSettings" class="vtkLaplaceBeltramiOperatorAlgorithm"
@@ -95,6 +104,22 @@
         <BooleanDomain name="bool"/>
         <Documentation>HeatKernel only: pair distances along a two-segment path through the surface near the midpoint (using the normals) instead of the straight line, which cuts sharp creases. Lowers the Delta f error along a 30-120 degree fold 2-9 times; slightly less accurate on smooth or noisy surfaces, hence off by default.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Operator">
+        <Property name="OperatorType"/>
+      </PropertyGroup>
+      <!-- Shown only while OperatorType is HeatKernel (value 0). -->
+      <PropertyGroup label="Heat kernel">
+        <Property name="KernelWidth"/>
+        <Property name="KernelWidthFactor"/>
+        <Property name="KernelSupport"/>
+        <Property name="AdaptiveKernelWidth"/>
+        <Property name="NormalizeKernel"/>
+        <Property name="CreaseAwareDistance"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="OperatorType" value="0"/>
+        </Hints>
+      </PropertyGroup>
     </SourceProxy>
   </ProxyGroup>
 

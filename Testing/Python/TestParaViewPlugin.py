@@ -59,6 +59,26 @@ for group in root.iter("ProxyGroup"):
 
 filters = [p for (group, _), p in definitions.items() if group == "filters"]
 
+# Panel sections: where a filter has the heat-kernel settings (those documented "HeatKernel only"),
+# they form the group "Heat kernel", shown only while OperatorType is HeatKernel.
+flat = ET.parse(os.path.join(helpdir, "..", "LaplaceBeltrami.xml")).getroot() if helpdir else None
+for proxy in (flat.iter("SourceProxy") if flat is not None else []):
+    kernel = [p.get("name") for p in proxy if p.tag.endswith("Property")
+              and (p.findtext("Documentation") or "").startswith("HeatKernel only")]
+    if not kernel:
+        continue
+    groups = {g.get("label"): g for g in proxy.iter("PropertyGroup")}
+    group = groups.get("Heat kernel")
+    members = [p.get("name") for p in group.iter("Property")] if group is not None else []
+    decorator = group.find("Hints/PropertyWidgetDecorator") if group is not None else None
+    enum = {e.get("text"): e.get("value") for e in proxy.iter("Entry")}
+    check(members == kernel, "%s: group Heat kernel holds %s: %s" % (proxy.get("name"), kernel, members))
+    check(decorator is not None and decorator.get("type") == "GenericDecorator"
+          and decorator.get("mode") == "visibility" and decorator.get("property") == "OperatorType"
+          and decorator.get("value") == enum.get("HeatKernel"),
+          "%s: Heat kernel group shown only for OperatorType HeatKernel" % proxy.get("name"))
+    check({"Neighbourhood", "Cells", "Operator"} <= set(groups), "%s: panel groups %s" % (proxy.get("name"), list(groups)))
+
 # The help pages (Plugin/FlattenProxies.py expands the base proxies for them): one per filter,
 # listing the label of each of its properties, and none for the base proxies.
 if helpdir:
