@@ -38,10 +38,19 @@ vtk_module_scan(
   PROVIDES_MODULES laplacebeltrami_modules
   ENABLE_TESTS "${BUILD_TESTING}")
 
+# Installed (cmake --install build --prefix P): headers in P/include/LaplaceBeltrami, the library
+# in P/lib, the CMake package in P/lib/cmake/LaplaceBeltrami (find_package(LaplaceBeltrami) with
+# CMAKE_PREFIX_PATH=P), the Python package in P/lib/python3/dist-packages (PYTHONPATH; Debian's
+# python3 searches it for the prefixes /usr and /usr/local), the plugin in
+# P/lib/paraview-plugins/LaplaceBeltrami with P/lib/paraview-plugins/LaplaceBeltrami.plugins.xml
+# (PV_PLUGIN_PATH or PV_PLUGIN_CONFIG_FILE; README "Install"). RPATHs are relative, so the
+# prefix can move.
+set(LaplaceBeltrami_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LaplaceBeltrami")
 vtk_module_build(
   MODULES ${laplacebeltrami_modules}
   INSTALL_EXPORT LaplaceBeltramiTargets
-  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LaplaceBeltrami"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/LaplaceBeltrami"
+  CMAKE_DESTINATION "${LaplaceBeltrami_CMAKE_DESTINATION}"
   TEST_DIRECTORY_NAME "../Testing")
 
 # Python: the package `laplacebeltrami`, in build/lib/python3/dist-packages.
@@ -55,6 +64,8 @@ vtk_module_wrap_python(
   BUILD_STATIC OFF)
 configure_file(Filters/Python/__init__.py
   "${CMAKE_BINARY_DIR}/${LaplaceBeltrami_PYTHON_DESTINATION}/laplacebeltrami/__init__.py" COPYONLY)
+install(FILES Filters/Python/__init__.py
+  DESTINATION "${LaplaceBeltrami_PYTHON_DESTINATION}/laplacebeltrami" COMPONENT python)
 
 # ParaView plugin `LaplaceBeltrami`: build/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so
 paraview_plugin_scan(
@@ -62,11 +73,30 @@ paraview_plugin_scan(
   PROVIDES_PLUGINS laplacebeltrami_plugins
   ENABLE_BY_DEFAULT ON
   HIDE_PLUGINS_FROM_CACHE ON)
+# The .plugins.xml file marks the plugin for Auto Load; ParaView reads it when PV_PLUGIN_CONFIG_FILE
+# names it (build/lib/paraview-plugins/LaplaceBeltrami.plugins.xml in the build tree).
 paraview_plugin_build(
   PLUGINS ${laplacebeltrami_plugins}
+  AUTOLOAD ${laplacebeltrami_plugins}
+  PLUGINS_FILE_NAME "LaplaceBeltrami.plugins.xml"
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION "lib"
   LIBRARY_SUBDIRECTORY "paraview-plugins")
+
+# find_package(LaplaceBeltrami) for C++ users: LaplaceBeltrami::Filters and where the plugin and
+# the Python package are (LaplaceBeltramiConfig.cmake.in).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(LaplaceBeltramiConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/${LaplaceBeltrami_CMAKE_DESTINATION}/LaplaceBeltramiConfig.cmake"
+  INSTALL_DESTINATION "${LaplaceBeltrami_CMAKE_DESTINATION}"
+  PATH_VARS LaplaceBeltrami_PYTHON_DESTINATION)
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${LaplaceBeltrami_CMAKE_DESTINATION}/LaplaceBeltramiConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+    "${CMAKE_BINARY_DIR}/${LaplaceBeltrami_CMAKE_DESTINATION}/LaplaceBeltramiConfig.cmake"
+    "${CMAKE_BINARY_DIR}/${LaplaceBeltrami_CMAKE_DESTINATION}/LaplaceBeltramiConfigVersion.cmake"
+  DESTINATION "${LaplaceBeltrami_CMAKE_DESTINATION}" COMPONENT development)
 
 if (BUILD_TESTING)
   add_subdirectory(Examples)

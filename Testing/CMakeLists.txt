@@ -2,5 +2,6 @@
 add_subdirectory(Core)
 add_subdirectory(Cxx)
 add_subdirectory(Python)
+add_subdirectory(Install)
 add_subdirectory(Benchmark)
 add_subdirectory(Report)
