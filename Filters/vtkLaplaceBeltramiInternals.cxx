@@ -172,6 +172,8 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
     return "the input has " + std::to_string(n) +
       " points, and a tangent plane needs at least 4; give a larger cloud";
   }
+  self->SetProgressText("neighbours"); // the stage, shown beside ParaView's progress bar
+  self->UpdateProgress(0.05);
   const std::string bad = GetPoints(input, g.InputPoints, g.Center);
   if (!bad.empty())
   {
@@ -252,6 +254,8 @@ void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g)
   {
     vtkWarningWithObjectMacro(self, "Estimating normals instead of using the input's: " << why << ".");
   }
+  self->SetProgressText("normals");
+  self->UpdateProgress(0.2);
   g.Normals = g.Cloud->ComputeNormals();
   g.NormalsComputed = true;
 }
@@ -290,6 +294,7 @@ std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, 
   for (int pass = 0;; ++pass)
   {
     EnsureNormals(self, input, g);
+    self->SetProgressText("cells");
     self->UpdateProgress(0.3);
     cells = g.Cloud->ComputeCells(g.Normals, options);
     if (self->GetAbortExecute())
@@ -382,6 +387,7 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
     g.Area = std::move(given);
     g.AreaComputed = false;
   }
+  self->SetProgressText("operator");
   self->UpdateProgress(0.5);
   if (self->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume)
   {
@@ -467,6 +473,7 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
                    << (n < g.InputSize() ? " distinct" : "") << " points; computing " << n << ".");
     options.NumberOfEigenpairs = n;
   }
+  self->SetProgressText("factorization");
   self->UpdateProgress(0.6);
   if (self->CheckAbort())
   {
@@ -476,10 +483,13 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
   // (0.7: the number of solves is not known in advance), so that an observer, or ParaView's
   // Cancel, can stop the longest stage while it runs.
   int solves = 0;
-  options.Abort = [self, &solves]()
+  const std::string eigensolve =
+    "eigensolve (" + std::to_string(options.NumberOfEigenpairs) + " pairs): solve ";
+  options.Abort = [self, &solves, &eigensolve]()
   {
     if (++solves % 16 == 0)
     {
+      self->SetProgressText((eigensolve + std::to_string(solves)).c_str());
       self->UpdateProgress(0.7);
     }
     return self->GetAbortExecute() != 0;

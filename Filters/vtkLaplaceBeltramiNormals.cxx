@@ -39,6 +39,7 @@ int vtkLaplaceBeltramiNormals::RequestData(
   {
     return status;
   }
+  this->SetProgressText("normals");
   this->UpdateProgress(0.5);
   lbo::Normals normals;
   std::string unusable;

@@ -139,7 +139,19 @@ areas = LaplaceBeltramiAreaElements(Input=normals)  # noqa: F821
 eigen = LaplaceBeltramiEigenvectors(Input=areas, NumberOfEigenpairs=9)  # noqa: F821
 check(eigen.NumberOfNeighbors == 20 and areas.Radius == 0.0, "proxy defaults")
 check(eigen.OperatorType == "FiniteVolume" and areas.AreaMethod == "AVD", "enumeration defaults")
+# The stages are named beside ParaView's progress bar (vtkAlgorithm's ProgressText).
+texts = set()
+eigen.GetClientSideObject().AddObserver(
+    "ProgressEvent", lambda caller, event: texts.add((caller.GetProgressText() or "").split(":")[0]))
 eigen.UpdatePipeline()
+print("progress texts:", texts)
+check({"neighbours", "operator", "factorization", "eigensolve (9 pairs)"} <= texts,
+      "progress text names the stages: %s" % texts)
+normals.GetClientSideObject().AddObserver(
+    "ProgressEvent", lambda caller, event: texts.add("Normals " + (caller.GetProgressText() or "")))
+normals.NumberOfNeighbors = 21  # run it again
+normals.UpdatePipeline()
+check({"Normals neighbours", "Normals normals"} <= texts, "the normals filter names its stages: %s" % texts)
 
 out = servermanager.Fetch(eigen)
 pd = out.GetPointData()
