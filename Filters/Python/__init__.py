@@ -1,12 +1,28 @@
-"""LaplaceBeltrami: Laplace-Beltrami operator and spectrum of raw point clouds, as VTK filters.
+"""LaplaceBeltrami: the Laplace-Beltrami operator and spectrum of raw point clouds, as VTK filters.
+
+Every filter takes any vtkPointSet (a cloud, a mesh, a grid), passes its points, cells and point
+arrays through and adds arrays; later filters reuse Normals, AreaElement and Eigenvector_...
+when the input has them.
 
 Classes:
-  vtkLaplaceBeltramiNormals       PCA normals -> point array 'Normals'
-  vtkLaplaceBeltramiAreaElements  anisotropic-Voronoi area elements -> 'AreaElement'
-  vtkLaplaceBeltramiEigenvectors  eigenpairs of the heat-kernel operator -> 'Eigenvector_000', ...
-                                  field data 'Eigenvalues'; a vtkTable on output port 1
+  vtkLaplaceBeltramiNormals         unit normals by PCA (optional robust refinement), consistently
+                                    oriented -> point array 'Normals' (the active normals)
+  vtkLaplaceBeltramiAreaElements    area elements from anisotropic Voronoi cells (AVD; PBMH, BSW)
+                                    -> 'AreaElement', 'BoundaryPoints'; field data 'AreaMethod'
+  vtkLaplaceBeltramiEigenvectors    smallest eigenpairs of the operator (finite volume by default,
+                                    or the heat kernel) -> 'Eigenvector_000', ...; field data
+                                    'Eigenvalues'; a vtkTable (Index, Eigenvalue) on output port 1
+  vtkLaplaceBeltramiOperator        Delta f of a selected point array -> '<name>_Laplacian', and
+                                    'MeanCurvature', 'MeanCurvatureNormal'
+  vtkLaplaceBeltramiReconstruction  the points rebuilt from the first eigenvectors ->
+                                    'ReconstructionError', '<name>_Reconstruction'
+Base classes (settings the filters share): vtkLaplaceBeltramiAlgorithm (neighbourhood, cells),
+vtkLaplaceBeltramiOperatorAlgorithm (operator type and heat-kernel settings).
 
-Works in pvpython and in a plain python3 that can import ParaView's vtkmodules.
+Works in pvpython and in a plain python3 that can import ParaView's vtkmodules (Debian's
+/usr/bin/python3), with this package's folder on PYTHONPATH: build/lib/python3/dist-packages in
+the build tree, <prefix>/lib/python3/dist-packages when installed. Each class's help() tells its
+settings, defaults and ranges.
 """
 # The wrapped module imports the VTK modules it depends on (vtkmodules.vtkCommonCore, ...).
 from .LaplaceBeltramiFilters import *  # noqa: F401,F403

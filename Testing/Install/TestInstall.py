@@ -2,8 +2,8 @@
 fresh temporary prefix, then
 
 1. Python: /usr/bin/python3 with PYTHONPATH=P/lib/python3/dist-packages imports laplacebeltrami
-   from P (its __init__.py) and computes the area elements of a sphere cloud (sum 4 pi within
-   1 %, the bound of the pvpython test);
+   from P (its __init__.py), whose docstring names every class it exports, and computes the area
+   elements of a sphere cloud (sum 4 pi within 1 %, the bound of the pvpython test);
 2. ParaView: pvpython with PV_PLUGIN_CONFIG_FILE=P/lib/paraview-plugins/LaplaceBeltrami.plugins.xml
    (Auto Load, no LoadPlugin), and again with PV_PLUGIN_PATH=P/lib/paraview-plugins/LaplaceBeltrami,
    offers the filters from the plugin in P and runs Eigenvectors on a sphere (l(l+1) within 5 %),
@@ -84,10 +84,14 @@ areas.Update()
 total = numpy_support.vtk_to_numpy(areas.GetOutput().GetPointData().GetArray("AreaElement")).sum()
 print("total area / 4 pi - 1 = %%.5f" %% (total / (4 * math.pi) - 1))
 assert abs(total / (4 * math.pi) - 1) < 0.01
-print("classes:", sorted(c for c in dir(lb) if c.startswith("vtkLaplaceBeltrami")))
+classes = sorted(c for c in dir(lb) if c.startswith("vtkLaplaceBeltrami"))
+print("classes:", classes)
+missing = [c for c in classes if c not in lb.__doc__]
+assert not missing, "the package docstring does not mention %s" % missing
 """ % prefix
 code, out = run(["/usr/bin/python3", "-c", script], env=clean_env(PYTHONPATH=site))
-check(code == 0, "python3 imports laplacebeltrami from the prefix and computes the sphere's area")
+check(code == 0, "python3 imports laplacebeltrami from the prefix, its docstring names every class, "
+      "and it computes the sphere's area")
 
 # 2. ParaView, both ways of finding the plugin.
 script = """
