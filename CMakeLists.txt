@@ -41,7 +41,7 @@ vtk_module_scan(
 # Installed (cmake --install build --prefix P): headers in P/include/LaplaceBeltrami, the library
 # in P/lib, the CMake package in P/lib/cmake/LaplaceBeltrami (find_package(LaplaceBeltrami) with
 # CMAKE_PREFIX_PATH=P), the Python package in P/lib/python3/dist-packages (PYTHONPATH; Debian's
-# python3 searches it for the prefixes /usr and /usr/local), the plugin in
+# python3 searches it for the prefix /usr), the plugin in
 # P/lib/paraview-plugins/LaplaceBeltrami with P/lib/paraview-plugins/LaplaceBeltrami.plugins.xml
 # (PV_PLUGIN_PATH or PV_PLUGIN_CONFIG_FILE; README "Install"). RPATHs are relative, so the
 # prefix can move.
