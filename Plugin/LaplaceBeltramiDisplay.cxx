@@ -14,6 +14,7 @@
 #include "vtkNew.h"
 #include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
+#include "vtkPVXMLElement.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkSMDomain.h"
@@ -409,6 +410,31 @@ void RepresentationsModified(vtkObject* caller, unsigned long, void*, void*)
   }
 }
 
+/// After each update of an eigenvector filter: open the spectrum chart on Apply only when the
+/// spectrum has rows (after an error it is empty). ParaView reads the <View port="1"> hint right
+/// after this update, and the view type "None" makes it create no view.
+void EigenvectorsUpdated(vtkObject* caller, unsigned long, void*, void*)
+{
+  auto* source = vtkSMSourceProxy::SafeDownCast(caller);
+  vtkPVXMLElement* hints = source ? source->GetHints() : nullptr;
+  for (unsigned int i = 0; hints && i < hints->GetNumberOfNestedElements(); ++i)
+  {
+    vtkPVXMLElement* hint = hints->GetNestedElement(i);
+    int port = -1;
+    if (std::strcmp(hint->GetName(), "View") != 0 || !hint->GetScalarAttribute("port", &port) ||
+      port < 0 || static_cast<unsigned int>(port) >= source->GetNumberOfOutputPorts())
+    {
+      continue;
+    }
+    if (!hint->GetAttribute("laplacebeltrami_view"))
+    {
+      hint->SetAttribute("laplacebeltrami_view", hint->GetAttribute("type"));
+    }
+    const bool empty = source->GetDataInformation(port)->GetNumberOfRows() == 0;
+    hint->SetAttribute("type", empty ? "None" : hint->GetAttribute("laplacebeltrami_view"));
+  }
+}
+
 /// Observe the Representations of every view of the session (once per view).
 void WatchViews(vtkSMSessionProxyManager* pxm, vtkCommand* command)
 {
@@ -434,9 +460,18 @@ public:
   {
     auto* info = static_cast<vtkSMProxyManager::RegisteredProxyInformation*>(callData);
     if (!info || info->Type != vtkSMProxyManager::RegisteredProxyInformation::PROXY ||
-      !info->Proxy || !info->GroupName ||
-      (std::strcmp(info->GroupName, "views") != 0 &&
-        std::strcmp(info->GroupName, "representations") != 0))
+      !info->Proxy || !info->GroupName)
+    {
+      return;
+    }
+    if (std::strcmp(info->GroupName, "sources") == 0 &&
+      std::strcmp(info->Proxy->GetXMLName(), "LaplaceBeltramiEigenvectors") == 0)
+    {
+      info->Proxy->AddObserver(vtkCommand::UpdateDataEvent, this->Updated);
+      return;
+    }
+    if (std::strcmp(info->GroupName, "views") != 0 &&
+      std::strcmp(info->GroupName, "representations") != 0)
     {
       return;
     }
@@ -448,9 +483,14 @@ public:
   }
 
 private:
-  DisplayObserver() { this->Representations->SetCallback(RepresentationsModified); }
+  DisplayObserver()
+  {
+    this->Representations->SetCallback(RepresentationsModified);
+    this->Updated->SetCallback(EigenvectorsUpdated);
+  }
 
   vtkNew<vtkCallbackCommand> Representations;
+  vtkNew<vtkCallbackCommand> Updated;
 };
 }
 

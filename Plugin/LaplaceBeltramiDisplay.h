@@ -33,6 +33,9 @@
  *   (`Eigenvalue`, or `Eigenvalue (<block>)` for composite input) with the `Index` columns
  *   hidden, also for blocks that appear later.
  *
+ * After an error the spectrum is empty: then Apply opens no chart for it (the filter's
+ * `<View port="1">` hint reads "None" until the spectrum has rows again).
+ *
  * Nothing is changed while a state file loads, nor for representations restored from one (they
  * carry the annotation `LaplaceBeltrami.Display`), nor after the user changed the representation:
  * every step runs once per representation, when it enters a view.

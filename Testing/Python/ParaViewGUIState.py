@@ -60,10 +60,12 @@ try:
                 state["render"]["scalar_bar"] = rep.IsScalarBarVisible(view) if name else False
                 # The points alone: no scalar bar or orientation axes, whose colours would count too.
                 SetActiveView(view)
-                rep.SetScalarBarVisibility(view, False)
+                if name:
+                    rep.SetScalarBarVisibility(view, False)
                 axes, view.OrientationAxesVisibility = view.OrientationAxesVisibility, 0
                 SaveScreenshot(OUTPUT + "_render.png", view, ImageResolution=[600, 400])  # noqa: F821
-                rep.SetScalarBarVisibility(view, state["render"]["scalar_bar"])
+                if name:
+                    rep.SetScalarBarVisibility(view, state["render"]["scalar_bar"])
                 view.OrientationAxesVisibility = axes
     SaveScreenshot(OUTPUT + "_layout.png", GetLayout(), ImageResolution=[1200, 500])  # noqa: F821
     state["active_view"] = GetActiveView().GetXMLName()

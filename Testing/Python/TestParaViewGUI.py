@@ -1,7 +1,7 @@
 """The real ParaView GUI under Xvfb, as a user meets it: opens a real scanned cloud (the 23k-point
 Stanford dragon as a PLY file without faces, File > Open), applies Laplace-Beltrami Eigenvectors
 from the Filters menu, colours by another eigenvector with the toolbar, applies the Operator to the
-result, then opens a multiblock dataset of two clouds and applies Eigenvectors to it (events in
+result, then opens a multiblock dataset of two clouds and applies Eigenvectors to it, and to a 3-point cloud (events in
 TestParaViewGUI.xml.in, state recorded by ParaViewGUIState.py). Then checks what the GUI did:
 
 - ParaView printed no error or warning (ParaViewMessages.py), e.g. none from the proxy XML;
@@ -10,7 +10,8 @@ TestParaViewGUI.xml.in, state recorded by ParaViewGUIState.py). Then checks what
   not darkened on its far side;
 - the spectrum is a line chart of Eigenvalue against Index with axis titles, one series per block;
 - the points are coloured by an eigenvector on a Cool to Warm map centred on 0;
-- the Operator starts with no array selected and colours its output by MeanCurvature.
+- the Operator starts with no array selected and colours its output by MeanCurvature;
+- on bad input (3 points) the filter's one error is printed and no empty chart opens.
 
 usage: /usr/bin/python3 TestParaViewGUI.py PLUGIN.so WORKDIR SCAN.ply [PARAVIEW]
 """
@@ -65,10 +66,16 @@ writer.SetDataModeToBinary()  # this VTK build cannot read back appended-data fi
 writer.SetInputData(blocks)
 check(writer.Write() == 1, "wrote the multiblock dataset")
 
+# Bad input: three points, fewer than a tangent plane needs.
+tiny = os.path.join(workdir, "three_points.ply")
+with open(tiny, "w") as f:
+    f.write("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n")
+
 events = os.path.join(workdir, "events.xml")
 with open(os.path.join(here, "TestParaViewGUI.xml.in")) as f:
     text = f.read()
-for key, value in (("@CLOUD@", cloud), ("@MULTIBLOCK@", multiblock),
+for key, value in (("@CLOUD@", cloud), ("@MULTIBLOCK@", multiblock), ("@TINY@", tiny),
                    ("@STATE@", os.path.join(here, "ParaViewGUIState.py")), ("@OUTPUT@", workdir)):
     text = text.replace(key, value)
 with open(events, "w") as f:
@@ -162,9 +169,13 @@ def check_render(stage, array):
     check(foreground.mean() > 0.10, "%s: the points cover the cloud's silhouette" % stage)
 
 
-# ParaView said nothing unexpected. Qt's XDG_RUNTIME_DIR note comes from Xvfb's environment.
-bad = ParaViewMessages.unexpected(log, allowed=[r"^QStandardPaths: XDG_RUNTIME_DIR not set"])
+# ParaView said nothing unexpected. Qt's XDG_RUNTIME_DIR note comes from Xvfb's environment; the
+# 3-point cloud gives the filter's error and the pipeline's note that the filter failed.
+expected = [r"tangent plane needs at least 4", r"Algorithm vtkLaplaceBeltramiEigenvectors.*returned failure"]
+bad = ParaViewMessages.unexpected(log, allowed=[r"^QStandardPaths: XDG_RUNTIME_DIR not set"] + expected)
 check(not bad, "ParaView printed no unexpected error or warning: %s" % bad)
+check(len(ParaViewMessages.unexpected(log, allowed=expected[1:])) - len(bad) >= 1,
+      "the 3-point cloud's error was printed")
 
 
 def median_spacing(points):
@@ -201,6 +212,9 @@ def check_cloud(stage, state, blocks):
     h = max(median_spacing(points) for points in blocks)  # the widest spacing of the blocks
     height = render.get("ViewSize", [0, 1])[1]
     pixels = h * height / (2 * distance * math.tan(math.radians(0.5 * render.get("camera_view_angle", 30.0))))
+    if not math.isfinite(pixels):
+        check(False, "%s: camera and view size recorded" % stage)
+        return
     expected = min(10, max(2, round(2 * pixels)))
     check(abs(render.get("PointSize", 0) - expected) <= 1, "%s: point size %s px, twice the spacing %g = %g px"
           % (stage, render.get("PointSize"), h, pixels))
@@ -247,4 +261,10 @@ check(set(series) <= set(pairs), "every series has a visibility: %s" % series)
 # The dragon is still shown, so the camera stays (as ParaView keeps it for a non-empty view).
 check(multiblock.get("render", {}).get("representation") == "Points" and
       multiblock.get("render", {}).get("RenderPointsAsSpheres") == 1, "multiblock clouds drawn as spheres")
+
+# Bad input: the error, an empty output, and no new (empty) chart: the two charts of before.
+failed = load("failed")
+check(failed.get("points") == 0, "3-point cloud: empty output")
+check(failed.get("views", []).count("XYChartView") == 2 and "chart" not in failed,
+      "no chart opened for the empty spectrum: %s" % failed.get("views"))
 sys.exit(check.report())
