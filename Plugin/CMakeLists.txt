@@ -28,6 +28,8 @@ paraview_add_plugin(LaplaceBeltrami
   # outputs are first shown: clouds, colouring, camera, spectrum series (LaplaceBeltramiDisplay.h).
   SOURCES LaplaceBeltramiColorMaps.cxx LaplaceBeltramiColorMaps.h
           LaplaceBeltramiDisplay.cxx LaplaceBeltramiDisplay.h
+  # Icons of the filters in the menus and the pipeline browser (Icons/*.svg).
+  UI_RESOURCES LaplaceBeltrami.qrc
   INITIALIZERS LaplaceBeltramiColorMapsInitialize LaplaceBeltramiDisplayInitialize
   EXTRA_INCLUDES LaplaceBeltramiColorMaps.h LaplaceBeltramiDisplay.h)
 target_link_libraries(LaplaceBeltrami

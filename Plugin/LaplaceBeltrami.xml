@@ -178,7 +178,8 @@
         <Documentation>Width of the robust weights in local point spacings. Default 0.5, range 0.05-10; larger tolerates more noise, smaller separates creases better.</Documentation>
       </DoubleVectorProperty>
       <Hints>
-        <ShowInMenu category="Laplace-Beltrami"/>
+        <ShowInMenu category="Laplace-Beltrami" icon=":/LaplaceBeltrami/Icons/Normals.svg"/>
+        <PipelineIcon name=":/LaplaceBeltrami/Icons/Normals.svg" port="0"/>
       </Hints>
     </SourceProxy>
 
@@ -200,7 +201,8 @@
         AreaMethod.
       </Documentation>
       <Hints>
-        <ShowInMenu category="Laplace-Beltrami"/>
+        <ShowInMenu category="Laplace-Beltrami" icon=":/LaplaceBeltrami/Icons/AreaElements.svg"/>
+        <PipelineIcon name=":/LaplaceBeltrami/Icons/AreaElements.svg" port="0"/>
       </Hints>
     </SourceProxy>
 
@@ -228,7 +230,8 @@
         <Documentation>How many of the smallest eigenpairs to compute, the constant mode included. Default 20, range 1-10000.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="Laplace-Beltrami"/>
+        <ShowInMenu category="Laplace-Beltrami" icon=":/LaplaceBeltrami/Icons/Eigenvectors.svg"/>
+        <PipelineIcon name=":/LaplaceBeltrami/Icons/Eigenvectors.svg" port="0"/>
         <!-- On Apply, the GUI shows port 1 in a new line chart, with the representation below. -->
         <View type="XYChartView" port="1"/>
         <Representation view="XYChartView" port="1" type="LaplaceBeltramiSpectrumRepresentation"/>
@@ -289,7 +292,8 @@
         <Documentation>Also add the stiffness matrix S (symmetric; -Delta = A^-1 S, A = diag(AreaElement)) in compressed-row form as field data StiffnessRowOffsets, StiffnessColumns, StiffnessValues, e.g. for scipy.sparse.csr_matrix. Default off.</Documentation>
       </IntVectorProperty>
       <Hints>
-        <ShowInMenu category="Laplace-Beltrami"/>
+        <ShowInMenu category="Laplace-Beltrami" icon=":/LaplaceBeltrami/Icons/Operator.svg"/>
+        <PipelineIcon name=":/LaplaceBeltrami/Icons/Operator.svg" port="0"/>
       </Hints>
     </SourceProxy>
 
@@ -328,7 +332,8 @@
         </Hints>
       </StringVectorProperty>
       <Hints>
-        <ShowInMenu category="Laplace-Beltrami"/>
+        <ShowInMenu category="Laplace-Beltrami" icon=":/LaplaceBeltrami/Icons/Reconstruction.svg"/>
+        <PipelineIcon name=":/LaplaceBeltrami/Icons/Reconstruction.svg" port="0"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
