@@ -87,7 +87,7 @@ assert abs(total / (4 * math.pi) - 1) < 0.01
 classes = sorted(c for c in dir(lb) if c.startswith("vtkLaplaceBeltrami"))
 print("classes:", classes)
 missing = [c for c in classes if c not in lb.__doc__]
-assert not missing, "the package docstring does not mention %s" % missing
+assert not missing, "the package docstring does not mention %%s" %% missing
 """ % prefix
 code, out = run(["/usr/bin/python3", "-c", script], env=clean_env(PYTHONPATH=site))
 check(code == 0, "python3 imports laplacebeltrami from the prefix, its docstring names every class, "
