@@ -192,4 +192,17 @@ check(abs(points[0, 0] + bound) <= 1e-9 * bound and abs(points[-1, 0] - bound) <
       "colour map range [-m, m], m = max |Eigenvector_004| = %g: %s" % (bound, points[[0, -1], 0]))
 check(np.abs(points[[0, -1], 1:] - [[0.231, 0.299, 0.754], [0.706, 0.016, 0.150]]).max() < 0.01, "Cool to Warm")
 
+# The Operator and Reconstruction outputs are coloured by what they computed on Show (not by the
+# Eigenvector_001 their input's display uses), on the range of that array.
+view = CreateView("RenderView")
+Show(eigen, view)
+for proxy, array in ((LaplaceBeltramiOperator(Input=eigen), "MeanCurvature"),  # noqa: F821
+                     (LaplaceBeltramiReconstruction(Input=eigen, NumberOfBases=9), "ReconstructionError")):  # noqa: F821
+    shown = Show(proxy, view)
+    check(list(shown.ColorArrayName) == ["POINTS", array], "%s coloured by %s: %s"
+          % (proxy.GetXMLName(), array, list(shown.ColorArrayName)))
+    data = proxy.PointData[array].GetRange()
+    lut = np.array(GetColorTransferFunction(array).RGBPoints).reshape(-1, 4)[[0, -1], 0]
+    check(np.allclose(lut, data, rtol=1e-6, atol=1e-12), "%s colour map on its range %s: %s" % (array, data, lut))
+
 sys.exit(check.report())
