@@ -170,15 +170,16 @@ double PixelsPerUnit(vtkSMRenderViewProxy* view, const double bounds[6])
   {
     const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
       0.5 * (bounds[4] + bounds[5]) };
-    const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(camera->GetPosition(), centre));
+    const double distance =
+      std::sqrt(vtkMath::Distance2BetweenPoints(camera->GetPosition(), centre));
     height = 2.0 * distance * std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle()));
   }
   return height > 0.0 ? size[1] / height : 0.0;
 }
 
 /// Points drawn as lit spheres two spacings wide, for outputs without 2-D cells (builtin only).
-void ShowCloud(vtkSMRenderViewProxy* view, vtkSMProxy* repr, vtkSMSourceProxy* source,
-  unsigned int port)
+void ShowCloud(
+  vtkSMRenderViewProxy* view, vtkSMProxy* repr, vtkSMSourceProxy* source, unsigned int port)
 {
   const std::vector<vtkDataSet*> leaves = Leaves(source, port);
   if (leaves.empty() || !std::all_of(leaves.begin(), leaves.end(), IsCloud))
@@ -209,8 +210,8 @@ void ShowCloud(vtkSMRenderViewProxy* view, vtkSMProxy* repr, vtkSMSourceProxy* s
 }
 
 /// Reset the camera to the output unless the view already shows something with cells.
-void ResetCameraIfNothingShown(vtkSMViewProxy* view, vtkSMProxy* repr, vtkSMSourceProxy* source,
-  unsigned int port)
+void ResetCameraIfNothingShown(
+  vtkSMViewProxy* view, vtkSMProxy* repr, vtkSMSourceProxy* source, unsigned int port)
 {
   auto* render = vtkSMRenderViewProxy::SafeDownCast(view);
   if (!render)
@@ -338,8 +339,8 @@ void SetTitleIfEmpty(vtkSMProxy* view, const char* name, const char* title)
 void SelectAllBlocks(vtkSMProxy* repr, vtkSMSourceProxy* source, unsigned int port)
 {
   auto* algorithm = vtkAlgorithm::SafeDownCast(source->GetClientSideObject());
-  auto* composite = vtkCompositeDataSet::SafeDownCast(
-    algorithm ? algorithm->GetOutputDataObject(port) : nullptr);
+  auto* composite =
+    vtkCompositeDataSet::SafeDownCast(algorithm ? algorithm->GetOutputDataObject(port) : nullptr);
   vtkSMProperty* blocks = repr->GetProperty("CompositeDataSetIndex");
   if (!composite || !blocks)
   {
@@ -356,7 +357,8 @@ void SelectAllBlocks(vtkSMProxy* repr, vtkSMSourceProxy* source, unsigned int po
   repr->UpdateVTKObjects();
 }
 
-void ShowSpectrum(vtkSMViewProxy* view, vtkSMProxy* repr, vtkSMSourceProxy* source, unsigned int port)
+void ShowSpectrum(
+  vtkSMViewProxy* view, vtkSMProxy* repr, vtkSMSourceProxy* source, unsigned int port)
 {
   SetTitleIfEmpty(view, "BottomAxisTitle", "Index");
   SetTitleIfEmpty(view, "LeftAxisTitle", "Eigenvalue");

@@ -5,9 +5,9 @@ result, then opens a multiblock dataset of two clouds and applies Eigenvectors t
 TestParaViewGUI.xml.in, state recorded by ParaViewGUIState.py). Then checks what the GUI did:
 
 - ParaView printed no error or warning (ParaViewMessages.py), e.g. none from the proxy XML;
-- the cloud is shown as Point Gaussian spheres of 0.6 times its median nearest-neighbour
-  distance, the camera was reset to it, and the screenshot shows it coloured in both signs and
-  not darkened on its far side;
+- the cloud is drawn as spheres (Points, RenderPointsAsSpheres) two median nearest-neighbour
+  distances wide in pixels, the camera was reset to it, and the screenshot shows it coloured in
+  both signs, covering its silhouette and not darkened on its far side;
 - the spectrum is a line chart of Eigenvalue against Index with axis titles, one series per block;
 - the points are coloured by an eigenvector on a Cool to Warm map centred on 0;
 - the Operator starts with no array selected and colours its output by MeanCurvature;
