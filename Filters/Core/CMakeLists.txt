@@ -5,6 +5,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboApply.cxx
   lboCells.cxx
   lboCloud.cxx
+  lboBlockEigensolver.cxx
   lboEigensolver.cxx
   lboFiniteVolume.cxx
   lboHeatKernel.cxx

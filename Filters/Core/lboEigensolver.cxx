@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboEigensolver.h"
 
+#include "lboBlockEigensolver.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <Spectra/SymEigsShiftSolver.h>
@@ -9,7 +11,9 @@
 #endif
 
 #include <chrono>
+#include <exception>
 #include <sstream>
+#include <vector>
 
 namespace lbo
 {
@@ -21,6 +25,17 @@ constexpr Index DenseLimit = 400;
 struct Cancelled
 {
 };
+
+// M - sigma I.
+SparseMatrix Shifted(const SparseMatrix& m, double sigma)
+{
+  SparseMatrix shifted = m;
+  for (Index i = 0; i < shifted.rows(); ++i)
+  {
+    shifted.coeffRef(i, i) -= sigma;
+  }
+  return shifted;
+}
 
 // y = (M - sigma I)^-1 x, the operation Spectra's shift-invert mode needs, with a sparse
 // Cholesky factorization of M - sigma I (positive definite for sigma below the spectrum).
@@ -37,15 +52,7 @@ public:
   }
   Index rows() const { return this->Matrix.rows(); }
   Index cols() const { return this->Matrix.cols(); }
-  void set_shift(double sigma)
-  {
-    SparseMatrix shifted = this->Matrix;
-    for (Index i = 0; i < shifted.rows(); ++i)
-    {
-      shifted.coeffRef(i, i) -= sigma;
-    }
-    this->Solver.compute(shifted);
-  }
+  void set_shift(double sigma) { this->Solver.compute(Shifted(this->Matrix, sigma)); }
   bool Ok() const { return this->Solver.info() == Eigen::Success; }
   void perform_op(const double* in, double* out) const
   {
@@ -110,6 +117,120 @@ Status ShiftInvertLanczos(const SparseMatrix& m, double sigma, const EigenOption
   return Status::Success();
 }
 
+// The constant mode of every connected component of S's graph, times sqrt(mass) and
+// normalized, for the components on which S 1 = 0 (to 1e-10 of S's largest absolute row sum):
+// exact null vectors of M = D S D with D = mass^-1/2. Components are numbered by their first
+// point.
+DisjointBasis ConstantModes(const SparseMatrix& s, const Eigen::VectorXd& sqrtMass)
+{
+  const Index n = s.rows();
+  std::vector<Index> component(n, -1);
+  std::vector<Index> stack;
+  Index count = 0;
+  for (Index seed = 0; seed < n; ++seed)
+  {
+    if (component[seed] >= 0)
+    {
+      continue;
+    }
+    component[seed] = count;
+    stack.assign(1, seed);
+    while (!stack.empty())
+    {
+      const Index k = stack.back();
+      stack.pop_back();
+      for (SparseMatrix::InnerIterator it(s, k); it; ++it)
+      {
+        if (it.value() != 0.0 && component[it.row()] < 0)
+        {
+          component[it.row()] = count;
+          stack.push_back(it.row());
+        }
+      }
+    }
+    ++count;
+  }
+  const Eigen::VectorXd rowSums = s * Eigen::VectorXd::Ones(n);
+  double largest = 0.0;
+  for (Index k = 0; k < s.outerSize(); ++k)
+  {
+    double sum = 0.0;
+    for (SparseMatrix::InnerIterator it(s, k); it; ++it)
+    {
+      sum += std::abs(it.value());
+    }
+    largest = std::max(largest, sum);
+  }
+  std::vector<char> exact(count, 1);
+  std::vector<double> norm2(count, 0.0);
+  for (Index i = 0; i < n; ++i)
+  {
+    if (!(std::abs(rowSums[i]) <= 1e-10 * largest))
+    {
+      exact[component[i]] = 0;
+    }
+    norm2[component[i]] += sqrtMass[i] * sqrtMass[i];
+  }
+  std::vector<Index> renumber(count, -1);
+  DisjointBasis z;
+  for (Index c = 0; c < count; ++c)
+  {
+    if (exact[c])
+    {
+      renumber[c] = z.Count++;
+    }
+  }
+  z.Label.resize(n);
+  z.Value.resize(n);
+  for (Index i = 0; i < n; ++i)
+  {
+    z.Label[i] = renumber[component[i]];
+    z.Value[i] = z.Label[i] >= 0 ? sqrtMass[i] / std::sqrt(norm2[component[i]]) : 0.0;
+  }
+  return z;
+}
+
+// The block Krylov-Schur solver on (M - sigma I)^-1, on the complement of z: `want` pairs.
+template <class Factorization>
+Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis& z, Index want,
+  const EigenOptions& options, Eigen::VectorXd& values, Eigen::MatrixXd& vectors,
+  EigenStatistics& stats)
+{
+  auto t0 = std::chrono::steady_clock::now();
+  Factorization solver;
+  solver.compute(Shifted(m, sigma));
+  if (solver.info() != Eigen::Success)
+  {
+    return Status::Failure("the factorization of the shifted operator failed (is the stiffness "
+                           "matrix symmetric and the mass positive?)");
+  }
+  auto t1 = std::chrono::steady_clock::now();
+  const BlockOperator apply = [&solver](const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+  { out = solver.solve(in); };
+  BlockKrylovOptions o;
+  o.NumberOfEigenpairs = want;
+  o.BlockSize = options.BlockSize;
+  o.MaxBasis = options.MaxBasis;
+  o.Deflated = z.Count;
+  o.Tolerance = options.Tolerance;
+  o.MaxRestarts = options.MaxIterations;
+  o.Abort = options.Abort;
+  o.Progress = options.Progress;
+  BlockKrylovResult r = BlockKrylovSchur(apply, m.rows(), z, o);
+  stats.FactorizationSeconds = std::chrono::duration<double>(t1 - t0).count();
+  stats.IterationSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  stats.Operations = r.Operations;
+  stats.Restarts = r.Restarts;
+  if (!r.Outcome.Ok)
+  {
+    return r.Outcome;
+  }
+  values = sigma + r.Values.array().inverse();
+  vectors = std::move(r.Vectors);
+  return Status::Success();
+}
+
 void FixSigns(Eigen::MatrixXd& vectors)
 {
   for (Index j = 0; j < vectors.cols(); ++j)
@@ -133,7 +254,9 @@ bool HaveCholmod()
 #endif
 }
 
-EigenResult SmallestEigenpairs(
+namespace
+{
+EigenResult Smallest(
   const SparseMatrix& stiffness, const Eigen::VectorXd& mass, const EigenOptions& options)
 {
   EigenResult result;
@@ -177,16 +300,62 @@ EigenResult SmallestEigenpairs(
     bool cholmod = false;
 #ifdef LBO_HAVE_CHOLMOD
     cholmod = options.Factorization != FactorizationType::SimplicialLDLT;
-    if (cholmod)
-    {
-      result.Outcome = ShiftInvertLanczos<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>(
-        m, sigma, options, values, y, result.Statistics);
-    }
 #endif
-    if (!cholmod)
+    // The block solver runs on the complement of the exact null vectors; it needs room for the
+    // wanted pairs and two blocks there, else Spectra solves the whole problem.
+    DisjointBasis z;
+    bool block = options.Eigensolver == EigensolverType::Block;
+    if (block)
     {
-      result.Outcome = ShiftInvertLanczos<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
-        m, sigma, options, values, y, result.Statistics);
+      z = ConstantModes(stiffness, (mass / unit).cwiseSqrt());
+      block = z.Count >= nev || n >= nev + 2 * std::max<Index>(1, options.BlockSize);
+    }
+    if (block && z.Count >= nev)
+    {
+      values = Eigen::VectorXd::Zero(nev);
+      y = z.Dense(nev);
+    }
+    else if (block)
+    {
+      const Index zeros = z.Count;
+      Eigen::VectorXd v;
+      Eigen::MatrixXd x;
+#ifdef LBO_HAVE_CHOLMOD
+      if (cholmod)
+      {
+        result.Outcome = BlockShiftInvert<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>(
+          m, sigma, z, nev - zeros, options, v, x, result.Statistics);
+      }
+#endif
+      if (!cholmod)
+      {
+        result.Outcome = BlockShiftInvert<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
+          m, sigma, z, nev - zeros, options, v, x, result.Statistics);
+      }
+      if (result.Outcome.Ok)
+      {
+        values.resize(nev);
+        values.head(zeros).setZero();
+        values.tail(nev - zeros) = v;
+        y.resize(n, nev);
+        y.leftCols(zeros) = z.Dense(zeros);
+        y.rightCols(nev - zeros) = x;
+      }
+    }
+    else
+    {
+#ifdef LBO_HAVE_CHOLMOD
+      if (cholmod)
+      {
+        result.Outcome = ShiftInvertLanczos<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>(
+          m, sigma, options, values, y, result.Statistics);
+      }
+#endif
+      if (!cholmod)
+      {
+        result.Outcome = ShiftInvertLanczos<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
+          m, sigma, options, values, y, result.Statistics);
+      }
     }
     if (!result.Outcome.Ok)
     {
@@ -197,5 +366,35 @@ EigenResult SmallestEigenpairs(
   result.Vectors = (d / std::sqrt(unit)).asDiagonal() * y;
   FixSigns(result.Vectors);
   return result;
+}
+}
+
+EigenResult SmallestEigenpairs(
+  const SparseMatrix& stiffness, const Eigen::VectorXd& mass, const EigenOptions& options)
+{
+  // Nothing escapes: allocation failures and the exceptions of Spectra (or of a callback)
+  // become a failed outcome.
+  try
+  {
+    return Smallest(stiffness, mass, options);
+  }
+  catch (const std::bad_alloc&)
+  {
+    EigenResult result;
+    result.Outcome = Status::Failure("the eigensolver ran out of memory");
+    return result;
+  }
+  catch (const std::exception& e)
+  {
+    EigenResult result;
+    result.Outcome = Status::Failure(std::string("the eigensolver failed: ") + e.what());
+    return result;
+  }
+  catch (...)
+  {
+    EigenResult result;
+    result.Outcome = Status::Failure("the eigensolver failed");
+    return result;
+  }
 }
 }

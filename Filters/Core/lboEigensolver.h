@@ -5,17 +5,30 @@
  *
  * With D = A^-1/2 the pencil is the standard symmetric problem M y = lambda y, M = D S D, and
  * h = D y; orthonormal y give A-orthonormal h (sum_i A_i h_j(i) h_l(i) = delta_jl).
- * Large problems use Spectra's Lanczos solver in shift-invert mode on M - sigma I, factorized
- * once by CHOLMOD's supernodal Cholesky (SuiteSparse) when the build has it, else by Eigen's
- * SimplicialLDLT. S is positive semi-definite (its null space holds the constant
- * function of each connected component), so the shift is taken below the spectrum,
- * sigma = -1 / sum_i A_i (for the unit sphere -0.08, against lambda_1 = 2): M - sigma I is then
- * positive definite and the singular constant mode cannot break the factorization. The mass is
- * scaled to mean 1 for the solve, so the convergence test is relative at any scale. Small
- * problems (N <= 400) are solved densely.
+ * Large problems are solved in shift-invert mode on M - sigma I, factorized once by CHOLMOD's
+ * supernodal Cholesky (SuiteSparse) when the build has it, else by Eigen's SimplicialLDLT.
+ * S is positive semi-definite (its null space holds the constant function of each connected
+ * component), so the shift is taken below the spectrum, sigma = -1 / sum_i A_i (for the unit
+ * sphere -0.08, against lambda_1 = 2): M - sigma I is then positive definite and the singular
+ * constant mode cannot break the factorization. The mass is scaled to mean 1 for the solve, so
+ * the convergence test is relative at any scale. Small problems (N <= 400, or more than N / 2
+ * pairs) are solved densely.
+ *
+ * Two iterative solvers (EigenOptions::Eigensolver):
+ * - Block (default): block Krylov-Schur (lboBlockEigensolver.h) with blocks of 8 right-hand
+ *   sides per solve, locking and thick restarts. The constant mode of every connected component
+ *   (times sqrt(A)) is deflated exactly when S annihilates it (S 1 = 0 on the component to
+ *   1e-10 of S's largest row sum): those eigenvalues are exactly 0 and complete, one per
+ *   component, and the iteration runs on their orthogonal complement. About 0.3-0.5x the time
+ *   of Spectra at 36 to 100 pairs (README, Speed).
+ * - Spectra: Spectra's single-vector Lanczos (SymEigsShiftSolver, ncv = 2 nev + 1), the
+ *   previous default, kept as a reference.
+ * Both converge when the residual of the shift-inverted operator is below Tolerance times the
+ * Ritz value, and both poll Abort before every solve; only the block solver calls Progress.
  *
  * Eigenvalues come out ascending. The sign of each eigenvector is fixed so that its entry of
- * largest magnitude (the first such) is positive, so results are reproducible.
+ * largest magnitude (the first such) is positive, so results are reproducible; the block solver
+ * gives bit-identical results in every run (fixed start block, serial orthogonalization).
  */
 #ifndef lboEigensolver_h
 #define lboEigensolver_h
@@ -30,6 +43,12 @@ enum class FactorizationType
   SimplicialLDLT ///< Eigen's SimplicialLDLT (always available)
 };
 
+enum class EigensolverType
+{
+  Block,  ///< block Krylov-Schur, multi-right-hand-side solves (default)
+  Spectra ///< Spectra's Lanczos (SymEigsShiftSolver), one right-hand side per solve
+};
+
 /// Whether this build can factorize with CHOLMOD (SuiteSparse).
 bool HaveCholmod();
 
@@ -38,10 +57,20 @@ struct EigenOptions
   Index NumberOfEigenpairs = 20;
   FactorizationType Factorization = FactorizationType::Automatic;
   double Tolerance = 1e-10;
+  /// Limit on restarts (both solvers).
   Index MaxIterations = 1000;
+  EigensolverType Eigensolver = EigensolverType::Block;
+  /// Right-hand sides per solve of the block solver, >= 1 (default 8).
+  Index BlockSize = 8;
+  /// Basis vectors kept by the block solver (memory: N x MaxBasis doubles); 0 (default) chooses
+  /// 3 NumberOfEigenpairs + 132. Must exceed the pairs not deflated by two blocks.
+  Index MaxBasis = 0;
   /// Polled before every solve with the factorization (the iterative path); when it returns
   /// true the solve stops and the outcome says "cancelled".
   std::function<bool()> Abort;
+  /// Called by the block solver after every block iteration at which it checked convergence,
+  /// with the fraction of the wanted pairs that have converged (0 to 1).
+  std::function<void(double)> Progress;
 };
 
 /// Where an iterative solve spent its time (zero for the dense path).
@@ -62,7 +91,8 @@ struct EigenResult
 };
 
 /// Requires 1 <= NumberOfEigenpairs <= N, S symmetric and every mass entry finite and > 0 (the
-/// counts and the mass are checked: a violation gives a failed outcome, not a crash).
+/// counts and the mass are checked: a violation gives a failed outcome, not a crash). Never
+/// throws: an exception inside (out of memory, Spectra's own errors) gives a failed outcome.
 EigenResult SmallestEigenpairs(const SparseMatrix& stiffness, const Eigen::VectorXd& mass,
   const EigenOptions& options = {});
 }

@@ -92,3 +92,232 @@ TEST(Eigensolver, SignIsFixed)
     EXPECT_GT(r.Vectors(at, j), 0.0);
   }
 }
+
+// ---- The block Krylov-Schur solver against Spectra, and its guarantees ----
+#include "lboCloud.h"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace
+{
+struct Problem
+{
+  SparseMatrix S;
+  Eigen::VectorXd A;
+};
+
+Problem HeatKernelProblem(const Points& p)
+{
+  const Cloud cloud(p, 20);
+  const std::vector<double> area = cloud.ComputeAreaElements(cloud.ComputeNormals());
+  return { cloud.HeatKernelStiffness(area), Eigen::Map<const Eigen::VectorXd>(area.data(), p.cols()) };
+}
+
+Problem FiniteVolumeProblem(const Points& p)
+{
+  const Cloud cloud(p, 20);
+  CellOptions options;
+  options.Couplings = true;
+  const Cells cells = cloud.ComputeCells(cloud.ComputeNormals(), options);
+  return { cloud.FiniteVolumeStiffness(cells),
+    Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), p.cols()) };
+}
+
+EigenResult Solve(const Problem& p, Index nev, EigensolverType type)
+{
+  EigenOptions options;
+  options.NumberOfEigenpairs = nev;
+  options.Eigensolver = type;
+  return SmallestEigenpairs(p.S, p.A, options);
+}
+
+// Both solvers stop when ||T y - theta y|| <= tol theta for T = (M - sigma I)^-1, so each
+// eigenvalue of T is within tol theta of a Ritz value, i.e. lambda within about tol (lambda -
+// sigma) (first order), sigma = -1 / sum A. Two such answers differ by at most 2 tol (lambda -
+// sigma) = 2e-10 (lambda + 1 / sum A); 1e-9 of that scale leaves a factor 5.
+void ExpectSameValues(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double totalMass)
+{
+  ASSERT_EQ(a.size(), b.size());
+  for (Index k = 0; k < a.size(); ++k)
+  {
+    EXPECT_NEAR(a[k], b[k], 1e-9 * (std::abs(b[k]) + 1.0 / totalMass)) << "k = " << k;
+  }
+}
+
+// Orthonormal y (to rounding, kept by reorthogonalisation) give A-orthonormal h: 1e-10.
+void ExpectAOrthonormal(const EigenResult& r, const Eigen::VectorXd& mass)
+{
+  const Index nev = r.Vectors.cols();
+  const Eigen::MatrixXd gram = r.Vectors.transpose() * mass.asDiagonal() * r.Vectors;
+  EXPECT_LT((gram - Eigen::MatrixXd::Identity(nev, nev)).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+void CompareWithSpectra(const Problem& p, Index nev)
+{
+  const EigenResult block = Solve(p, nev, EigensolverType::Block);
+  const EigenResult spectra = Solve(p, nev, EigensolverType::Spectra);
+  ASSERT_TRUE(block.Outcome.Ok) << block.Outcome.Message;
+  ASSERT_TRUE(spectra.Outcome.Ok) << spectra.Outcome.Message;
+  ExpectSameValues(block.Values, spectra.Values, p.A.sum());
+  ExpectAOrthonormal(block, p.A);
+}
+
+// Two copies of one problem side by side: a block-diagonal S, every eigenvalue doubled.
+Problem Doubled(const Problem& p)
+{
+  const Index n = p.S.rows();
+  std::vector<Eigen::Triplet<double>> t;
+  for (Index k = 0; k < p.S.outerSize(); ++k)
+  {
+    for (SparseMatrix::InnerIterator it(p.S, k); it; ++it)
+    {
+      t.emplace_back(it.row(), it.col(), it.value());
+      t.emplace_back(it.row() + n, it.col() + n, it.value());
+    }
+  }
+  Problem d;
+  d.S.resize(2 * n, 2 * n);
+  d.S.setFromTriplets(t.begin(), t.end());
+  d.A.resize(2 * n);
+  d.A << p.A, p.A;
+  return d;
+}
+}
+
+TEST(Eigensolver, BlockMatchesSpectraOnSphere)
+{
+  CompareWithSpectra(FiniteVolumeProblem(shapes::FibonacciSphere(4000)), 36);
+}
+
+TEST(Eigensolver, BlockMatchesSpectraOnNoisySphere)
+{
+  CompareWithSpectra(HeatKernelProblem(shapes::NoisySphere(3000, 0.05, 3)), 30);
+}
+
+TEST(Eigensolver, BlockMatchesSpectraOnTorus)
+{
+  CompareWithSpectra(FiniteVolumeProblem(shapes::RandomTorus(3000, 1.0, 0.4, 7)), 40);
+}
+
+TEST(Eigensolver, BlockMatchesSpectraOnPath)
+{
+  // Simple, well separated eigenvalues 2 - 2 cos(pi k / n), and the constant mode.
+  const Index n = 2000;
+  const Problem p{ shapes::PathLaplacian(n), Eigen::VectorXd::Ones(n) };
+  CompareWithSpectra(p, 12);
+  const EigenResult r = Solve(p, 12, EigensolverType::Block);
+  for (Index k = 0; k < 12; ++k)
+  {
+    const double exact = 2.0 - 2.0 * std::cos(M_PI * static_cast<double>(k) / static_cast<double>(n));
+    EXPECT_NEAR(r.Values[k], exact, 1e-9 * (exact + 1.0 / n)) << k;
+  }
+}
+
+// The unit sphere's clusters l = 1, 2, 3, 4 (2l + 1 = 3, 5, 7, 9 eigenvalues near l (l + 1))
+// come out complete: within 5 % of l (l + 1) (the heat kernel's bias, see SphereSpectrum), and
+// the clusters are more than 5 % apart, so a missing or doubled eigenvalue shifts the count.
+TEST(Eigensolver, BlockSphereMultiplicitiesComplete)
+{
+  const Problem p = HeatKernelProblem(shapes::FibonacciSphere(4000));
+  const EigenResult r = Solve(p, 26, EigensolverType::Block);
+  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+  EXPECT_EQ(r.Values[0], 0.0); // deflated exactly
+  Index k = 1;
+  for (int l = 1; l <= 4; ++l)
+  {
+    for (int m = 0; m < 2 * l + 1; ++m, ++k)
+    {
+      EXPECT_NEAR(r.Values[k], l * (l + 1.0), 0.05 * l * (l + 1.0)) << "l = " << l << ", k = " << k;
+    }
+  }
+  ExpectAOrthonormal(r, p.A);
+}
+
+// Two identical disconnected spheres: two exact zeros (one constant mode per component), then
+// every eigenvalue of one sphere twice.
+TEST(Eigensolver, BlockTwoDisconnectedSpheres)
+{
+  const Problem one = FiniteVolumeProblem(shapes::FibonacciSphere(2000));
+  const Problem two = Doubled(one);
+  const EigenResult single = Solve(one, 16, EigensolverType::Block);
+  const EigenResult r = Solve(two, 32, EigensolverType::Block);
+  ASSERT_TRUE(single.Outcome.Ok) << single.Outcome.Message;
+  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+  EXPECT_EQ(r.Values[0], 0.0);
+  EXPECT_EQ(r.Values[1], 0.0);
+  EXPECT_GT(r.Values[2], 1.0);
+  for (Index k = 1; k < 16; ++k)
+  {
+    // one.A.sum() is the total mass of each copy; the pair's scale is set by the doubled total.
+    const double scale = std::abs(single.Values[k]) + 1.0 / two.A.sum();
+    EXPECT_NEAR(r.Values[2 * k], single.Values[k], 1e-9 * scale) << k;
+    EXPECT_NEAR(r.Values[2 * k + 1], single.Values[k], 1e-9 * scale) << k;
+  }
+  ExpectAOrthonormal(r, two.A);
+}
+
+TEST(Eigensolver, BlockIsDeterministic)
+{
+  const Problem p = FiniteVolumeProblem(shapes::RandomSphere(3000, 11));
+  const EigenResult a = Solve(p, 20, EigensolverType::Block);
+  const EigenResult b = Solve(p, 20, EigensolverType::Block);
+  ASSERT_TRUE(a.Outcome.Ok && b.Outcome.Ok);
+  ASSERT_EQ(a.Vectors.size(), b.Vectors.size());
+  EXPECT_EQ(0, std::memcmp(a.Values.data(), b.Values.data(), sizeof(double) * a.Values.size()));
+  EXPECT_EQ(0, std::memcmp(a.Vectors.data(), b.Vectors.data(), sizeof(double) * a.Vectors.size()));
+}
+
+TEST(Eigensolver, BlockCancelsAndReportsProgress)
+{
+  const Problem p = FiniteVolumeProblem(shapes::FibonacciSphere(3000));
+  EigenOptions options;
+  options.NumberOfEigenpairs = 20;
+  int calls = 0;
+  options.Abort = [&calls]() { return ++calls > 3; };
+  const EigenResult cancelled = SmallestEigenpairs(p.S, p.A, options);
+  EXPECT_FALSE(cancelled.Outcome.Ok);
+  EXPECT_EQ(cancelled.Outcome.Message, "cancelled");
+  EXPECT_EQ(calls, 4);
+
+  std::vector<double> progress;
+  options.Abort = nullptr;
+  options.Progress = [&progress](double f) { progress.push_back(f); };
+  const EigenResult r = SmallestEigenpairs(p.S, p.A, options);
+  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+  ASSERT_FALSE(progress.empty());
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+  for (size_t i = 0; i < progress.size(); ++i)
+  {
+    EXPECT_GE(progress[i], 0.0);
+    EXPECT_LE(progress[i], 1.0);
+  }
+}
+
+TEST(Eigensolver, BlockReportsNonConvergence)
+{
+  const Problem p = FiniteVolumeProblem(shapes::FibonacciSphere(3000));
+  EigenOptions options;
+  options.NumberOfEigenpairs = 30;
+  options.MaxBasis = 30 + 16;
+  options.MaxIterations = 0;
+  const EigenResult r = SmallestEigenpairs(p.S, p.A, options);
+  EXPECT_FALSE(r.Outcome.Ok);
+  EXPECT_NE(r.Outcome.Message.find("converged on"), std::string::npos) << r.Outcome.Message;
+}
+
+TEST(Eigensolver, ExceptionsBecomeFailures)
+{
+  const Problem p = FiniteVolumeProblem(shapes::FibonacciSphere(1000));
+  for (const EigensolverType type : { EigensolverType::Block, EigensolverType::Spectra })
+  {
+    EigenOptions options;
+    options.NumberOfEigenpairs = 10;
+    options.Eigensolver = type;
+    options.Abort = []() -> bool { throw std::runtime_error("from the callback"); };
+    EigenResult r;
+    EXPECT_NO_THROW(r = SmallestEigenpairs(p.S, p.A, options));
+    EXPECT_FALSE(r.Outcome.Ok);
+    EXPECT_NE(r.Outcome.Message.find("from the callback"), std::string::npos) << r.Outcome.Message;
+  }
+}

@@ -49,19 +49,25 @@ TEST(EigensolverRobustness, AbortStopsAtTheNextSolve)
   EXPECT_EQ(polls, 6);
 }
 
-// Out of restarts: the message says how many pairs converged and how many restarts were made.
+// Out of restarts: the message says how many pairs converged and how many restarts were made,
+// for both solvers (the block solver with a basis of only two blocks beyond the wanted pairs).
 TEST(EigensolverRobustness, NonConvergenceSaysWhatWasReached)
 {
-  EigenOptions options;
-  options.NumberOfEigenpairs = 12;
-  options.MaxIterations = 1;
-  options.Tolerance = 1e-15;
-  const EigenResult r =
-    SmallestEigenpairs(shapes::PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
-  ASSERT_FALSE(r.Outcome.Ok);
-  EXPECT_NE(r.Outcome.Message.find("converged on"), std::string::npos) << r.Outcome.Message;
-  EXPECT_NE(r.Outcome.Message.find("of 12 eigenpairs in"), std::string::npos) << r.Outcome.Message;
-  EXPECT_NE(r.Outcome.Message.find("(limit 1)"), std::string::npos) << r.Outcome.Message;
+  for (const EigensolverType type : { EigensolverType::Block, EigensolverType::Spectra })
+  {
+    EigenOptions options;
+    options.NumberOfEigenpairs = 12;
+    options.MaxIterations = 1;
+    options.Tolerance = 1e-15;
+    options.Eigensolver = type;
+    options.MaxBasis = 12 + 16;
+    const EigenResult r =
+      SmallestEigenpairs(shapes::PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
+    ASSERT_FALSE(r.Outcome.Ok);
+    EXPECT_NE(r.Outcome.Message.find("converged on"), std::string::npos) << r.Outcome.Message;
+    EXPECT_NE(r.Outcome.Message.find("of 12 eigenpairs in"), std::string::npos) << r.Outcome.Message;
+    EXPECT_NE(r.Outcome.Message.find("(limit 1"), std::string::npos) << r.Outcome.Message;
+  }
 }
 
 // A zero, negative or NaN mass, or one of the wrong size, is refused, on both paths.

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file lboBlockEigensolver.h
+ * @brief Block Krylov-Schur iteration for the largest eigenvalues of a symmetric positive
+ * definite operator T that is applied to a block of vectors at once.
+ *
+ * Used by SmallestEigenpairs with T = (M - sigma I)^-1 (shift-invert): one application of T to
+ * a block of b columns is one multi-right-hand-side solve with the Cholesky factor, which costs a
+ * small multiple of a single solve (BLAS-3 in CHOLMOD's supernodal solve).
+ *
+ * The method keeps an orthonormal basis V of at most MaxBasis columns with T V = V H + Q B
+ * (H symmetric, Q the next block, orthogonal to V). Each block iteration applies T to the
+ * newest block, orthogonalizes the result against V by classical Gram-Schmidt as matrix
+ * products (a second pass only for columns whose norm fell below 0.7 of its value, "twice is
+ * enough"), and orthonormalizes it within the block by modified Gram-Schmidt twice (a column
+ * that vanishes is replaced by a fixed pseudo-random one). The Ritz pairs of H give the residual
+ * norms ||B s|| without touching V. When the basis is full it is restarted thick
+ * (Krylov-Schur): V is rotated to the leading Ritz vectors, the leading converged ones are
+ * locked (kept in V for orthogonalization, out of the projected problem) and about half of the
+ * free space is kept for the rest.
+ *
+ * The solve can be confined to the orthogonal complement of given orthonormal vectors with
+ * disjoint supports (Deflation): the constant mode of every connected component, which T maps
+ * to itself exactly, so every component's zero eigenvalue is exact and complete.
+ *
+ * Every step is serial (or a BLAS call on fixed shapes) and the start block is a fixed hash of
+ * the row and column indices, so results are identical from run to run.
+ */
+#ifndef lboBlockEigensolver_h
+#define lboBlockEigensolver_h
+
+#include "lboCommon.h"
+
+#include <vector>
+
+namespace lbo
+{
+/// Orthonormal vectors with disjoint supports: vector c is Value(i) at the rows i with
+/// Label(i) == c and zero elsewhere; Label(i) == -1 puts row i in no vector.
+struct DisjointBasis
+{
+  std::vector<Index> Label;
+  Eigen::VectorXd Value;
+  Index Count = 0;
+
+  /// W -= Z (Z^T W): removes the span of the vectors from every column of W.
+  void Project(Eigen::Ref<Eigen::MatrixXd> w) const;
+  /// The first min(count, Count) vectors as the columns of a dense matrix.
+  Eigen::MatrixXd Dense(Index count) const;
+};
+
+struct BlockKrylovOptions
+{
+  Index NumberOfEigenpairs = 20; ///< wanted: the largest eigenvalues of T
+  Index BlockSize = 8;           ///< columns per application of T
+  Index MaxBasis = 0;            ///< columns of V; 0 chooses 3 nev + 132 (capped by the space)
+  double Tolerance = 1e-10;      ///< converged when ||T y - theta y|| <= Tolerance * theta
+  Index MaxRestarts = 1000;
+  Index Deflated = 0; ///< added to the counts of pairs in messages (the caller's own pairs)
+  std::function<bool()> Abort;             ///< polled before every application of T
+  std::function<void(double)> Progress;    ///< fraction of the wanted pairs locked, per block
+};
+
+struct BlockKrylovResult
+{
+  Status Outcome;
+  Eigen::VectorXd Values;  ///< descending eigenvalues of T
+  Eigen::MatrixXd Vectors; ///< orthonormal, orthogonal to the deflated vectors
+  Index Operations = 0;    ///< columns to which T was applied
+  Index Restarts = 0;
+};
+
+/// T applied to a block: out = T in (in and out are n x b; out is sized by the callee).
+using BlockOperator = std::function<void(const Eigen::MatrixXd& in, Eigen::MatrixXd& out)>;
+
+/// The NumberOfEigenpairs largest eigenpairs of the symmetric positive definite T on the
+/// orthogonal complement of `deflation` (n rows). Fails (never throws for numerical reasons)
+/// when cancelled or when MaxRestarts is reached, saying how many pairs had converged.
+BlockKrylovResult BlockKrylovSchur(
+  const BlockOperator& apply, Index n, const DisjointBasis& deflation, const BlockKrylovOptions& options);
+}
+
+#endif
