@@ -29,6 +29,7 @@ void vtkLaplaceBeltramiEigenvectors::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfEigenpairs: " << this->NumberOfEigenpairs << "\n";
+  os << indent << "Eigensolver: " << (this->Eigensolver == SPECTRA ? "Spectra" : "Block") << "\n";
 }
 
 int vtkLaplaceBeltramiEigenvectors::FillOutputPortInformation(int port, vtkInformation* info)
@@ -83,7 +84,8 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
   this->UpdateProgress(0.1);
   lbo::EigenResult spectrum;
   const std::string failure =
-    internals::ComputeSpectrum(this, input, g, this->NumberOfEigenpairs, "eigenpairs", spectrum);
+    internals::ComputeSpectrum(this, input, g, this->NumberOfEigenpairs, "eigenpairs", spectrum,
+      this->Eigensolver == SPECTRA ? lbo::EigensolverType::Spectra : lbo::EigensolverType::Block);
   if (this->CheckAbort())
   {
     return 1;

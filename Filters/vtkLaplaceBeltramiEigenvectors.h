@@ -6,7 +6,8 @@
  * Assembles the operator chosen by OperatorType (see vtkLaplaceBeltramiOperatorAlgorithm: the
  * finite-volume operator on the local cells by default, or the paper's heat kernel) in symmetric
  * form S h = lambda A h with A = diag(AreaElement), and computes its NumberOfEigenpairs smallest
- * eigenpairs with Spectra's shift-invert Lanczos solver.
+ * eigenpairs in shift-invert mode, by the block Krylov-Schur solver of the core (default) or by
+ * Spectra's Lanczos solver (Eigensolver).
  *
  * Normals and area elements are taken from the input point arrays `Normals` and `AreaElement`
  * when present and valid; otherwise they are computed (see vtkLaplaceBeltramiAlgorithm) and added
@@ -21,7 +22,9 @@
  * the spectrum. Eigenvalues follow the scale: a cloud scaled by s gives eigenvalues times 1/s^2.
  *
  * Cost: the operator build is O(N m); the eigensolve factorizes an N x N sparse matrix once
- * (Eigen SimplicialLDLT) and runs Lanczos iterations with it.
+ * (CHOLMOD's supernodal Cholesky, or Eigen's SimplicialLDLT without it) and iterates with it:
+ * the block solver solves 8 right-hand sides at a time and needs N x (3 NumberOfEigenpairs + 132)
+ * doubles for its basis, Spectra about N x 2 NumberOfEigenpairs.
  *
  * @sa vtkLaplaceBeltramiAreaElements vtkLaplaceBeltramiNormals vtkLaplaceBeltramiOperatorAlgorithm
  */
@@ -48,6 +51,26 @@ public:
   vtkGetMacro(NumberOfEigenpairs, int);
   ///@}
 
+  enum EigensolverTypes
+  {
+    BLOCK = 0,  ///< block Krylov-Schur, 8 right-hand sides per solve (lboBlockEigensolver.h)
+    SPECTRA = 1 ///< Spectra's Lanczos, one right-hand side per solve
+  };
+
+  ///@{
+  /**
+   * Which iterative eigensolver runs (small problems are solved densely either way). Default
+   * BLOCK (0): block Krylov-Schur with multi-right-hand-side solves, locking and exact
+   * deflation of the constant mode of every connected component, about 0.3-0.5x Spectra's time
+   * at 36-100 pairs; SPECTRA (1): Spectra's Lanczos solver, the reference. Both give the same
+   * eigenvalues to the convergence tolerance.
+   */
+  vtkSetClampMacro(Eigensolver, int, BLOCK, SPECTRA);
+  vtkGetMacro(Eigensolver, int);
+  void SetEigensolverToBlock() { this->SetEigensolver(BLOCK); }
+  void SetEigensolverToSpectra() { this->SetEigensolver(SPECTRA); }
+  ///@}
+
 protected:
   vtkLaplaceBeltramiEigenvectors();
   ~vtkLaplaceBeltramiEigenvectors() override = default;
@@ -57,6 +80,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfEigenpairs = 20;
+  int Eigensolver = BLOCK;
 
 private:
   vtkLaplaceBeltramiEigenvectors(const vtkLaplaceBeltramiEigenvectors&) = delete;

@@ -441,7 +441,8 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
 }
 
 std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
-  Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum)
+  Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum,
+  lbo::EigensolverType solver)
 {
   // The memory check comes first, with the distinct points before any degenerate one is detached
   // (an upper bound).
@@ -460,6 +461,7 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
   const lbo::Index n = g.Size();
   lbo::EigenOptions options;
   options.NumberOfEigenpairs = numberOfEigenpairs;
+  options.Eigensolver = solver;
   if (options.NumberOfEigenpairs > n)
   {
     vtkWarningWithObjectMacro(self,
@@ -484,6 +486,7 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
     }
     return self->GetAbortExecute() != 0;
   };
+  options.Progress = [self](double fraction) { self->UpdateProgress(0.6 + 0.3 * fraction); };
   spectrum = lbo::SmallestEigenpairs(stiffness, Eigen::Map<const Eigen::VectorXd>(g.Area.data(), n), options);
   if (!spectrum.Outcome.Ok)
   {

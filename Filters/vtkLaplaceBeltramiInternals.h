@@ -108,9 +108,10 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
 /// The NumberOfEigenpairs smallest eigenpairs of the filter's operator on the distinct points
 /// (reduced to their number with a warning when larger). Returns an empty string on success,
 /// else what went wrong and what to do ("ask for fewer <countName>"), for the caller's error
-/// message.
+/// message. Progress runs from 0.6 to 0.9 during the solve.
 std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
-  Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum);
+  Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum,
+  lbo::EigensolverType solver = lbo::EigensolverType::Block);
 
 /// Adds to `pd` the arrays the filter computed rather than took from its input: "Normals" (also
 /// the active normals), "AreaElement" and "BoundaryPoints", one value per input point.

@@ -202,6 +202,15 @@
         <IntRangeDomain name="range" min="1" max="10000"/>
         <Documentation>How many of the smallest eigenpairs to compute, the constant mode included. Default 20, range 1-10000.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Eigensolver" command="SetEigensolver"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Block"/>
+          <Entry value="1" text="Spectra"/>
+        </EnumerationDomain>
+        <Documentation>Which iterative eigensolver runs (small clouds are solved densely either way). Block (default): block Krylov-Schur with 8 right-hand sides per solve of the Cholesky factor, locking and exact deflation of the constant mode of every connected component, about 0.3-0.5 times the time of Spectra at 36-100 eigenpairs. Spectra: Spectra's Lanczos solver, one right-hand side per solve, the previous default. Both give the same eigenvalues to the convergence tolerance.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami"/>
         <!-- On Apply, the GUI shows port 1 in a new line chart, with the representation below. -->

@@ -34,3 +34,14 @@ if (LaplaceBeltrami_USE_CHOLMOD AND LaplaceBeltrami_CHOLMOD_INCLUDE_DIR AND Lapl
 else ()
   message(STATUS "LaplaceBeltrami: CHOLMOD not used; factorizing with Eigen's SimplicialLDLT")
 endif ()
+
+# An optimized BLAS (OpenBLAS) for the dense products of the block eigensolver's
+# orthogonalization and restarts: it chooses the CPU's vector unit at run time, where Eigen's
+# kernels are compiled for the baseline SSE2. Without it Eigen's products are used.
+find_library(LaplaceBeltrami_BLAS_LIBRARY NAMES openblas)
+option(LaplaceBeltrami_USE_BLAS "Use OpenBLAS for the block eigensolver's dense products" ON)
+if (LaplaceBeltrami_USE_BLAS AND LaplaceBeltrami_BLAS_LIBRARY)
+  target_compile_definitions(LaplaceBeltramiCore PRIVATE LBO_HAVE_BLAS)
+  target_link_libraries(LaplaceBeltramiCore PRIVATE "${LaplaceBeltrami_BLAS_LIBRARY}")
+  message(STATUS "LaplaceBeltrami: dense products with ${LaplaceBeltrami_BLAS_LIBRARY}")
+endif ()

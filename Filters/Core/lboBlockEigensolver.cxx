@@ -53,6 +53,48 @@ Eigen::MatrixXd DisjointBasis::Dense(Index count) const
 
 namespace
 {
+#ifdef LBO_HAVE_BLAS
+extern "C" void dgemm_(const char* ta, const char* tb, const int* m, const int* n, const int* k,
+  const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+  const double* beta, double* c, const int* ldc);
+#endif
+
+// c = alpha op(a) b + beta c for column-major blocks (op = transpose when `transpose`), through
+// the optimized BLAS when the build has one (OpenBLAS picks the CPU's widest vector unit at run
+// time; Eigen's own kernels are compiled for SSE2 only), else through Eigen.
+template <class A, class B, class C>
+void Gemm(bool transpose, double alpha, const A& a, const B& b, double beta, C&& c)
+{
+#ifdef LBO_HAVE_BLAS
+  const int m = static_cast<int>(c.rows()), n = static_cast<int>(c.cols());
+  const int k = static_cast<int>(b.rows());
+  const int lda = static_cast<int>(a.outerStride()), ldb = static_cast<int>(b.outerStride());
+  const int ldc = static_cast<int>(c.outerStride());
+  if (m > 0 && n > 0)
+  {
+    dgemm_(transpose ? "T" : "N", "N", &m, &n, &k, &alpha, a.data(), &lda, b.data(), &ldb, &beta,
+      c.data(), &ldc);
+  }
+#else
+  if (beta == 0.0)
+  {
+    c.setZero();
+  }
+  else if (beta != 1.0)
+  {
+    c *= beta;
+  }
+  if (transpose)
+  {
+    c.noalias() += alpha * a.transpose() * b;
+  }
+  else
+  {
+    c.noalias() += alpha * a * b;
+  }
+#endif
+}
+
 // A fixed pseudo-random number in [-1, 1) from the row and column (splitmix64 finalizer), so the
 // start block and any replacement column do not depend on a generator's state or library.
 double Hash(Index row, Index col)
@@ -88,26 +130,33 @@ public:
   {
   }
 
-  /// w -= Z Z^T w and w -= V V^T w over the first j columns of V (classical Gram-Schmidt as
-  /// products, a second pass when a column lost more than 0.3 of its norm); c = V^T w.
-  void Orthogonalize(Eigen::MatrixXd& w, Index j, Eigen::MatrixXd& c)
+  /// w -= Z Z^T w and w -= V V^T w over the first j columns of V, c = V^T w. Classical
+  /// Gram-Schmidt as matrix products: a first pass over the columns [local, j) only (the
+  /// previous and current blocks, where a Lanczos block has its large components), then one
+  /// over all j columns, and one more when that one still removed more than 0.3 of a column's
+  /// norm ("twice is enough"). With local = 0 the first pass is the full one.
+  void Orthogonalize(Eigen::MatrixXd& w, Index j, Index local, Eigen::MatrixXd& c)
   {
     this->Z.Project(w);
-    const Eigen::RowVectorXd before = w.colwise().norm();
-    c.resize(j, w.cols());
+    c.setZero(j, w.cols());
     if (j == 0)
     {
       return;
     }
-    c.noalias() = this->V.leftCols(j).transpose() * w;
-    w.noalias() -= this->V.leftCols(j) * c;
-    const Eigen::RowVectorXd after = w.colwise().norm();
-    if ((after.array() < 0.7 * before.array()).any())
+    for (int pass = 0; pass < 3; ++pass)
     {
-      this->C2.noalias() = this->V.leftCols(j).transpose() * w;
-      w.noalias() -= this->V.leftCols(j) * this->C2;
-      c += this->C2;
+      const Index from = pass == 0 ? local : 0;
+      const Eigen::RowVectorXd before = w.colwise().norm();
+      this->C2.resize(j - from, w.cols());
+      Gemm(true, 1.0, this->V.middleCols(from, j - from), w, 0.0, this->C2);
+      Gemm(false, -1.0, this->V.middleCols(from, j - from), this->C2, 1.0, w);
+      c.bottomRows(j - from) += this->C2;
       this->Z.Project(w);
+      const Eigen::RowVectorXd after = w.colwise().norm();
+      if (from == 0 && !(after.array() < 0.7 * before.array()).any())
+      {
+        break;
+      }
     }
   }
 
@@ -143,7 +192,7 @@ public:
       Eigen::MatrixXd unused;
       for (int pass = 0; pass < 2; ++pass)
       {
-        this->Orthogonalize(x, j, unused);
+        this->Orthogonalize(x, j, 0, unused);
         for (Index l = 0; l < i; ++l)
         {
           x.col(0) -= w.col(l).dot(x.col(0)) * w.col(l);
@@ -162,7 +211,8 @@ public:
     for (Index r0 = 0; r0 < this->N; r0 += chunk)
     {
       const Index rows = std::min(chunk, this->N - r0);
-      this->Tmp.noalias() = this->V.block(r0, c0, rows, j) * s;
+      this->Tmp.resize(rows, k);
+      Gemm(false, 1.0, this->V.block(r0, c0, rows, j), s, 0.0, this->Tmp);
       this->V.block(r0, c0, rows, k) = this->Tmp;
     }
   }
@@ -179,9 +229,34 @@ public:
 };
 }
 
+#ifdef LBO_HAVE_BLAS
+extern "C" int openblas_get_num_threads();
+extern "C" void openblas_set_num_threads(int);
+#endif
+
+namespace
+{
+// One OpenBLAS thread while the iteration runs (restored after): the block solves and the
+// orthogonalization are memory-bound, and on a loaded machine a second OpenBLAS thread spinning
+// for its share made them up to 2x slower (128k points, 36 pairs).
+struct SingleBlasThread
+{
+#ifdef LBO_HAVE_BLAS
+  SingleBlasThread()
+    : Saved(openblas_get_num_threads())
+  {
+    openblas_set_num_threads(1);
+  }
+  ~SingleBlasThread() { openblas_set_num_threads(this->Saved); }
+  const int Saved;
+#endif
+};
+}
+
 BlockKrylovResult BlockKrylovSchur(
   const BlockOperator& apply, Index n, const DisjointBasis& deflation, const BlockKrylovOptions& options)
 {
+  const SingleBlasThread blasThreads;
   BlockKrylovResult result;
   const Index want = options.NumberOfEigenpairs;
   const Index free = n - deflation.Count;
@@ -205,12 +280,13 @@ BlockKrylovResult BlockKrylovSchur(
   {
     FillHash(k.Q.col(j), j);
   }
-  k.Orthogonalize(k.Q, 0, c);
+  k.Orthogonalize(k.Q, 0, 0, c);
   k.Orthonormalize(k.Q, 0, 1.0, r);
 
   Index lockedCount = 0; // columns [0, lockedCount) of V
   Index active = 0;      // columns [lockedCount, lockedCount + active)
   Index sinceCheck = 0;
+  Index window = 0; // active columns that T applied to the newest block can couple to: from here
   Eigen::VectorXd theta;
   Eigen::MatrixXd s;
   Eigen::VectorXd residual;
@@ -230,7 +306,8 @@ BlockKrylovResult BlockKrylovSchur(
     apply(k.Q, k.W);
     result.Operations += b;
     const double reference = k.W.colwise().norm().maxCoeff();
-    k.Orthogonalize(k.W, lockedCount + active, c);
+    k.Orthogonalize(k.W, lockedCount + active, lockedCount + window, c);
+    window = col; // the previous block of the next iteration
     h.block(0, col, active, b) = c.bottomRows(active);
     h.block(col, 0, b, active) = c.bottomRows(active).transpose();
     k.Orthonormalize(k.W, lockedCount + active, reference, r);
@@ -303,6 +380,7 @@ BlockKrylovResult BlockKrylovSchur(
     const Eigen::MatrixXd kept = coupling.leftCols(active) * s.middleCols(converged, keep);
     lockedCount += converged; // the kept vectors follow the newly locked ones
     active = keep;
+    window = 0; // the next block couples to every kept Ritz vector
     h.setZero();
     h.diagonal().head(keep) = theta.segment(converged, keep);
     coupling.setZero();

@@ -5,6 +5,9 @@
 //
 // usage: lboBenchmark [--sizes 8000,32000,128000,1000000] [--clouds uniform,random,noisy]
 //                     [--threads 2] [--eigenpairs 36] [--operator fv|hk] [--factorization auto|ldlt]
+//                     [--eigensolver block,spectra]
+// With several eigensolvers, each configuration runs them in turn (each in its own process) and
+// the later rows print their eigensolve time as a ratio to the first one's.
 #include "lboCloud.h"
 #include "lboEigensolver.h"
 #include "lboTestShapes.h"
@@ -16,7 +19,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -36,6 +41,7 @@ struct Settings
   std::vector<long> Eigenpairs{ 36 };
   std::string Operator = "fv";
   std::string Factorization = "auto";
+  std::vector<std::string> Eigensolvers{ "block" };
 };
 
 template <class T>
@@ -83,7 +89,8 @@ double Seconds(std::chrono::steady_clock::time_point& t)
 }
 
 // One configuration, in the child process: prints one table row.
-int Run(const Settings& s, const std::string& kind, long n, int threads, long nev)
+int Run(const Settings& s, const std::string& kind, long n, int threads, long nev,
+  const std::string& solver, int pipe)
 {
   vtkSMPTools::Initialize(threads);
   const ParallelFor pfor = vtkLaplaceBeltramiInternals::MakeSchedule(nullptr);
@@ -112,6 +119,7 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     EigenOptions options;
     options.NumberOfEigenpairs = nev;
     options.Factorization = s.Factorization == "ldlt" ? FactorizationType::SimplicialLDLT : FactorizationType::Automatic;
+    options.Eigensolver = solver == "spectra" ? EigensolverType::Spectra : EigensolverType::Block;
     r = SmallestEigenpairs(S, Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), n), options);
     if (!r.Outcome.Ok)
     {
@@ -123,14 +131,18 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
   // The largest relative error of eigenvalues l = 1..5 (those computed) against l(l+1).
   const double worst = shapes::SphereEigenvalueErrors(r.Values).second;
   const double build = tNeighbors + tNormals + tCells + tAssembly;
-  std::printf("%-8s %8ld %3d %4ld | %6.2f %6.2f %6.2f %6.2f | %7.2f %s| %6.2f %6.2f %5ld | %6.1f | %+.4f%% %.3f%%\n",
-    kind.c_str(), n, threads, nev, tNeighbors, tNormals, tCells, tAssembly, build,
+  std::printf("%-8s %8ld %3d %4ld %-7s | %6.2f %6.2f %6.2f %6.2f | %7.2f %s| %6.2f %6.2f %5ld | %6.1f | %+.4f%% %.3f%%\n",
+    kind.c_str(), n, threads, nev, solver.c_str(), tNeighbors, tNormals, tCells, tAssembly, build,
     build > 0 ? "" : "", r.Statistics.FactorizationSeconds, r.Statistics.IterationSeconds,
     static_cast<long>(r.Statistics.Operations), static_cast<double>(S.nonZeros()) / n,
     100.0 * (total / (4.0 * M_PI) - 1.0), 100.0 * worst);
-  (void)tEigen;
   std::fflush(stdout);
-  return 0;
+  // The eigensolve time and the eigenvalues go back to the parent for the comparison.
+  const double head[2] = { tEigen, static_cast<double>(r.Values.size()) };
+  bool ok = write(pipe, head, sizeof(head)) == sizeof(head);
+  ok = ok && write(pipe, r.Values.data(), sizeof(double) * r.Values.size()) ==
+      static_cast<ssize_t>(sizeof(double) * r.Values.size());
+  return ok ? 0 : 1;
 }
 }
 
@@ -151,6 +163,8 @@ int main(int argc, char* argv[])
       s.Operator = argv[i + 1];
     else if (!std::strcmp(argv[i], "--factorization"))
       s.Factorization = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--eigensolver"))
+      s.Eigensolvers = Split<std::string>(argv[i + 1]);
     else
     {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
@@ -161,8 +175,8 @@ int main(int argc, char* argv[])
   setenv("VTK_SMP_BACKEND_IN_USE", "STDThread", 1);
   std::printf("operator %s, factorization %s (CHOLMOD %s), k = 20, unit sphere; times in seconds\n",
     s.Operator.c_str(), s.Factorization.c_str(), HaveCholmod() ? "available" : "not built");
-  std::printf("%-8s %8s %3s %4s | %6s %6s %6s %6s | %7s | %6s %6s %5s | %6s | %8s %s\n", "cloud", "points",
-    "thr", "nev", "neigh", "normal", "cells", "assem", "build", "factor", "eigen", "ops", "nnz/r",
+  std::printf("%-8s %8s %3s %4s %-7s | %6s %6s %6s %6s | %7s | %6s %6s %5s | %6s | %8s %s\n", "cloud", "points",
+    "thr", "nev", "solver", "neigh", "normal", "cells", "assem", "build", "factor", "eigen", "ops", "nnz/r",
     "area", "max err l=1..5 | peak RSS");
   for (const auto& kind : s.Clouds)
   {
@@ -172,16 +186,60 @@ int main(int argc, char* argv[])
       {
         for (const long nev : s.Eigenpairs)
         {
-          std::fflush(stdout);
-          const pid_t child = fork();
-          if (child == 0)
+          double firstTime = 0.0;
+          std::vector<double> firstValues;
+          for (size_t e = 0; e < s.Eigensolvers.size(); ++e)
           {
-            std::_Exit(Run(s, kind, n, threads, nev));
+            std::fflush(stdout);
+            int fds[2];
+            if (pipe(fds) != 0)
+            {
+              return 1;
+            }
+            const pid_t child = fork();
+            if (child == 0)
+            {
+              close(fds[0]);
+              std::_Exit(Run(s, kind, n, threads, nev, s.Eigensolvers[e], fds[1]));
+            }
+            close(fds[1]);
+            double head[2] = { 0.0, 0.0 };
+            std::vector<double> values;
+            if (read(fds[0], head, sizeof(head)) == sizeof(head))
+            {
+              values.resize(static_cast<size_t>(head[1]));
+              const ssize_t want = static_cast<ssize_t>(sizeof(double) * values.size());
+              if (read(fds[0], values.data(), want) != want)
+              {
+                values.clear();
+              }
+            }
+            close(fds[0]);
+            int status = 0;
+            struct rusage usage;
+            wait4(child, &status, 0, &usage);
+            std::printf("%*s peak RSS %.2f GB, eigensolve %.2f s", 8, "", usage.ru_maxrss / 1048576.0,
+              head[0]);
+            if (e == 0)
+            {
+              firstTime = head[0];
+              firstValues = values;
+            }
+            else if (firstTime > 0.0 && values.size() == firstValues.size())
+            {
+              // Largest eigenvalue difference relative to (|lambda| + lambda_1), the solvers'
+              // convergence scale.
+              double worst = 0.0;
+              for (size_t k = 0; k < values.size(); ++k)
+              {
+                const double scale = std::abs(firstValues[k]) + (values.size() > 1 ? firstValues[1] : 1.0);
+                worst = std::max(worst, std::abs(values[k] - firstValues[k]) / scale);
+              }
+              std::printf(" = %.2fx %s's; eigenvalues equal to %.1e", head[0] / firstTime,
+                s.Eigensolvers[0].c_str(), worst);
+            }
+            std::printf("\n");
           }
-          int status = 0;
-          struct rusage usage;
-          wait4(child, &status, 0, &usage);
-          std::printf("%*s peak RSS %.2f GB\n", 8, "", usage.ru_maxrss / 1048576.0);
         }
       }
     }
