@@ -253,8 +253,8 @@ struct SingleBlasThread
 };
 }
 
-BlockKrylovResult BlockKrylovSchur(
-  const BlockOperator& apply, Index n, const DisjointBasis& deflation, const BlockKrylovOptions& options)
+BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
+  const DisjointBasis& deflation, const BlockKrylovOptions& options)
 {
   const SingleBlasThread blasThreads;
   BlockKrylovResult result;
@@ -389,7 +389,8 @@ BlockKrylovResult BlockKrylovSchur(
   // Ascending order of lambda = descending theta; the order of locking may differ slightly.
   std::vector<Index> order(want);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b2) { return locked[a] > locked[b2]; });
+  std::stable_sort(
+    order.begin(), order.end(), [&](Index a, Index b2) { return locked[a] > locked[b2]; });
   result.Values.resize(want);
   result.Vectors.resize(n, want);
   for (Index j = 0; j < want; ++j)

@@ -57,8 +57,8 @@ struct BlockKrylovOptions
   double Tolerance = 1e-10;      ///< converged when ||T y - theta y|| <= Tolerance * theta
   Index MaxRestarts = 1000;
   Index Deflated = 0; ///< added to the counts of pairs in messages (the caller's own pairs)
-  std::function<bool()> Abort;             ///< polled before every application of T
-  std::function<void(double)> Progress;    ///< fraction of the wanted pairs locked, per block
+  std::function<bool()> Abort;          ///< polled before every application of T
+  std::function<void(double)> Progress; ///< fraction of the wanted pairs converged, per check
 };
 
 struct BlockKrylovResult
@@ -76,8 +76,8 @@ using BlockOperator = std::function<void(const Eigen::MatrixXd& in, Eigen::Matri
 /// The NumberOfEigenpairs largest eigenpairs of the symmetric positive definite T on the
 /// orthogonal complement of `deflation` (n rows). Fails (never throws for numerical reasons)
 /// when cancelled or when MaxRestarts is reached, saying how many pairs had converged.
-BlockKrylovResult BlockKrylovSchur(
-  const BlockOperator& apply, Index n, const DisjointBasis& deflation, const BlockKrylovOptions& options);
+BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
+  const DisjointBasis& deflation, const BlockKrylovOptions& options);
 }
 
 #endif

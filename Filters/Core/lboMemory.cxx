@@ -22,7 +22,8 @@ MemoryEstimate EstimateOperatorMemory(Index n, double entriesPerRow)
   return m;
 }
 
-MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Index outputPoints)
+MemoryEstimate EstimateEigenMemory(
+  Index n, Index nev, double entriesPerRow, Index outputPoints, EigensolverType solver)
 {
   const double nd = static_cast<double>(n);
   MemoryEstimate m = EstimateOperatorMemory(n, entriesPerRow);
@@ -33,7 +34,10 @@ MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Ind
   else
   {
     m.Factorization = 10.0 * 0.6 * entriesPerRow * nd * std::log2(nd);
-    const Index ncv = std::min(n, std::max<Index>(2 * nev + 1, nev + 20));
+    const Index block = 8;
+    const Index ncv = solver == EigensolverType::Block
+      ? std::min(3 * nev + 132, n - block) + 2 * block
+      : std::min(n, std::max<Index>(2 * nev + 1, nev + 20));
     m.Basis = 8.0 * nd * static_cast<double>(ncv);
   }
   m.Vectors = 8.0 * static_cast<double>(nev) * (2.0 * nd + static_cast<double>(outputPoints));

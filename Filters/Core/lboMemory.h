@@ -11,7 +11,9 @@
  *   0.5 e N log2 N entries with nested-dissection orderings (measured with CHOLMOD on random
  *   spheres of 8 000 to 96 000 points: 0.45-0.47 for the finite-volume operator, e = 7, and for
  *   the heat kernel, e = 110); 0.6 with 10 bytes per entry (value and index) is used;
- * - Lanczos basis: N ncv doubles, ncv = min(N, max(2 nev + 1, nev + 20));
+ * - basis: for the block solver (lboBlockEigensolver.h, the default) N (MaxBasis + 2 b)
+ *   doubles, MaxBasis = min(3 nev + 132, N - b), b = 8, the basis and two blocks; for Spectra's
+ *   Lanczos N ncv doubles, ncv = min(N, max(2 nev + 1, nev + 20));
  * - eigenvectors: N nev doubles, twice (the solver's Ritz vectors and the A-scaled result), plus
  *   the output arrays, one per input point;
  * - the dense path (N <= 400 or nev >= N / 2) instead holds three N x N matrices.
@@ -22,6 +24,7 @@
 #define lboMemory_h
 
 #include "lboCommon.h"
+#include "lboEigensolver.h"
 
 #include <string>
 
@@ -31,7 +34,7 @@ struct MemoryEstimate
 {
   double Operator = 0.0;      ///< bytes for S and its copies
   double Factorization = 0.0; ///< bytes for the sparse Cholesky factor, or the dense matrices
-  double Basis = 0.0;         ///< bytes for the Lanczos basis
+  double Basis = 0.0;         ///< bytes for the Krylov basis
   double Vectors = 0.0;       ///< bytes for the eigenvectors (solver, result, output)
 
   double Total() const
@@ -53,7 +56,8 @@ MemoryEstimate EstimateOperatorMemory(Index n, double entriesPerRow);
 
 /// The memory of computing nev eigenpairs of an operator on n points, whose eigenvectors are
 /// then written for outputPoints points (see the file comment).
-MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Index outputPoints);
+MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Index outputPoints,
+  EigensolverType solver = EigensolverType::Block);
 
 /// The physical memory of this machine in bytes (0 when it cannot be determined).
 double PhysicalMemory();

@@ -111,7 +111,8 @@ Problem HeatKernelProblem(const Points& p)
 {
   const Cloud cloud(p, 20);
   const std::vector<double> area = cloud.ComputeAreaElements(cloud.ComputeNormals());
-  return { cloud.HeatKernelStiffness(area), Eigen::Map<const Eigen::VectorXd>(area.data(), p.cols()) };
+  return { cloud.HeatKernelStiffness(area),
+    Eigen::Map<const Eigen::VectorXd>(area.data(), p.cols()) };
 }
 
 Problem FiniteVolumeProblem(const Points& p)
@@ -209,7 +210,8 @@ TEST(Eigensolver, BlockMatchesSpectraOnPath)
   const EigenResult r = Solve(p, 12, EigensolverType::Block);
   for (Index k = 0; k < 12; ++k)
   {
-    const double exact = 2.0 - 2.0 * std::cos(M_PI * static_cast<double>(k) / static_cast<double>(n));
+    const double exact =
+      2.0 - 2.0 * std::cos(M_PI * static_cast<double>(k) / static_cast<double>(n));
     EXPECT_NEAR(r.Values[k], exact, 1e-9 * (exact + 1.0 / n)) << k;
   }
 }

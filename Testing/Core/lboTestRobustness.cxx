@@ -146,14 +146,21 @@ TEST(ScaleAndOffset, LargeOffsets)
 // Thousands of eigenvectors of a million points: every part as lboMemory.h states it.
 TEST(Memory, MillionPointsThousandsOfEigenpairs)
 {
-  const MemoryEstimate m = EstimateEigenMemory(1000000, 2000, FiniteVolumeEntriesPerRow, 1000000);
+  const MemoryEstimate m = EstimateEigenMemory(
+    1000000, 2000, FiniteVolumeEntriesPerRow, 1000000, EigensolverType::Spectra);
   EXPECT_DOUBLE_EQ(m.Vectors, 8.0 * 2000 * 3e6);
   EXPECT_DOUBLE_EQ(m.Basis, 8.0 * 1e6 * 4001);
+  // The block solver's basis: 3 nev + 132 columns and two blocks of 8.
+  EXPECT_DOUBLE_EQ(
+    EstimateEigenMemory(1000000, 2000, FiniteVolumeEntriesPerRow, 1000000).Basis, 8.0 * 1e6 * 6148);
   EXPECT_DOUBLE_EQ(m.Operator, 48.0 * 1e6 * FiniteVolumeEntriesPerRow);
   EXPECT_NEAR(m.Factorization, 10.0 * 0.6 * 8.0 * 1e6 * std::log2(1e6), 1.0);
   EXPECT_GT(m.Total(), 80e9);
   // Twenty pairs of the same cloud fit in a few GB.
-  EXPECT_LT(EstimateEigenMemory(1000000, 20, FiniteVolumeEntriesPerRow, 1000000).Total(), 3e9);
+  EXPECT_LT(EstimateEigenMemory(1000000, 20, FiniteVolumeEntriesPerRow, 1000000,
+              EigensolverType::Spectra).Total(), 3e9);
+  // The block solver's larger basis (208 columns, 1.7 GB) still fits in a few GB.
+  EXPECT_LT(EstimateEigenMemory(1000000, 20, FiniteVolumeEntriesPerRow, 1000000).Total(), 4e9);
 }
 
 // Small problems and nev >= N / 2 take the dense path: three N x N matrices.

@@ -6,6 +6,7 @@
 #include "vtkAbstractArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkMathUtilities.h"
@@ -97,6 +98,40 @@ bool TestTooManyEigenpairs()
   return true;
 }
 
+// The Eigensolver setting: Block by default, clamped to its two values, and both solvers give
+// the same eigenvalues to 1e-9 of (lambda + 1 / total area) (their convergence tests bound each
+// by 1.05e-10 of that scale, see Core.Eigensolver.BlockMatchesSpectra*).
+bool TestEigensolverSetting()
+{
+  vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
+  LB_CHECK(filter->GetEigensolver() == vtkLaplaceBeltramiEigenvectors::BLOCK);
+  filter->SetEigensolver(7);
+  LB_CHECK(filter->GetEigensolver() == vtkLaplaceBeltramiEigenvectors::SPECTRA);
+  filter->SetEigensolver(-1);
+  LB_CHECK(filter->GetEigensolver() == vtkLaplaceBeltramiEigenvectors::BLOCK);
+  filter->SetNumberOfEigenpairs(16);
+  filter->SetInputData(MakeSphereCloud(3000));
+  filter->Update();
+  vtkNew<vtkDoubleArray> block;
+  block->DeepCopy(filter->GetOutput()->GetFieldData()->GetArray("Eigenvalues"));
+  filter->SetEigensolverToSpectra();
+  filter->Update();
+  vtkDataArray* spectra = filter->GetOutput()->GetFieldData()->GetArray("Eigenvalues");
+  LB_CHECK(spectra && block->GetNumberOfTuples() == 16 && spectra->GetNumberOfTuples() == 16);
+  vtkDataArray* area = filter->GetOutput()->GetPointData()->GetArray("AreaElement");
+  double total = 0.0;
+  for (vtkIdType i = 0; i < area->GetNumberOfTuples(); ++i)
+  {
+    total += area->GetComponent(i, 0);
+  }
+  for (vtkIdType k = 0; k < 16; ++k)
+  {
+    const double b = block->GetComponent(k, 0), s = spectra->GetComponent(k, 0);
+    LB_CHECK(std::abs(b - s) <= 1e-9 * (std::abs(s) + 1.0 / total));
+  }
+  return true;
+}
+
 bool TestEmptyInput()
 {
   vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
@@ -114,6 +149,6 @@ int TestLaplaceBeltramiEigenvectors(int, char*[])
   const bool ok = TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::FiniteVolume) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel, true) && TestTooManyEigenpairs() &&
-    TestEmptyInput();
+    TestEigensolverSetting() && TestEmptyInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
