@@ -426,7 +426,7 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
   {
     msg << numberOfEigenpairs << " " << countName << " of " << m << " points need about "
         << lbo::FormatBytes(need.Total()) << " of memory (eigenvectors "
-        << lbo::FormatBytes(need.Vectors) << ", Lanczos basis " << lbo::FormatBytes(need.Basis)
+        << lbo::FormatBytes(need.Vectors) << ", Krylov basis " << lbo::FormatBytes(need.Basis)
         << ", operator and factorization " << lbo::FormatBytes(need.Operator + need.Factorization)
         << "), more than " << what << "; ask for fewer " << countName << " or subsample the cloud";
   }

@@ -37,8 +37,8 @@
  *
  * Memory: before anything is assembled, the memory of the operator (and of the eigensolve, for
  * the eigenvector filters) is estimated (Filters/Core/lboMemory.h: eigenvectors N nev doubles,
- * Lanczos basis N (2 nev + 1), the operator and its sparse factorization); a request that needs
- * more than the machine's physical memory, or than the environment variable
+ * Krylov basis N (3 nev + 148) for the block solver, the operator and its sparse factorization);
+ * a request that needs more than the machine's physical memory, or than the environment variable
  * LAPLACEBELTRAMI_MEMORY_LIMIT (bytes) allows, is refused with an error giving the amount. An
  * eigensolve that does not converge is reported with the number of pairs reached.
  *
