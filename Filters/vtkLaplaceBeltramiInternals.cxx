@@ -432,7 +432,7 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
   {
     msg << numberOfEigenpairs << " " << countName << " of " << m << " points need about "
         << lbo::FormatBytes(need.Total()) << " of memory (eigenvectors "
-        << lbo::FormatBytes(need.Vectors) << ", Lanczos basis " << lbo::FormatBytes(need.Basis)
+        << lbo::FormatBytes(need.Vectors) << ", Krylov basis " << lbo::FormatBytes(need.Basis)
         << ", operator and factorization " << lbo::FormatBytes(need.Operator + need.Factorization)
         << "), more than " << what << "; ask for fewer " << countName << " or subsample the cloud";
   }
@@ -447,7 +447,8 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
 }
 
 std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
-  Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum)
+  Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum,
+  lbo::EigensolverType solver)
 {
   // The memory check comes first, with the distinct points before any degenerate one is detached
   // (an upper bound).
@@ -466,6 +467,7 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
   const lbo::Index n = g.Size();
   lbo::EigenOptions options;
   options.NumberOfEigenpairs = numberOfEigenpairs;
+  options.Eigensolver = solver;
   if (options.NumberOfEigenpairs > n)
   {
     vtkWarningWithObjectMacro(self,
@@ -494,6 +496,7 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
     }
     return self->GetAbortExecute() != 0;
   };
+  options.Progress = [self](double fraction) { self->UpdateProgress(0.6 + 0.3 * fraction); };
   spectrum = lbo::SmallestEigenpairs(stiffness, Eigen::Map<const Eigen::VectorXd>(g.Area.data(), n), options);
   if (!spectrum.Outcome.Ok)
   {

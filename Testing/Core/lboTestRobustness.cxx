@@ -49,19 +49,25 @@ TEST(EigensolverRobustness, AbortStopsAtTheNextSolve)
   EXPECT_EQ(polls, 6);
 }
 
-// Out of restarts: the message says how many pairs converged and how many restarts were made.
+// Out of restarts: the message says how many pairs converged and how many restarts were made,
+// for both solvers (the block solver with a basis of only two blocks beyond the wanted pairs).
 TEST(EigensolverRobustness, NonConvergenceSaysWhatWasReached)
 {
-  EigenOptions options;
-  options.NumberOfEigenpairs = 12;
-  options.MaxIterations = 1;
-  options.Tolerance = 1e-15;
-  const EigenResult r =
-    SmallestEigenpairs(shapes::PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
-  ASSERT_FALSE(r.Outcome.Ok);
-  EXPECT_NE(r.Outcome.Message.find("converged on"), std::string::npos) << r.Outcome.Message;
-  EXPECT_NE(r.Outcome.Message.find("of 12 eigenpairs in"), std::string::npos) << r.Outcome.Message;
-  EXPECT_NE(r.Outcome.Message.find("(limit 1)"), std::string::npos) << r.Outcome.Message;
+  for (const EigensolverType type : { EigensolverType::Block, EigensolverType::Spectra })
+  {
+    EigenOptions options;
+    options.NumberOfEigenpairs = 12;
+    options.MaxIterations = 1;
+    options.Tolerance = 1e-15;
+    options.Eigensolver = type;
+    options.MaxBasis = 12 + 16;
+    const EigenResult r =
+      SmallestEigenpairs(shapes::PathLaplacian(3000), Eigen::VectorXd::Ones(3000), options);
+    ASSERT_FALSE(r.Outcome.Ok);
+    EXPECT_NE(r.Outcome.Message.find("converged on"), std::string::npos) << r.Outcome.Message;
+    EXPECT_NE(r.Outcome.Message.find("of 12 eigenpairs in"), std::string::npos) << r.Outcome.Message;
+    EXPECT_NE(r.Outcome.Message.find("(limit 1"), std::string::npos) << r.Outcome.Message;
+  }
 }
 
 // A zero, negative or NaN mass, or one of the wrong size, is refused, on both paths.
@@ -140,14 +146,21 @@ TEST(ScaleAndOffset, LargeOffsets)
 // Thousands of eigenvectors of a million points: every part as lboMemory.h states it.
 TEST(Memory, MillionPointsThousandsOfEigenpairs)
 {
-  const MemoryEstimate m = EstimateEigenMemory(1000000, 2000, FiniteVolumeEntriesPerRow, 1000000);
+  const MemoryEstimate m = EstimateEigenMemory(
+    1000000, 2000, FiniteVolumeEntriesPerRow, 1000000, EigensolverType::Spectra);
   EXPECT_DOUBLE_EQ(m.Vectors, 8.0 * 2000 * 3e6);
   EXPECT_DOUBLE_EQ(m.Basis, 8.0 * 1e6 * 4001);
+  // The block solver's basis: 3 nev + 132 columns and two blocks of 8.
+  EXPECT_DOUBLE_EQ(
+    EstimateEigenMemory(1000000, 2000, FiniteVolumeEntriesPerRow, 1000000).Basis, 8.0 * 1e6 * 6148);
   EXPECT_DOUBLE_EQ(m.Operator, 48.0 * 1e6 * FiniteVolumeEntriesPerRow);
   EXPECT_NEAR(m.Factorization, 10.0 * 0.6 * 8.0 * 1e6 * std::log2(1e6), 1.0);
   EXPECT_GT(m.Total(), 80e9);
   // Twenty pairs of the same cloud fit in a few GB.
-  EXPECT_LT(EstimateEigenMemory(1000000, 20, FiniteVolumeEntriesPerRow, 1000000).Total(), 3e9);
+  EXPECT_LT(EstimateEigenMemory(1000000, 20, FiniteVolumeEntriesPerRow, 1000000,
+              EigensolverType::Spectra).Total(), 3e9);
+  // The block solver's larger basis (208 columns, 1.7 GB) still fits in a few GB.
+  EXPECT_LT(EstimateEigenMemory(1000000, 20, FiniteVolumeEntriesPerRow, 1000000).Total(), 4e9);
 }
 
 // Small problems and nev >= N / 2 take the dense path: three N x N matrices.

@@ -1,0 +1,403 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "lboBlockEigensolver.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <sstream>
+
+namespace lbo
+{
+void DisjointBasis::Project(Eigen::Ref<Eigen::MatrixXd> w) const
+{
+  if (this->Count == 0)
+  {
+    return;
+  }
+  Eigen::MatrixXd coef = Eigen::MatrixXd::Zero(this->Count, w.cols());
+  const Index n = w.rows();
+  for (Index j = 0; j < w.cols(); ++j)
+  {
+    for (Index i = 0; i < n; ++i)
+    {
+      if (this->Label[i] >= 0)
+      {
+        coef(this->Label[i], j) += this->Value[i] * w(i, j);
+      }
+    }
+    for (Index i = 0; i < n; ++i)
+    {
+      if (this->Label[i] >= 0)
+      {
+        w(i, j) -= this->Value[i] * coef(this->Label[i], j);
+      }
+    }
+  }
+}
+
+Eigen::MatrixXd DisjointBasis::Dense(Index count) const
+{
+  const Index n = static_cast<Index>(this->Label.size());
+  Eigen::MatrixXd z = Eigen::MatrixXd::Zero(n, std::min(count, this->Count));
+  for (Index i = 0; i < n; ++i)
+  {
+    if (this->Label[i] >= 0 && this->Label[i] < z.cols())
+    {
+      z(i, this->Label[i]) = this->Value[i];
+    }
+  }
+  return z;
+}
+
+namespace
+{
+#ifdef LBO_HAVE_BLAS
+extern "C" void dgemm_(const char* ta, const char* tb, const int* m, const int* n, const int* k,
+  const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+  const double* beta, double* c, const int* ldc);
+#endif
+
+// c = alpha op(a) b + beta c for column-major blocks (op = transpose when `transpose`), through
+// the optimized BLAS when the build has one (OpenBLAS picks the CPU's widest vector unit at run
+// time; Eigen's own kernels are compiled for SSE2 only), else through Eigen.
+template <class A, class B, class C>
+void Gemm(bool transpose, double alpha, const A& a, const B& b, double beta, C&& c)
+{
+#ifdef LBO_HAVE_BLAS
+  const int m = static_cast<int>(c.rows()), n = static_cast<int>(c.cols());
+  const int k = static_cast<int>(b.rows());
+  const int lda = static_cast<int>(a.outerStride()), ldb = static_cast<int>(b.outerStride());
+  const int ldc = static_cast<int>(c.outerStride());
+  if (m > 0 && n > 0)
+  {
+    dgemm_(transpose ? "T" : "N", "N", &m, &n, &k, &alpha, a.data(), &lda, b.data(), &ldb, &beta,
+      c.data(), &ldc);
+  }
+#else
+  if (beta == 0.0)
+  {
+    c.setZero();
+  }
+  else if (beta != 1.0)
+  {
+    c *= beta;
+  }
+  if (transpose)
+  {
+    c.noalias() += alpha * a.transpose() * b;
+  }
+  else
+  {
+    c.noalias() += alpha * a * b;
+  }
+#endif
+}
+
+// A fixed pseudo-random number in [-1, 1) from the row and column (splitmix64 finalizer), so the
+// start block and any replacement column do not depend on a generator's state or library.
+double Hash(Index row, Index col)
+{
+  std::uint64_t x = static_cast<std::uint64_t>(row) * 0x9E3779B97F4A7C15ull ^
+    (static_cast<std::uint64_t>(col) + 1) * 0xC2B2AE3D27D4EB4Full;
+  x ^= x >> 30;
+  x *= 0xBF58476D1CE4E5B9ull;
+  x ^= x >> 27;
+  x *= 0x94D049BB133111EBull;
+  x ^= x >> 31;
+  return static_cast<double>(x >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+void FillHash(Eigen::Ref<Eigen::VectorXd> v, Index col)
+{
+  for (Index i = 0; i < v.size(); ++i)
+  {
+    v[i] = Hash(i, col);
+  }
+}
+
+class Krylov
+{
+public:
+  Krylov(Index n, Index b, Index mmax, const DisjointBasis& z)
+    : N(n)
+    , B(b)
+    , Z(z)
+    , V(n, mmax)
+    , W(n, b)
+    , Q(n, b)
+  {
+  }
+
+  /// w -= Z Z^T w and w -= V V^T w over the first j columns of V, c = V^T w. Classical
+  /// Gram-Schmidt as matrix products: a first pass over the columns [local, j) only (the
+  /// previous and current blocks, where a Lanczos block has its large components), then one
+  /// over all j columns, and one more when that one still removed more than 0.3 of a column's
+  /// norm ("twice is enough"). With local = 0 the first pass is the full one.
+  void Orthogonalize(Eigen::MatrixXd& w, Index j, Index local, Eigen::MatrixXd& c)
+  {
+    this->Z.Project(w);
+    c.setZero(j, w.cols());
+    if (j == 0)
+    {
+      return;
+    }
+    for (int pass = 0; pass < 3; ++pass)
+    {
+      const Index from = pass == 0 ? local : 0;
+      const Eigen::RowVectorXd before = w.colwise().norm();
+      this->C2.resize(j - from, w.cols());
+      Gemm(true, 1.0, this->V.middleCols(from, j - from), w, 0.0, this->C2);
+      Gemm(false, -1.0, this->V.middleCols(from, j - from), this->C2, 1.0, w);
+      c.bottomRows(j - from) += this->C2;
+      this->Z.Project(w);
+      const Eigen::RowVectorXd after = w.colwise().norm();
+      if (from == 0 && !(after.array() < 0.7 * before.array()).any())
+      {
+        break;
+      }
+    }
+  }
+
+  /// Orthonormalizes the columns of w (already orthogonal to V's first j columns) among
+  /// themselves by modified Gram-Schmidt twice: w_in = w_out r. A column that vanishes (below
+  /// 1e-13 of `reference`) is replaced by a fixed pseudo-random unit vector orthogonal to
+  /// everything, with a zero diagonal entry in r.
+  void Orthonormalize(Eigen::MatrixXd& w, Index j, double reference, Eigen::MatrixXd& r)
+  {
+    const Index b = w.cols();
+    r.setZero(b, b);
+    for (Index i = 0; i < b; ++i)
+    {
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        for (Index l = 0; l < i; ++l)
+        {
+          const double d = w.col(l).dot(w.col(i));
+          w.col(i) -= d * w.col(l);
+          r(l, i) += d;
+        }
+      }
+      const double norm = w.col(i).norm();
+      if (norm > 1e-13 * reference)
+      {
+        r(i, i) = norm;
+        w.col(i) /= norm;
+        continue;
+      }
+      // Replacement: orthogonal to Z, V and the block, each twice.
+      Eigen::MatrixXd x(this->N, 1);
+      FillHash(x.col(0), 1000003 + this->Replacements++);
+      Eigen::MatrixXd unused;
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        this->Orthogonalize(x, j, 0, unused);
+        for (Index l = 0; l < i; ++l)
+        {
+          x.col(0) -= w.col(l).dot(x.col(0)) * w.col(l);
+        }
+        x.col(0).normalize();
+      }
+      w.col(i) = x.col(0);
+    }
+  }
+
+  /// V's columns [c0, c0 + k) = V's columns [c0, c0 + j) times s (j x k), in place by row chunks.
+  void Rotate(Index c0, Index j, const Eigen::MatrixXd& s)
+  {
+    const Index k = s.cols();
+    const Index chunk = 4096;
+    for (Index r0 = 0; r0 < this->N; r0 += chunk)
+    {
+      const Index rows = std::min(chunk, this->N - r0);
+      this->Tmp.resize(rows, k);
+      Gemm(false, 1.0, this->V.block(r0, c0, rows, j), s, 0.0, this->Tmp);
+      this->V.block(r0, c0, rows, k) = this->Tmp;
+    }
+  }
+
+  const Index N;
+  const Index B;
+  const DisjointBasis& Z;
+  Eigen::MatrixXd V;
+  Eigen::MatrixXd W;
+  Eigen::MatrixXd Q;
+  Eigen::MatrixXd C2;
+  Eigen::MatrixXd Tmp;
+  Index Replacements = 0;
+};
+}
+
+#ifdef LBO_HAVE_BLAS
+extern "C" int openblas_get_num_threads();
+extern "C" void openblas_set_num_threads(int);
+#endif
+
+namespace
+{
+// One OpenBLAS thread while the iteration runs (restored after): the block solves and the
+// orthogonalization are memory-bound, and on a loaded machine a second OpenBLAS thread spinning
+// for its share made them up to 2x slower (128k points, 36 pairs).
+struct SingleBlasThread
+{
+#ifdef LBO_HAVE_BLAS
+  SingleBlasThread()
+    : Saved(openblas_get_num_threads())
+  {
+    openblas_set_num_threads(1);
+  }
+  ~SingleBlasThread() { openblas_set_num_threads(this->Saved); }
+  const int Saved;
+#endif
+};
+}
+
+BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
+  const DisjointBasis& deflation, const BlockKrylovOptions& options)
+{
+  const SingleBlasThread blasThreads;
+  BlockKrylovResult result;
+  const Index want = options.NumberOfEigenpairs;
+  const Index free = n - deflation.Count;
+  const Index b = std::max<Index>(1, options.BlockSize);
+  Index mmax = options.MaxBasis > 0 ? options.MaxBasis : 3 * want + 132;
+  mmax = std::min(mmax, free - b);
+  if (want < 1 || mmax < want + b)
+  {
+    result.Outcome = Status::Failure("the block eigensolver needs a space of at least the "
+                                     "wanted pairs plus two blocks");
+    return result;
+  }
+  Krylov k(n, b, mmax, deflation);
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(mmax, mmax); // projected operator, active part
+  Eigen::MatrixXd coupling = Eigen::MatrixXd::Zero(b, mmax); // T V_a = V_a H + Q coupling
+  Eigen::MatrixXd c, r;
+  std::vector<double> locked;
+
+  // The start block: fixed pseudo-random columns.
+  for (Index j = 0; j < b; ++j)
+  {
+    FillHash(k.Q.col(j), j);
+  }
+  k.Orthogonalize(k.Q, 0, 0, c);
+  k.Orthonormalize(k.Q, 0, 1.0, r);
+
+  Index lockedCount = 0; // columns [0, lockedCount) of V
+  Index active = 0;      // columns [lockedCount, lockedCount + active)
+  Index sinceCheck = 0;
+  Index window = 0; // active columns that T applied to the newest block can couple to: from here
+  Eigen::VectorXd theta;
+  Eigen::MatrixXd s;
+  Eigen::VectorXd residual;
+  for (;;)
+  {
+    // Append the pending block Q to the basis.
+    const Index col = active;
+    k.V.middleCols(lockedCount + col, b) = k.Q;
+    h.block(col, 0, b, col) = coupling.leftCols(col);
+    h.block(0, col, col, b) = coupling.leftCols(col).transpose();
+    active += b;
+    if (options.Abort && options.Abort())
+    {
+      result.Outcome = Status::Failure("cancelled");
+      return result;
+    }
+    apply(k.Q, k.W);
+    result.Operations += b;
+    const double reference = k.W.colwise().norm().maxCoeff();
+    k.Orthogonalize(k.W, lockedCount + active, lockedCount + window, c);
+    window = col; // the previous block of the next iteration
+    h.block(0, col, active, b) = c.bottomRows(active);
+    h.block(col, 0, b, active) = c.bottomRows(active).transpose();
+    k.Orthonormalize(k.W, lockedCount + active, reference, r);
+    k.Q.swap(k.W);
+    coupling.leftCols(active).setZero();
+    coupling.block(0, col, b, b) = r;
+    ++sinceCheck;
+
+    // The projected problem costs about 10 active^3 flops; it is solved when the basis is full
+    // or when that is at most a fifth of the block iterations since the last check (about
+    // 50 n b flops each), a rule on sizes only, so the run is the same every time.
+    const bool full = lockedCount + active + b > mmax;
+    const double checkCost = 10.0 * static_cast<double>(active) * active * active;
+    if (!full && static_cast<double>(sinceCheck) * 50.0 * n * b < 5.0 * checkCost)
+    {
+      continue;
+    }
+    sinceCheck = 0;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(h.topLeftCorner(active, active));
+    if (es.info() != Eigen::Success)
+    {
+      result.Outcome = Status::Failure("the projected eigenproblem did not converge");
+      return result;
+    }
+    theta = es.eigenvalues().reverse();
+    s = es.eigenvectors().rowwise().reverse();
+    residual = (coupling.leftCols(active) * s).colwise().norm().transpose();
+    const Index remaining = want - lockedCount;
+    Index converged = 0;
+    while (converged < std::min(remaining, active) &&
+      residual[converged] <= options.Tolerance * theta[converged])
+    {
+      ++converged;
+    }
+    if (options.Progress)
+    {
+      options.Progress(static_cast<double>(lockedCount + converged) / static_cast<double>(want));
+    }
+    if (converged >= remaining)
+    {
+      k.Rotate(lockedCount, active, s.leftCols(remaining));
+      locked.insert(locked.end(), theta.data(), theta.data() + remaining);
+      lockedCount += remaining;
+      break;
+    }
+    if (!full)
+    {
+      continue;
+    }
+    if (result.Restarts >= options.MaxRestarts)
+    {
+      Index worst = converged;
+      std::ostringstream msg;
+      msg << "the block eigensolver converged on " << options.Deflated + lockedCount + converged
+          << " of " << options.Deflated + want
+          << " eigenpairs in " << result.Restarts << " restarts (limit " << options.MaxRestarts
+          << ", " << result.Operations << " solves); the first unconverged relative residual was "
+          << residual[worst] / theta[worst] << " against the tolerance " << options.Tolerance;
+      result.Outcome = Status::Failure(msg.str());
+      return result;
+    }
+    ++result.Restarts;
+    // Thick restart: lock the leading converged pairs, keep about half of the free space.
+    const Index capacity = mmax - lockedCount - converged;
+    const Index rest = remaining - converged;
+    Index keep = rest + (capacity - rest) / 2;
+    keep = std::min({ keep, capacity - b, active - converged });
+    k.Rotate(lockedCount, active, s.leftCols(converged + keep));
+    locked.insert(locked.end(), theta.data(), theta.data() + converged);
+    const Eigen::MatrixXd kept = coupling.leftCols(active) * s.middleCols(converged, keep);
+    lockedCount += converged; // the kept vectors follow the newly locked ones
+    active = keep;
+    window = 0; // the next block couples to every kept Ritz vector
+    h.setZero();
+    h.diagonal().head(keep) = theta.segment(converged, keep);
+    coupling.setZero();
+    coupling.leftCols(keep) = kept;
+  }
+  // Ascending order of lambda = descending theta; the order of locking may differ slightly.
+  std::vector<Index> order(want);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(
+    order.begin(), order.end(), [&](Index a, Index b2) { return locked[a] > locked[b2]; });
+  result.Values.resize(want);
+  result.Vectors.resize(n, want);
+  for (Index j = 0; j < want; ++j)
+  {
+    result.Values[j] = locked[order[j]];
+    result.Vectors.col(j) = k.V.col(order[j]);
+  }
+  return result;
+}
+}
