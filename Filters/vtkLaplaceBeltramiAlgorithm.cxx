@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiAlgorithm.h"
 
+#include "vtkLaplaceBeltramiInternals.h"
+
 void vtkLaplaceBeltramiAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -13,4 +15,15 @@ void vtkLaplaceBeltramiAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
 {
   return this->AreaMethod == PBMH ? "PBMH" : this->AreaMethod == BSW ? "BSW" : "AVD";
+}
+
+int vtkLaplaceBeltramiAlgorithm::FillInputPortInformation(int, vtkInformation* info)
+{
+  return vtkLaplaceBeltramiInternals::FillInputPortInformation(info);
+}
+
+int vtkLaplaceBeltramiAlgorithm::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkLaplaceBeltramiInternals::MakeOutput(this, inputVector, outputVector);
 }

@@ -32,10 +32,24 @@
  * Hard input (shared by every LaplaceBeltrami filter, see Filters/Core/lboMerge.h):
  * - Nothing is lost: every input point, cell and point-data array is in the output unchanged;
  *   the filters add arrays (an input array of the name they write, such as an unusable `Normals`,
- *   is replaced). An empty input gives an empty output and no message.
+ *   is replaced; active normals of another name stay, as a plain array, and `Normals` becomes the
+ *   active normals). A filter that writes a family of arrays (`Eigenvector_000`, ...) replaces
+ *   the whole family. An empty input gives an empty output and no message.
+ * - Inputs: any point set, keeping its type; image data, rectilinear grids and other data sets
+ *   are taken as their points (the output is a vtkPolyData of the points with their point and
+ *   field data), also as blocks of a multiblock; a vtkTable gives an error saying so.
+ * - Settings: every floating setting is checked when the filter runs (the clamp macros let NaN
+ *   through): NaN gives an error naming the setting. Radius, when set, must lie between a
+ *   thousandth of the median spacing and the bounding-box diagonal of the cloud; an infinite
+ *   Radius is clamped to the largest double and then refused by that test.
  * - Errors (one message saying what is wrong and what to do; the output stays empty): fewer than
- *   4 points or 4 distinct positions (all points identical), NaN or infinite coordinates, all
- *   points on one straight line, or no point with a two-dimensional neighbourhood.
+ *   4 points or 4 distinct positions (all points identical), NaN or infinite coordinates, a cloud
+ *   whose size (median distance from its median point) is below 1e-60 or above 1e60, or a point
+ *   farther than 1e150 from it (products of four lengths would leave double's range; rescale),
+ *   all points on one straight line, no point with a two-dimensional neighbourhood, or more
+ *   memory than the machine or LAPLACEBELTRAMI_MEMORY_LIMIT allows (estimated before the
+ *   neighbour structures are built: about 16 k + 240 bytes per point). An exception from a
+ *   library (Spectra, Eigen, CHOLMOD, out of memory) becomes such an error too.
  * - Coincident points (closer than 1e-6 times their local spacing, exact copies included) count
  *   as one point for the neighbour structures; its cell's area is shared equally among them, and
  *   they all take its normal and values, so areas still sum to the surface area (a warning says
@@ -45,10 +59,20 @@
  *   and points whose neighbours lie on a line through them (filaments, scan lines) are left out of
  *   the operator: they get area element 0 and the values of their nearest remaining point (a
  *   warning says how many). Left in, each would add a spurious near-zero eigenvalue or a zero mass.
+ * - Sparse background (scanner noise scattered through the bounding box): points farther from
+ *   the principal plane of their neighbours than 0.6 times the neighbours' k-th neighbour distance (and 5
+ *   times their spread across it), or in a sparse three-dimensional scatter, are detached like
+ *   outliers (a warning says how many; lboDimension.h).
+ * - Not a surface: when a tenth or more of the points have neighbourhoods that look like a curve
+ *   (spread across below a tenth of the spread along: circles, helices, a line with tiny noise)
+ *   or a volume (spread in three directions: lattices, filled balls), a warning names the share;
+ *   the results there are not meaningful. Points whose neighbourhood looks like a strip only a
+ *   few points wide count too: the cells there overestimate the area.
  * - NumberOfNeighbors larger than the other points is reduced to them (a warning).
- * - Unusable input `Normals` (not 3 components, a zero or non-finite vector) or `AreaElement`
- *   (not 1 component, a negative or non-finite value, or no area for a point) give a warning and
- *   are computed instead.
+ * - Unusable input `Normals` (not 3 components, not one tuple per point, a zero or non-finite
+ *   vector) or `AreaElement` (not 1 component, not one value per point, a negative or non-finite
+ *   value, no area for a point, or made with another AreaMethod than the filter's, as recorded in
+ *   the input's field data) give a warning and are computed instead.
  * - Several disconnected components give one zero eigenvalue each. A hole narrower than about
  *   two cell radii (2 delta) is partly covered by the cells of its rim: the rim is concave, so its
  *   points are not on the hull of their neighbours (lboCells.h).
@@ -121,6 +145,12 @@ public:
 protected:
   vtkLaplaceBeltramiAlgorithm() = default;
   ~vtkLaplaceBeltramiAlgorithm() override = default;
+
+  /// Any vtkDataSet: point sets, and image data or rectilinear grids as their points (the
+  /// output is then a vtkPolyData of the points with their point data); a vtkTable or another
+  /// data object gives one error saying what is accepted.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfNeighbors = 20;
   int AreaMethod = AVD;

@@ -19,6 +19,9 @@
  * eigenvalues of -Delta, ascending), `OperatorType`, `AreaMethod` and, for the heat kernel,
  * `KernelWidth`. Output port 1: a vtkTable with columns `Index` and `Eigenvalue`, for plotting
  * the spectrum. Eigenvalues follow the scale: a cloud scaled by s gives eigenvalues times 1/s^2.
+ * Input arrays `Eigenvector_NNN` (of an earlier run) are dropped from the output, so that the
+ * family always matches `Eigenvalues`. An input `AreaElement` recorded with another AreaMethod
+ * (field data `AreaMethod`) is recomputed with this filter's, with a warning.
  *
  * Cost: the operator build is O(N m); the eigensolve factorizes an N x N sparse matrix once
  * (Eigen SimplicialLDLT) and runs Lanczos iterations with it.

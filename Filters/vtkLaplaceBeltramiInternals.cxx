@@ -2,14 +2,21 @@
 #include "vtkLaplaceBeltramiInternals.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
+#include "lboDimension.h"
 #include "lboMemory.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkLaplaceBeltramiNormals.h"
+#include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -25,6 +32,8 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <new>
 #include <sstream>
 
 namespace vtkLaplaceBeltramiInternals
@@ -55,6 +64,323 @@ double MemoryLimit(std::string& what)
   what = "the " + lbo::FormatBytes(bytes) + " of memory this machine has";
   return bytes;
 }
+
+// Empty when `value` is a finite number in [lo, hi], else the error naming the setting.
+std::string CheckRange(const char* name, double value, double lo, double hi)
+{
+  if (std::isfinite(value) && value >= lo && value <= hi)
+  {
+    return {};
+  }
+  std::ostringstream msg;
+  msg << "the setting " << name << " is " << value << (std::isfinite(value) ? ", outside" : ", not a finite number in")
+      << " its range " << lo << " to " << hi << "; set it to a number in that range";
+  return msg.str();
+}
+
+// The per-axis median of the points: the centre that one stray far point cannot move.
+Eigen::Vector3d MedianPoint(const lbo::Points& points)
+{
+  Eigen::Vector3d centre;
+  std::vector<double> row(static_cast<std::size_t>(points.cols()));
+  for (int d = 0; d < 3; ++d)
+  {
+    for (lbo::Index i = 0; i < points.cols(); ++i)
+    {
+      row[i] = points(d, i);
+    }
+    centre[d] = lbo::Median(row);
+  }
+  return centre;
+}
+
+// The coordinates the core can work with: squared distances (and the products of four lengths
+// the operator forms) must neither overflow nor underflow double. Checked before any neighbour
+// search, so that such clouds are not refused for a consequence ("one straight line", "one
+// distinct position").
+std::string CheckScale(const lbo::Points& centred, const Eigen::Vector3d& center)
+{
+  constexpr double smallest = 1e-60, largest = 1e60;
+  // A robust size: the median distance (max norm) from the median point.
+  std::vector<double> size(static_cast<std::size_t>(centred.cols()));
+  for (lbo::Index i = 0; i < centred.cols(); ++i)
+  {
+    size[i] = centred.col(i).cwiseAbs().maxCoeff();
+  }
+  const double typical = lbo::Median(size);
+  if (typical > 0.0 && (typical < smallest || typical > largest))
+  {
+    return "the cloud's size is " + Number(typical) +
+      " (median distance from its middle), outside the range " + Number(smallest) + " to " +
+      Number(largest) +
+      " in which the operator's products of lengths (up to the fourth power) stay within double "
+      "precision; rescale the coordinates (results scale with them: areas by s^2, eigenvalues by "
+      "1/s^2)";
+  }
+  const double far = centred.cwiseAbs().maxCoeff();
+  if (far > 1e150)
+  {
+    lbo::Index i = 0;
+    centred.cwiseAbs().colwise().maxCoeff().maxCoeff(&i);
+    return "point " + std::to_string(i) + " lies " + Number(far) +
+      " from the middle of the cloud (" + Number(center.cwiseAbs().maxCoeff()) +
+      " from the origin), so its squared distances overflow double; remove it or rescale the "
+      "coordinates";
+  }
+  return {};
+}
+
+// Warns when a tenth or more of the distinct points do not look like parts of a surface.
+void WarnShapes(vtkAlgorithm* self, const Geometry& g)
+{
+  const lbo::ShapeCount count = lbo::CountShapes(
+    lbo::Neighborhoods(g.Merged->GetPoints(), g.Cloud->GetGraph(), g.Cloud->GetSchedule()));
+  const lbo::Index m = g.Size();
+  const lbo::Index odd = count.Curve + count.Strip + count.Volume;
+  if (m == 0 || static_cast<double>(odd) < lbo::NonSurfaceShare * static_cast<double>(m))
+  {
+    return;
+  }
+  std::ostringstream msg;
+  msg << Number(100.0 * static_cast<double>(odd) / static_cast<double>(m)) << " % of the " << m
+      << " distinct points do not look like parts of a surface:";
+  if (count.Curve > 0)
+  {
+    msg << " " << count.Curve
+        << " look like a curve (the spread of their neighbours across is below a tenth of that "
+           "along; the first is point "
+        << g.Map().Source[count.FirstCurve] << ")";
+  }
+  if (count.Strip > 0)
+  {
+    msg << (count.Curve > 0 ? "," : "") << " " << count.Strip
+        << " look like a strip only a few points wide (the spread of their neighbours across is "
+           "below a third of that along; the cells there overestimate the area; the first is "
+           "point "
+        << g.Map().Source[count.FirstStrip] << ")";
+  }
+  if (count.Volume > 0)
+  {
+    msg << (count.Curve + count.Strip > 0 ? "," : "") << " " << count.Volume
+        << " look like a volume (their neighbours spread in three directions; the first is point "
+        << g.Map().Source[count.FirstVolume] << ")";
+  }
+  msg << ". The normals, area elements and operator assume a surface sampled by the points; "
+         "there they are not meaningful.";
+  vtkWarningWithObjectMacro(self, << msg.str());
+}
+}
+
+std::string CheckSettings(vtkAlgorithm* self)
+{
+  std::string why;
+  const auto check = [&why](const char* name, double value, double lo, double hi)
+  {
+    if (why.empty())
+    {
+      why = CheckRange(name, value, lo, hi);
+    }
+  };
+  if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
+  {
+    check("NumberOfNeighbors", a->GetNumberOfNeighbors(), 3, 1000);
+    check("AreaMethod", a->GetAreaMethod(), vtkLaplaceBeltramiAlgorithm::AVD,
+      vtkLaplaceBeltramiAlgorithm::BSW);
+    check("Radius", a->GetRadius(), 0.0, VTK_DOUBLE_MAX);
+    check("RadiusFactor", a->GetRadiusFactor(), 1.0, 20.0);
+  }
+  if (auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self))
+  {
+    check("OperatorType", o->GetOperatorType(), vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel,
+      vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume);
+    check("KernelWidth", o->GetKernelWidth(), 0.0, VTK_DOUBLE_MAX);
+    check("KernelWidthFactor", o->GetKernelWidthFactor(), 0.1, 100.0);
+    check("KernelSupport", o->GetKernelSupport(), 1.0, 50.0);
+  }
+  if (auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self))
+  {
+    check("SmoothingWidthFactor", op->GetSmoothingWidthFactor(), 0.1, 10.0);
+  }
+  if (auto* normals = vtkLaplaceBeltramiNormals::SafeDownCast(self))
+  {
+    check("NumberOfNeighbors", normals->GetNumberOfNeighbors(), 3, 1000);
+    check("RobustIterations", normals->GetRobustIterations(), 0, 100);
+    check("RobustScale", normals->GetRobustScale(), 0.05, 10.0);
+  }
+  return why;
+}
+
+std::string CheckScaledSettings(vtkAlgorithm* self, const Geometry& g)
+{
+  const double h = lbo::Median(g.Cloud->GetSpacing());
+  const lbo::Points& points = g.Merged->GetPoints();
+  const double size = (points.rowwise().maxCoeff() - points.rowwise().minCoeff()).norm();
+  std::ostringstream msg;
+  auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self);
+  const double radius = a ? a->GetRadius() : 0.0;
+  if (radius > 0.0 && (radius < 1e-3 * h || radius > size))
+  {
+    msg << "the setting Radius is " << radius << ", "
+        << (radius < 1e-3 * h ? "below a thousandth of the median point spacing "
+                              : "larger than the whole cloud (the diagonal of its bounding box, ")
+        << (radius < 1e-3 * h ? h : size)
+        << (radius < 1e-3 * h ? ", so every cell would be a speck" : ")")
+        << "; set Radius to a few spacings, or to 0 for RadiusFactor times the local spacing";
+    return msg.str();
+  }
+  auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self);
+  const double t = o && o->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel
+    ? o->GetKernelWidth()
+    : 0.0;
+  if (t > 0.0 && (t < 0.01 * h * h || t > 100.0 * size * size))
+  {
+    msg << "the setting KernelWidth is " << t << ", "
+        << (t < 0.01 * h * h ? "below a hundredth of the squared median point spacing "
+                             : "more than 100 times the squared size of the cloud (its "
+                               "bounding-box diagonal squared, ")
+        << (t < 0.01 * h * h ? h * h : size * size)
+        << (t < 0.01 * h * h ? ", so the kernel gives no neighbour a weight above exp(-25)"
+                             : "), so the kernel weighs every pair of points nearly alike")
+        << "; set KernelWidth to about the squared spacing, or to 0 for KernelWidthFactor times "
+           "it";
+    return msg.str();
+  }
+  return {};
+}
+
+int Guard(vtkAlgorithm* self, const char* what, vtkInformationVector* outputVector,
+  const std::function<int()>& body)
+{
+  std::string why;
+  try
+  {
+    return body();
+  }
+  catch (const std::bad_alloc&)
+  {
+    why = "the machine ran out of memory; subsample the cloud or ask for less";
+  }
+  catch (const std::exception& e)
+  {
+    why = std::string("a numerical step failed (") + e.what() +
+      "); check the settings and the cloud (a surface sampled at a scale near 1)";
+  }
+  catch (...)
+  {
+    why = "a numerical step failed with an unknown exception";
+  }
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    if (vtkDataObject* output =
+          outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+    {
+      output->Initialize();
+    }
+  }
+  vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+  return 0;
+}
+
+std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*& selected)
+{
+  selected = nullptr;
+  vtkInformation* info = self->GetInputArrayInformation(0);
+  const int association = info->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkPointData* pd = input->GetPointData();
+  if (info->Has(vtkDataObject::FIELD_NAME()))
+  {
+    const std::string name = info->Get(vtkDataObject::FIELD_NAME());
+    if (name.empty())
+    {
+      return {};
+    }
+    vtkAbstractArray* array =
+      association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? nullptr : pd->GetAbstractArray(name.c_str());
+    if (!array)
+    {
+      if (input->GetCellData()->GetAbstractArray(name.c_str()))
+      {
+        return "the selected array '" + name +
+          "' is cell data, and the operator works on point data; convert it first (Cell Data to "
+          "Point Data) or select a point array";
+      }
+      std::string names;
+      for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+      {
+        const char* n = pd->GetArrayName(a);
+        names += std::string(a ? ", '" : "'") + (n ? n : "") + "'";
+      }
+      return "the input has no point array named '" + name + "' (its point arrays: " +
+        (names.empty() ? std::string("none") : names) + "); select one of them";
+    }
+    selected = vtkDataArray::SafeDownCast(array);
+    if (!selected)
+    {
+      return "the selected array '" + name + "' is a " + array->GetClassName() +
+        ", not numbers; select a numeric point array";
+    }
+  }
+  else if (info->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE()))
+  {
+    if (association == vtkDataObject::FIELD_ASSOCIATION_CELLS)
+    {
+      return "the selection asks for cell data, and the operator works on point data; select a "
+             "point array";
+    }
+    selected = pd->GetAttribute(info->Get(vtkDataObject::FIELD_ATTRIBUTE_TYPE()));
+  }
+  if (selected && selected->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    const std::string name = selected->GetName() ? selected->GetName() : "";
+    const vtkIdType tuples = selected->GetNumberOfTuples();
+    selected = nullptr;
+    return "the selected array '" + name + "' has " + std::to_string(tuples) + " values for " +
+      std::to_string(input->GetNumberOfPoints()) + " points; select an array with one per point";
+  }
+  return {};
+}
+
+std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOperator)
+{
+  vtkFieldData* fd = input->GetFieldData();
+  std::string why;
+  const auto compare = [&](const char* name, const char* mine)
+  {
+    auto* recorded = vtkStringArray::SafeDownCast(fd ? fd->GetAbstractArray(name) : nullptr);
+    if (why.empty() && recorded && recorded->GetNumberOfValues() > 0 && recorded->GetValue(0) != mine)
+    {
+      why = std::string("they were made with ") + name + " " + recorded->GetValue(0) +
+        " (the input's field data) and this filter's " + name + " is " + mine;
+    }
+  };
+  if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
+  {
+    compare("AreaMethod", a->GetAreaMethodAsString());
+  }
+  auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self);
+  if (o && withOperator)
+  {
+    compare("OperatorType", o->GetOperatorTypeAsString());
+  }
+  return why;
+}
+
+void RemoveFamily(vtkPointData* pd, const char* prefix)
+{
+  const std::string start = prefix;
+  for (int a = pd->GetNumberOfArrays() - 1; a >= 0; --a)
+  {
+    const char* name = pd->GetArrayName(a);
+    const std::string text = name ? name : "";
+    if (text.size() == start.size() + 3 && text.compare(0, start.size(), start) == 0 &&
+      std::all_of(text.begin() + static_cast<std::ptrdiff_t>(start.size()), text.end(),
+        [](char c) { return c >= '0' && c <= '9'; }))
+    {
+      pd->RemoveArray(a);
+    }
+  }
 }
 
 std::string GetPoints(vtkPointSet* input, lbo::Points& points, Eigen::Vector3d& center)
@@ -77,10 +403,10 @@ std::string GetPoints(vtkPointSet* input, lbo::Points& points, Eigen::Vector3d& 
       " a non-finite coordinate (NaN or infinite; the first is point " + std::to_string(first) +
       "), and such a point has no neighbours";
   }
-  // The middle of the bounding box: the core then works on coordinates of the size of the cloud,
-  // so that a large offset does not cost digits in sums (the differences of nearby points are
-  // exact either way).
-  center = 0.5 * (points.rowwise().minCoeff() + points.rowwise().maxCoeff());
+  // The per-axis median: the core then works on coordinates of the size of the cloud, so that a
+  // large offset does not cost digits in sums (the differences of nearby points are exact either
+  // way); unlike the middle of the bounding box, one stray far point does not move it.
+  center = MedianPoint(points);
   points.colwise() -= center;
   return {};
 }
@@ -99,6 +425,12 @@ bool GetNormals(vtkPointSet* input, lbo::Normals& normals, std::string& why)
     return false;
   }
   const vtkIdType n = input->GetNumberOfPoints();
+  if (array->GetNumberOfTuples() != n)
+  {
+    why = "the input array 'Normals' has " + std::to_string(array->GetNumberOfTuples()) +
+      " tuples for " + std::to_string(n) + " points";
+    return false;
+  }
   normals.resize(3, n);
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -128,6 +460,12 @@ bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& 
     return false;
   }
   const vtkIdType n = input->GetNumberOfPoints();
+  if (array->GetNumberOfTuples() != n)
+  {
+    why = "the input array 'AreaElement' has " + std::to_string(array->GetNumberOfTuples()) +
+      " values for " + std::to_string(n) + " points";
+    return false;
+  }
   area.resize(static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -150,7 +488,15 @@ bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors,
   {
     return false; // cancelled before it started
   }
-  const std::string why = PrepareCloud(self, input, numberOfNeighbors, g);
+  std::string why = CheckSettings(self);
+  if (why.empty())
+  {
+    why = PrepareCloud(self, input, numberOfNeighbors, g);
+  }
+  if (why.empty() && g.Cloud && !self->GetAbortExecute())
+  {
+    why = CheckScaledSettings(self, g);
+  }
   if (self->CheckAbort())
   {
     return false;
@@ -172,10 +518,26 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
     return "the input has " + std::to_string(n) +
       " points, and a tangent plane needs at least 4; give a larger cloud";
   }
+  // The copied points and neighbour structures are the first large allocations: refuse before it.
+  const lbo::MemoryEstimate need = lbo::EstimateCloudMemory(n, numberOfNeighbors);
+  std::string limitText;
+  const double limit = MemoryLimit(limitText);
+  if (limit > 0.0 && need.Total() > limit)
+  {
+    return "the neighbour structures of " + std::to_string(n) + " points with " +
+      std::to_string(numberOfNeighbors) + " neighbours each need about " +
+      lbo::FormatBytes(need.Total()) + " of memory, more than " + limitText +
+      "; subsample the cloud or lower NumberOfNeighbors";
+  }
   const std::string bad = GetPoints(input, g.InputPoints, g.Center);
   if (!bad.empty())
   {
     return bad + "; remove or repair such points first";
+  }
+  const std::string scale = CheckScale(g.InputPoints, g.Center);
+  if (!scale.empty())
+  {
+    return scale;
   }
   g.Merged =
     std::make_unique<lbo::MergedCloud>(g.InputPoints, numberOfNeighbors, MakeSchedule(self));
@@ -198,7 +560,9 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
   const Eigen::Vector3d extents = lbo::PrincipalExtents(g.Merged->GetPoints());
   const double h = lbo::Median(g.Cloud->GetSpacing());
   const double epsilon = input->GetPoints()->GetDataType() == VTK_FLOAT ? FLT_EPSILON : DBL_EPSILON;
-  const double magnitude = (g.InputPoints.colwise() + g.Center).cwiseAbs().maxCoeff();
+  // The magnitude of the coordinates of the points that remain (outliers are detached already, so
+  // that one stray far point does not set the round-off threshold).
+  const double magnitude = (g.Merged->GetPoints().colwise() + g.Center).cwiseAbs().maxCoeff();
   if (extents[1] <= std::max(lbo::DuplicateTolerance * h, 16.0 * epsilon * magnitude))
   {
     return "all " + std::to_string(n) + " points lie on one straight line (spread " +
@@ -225,6 +589,18 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
       << "). They are left out of the operator: each gets area element 0 and the values of the "
          "nearest other point. Remove them first to silence this warning.");
   }
+  if (merged.Background > 0)
+  {
+    vtkWarningWithObjectMacro(self,
+      << merged.Background << " of the " << n
+      << " points lie off the surface their neighbours sample (sparse background such as scanner "
+         "noise: farther from their neighbours' plane than the neighbours' own spacing, or in a "
+         "sparse three-dimensional scatter; the first is point "
+      << merged.FirstBackground
+      << "). They are left out of the operator: each gets area element 0 and the values of the "
+         "nearest other point. Remove them first to silence this warning.");
+  }
+  WarnShapes(self, g);
   if (numberOfNeighbors > m - 1)
   {
     vtkWarningWithObjectMacro(self, << "NumberOfNeighbors is " << numberOfNeighbors
@@ -353,6 +729,15 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
     haveCells = true;
   }
   // The input's areas, summed over each distinct point's input points (the map is final now).
+  if (haveArea)
+  {
+    const std::string mismatch = RecordedMismatch(self, input, false);
+    if (!mismatch.empty())
+    {
+      why = "the input's 'AreaElement' values do not fit: " + mismatch;
+      haveArea = false;
+    }
+  }
   if (haveArea)
   {
     given = lbo::SumArea(given, g.Map());
@@ -492,12 +877,20 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
   return {};
 }
 
+void SetNormals(vtkPointData* pd, vtkDataArray* normals)
+{
+  // Not vtkPointData::SetNormals: that removes the array that was the active normals before,
+  // which may be an input array of another name.
+  pd->AddArray(normals);
+  pd->SetActiveNormals(normals->GetName());
+}
+
 void AddComputedArrays(const Geometry& g, vtkPointData* pd)
 {
   const lbo::PointMap& map = g.Map();
   if (g.NormalsComputed)
   {
-    pd->SetNormals(MakeNormalsArray(lbo::ExpandColumns(g.Normals, map)));
+    SetNormals(pd, MakeNormalsArray(lbo::ExpandColumns(g.Normals, map)));
   }
   if (g.AreaComputed)
   {
@@ -565,6 +958,70 @@ vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* 
   array->SetNumberOfTuples(n);
   std::copy(values, values + n, array->GetPointer(0));
   return array;
+}
+
+int FillInputPortInformation(vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  return 1;
+}
+
+int MakeOutput(vtkAlgorithm* self, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, int port)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
+  if (!input)
+  {
+    return 0;
+  }
+  if (!vtkDataSet::SafeDownCast(input))
+  {
+    vtkErrorWithObjectMacro(self, "Cannot take a " << input->GetClassName()
+                                  << " as input: the LaplaceBeltrami filters take point sets "
+                                     "(vtkPolyData, vtkUnstructuredGrid, vtkStructuredGrid, ...), "
+                                     "or image data and rectilinear grids, whose points they use; "
+                                     "convert it first (Table To Points for a table).");
+    return 0;
+  }
+  const char* type = vtkPointSet::SafeDownCast(input) ? input->GetClassName() : "vtkPolyData";
+  vtkDataObject* output = vtkDataObject::GetData(outputVector, port);
+  if (!output || !output->IsA(type))
+  {
+    vtkSmartPointer<vtkDataObject> made;
+    if (vtkPointSet::SafeDownCast(input))
+    {
+      made = vtk::TakeSmartPointer(input->NewInstance());
+    }
+    else
+    {
+      made = vtkSmartPointer<vtkPolyData>::New();
+    }
+    outputVector->GetInformationObject(port)->Set(vtkDataObject::DATA_OBJECT(), made);
+  }
+  return 1;
+}
+
+vtkSmartPointer<vtkPointSet> PointSetInput(vtkInformationVector** inputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  if (!input || vtkPointSet::SafeDownCast(input))
+  {
+    return vtkPointSet::SafeDownCast(input);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(input->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, input->GetPoint(i));
+  }
+  poly->SetPoints(points);
+  poly->GetPointData()->ShallowCopy(input->GetPointData());
+  poly->GetFieldData()->ShallowCopy(input->GetFieldData());
+  return poly;
 }
 
 void PassInput(vtkPointSet* input, vtkPointSet* output)

@@ -14,13 +14,17 @@
 
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDataArray;
 class vtkDoubleArray;
+class vtkInformationVector;
 class vtkFieldData;
+class vtkInformation;
 class vtkLaplaceBeltramiAlgorithm;
 class vtkLaplaceBeltramiOperatorAlgorithm;
 class vtkPointData;
@@ -63,15 +67,52 @@ struct Geometry
   lbo::Index InputSize() const { return this->InputPoints.cols(); }
 };
 
-/// Checks the input (at least 4 distinct points, finite coordinates, not all on one line), merges
-/// coincident points and detaches isolated outliers (a warning says how many), and builds the
-/// cloud with k-NN graph of `numberOfNeighbors` (a warning when it exceeds the other points).
+/// Checks the input (at least 4 points, finite coordinates at a scale double can carry, memory
+/// for the neighbour structures, at least 4 distinct points, not all on one line), merges
+/// coincident points and detaches isolated outliers and off-surface background points (a warning
+/// says how many), and builds the cloud with k-NN graph of `numberOfNeighbors` (a warning when it
+/// exceeds the other points, and one when a tenth or more of the points look like a curve or a
+/// volume rather than a surface, lboDimension.h).
 /// Returns an empty string on success, else what is wrong and what to do, for the caller's error
 /// message.
 std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g);
 
-/// The start every filter's RequestData shares: PrepareCloud, with the abort checks before and
-/// after it. Returns true to go on; otherwise `status` is what RequestData returns (1 when
+/// Every floating and integer setting of the filter (any LaplaceBeltrami class) is a finite number
+/// in its documented range: the clamp macros let NaN through. Returns the error naming the first
+/// bad setting, else an empty string.
+std::string CheckSettings(vtkAlgorithm* self);
+
+/// The settings in coordinate units against the cloud (after PrepareCloud): Radius, when set,
+/// between a thousandth of the median spacing h and the bounding-box diagonal D; KernelWidth of a
+/// heat kernel, when set, between h^2 / 100 and 100 D^2. Returns the error naming the setting.
+std::string CheckScaledSettings(vtkAlgorithm* self, const Geometry& g);
+
+/// Runs a RequestData body; an exception thrown by a library (Spectra, Eigen, CHOLMOD, the
+/// standard library) becomes one error "<what>: <why>." and empty outputs, return 0.
+int Guard(vtkAlgorithm* self, const char* what, vtkInformationVector* outputVector,
+  const std::function<int()>& body);
+
+/// The point array selected with SetInputArrayToProcess(0, ...) (by name, or by attribute type
+/// such as the active scalars), or null when none is selected or the attribute is absent. Returns
+/// an error (and sets null) when a named array is missing, is cell data, is not numeric (a string
+/// array), or has not one tuple per point.
+std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*& selected);
+
+/// Empty, or why the input's reusable arrays (AreaElement, eigenvectors) were made with other
+/// settings than the filter's: the AreaMethod (and with `withOperator` the OperatorType) recorded
+/// in its field data.
+std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOperator);
+
+/// Removes the arrays named `prefix` followed by three digits (a family such as Eigenvector_000,
+/// Eigenvector_001, ...), so that a filter writing the family replaces all of it.
+void RemoveFamily(vtkPointData* pd, const char* prefix);
+
+/// Adds `normals` and makes it the active normals without removing the previously active normals
+/// array (an input array of another name is passed through).
+void SetNormals(vtkPointData* pd, vtkDataArray* normals);
+
+/// The start every filter's RequestData shares: CheckSettings, PrepareCloud and
+/// CheckScaledSettings, with the abort checks before and after them. Returns true to go on; otherwise `status` is what RequestData returns (1 when
 /// cancelled; 0 after one error "<what>: <why>.").
 bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, const char* what,
   Geometry& g, int& status);
@@ -137,6 +178,19 @@ bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& 
 
 vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals);
 vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* values, lbo::Index n);
+
+/// The input port: any vtkDataSet (point sets; image data, rectilinear grids and other data sets
+/// are taken as their points) and vtkTable (refused by MakeOutput with a message).
+int FillInputPortInformation(vtkInformation* info);
+
+/// REQUEST_DATA_OBJECT of port `port`: the input's type for a point set, vtkPolyData for another
+/// data set; for anything else one error saying what is accepted, and 0.
+int MakeOutput(vtkAlgorithm* self, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, int port = 0);
+
+/// The input as a point set: itself, or for another data set (image data, a rectilinear grid) a
+/// vtkPolyData of its points with its point and field data (shallow). Null without input.
+vtkSmartPointer<vtkPointSet> PointSetInput(vtkInformationVector** inputVector);
 
 /// Output = input (points, cells, all data, shallow); a vtkPolyData without cells gets one vertex
 /// cell per point so that the cloud renders.

@@ -25,45 +25,59 @@ void vtkLaplaceBeltramiNormals::PrintSelf(ostream& os, vtkIndent indent)
 int vtkLaplaceBeltramiNormals::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
-  vtkPointSet* output = vtkPointSet::GetData(outputVector);
-  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
-  if (n == 0)
-  {
-    return 1;
-  }
-  internals::Geometry g;
-  int status = 1;
-  if (!internals::StartRequest(
-        this, input, this->NumberOfNeighbors, "Cannot estimate normals", g, status))
-  {
-    return status;
-  }
-  this->UpdateProgress(0.5);
-  lbo::Normals normals;
-  std::string unusable;
-  if (!this->KeepInputNormals || !internals::GetNormals(input, normals, unusable))
-  {
-    if (this->KeepInputNormals)
+  return internals::Guard(this, "Cannot estimate normals", outputVector, [&]() -> int {
+    const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
+    vtkPointSet* input = held;
+    vtkPointSet* output = vtkPointSet::GetData(outputVector);
+    const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+    if (n == 0)
     {
-      vtkWarningMacro("Estimating normals: " << (unusable.empty() ? std::string("the input has no 'Normals' array") : unusable) << ".");
+      return 1;
     }
-    lbo::NormalOptions options;
-    options.RobustIterations = this->RobustIterations;
-    options.RobustScale = this->RobustScale;
-    options.Orientation = this->Orientation == Centroid ? lbo::NormalOrientation::Centroid
-      : this->Orientation == NoOrientation             ? lbo::NormalOrientation::None
-                                                       : lbo::NormalOrientation::Consistent;
-    normals = g.Cloud->ComputeNormals(options);
-  }
-  if (this->CheckAbort())
-  {
-    return 1;
-  }
+    internals::Geometry g;
+    int status = 1;
+    if (!internals::StartRequest(
+          this, input, this->NumberOfNeighbors, "Cannot estimate normals", g, status))
+    {
+      return status;
+    }
+    this->UpdateProgress(0.5);
+    lbo::Normals normals;
+    std::string unusable;
+    if (!this->KeepInputNormals || !internals::GetNormals(input, normals, unusable))
+    {
+      if (this->KeepInputNormals)
+      {
+        vtkWarningMacro("Estimating normals: " << (unusable.empty() ? std::string("the input has no 'Normals' array") : unusable) << ".");
+      }
+      lbo::NormalOptions options;
+      options.RobustIterations = this->RobustIterations;
+      options.RobustScale = this->RobustScale;
+      options.Orientation = this->Orientation == Centroid ? lbo::NormalOrientation::Centroid
+        : this->Orientation == NoOrientation             ? lbo::NormalOrientation::None
+                                                         : lbo::NormalOrientation::Consistent;
+      normals = g.Cloud->ComputeNormals(options);
+    }
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
 
-  internals::PassInput(input, output);
-  output->GetPointData()->SetNormals(
-    internals::MakeNormalsArray(lbo::ExpandColumns(normals, g.Map())));
-  this->UpdateProgress(1.0);
-  return 1;
+    internals::PassInput(input, output);
+    internals::SetNormals(
+      output->GetPointData(), internals::MakeNormalsArray(lbo::ExpandColumns(normals, g.Map())));
+    this->UpdateProgress(1.0);
+    return 1;
+  });
+}
+
+int vtkLaplaceBeltramiNormals::FillInputPortInformation(int, vtkInformation* info)
+{
+  return vtkLaplaceBeltramiInternals::FillInputPortInformation(info);
+}
+
+int vtkLaplaceBeltramiNormals::RequestDataObject(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkLaplaceBeltramiInternals::MakeOutput(this, inputVector, outputVector);
 }

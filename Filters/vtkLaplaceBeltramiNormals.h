@@ -109,6 +109,12 @@ protected:
   vtkLaplaceBeltramiNormals() = default;
   ~vtkLaplaceBeltramiNormals() override = default;
 
+  /// Any vtkDataSet: point sets, and image data or rectilinear grids as their points (the
+  /// output is then a vtkPolyData of the points with their point data); a vtkTable or another
+  /// data object gives one error saying what is accepted.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfNeighbors = 20;

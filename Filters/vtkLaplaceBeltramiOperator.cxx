@@ -60,132 +60,141 @@ vtkSmartPointer<vtkDoubleArray> MakeArray(const char* name, const Eigen::MatrixX
 int vtkLaplaceBeltramiOperator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
-  vtkPointSet* output = vtkPointSet::GetData(outputVector);
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    return 1;
-  }
-  vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector);
-  if (!selected && !this->ComputeMeanCurvature && !this->ExportOperator)
-  {
-    vtkErrorMacro("Nothing to compute: select a point array with SetInputArrayToProcess(0, ...), "
-                  "or turn ComputeMeanCurvature or ExportOperator on.");
-    return 0;
-  }
-  // The selected array's components, one row per input point.
-  const int components = selected ? selected->GetNumberOfComponents() : 0;
-  Eigen::MatrixXd given(input->GetNumberOfPoints(), components);
-  for (vtkIdType i = 0; i < given.rows(); ++i)
-  {
-    for (int c = 0; c < components; ++c)
+  return internals::Guard(this, "Cannot apply the operator", outputVector, [&]() -> int {
+    const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
+    vtkPointSet* input = held;
+    vtkPointSet* output = vtkPointSet::GetData(outputVector);
+    if (!input || input->GetNumberOfPoints() == 0)
     {
-      given(i, c) = selected->GetComponent(i, c);
+      return 1;
     }
-  }
-  if (!given.allFinite())
-  {
-    vtkErrorMacro("Cannot apply the operator: the array '"
-      << (selected->GetName() ? selected->GetName() : "")
-      << "' holds non-finite values (NaN or infinite), which have no "
-         "Laplacian; repair them or select another array.");
-    return 0;
-  }
-  internals::Geometry g;
-  int status = 1;
-  if (!internals::StartRequest(
-        this, input, this->NumberOfNeighbors, "Cannot apply the operator", g, status))
-  {
-    return status;
-  }
-  this->UpdateProgress(0.1);
-  std::string failure = internals::CheckMemory(this, g, 0, "");
-  lbo::SparseMatrix stiffness;
-  if (failure.empty())
-  {
-    failure = internals::BuildOperator(this, input, g, stiffness);
-  }
-  if (this->ComputeMeanCurvature && failure.empty())
-  {
-    internals::EnsureNormals(this, input, g); // for the sign of H
-  }
-  if (this->CheckAbort())
-  {
-    return 1;
-  }
-  if (!failure.empty())
-  {
-    vtkErrorMacro("Cannot apply the operator: " << failure << ".");
-    return 0;
-  }
-  this->UpdateProgress(0.7);
-  const lbo::Index n = g.Size(); // the distinct points, after any degenerate one was detached
+    vtkDataArray* selected = nullptr;
+    const std::string unusable = internals::SelectedArray(this, input, selected);
+    if (!unusable.empty())
+    {
+      vtkErrorMacro("Cannot apply the operator: " << unusable << ".");
+      return 0;
+    }
+    if (!selected && !this->ComputeMeanCurvature && !this->ExportOperator)
+    {
+      vtkErrorMacro("Nothing to compute: select a point array with SetInputArrayToProcess(0, ...), "
+                    "or turn ComputeMeanCurvature or ExportOperator on.");
+      return 0;
+    }
+    // The selected array's components, one row per input point.
+    const int components = selected ? selected->GetNumberOfComponents() : 0;
+    Eigen::MatrixXd given(input->GetNumberOfPoints(), components);
+    for (vtkIdType i = 0; i < given.rows(); ++i)
+    {
+      for (int c = 0; c < components; ++c)
+      {
+        given(i, c) = selected->GetComponent(i, c);
+      }
+    }
+    if (!given.allFinite())
+    {
+      vtkErrorMacro("Cannot apply the operator: the array '"
+        << (selected->GetName() ? selected->GetName() : "")
+        << "' holds non-finite values (NaN or infinite), which have no "
+           "Laplacian; repair them or select another array.");
+      return 0;
+    }
+    internals::Geometry g;
+    int status = 1;
+    if (!internals::StartRequest(
+          this, input, this->NumberOfNeighbors, "Cannot apply the operator", g, status))
+    {
+      return status;
+    }
+    this->UpdateProgress(0.1);
+    std::string failure = internals::CheckMemory(this, g, 0, "");
+    lbo::SparseMatrix stiffness;
+    if (failure.empty())
+    {
+      failure = internals::BuildOperator(this, input, g, stiffness);
+    }
+    if (this->ComputeMeanCurvature && failure.empty())
+    {
+      internals::EnsureNormals(this, input, g); // for the sign of H
+    }
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+    if (!failure.empty())
+    {
+      vtkErrorMacro("Cannot apply the operator: " << failure << ".");
+      return 0;
+    }
+    this->UpdateProgress(0.7);
+    const lbo::Index n = g.Size(); // the distinct points, after any degenerate one was detached
 
-  // The functions to differentiate, side by side: the selected array's components (per input
-  // point, then averaged over coincident points), then x y z of the distinct points.
-  Eigen::MatrixXd f(n, components + (this->ComputeMeanCurvature ? 3 : 0));
-  if (components > 0)
-  {
-    f.leftCols(components) = g.Map().IsIdentity() ? given : lbo::ReduceRows(given, g.Map());
-  }
-  if (this->ComputeMeanCurvature)
-  {
-    f.rightCols(3) = g.Merged->GetPoints().transpose();
-  }
-  Eigen::MatrixXd laplacian = lbo::ApplyLaplacian(stiffness, g.Area, f);
-  if (this->Smoothing && this->OperatorType == FiniteVolume)
-  {
-    const double h = lbo::Median(g.Cloud->GetSpacing());
-    laplacian = lbo::GaussianSmooth(g.Cloud->GetSearch(), g.Area,
-      this->SmoothingWidthFactor * h * h, 9.0, laplacian, g.Cloud->GetSchedule());
-  }
-  if (this->CheckAbort())
-  {
-    return 1;
-  }
+    // The functions to differentiate, side by side: the selected array's components (per input
+    // point, then averaged over coincident points), then x y z of the distinct points.
+    Eigen::MatrixXd f(n, components + (this->ComputeMeanCurvature ? 3 : 0));
+    if (components > 0)
+    {
+      f.leftCols(components) = g.Map().IsIdentity() ? given : lbo::ReduceRows(given, g.Map());
+    }
+    if (this->ComputeMeanCurvature)
+    {
+      f.rightCols(3) = g.Merged->GetPoints().transpose();
+    }
+    Eigen::MatrixXd laplacian = lbo::ApplyLaplacian(stiffness, g.Area, f);
+    if (this->Smoothing && this->OperatorType == FiniteVolume)
+    {
+      const double h = lbo::Median(g.Cloud->GetSpacing());
+      laplacian = lbo::GaussianSmooth(g.Cloud->GetSearch(), g.Area,
+        this->SmoothingWidthFactor * h * h, 9.0, laplacian, g.Cloud->GetSchedule());
+    }
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
 
-  internals::PassInput(input, output);
-  vtkPointData* pd = output->GetPointData();
-  internals::AddComputedArrays(g, pd);
-  const auto perInput = [&](const Eigen::MatrixXd& values)
-  { return g.Map().IsIdentity() ? values : lbo::ExpandRows(values, g.Map()); };
-  if (selected)
-  {
-    const std::string name = std::string(selected->GetName() ? selected->GetName() : "Array") + "_Laplacian";
-    pd->AddArray(MakeArray(name.c_str(), perInput(laplacian.leftCols(components))));
-  }
-  if (this->ComputeMeanCurvature)
-  {
-    const Eigen::MatrixXd hn = -0.5 * laplacian.rightCols(3);
-    Eigen::MatrixXd h(n, 1);
-    for (lbo::Index i = 0; i < n; ++i)
+    internals::PassInput(input, output);
+    vtkPointData* pd = output->GetPointData();
+    internals::AddComputedArrays(g, pd);
+    const auto perInput = [&](const Eigen::MatrixXd& values)
+    { return g.Map().IsIdentity() ? values : lbo::ExpandRows(values, g.Map()); };
+    if (selected)
     {
-      h(i, 0) = hn.row(i).dot(g.Normals.col(i).transpose());
+      const std::string name = std::string(selected->GetName() ? selected->GetName() : "Array") + "_Laplacian";
+      pd->AddArray(MakeArray(name.c_str(), perInput(laplacian.leftCols(components))));
     }
-    pd->AddArray(MakeArray("MeanCurvatureNormal", perInput(hn)));
-    pd->AddArray(MakeArray("MeanCurvature", perInput(h)));
-  }
-  vtkFieldData* fd = internals::RecordSettings(this, g, input, output);
-  if (this->ExportOperator)
-  {
-    // Column-major storage of the symmetric S is its compressed-row form.
-    vtkNew<vtkIdTypeArray> offsets, columns;
-    offsets->SetName("StiffnessRowOffsets");
-    columns->SetName("StiffnessColumns");
-    offsets->SetNumberOfTuples(n + 1);
-    columns->SetNumberOfTuples(stiffness.nonZeros());
-    for (lbo::Index i = 0; i <= n; ++i)
+    if (this->ComputeMeanCurvature)
     {
-      offsets->SetValue(i, stiffness.outerIndexPtr()[i]);
+      const Eigen::MatrixXd hn = -0.5 * laplacian.rightCols(3);
+      Eigen::MatrixXd h(n, 1);
+      for (lbo::Index i = 0; i < n; ++i)
+      {
+        h(i, 0) = hn.row(i).dot(g.Normals.col(i).transpose());
+      }
+      pd->AddArray(MakeArray("MeanCurvatureNormal", perInput(hn)));
+      pd->AddArray(MakeArray("MeanCurvature", perInput(h)));
     }
-    for (lbo::Index k = 0; k < stiffness.nonZeros(); ++k)
+    vtkFieldData* fd = internals::RecordSettings(this, g, input, output);
+    if (this->ExportOperator)
     {
-      columns->SetValue(k, stiffness.innerIndexPtr()[k]);
+      // Column-major storage of the symmetric S is its compressed-row form.
+      vtkNew<vtkIdTypeArray> offsets, columns;
+      offsets->SetName("StiffnessRowOffsets");
+      columns->SetName("StiffnessColumns");
+      offsets->SetNumberOfTuples(n + 1);
+      columns->SetNumberOfTuples(stiffness.nonZeros());
+      for (lbo::Index i = 0; i <= n; ++i)
+      {
+        offsets->SetValue(i, stiffness.outerIndexPtr()[i]);
+      }
+      for (lbo::Index k = 0; k < stiffness.nonZeros(); ++k)
+      {
+        columns->SetValue(k, stiffness.innerIndexPtr()[k]);
+      }
+      fd->AddArray(offsets);
+      fd->AddArray(columns);
+      fd->AddArray(internals::MakeScalarArray("StiffnessValues", stiffness.valuePtr(), stiffness.nonZeros()));
     }
-    fd->AddArray(offsets);
-    fd->AddArray(columns);
-    fd->AddArray(internals::MakeScalarArray("StiffnessValues", stiffness.valuePtr(), stiffness.nonZeros()));
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+    this->UpdateProgress(1.0);
+    return 1;
+  });
 }

@@ -27,6 +27,11 @@
  * they are computed and added, as in vtkLaplaceBeltramiEigenvectors. All input arrays pass
  * through.
  *
+ * The selected array must be a numeric point array with one tuple per point: a cell array, a
+ * string array, a name the input does not have, or an array of another length gives one error
+ * naming the cause (with the names of the point arrays there are). Selecting by attribute (the
+ * default: the active scalars) selects nothing when the input has no such attribute.
+ *
  * @sa vtkLaplaceBeltramiEigenvectors vtkLaplaceBeltramiOperatorAlgorithm
  */
 #ifndef vtkLaplaceBeltramiOperator_h

@@ -79,7 +79,10 @@ public:
    * HeatKernel only: the kernel width t, in squared coordinate units, the same for every point.
    * 0 (the default) selects KernelWidthFactor times the squared point spacing: per point with
    * AdaptiveKernelWidth, else the median one. The field data array KernelWidth of the output
-   * holds the t used (the median one with AdaptiveKernelWidth).
+   * holds the t used (the median one with AdaptiveKernelWidth). A t set here must lie between
+   * h^2 / 100 (h the median spacing; below it no neighbour gets a weight above exp(-25)) and
+   * 100 D^2 (D the bounding-box diagonal; above it every pair weighs alike): otherwise, and for
+   * NaN, the filter stops with an error naming KernelWidth.
    */
   vtkSetClampMacro(KernelWidth, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(KernelWidth, double);

@@ -11,7 +11,10 @@
  *
  * The eigenvectors are taken from the input arrays `Eigenvector_000` ... and `AreaElement` when
  * the input holds at least NumberOfBases of them (the output of vtkLaplaceBeltramiEigenvectors);
- * otherwise they are computed with this filter's operator settings.
+ * otherwise they are computed with this filter's operator settings. They are also computed, with a
+ * warning naming both, when the input's field data records another OperatorType or AreaMethod
+ * than this filter's. The selected array follows the rules of vtkLaplaceBeltramiOperator (a
+ * numeric point array with one tuple per point, else an error naming the cause).
  *
  * Output: the input's cells and all its point data, with the points replaced by the
  * reconstruction, plus the point array `ReconstructionError` (distance from each reconstructed

@@ -9,6 +9,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboFiniteVolume.cxx
   lboHeatKernel.cxx
   lboMemory.cxx
+  lboDimension.cxx
   lboMerge.cxx
   lboNeighbors.cxx
   lboNormals.cxx

@@ -15,6 +15,13 @@ double HeatKernelEntriesPerRow(double t, double support, double h, Index n)
   return std::min(static_cast<double>(n), 1.0 + disk);
 }
 
+MemoryEstimate EstimateCloudMemory(Index n, Index k)
+{
+  MemoryEstimate m;
+  m.Vectors = (16.0 * static_cast<double>(k) + 240.0) * static_cast<double>(n);
+  return m;
+}
+
 MemoryEstimate EstimateOperatorMemory(Index n, double entriesPerRow)
 {
   MemoryEstimate m;

@@ -48,6 +48,13 @@ constexpr double FiniteVolumeEntriesPerRow = 8.0;
 /// of median spacing h, at most n.
 double HeatKernelEntriesPerRow(double t, double support, double h, Index n);
 
+/// The memory of the neighbour structures every filter builds first, for n input points and k
+/// neighbours: the copied and merged points, the k-NN graph (an index and a squared distance per
+/// neighbour), the k-d tree, the map from input points, the spacing, the neighbourhood shapes,
+/// the normals, the cells and the output arrays: about (16 k + 240) bytes per point (a cloud of
+/// 1 000 000 points with k = 20 grew by about 420 MB before this estimate existed).
+MemoryEstimate EstimateCloudMemory(Index n, Index k);
+
 /// The memory of the operator alone (for applying it).
 MemoryEstimate EstimateOperatorMemory(Index n, double entriesPerRow);
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 
 namespace lbo
@@ -318,11 +319,42 @@ MergedCloud::MergedCloud(const Points& points, Index numberOfNeighbors, Parallel
   }
   if (detachOutliers)
   {
-    const std::vector<Index> outliers =
-      IsolatedOutliers(this->Distinct->GetGraph(), this->Schedule);
+    const KnnGraph& graph = this->Distinct->GetGraph();
+    const std::vector<Index> isolated = IsolatedOutliers(graph, this->Schedule);
+    const std::vector<Index> background = BackgroundOutliers(
+      graph, Neighborhoods(this->DistinctPoints, graph, this->Schedule));
+    std::vector<Index> outliers;
+    std::set_union(isolated.begin(), isolated.end(), background.begin(), background.end(),
+      std::back_inserter(outliers));
     if (2 * static_cast<Index>(outliers.size()) <= this->Map.Size())
     {
-      this->Detach(outliers, this->Summary.Outliers, this->Summary.FirstOutlier);
+      // Counted as isolated when both tests catch a point; first indices are input indices.
+      const Index before = this->Summary.Outliers;
+      std::vector<Index> only;
+      std::set_difference(background.begin(), background.end(), isolated.begin(), isolated.end(),
+        std::back_inserter(only));
+      for (const Index j : only)
+      {
+        const Index input = this->Map.Source[j];
+        this->Summary.FirstBackground =
+          this->Summary.FirstBackground < 0 ? input : std::min(this->Summary.FirstBackground, input);
+      }
+      for (const Index j : isolated)
+      {
+        const Index input = this->Map.Source[j];
+        this->Summary.FirstOutlier =
+          this->Summary.FirstOutlier < 0 ? input : std::min(this->Summary.FirstOutlier, input);
+      }
+      Index unused = -1;
+      if (this->Detach(outliers, this->Summary.Outliers, unused))
+      {
+        this->Summary.Background = static_cast<Index>(only.size());
+        this->Summary.Outliers = before + static_cast<Index>(isolated.size());
+      }
+      else
+      {
+        this->Summary.FirstBackground = this->Summary.FirstOutlier = -1;
+      }
     }
   }
 }

@@ -30,6 +30,9 @@
  *   farther than about 12 h are caught. A cluster of fewer than k points far from the rest counts
  * as outliers; a larger one is a component of its own. Nothing is detached when more than half of
  *   the points would be, or fewer than 4 would remain.
+ * - Sparse background. Scanner noise scattered through the bounding box is as sparse as its own
+ *   neighbours, so the test above misses it; the off-surface points of it (lboDimension.h
+ *   BackgroundOutliers) are detached with the isolated outliers, under the same limit.
  * - Degenerate points. A point whose neighbours all lie on a line through it in its tangent plane
  *   (a filament, a scan line) gets a cell of zero area and no coupling: a zero mass that makes the
  *   pencil singular. DegenerateCells() finds cells of area below (DuplicateTolerance h_p)^2; the
@@ -42,6 +45,7 @@
 
 #include "lboCells.h"
 #include "lboCloud.h"
+#include "lboDimension.h"
 
 #include <memory>
 #include <vector>
@@ -119,8 +123,10 @@ struct MergeSummary
 {
   Index Coincident = 0; ///< input points merged into another one's group
   Index FirstCoincident = -1;
-  Index Outliers = 0;
+  Index Outliers = 0; ///< isolated outliers (IsolatedOutliers)
   Index FirstOutlier = -1;
+  Index Background = 0; ///< off-surface background points (lboDimension.h BackgroundOutliers)
+  Index FirstBackground = -1;
   Index Degenerate = 0;
   Index FirstDegenerate = -1;
 };

@@ -161,7 +161,7 @@ TEST(Merge, OrdinaryCloudsAreUnchanged)
     {
       const MergedCloud merged(p, k);
       EXPECT_TRUE(merged.GetMap().IsIdentity())
-        << "k = " << k << ", " << merged.GetSummary().Outliers << " outliers";
+        << "k = " << k << ", " << merged.GetSummary().Outliers << " outliers, " << merged.GetSummary().Background << " background";
     }
   }
 }

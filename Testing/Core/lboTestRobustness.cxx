@@ -2,11 +2,14 @@
 // The core on hard input: cancelling and failing eigensolves, the memory estimate, tiny and huge
 // scales and large offsets.
 #include "lboCloud.h"
+#include "lboDimension.h"
 #include "lboEigensolver.h"
 #include "lboMemory.h"
 #include "lboTestShapes.h"
 
 #include <gtest/gtest.h>
+
+#include <random>
 
 using namespace lbo;
 
@@ -181,4 +184,81 @@ TEST(Memory, PhysicalMemoryAndFormat)
   EXPECT_EQ(FormatBytes(512.0), "512 bytes");
   EXPECT_EQ(FormatBytes(1.5e9), "1.5 GB");
   EXPECT_EQ(FormatBytes(96e9), "96 GB");
+}
+
+// The local dimension (lboDimension.h): a sphere and a torus look like surfaces at every point, a
+// square folded by 90 degrees everywhere but along its crease (below the warning share: the
+// crease points see two perpendicular half-disks, l3 / l2 = 0.28 in the continuum); a circle and a helix like curves at every point; a 10^3 lattice
+// like a volume at least at its 8^3 interior points (their 20 nearest neighbours are the 6 face,
+// 12 edge and 2 of the 8 corner neighbours: a nearly isotropic spread).
+TEST(Dimension, CurvesSurfacesVolumes)
+{
+  const auto count = [](const Points& p)
+  {
+    const Cloud cloud(p, 20);
+    return CountShapes(Neighborhoods(p, cloud.GetGraph()));
+  };
+  for (const Points& p : { shapes::FibonacciSphere(2000), shapes::RandomSphere(3000, 2),
+         shapes::RandomTorus(3000, 1.0, 0.4, 3) })
+  {
+    const ShapeCount c = count(p);
+    EXPECT_EQ(c.Curve + c.Volume, 0) << c.Curve << " curve-like, " << c.Volume << " volume-like";
+  }
+  const ShapeCount folded = count(shapes::FoldedSquare(40, 0.5 * M_PI));
+  EXPECT_EQ(folded.Curve, 0);
+  EXPECT_LT(static_cast<double>(folded.Volume), NonSurfaceShare * 1600.0);
+  Points circle(3, 1000), helix(3, 1000), lattice(3, 1000);
+  for (Index i = 0; i < 1000; ++i)
+  {
+    const double a = 2.0 * M_PI * static_cast<double>(i) / 1000.0;
+    circle.col(i) = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    helix.col(i) = Eigen::Vector3d(std::cos(4.0 * a), std::sin(4.0 * a), 0.5 * a);
+    lattice.col(i) = Eigen::Vector3d(static_cast<double>(i % 10), static_cast<double>(i / 10 % 10),
+      static_cast<double>(i / 100));
+  }
+  EXPECT_EQ(count(circle).Curve, 1000);
+  EXPECT_EQ(count(helix).Curve, 1000);
+  EXPECT_GE(count(lattice).Volume, 512);
+}
+
+// Sparse uniform background in the bounding box of a sphere of 4000 points (h = 0.056, k-th
+// neighbour distance r = 2.55 h = 0.14): every background point farther than 4 r from the
+// sphere is flagged (measured: 8 of the 400 between 2 r and 3.6 r are not, where a mix of sphere
+// and background neighbours hides them), and no sphere point is (false positives on ordinary
+// clouds: Merge.OrdinaryCloudsAreUnchanged).
+TEST(Dimension, BackgroundOutliers)
+{
+  const Points sphere = shapes::RandomSphere(4000, 5);
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Points p(3, 4400);
+  p.leftCols(4000) = sphere;
+  for (Index i = 4000; i < 4400; ++i)
+  {
+    p.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  }
+  const Cloud cloud(p, 20);
+  const std::vector<Index> flagged =
+    BackgroundOutliers(cloud.GetGraph(), Neighborhoods(p, cloud.GetGraph()));
+  std::vector<unsigned char> isFlagged(4400, 0);
+  for (const Index i : flagged)
+  {
+    isFlagged[i] = 1;
+  }
+  const double r = 2.55 * std::sqrt(4.0 * M_PI / 4000.0);
+  Index missed = 0, wrong = 0;
+  for (Index i = 0; i < 4400; ++i)
+  {
+    const double distance = std::abs(p.col(i).norm() - 1.0);
+    missed += i >= 4000 && distance > 4.0 * r && !isFlagged[i];
+    wrong += i < 4000 && isFlagged[i];
+  }
+  EXPECT_EQ(missed, 0);
+  EXPECT_EQ(wrong, 0);
+}
+
+// The neighbour structures' estimate: (16 k + 240) bytes per point.
+TEST(Memory, Cloud)
+{
+  EXPECT_DOUBLE_EQ(EstimateCloudMemory(1000000, 20).Total(), 560e6);
 }

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "lboDimension.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lbo
+{
+std::vector<Neighborhood> Neighborhoods(
+  const Points& points, const KnnGraph& graph, const ParallelFor& pfor)
+{
+  const Index n = graph.Size();
+  std::vector<Neighborhood> out(static_cast<std::size_t>(n));
+  pfor(n,
+    [&](Index begin, Index end)
+    {
+      for (Index i = begin; i < end; ++i)
+      {
+        const Index* row = graph.Row(i);
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (Index k = 0; k < graph.K; ++k)
+        {
+          mean += points.col(row[k]);
+        }
+        mean /= static_cast<double>(std::max<Index>(graph.K, 1));
+        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+        for (Index k = 0; k < graph.K; ++k)
+        {
+          const Eigen::Vector3d d = points.col(row[k]) - mean;
+          cov.noalias() += d * d.transpose();
+        }
+        cov /= static_cast<double>(std::max<Index>(graph.K, 1));
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+        // Ascending from Eigen; stored descending.
+        out[i].Variances = solver.eigenvalues().cwiseMax(0.0).reverse();
+        out[i].Offset = std::abs(solver.eigenvectors().col(0).dot(points.col(i) - mean));
+      }
+    });
+  return out;
+}
+
+LocalShape ClassifyShape(const Eigen::Vector3d& variances)
+{
+  if (!(variances[1] >= CurveRatio * variances[0]))
+  {
+    return LocalShape::Curve;
+  }
+  if (!(variances[1] >= StripRatio * variances[0]))
+  {
+    return LocalShape::Strip;
+  }
+  return variances[2] > VolumeRatio * variances[1] ? LocalShape::Volume : LocalShape::Surface;
+}
+
+ShapeCount CountShapes(const std::vector<Neighborhood>& neighborhoods)
+{
+  ShapeCount count;
+  for (std::size_t i = 0; i < neighborhoods.size(); ++i)
+  {
+    const LocalShape shape = ClassifyShape(neighborhoods[i].Variances);
+    if (shape == LocalShape::Curve)
+    {
+      count.FirstCurve = count.Curve++ == 0 ? static_cast<Index>(i) : count.FirstCurve;
+    }
+    else if (shape == LocalShape::Strip)
+    {
+      count.FirstStrip = count.Strip++ == 0 ? static_cast<Index>(i) : count.FirstStrip;
+    }
+    else if (shape == LocalShape::Volume)
+    {
+      count.FirstVolume = count.Volume++ == 0 ? static_cast<Index>(i) : count.FirstVolume;
+    }
+  }
+  return count;
+}
+
+std::vector<Index> BackgroundOutliers(
+  const KnnGraph& graph, const std::vector<Neighborhood>& neighborhoods)
+{
+  const Index n = graph.Size();
+  std::vector<Index> outliers;
+  if (graph.K < MinimumBackgroundNeighbors)
+  {
+    return outliers; // too few neighbours for a plane and a spread
+  }
+  std::vector<double> rk2(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i)
+  {
+    rk2[i] = graph.FarthestDist2(i);
+  }
+  const double median2 = Median(rk2);
+  std::vector<double> around(static_cast<std::size_t>(graph.K));
+  for (Index i = 0; i < n; ++i)
+  {
+    for (Index k = 0; k < graph.K; ++k)
+    {
+      around[k] = rk2[graph.Row(i)[k]];
+    }
+    const double local2 = Median(around);
+    const double offset = neighborhoods[i].Offset;
+    // Farther than 0.6 times the neighbours' reach (points of a surface, even at a sharp crease
+    // or a corner, lie within about 0.4 of it) and than 5 standard deviations of their own noise.
+    const double noise2 = 25.0 * neighborhoods[i].Variances[2];
+    const bool offPlane = offset * offset > std::max(OffPlaneFactor * OffPlaneFactor * local2, noise2);
+    // Twice as sparse as the median point (its reach) and not on a surface of its own: a
+    // volume-like scatter, or off the plane of its neighbours by more than half its own reach.
+    // (With sqrt 2 instead of 2 more of the background is caught, but a surface with noise of
+    // about one spacing, volume-like everywhere, loses points.)
+    const bool sparseScatter = rk2[i] > 4.0 * median2 &&
+      (ClassifyShape(neighborhoods[i].Variances) == LocalShape::Volume ||
+        4.0 * offset * offset > rk2[i]);
+    if (offPlane || sparseScatter)
+    {
+      outliers.push_back(i);
+    }
+  }
+  return outliers;
+}
+}
