@@ -60,9 +60,10 @@
  *   the operator: they get area element 0 and the values of their nearest remaining point (a
  *   warning says how many). Left in, each would add a spurious near-zero eigenvalue or a zero mass.
  * - Sparse background (scanner noise scattered through the bounding box): points farther from
- *   the principal plane of their neighbours than 0.6 times the neighbours' k-th neighbour distance (and 5
- *   times their spread across it), or in a sparse three-dimensional scatter, are detached like
- *   outliers (a warning says how many; lboDimension.h).
+ *   the principal plane of their neighbours than 0.6 times the neighbours' k-th neighbour
+ *   distance (and 5 times their spread across it), or in a sparse three-dimensional scatter, are
+ *   detached like outliers (a warning says how many; lboDimension.h). Background points within
+ *   about two neighbour radii of the surface stay (10 % background adds about 10 % area).
  * - Not a surface: when a tenth or more of the points have neighbourhoods that look like a curve
  *   (spread across below a tenth of the spread along: circles, helices, a line with tiny noise)
  *   or a volume (spread in three directions: lattices, filled balls), a warning names the share;

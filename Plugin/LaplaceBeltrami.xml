@@ -13,6 +13,8 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPointSet"/>
+          <DataType value="vtkImageData"/>
+          <DataType value="vtkRectilinearGrid"/>
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point" optional="1"/>
         <Documentation>Any point set: a point cloud, a mesh or a grid. Its points are used, and its Normals and AreaElement arrays when present.</Documentation>
@@ -119,6 +121,8 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPointSet"/>
+          <DataType value="vtkImageData"/>
+          <DataType value="vtkRectilinearGrid"/>
         </DataTypeDomain>
         <Documentation>Any point set: a point cloud, a mesh or a grid; only its points are used (and its Normals with KeepInputNormals).</Documentation>
       </InputProperty>

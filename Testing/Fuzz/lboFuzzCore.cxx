@@ -55,6 +55,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const double h = Median(merged.GetCloud().GetSpacing());
+  // The local-dimension estimate the filters warn with: one class per point.
+  const ShapeCount shapes =
+    CountShapes(Neighborhoods(merged.GetPoints(), merged.GetCloud().GetGraph()));
+  if (shapes.Curve + shapes.Strip + shapes.Volume > merged.GetMap().Size())
+  {
+    std::abort();
+  }
   if (PrincipalExtents(merged.GetPoints())[1] <=
     std::max(DuplicateTolerance * h, 16.0 * 2.2e-16 * 128.0))
   {
