@@ -162,7 +162,8 @@ void WarnShapes(vtkAlgorithm* self, const Geometry& g)
   if (count.Volume > 0)
   {
     msg << (count.Curve + count.Strip > 0 ? "," : "") << " " << count.Volume
-        << " look like a volume (their neighbours spread in three directions; the first is point "
+        << " look like a volume (their neighbours spread in three directions, as in a filled "
+           "solid, or on a surface sampled too coarsely for its curvature; the first is point "
         << g.Map().Source[count.FirstVolume] << ")";
   }
   msg << ". The normals, area elements and operator assume a surface sampled by the points; "
@@ -594,7 +595,7 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
     vtkWarningWithObjectMacro(self,
       << merged.Background << " of the " << n
       << " points lie off the surface their neighbours sample (sparse background such as scanner "
-         "noise: farther from their neighbours' plane than the neighbours' own spacing, or in a "
+         "noise: farther from their neighbours' plane than 0.6 times the neighbours' reach, or in a "
          "sparse three-dimensional scatter; the first is point "
       << merged.FirstBackground
       << "). They are left out of the operator: each gets area element 0 and the values of the "

@@ -109,7 +109,7 @@ std::vector<Index> BackgroundOutliers(
     // (With sqrt 2 instead of 2 more of the background is caught, but a surface with noise of
     // about one spacing, volume-like everywhere, loses points.)
     const bool sparseScatter = rk2[i] > 4.0 * median2 &&
-      (ClassifyShape(neighborhoods[i].Variances) == LocalShape::Volume ||
+      (neighborhoods[i].Variances[2] > ScatterRatio * neighborhoods[i].Variances[1] ||
         4.0 * offset * offset > rk2[i]);
     if (offPlane || sparseScatter)
     {

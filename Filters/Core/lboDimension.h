@@ -10,7 +10,9 @@
  *   a spread across below a tenth of the spread along. A surface sampled with k = 20 neighbours
  *   has l2 / l1 of about 1 in its interior and above 0.04 even on a strip two points wide.
  * - a volume (a 3-D lattice, a filled ball, a cloud of random background points): l3 > VolumeRatio
- *   l2, a spread across above half the spread along the second axis. A surface of curvature
+ *   l2, a spread across above 0.7 times the spread along the second axis. (With 0.25, coarse
+ *   scans of detailed surfaces, the 1839-point bunny and the 5205-point dragon, had 17 % and
+ *   27 % of such points; a 90 degree crease has l3 / l2 = 0.28.) A surface of curvature
  *   radius R sampled at spacing h has l3 / l2 of about (2.6 h / R)^2 / 12 (0.003 on a unit sphere
  *   of 2000 points), noise of standard deviation s adds about (s / 1.3 h)^2 (0.06 at s = 0.3 h).
  * - a strip (a ribbon a couple of points wide): l2 < StripRatio l1, where the cells, bounded by
@@ -28,7 +30,8 @@
  * lies within about 0.3 r of it at a 90 degree crease or a cube corner, 0.36 r at a 60 degree
  * one, and on it at a boundary) and farther than 5 standard deviations of the neighbours' spread
  * across that plane (their noise; two sheets closer than r also spread that much); or a point
- * with a k-th neighbour distance above twice the median point's that looks like a volume or lies
+ * with a k-th neighbour distance above twice the median point's whose neighbours scatter in three
+ * directions (l3 > ScatterRatio l2) or that lies
  * farther than half its own reach from its neighbours' plane. Background points within about
  * 2 r of the surface, whose neighbours mix surface and background, stay (measured: 10 % random
  * background points in the bounding box of a 4000-point sphere add 10.6 % to its area, against
@@ -51,10 +54,14 @@ constexpr double CurveRatio = 0.01;
 /// neighbours at the boundary of a surface has l2 / l1 = 1 - 64 / (9 pi^2) = 0.28.
 constexpr double StripRatio = 0.1;
 /// l3 / l2 above this: the neighbourhood looks like a volume.
-constexpr double VolumeRatio = 0.25;
+constexpr double VolumeRatio = 0.5;
 /// BackgroundOutliers: a point farther than this times its neighbours' median k-th neighbour
 /// distance from their principal plane is off the surface.
 constexpr double OffPlaneFactor = 0.6;
+/// BackgroundOutliers: l3 / l2 above this makes a sparse neighbourhood a scatter (lower than
+/// VolumeRatio: sparseness already says that the point is unusual; a 90 degree crease has 0.28,
+/// but at the median density).
+constexpr double ScatterRatio = 0.25;
 /// BackgroundOutliers needs at least this many neighbours per point.
 constexpr Index MinimumBackgroundNeighbors = 10;
 /// The filters warn when at least this share of the points does not look like a surface.

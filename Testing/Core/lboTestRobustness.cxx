@@ -187,8 +187,8 @@ TEST(Memory, PhysicalMemoryAndFormat)
 }
 
 // The local dimension (lboDimension.h): a sphere and a torus look like surfaces at every point, a
-// square folded by 90 degrees everywhere but along its crease (below the warning share: the
-// crease points see two perpendicular half-disks, l3 / l2 = 0.28 in the continuum); a circle and a helix like curves at every point; a 10^3 lattice
+// square folded by 90 degrees too (its crease points see two perpendicular half-disks, l3 / l2 =
+// 0.28 in the continuum, below VolumeRatio); a circle and a helix like curves at every point; a 10^3 lattice
 // like a volume at least at its 8^3 interior points (their 20 nearest neighbours are the 6 face,
 // 12 edge and 2 of the 8 corner neighbours: a nearly isotropic spread).
 TEST(Dimension, CurvesSurfacesVolumes)
@@ -205,8 +205,7 @@ TEST(Dimension, CurvesSurfacesVolumes)
     EXPECT_EQ(c.Curve + c.Volume, 0) << c.Curve << " curve-like, " << c.Volume << " volume-like";
   }
   const ShapeCount folded = count(shapes::FoldedSquare(40, 0.5 * M_PI));
-  EXPECT_EQ(folded.Curve, 0);
-  EXPECT_LT(static_cast<double>(folded.Volume), NonSurfaceShare * 1600.0);
+  EXPECT_EQ(folded.Curve + folded.Volume, 0);
   Points circle(3, 1000), helix(3, 1000), lattice(3, 1000);
   for (Index i = 0; i < 1000; ++i)
   {
