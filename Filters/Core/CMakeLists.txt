@@ -10,6 +10,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboFiniteVolume.cxx
   lboHeatKernel.cxx
   lboMemory.cxx
+  lboDimension.cxx
   lboMerge.cxx
   lboNeighbors.cxx
   lboNormals.cxx
