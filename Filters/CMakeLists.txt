@@ -7,7 +7,8 @@ set(classes
   vtkLaplaceBeltramiNormals
   vtkLaplaceBeltramiOperator
   vtkLaplaceBeltramiOperatorAlgorithm
-  vtkLaplaceBeltramiReconstruction)
+  vtkLaplaceBeltramiReconstruction
+  vtkLaplaceBeltramiSpectralFilter)
 
 vtk_module_add_module(LaplaceBeltrami::Filters
   CLASSES ${classes}

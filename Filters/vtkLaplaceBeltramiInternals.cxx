@@ -24,6 +24,7 @@
 #include <atomic>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -546,6 +547,101 @@ vtkFieldData* RecordSettings(vtkLaplaceBeltramiAlgorithm* self, const Geometry& 
   }
   output->SetFieldData(fd);
   return fd;
+}
+
+bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vector<double>& area,
+  Eigen::VectorXd* values)
+{
+  std::string why;
+  if (!GetAreaElement(input, area, why))
+  {
+    return false;
+  }
+  if (values)
+  {
+    vtkDataArray* given = input->GetFieldData()->GetArray("Eigenvalues");
+    if (!given || given->GetNumberOfComponents() != 1 || given->GetNumberOfTuples() < m)
+    {
+      return false;
+    }
+    values->resize(m);
+    for (int k = 0; k < m; ++k)
+    {
+      (*values)[k] = given->GetComponent(k, 0);
+    }
+    if (!values->allFinite())
+    {
+      return false;
+    }
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  basis.resize(n, m);
+  for (int k = 0; k < m; ++k)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", k);
+    vtkDataArray* h = input->GetPointData()->GetArray(name);
+    if (!h || h->GetNumberOfComponents() != 1)
+    {
+      return false;
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      basis(i, k) = h->GetComponent(i, 0);
+    }
+  }
+  return basis.allFinite();
+}
+
+std::string PointFunctions(const Geometry& g, vtkDataArray* selected, Eigen::MatrixXd& f)
+{
+  const lbo::Index n = g.InputSize();
+  const int components = selected ? selected->GetNumberOfComponents() : 0;
+  f.resize(n, 3 + components);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    f.row(i).head<3>() = g.InputPoints.col(i).transpose();
+    for (int c = 0; c < components; ++c)
+    {
+      f(i, 3 + c) = selected->GetComponent(i, c);
+    }
+  }
+  if (!f.allFinite())
+  {
+    return std::string("the array '") + (selected->GetName() ? selected->GetName() : "") +
+      "' holds non-finite values (NaN or infinite); repair them or select another array";
+  }
+  return {};
+}
+
+void SetPointFunctions(const Geometry& g, const Eigen::MatrixXd& f, vtkDataArray* selected,
+  const char* suffix, vtkPointSet* output)
+{
+  const lbo::Index n = g.InputSize();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, f(i, 0) + g.Center.x(), f(i, 1) + g.Center.y(), f(i, 2) + g.Center.z());
+  }
+  output->SetPoints(points);
+  if (selected)
+  {
+    const int components = selected->GetNumberOfComponents();
+    vtkNew<vtkDoubleArray> array;
+    array->SetName((std::string(selected->GetName() ? selected->GetName() : "Array") + suffix).c_str());
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      for (int c = 0; c < components; ++c)
+      {
+        array->SetTypedComponent(i, c, f(i, 3 + c));
+      }
+    }
+    output->GetPointData()->AddArray(array);
+  }
 }
 
 vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals)

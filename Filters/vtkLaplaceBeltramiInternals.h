@@ -19,6 +19,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDataArray;
 class vtkDoubleArray;
 class vtkFieldData;
 class vtkLaplaceBeltramiAlgorithm;
@@ -134,6 +135,23 @@ bool GetNormals(vtkPointSet* input, lbo::Normals& normals, std::string& why);
 /// is finite and not negative (zeros are allowed: detached points have no area). `why` is set when
 /// an array of that name exists but cannot be used.
 bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& why);
+
+/// The first m input eigenvectors `Eigenvector_000` ... as the columns of `basis` and the input's
+/// `AreaElement`, if the input has them all, one component each, finite; with `values` also the
+/// first m entries of the field data array `Eigenvalues` (which must then hold them).
+bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vector<double>& area,
+  Eigen::VectorXd* values = nullptr);
+
+/// The functions a geometry filter works on, one row per input point: the centred coordinates
+/// and, when `selected` is given, its components after them (N x (3 + c)). Returns an empty string
+/// on success, else why the array cannot be used (non-finite values).
+std::string PointFunctions(const Geometry& g, vtkDataArray* selected, Eigen::MatrixXd& f);
+
+/// Replaces the points of `output` by the first three columns of `f` (centred, as from
+/// PointFunctions) and, when `selected` is given, adds the columns after them as the array
+/// `<name><suffix>`.
+void SetPointFunctions(const Geometry& g, const Eigen::MatrixXd& f, vtkDataArray* selected,
+  const char* suffix, vtkPointSet* output);
 
 vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals);
 vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* values, lbo::Index n);

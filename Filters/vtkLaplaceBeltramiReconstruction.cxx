@@ -14,8 +14,6 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 
-#include <cstdio>
-
 namespace internals = vtkLaplaceBeltramiInternals;
 
 vtkStandardNewMacro(vtkLaplaceBeltramiReconstruction);
@@ -24,37 +22,6 @@ void vtkLaplaceBeltramiReconstruction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfBases: " << this->NumberOfBases << "\n";
-}
-
-namespace
-{
-// The first m input eigenvectors as columns, if the input has them all and valid areas (both per
-// input point).
-bool InputBasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vector<double>& area)
-{
-  std::string why;
-  if (!internals::GetAreaElement(input, area, why))
-  {
-    return false;
-  }
-  const vtkIdType n = input->GetNumberOfPoints();
-  basis.resize(n, m);
-  for (int k = 0; k < m; ++k)
-  {
-    char name[32];
-    std::snprintf(name, sizeof(name), "Eigenvector_%03d", k);
-    vtkDataArray* h = input->GetPointData()->GetArray(name);
-    if (!h || h->GetNumberOfComponents() != 1)
-    {
-      return false;
-    }
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      basis(i, k) = h->GetComponent(i, 0);
-    }
-  }
-  return basis.allFinite();
-}
 }
 
 int vtkLaplaceBeltramiReconstruction::RequestData(
@@ -78,7 +45,7 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
   const int m = static_cast<int>(std::min<lbo::Index>(this->NumberOfBases, g.Size()));
   Eigen::MatrixXd basis;
   std::vector<double> area;
-  if (!InputBasis(input, m, basis, area))
+  if (!internals::GetEigenbasis(input, m, basis, area))
   {
     lbo::EigenResult spectrum;
     const std::string failure =
@@ -104,58 +71,27 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
       selection->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE())
     ? this->GetInputArrayToProcess(0, inputVector)
     : nullptr;
-  const int components = selected ? selected->GetNumberOfComponents() : 0;
-  Eigen::MatrixXd f(n, 3 + components);
-  for (vtkIdType i = 0; i < n; ++i)
+  Eigen::MatrixXd f;
+  const std::string bad = internals::PointFunctions(g, selected, f);
+  if (!bad.empty())
   {
-    f.row(i).head<3>() = g.InputPoints.col(i).transpose();
-    for (int c = 0; c < components; ++c)
-    {
-      f(i, 3 + c) = selected->GetComponent(i, c);
-    }
-  }
-  if (!f.allFinite())
-  {
-    vtkErrorMacro("Cannot reconstruct: the array '"
-      << (selected->GetName() ? selected->GetName() : "")
-      << "' holds non-finite values (NaN or "
-         "infinite); repair them or select "
-         "another array.");
+    vtkErrorMacro("Cannot reconstruct: " << bad << ".");
     return 0;
   }
   const Eigen::MatrixXd r = lbo::Reconstruct(basis, area, f);
 
   internals::PassInput(input, output);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
+  internals::SetPointFunctions(g, r, selected, "_Reconstruction", output);
   vtkNew<vtkDoubleArray> error;
   error->SetName("ReconstructionError");
   error->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    points->SetPoint(i, r(i, 0) + g.Center.x(), r(i, 1) + g.Center.y(), r(i, 2) + g.Center.z());
     error->SetValue(i, (r.row(i).head<3>() - f.row(i).head<3>()).norm());
   }
-  output->SetPoints(points);
   vtkPointData* pd = output->GetPointData();
   internals::AddComputedArrays(g, pd);
   pd->AddArray(error);
-  if (selected)
-  {
-    vtkNew<vtkDoubleArray> array;
-    array->SetName((std::string(selected->GetName() ? selected->GetName() : "Array") + "_Reconstruction").c_str());
-    array->SetNumberOfComponents(components);
-    array->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      for (int c = 0; c < components; ++c)
-      {
-        array->SetTypedComponent(i, c, r(i, 3 + c));
-      }
-    }
-    pd->AddArray(array);
-  }
   internals::RecordSettings(this, g, input, output);
   this->UpdateProgress(1.0);
   return 1;

@@ -370,4 +370,96 @@
       </StringVectorProperty>
     </ChartRepresentationProxy>
   </ProxyGroup>
+  <!-- The applications of the operator (spectral filtering, shape signatures, geodesic distance),
+       in a filters group of their own. -->
+  <ProxyGroup name="filters">
+    <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiSpectralFilter"
+                 class="vtkLaplaceBeltramiSpectralFilter"
+                 label="Laplace-Beltrami Spectral Filter"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation
+        long_help="Low-pass, band gain or heat diffusion of the points (and optionally a point array) through the Laplace-Beltrami eigenbasis."
+        short_help="Spectral filtering of a point cloud.">
+        Rebuilds the points from the first NumberOfBases eigenvectors with a transfer function
+        T of the eigenvalue: LowPass (smooth cutoff, denoising), BandGain (a band of scales
+        scaled by Gain: feature enhancement or exaggeration) or Heat (diffusion exp(-Time lambda)).
+        Method Implicit computes the heat flow without eigenpairs by sparse solves
+        (A + Time/ImplicitSteps S) x' = A x, for large clouds. Uses the input's Eigenvector_...,
+        AreaElement and field data Eigenvalues when present. Adds Displacement (filtered minus
+        input point) and, for a selected array, NAME_Filtered; field data TransferFunction and
+        FilterEigenvalues (or HeatTime).
+      </Documentation>
+      <IntVectorProperty name="Method" command="SetMethod"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Spectral"/>
+          <Entry value="1" text="Implicit"/>
+        </EnumerationDomain>
+        <Documentation>Spectral (default): the transfer applied to the eigenbasis coefficients. Implicit: the heat flow by ImplicitSteps sparse Cholesky solves, no eigenpairs (Transfer Heat only).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Transfer" command="SetTransfer"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="LowPass"/>
+          <Entry value="1" text="BandGain"/>
+          <Entry value="2" text="Heat"/>
+        </EnumerationDomain>
+        <Documentation>The transfer function of the eigenvalue. LowPass (default): 1 below Cutoff (1 - TaperWidth), 0 above Cutoff (1 + TaperWidth), a raised cosine between. BandGain: Gain on [BandLow, BandHigh] with smooth edges, 1 elsewhere (also beyond the basis). Heat: exp(-Time lambda).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfBases" command="SetNumberOfBases"
+                         number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="1" max="10000"/>
+        <Documentation>Spectral method: how many eigenvectors, the constant mode included, form the basis. Default 100, range 1-10000.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Cutoff" command="SetCutoff"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>LowPass: the eigenvalue where the transfer is 1/2 (squared inverse length). 0 (default) selects the last basis eigenvalue divided by 1 + TaperWidth, so the taper ends at the last basis.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TaperWidth" command="SetTaperWidth"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="0.95"/>
+        <Documentation>Relative half-width w of every smooth edge: an edge at lambda0 runs from lambda0 (1 - w) to lambda0 (1 + w). Default 0.5, range 0 (hard cut, rings) to 0.95.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BandLow" command="SetBandLow"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>BandGain: the lower eigenvalue of the band. 0 (default) selects the fifth eigenvalue divided by 1 + TaperWidth (full gain from the first mode after the constant and the three lowest ones).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BandHigh" command="SetBandHigh"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>BandGain: the upper eigenvalue of the band. 0 (default) selects the last basis eigenvalue divided by 1 + TaperWidth.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Gain" command="SetGain"
+                            number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>BandGain: the gain of the band. Default 2, range 0-100 (above 1 enhances, below 1 attenuates).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Time" command="SetTime"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Heat: the diffusion time in squared coordinate units. 0 (default) selects 10 h^2, h the median point spacing.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ImplicitSteps" command="SetImplicitSteps"
+                         number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Implicit method: backward-Euler steps of the heat flow (one factorization for all). Default 1, range 1-1000; the transfer is (1 + Time lambda / steps)^-steps.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SelectInputArray" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 0 None">
+        <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>A point array to filter as well (any number of components), or None.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -12,7 +12,9 @@ add_library(LaplaceBeltramiCore STATIC
   lboMerge.cxx
   lboNeighbors.cxx
   lboNormals.cxx
-  lboSparse.cxx)
+  lboSolve.cxx
+  lboSparse.cxx
+  lboSpectral.cxx)
 set_target_properties(LaplaceBeltramiCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(LaplaceBeltramiCore PUBLIC cxx_std_17)
 target_include_directories(LaplaceBeltramiCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -5,6 +5,8 @@ Classes:
   vtkLaplaceBeltramiAreaElements  anisotropic-Voronoi area elements -> 'AreaElement'
   vtkLaplaceBeltramiEigenvectors  eigenpairs of the heat-kernel operator -> 'Eigenvector_000', ...
                                   field data 'Eigenvalues'; a vtkTable on output port 1
+  vtkLaplaceBeltramiSpectralFilter  low-pass, band gain or heat diffusion of the points through
+                                  the eigenbasis (or an implicit heat flow) -> 'Displacement'
 
 Works in pvpython and in a plain python3 that can import ParaView's vtkmodules.
 """

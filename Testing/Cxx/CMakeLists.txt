@@ -8,7 +8,8 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   TestLaplaceBeltramiNormals.cxx
   TestLaplaceBeltramiOperator.cxx
   TestLaplaceBeltramiReconstruction.cxx
-  TestLaplaceBeltramiRobustness.cxx)
+  TestLaplaceBeltramiRobustness.cxx
+  TestLaplaceBeltramiSpectralFilter.cxx)
 vtk_test_cxx_executable(LaplaceBeltramiFiltersCxxTests tests)
 # The determinism test runs the filters' SMP schedule (Filters/vtkLaplaceBeltramiSchedule.h, a
 # private header on the core's types) directly, to check the thread counts it compares.

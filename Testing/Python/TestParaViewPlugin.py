@@ -54,7 +54,9 @@ for group in root.iter("ProxyGroup"):
                           "%s.%s documented" % (proxy.get("name"), prop.get("name")))
 
 filters = [p for (group, _), p in definitions.items() if group == "filters"]
-check(len(filters) == 5, "five filter proxies")
+check({p.get("name") for p in filters} >= {"LaplaceBeltrami" + s for s in (
+    "Normals", "AreaElements", "Eigenvectors", "Operator", "Reconstruction", "SpectralFilter")},
+    "a proxy for every filter")
 for proxy in filters:
     cxx = getattr(lb, proxy.get("class"))()
     label = proxy.get("name")

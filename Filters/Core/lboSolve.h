@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file lboSolve.h
+ * @brief A sparse symmetric positive definite system factorized once and solved many times
+ * (the implicit heat flow, the heat method's two solves).
+ *
+ * Factorizes with CHOLMOD's supernodal Cholesky (SuiteSparse) when the build has it, else with
+ * Eigen's SimplicialLDLT: the same choice as the eigensolver (lboEigensolver.h). Only the lower
+ * triangle of the matrix is read.
+ */
+#ifndef lboSolve_h
+#define lboSolve_h
+
+#include "lboSparse.h"
+
+#include <memory>
+
+namespace lbo
+{
+class SpdSolver
+{
+public:
+  SpdSolver();
+  ~SpdSolver();
+  SpdSolver(const SpdSolver&) = delete;
+  SpdSolver& operator=(const SpdSolver&) = delete;
+
+  /// Factorizes m (symmetric positive definite). A failure (m not positive definite, or not
+  /// finite) says so; Solve must not be called then.
+  Status Compute(const SparseMatrix& m);
+  /// Whether Compute succeeded.
+  bool Ok() const;
+  /// x = m^-1 b, column by column.
+  Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
+
+private:
+  struct Implementation;
+  std::unique_ptr<Implementation> Impl;
+};
+
+/// m = a A + b S with A = diag(area) (the matrix of an implicit step).
+SparseMatrix MassPlusStiffness(
+  const SparseMatrix& stiffness, const std::vector<double>& area, double a, double b);
+}
+
+#endif

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "lboSpectral.h"
+
+#include "lboSolve.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lbo
+{
+double SmoothStep(double lambda, double x0, double w)
+{
+  const double lo = x0 * (1.0 - w), hi = x0 * (1.0 + w);
+  if (lambda <= lo)
+  {
+    return lambda < x0 || w > 0.0 ? 0.0 : 1.0;
+  }
+  if (lambda >= hi)
+  {
+    return 1.0;
+  }
+  const double s = std::sin(0.5 * M_PI * (lambda - lo) / (hi - lo));
+  return s * s;
+}
+
+double Transfer(const TransferOptions& options, double lambda)
+{
+  const double w = options.TaperWidth;
+  switch (options.Type)
+  {
+    case TransferType::LowPass:
+      return 1.0 - SmoothStep(lambda, options.Cutoff, w);
+    case TransferType::BandGain:
+    {
+      const double box = std::max(
+        0.0, SmoothStep(lambda, options.BandLow, w) - SmoothStep(lambda, options.BandHigh, w));
+      return 1.0 + (options.Gain - 1.0) * box;
+    }
+    case TransferType::Heat:
+      return std::exp(-options.Time * std::max(0.0, lambda));
+  }
+  return 1.0;
+}
+
+double TransferBeyondBasis(const TransferOptions& options)
+{
+  return options.Type == TransferType::BandGain ? 1.0 : 0.0;
+}
+
+Eigen::MatrixXd SpectralFilter(const Eigen::MatrixXd& basis, const Eigen::VectorXd& values,
+  const std::vector<double>& area, const Eigen::MatrixXd& f, const TransferOptions& options)
+{
+  const Eigen::Map<const Eigen::VectorXd> a(area.data(), static_cast<Index>(area.size()));
+  const Eigen::MatrixXd c = basis.transpose() * (a.asDiagonal() * f);
+  Eigen::VectorXd gain(values.size());
+  for (Index k = 0; k < values.size(); ++k)
+  {
+    gain[k] = Transfer(options, values[k]);
+  }
+  const double beyond = TransferBeyondBasis(options);
+  // f' = beyond f + sum_k (T_k - beyond) c_k h_k
+  Eigen::MatrixXd out = basis * ((gain.array() - beyond).matrix().asDiagonal() * c);
+  if (beyond != 0.0)
+  {
+    out += beyond * f;
+  }
+  return out;
+}
+
+Status ImplicitHeatFlow(const SparseMatrix& stiffness, const std::vector<double>& area,
+  double time, int steps, Eigen::MatrixXd& f)
+{
+  if (steps < 1 || !(time >= 0.0))
+  {
+    return Status::Failure("the heat flow needs a time >= 0 and at least one step");
+  }
+  if (time == 0.0)
+  {
+    return Status::Success();
+  }
+  SpdSolver solver;
+  const Status factorized =
+    solver.Compute(MassPlusStiffness(stiffness, area, 1.0, time / static_cast<double>(steps)));
+  if (!factorized.Ok)
+  {
+    return factorized;
+  }
+  const Eigen::Map<const Eigen::VectorXd> a(area.data(), static_cast<Index>(area.size()));
+  for (int s = 0; s < steps; ++s)
+  {
+    f = solver.Solve(a.asDiagonal() * f);
+  }
+  return Status::Success();
+}
+}
