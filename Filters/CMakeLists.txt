@@ -8,6 +8,7 @@ set(classes
   vtkLaplaceBeltramiOperator
   vtkLaplaceBeltramiOperatorAlgorithm
   vtkLaplaceBeltramiReconstruction
+  vtkLaplaceBeltramiSignatures
   vtkLaplaceBeltramiSpectralFilter)
 
 vtk_module_add_module(LaplaceBeltrami::Filters

@@ -461,5 +461,54 @@
         <ShowInMenu category="Laplace-Beltrami"/>
       </Hints>
     </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiSignatures"
+                 class="vtkLaplaceBeltramiSignatures"
+                 label="Laplace-Beltrami Signatures"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation
+        long_help="Heat kernel, wave kernel and global point signatures of every point, from the Laplace-Beltrami eigenpairs."
+        short_help="Spectral shape signatures of a point cloud.">
+        Adds HeatKernelSignature (sum_k exp(-lambda_k t) h_k^2 at NumberOfTimes log-spaced times),
+        WaveKernelSignature (NumberOfEnergies log-normal band filters of the spectrum) and
+        GlobalPointSignature (h_k / sqrt(lambda_k)) as multi-component point arrays, and the
+        times and energies as field data (HeatKernelTimes, WaveKernelEnergies, WaveKernelSigma).
+        Uses the input's Eigenvector_..., AreaElement and field data Eigenvalues when present.
+        Scaling the cloud by s scales HKS and WKS by 1/s^2 (times by s^2) and leaves GPS.
+      </Documentation>
+      <IntVectorProperty name="NumberOfEigenpairs" command="SetNumberOfEigenpairs"
+                         number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="2" max="10000"/>
+        <Documentation>How many eigenpairs, the constant mode included, the signatures sum. Default 100, range 2-10000; small heat times need many.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfTimes" command="SetNumberOfTimes"
+                         number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>The number of heat kernel times (components of HeatKernelSignature), log-spaced from MinimumTime to MaximumTime. Default 16, range 1-1000.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumTime" command="SetMinimumTime"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The smallest heat time (squared coordinate units). 0 (default) selects 4 ln 10 / largest eigenvalue.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumTime" command="SetMaximumTime"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The largest heat time. 0 (default) selects 4 ln 10 / smallest non-zero eigenvalue.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfEnergies" command="SetNumberOfEnergies"
+                         number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>The number of wave kernel energies (components of WaveKernelSignature), with sigma = 7 (ln lambda_max - ln lambda_1) / NumberOfEnergies (Aubry et al.). Default 100, range 1-1000.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfGPSComponents" command="SetNumberOfGPSComponents"
+                         number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="1" max="10000"/>
+        <Documentation>The number of components of GlobalPointSignature (at most the non-constant eigenpairs). Default 20, range 1-10000.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -12,6 +12,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboMerge.cxx
   lboNeighbors.cxx
   lboNormals.cxx
+  lboSignatures.cxx
   lboSolve.cxx
   lboSparse.cxx
   lboSpectral.cxx)

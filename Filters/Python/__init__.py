@@ -7,6 +7,8 @@ Classes:
                                   field data 'Eigenvalues'; a vtkTable on output port 1
   vtkLaplaceBeltramiSpectralFilter  low-pass, band gain or heat diffusion of the points through
                                   the eigenbasis (or an implicit heat flow) -> 'Displacement'
+  vtkLaplaceBeltramiSignatures    'HeatKernelSignature', 'WaveKernelSignature',
+                                  'GlobalPointSignature' (multi-component point arrays)
 
 Works in pvpython and in a plain python3 that can import ParaView's vtkmodules.
 """

@@ -9,6 +9,7 @@ add_executable(lboCoreTests
   lboTestNeighbors.cxx
   lboTestProperties.cxx
   lboTestRobustness.cxx
+  lboTestSignatures.cxx
   lboTestSpectral.cxx
   lboTestSphereSpectrum.cxx)
 target_include_directories(lboCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

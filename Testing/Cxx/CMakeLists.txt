@@ -9,6 +9,7 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   TestLaplaceBeltramiOperator.cxx
   TestLaplaceBeltramiReconstruction.cxx
   TestLaplaceBeltramiRobustness.cxx
+  TestLaplaceBeltramiSignatures.cxx
   TestLaplaceBeltramiSpectralFilter.cxx)
 vtk_test_cxx_executable(LaplaceBeltramiFiltersCxxTests tests)
 # The determinism test runs the filters' SMP schedule (Filters/vtkLaplaceBeltramiSchedule.h, a

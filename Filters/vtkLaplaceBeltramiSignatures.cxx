@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiSignatures.h"
+
+#include "vtkLaplaceBeltramiInternals.h"
+
+#include "lboSignatures.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+
+#include <cmath>
+
+namespace internals = vtkLaplaceBeltramiInternals;
+
+vtkStandardNewMacro(vtkLaplaceBeltramiSignatures);
+
+void vtkLaplaceBeltramiSignatures::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfEigenpairs: " << this->NumberOfEigenpairs << "\n";
+  os << indent << "NumberOfTimes: " << this->NumberOfTimes << "\n";
+  os << indent << "MinimumTime: " << this->MinimumTime << "\n";
+  os << indent << "MaximumTime: " << this->MaximumTime << "\n";
+  os << indent << "NumberOfEnergies: " << this->NumberOfEnergies << "\n";
+  os << indent << "NumberOfGPSComponents: " << this->NumberOfGPSComponents << "\n";
+}
+
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> MakeArray(const char* name, const Eigen::MatrixXd& values)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(static_cast<int>(values.cols()));
+  array->SetNumberOfTuples(values.rows());
+  // VTK stores tuples contiguously: the row-major order of the N x c matrix.
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+    array->GetPointer(0), values.rows(), values.cols()) = values;
+  return array;
+}
+}
+
+int vtkLaplaceBeltramiSignatures::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+  vtkPointSet* output = vtkPointSet::GetData(outputVector);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return 1;
+  }
+  internals::Geometry g;
+  int status = 1;
+  if (!internals::StartRequest(
+        this, input, this->NumberOfNeighbors, "Cannot compute signatures", g, status))
+  {
+    return status;
+  }
+  const int m = static_cast<int>(std::min<lbo::Index>(this->NumberOfEigenpairs, g.Size()));
+  Eigen::MatrixXd basis;
+  Eigen::VectorXd values;
+  std::vector<double> area;
+  if (!internals::GetEigenbasis(input, m, basis, area, &values))
+  {
+    lbo::EigenResult spectrum;
+    const std::string failure = internals::ComputeSpectrum(
+      this, input, g, this->NumberOfEigenpairs, "eigenpairs", spectrum);
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+    if (!failure.empty())
+    {
+      vtkErrorMacro("Cannot compute signatures: " << failure << ".");
+      return 0;
+    }
+    basis = g.Map().IsIdentity() ? std::move(spectrum.Vectors)
+                                 : lbo::ExpandRows(spectrum.Vectors, g.Map());
+    values = std::move(spectrum.Values);
+  }
+  const lbo::Index first = lbo::FirstNonConstantMode(values);
+  if (first >= values.size())
+  {
+    vtkErrorMacro("Cannot compute signatures: all " << values.size()
+                                                    << " eigenvalues are zero (each connected "
+                                                       "component gives one); ask for more "
+                                                       "eigenpairs.");
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+  const double c = 4.0 * std::log(10.0);
+  const double lo = this->MinimumTime > 0.0 ? this->MinimumTime : c / values[values.size() - 1];
+  const double hi = this->MaximumTime > 0.0 ? this->MaximumTime : c / values[first];
+  if (!(lo <= hi))
+  {
+    vtkErrorMacro("Cannot compute signatures: the times run from "
+      << lo << " to " << hi << ", and MinimumTime must not exceed MaximumTime; set them so (0 "
+      << "selects them from the spectrum).");
+    return 0;
+  }
+  const Eigen::VectorXd times = lbo::LogSpaced(lo, hi, this->NumberOfTimes);
+  double sigma = 0.0;
+  const Eigen::VectorXd energies =
+    lbo::DefaultWaveEnergies(values, this->NumberOfEnergies, sigma);
+
+  internals::PassInput(input, output);
+  vtkPointData* pd = output->GetPointData();
+  internals::AddComputedArrays(g, pd);
+  pd->AddArray(
+    MakeArray("HeatKernelSignature", lbo::HeatKernelSignature(basis, values, times)));
+  if (energies.size() > 0)
+  {
+    pd->AddArray(MakeArray(
+      "WaveKernelSignature", lbo::WaveKernelSignature(basis, values, energies, sigma)));
+  }
+  else
+  {
+    vtkWarningMacro("No WaveKernelSignature: it needs two non-constant eigenpairs; ask for more "
+                    "eigenpairs.");
+  }
+  pd->AddArray(MakeArray("GlobalPointSignature",
+    lbo::GlobalPointSignature(basis, values, this->NumberOfGPSComponents)));
+  vtkFieldData* fd = internals::RecordSettings(this, g, input, output);
+  fd->AddArray(internals::MakeScalarArray("HeatKernelTimes", times.data(), times.size()));
+  fd->AddArray(internals::MakeScalarArray("WaveKernelEnergies", energies.data(), energies.size()));
+  fd->AddArray(internals::MakeScalarArray("WaveKernelSigma", &sigma, 1));
+  this->UpdateProgress(1.0);
+  return 1;
+}
