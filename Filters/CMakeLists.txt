@@ -4,6 +4,7 @@ set(classes
   vtkLaplaceBeltramiAlgorithm
   vtkLaplaceBeltramiAreaElements
   vtkLaplaceBeltramiEigenvectors
+  vtkLaplaceBeltramiGeodesicDistance
   vtkLaplaceBeltramiNormals
   vtkLaplaceBeltramiOperator
   vtkLaplaceBeltramiOperatorAlgorithm

@@ -510,5 +510,39 @@
         <ShowInMenu category="Laplace-Beltrami"/>
       </Hints>
     </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiGeodesicDistance"
+                 class="vtkLaplaceBeltramiGeodesicDistance"
+                 label="Laplace-Beltrami Geodesic Distance"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation
+        long_help="Geodesic distance from source points by the heat method on the Laplace-Beltrami operator."
+        short_help="Geodesic distance on a point cloud.">
+        Adds GeodesicDistance: the distance along the surface to the nearest source point, by
+        the heat method of Crane, Weischedel and Wardetzky (2013): one heat solve
+        (A + t S) u = sources, the normalised gradient field, one Poisson solve, with gradient
+        and divergence on the operator's own couplings. The sources are the points where
+        SourceArray is nonzero (a selection turned into an array works too). The
+        factorizations are kept, so changing only the sources costs two solves.
+      </Documentation>
+      <StringVectorProperty name="SourceArray" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 0 None">
+        <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array that is nonzero at the source points (any component).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimeFactor" command="SetTimeFactor"
+                            number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0.1" max="100"/>
+        <Documentation>The heat time t in multiples of the squared median point spacing. Default 1 (t = h^2, Crane et al.), range 0.1-100; larger values smooth the distance near the sources and on noisy clouds.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -7,6 +7,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboCloud.cxx
   lboEigensolver.cxx
   lboFiniteVolume.cxx
+  lboGeodesic.cxx
   lboHeatKernel.cxx
   lboMemory.cxx
   lboMerge.cxx

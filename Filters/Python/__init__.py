@@ -9,6 +9,8 @@ Classes:
                                   the eigenbasis (or an implicit heat flow) -> 'Displacement'
   vtkLaplaceBeltramiSignatures    'HeatKernelSignature', 'WaveKernelSignature',
                                   'GlobalPointSignature' (multi-component point arrays)
+  vtkLaplaceBeltramiGeodesicDistance  heat-method distance from the points where the selected
+                                  array is nonzero -> 'GeodesicDistance'
 
 Works in pvpython and in a plain python3 that can import ParaView's vtkmodules.
 """

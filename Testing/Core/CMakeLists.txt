@@ -4,6 +4,7 @@ add_executable(lboCoreTests
   lboTestCells.cxx
   lboTestEigensolver.cxx
   lboTestFiniteVolume.cxx
+  lboTestGeodesic.cxx
   lboTestHeatKernel.cxx
   lboTestMerge.cxx
   lboTestNeighbors.cxx

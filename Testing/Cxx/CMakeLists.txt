@@ -5,6 +5,7 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   TestLaplaceBeltramiCancel.cxx
   TestLaplaceBeltramiDeterminism.cxx
   TestLaplaceBeltramiEigenvectors.cxx
+  TestLaplaceBeltramiGeodesicDistance.cxx
   TestLaplaceBeltramiNormals.cxx
   TestLaplaceBeltramiOperator.cxx
   TestLaplaceBeltramiReconstruction.cxx

@@ -55,7 +55,8 @@ for group in root.iter("ProxyGroup"):
 
 filters = [p for (group, _), p in definitions.items() if group == "filters"]
 check({p.get("name") for p in filters} >= {"LaplaceBeltrami" + s for s in (
-    "Normals", "AreaElements", "Eigenvectors", "Operator", "Reconstruction", "SpectralFilter", "Signatures")},
+    "Normals", "AreaElements", "Eigenvectors", "Operator", "Reconstruction", "SpectralFilter", "Signatures",
+    "GeodesicDistance")},
     "a proxy for every filter")
 for proxy in filters:
     cxx = getattr(lb, proxy.get("class"))()

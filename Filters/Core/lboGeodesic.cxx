@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "lboGeodesic.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+
+namespace lbo
+{
+Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
+  const SparseMatrix& stiffness, const std::vector<double>& area, double t)
+{
+  this->Prepared = false;
+  const Index n = stiffness.rows();
+  if (points.cols() != n || normals.cols() != n || static_cast<Index>(area.size()) != n ||
+    !(t > 0.0))
+  {
+    return Status::Failure("the heat method needs one point, normal and area per row of the "
+                           "operator and a time t > 0");
+  }
+  this->Stiffness = stiffness;
+  this->Positions = points;
+  this->Area = area;
+  this->HeatTime = t;
+  this->Weights.assign(static_cast<std::size_t>(stiffness.nonZeros()), Eigen::Vector3d::Zero());
+  for (Index p = 0; p < n; ++p)
+  {
+    const Eigen::Vector3d normal = normals.col(p);
+    const Eigen::Matrix3d projection = Eigen::Matrix3d::Identity() - normal * normal.transpose();
+    Eigen::Matrix3d moments = normal * normal.transpose(); // keeps the normal direction out
+    for (SparseMatrix::InnerIterator it(stiffness, p); it; ++it)
+    {
+      if (it.row() != p)
+      {
+        const Eigen::Vector3d e = projection * (points.col(it.row()) - points.col(p));
+        moments += -it.value() * e * e.transpose();
+      }
+    }
+    const Eigen::Matrix3d inverse = moments.inverse();
+    if (!inverse.allFinite())
+    {
+      continue; // no neighbours spread in the plane: the gradient stays 0 here
+    }
+    for (SparseMatrix::InnerIterator it(stiffness, p); it; ++it)
+    {
+      if (it.row() != p)
+      {
+        const Eigen::Vector3d e = projection * (points.col(it.row()) - points.col(p));
+        this->Weights[static_cast<std::size_t>(&it.valueRef() - stiffness.valuePtr())] =
+          -it.value() * (inverse * e);
+      }
+    }
+  }
+  Status status = this->Heat.Compute(MassPlusStiffness(stiffness, area, 1.0, t));
+  if (!status.Ok)
+  {
+    return status;
+  }
+  double scale = 0.0;
+  for (Index p = 0; p < n; ++p)
+  {
+    scale += stiffness.coeff(p, p) / area[static_cast<std::size_t>(p)];
+  }
+  scale /= static_cast<double>(n);
+  status = this->Poisson.Compute(MassPlusStiffness(stiffness, area, 1e-10 * scale, 1.0));
+  if (!status.Ok)
+  {
+    return status;
+  }
+  this->Prepared = true;
+  return Status::Success();
+}
+
+Eigen::Matrix3Xd HeatGeodesics::Gradient(const Eigen::VectorXd& u) const
+{
+  const SparseMatrix& s = this->Stiffness;
+  Eigen::Matrix3Xd g = Eigen::Matrix3Xd::Zero(3, s.cols());
+  for (Index p = 0; p < s.cols(); ++p)
+  {
+    for (SparseMatrix::InnerIterator it(s, p); it; ++it)
+    {
+      if (it.row() != p)
+      {
+        const std::size_t k = static_cast<std::size_t>(&it.valueRef() - s.valuePtr());
+        g.col(p) += this->Weights[k] * (u[it.row()] - u[p]);
+      }
+    }
+  }
+  return g;
+}
+
+Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorXd& distance) const
+{
+  const Index n = this->Stiffness.rows();
+  if (!this->Prepared)
+  {
+    return Status::Failure("the heat method was not prepared");
+  }
+  if (sources.empty())
+  {
+    return Status::Failure("there is no source point");
+  }
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
+  for (const Index s : sources)
+  {
+    if (s < 0 || s >= n)
+    {
+      return Status::Failure("a source index is out of range");
+    }
+    delta[s] = 1.0;
+  }
+  const Eigen::VectorXd u = this->Heat.Solve(delta);
+  Eigen::Matrix3Xd x = this->Gradient(u);
+  for (Index p = 0; p < n; ++p)
+  {
+    const double length = x.col(p).norm();
+    x.col(p) = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(-x.col(p) / length)
+                                                     : Eigen::Vector3d::Zero();
+  }
+  // -A div X, by the antisymmetric fluxes of the file comment.
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+  const SparseMatrix& s = this->Stiffness;
+  for (Index p = 0; p < n; ++p)
+  {
+    for (SparseMatrix::InnerIterator it(s, p); it; ++it)
+    {
+      const Index q = it.row();
+      if (q != p)
+      {
+        b[p] -= -it.value() * 0.5 * (x.col(p) + x.col(q)).dot(this->Positions.col(q) - this->Positions.col(p));
+      }
+    }
+  }
+  distance = this->Poisson.Solve(b);
+  if (!distance.allFinite())
+  {
+    return Status::Failure("the Poisson solve gave non-finite values");
+  }
+  distance.array() -= distance.minCoeff();
+  return Status::Success();
+}
+}

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkLaplaceBeltramiGeodesicDistance
+ * @brief Geodesic distance on a point cloud from source points, by the heat method (Crane,
+ * Weischedel, Wardetzky 2013) on the Laplace-Beltrami operator.
+ *
+ * The sources are the input points where the array selected with SetInputArrayToProcess(0, ...)
+ * (proxy property SourceArray) is nonzero in any component; in ParaView a selection turned into
+ * such an array works too. Output: the input (points, cells, all point data) plus the point
+ * array `GeodesicDistance` (distance to the nearest source), field data `HeatTime`.
+ *
+ * Discretisation (Filters/Core/lboGeodesic.h), all on the couplings w_pq of the operator
+ * S (FiniteVolume by default: the edges of the local Voronoi cells, about 6 neighbours):
+ * 1. heat: (A + t S) u = indicator of the sources, t = TimeFactor h^2 (h the median spacing);
+ * 2. gradient: per point, the least-squares gradient in its tangent plane over its neighbours
+ *    in S, weighted by w_pq (exact for linear functions);
+ * 3. divergence of X = -grad u / |grad u|: the flux through the cell edge of p and q is
+ *    w_pq ((X_p + X_q) / 2) . (q - p), consistent with S (A div grad f = -S f by the midpoint
+ *    rule) and antisymmetric, so the fluxes sum to zero;
+ * 4. Poisson: S phi = -A div X, shifted so that the smallest distance is 0.
+ * Measured error (mean over the points, relative to the largest distance): unit sphere 1.5 %,
+ * 0.76 %, 0.38 % at 2000, 8000, 32000 points (first order in h); unit square 0.95 %, 0.49 %,
+ * 0.24 % at 51^2, 101^2, 201^2 points, and the same on the square folded by 30 or 70 degrees
+ * (an isometry).
+ *
+ * Reuse: the two factorizations (A + t S and S) are kept; when only the sources change (another
+ * SourceArray, or new values in it with the same points, normals, areas and settings), the filter
+ * runs two solves without rebuilding anything. GetNumberOfFactorizations counts the rebuilds.
+ *
+ * Points of a connected component without a source get meaningless values there.
+ *
+ * @sa vtkLaplaceBeltramiOperator
+ */
+#ifndef vtkLaplaceBeltramiGeodesicDistance_h
+#define vtkLaplaceBeltramiGeodesicDistance_h
+
+#include "LaplaceBeltramiFiltersModule.h"
+#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+
+#include <memory>
+
+class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiGeodesicDistance
+  : public vtkLaplaceBeltramiOperatorAlgorithm
+{
+public:
+  static vtkLaplaceBeltramiGeodesicDistance* New();
+  vtkTypeMacro(vtkLaplaceBeltramiGeodesicDistance, vtkLaplaceBeltramiOperatorAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The heat time t in multiples of the squared median point spacing. Default 1 (Crane et al.:
+   * t = h^2), range 0.1-100; larger values smooth the distance near the sources and on noisy
+   * clouds.
+   */
+  vtkSetClampMacro(TimeFactor, double, 0.1, 100.0);
+  vtkGetMacro(TimeFactor, double);
+  ///@}
+
+  /**
+   * How many times this filter has built and factorized the operator (a new cloud or new
+   * settings); runs with only new sources do not add to it.
+   */
+  vtkGetMacro(NumberOfFactorizations, int);
+
+protected:
+  vtkLaplaceBeltramiGeodesicDistance();
+  ~vtkLaplaceBeltramiGeodesicDistance() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double TimeFactor = 1.0;
+  int NumberOfFactorizations = 0;
+
+private:
+  vtkLaplaceBeltramiGeodesicDistance(const vtkLaplaceBeltramiGeodesicDistance&) = delete;
+  void operator=(const vtkLaplaceBeltramiGeodesicDistance&) = delete;
+
+  struct Cache;
+  std::unique_ptr<Cache> Prepared;
+};
+
+#endif
