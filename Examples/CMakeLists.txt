@@ -35,7 +35,15 @@ if (LaplaceBeltrami_XVFB_RUN AND LaplaceBeltrami_PVBATCH)
             "${CMAKE_CURRENT_SOURCE_DIR}/gallery.py" "${CMAKE_CURRENT_BINARY_DIR}/gallery"
             --points 1500 --grid 31
             --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so")
-  set_tests_properties(Example.Demo Example.PipelinePvbatch Example.Gallery PROPERTIES
+  # The applications (spectral filter, geodesic distance, signatures) on the small real scans of
+  # .ci/fetch-scans.
+  add_test(NAME Example.Applications
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-retry" 141 "${LaplaceBeltrami_PVBATCH}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/applications.py" "${CMAKE_CURRENT_BINARY_DIR}/applications"
+            --dragon "${PROJECT_SOURCE_DIR}/Testing/Data/scans/dragon_5k.ply"
+            --bunny "${PROJECT_SOURCE_DIR}/Testing/Data/scans/bunny_1k8.ply"
+            --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so")
+  set_tests_properties(Example.Demo Example.PipelinePvbatch Example.Gallery Example.Applications PROPERTIES
     LABELS "GUI" TIMEOUT 300)
 else ()
   message(WARNING "xvfb-run or pvbatch not found: the demo is not tested.")

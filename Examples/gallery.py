@@ -21,6 +21,7 @@ import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "Testing", "Python"))
+sys.path.insert(0, here)
 import lbo_shapes  # noqa: E402
 
 import matplotlib  # noqa: E402
@@ -30,7 +31,7 @@ from paraview import servermanager  # noqa: E402
 from paraview.simple import (  # noqa: E402
     ColorBy, CreateView, Delete, LoadPlugin, PVTrivialProducer, SaveScreenshot, Show, Text)
 from vtkmodules.util import numpy_support  # noqa: E402
-from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+from lbo_images import tile  # noqa: E402
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("output")
@@ -88,25 +89,6 @@ def panel(eigen, name, path, direction, title="", zoom=1.4, flip=False, centred=
 
 def value_at(eigen, name, index):
     return numpy_support.vtk_to_numpy(servermanager.Fetch(eigen).GetPointData().GetArray(name))[index]
-
-
-def tile(paths, columns, output):
-    """Puts equally sized PNGs side by side, `columns` per row, into one PNG."""
-    images = []
-    for path in paths:
-        reader = vtkPNGReader()
-        reader.SetFileName(path)
-        reader.Update()
-        image = reader.GetOutput()
-        w, h, _ = image.GetDimensions()
-        pixels = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[::-1, :, :3]
-        images.append(pixels)
-        os.remove(path)
-    while len(images) % columns:
-        images.append(np.full_like(images[0], 255))
-    rows = [np.hstack(images[i:i + columns]) for i in range(0, len(images), columns)]
-    plt.imsave(output, np.vstack(rows))
-    print("wrote", output)
 
 
 def temp(name):

@@ -132,12 +132,8 @@ int vtkLaplaceBeltramiGeodesicDistance::RequestData(
     {
       return status;
     }
-    std::string failure = internals::CheckMemory(this, g, 0, "");
     lbo::SparseMatrix stiffness;
-    if (failure.empty())
-    {
-      failure = internals::BuildOperator(this, input, g, stiffness);
-    }
+    std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
     if (this->CheckAbort())
     {
       return 1;

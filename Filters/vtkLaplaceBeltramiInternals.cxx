@@ -593,6 +593,50 @@ bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vecto
   return basis.allFinite();
 }
 
+std::string Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g,
+  int count, const char* countName, Eigen::MatrixXd& basis, std::vector<double>& area,
+  Eigen::VectorXd* values)
+{
+  const int m = static_cast<int>(std::min<lbo::Index>(count, g.Size()));
+  if (GetEigenbasis(input, m, basis, area, values))
+  {
+    return {};
+  }
+  lbo::EigenResult spectrum;
+  const std::string failure = ComputeSpectrum(self, input, g, count, countName, spectrum);
+  if (!failure.empty() || self->GetAbortExecute())
+  {
+    return failure;
+  }
+  basis = g.Map().IsIdentity() ? std::move(spectrum.Vectors)
+                               : lbo::ExpandRows(spectrum.Vectors, g.Map());
+  area = lbo::ExpandArea(g.Area, g.Map());
+  if (values)
+  {
+    *values = std::move(spectrum.Values);
+  }
+  return {};
+}
+
+std::string BuildOperatorWithinMemory(vtkLaplaceBeltramiOperatorAlgorithm* self,
+  vtkPointSet* input, Geometry& g, lbo::SparseMatrix& stiffness)
+{
+  const std::string memory = CheckMemory(self, g, 0, "");
+  return memory.empty() ? BuildOperator(self, input, g, stiffness) : memory;
+}
+
+vtkSmartPointer<vtkDoubleArray> MakeMatrixArray(const char* name, const Eigen::MatrixXd& values)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(static_cast<int>(values.cols()));
+  array->SetNumberOfTuples(values.rows());
+  // VTK stores tuples contiguously: the row-major order of the N x c matrix.
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+    array->GetPointer(0), values.rows(), values.cols()) = values;
+  return array;
+}
+
 std::string PointFunctions(const Geometry& g, vtkDataArray* selected, Eigen::MatrixXd& f)
 {
   const lbo::Index n = g.InputSize();
@@ -630,7 +674,8 @@ void SetPointFunctions(const Geometry& g, const Eigen::MatrixXd& f, vtkDataArray
   {
     const int components = selected->GetNumberOfComponents();
     vtkNew<vtkDoubleArray> array;
-    array->SetName((std::string(selected->GetName() ? selected->GetName() : "Array") + suffix).c_str());
+    array->SetName(
+      (std::string(selected->GetName() ? selected->GetName() : "Array") + suffix).c_str());
     array->SetNumberOfComponents(components);
     array->SetNumberOfTuples(n);
     for (vtkIdType i = 0; i < n; ++i)
@@ -654,7 +699,9 @@ vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals)
   return array;
 }
 
-vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* values, lbo::Index n)
+vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name,
+  const double* values,
+  lbo::Index n)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
   array->SetName(name);

@@ -142,6 +142,22 @@ bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& 
 bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vector<double>& area,
   Eigen::VectorXd* values = nullptr);
 
+/// The first m eigenpairs of the filter's operator over the input points: from the input
+/// (GetEigenbasis) when it has them, else computed (ComputeSpectrum, with "ask for fewer
+/// <countName>"), expanded to every input point with its area share. `values` is filled when
+/// given (and then also required from the input). Returns an empty string on success (or when
+/// aborted: check the abort flag), else what went wrong.
+std::string Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g,
+  int count, const char* countName, Eigen::MatrixXd& basis, std::vector<double>& area,
+  Eigen::VectorXd* values = nullptr);
+
+/// CheckMemory for the operator alone, then BuildOperator. Returns an empty string on success.
+std::string BuildOperatorWithinMemory(vtkLaplaceBeltramiOperatorAlgorithm* self,
+  vtkPointSet* input, Geometry& g, lbo::SparseMatrix& stiffness);
+
+/// A point array of the rows of `values` (N x c: c components).
+vtkSmartPointer<vtkDoubleArray> MakeMatrixArray(const char* name, const Eigen::MatrixXd& values);
+
 /// The functions a geometry filter works on, one row per input point: the centred coordinates
 /// and, when `selected` is given, its components after them (N x (3 + c)). Returns an empty string
 /// on success, else why the array cannot be used (non-finite values).

@@ -38,25 +38,6 @@ void vtkLaplaceBeltramiOperator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExportOperator: " << this->ExportOperator << "\n";
 }
 
-namespace
-{
-vtkSmartPointer<vtkDoubleArray> MakeArray(const char* name, const Eigen::MatrixXd& values)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(static_cast<int>(values.cols()));
-  array->SetNumberOfTuples(values.rows());
-  for (vtkIdType i = 0; i < values.rows(); ++i)
-  {
-    for (int c = 0; c < values.cols(); ++c)
-    {
-      array->SetTypedComponent(i, c, values(i, c));
-    }
-  }
-  return array;
-}
-}
-
 int vtkLaplaceBeltramiOperator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -152,7 +133,8 @@ int vtkLaplaceBeltramiOperator::RequestData(
   if (selected)
   {
     const std::string name = std::string(selected->GetName() ? selected->GetName() : "Array") + "_Laplacian";
-    pd->AddArray(MakeArray(name.c_str(), perInput(laplacian.leftCols(components))));
+    pd->AddArray(
+      internals::MakeMatrixArray(name.c_str(), perInput(laplacian.leftCols(components))));
   }
   if (this->ComputeMeanCurvature)
   {
@@ -162,8 +144,8 @@ int vtkLaplaceBeltramiOperator::RequestData(
     {
       h(i, 0) = hn.row(i).dot(g.Normals.col(i).transpose());
     }
-    pd->AddArray(MakeArray("MeanCurvatureNormal", perInput(hn)));
-    pd->AddArray(MakeArray("MeanCurvature", perInput(h)));
+    pd->AddArray(internals::MakeMatrixArray("MeanCurvatureNormal", perInput(hn)));
+    pd->AddArray(internals::MakeMatrixArray("MeanCurvature", perInput(h)));
   }
   vtkFieldData* fd = internals::RecordSettings(this, g, input, output);
   if (this->ExportOperator)

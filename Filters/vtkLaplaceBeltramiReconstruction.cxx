@@ -42,26 +42,18 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
   }
   // The reconstruction runs over the input points, with their area shares.
   const lbo::Index n = g.InputSize();
-  const int m = static_cast<int>(std::min<lbo::Index>(this->NumberOfBases, g.Size()));
   Eigen::MatrixXd basis;
   std::vector<double> area;
-  if (!internals::GetEigenbasis(input, m, basis, area))
+  const std::string failure =
+    internals::Eigenbasis(this, input, g, this->NumberOfBases, "bases", basis, area);
+  if (this->CheckAbort())
   {
-    lbo::EigenResult spectrum;
-    const std::string failure =
-      internals::ComputeSpectrum(this, input, g, this->NumberOfBases, "bases", spectrum);
-    if (this->CheckAbort())
-    {
-      return 1;
-    }
-    if (!failure.empty())
-    {
-      vtkErrorMacro("Cannot reconstruct: " << failure << ".");
-      return 0;
-    }
-    basis = g.Map().IsIdentity() ? std::move(spectrum.Vectors)
-                                 : lbo::ExpandRows(spectrum.Vectors, g.Map());
-    area = lbo::ExpandArea(g.Area, g.Map());
+    return 1;
+  }
+  if (!failure.empty())
+  {
+    vtkErrorMacro("Cannot reconstruct: " << failure << ".");
+    return 0;
   }
   this->UpdateProgress(0.9);
 

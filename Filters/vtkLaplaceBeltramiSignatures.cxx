@@ -29,21 +29,6 @@ void vtkLaplaceBeltramiSignatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfGPSComponents: " << this->NumberOfGPSComponents << "\n";
 }
 
-namespace
-{
-vtkSmartPointer<vtkDoubleArray> MakeArray(const char* name, const Eigen::MatrixXd& values)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(static_cast<int>(values.cols()));
-  array->SetNumberOfTuples(values.rows());
-  // VTK stores tuples contiguously: the row-major order of the N x c matrix.
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-    array->GetPointer(0), values.rows(), values.cols()) = values;
-  return array;
-}
-}
-
 int vtkLaplaceBeltramiSignatures::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -60,27 +45,19 @@ int vtkLaplaceBeltramiSignatures::RequestData(
   {
     return status;
   }
-  const int m = static_cast<int>(std::min<lbo::Index>(this->NumberOfEigenpairs, g.Size()));
   Eigen::MatrixXd basis;
   Eigen::VectorXd values;
   std::vector<double> area;
-  if (!internals::GetEigenbasis(input, m, basis, area, &values))
+  const std::string failure = internals::Eigenbasis(
+    this, input, g, this->NumberOfEigenpairs, "eigenpairs", basis, area, &values);
+  if (this->CheckAbort())
   {
-    lbo::EigenResult spectrum;
-    const std::string failure = internals::ComputeSpectrum(
-      this, input, g, this->NumberOfEigenpairs, "eigenpairs", spectrum);
-    if (this->CheckAbort())
-    {
-      return 1;
-    }
-    if (!failure.empty())
-    {
-      vtkErrorMacro("Cannot compute signatures: " << failure << ".");
-      return 0;
-    }
-    basis = g.Map().IsIdentity() ? std::move(spectrum.Vectors)
-                                 : lbo::ExpandRows(spectrum.Vectors, g.Map());
-    values = std::move(spectrum.Values);
+    return 1;
+  }
+  if (!failure.empty())
+  {
+    vtkErrorMacro("Cannot compute signatures: " << failure << ".");
+    return 0;
   }
   const lbo::Index first = lbo::FirstNonConstantMode(values);
   if (first >= values.size())
@@ -110,11 +87,11 @@ int vtkLaplaceBeltramiSignatures::RequestData(
   internals::PassInput(input, output);
   vtkPointData* pd = output->GetPointData();
   internals::AddComputedArrays(g, pd);
-  pd->AddArray(
-    MakeArray("HeatKernelSignature", lbo::HeatKernelSignature(basis, values, times)));
+  pd->AddArray(internals::MakeMatrixArray(
+    "HeatKernelSignature", lbo::HeatKernelSignature(basis, values, times)));
   if (energies.size() > 0)
   {
-    pd->AddArray(MakeArray(
+    pd->AddArray(internals::MakeMatrixArray(
       "WaveKernelSignature", lbo::WaveKernelSignature(basis, values, energies, sigma)));
   }
   else
@@ -122,7 +99,7 @@ int vtkLaplaceBeltramiSignatures::RequestData(
     vtkWarningMacro("No WaveKernelSignature: it needs two non-constant eigenpairs; ask for more "
                     "eigenpairs.");
   }
-  pd->AddArray(MakeArray("GlobalPointSignature",
+  pd->AddArray(internals::MakeMatrixArray("GlobalPointSignature",
     lbo::GlobalPointSignature(basis, values, this->NumberOfGPSComponents)));
   vtkFieldData* fd = internals::RecordSettings(this, g, input, output);
   fd->AddArray(internals::MakeScalarArray("HeatKernelTimes", times.data(), times.size()));

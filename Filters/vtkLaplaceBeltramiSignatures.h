@@ -8,9 +8,9 @@
  * Laplace-Beltrami operator (Filters/Core/lboSignatures.h has the formulas):
  * - `HeatKernelSignature` (NumberOfTimes components): HKS(x, t) = sum_k exp(-lambda_k t) h_k(x)^2
  *   (Sun, Ovsjanikov, Guibas 2009), at NumberOfTimes times log-spaced from MinimumTime to
- *   MaximumTime, by default from 4 ln 10 / lambda_{m-1} to 4 ln 10 / lambda_1. Small t see the curvature
- *   (on a surface HKS = 1/(4 pi t) + K/(12 pi) + O(t)), large t the global shape; small t need
- *   many eigenpairs (the truncation drops about exp(-lambda_m t) / (4 pi t)).
+ *   MaximumTime, by default from 4 ln 10 / lambda_{m-1} to 4 ln 10 / lambda_1. Small t see the
+ *   curvature (on a surface HKS = 1/(4 pi t) + K/(12 pi) + O(t)), large t the global shape;
+ *   small t need many eigenpairs (the truncation drops about exp(-lambda_m t) / (4 pi t)).
  * - `WaveKernelSignature` (NumberOfEnergies components): WKS(x, e) = sum_k h_k(x)^2 g_e(lambda_k) /
  *   sum_k g_e(lambda_k), g_e = exp(-(e - ln lambda)^2 / 2 sigma^2) (Aubry, Schlickewei, Cremers
  *   2011), at energies evenly spaced over [ln lambda_1 + 2 sigma, ln lambda_{m-1} - 2 sigma],

@@ -89,12 +89,8 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
   Eigen::VectorXd transfer, values;
   if (this->Method == Implicit)
   {
-    std::string failure = internals::CheckMemory(this, g, 0, "");
     lbo::SparseMatrix stiffness;
-    if (failure.empty())
-    {
-      failure = internals::BuildOperator(this, input, g, stiffness);
-    }
+    std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
     if (this->CheckAbort())
     {
       return 1;
@@ -117,27 +113,18 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
   }
   else
   {
-    const int m = static_cast<int>(std::min<lbo::Index>(this->NumberOfBases, g.Size()));
     Eigen::MatrixXd basis;
     std::vector<double> area;
-    if (!internals::GetEigenbasis(input, m, basis, area, &values))
+    const std::string failure = internals::Eigenbasis(
+      this, input, g, this->NumberOfBases, "bases", basis, area, &values);
+    if (this->CheckAbort())
     {
-      lbo::EigenResult spectrum;
-      const std::string failure =
-        internals::ComputeSpectrum(this, input, g, this->NumberOfBases, "bases", spectrum);
-      if (this->CheckAbort())
-      {
-        return 1;
-      }
-      if (!failure.empty())
-      {
-        vtkErrorMacro("Cannot filter: " << failure << ".");
-        return 0;
-      }
-      basis = g.Map().IsIdentity() ? std::move(spectrum.Vectors)
-                                   : lbo::ExpandRows(spectrum.Vectors, g.Map());
-      area = lbo::ExpandArea(g.Area, g.Map());
-      values = std::move(spectrum.Values);
+      return 1;
+    }
+    if (!failure.empty())
+    {
+      vtkErrorMacro("Cannot filter: " << failure << ".");
+      return 0;
     }
     const lbo::Index count = values.size();
     const double last = values[count - 1];

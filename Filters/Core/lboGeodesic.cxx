@@ -127,7 +127,8 @@ Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorX
       const Index q = it.row();
       if (q != p)
       {
-        b[p] -= -it.value() * 0.5 * (x.col(p) + x.col(q)).dot(this->Positions.col(q) - this->Positions.col(p));
+        b[p] -= -it.value() * 0.5 *
+                (x.col(p) + x.col(q)).dot(this->Positions.col(q) - this->Positions.col(p));
       }
     }
   }

@@ -4,6 +4,7 @@
 #include "lboCloud.h"
 #include "lboEigensolver.h"
 #include "lboTestShapes.h"
+#include "lboTestSpectra.h"
 
 #include <gtest/gtest.h>
 
@@ -76,16 +77,8 @@ struct Basis
 
 Basis Eigenbasis(const Points& p, Index m)
 {
-  const Cloud cloud(p, 20);
-  CellOptions options;
-  options.Couplings = true;
-  Basis b;
-  b.Cell = cloud.ComputeCells(cloud.ComputeNormals(), options);
-  EigenOptions eigen;
-  eigen.NumberOfEigenpairs = m;
-  b.Spectrum = SmallestEigenpairs(cloud.FiniteVolumeStiffness(b.Cell),
-    Eigen::Map<const Eigen::VectorXd>(b.Cell.Area.data(), p.cols()), eigen);
-  return b;
+  shapes::FiniteVolumeSpectrum s = shapes::FiniteVolumeEigenpairs(p, m);
+  return { std::move(s.Cell), std::move(s.Pairs) };
 }
 }
 

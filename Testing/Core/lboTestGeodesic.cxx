@@ -4,6 +4,7 @@
 #include "lboCloud.h"
 #include "lboGeodesic.h"
 #include "lboTestShapes.h"
+#include "lboTestSpectra.h"
 
 #include <gtest/gtest.h>
 
@@ -22,14 +23,10 @@ struct Setup
 std::unique_ptr<Setup> Prepare(const Points& p, double factor = 1.0)
 {
   auto s = std::make_unique<Setup>();
-  const Cloud cloud(p, 20);
-  const Normals normals = cloud.ComputeNormals();
-  CellOptions options;
-  options.Couplings = true;
-  const Cells cells = cloud.ComputeCells(normals, options);
-  s->Spacing = Median(cloud.GetSpacing());
-  const Status status = s->Method.Prepare(p, normals, cloud.FiniteVolumeStiffness(cells),
-    cells.Area, factor * s->Spacing * s->Spacing);
+  const shapes::FiniteVolumeSpectrum op = shapes::FiniteVolumeEigenpairs(p, 0);
+  s->Spacing = op.Spacing;
+  const Status status = s->Method.Prepare(
+    p, op.Normal, op.Stiffness, op.Cell.Area, factor * s->Spacing * s->Spacing);
   EXPECT_TRUE(status.Ok) << status.Message;
   return s;
 }
@@ -154,8 +151,14 @@ TEST(Geodesic, FlatAndFoldedSquares)
         }
       }
       inner /= count * exact.maxCoeff();
-      std::printf("square %td x %td folded %2.0f deg: mean error %.4f %% (interior %.4f %%), largest %.3f %%\n", n, n,
-        degrees, 100.0 * e.Mean, 100.0 * inner, 100.0 * e.Max);
+      std::printf("square %td x %td folded %2.0f deg: mean error %.4f %% (interior %.4f %%), "
+                  "largest %.3f %%\n",
+        n,
+        n,
+        degrees,
+        100.0 * e.Mean,
+        100.0 * inner,
+        100.0 * e.Max);
       if (degrees == 0.0)
       {
         flat = e.Mean;

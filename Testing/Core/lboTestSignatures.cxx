@@ -5,6 +5,7 @@
 #include "lboEigensolver.h"
 #include "lboSignatures.h"
 #include "lboTestShapes.h"
+#include "lboTestSpectra.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -24,18 +25,8 @@ struct Pairs
 
 Pairs Eigenpairs(const Points& p, Index m)
 {
-  const Cloud cloud(p, 20);
-  CellOptions options;
-  options.Couplings = true;
-  const Cells cells = cloud.ComputeCells(cloud.ComputeNormals(), options);
-  Pairs out;
-  out.Area = cells.Area;
-  out.Spacing = Median(cloud.GetSpacing());
-  EigenOptions eigen;
-  eigen.NumberOfEigenpairs = m;
-  out.Spectrum = SmallestEigenpairs(cloud.FiniteVolumeStiffness(cells),
-    Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), p.cols()), eigen);
-  return out;
+  shapes::FiniteVolumeSpectrum s = shapes::FiniteVolumeEigenpairs(p, m);
+  return { std::move(s.Cell.Area), std::move(s.Pairs), s.Spacing };
 }
 
 // Largest |a - b| over the largest |b|.
@@ -76,9 +67,14 @@ TEST(Signatures, HeatKernelAsymptoticsOnSphere)
     const double mean = 4.0 * M_PI * t * hks.mean();
     const double expected = 1.0 + t / 3.0 + t * t / 15.0;
     const double bound = std::exp(-110.0 * t) + h2 / (3.0 * t) + 8.0 * t * t * t / 315.0;
-    std::printf("HKS t = %.2f: 4 pi t HKS = %.5f (1 + K t / 3 + t^2 / 15 = %.5f, bound %.2g), pointwise "
-                "spread %.2g\n",
-      t, mean, expected, bound, 4.0 * M_PI * t * (hks.maxCoeff() - hks.minCoeff()));
+    std::printf(
+      "HKS t = %.2f: 4 pi t HKS = %.5f (1 + K t / 3 + t^2 / 15 = %.5f, bound %.2g), pointwise "
+      "spread %.2g\n",
+      t,
+      mean,
+      expected,
+      bound,
+      4.0 * M_PI * t * (hks.maxCoeff() - hks.minCoeff()));
     EXPECT_NEAR(mean, expected, bound) << "t = " << t;
     EXPECT_LT(2.0 * bound, t / 3.0); // the curvature term is resolved
   }

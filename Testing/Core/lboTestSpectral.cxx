@@ -5,6 +5,7 @@
 #include "lboEigensolver.h"
 #include "lboSpectral.h"
 #include "lboTestShapes.h"
+#include "lboTestSpectra.h"
 
 #include <gtest/gtest.h>
 
@@ -14,26 +15,11 @@ using namespace lbo;
 
 namespace
 {
-struct Spectrum
-{
-  Cells Cell;
-  SparseMatrix Stiffness;
-  EigenResult Pairs;
-};
+using Spectrum = shapes::FiniteVolumeSpectrum;
 
 Spectrum FiniteVolumeSpectrum(const Points& p, Index m)
 {
-  const Cloud cloud(p, 20);
-  CellOptions options;
-  options.Couplings = true;
-  Spectrum s;
-  s.Cell = cloud.ComputeCells(cloud.ComputeNormals(), options);
-  s.Stiffness = cloud.FiniteVolumeStiffness(s.Cell);
-  EigenOptions eigen;
-  eigen.NumberOfEigenpairs = m;
-  s.Pairs = SmallestEigenpairs(
-    s.Stiffness, Eigen::Map<const Eigen::VectorXd>(s.Cell.Area.data(), p.cols()), eigen);
-  return s;
+  return shapes::FiniteVolumeEigenpairs(p, m);
 }
 
 double Rms(const Eigen::VectorXd& v)
@@ -186,13 +172,13 @@ TEST(Spectral, BandGainScalesBumpFunction)
 }
 
 // The same gain on the geometry of the unit sphere with that bump (r = 1 + bump): the height of
-// the bump over its antipode (radial components, a linear measure) becomes H' = H + (G - 1) (H - H_low), H_low the height of the shape
-// rebuilt from the modes below the band (the first four, lboApply's Reconstruct). The bumped
-// surface's own l <= 1 modes hold much more of the bump than the sphere's harmonics would
-// (H_low / H about 0.58 here against 2 <f cos> / a = 0.09 on the sphere), so the
-// exaggeration acts on the part of the bump in the band. Beyond the band: the coordinates b n
-// of the bump reach one degree above b, so the share from l >= 11 on, exp(-11 12 s^2 / 2), below
-// 3e-3 of H.
+// the bump over its antipode (radial components, a linear measure) becomes H' = H + (G - 1) (H -
+// H_low), H_low the height of the shape rebuilt from the modes below the band (the first four,
+// lboApply's Reconstruct). The bumped surface's own l <= 1 modes hold much more of the bump than
+// the sphere's harmonics would (H_low / H about 0.58 here against 2 <f cos> / a = 0.09 on the
+// sphere), so the exaggeration acts on the part of the bump in the band. Beyond the band: the
+// coordinates b n of the bump reach one degree above b, so the share from l >= 11 on, exp(-11 12
+// s^2 / 2), below 3e-3 of H.
 TEST(Spectral, BandGainScalesBump)
 {
   const Index n = 4000;

@@ -86,7 +86,8 @@ bool TestBadSources()
   vtkNew<vtkTest::ErrorObserver> observer;
   vtkNew<vtkLaplaceBeltramiGeodesicDistance> filter;
   RunObserved(filter, MakeSphereCloud(500), observer);
-  LB_CHECK(observer->GetError() && observer->GetErrorMessage().find("no source array") != std::string::npos);
+  LB_CHECK(observer->GetError() &&
+           observer->GetErrorMessage().find("no source array") != std::string::npos);
   LB_CHECK(filter->GetOutput()->GetNumberOfPoints() == 0);
   auto cloud = MakeSphereCloud(500);
   vtkNew<vtkDoubleArray> zero;
@@ -96,7 +97,8 @@ bool TestBadSources()
   cloud->GetPointData()->AddArray(zero);
   filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Zero");
   RunObserved(filter, cloud, observer);
-  LB_CHECK(observer->GetError() && observer->GetErrorMessage().find("zero at every point") != std::string::npos);
+  LB_CHECK(observer->GetError() &&
+           observer->GetErrorMessage().find("zero at every point") != std::string::npos);
   vtkNew<vtkPolyData> empty;
   RunObserved(filter, empty, observer);
   LB_CHECK(!observer->GetError() && !observer->GetWarning());

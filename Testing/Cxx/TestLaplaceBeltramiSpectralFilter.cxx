@@ -25,7 +25,8 @@ bool TestDefaults()
   LB_CHECK(filter->GetMethod() == vtkLaplaceBeltramiSpectralFilter::Spectral);
   LB_CHECK(filter->GetTransfer() == vtkLaplaceBeltramiSpectralFilter::LowPass);
   LB_CHECK(filter->GetNumberOfBases() == 100);
-  LB_CHECK(filter->GetCutoff() == 0.0 && filter->GetBandLow() == 0.0 && filter->GetBandHigh() == 0.0);
+  LB_CHECK(
+    filter->GetCutoff() == 0.0 && filter->GetBandLow() == 0.0 && filter->GetBandHigh() == 0.0);
   LB_CHECK(filter->GetTaperWidth() == 0.5 && filter->GetGain() == 2.0 && filter->GetTime() == 0.0);
   LB_CHECK(filter->GetImplicitSteps() == 1);
   filter->SetTaperWidth(2.0);
@@ -144,7 +145,8 @@ bool TestBadInput()
   filter->SetBandHigh(50.0);
   filter->SetNumberOfBases(10);
   RunObserved(filter, MakeSphereCloud(500), observer);
-  LB_CHECK(observer->GetError() && observer->GetErrorMessage().find("is empty") != std::string::npos);
+  LB_CHECK(
+    observer->GetError() && observer->GetErrorMessage().find("is empty") != std::string::npos);
   LB_CHECK(filter->GetOutput()->GetNumberOfPoints() == 0);
 
   vtkNew<vtkLaplaceBeltramiSpectralFilter> plain;

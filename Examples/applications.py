@@ -1,0 +1,166 @@
+"""The applications of the operator on real scans, as pictures: spectral low-pass and implicit heat
+filtering of a noisy scan, geodesic distance isolines, the heat kernel signature, and (with
+--fig13) the paper's Fig. 13 multi-scale reconstruction.
+
+usage: xvfb-run -a pvbatch Examples/applications.py OUTPUT_DIR [--plugin PLUGIN.so]
+           [--dragon Testing/Data/scans/dragon_23k.ply] [--bunny Testing/Data/scans/bunny_1k8.ply]
+           [--fig13 [--fig13-scan Testing/Data/scans/dragon_437k.ply] [--fig13-bases 100,500,1000,1500]]
+
+Writes into OUTPUT_DIR:
+  applications_denoise.png   the bunny with Gaussian noise of half its spacing; low-pass (200
+                             bases) and implicit heat flow, coloured by |Displacement|
+  applications_geodesic.png  geodesic distance on the dragon from one point, banded (isolines)
+  applications_hks.png       the dragon's heat kernel signature at a small and a middle time
+  fig13_reconstruction.png   (--fig13) the scan rebuilt from 100, 500, 1000, 1500 eigenvectors
+"""
+import argparse
+import os
+import sys
+import time
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+from lbo_images import tile  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from paraview.simple import (  # noqa: E402
+    ColorBy, CreateView, Delete, LoadPlugin, PVTrivialProducer, SaveScreenshot, Show, Text)
+from vtkmodules.util import numpy_support  # noqa: E402
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
+from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
+
+scans = os.path.join(here, "..", "Testing", "Data", "scans")
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("output")
+parser.add_argument("--plugin", default=os.path.join(
+    here, "..", "build", "lib", "paraview-plugins", "LaplaceBeltrami", "LaplaceBeltrami.so"))
+parser.add_argument("--dragon", default=os.path.join(scans, "dragon_23k.ply"))
+parser.add_argument("--bunny", default=os.path.join(scans, "bunny_1k8.ply"))
+parser.add_argument("--fig13", action="store_true", help="also the multi-scale reconstruction")
+parser.add_argument("--fig13-scan", default=os.path.join(scans, "dragon_437k.ply"))
+parser.add_argument("--fig13-bases", default="100,500,1000,1500")
+args = parser.parse_args()
+os.makedirs(args.output, exist_ok=True)
+LoadPlugin(args.plugin, remote=False, ns=globals())
+PANEL = [480, 400]
+
+
+def read_cloud(path, noise=0.0, seed=1):
+    """The vertices of a PLY mesh as a cloud (no cells), with Gaussian noise of `noise` median
+    nearest-neighbour spacings in every direction."""
+    if not os.path.exists(path):
+        sys.exit("missing scan %s: run .ci/fetch-scans" % path)
+    reader = vtkPLYReader()
+    reader.SetFileName(path)
+    reader.Update()
+    xyz = numpy_support.vtk_to_numpy(reader.GetOutput().GetPoints().GetData()).astype(float)
+    if noise > 0.0:
+        # The spacing from the mesh's mean area per vertex is enough for the noise level.
+        extent = np.ptp(xyz, axis=0)
+        spacing = np.sqrt(np.prod(np.sort(extent)[1:]) * 2.0 / len(xyz))
+        xyz = xyz + np.random.default_rng(seed).normal(0.0, noise * spacing, xyz.shape)
+    points = vtkPoints()
+    points.SetData(numpy_support.numpy_to_vtk(xyz, deep=True))
+    cloud = vtkPolyData()
+    cloud.SetPoints(points)
+    producer = PVTrivialProducer()
+    producer.GetClientSideObject().SetOutput(cloud)
+    return producer, xyz
+
+
+def panel(source, name, path, direction, title, component=-1, bands=0, up=(0, 1, 0)):
+    """The points of `source` seen from `direction`, coloured by `name` (its magnitude, or one
+    component), with `bands` discrete colours when > 0 (isolines)."""
+    view = CreateView("RenderView", ViewSize=PANEL, OrientationAxesVisibility=0,
+                      UseColorPaletteForBackground=0, Background=[1, 1, 1])
+    display = Show(source, view, Representation="Points", PointSize=3, RenderPointsAsSpheres=1,
+                   UseSeparateColorMap=1)
+    ColorBy(display, ("POINTS", name, "Magnitude" if component < 0 else str(component)))
+    lut = display.LookupTable
+    lut.ApplyPreset("Viridis (matplotlib)", True)
+    if component >= 0:
+        lut.VectorMode = "Component"
+        lut.VectorComponent = component
+    display.RescaleTransferFunctionToDataRange(False, True)
+    if bands:
+        lut.Discretize = 1
+        lut.NumberOfTableValues = bands
+    bounds = source.GetDataInformation().GetBounds()
+    centre = np.array([bounds[0] + bounds[1], bounds[2] + bounds[3], bounds[4] + bounds[5]]) / 2
+    view.CameraFocalPoint = centre
+    view.CameraPosition = centre + np.array(direction)
+    view.CameraViewUp = list(up)
+    view.ResetCamera()
+    view.GetActiveCamera().Dolly(1.3)
+    Show(Text(Text=title), view, FontSize=18, Color=[0.1, 0.1, 0.1], WindowLocation="Upper Center")
+    SaveScreenshot(path, view, ImageResolution=PANEL)
+    Delete(view)
+    return path
+
+
+def temp(name):
+    return os.path.join(args.output, "_" + name + ".png")
+
+
+front = (0, 0, 1)
+
+# 1. Denoising: the noisy bunny, low-pass through 200 bases, and the implicit heat flow.
+noisy, _ = read_cloud(args.bunny, noise=0.5)
+lowpass = LaplaceBeltramiSpectralFilter(Input=noisy, NumberOfBases=200)  # noqa: F821
+heat = LaplaceBeltramiSpectralFilter(Input=noisy, Method="Implicit", Transfer="Heat")  # noqa: F821
+start = time.time()
+lowpass.UpdatePipeline()
+heat.UpdatePipeline()
+print("denoising: %.1f s" % (time.time() - start))
+for f in (lowpass, heat):
+    d = numpy_support.vtk_to_numpy(servermanager.Fetch(f).GetPointData().GetArray("Displacement"))
+    assert np.all(np.isfinite(d)) and np.abs(d).max() > 0.0
+tile([panel(lowpass, "Displacement", temp("l"), front, "low-pass, 200 bases: |Displacement|"),
+      panel(heat, "Displacement", temp("h"), front, "implicit heat flow: |Displacement|")],
+     2, os.path.join(args.output, "applications_denoise.png"))
+
+# 2. Geodesic distance on the dragon from its highest point, in 16 bands.
+dragon, xyz = read_cloud(args.dragon)
+source = vtkDoubleArray()
+source.SetName("Source")
+values = np.zeros(len(xyz))
+values[int(np.argmax(xyz[:, 1]))] = 1.0
+dragon_data = dragon.GetClientSideObject().GetOutputDataObject(0)
+dragon_data.GetPointData().AddArray(numpy_support.numpy_to_vtk(values, deep=True))
+dragon_data.GetPointData().GetArray(0).SetName("Source")
+dragon.MarkModified(dragon)
+geodesic = LaplaceBeltramiGeodesicDistance(Input=dragon, SourceArray=["POINTS", "Source"])  # noqa: F821
+start = time.time()
+geodesic.UpdatePipeline()
+print("geodesic distance on %d points: %.1f s" % (len(xyz), time.time() - start))
+phi = numpy_support.vtk_to_numpy(servermanager.Fetch(geodesic).GetPointData().GetArray("GeodesicDistance"))
+assert np.all(np.isfinite(phi)) and phi.min() == 0.0 and phi.max() > 0.0
+tile([panel(geodesic, "GeodesicDistance", temp("g"), front, "geodesic distance (heat method)", bands=16)],
+     1, os.path.join(args.output, "applications_geodesic.png"))
+
+# 3. The heat kernel signature at a small and a middle time.
+signatures = LaplaceBeltramiSignatures(Input=dragon, NumberOfEigenpairs=200, NumberOfTimes=8)  # noqa: F821
+start = time.time()
+signatures.UpdatePipeline()
+print("signatures (200 eigenpairs): %.1f s" % (time.time() - start))
+times = numpy_support.vtk_to_numpy(servermanager.Fetch(signatures).GetFieldData().GetArray("HeatKernelTimes"))
+tile([panel(signatures, "HeatKernelSignature", temp("k%d" % c), front, "HKS, t = %.2g" % times[c], component=c)
+      for c in (0, 4)], 2, os.path.join(args.output, "applications_hks.png"))
+
+# 4. The paper's Fig. 13: the scan rebuilt from 100, 500, 1000, 1500 bases (one eigensolve).
+if args.fig13:
+    bases = [int(b) for b in args.fig13_bases.split(",")]
+    scan, xyz = read_cloud(args.fig13_scan)
+    start = time.time()
+    eigen = LaplaceBeltramiEigenvectors(Input=scan, NumberOfEigenpairs=max(bases))  # noqa: F821
+    eigen.UpdatePipeline()
+    print("fig13: %d eigenpairs of %d points: %.1f s" % (max(bases), len(xyz), time.time() - start))
+    paths = []
+    for b in bases:
+        rebuilt = LaplaceBeltramiReconstruction(Input=eigen, NumberOfBases=b)  # noqa: F821
+        rebuilt.UpdatePipeline()
+        paths.append(panel(rebuilt, "ReconstructionError", temp("r%d" % b), front, "%d bases" % b))
+    print("fig13: all reconstructions after %.1f s" % (time.time() - start))
+    tile(paths, len(paths), os.path.join(args.output, "fig13_reconstruction.png"))

@@ -1,0 +1,28 @@
+"""Picture helpers shared by the examples that write the gallery (pvbatch)."""
+import os
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from vtkmodules.util import numpy_support  # noqa: E402
+from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+
+
+def tile(paths, columns, output):
+    """Puts equally sized PNGs side by side, `columns` per row, into one PNG."""
+    images = []
+    for path in paths:
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        image = reader.GetOutput()
+        w, h, _ = image.GetDimensions()
+        pixels = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[::-1, :, :3]
+        images.append(pixels)
+        os.remove(path)
+    while len(images) % columns:
+        images.append(np.full_like(images[0], 255))
+    rows = [np.hstack(images[i:i + columns]) for i in range(0, len(images), columns)]
+    plt.imsave(output, np.vstack(rows))
+    print("wrote", output)
