@@ -4,10 +4,13 @@ set(classes
   vtkLaplaceBeltramiAlgorithm
   vtkLaplaceBeltramiAreaElements
   vtkLaplaceBeltramiEigenvectors
+  vtkLaplaceBeltramiGeodesicDistance
   vtkLaplaceBeltramiNormals
   vtkLaplaceBeltramiOperator
   vtkLaplaceBeltramiOperatorAlgorithm
-  vtkLaplaceBeltramiReconstruction)
+  vtkLaplaceBeltramiReconstruction
+  vtkLaplaceBeltramiSignatures
+  vtkLaplaceBeltramiSpectralFilter)
 
 vtk_module_add_module(LaplaceBeltrami::Filters
   CLASSES ${classes}

@@ -31,6 +31,7 @@
 #include <atomic>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <new>
@@ -955,6 +956,155 @@ vtkFieldData* RecordSettings(vtkLaplaceBeltramiAlgorithm* self, const Geometry& 
   return fd;
 }
 
+bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vector<double>& area,
+  Eigen::VectorXd* values)
+{
+  std::string why;
+  if (!GetAreaElement(input, area, why))
+  {
+    return false;
+  }
+  if (values)
+  {
+    vtkDataArray* given = input->GetFieldData()->GetArray("Eigenvalues");
+    if (!given || given->GetNumberOfComponents() != 1 || given->GetNumberOfTuples() < m)
+    {
+      return false;
+    }
+    values->resize(m);
+    for (int k = 0; k < m; ++k)
+    {
+      (*values)[k] = given->GetComponent(k, 0);
+    }
+    if (!values->allFinite())
+    {
+      return false;
+    }
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  basis.resize(n, m);
+  for (int k = 0; k < m; ++k)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", k);
+    vtkDataArray* h = input->GetPointData()->GetArray(name);
+    if (!h || h->GetNumberOfComponents() != 1 || h->GetNumberOfTuples() != n)
+    {
+      return false;
+    }
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      basis(i, k) = h->GetComponent(i, 0);
+    }
+  }
+  return basis.allFinite();
+}
+
+std::string Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g,
+  int count, const char* countName, Eigen::MatrixXd& basis, std::vector<double>& area,
+  Eigen::VectorXd* values)
+{
+  const int m = static_cast<int>(std::min<lbo::Index>(count, g.Size()));
+  // Input eigenvectors made with other settings (recorded in its field data) are not this
+  // filter's basis: they are computed again, with a warning.
+  const bool given = input->GetPointData()->GetArray("Eigenvector_000") != nullptr;
+  const std::string mismatch = given ? RecordedMismatch(self, input, true) : std::string();
+  if (mismatch.empty() && GetEigenbasis(input, m, basis, area, values))
+  {
+    return {};
+  }
+  if (!mismatch.empty())
+  {
+    vtkWarningWithObjectMacro(
+      self, "Computing the eigenvectors instead of using the input's: " << mismatch << ".");
+  }
+  lbo::EigenResult spectrum;
+  const std::string failure = ComputeSpectrum(self, input, g, count, countName, spectrum);
+  if (!failure.empty() || self->GetAbortExecute())
+  {
+    return failure;
+  }
+  basis = g.Map().IsIdentity() ? std::move(spectrum.Vectors)
+                               : lbo::ExpandRows(spectrum.Vectors, g.Map());
+  area = lbo::ExpandArea(g.Area, g.Map());
+  if (values)
+  {
+    *values = std::move(spectrum.Values);
+  }
+  return {};
+}
+
+std::string BuildOperatorWithinMemory(vtkLaplaceBeltramiOperatorAlgorithm* self,
+  vtkPointSet* input, Geometry& g, lbo::SparseMatrix& stiffness)
+{
+  const std::string memory = CheckMemory(self, g, 0, "");
+  return memory.empty() ? BuildOperator(self, input, g, stiffness) : memory;
+}
+
+vtkSmartPointer<vtkDoubleArray> MakeMatrixArray(const char* name, const Eigen::MatrixXd& values)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(static_cast<int>(values.cols()));
+  array->SetNumberOfTuples(values.rows());
+  // VTK stores tuples contiguously: the row-major order of the N x c matrix.
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+    array->GetPointer(0), values.rows(), values.cols()) = values;
+  return array;
+}
+
+std::string PointFunctions(const Geometry& g, vtkDataArray* selected, Eigen::MatrixXd& f)
+{
+  const lbo::Index n = g.InputSize();
+  const int components = selected ? selected->GetNumberOfComponents() : 0;
+  f.resize(n, 3 + components);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    f.row(i).head<3>() = g.InputPoints.col(i).transpose();
+    for (int c = 0; c < components; ++c)
+    {
+      f(i, 3 + c) = selected->GetComponent(i, c);
+    }
+  }
+  if (!f.allFinite())
+  {
+    return std::string("the array '") + (selected->GetName() ? selected->GetName() : "") +
+      "' holds non-finite values (NaN or infinite); repair them or select another array";
+  }
+  return {};
+}
+
+void SetPointFunctions(const Geometry& g, const Eigen::MatrixXd& f, vtkDataArray* selected,
+  const char* suffix, vtkPointSet* output)
+{
+  const lbo::Index n = g.InputSize();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, f(i, 0) + g.Center.x(), f(i, 1) + g.Center.y(), f(i, 2) + g.Center.z());
+  }
+  output->SetPoints(points);
+  if (selected)
+  {
+    const int components = selected->GetNumberOfComponents();
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(
+      (std::string(selected->GetName() ? selected->GetName() : "Array") + suffix).c_str());
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      for (int c = 0; c < components; ++c)
+      {
+        array->SetTypedComponent(i, c, f(i, 3 + c));
+      }
+    }
+    output->GetPointData()->AddArray(array);
+  }
+}
+
 vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
@@ -965,7 +1115,9 @@ vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals)
   return array;
 }
 
-vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* values, lbo::Index n)
+vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name,
+  const double* values,
+  lbo::Index n)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
   array->SetName(name);

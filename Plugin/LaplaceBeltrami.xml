@@ -415,4 +415,179 @@
       </StringVectorProperty>
     </ChartRepresentationProxy>
   </ProxyGroup>
+  <!-- The applications of the operator (spectral filtering, shape signatures, geodesic distance),
+       in a filters group of their own. -->
+  <ProxyGroup name="filters">
+    <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiSpectralFilter"
+                 class="vtkLaplaceBeltramiSpectralFilter"
+                 label="Laplace-Beltrami Spectral Filter"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation
+        long_help="Low-pass, band gain or heat diffusion of the points (and optionally a point array) through the Laplace-Beltrami eigenbasis."
+        short_help="Spectral filtering of a point cloud.">
+        Rebuilds the points from the first NumberOfBases eigenvectors with a transfer function
+        T of the eigenvalue: LowPass (smooth cutoff, denoising), BandGain (a band of scales
+        scaled by Gain: feature enhancement or exaggeration) or Heat (diffusion exp(-Time lambda)).
+        Method Implicit computes the heat flow without eigenpairs by sparse solves
+        (A + Time/ImplicitSteps S) x' = A x, for large clouds. Uses the input's Eigenvector_...,
+        AreaElement and field data Eigenvalues when present. Adds Displacement (filtered minus
+        input point) and, for a selected array, NAME_Filtered; field data TransferFunction and
+        FilterEigenvalues (or HeatTime).
+      </Documentation>
+      <IntVectorProperty name="Method" command="SetMethod"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Spectral"/>
+          <Entry value="1" text="Implicit"/>
+        </EnumerationDomain>
+        <Documentation>Spectral (default): the transfer applied to the eigenbasis coefficients. Implicit: the heat flow by ImplicitSteps sparse Cholesky solves, no eigenpairs (Transfer Heat only).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Transfer" command="SetTransfer"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="LowPass"/>
+          <Entry value="1" text="BandGain"/>
+          <Entry value="2" text="Heat"/>
+        </EnumerationDomain>
+        <Documentation>The transfer function of the eigenvalue. LowPass (default): 1 below Cutoff (1 - TaperWidth), 0 above Cutoff (1 + TaperWidth), a raised cosine between. BandGain: Gain on [BandLow, BandHigh] with smooth edges, 1 elsewhere (also beyond the basis). Heat: exp(-Time lambda).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfBases" command="SetNumberOfBases"
+                         number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="1" max="10000"/>
+        <Documentation>Spectral method: how many eigenvectors, the constant mode included, form the basis. Default 100, range 1-10000.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Cutoff" command="SetCutoff"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>LowPass: the eigenvalue where the transfer is 1/2 (squared inverse length). 0 (default) selects the last basis eigenvalue divided by 1 + TaperWidth, so the taper ends at the last basis.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TaperWidth" command="SetTaperWidth"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="0.95"/>
+        <Documentation>Relative half-width w of every smooth edge: an edge at lambda0 runs from lambda0 (1 - w) to lambda0 (1 + w). Default 0.5, range 0 (hard cut, rings) to 0.95.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BandLow" command="SetBandLow"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>BandGain: the lower eigenvalue of the band. 0 (default) selects the fifth eigenvalue divided by 1 + TaperWidth (full gain from the first mode after the constant and the three lowest ones).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BandHigh" command="SetBandHigh"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>BandGain: the upper eigenvalue of the band. 0 (default) selects the last basis eigenvalue divided by 1 + TaperWidth.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Gain" command="SetGain"
+                            number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>BandGain: the gain of the band. Default 2, range 0-100 (above 1 enhances, below 1 attenuates).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Time" command="SetTime"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Heat: the diffusion time in squared coordinate units. 0 (default) selects 10 h^2, h the median point spacing.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ImplicitSteps" command="SetImplicitSteps"
+                         number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Implicit method: backward-Euler steps of the heat flow (one factorization for all). Default 1, range 1-1000; the transfer is (1 + Time lambda / steps)^-steps.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SelectInputArray" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 0 None">
+        <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>A point array to filter as well (any number of components), or None.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiSignatures"
+                 class="vtkLaplaceBeltramiSignatures"
+                 label="Laplace-Beltrami Signatures"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation
+        long_help="Heat kernel, wave kernel and global point signatures of every point, from the Laplace-Beltrami eigenpairs."
+        short_help="Spectral shape signatures of a point cloud.">
+        Adds HeatKernelSignature (sum_k exp(-lambda_k t) h_k^2 at NumberOfTimes log-spaced times),
+        WaveKernelSignature (NumberOfEnergies log-normal band filters of the spectrum) and
+        GlobalPointSignature (h_k / sqrt(lambda_k)) as multi-component point arrays, and the
+        times and energies as field data (HeatKernelTimes, WaveKernelEnergies, WaveKernelSigma).
+        Uses the input's Eigenvector_..., AreaElement and field data Eigenvalues when present.
+        Scaling the cloud by s scales HKS and WKS by 1/s^2 (times by s^2) and leaves GPS.
+      </Documentation>
+      <IntVectorProperty name="NumberOfEigenpairs" command="SetNumberOfEigenpairs"
+                         number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="2" max="10000"/>
+        <Documentation>How many eigenpairs, the constant mode included, the signatures sum. Default 100, range 2-10000; small heat times need many.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfTimes" command="SetNumberOfTimes"
+                         number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>The number of heat kernel times (components of HeatKernelSignature), log-spaced from MinimumTime to MaximumTime. Default 16, range 1-1000.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumTime" command="SetMinimumTime"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The smallest heat time (squared coordinate units). 0 (default) selects 4 ln 10 / largest eigenvalue.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumTime" command="SetMaximumTime"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The largest heat time. 0 (default) selects 4 ln 10 / smallest non-zero eigenvalue.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfEnergies" command="SetNumberOfEnergies"
+                         number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>The number of wave kernel energies (components of WaveKernelSignature), with sigma = 7 (ln lambda_max - ln lambda_1) / NumberOfEnergies (Aubry et al.). Default 100, range 1-1000.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfGPSComponents" command="SetNumberOfGPSComponents"
+                         number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="1" max="10000"/>
+        <Documentation>The number of components of GlobalPointSignature (at most the non-constant eigenpairs). Default 20, range 1-10000.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiGeodesicDistance"
+                 class="vtkLaplaceBeltramiGeodesicDistance"
+                 label="Laplace-Beltrami Geodesic Distance"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation
+        long_help="Geodesic distance from source points by the heat method on the Laplace-Beltrami operator."
+        short_help="Geodesic distance on a point cloud.">
+        Adds GeodesicDistance: the distance along the surface to the nearest source point, by
+        the heat method of Crane, Weischedel and Wardetzky (2013): one heat solve
+        (A + t S) u = sources, the normalised gradient field, one Poisson solve, with gradient
+        and divergence on the operator's own couplings. The sources are the points where
+        SourceArray is nonzero (a selection turned into an array works too). The
+        factorizations are kept, so changing only the sources costs two solves.
+      </Documentation>
+      <StringVectorProperty name="SourceArray" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 0 None">
+        <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array that is nonzero at the source points (any component).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimeFactor" command="SetTimeFactor"
+                            number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0.1" max="100"/>
+        <Documentation>The heat time t in multiples of the squared median point spacing. Default 1 (t = h^2, Crane et al.), range 0.1-100; larger values smooth the distance near the sources and on noisy clouds.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -16,6 +16,13 @@ Classes:
                                     'MeanCurvature', 'MeanCurvatureNormal'
   vtkLaplaceBeltramiReconstruction  the points rebuilt from the first eigenvectors ->
                                     'ReconstructionError', '<name>_Reconstruction'
+  vtkLaplaceBeltramiSpectralFilter  low-pass, band gain or heat diffusion of the points through
+                                    the eigenbasis (or an implicit heat flow) -> 'Displacement'
+  vtkLaplaceBeltramiSignatures      heat kernel, wave kernel and global point signatures ->
+                                    'HeatKernelSignature', 'WaveKernelSignature',
+                                    'GlobalPointSignature' (multi-component point arrays)
+  vtkLaplaceBeltramiGeodesicDistance  heat-method distance from the points where the selected
+                                    array is nonzero -> 'GeodesicDistance'
 Base classes (settings the filters share): vtkLaplaceBeltramiAlgorithm (neighbourhood, cells),
 vtkLaplaceBeltramiOperatorAlgorithm (operator type and heat-kernel settings).
 

@@ -4,11 +4,14 @@ add_executable(lboCoreTests
   lboTestCells.cxx
   lboTestEigensolver.cxx
   lboTestFiniteVolume.cxx
+  lboTestGeodesic.cxx
   lboTestHeatKernel.cxx
   lboTestMerge.cxx
   lboTestNeighbors.cxx
   lboTestProperties.cxx
   lboTestRobustness.cxx
+  lboTestSignatures.cxx
+  lboTestSpectral.cxx
   lboTestSphereSpectrum.cxx)
 target_include_directories(lboCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(lboCoreTests PRIVATE LaplaceBeltramiCore GTest::gtest GTest::gtest_main)

@@ -6,10 +6,13 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   TestLaplaceBeltramiDeterminism.cxx
   TestLaplaceBeltramiEigenvectors.cxx
   TestLaplaceBeltramiHostileInput.cxx
+  TestLaplaceBeltramiGeodesicDistance.cxx
   TestLaplaceBeltramiNormals.cxx
   TestLaplaceBeltramiOperator.cxx
   TestLaplaceBeltramiReconstruction.cxx
-  TestLaplaceBeltramiRobustness.cxx)
+  TestLaplaceBeltramiRobustness.cxx
+  TestLaplaceBeltramiSignatures.cxx
+  TestLaplaceBeltramiSpectralFilter.cxx)
 vtk_test_cxx_executable(LaplaceBeltramiFiltersCxxTests tests)
 # The determinism test runs the filters' SMP schedule (Filters/vtkLaplaceBeltramiSchedule.h, a
 # private header on the core's types) directly, to check the thread counts it compares.

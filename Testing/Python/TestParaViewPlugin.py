@@ -91,7 +91,10 @@ if helpdir:
         missing = [n for n in names if "<th>%s</th>" % n not in text]
         check(text and not missing, "help page of %s lists all %d properties; missing %s"
               % (proxy.get("name"), len(names), missing))
-check(len(filters) == 5, "five filter proxies")
+check({p.get("name") for p in filters} >= {"LaplaceBeltrami" + s for s in (
+    "Normals", "AreaElements", "Eigenvectors", "Operator", "Reconstruction", "SpectralFilter", "Signatures",
+    "GeodesicDistance")},
+    "a proxy for every filter")
 for proxy in filters:
     cxx = getattr(lb, proxy.get("class"))()
     label = proxy.get("name")
