@@ -83,104 +83,109 @@ void vtkLaplaceBeltramiGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent
 int vtkLaplaceBeltramiGeodesicDistance::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
-  vtkPointSet* output = vtkPointSet::GetData(outputVector);
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    return 1;
-  }
-  vtkInformation* selection = this->GetInputArrayInformation(0);
-  vtkDataArray* sources = selection->Has(vtkDataObject::FIELD_NAME()) ||
-      selection->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE())
-    ? this->GetInputArrayToProcess(0, inputVector)
-    : nullptr;
-  if (!sources)
-  {
-    vtkErrorMacro("Cannot compute geodesic distances: no source array; select a point array "
-                  "(SourceArray) that is nonzero at the source points.");
-    return 0;
-  }
-  std::vector<vtkIdType> chosen;
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    for (int c = 0; c < sources->GetNumberOfComponents(); ++c)
-    {
-      if (sources->GetComponent(i, c) != 0.0)
-      {
-        chosen.push_back(i);
-        break;
-      }
-    }
-  }
-  if (chosen.empty())
-  {
-    vtkErrorMacro("Cannot compute geodesic distances: the array '"
-      << (sources->GetName() ? sources->GetName() : "") << "' is zero at every point; set it "
-      << "nonzero at the source points.");
-    return 0;
-  }
-
-  const Key key = KeyOf(this, input);
-  if (!this->Prepared || !(this->Prepared->Of == key))
-  {
-    this->Prepared.reset();
-    auto cache = std::make_unique<Cache>();
-    internals::Geometry& g = cache->Geometry;
-    int status = 1;
-    if (!internals::StartRequest(
-          this, input, this->NumberOfNeighbors, "Cannot compute geodesic distances", g, status))
-    {
-      return status;
-    }
-    lbo::SparseMatrix stiffness;
-    std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
-    if (this->CheckAbort())
+  return internals::Guard(this, "Cannot compute geodesic distances", outputVector, [&]() -> int {
+    const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
+    vtkPointSet* input = held;
+    vtkPointSet* output = vtkPointSet::GetData(outputVector);
+    if (!input || input->GetNumberOfPoints() == 0)
     {
       return 1;
     }
-    if (failure.empty())
+    vtkDataArray* sources = nullptr;
+    const std::string unusable = internals::SelectedArray(this, input, sources);
+    if (!unusable.empty())
     {
-      internals::EnsureNormals(this, input, g);
-      this->UpdateProgress(0.6);
-      const double h = lbo::Median(g.Cloud->GetSpacing());
-      const lbo::Status prepared = cache->Method.Prepare(
-        g.Merged->GetPoints(), g.Normals, stiffness, g.Area, this->TimeFactor * h * h);
-      failure = prepared.Ok ? "" : prepared.Message;
-    }
-    if (!failure.empty())
-    {
-      vtkErrorMacro("Cannot compute geodesic distances: " << failure << ".");
+      vtkErrorMacro("Cannot compute geodesic distances: " << unusable << ".");
       return 0;
     }
-    ++this->NumberOfFactorizations;
-    cache->Of = key;
-    this->Prepared = std::move(cache);
-  }
-  const internals::Geometry& g = this->Prepared->Geometry;
-  std::vector<lbo::Index> distinct;
-  for (const vtkIdType i : chosen)
-  {
-    distinct.push_back(g.Map().Target[static_cast<std::size_t>(i)]);
-  }
-  this->UpdateProgress(0.8);
-  Eigen::VectorXd distance;
-  const lbo::Status solved = this->Prepared->Method.Distance(distinct, distance);
-  if (!solved.Ok)
-  {
-    vtkErrorMacro("Cannot compute geodesic distances: " << solved.Message << ".");
-    return 0;
-  }
-  const Eigen::MatrixXd perInput =
-    g.Map().IsIdentity() ? Eigen::MatrixXd(distance) : lbo::ExpandRows(distance, g.Map());
+    if (!sources)
+    {
+      vtkErrorMacro("Cannot compute geodesic distances: no source array; select a point array "
+                    "(SourceArray) that is nonzero at the source points.");
+      return 0;
+    }
+    std::vector<vtkIdType> chosen;
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      for (int c = 0; c < sources->GetNumberOfComponents(); ++c)
+      {
+        if (sources->GetComponent(i, c) != 0.0)
+        {
+          chosen.push_back(i);
+          break;
+        }
+      }
+    }
+    if (chosen.empty())
+    {
+      vtkErrorMacro("Cannot compute geodesic distances: the array '"
+        << (sources->GetName() ? sources->GetName() : "") << "' is zero at every point; set it "
+        << "nonzero at the source points.");
+      return 0;
+    }
 
-  internals::PassInput(input, output);
-  vtkPointData* pd = output->GetPointData();
-  internals::AddComputedArrays(g, pd);
-  pd->AddArray(internals::MakeScalarArray("GeodesicDistance", perInput.data(), perInput.rows()));
-  pd->SetActiveScalars("GeodesicDistance");
-  const double t = this->Prepared->Method.Time();
-  internals::RecordSettings(this, g, input, output)
-    ->AddArray(internals::MakeScalarArray("HeatTime", &t, 1));
-  this->UpdateProgress(1.0);
-  return 1;
+    const Key key = KeyOf(this, input);
+    if (!this->Prepared || !(this->Prepared->Of == key))
+    {
+      this->Prepared.reset();
+      auto cache = std::make_unique<Cache>();
+      internals::Geometry& g = cache->Geometry;
+      int status = 1;
+      if (!internals::StartRequest(
+            this, input, this->NumberOfNeighbors, "Cannot compute geodesic distances", g, status))
+      {
+        return status;
+      }
+      lbo::SparseMatrix stiffness;
+      std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
+      if (this->CheckAbort())
+      {
+        return 1;
+      }
+      if (failure.empty())
+      {
+        internals::EnsureNormals(this, input, g);
+        this->UpdateProgress(0.6);
+        const double h = lbo::Median(g.Cloud->GetSpacing());
+        const lbo::Status prepared = cache->Method.Prepare(
+          g.Merged->GetPoints(), g.Normals, stiffness, g.Area, this->TimeFactor * h * h);
+        failure = prepared.Ok ? "" : prepared.Message;
+      }
+      if (!failure.empty())
+      {
+        vtkErrorMacro("Cannot compute geodesic distances: " << failure << ".");
+        return 0;
+      }
+      ++this->NumberOfFactorizations;
+      cache->Of = key;
+      this->Prepared = std::move(cache);
+    }
+    const internals::Geometry& g = this->Prepared->Geometry;
+    std::vector<lbo::Index> distinct;
+    for (const vtkIdType i : chosen)
+    {
+      distinct.push_back(g.Map().Target[static_cast<std::size_t>(i)]);
+    }
+    this->UpdateProgress(0.8);
+    Eigen::VectorXd distance;
+    const lbo::Status solved = this->Prepared->Method.Distance(distinct, distance);
+    if (!solved.Ok)
+    {
+      vtkErrorMacro("Cannot compute geodesic distances: " << solved.Message << ".");
+      return 0;
+    }
+    const Eigen::MatrixXd perInput =
+      g.Map().IsIdentity() ? Eigen::MatrixXd(distance) : lbo::ExpandRows(distance, g.Map());
+
+    internals::PassInput(input, output);
+    vtkPointData* pd = output->GetPointData();
+    internals::AddComputedArrays(g, pd);
+    pd->AddArray(internals::MakeScalarArray("GeodesicDistance", perInput.data(), perInput.rows()));
+    pd->SetActiveScalars("GeodesicDistance");
+    const double t = this->Prepared->Method.Time();
+    internals::RecordSettings(this, g, input, output)
+      ->AddArray(internals::MakeScalarArray("HeatTime", &t, 1));
+    this->UpdateProgress(1.0);
+    return 1;
+  });
 }

@@ -15,9 +15,12 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkLaplaceBeltramiGeodesicDistance.h"
 #include "vtkLaplaceBeltramiNormals.h"
 #include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+#include "vtkLaplaceBeltramiSignatures.h"
+#include "vtkLaplaceBeltramiSpectralFilter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -203,6 +206,34 @@ std::string CheckSettings(vtkAlgorithm* self)
   {
     check("SmoothingWidthFactor", op->GetSmoothingWidthFactor(), 0.1, 10.0);
   }
+  if (auto* sf = vtkLaplaceBeltramiSpectralFilter::SafeDownCast(self))
+  {
+    check("Method", sf->GetMethod(), vtkLaplaceBeltramiSpectralFilter::Spectral,
+      vtkLaplaceBeltramiSpectralFilter::Implicit);
+    check("Transfer", sf->GetTransfer(), vtkLaplaceBeltramiSpectralFilter::LowPass,
+      vtkLaplaceBeltramiSpectralFilter::Heat);
+    check("NumberOfBases", sf->GetNumberOfBases(), 1, 10000);
+    check("Cutoff", sf->GetCutoff(), 0.0, VTK_DOUBLE_MAX);
+    check("TaperWidth", sf->GetTaperWidth(), 0.0, 0.95);
+    check("BandLow", sf->GetBandLow(), 0.0, VTK_DOUBLE_MAX);
+    check("BandHigh", sf->GetBandHigh(), 0.0, VTK_DOUBLE_MAX);
+    check("Gain", sf->GetGain(), 0.0, 100.0);
+    check("Time", sf->GetTime(), 0.0, VTK_DOUBLE_MAX);
+    check("ImplicitSteps", sf->GetImplicitSteps(), 1, 1000);
+  }
+  if (auto* sig = vtkLaplaceBeltramiSignatures::SafeDownCast(self))
+  {
+    check("NumberOfEigenpairs", sig->GetNumberOfEigenpairs(), 2, 10000);
+    check("NumberOfTimes", sig->GetNumberOfTimes(), 1, 1000);
+    check("MinimumTime", sig->GetMinimumTime(), 0.0, VTK_DOUBLE_MAX);
+    check("MaximumTime", sig->GetMaximumTime(), 0.0, VTK_DOUBLE_MAX);
+    check("NumberOfEnergies", sig->GetNumberOfEnergies(), 1, 1000);
+    check("NumberOfGPSComponents", sig->GetNumberOfGPSComponents(), 1, 10000);
+  }
+  if (auto* geo = vtkLaplaceBeltramiGeodesicDistance::SafeDownCast(self))
+  {
+    check("TimeFactor", geo->GetTimeFactor(), 0.1, 100.0);
+  }
   if (auto* normals = vtkLaplaceBeltramiNormals::SafeDownCast(self))
   {
     check("NumberOfNeighbors", normals->GetNumberOfNeighbors(), 3, 1000);
@@ -294,7 +325,8 @@ std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*&
   if (info->Has(vtkDataObject::FIELD_NAME()))
   {
     const std::string name = info->Get(vtkDataObject::FIELD_NAME());
-    if (name.empty())
+    // "None" is the proxies' none_string: ParaView passes it when no array is chosen.
+    if (name.empty() || (name == "None" && !pd->GetAbstractArray("None")))
     {
       return {};
     }

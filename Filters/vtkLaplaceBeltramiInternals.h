@@ -95,7 +95,8 @@ int Guard(vtkAlgorithm* self, const char* what, vtkInformationVector* outputVect
 /// The point array selected with SetInputArrayToProcess(0, ...) (by name, or by attribute type
 /// such as the active scalars), or null when none is selected or the attribute is absent. Returns
 /// an error (and sets null) when a named array is missing, is cell data, is not numeric (a string
-/// array), or has not one tuple per point.
+/// array), or has not one tuple per point. The name "None" (ParaView's entry for no array) selects
+/// none unless the input has an array of that name.
 std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*& selected);
 
 /// Empty, or why the input's reusable arrays (AreaElement, eigenvectors) were made with other

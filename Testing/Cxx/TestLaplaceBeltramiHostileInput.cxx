@@ -11,6 +11,9 @@
 #include "vtkCellData.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkFloatArray.h"
+#include "vtkLaplaceBeltramiGeodesicDistance.h"
+#include "vtkLaplaceBeltramiSignatures.h"
+#include "vtkLaplaceBeltramiSpectralFilter.h"
 #include "vtkMathUtilities.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
@@ -120,6 +123,30 @@ bool TestNaNSettings()
     auto op = vtkSmartPointer<vtkLaplaceBeltramiOperator>::New();
     op->SetSmoothingWidthFactor(nan);
     cases.emplace_back("SmoothingWidthFactor", op);
+  }
+  for (const char* name : { "Cutoff", "TaperWidth", "BandLow", "BandHigh", "Gain", "Time" })
+  {
+    auto filter = vtkSmartPointer<vtkLaplaceBeltramiSpectralFilter>::New();
+    const std::string n = name;
+    n == "Cutoff"       ? filter->SetCutoff(nan)
+      : n == "TaperWidth" ? filter->SetTaperWidth(nan)
+      : n == "BandLow"    ? filter->SetBandLow(nan)
+      : n == "BandHigh"   ? filter->SetBandHigh(nan)
+      : n == "Gain"       ? filter->SetGain(nan)
+                          : filter->SetTime(nan);
+    cases.emplace_back(name, filter);
+  }
+  for (const char* name : { "MinimumTime", "MaximumTime" })
+  {
+    auto filter = vtkSmartPointer<vtkLaplaceBeltramiSignatures>::New();
+    std::string(name) == "MinimumTime" ? filter->SetMinimumTime(nan) : filter->SetMaximumTime(nan);
+    cases.emplace_back(name, filter);
+  }
+  {
+    auto geodesic = vtkSmartPointer<vtkLaplaceBeltramiGeodesicDistance>::New();
+    geodesic->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Tag");
+    geodesic->SetTimeFactor(nan);
+    cases.emplace_back("TimeFactor", geodesic);
   }
   for (const auto& test : cases)
   {
