@@ -12,5 +12,15 @@ void vtkLaplaceBeltramiAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 
 const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
 {
-  return this->AreaMethod == PBMH ? "PBMH" : this->AreaMethod == BSW ? "BSW" : "AVD";
+  switch (this->AreaMethod)
+  {
+    case PBMH:
+      return "PBMH";
+    case BSW:
+      return "BSW";
+    case Geodesic:
+      return "Geodesic";
+    default:
+      return "AVD";
+  }
 }

@@ -12,6 +12,11 @@
  *   (|proj_Tp(q - p)| + |proj_Tq(q - p)|) / 2;
  * - AreaMethod PBMH: the Voronoi cell among the plain orthogonal projections of the neighbours on
  *   T_p (Liu, Prabhakaran, Guo 2012);
+ * - AreaMethod Geodesic: the Voronoi cell of the neighbours placed along their projection at the
+ *   chord |q - p|, which falls short of the geodesic by s^3 kappa^2 / 24 on a section of
+ *   curvature kappa, a third of the deficit of the projections (the paper's O(epsilon^2 / rho^2)
+ *   term); negligible on finely sampled smooth shapes, several percent of the area on real scans
+ *   (lboCells.h has the measurements, also of the alternative arc-length estimate);
  * - AreaMethod BSW: a third of the area of the triangles around p in the local Delaunay
  *   triangulation of the projected neighbours (Belkin, Sun, Wang 2009), read off the Voronoi cell
  *   (each cell vertex is dual to a Delaunay polygon, shared by its corners), which keeps it
@@ -77,7 +82,8 @@ public:
   {
     AVD = 0,
     PBMH = 1,
-    BSW = 2
+    BSW = 2,
+    Geodesic = 3
   };
 
   ///@{
@@ -91,13 +97,15 @@ public:
 
   ///@{
   /**
-   * The area element: AVD (0, default), PBMH (1) or BSW (2); see the class description.
+   * The area element: AVD (0, default), PBMH (1), BSW (2) or Geodesic (3); see the class
+   * description.
    */
-  vtkSetClampMacro(AreaMethod, int, AVD, BSW);
+  vtkSetClampMacro(AreaMethod, int, AVD, Geodesic);
   vtkGetMacro(AreaMethod, int);
   void SetAreaMethodToAVD() { this->SetAreaMethod(AVD); }
   void SetAreaMethodToPBMH() { this->SetAreaMethod(PBMH); }
   void SetAreaMethodToBSW() { this->SetAreaMethod(BSW); }
+  void SetAreaMethodToGeodesic() { this->SetAreaMethod(Geodesic); }
   const char* GetAreaMethodAsString() const;
   ///@}
 

@@ -274,6 +274,7 @@ lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self)
   const int method = self->GetAreaMethod();
   options.Method = method == vtkLaplaceBeltramiAlgorithm::PBMH ? lbo::AreaMethod::PBMH
     : method == vtkLaplaceBeltramiAlgorithm::BSW               ? lbo::AreaMethod::BSW
+    : method == vtkLaplaceBeltramiAlgorithm::Geodesic          ? lbo::AreaMethod::Geodesic
                                                                : lbo::AreaMethod::AVD;
   options.Radius = self->GetRadius();
   options.RadiusFactor = self->GetRadiusFactor();

@@ -28,8 +28,9 @@
           <Entry value="0" text="AVD"/>
           <Entry value="1" text="PBMH"/>
           <Entry value="2" text="BSW"/>
+          <Entry value="3" text="Geodesic"/>
         </EnumerationDomain>
-        <Documentation>The area element. AVD (default, Qin et al.): Voronoi cell of the neighbours placed at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along their projection. PBMH (Liu et al. 2012): Voronoi cell of the plain orthogonal projections. BSW (Belkin et al. 2009): a third of the local Delaunay star of the projections.</Documentation>
+        <Documentation>The area element. AVD (default, Qin et al.): Voronoi cell of the neighbours placed at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along their projection. PBMH (Liu et al. 2012): Voronoi cell of the plain orthogonal projections. BSW (Belkin et al. 2009): a third of the local Delaunay star of the projections. Geodesic: neighbours placed along their projection at the chord |q-p|, which falls short of the geodesic three times less than the projections on curved surfaces (most accurate on real scans and creases; see README).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius"
                             number_of_elements="1" default_values="0"

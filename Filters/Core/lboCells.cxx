@@ -254,6 +254,61 @@ bool HullWithOrigin(std::vector<Eigen::Vector2d>& pts, std::vector<Eigen::Vector
   return m < 3;
 }
 
+// The Geodesic placement: the chord |q - p|. The geodesic exceeds it by s^3 kappa^2 / 24 on a
+// normal section of curvature kappa (s the arc length), a third of the deficit of the
+// projections, s^3 kappa^2 / 8. (The arc of the circle tangent to both tangent planes,
+// |q - p| (theta / 2) / sin(theta / 2) with theta the angle between the normals, was measured
+// too: the noise of estimated normals inflates theta, and it overestimated the areas of the
+// bunny scan by 0.5 % and of the 120 degree fold by 0.27 %, against -0.17 % and 0.18 % for the
+// chord.)
+double GeodesicEstimate(const Eigen::Vector3d& v)
+{
+  return v.norm();
+}
+
+// A point whose placed neighbours within delta leave a wider angular gap than this lies at a rim.
+constexpr double BoundaryGap = 150.0 * M_PI / 180.0;
+
+// The widest angle between consecutive directions of the sites seen from the origin (2 pi for
+// fewer than two sites). `direction` receives the unit bisector of that gap and `offset` where the
+// rim lies along it: the smaller offset of the two sites that bound the gap, but not behind the
+// origin (at a convex rim they lie behind p, which is itself on the rim).
+double WidestGap(const std::vector<Eigen::Vector2d>& sites,
+                 Eigen::Vector2d& direction,
+                 double& offset)
+{
+  direction = Eigen::Vector2d::UnitX();
+  offset = 0.0;
+  if (sites.size() < 2)
+  {
+    return 2.0 * M_PI;
+  }
+  std::vector<std::pair<double, std::size_t>> angles(sites.size());
+  for (std::size_t k = 0; k < sites.size(); ++k)
+  {
+    angles[k] = { std::atan2(sites[k].y(), sites[k].x()), k };
+  }
+  std::sort(angles.begin(), angles.end());
+  // The gap from angles[k - 1] to angles[k] (k = 0: from the last around to the first).
+  std::size_t end = 0;
+  double widest = angles.front().first + 2.0 * M_PI - angles.back().first;
+  for (std::size_t k = 1; k < angles.size(); ++k)
+  {
+    if (angles[k].first - angles[k - 1].first > widest)
+    {
+      widest = angles[k].first - angles[k - 1].first;
+      end = k;
+    }
+  }
+  const std::size_t start = end == 0 ? angles.size() - 1 : end - 1;
+  const double middle = angles[start].first + 0.5 * widest;
+  direction = Eigen::Vector2d(std::cos(middle), std::sin(middle));
+  offset = std::max(
+    0.0,
+    std::min(sites[angles[start].second].dot(direction), sites[angles[end].second].dot(direction)));
+  return widest;
+}
+
 // An orthonormal basis (u, w) of the plane orthogonal to the unit vector n.
 void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& u, Eigen::Vector3d& w)
 {
@@ -293,7 +348,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
     CellClipper clipper;
     std::vector<Index> ids, placedIds;
     std::vector<double> d2, placedDist;
-    std::vector<Eigen::Vector2d> placedAt, hull;
+    std::vector<Eigen::Vector2d> placedAt, near, hull;
     Eigen::Vector3d u, w;
     for (Index i = begin; i < end; ++i)
     {
@@ -324,7 +379,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           const Eigen::Vector3d v = points.col(j) - p;
           const Eigen::Vector3d vp = v - v.dot(np) * np;
           const double dp = vp.norm();
-          if (dp <= tiny)
+          if (dp <= tiny || !OnSameSheet(v, np, normals.col(j), spacing[i]))
           {
             continue;
           }
@@ -333,6 +388,10 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           {
             const Eigen::Vector3d nq = normals.col(j);
             placed = 0.5 * (dp + (v - v.dot(nq) * nq).norm());
+          }
+          else if (options.Method == AreaMethod::Geodesic)
+          {
+            placed = GeodesicEstimate(v);
           }
           const Eigen::Vector2d site = (placed / dp) * Eigen::Vector2d(vp.dot(u), vp.dot(w));
           clipper.Clip(site, static_cast<int>(placedIds.size()));
@@ -352,15 +411,33 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       {
         starArea = clipper.DelaunayStarArea(placedAt, tiny);
       }
-      // At a boundary p lies on the convex hull of its placed neighbours; near one (a point a row
-      // in, between two boundary points) its cell still reaches the delta-disk. In both cases the
-      // cell is bounded by that hull, the samples' extent, instead of bulging out to the disk;
-      // the search then already holds every neighbour within 2 delta. A cell that stays inside
-      // the disk is left alone: next to a void the hull can pass closer to p than the cell's
+      // At a boundary p lies on the convex hull of its placed neighbours, or (a concave rim, a
+      // hole, a point just inside a rim) its neighbours within delta leave an angular gap wider
+      // than BoundaryGap; near one (a point a row in, between two boundary points) its cell may
+      // still reach the delta-disk. Such cells are bounded by that hull, the samples' extent,
+      // instead of bulging out to the disk; the search then already holds every neighbour within
+      // 2 delta. A gap point off the hull is also cut at the rim line across its gap, where the
+      // samples that bound the gap lie (never behind p). A cell that stays inside the disk with
+      // no wide gap is left alone: next to a void the hull can pass closer to p than the cell's
       // true extent.
+      near.clear();
+      for (const Eigen::Vector2d& site : placedAt)
+      {
+        if (site.squaredNorm() <= delta * delta)
+        {
+          near.push_back(site);
+        }
+      }
+      Eigen::Vector2d gapDirection;
+      double rimOffset = 0.0;
+      const bool wideGap = WidestGap(near, gapDirection, rimOffset) > BoundaryGap;
       const bool onHull = HullWithOrigin(placedAt, hull, tiny);
-      cells.Boundary[i] = onHull ? 1 : 0;
-      if (onHull || clipper.TouchesBound())
+      cells.Boundary[i] = onHull || wideGap ? 1 : 0;
+      if (wideGap && !onHull)
+      {
+        clipper.ClipHalfPlane(gapDirection, rimOffset, DiskLabel);
+      }
+      if (onHull || wideGap || clipper.TouchesBound())
       {
         for (std::size_t e = 0; e < hull.size(); ++e)
         {

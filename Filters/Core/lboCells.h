@@ -15,7 +15,19 @@
  *    - AVD (Qin et al., Eqs. 11-12): the symmetric distance 1/2 (|proj_Tp(q - p)| + |proj_Tq(q - p)|),
  *      the estimated geodesic p-q split at the midpoint into halves measured in T_p and T_q; it is
  *      the same seen from p and from q, which keeps cells well-formed across sharp creases;
+ *    - Geodesic: the chord |q - p|, also symmetric. On a normal section of curvature kappa the
+ *      geodesic s exceeds the chord by s^3 kappa^2 / 24 and the projections (hence AVD) by about
+ *      s^3 kappa^2 / 8 (the paper's O(epsilon^2 / rho^2) term): three times less deficit, which
+ *      matters on real scans (median kappa h 0.2, a tenth of the points above 0.5) and not on
+ *      finely sampled smooth shapes. The arc of the circle tangent to T_p and T_q,
+ *      |q - p| (theta / 2) / sin(theta / 2) with theta the angle between the normals, was measured
+ *      as well and is worse: the noise of estimated normals inflates theta (areas: bunny scan
+ *      +0.50 % against -0.17 % for the chord, 120 degree fold +0.27 % against +0.16 %);
  *    - PBMH (Liu et al. 2012) and BSW (Belkin, Sun, Wang 2009): the plain projection.
+ *    Only neighbours on p's sheet of the surface are placed (OnSameSheet, lboNeighbors.h): a
+ *    sample across a thin part or a gap (its offset along n_p too large for its tangential
+ *    distance and the angle between the normals), or on the far side of a closed surface when
+ *    Radius is large, neither cuts p's cell nor is coupled to p.
  *
  * BSW area: a third of the area of the triangles around p in the local Delaunay triangulation of
  * the projected neighbours. The Delaunay triangles at p are dual to the vertices of p's Voronoi
@@ -33,12 +45,17 @@
  *    lies on (or the disk). The area element is the polygon's area.
  *
  * Boundaries: when p lies on the convex hull of its placed neighbours (some half-plane through p
- * holds them all), p is a boundary point, flagged in Cells::Boundary. Its cell, and that of any
+ * holds them all), or when its placed neighbours within delta leave an angular gap wider than
+ * 150 degrees (concave rims such as the inner rim of an annulus and holes, and points just
+ * inside an irregular rim, whose cells would otherwise bulge past it), p is a boundary point,
+ * flagged in Cells::Boundary. A gap point off the hull is cut at the line across its gap through
+ * the nearer of the two samples that bound the gap (not behind p). Its cell, and that of any
  * point whose cell still reaches the delta-disk (a point just inside an irregular boundary), is
  * also clipped by that hull, so that it stops at the samples' extent instead of bulging out to
- * the delta-disk (disk-bounded cells inflated the total area of an open cone by 6 %). On a regular grid an edge point gets half a cell and a corner a quarter, exactly as the
- * Voronoi diagram restricted to the domain. Cells inside the disk are not clipped by the hull:
- * next to a void it can pass closer to p than the cell's true extent.
+ * the delta-disk (disk-bounded cells inflated the total area of an open cone by 6 %). On a regular
+ * grid an edge point gets half a cell and a corner a quarter, exactly as the Voronoi diagram
+ * restricted to the domain. Cells inside the disk are not clipped by the hull: next to a void it
+ * can pass closer to p than the cell's true extent.
  *
  * Finite-volume couplings: for the edge of length l_pq on the bisector of the placed neighbour
  * q-hat at distance d_pq = |q-hat - p|, the coupling is l_pq / d_pq (the flux of a linear function
@@ -68,7 +85,8 @@ enum class AreaMethod
 {
   AVD,
   PBMH,
-  BSW
+  BSW,
+  Geodesic
 };
 
 struct CellOptions

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboCloud.h"
+#include "lboEigensolver.h"
 #include "lboNormals.h"
 #include "lboTestShapes.h"
 
@@ -148,7 +149,8 @@ TEST(Cells, SquareGridBoundary)
   const Points p = shapes::UnitSquareGrid(n);
   const Cloud cloud(p, 20);
   const Normals normals = cloud.ComputeNormals();
-  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW })
+  for (const AreaMethod method :
+       { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW, AreaMethod::Geodesic })
   {
     CellOptions options;
     options.Method = method;
@@ -267,4 +269,147 @@ TEST(Cells, OpenSurfaceTotalArea)
   const Points fold = shapes::FoldedSquare(101, 120.0 * M_PI / 180.0);
   const Cloud cf(fold, 20);
   EXPECT_NEAR(Sum(cf.ComputeCells(cf.ComputeNormals()).Area), 1.0, 0.006);
+}
+
+// The Geodesic placement (the chord) on the uniform unit sphere: a Voronoi neighbour at geodesic
+// distance s is placed short of it by s^3 / 24 (AVD: about s^3 / 8), so the cell of spacing
+// h = sqrt(4 pi / 8000) misses a relative s^2 / 24 of its area, with s between h and about
+// 2 h for the neighbours that bound it: at most h^2 / 6 = 2.6e-4 ... in fact the bounding
+// neighbours lie at s ~ h, h^2 / 24 = 6.5e-5: within 1e-4 of 4 pi, and closer than AVD.
+TEST(Cells, GeodesicSphereArea)
+{
+  const Points p = shapes::FibonacciSphere(8000);
+  const Cloud cloud(p, 20);
+  const Normals normals = cloud.ComputeNormals();
+  CellOptions options;
+  options.Method = AreaMethod::Geodesic;
+  const double geodesic = Sum(cloud.ComputeCells(normals, options).Area) / (4.0 * M_PI) - 1.0;
+  options.Method = AreaMethod::AVD;
+  const double avd = Sum(cloud.ComputeCells(normals, options).Area) / (4.0 * M_PI) - 1.0;
+  EXPECT_LE(std::abs(geodesic), 1e-4);
+  EXPECT_LT(std::abs(geodesic), std::abs(avd));
+}
+
+// A cone whose outermost samples lie on its rim: rim cells must stop at the rim (a cell that
+// bulges out to its delta-disk adds up to delta h per rim point, 1.4 % here). Within 0.35 %,
+// the project's target, for every placement.
+TEST(Cells, RimConeTotalArea)
+{
+  const Points p = shapes::RimCone(8000);
+  const Cloud cloud(p, 20);
+  const Normals normals = cloud.ComputeNormals();
+  for (const AreaMethod method :
+       { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW, AreaMethod::Geodesic })
+  {
+    CellOptions options;
+    options.Method = method;
+    EXPECT_NEAR(
+      Sum(cloud.ComputeCells(normals, options).Area) / (M_PI * std::sqrt(2.0)), 1.0, 0.0035)
+      << static_cast<int>(method);
+  }
+}
+
+// Folded squares: the Geodesic chord is exact on each flat face and across the crease it is
+// short of the unfolded distance by less than the projections are, so the total area is within
+// 0.2 % (the project's target; AVD loses 0.53 % at 120 degrees) for 30, 70 and 120 degrees.
+TEST(Cells, GeodesicFoldedSquareArea)
+{
+  for (const double degrees : { 30.0, 70.0, 120.0 })
+  {
+    const Points p = shapes::FoldedSquare(101, degrees * M_PI / 180.0);
+    const Cloud cloud(p, 20);
+    CellOptions options;
+    options.Method = AreaMethod::Geodesic;
+    EXPECT_NEAR(Sum(cloud.ComputeCells(cloud.ComputeNormals(), options).Area), 1.0, 0.002)
+      << degrees;
+  }
+}
+
+// An annulus 0.3 <= r <= 1 on a polar grid: both rims are flagged, nothing inside is, and the
+// total area exceeds pi (1 - 0.09) by no more than what the cut at the rim line allows on the
+// concave inner rim: each of its m points reaches at most delta^2 / (2 r0) past the rim over a
+// width h, m h delta^2 / (2 r0) in all (the outer rim is convex: its points are on the hull).
+TEST(Cells, AnnulusRims)
+{
+  std::vector<int> rims;
+  const Points p = shapes::PolarAnnulus(60, &rims);
+  const Cloud cloud(p, 20);
+  const Normals normals = cloud.ComputeNormals();
+  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic })
+  {
+    CellOptions options;
+    options.Method = method;
+    const Cells cells = cloud.ComputeCells(normals, options);
+    for (Index i = 0; i < p.cols(); ++i)
+    {
+      EXPECT_EQ(cells.Boundary[i], rims[i] > 0 ? 1 : 0) << i << " at r = " << p.col(i).norm();
+    }
+    const double h = 0.7 / 59.0, delta = 3.0 * Median(cloud.GetSpacing());
+    const double innerCount = static_cast<double>(std::count(rims.begin(), rims.end(), 1));
+    const double exact = M_PI * (1.0 - 0.09), excess = innerCount * h * delta * delta / (2.0 * 0.3);
+    const double total = Sum(cells.Area);
+    EXPECT_GE(total, exact * (1.0 - 1e-3));
+    EXPECT_LE(total, exact + excess);
+  }
+}
+
+// Two parallel unit squares 5 and 8 spacings apart. Rim points have a larger local spacing (their
+// k nearest neighbours reach farther), so the other square is within their search radius
+// (2 delta, up to 10 spacings): its samples are across a gap, not on the surface, and must neither
+// cut cells nor couple (at 5 spacings, placing them coupled 40 rim points). The finite-volume
+// spectrum is that of two separate squares: two zero eigenvalues, then the first Neumann
+// eigenvalue of one square, pi^2 (within the 1 % a flat 41 x 41 grid gets).
+TEST(Cells, ParallelSquaresDecouple)
+{
+  for (const double gap : { 5.0, 8.0 })
+  {
+    const Points p = shapes::ParallelSquares(41, gap / 40.0);
+    const Cloud cloud(p, 20);
+    CellOptions options;
+    options.Couplings = true;
+    const Cells cells = cloud.ComputeCells(cloud.ComputeNormals(), options);
+    EXPECT_NEAR(Sum(cells.Area), 2.0, 1e-9) << gap;
+    const Index half = p.cols() / 2;
+    Index across = 0;
+    for (Index i = 0; i < p.cols(); ++i)
+    {
+      for (Index e = cells.Offsets[i]; e < cells.Offsets[i + 1]; ++e)
+      {
+        across += (i < half) != (cells.Neighbor[e] < half) ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(across, 0) << gap;
+    EigenOptions eigen;
+    eigen.NumberOfEigenpairs = 4;
+    const EigenResult r =
+      SmallestEigenpairs(cloud.FiniteVolumeStiffness(cells),
+                         Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), p.cols()),
+                         eigen);
+    ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+    EXPECT_LT(std::abs(r.Values[1]), 1e-8) << gap;
+    EXPECT_NEAR(r.Values[2] / (M_PI * M_PI), 1.0, 0.01) << gap;
+  }
+}
+
+// Radius 2 on the unit sphere: the delta-disk holds the whole sphere, but far-side samples are
+// not on p's sheet and cut no cell (placed, they roughly halved the total area). Every cell of the
+// default radius is bounded by its Voronoi neighbours, not by the disk, so with Radius 2 each
+// cell must be the same, to round-off. 2000 points: every cell sees all of them.
+TEST(Cells, LargeRadiusKeepsTheArea)
+{
+  const Points p = shapes::FibonacciSphere(2000);
+  const Cloud cloud(p, 20);
+  const Normals normals = cloud.ComputeNormals();
+  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic })
+  {
+    CellOptions options;
+    options.Method = method;
+    const std::vector<double> reference = cloud.ComputeCells(normals, options).Area;
+    options.Radius = 2.0;
+    const std::vector<double> area = cloud.ComputeCells(normals, options).Area;
+    for (Index i = 0; i < p.cols(); ++i)
+    {
+      EXPECT_NEAR(area[i] / reference[i], 1.0, 1e-12) << i;
+    }
+  }
 }

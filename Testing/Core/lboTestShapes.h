@@ -139,6 +139,76 @@ inline Points FibonacciCone(Index n)
   return p;
 }
 
+/// The cone of FibonacciCone (area pi sqrt(2)) with samples on its rim: about n points, of which
+/// m = round(2 pi / h) (h = sqrt(pi / n), the spacing in the xy-plane) lie evenly on the rim
+/// r = 1 and the others on a Fibonacci spiral of the same density in r <= 1 - h / 2.
+inline Points RimCone(Index n)
+{
+  const double h = std::sqrt(M_PI / static_cast<double>(n));
+  const Index m = static_cast<Index>(std::lround(2.0 * M_PI / h));
+  const double inner = 1.0 - 0.5 * h;
+  const Index k = static_cast<Index>(std::lround(inner * inner / (h * h) * M_PI));
+  Points p(3, k + m);
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (Index i = 0; i < k; ++i)
+  {
+    const double r = inner * std::sqrt((static_cast<double>(i) + 0.5) / static_cast<double>(k));
+    const double phi = golden * static_cast<double>(i);
+    p.col(i) = Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), 1.0 - r);
+  }
+  for (Index i = 0; i < m; ++i)
+  {
+    const double phi = 2.0 * M_PI * static_cast<double>(i) / static_cast<double>(m);
+    p.col(k + i) = Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.0);
+  }
+  return p;
+}
+
+/// The flat annulus 0.3 <= r <= 1 in the plane z = 0 sampled on a polar grid with spacing
+/// about 1 / (n - 1) in r, rings on both rims; the count of ring i is its circumference over
+/// that spacing. `inner` receives, per point, 1 on the inner rim, 2 on the outer, 0 inside.
+inline Points PolarAnnulus(Index n, std::vector<int>* rims = nullptr)
+{
+  const double r0 = 0.3, h = (1.0 - r0) / static_cast<double>(n - 1);
+  std::vector<Eigen::Vector3d> pts;
+  if (rims)
+  {
+    rims->clear();
+  }
+  for (Index i = 0; i < n; ++i)
+  {
+    const double r = r0 + h * static_cast<double>(i);
+    const Index m = static_cast<Index>(std::lround(2.0 * M_PI * r / h));
+    for (Index j = 0; j < m; ++j)
+    {
+      const double phi = 2.0 * M_PI * (static_cast<double>(j) + 0.5 * static_cast<double>(i % 2)) /
+                         static_cast<double>(m);
+      pts.emplace_back(r * std::cos(phi), r * std::sin(phi), 0.0);
+      if (rims)
+      {
+        rims->push_back(i == 0 ? 1 : i == n - 1 ? 2 : 0);
+      }
+    }
+  }
+  Points p(3, static_cast<Index>(pts.size()));
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    p.col(static_cast<Index>(i)) = pts[i];
+  }
+  return p;
+}
+
+/// Two parallel n x n grids of the unit square, at z = 0 and z = gap.
+inline Points ParallelSquares(Index n, double gap)
+{
+  const Points one = UnitSquareGrid(n);
+  Points p(3, 2 * one.cols());
+  p.leftCols(one.cols()) = one;
+  p.rightCols(one.cols()) = one;
+  p.rightCols(one.cols()).row(2).setConstant(gap);
+  return p;
+}
+
 /// n i.i.d. points on the unit sphere with density proportional to 1 + 9 (1 + z) / 2 (ten times
 /// denser at the north pole than at the south pole), seeded.
 inline Points NonUniformSphere(Index n, unsigned seed)
