@@ -101,9 +101,25 @@ Normals EstimateNormals(const Points& points, const KnnGraph& graph,
   return normals;
 }
 
+namespace
+{
+// The normal at q that the circle through p and q tangent to p's plane has: n_p reflected in the
+// bisector plane of p and q. It equals n_p on a flat sheet, follows a sharp bend (the rim of a
+// thin part, where n turns by 180 degrees within a spacing or two), and says what the normal of
+// a point just across a thin part is (the opposite of n_p).
+Eigen::Vector3d Transported(const Points& points, const Normals& normals, Index from, Index to)
+{
+  const Eigen::Vector3d v = points.col(to) - points.col(from);
+  const double length2 = v.squaredNorm();
+  const Eigen::Vector3d n = normals.col(from);
+  return length2 > 0.0 ? Eigen::Vector3d(n - (2.0 * n.dot(v) / length2) * v) : n;
+}
+}
+
 void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& normals)
 {
   const Index n = points.cols();
+  const std::vector<double> spacing = LocalSpacing(graph);
   // The tree runs over the 10 nearest neighbours of each point (and the reverse edges): enough
   // to connect a sampled surface, and a third of the heap work of all k = 20.
   const Index k = std::min<Index>(graph.K, 10);
@@ -165,12 +181,20 @@ void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& no
         continue;
       }
       done[i] = 1;
-      if (normals.col(i).dot(normals.col(parent)) < 0.0)
+      if (normals.col(i).dot(Transported(points, normals, parent, i)) < 0.0)
       {
         normals.col(i) = -normals.col(i);
       }
       const auto visit = [&](Index j) {
-        const float cost = static_cast<float>(1.0 - std::abs(normals.col(i).dot(normals.col(j))));
+        // An edge to the other side of a thin part or a gap does not carry the orientation.
+        const Eigen::Vector3d v = points.col(j) - points.col(i);
+        if (!OnSameSheet(v, normals.col(i), normals.col(j), spacing[i]) ||
+          !OnSameSheet(-v, normals.col(j), normals.col(i), spacing[j]))
+        {
+          return;
+        }
+        const float cost =
+          static_cast<float>(1.0 - std::abs(normals.col(j).dot(Transported(points, normals, i, j))));
         if (!done[j] && cost < best[j])
         {
           best[j] = cost;

@@ -21,9 +21,16 @@
  *    first ten eigenvalues by 5.0 %, against 0.5 % and 3.2 % with PCA normals.
  * 3. Orientation. PCA leaves the sign free:
  *    - Consistent (default): propagated along a minimum spanning tree of the symmetrised 10-NN
- *      graph with costs 1 - |n_p . n_q| (Hoppe et al. 1992), so that neighbours agree, from the
- *      highest point (largest z) of each connected component, whose normal is turned to +z;
- *      closed surfaces come out oriented outwards;
+ *      graph (Hoppe et al. 1992), from the highest point (largest z) of each connected component,
+ *      whose normal is turned to +z; closed surfaces come out oriented outwards. The normal n_p is
+ *      carried to q along the circle through p and q tangent to p's plane (n_p reflected in
+ *      their bisector plane), the edge costs 1 - |n_q . carried n_p|, and q takes the sign that
+ *      agrees with the carried normal. On a smooth sheet that is Hoppe's rule; at the rim of a
+ *      thin part, where the normal turns by 180 degrees within a spacing or two and n_p . n_q is
+ *      near 0 or negative, it follows the turn instead of guessing. Edges between points not on
+ *      one sheet (OnSameSheet, lboNeighbors.h: across a thin part or a gap) are left out. On the
+ *      1839-point bunny scan (ears 1.6 spacings thick) 0.27 % of the normals point against the
+ *      mesh's, against 3.75 % with plain n_p . n_q;
  *    - Centroid: away from the centroid of the cloud (outwards on star-shaped closed surfaces);
  *    - None: the sign the eigensolver gives.
  */
