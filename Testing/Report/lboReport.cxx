@@ -2,10 +2,11 @@
 // The accuracy report: the paper's experiments for every area method and both operators, against
 // analytic values. Prints Markdown tables, and with --csv FILE the series the plots need.
 //
-// usage: lboReport [--quick] [--csv series.csv]
+// usage: lboReport [--quick] [--scans-only] [--csv series.csv]
 #include "lboApply.h"
 #include "lboCloud.h"
 #include "lboEigensolver.h"
+#include "lboTestScans.h"
 #include "lboTestShapes.h"
 
 #include <cstdio>
@@ -46,11 +47,21 @@ const std::vector<Method> Methods = {
   { "HeatKernel+AVD", false, AreaMethod::AVD },
   { "HeatKernel+PBMH", false, AreaMethod::PBMH },
   { "HeatKernel+BSW", false, AreaMethod::BSW },
+  { "HeatKernel+Geodesic", false, AreaMethod::Geodesic },
   { "HeatKernel+AVD (the paper's t and c)", false, AreaMethod::AVD, PaperKernel() },
   { "HeatKernel+AVD (crease-aware)", false, AreaMethod::AVD, CreaseAwareKernel() },
   { "FiniteVolume+AVD", true, AreaMethod::AVD },
   { "FiniteVolume+PBMH", true, AreaMethod::PBMH },
+  { "FiniteVolume+Geodesic", true, AreaMethod::Geodesic },
 };
+
+const char* AreaName(AreaMethod m)
+{
+  return m == AreaMethod::AVD    ? "AVD"
+         : m == AreaMethod::PBMH ? "PBMH"
+         : m == AreaMethod::BSW  ? "BSW"
+                                 : "Geodesic";
+}
 
 struct Operator
 {
@@ -171,12 +182,14 @@ void Row(const char* name, const std::vector<std::string>& cells)
 
 int main(int argc, char* argv[])
 {
-  bool quick = false;
+  bool quick = false, scansOnly = false;
   std::ofstream csv;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--quick"))
       quick = true;
+    else if (!std::strcmp(argv[i], "--scans-only"))
+      scansOnly = true;
     else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
       csv.open(argv[++i]);
   }
@@ -184,32 +197,44 @@ int main(int argc, char* argv[])
   std::printf("All clouds generated; k = 20 and every other parameter at its default. Errors are relative.\n");
 
   // Total area (Fig. 4, and the boundary-aware cells on open surfaces).
+  if (!scansOnly)
   {
-    Header("Total area error", { "sphere 8k", "open cone 8k", "square", "square folded 30°", "70°", "120°" });
-    const Points sphere = shapes::FibonacciSphere(n), cone = shapes::FibonacciCone(n);
-    const Cloud cs(sphere, 20), cc(cone, 20);
-    const Normals ns = cs.ComputeNormals(), nc = cc.ComputeNormals();
+    Header("Total area error",
+      { "sphere 8k", "open cone 8k", "cone 8k, samples on the rim", "torus 8k random",
+        "annulus (polar grid)", "square", "square folded 30°", "70°", "120°" });
+    const Points sphere = shapes::FibonacciSphere(n), cone = shapes::FibonacciCone(n),
+                 rim = shapes::RimCone(n);
+    const Points torus = shapes::RandomTorus(n, 1.0, 0.4, 3), annulus = shapes::PolarAnnulus(60);
+    const Cloud cs(sphere, 20), cc(cone, 20), cr(rim, 20), ct(torus, 20), ca(annulus, 20);
+    const Normals ns = cs.ComputeNormals(), nc = cc.ComputeNormals(), nr = cr.ComputeNormals();
+    const Normals nt = ct.ComputeNormals(), na = ca.ComputeNormals();
     std::vector<Points> folds;
     for (const double deg : { 0.0, 30.0, 70.0, 120.0 })
     {
       folds.push_back(shapes::FoldedSquare(101, deg * M_PI / 180.0));
     }
-    for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW })
+    for (const AreaMethod method :
+      { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH, AreaMethod::BSW })
     {
       CellOptions o;
       o.Method = method;
-      std::vector<std::string> row = { Percent(Sum(cs.ComputeCells(ns, o).Area) / (4.0 * M_PI) - 1.0),
-        Percent(Sum(cc.ComputeCells(nc, o).Area) / (M_PI * std::sqrt(2.0)) - 1.0) };
+      std::vector<std::string> row = { Percent(
+                                         Sum(cs.ComputeCells(ns, o).Area) / (4.0 * M_PI) - 1.0),
+        Percent(Sum(cc.ComputeCells(nc, o).Area) / (M_PI * std::sqrt(2.0)) - 1.0),
+        Percent(Sum(cr.ComputeCells(nr, o).Area) / (M_PI * std::sqrt(2.0)) - 1.0),
+        Percent(Sum(ct.ComputeCells(nt, o).Area) / (4.0 * M_PI * M_PI * 0.4) - 1.0),
+        Percent(Sum(ca.ComputeCells(na, o).Area) / (M_PI * (1.0 - 0.09)) - 1.0) };
       for (const Points& f : folds)
       {
         const Cloud cf(f, 20);
         row.push_back(Percent(Sum(cf.ComputeCells(cf.ComputeNormals(), o).Area) - 1.0));
       }
-      Row(method == AreaMethod::AVD ? "AVD" : method == AreaMethod::PBMH ? "PBMH" : "BSW", row);
+      Row(AreaName(method), row);
     }
   }
 
   // Delta f on the uniform sphere (Table 1): relative L2 / Linf.
+  if (!scansOnly)
   {
     Header("Delta f on the unit sphere, 8k uniform points (relative L2 / Linf)", { "f = x", "f = x^2", "f = e^x" });
     const Points p = shapes::FibonacciSphere(n);
@@ -243,6 +268,7 @@ int main(int argc, char* argv[])
   }
 
   // Sphere eigenvalues (Figs. 5 and 7): mean / max relative error of l = 1..5.
+  if (!scansOnly)
   {
     std::vector<Index> sizes = { 2000, 8000 };
     if (!quick)
@@ -286,6 +312,7 @@ int main(int argc, char* argv[])
 
   // The heat kernel's one free parameter: t = KernelWidthFactor h^2 trades the smoothing bias
   // (grows with t) against the quadrature error of irregular samplings (shrinks with t).
+  if (!scansOnly)
   {
     Header("Heat kernel (defaults otherwise) against its width t = factor h^2: eigenvalues l = 1..5 "
            "mean error, and Delta x relative L2, 8k spheres",
@@ -321,6 +348,7 @@ int main(int argc, char* argv[])
   // Folded squares (Figs. 8-9): isometric, so the spectrum should not move; and Delta f along the
   // crease: f = u^2 in the unfolded coordinate u across the fold, Delta f = 2, RMS error relative
   // to 2 within one heat-kernel radius of the crease.
+  if (!scansOnly)
   {
     const auto folds = Prepare({ shapes::FoldedSquare(101, 0.0),
       shapes::FoldedSquare(101, 30.0 * M_PI / 180.0), shapes::FoldedSquare(101, 70.0 * M_PI / 180.0),
@@ -360,6 +388,7 @@ int main(int argc, char* argv[])
   }
 
   // Spectral reconstruction (Figs. 10-11) of a random torus.
+  if (!scansOnly)
   {
     Header("Spectral reconstruction of an 8k random torus (R = 1, r = 0.4): mean / max distance to the input",
       { "10 bases", "50 bases", "200 bases" });
@@ -390,6 +419,65 @@ int main(int argc, char* argv[])
         }
       }
       Row(m.Name, row);
+    }
+  }
+  // Real scans (Testing/Data/scans): the vertices as the cloud, the mesh as the reference (its
+  // area, the spectrum of its cotan Laplacian with lumped mass, its vertex normals).
+  {
+    std::vector<std::string> names = { "bunny_1k8.ply", "dragon_5k.ply", "dragon_23k.ply",
+      "dragon_100k.ply" };
+    if (!quick)
+    {
+      names.push_back("dragon_437k.ply");
+    }
+    std::vector<std::string> columns = { "flipped normals" };
+    for (const AreaMethod method :
+      { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH, AreaMethod::BSW })
+    {
+      for (const char* op : { "FiniteVolume", "HeatKernel" })
+      {
+        columns.push_back(
+          std::string(AreaName(method)) + ": area; " + op + " eigenvalues 1..10 mean / max");
+      }
+    }
+    Header("Real scans against their meshes: total area error, eigenvalue errors against the "
+           "mesh's cotan "
+           "spectrum (lumped mass)",
+      columns);
+    for (const std::string& name : names)
+    {
+      scans::Mesh mesh;
+      if (!scans::ReadMesh(scans::Directory() + "/" + name, mesh))
+      {
+        std::printf("| %s | not found in %s (run .ci/fetch-scans) |\n", name.c_str(),
+          scans::Directory().c_str());
+        continue;
+      }
+      const scans::Reference reference = scans::MeshReference(mesh);
+      const Eigen::VectorXd exact = Spectrum({ reference.Mass, reference.Stiffness }, 11);
+      const Cloud cloud(mesh.P, 20);
+      const Normals normals = cloud.ComputeNormals();
+      std::vector<std::string> row = { Percent(
+        scans::FlippedFraction(normals, reference.VertexNormals)) };
+      for (const AreaMethod method :
+        { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH, AreaMethod::BSW })
+      {
+        for (const bool fv : { true, false })
+        {
+          const Operator op = Build(cloud, normals, { "", fv, method });
+          const Eigen::VectorXd values = Spectrum(op, 11);
+          double mean = 0.0, worst = 0.0;
+          for (Index k = 1; k <= 10; ++k)
+          {
+            const double e = std::abs(values[k] / exact[k] - 1.0);
+            mean += e / 10.0;
+            worst = std::max(worst, e);
+          }
+          row.push_back(Percent(Sum(op.Area) / reference.Area - 1.0) + "; " + Percent(mean) +
+                        " / " + Percent(worst));
+        }
+      }
+      Row((name + " (" + std::to_string(mesh.P.cols()) + " points)").c_str(), row);
     }
   }
   return 0;

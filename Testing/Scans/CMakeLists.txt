@@ -1,0 +1,11 @@
+# Real scanned meshes (Testing/Data/scans, fetched by .ci/fetch-scans, not tracked by git): the
+# cloud operator against each mesh's area, cotan spectrum and vertex normals. Label RealScans;
+# each test is skipped, with a message, when its scan is absent.
+add_executable(lboRealScanTests lboTestRealScans.cxx)
+target_include_directories(lboRealScanTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_compile_definitions(lboRealScanTests PRIVATE
+  LBO_SCAN_DIRECTORY="${PROJECT_SOURCE_DIR}/Testing/Data/scans")
+target_link_libraries(lboRealScanTests PRIVATE LaplaceBeltramiCore GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(lboRealScanTests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS RealScans SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Real scanned meshes (Testing/Data/scans, fetched by .ci/fetch-scans): their vertices are the
+// cloud, the mesh itself the reference. Checked with Geodesic cells, the finite-volume operator
+// and consistently oriented PCA normals (the rest at the defaults) against the mesh's area, the
+// spectrum of its cotan Laplacian with lumped mass (k = 1..10) and its vertex normals.
+//
+// Bounds. Both the cloud operator and the mesh's cotan Laplacian are second-order
+// discretisations of the same surface, so the mesh is a reference only where its own error is
+// small: on the bunny (a closed manifold mesh of the same 1839 vertices) it is; the dragon's
+// decimations are not (their own area is 4.3 % (5k) and 1.0 % (23k) below that of the 437k
+// original: decimation cuts across curved and thin parts), so they are measured in the report
+// (Testing/Report), not tested. The bounds are the accuracy the project asks of the cloud
+// operator on real scans (issue 13): the total area within 0.5 % of the mesh's, the mean
+// relative error of eigenvalues 1..10 within 1 %, and at most 0.5 % of the normals pointing
+// against the mesh's. For scale: the paper's AVD placement misses the bunny's area by 3.8 % and
+// its eigenvalues by 4.0 %, and plain Hoppe orientation flips 3.75 % of its normals.
+#include "lboCloud.h"
+#include "lboEigensolver.h"
+#include "lboTestScans.h"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+using namespace lbo;
+
+namespace
+{
+struct Measured
+{
+  double AreaError = 0.0;
+  double EigenvalueMeanError = 0.0;
+  double EigenvalueMaxError = 0.0;
+  double Flipped = 0.0;
+};
+
+Eigen::VectorXd Smallest(const SparseMatrix& s, const std::vector<double>& mass, Index nev)
+{
+  EigenOptions options;
+  options.NumberOfEigenpairs = nev;
+  const EigenResult r =
+    SmallestEigenpairs(s, Eigen::Map<const Eigen::VectorXd>(mass.data(), s.rows()), options);
+  EXPECT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+  return r.Values;
+}
+
+bool Load(const std::string& name, scans::Mesh& mesh)
+{
+  return scans::ReadMesh(scans::Directory() + "/" + name, mesh);
+}
+
+Measured Measure(const scans::Mesh& mesh)
+{
+  const scans::Reference reference = scans::MeshReference(mesh);
+  const Cloud cloud(mesh.P, 20);
+  const Normals normals = cloud.ComputeNormals();
+  CellOptions options;
+  options.Method = AreaMethod::Geodesic;
+  options.Couplings = true;
+  const Cells cells = cloud.ComputeCells(normals, options);
+  Measured m;
+  m.AreaError = std::accumulate(cells.Area.begin(), cells.Area.end(), 0.0) / reference.Area - 1.0;
+  const Eigen::VectorXd exact = Smallest(reference.Stiffness, reference.Mass, 11);
+  const Eigen::VectorXd values = Smallest(cloud.FiniteVolumeStiffness(cells), cells.Area, 11);
+  for (Index k = 1; k <= 10 && values.size() == 11 && exact.size() == 11; ++k)
+  {
+    const double e = std::abs(values[k] / exact[k] - 1.0);
+    m.EigenvalueMeanError += e / 10.0;
+    m.EigenvalueMaxError = std::max(m.EigenvalueMaxError, e);
+  }
+  m.Flipped = scans::FlippedFraction(normals, reference.VertexNormals);
+  return m;
+}
+
+void Check(const std::string& name)
+{
+  scans::Mesh mesh;
+  if (!Load(name, mesh))
+  {
+    GTEST_SKIP() << name << " is not in " << scans::Directory() << " (run .ci/fetch-scans)";
+  }
+  const Measured m = Measure(mesh);
+  std::printf("%s (%ld points): area %+.3f %%, eigenvalues 1..10 mean %.3f %% max %.3f %%, "
+              "flipped normals %.3f %%\n",
+    name.c_str(), static_cast<long>(mesh.P.cols()), 100.0 * m.AreaError,
+    100.0 * m.EigenvalueMeanError, 100.0 * m.EigenvalueMaxError, 100.0 * m.Flipped);
+  EXPECT_LE(std::abs(m.AreaError), 0.005);
+  EXPECT_LE(m.EigenvalueMeanError, 0.01);
+  EXPECT_LE(m.Flipped, 0.005);
+}
+}
+
+// The Stanford bunny (npm bunny 1.0.1): 1839 points, thin ears 1.6 spacings thick.
+TEST(RealScans, Bunny)
+{
+  Check("bunny_1k8.ply");
+}
