@@ -16,14 +16,22 @@
  *   chord |q - p|, which falls short of the geodesic by s^3 kappa^2 / 24 on a section of
  *   curvature kappa, a third of the deficit of the projections (the paper's O(epsilon^2 / rho^2)
  *   term); negligible on finely sampled smooth shapes, several percent of the area on real scans
- *   (lboCells.h has the measurements, also of the alternative arc-length estimate);
+ *   (lboCells.h has the measurements, also of the alternative arc-length estimate). Not the
+ *   default: it is the more accurate on real scans (bunny scan: area -0.17 % against -3.8 %,
+ *   eigenvalues 0.36 % against 4.0 % off the mesh's) and at creases with the finite-volume
+ *   operator, but slightly less accurate on finely sampled spheres and clearly on noisy ones (the
+ *   chord also measures the noise across the surface; README, Accuracy);
  * - AreaMethod BSW: a third of the area of the triangles around p in the local Delaunay
  *   triangulation of the projected neighbours (Belkin, Sun, Wang 2009), read off the Voronoi cell
  *   (each cell vertex is dual to a Delaunay polygon, shared by its corners), which keeps it
  *   well-posed on regular grids where co-circular neighbours make a triangulated star ambiguous.
  * The cell is the Voronoi cell of p among its placed neighbours, bounded by the disk of radius
  * delta (Radius, or RadiusFactor times the local spacing, default 3) and, at boundary points
- * (p on the convex hull of its neighbours), by that hull. The neighbour search widens until it
+ * (p on the convex hull of its neighbours, or its neighbours within delta leaving an angular gap
+ * wider than 150 degrees: rims, inner rims, holes; flagged in `BoundaryPoints`), by that hull and
+ * the rim line across the gap. Neighbours across a thin part or a gap (their offset along the
+ * normal too large for their tangential distance and normal) are not placed, so parallel sheets
+ * do not couple and a large Radius does not let the far side of a surface cut cells. The neighbour search widens until it
  * holds every point that could bound the cell, so the cell is exact on any sampling.
  *
  * The local spacing of p is h_p = r_k sqrt(pi / (k + 1/2)), r_k the distance to its k-th nearest

@@ -23,6 +23,9 @@
  *      |q - p| (theta / 2) / sin(theta / 2) with theta the angle between the normals, was measured
  *      as well and is worse: the noise of estimated normals inflates theta (areas: bunny scan
  *      +0.50 % against -0.17 % for the chord, 120 degree fold +0.27 % against +0.16 %);
+ *      AVD stays the default: Geodesic is better on real scans and at creases with the
+ *      finite-volume operator, slightly worse on fine smooth samplings and clearly on noisy
+ *      ones, where the chord also measures the noise across the surface (README, Accuracy);
  *    - PBMH (Liu et al. 2012) and BSW (Belkin, Sun, Wang 2009): the plain projection.
  *    Only neighbours on p's sheet of the surface are placed (OnSameSheet, lboNeighbors.h): a
  *    sample across a thin part or a gap (its offset along n_p too large for its tangential
