@@ -4,7 +4,8 @@
 // .ci/run with clang -fsanitize=fuzzer,address,undefined and run briefly; any crash, sanitizer
 // report, hang or broken invariant (abort) is a finding.
 //
-// Input: byte 0 the number of neighbours (3-34), byte 1 flags (area method, operator, eigenpairs),
+// Input: byte 0 the number of neighbours (3-34), byte 1 flags (bit 0 PBMH, bit 6 Geodesic, bit 1
+// the heat kernel, bits 2-5 the eigenpairs),
 // then points as triples of little-endian int16 scaled by 2^-8: a lattice, so that duplicates,
 // collinear and coplanar configurations are common.
 #include "lboEigensolver.h"
@@ -61,7 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   CellOptions options;
-  options.Method = flags & 1 ? AreaMethod::PBMH : AreaMethod::AVD;
+  options.Method = flags & 1 ? AreaMethod::PBMH : flags & 64 ? AreaMethod::Geodesic : AreaMethod::AVD;
   options.Couplings = true;
   Normals normals;
   Cells cells;
