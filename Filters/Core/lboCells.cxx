@@ -363,10 +363,14 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       // the exact bounded Voronoi cell, whatever the sampling.
       const double cap2 = 4.0 * delta * delta * (1.0 + 1e-9);
       double reach2 = std::max(delta * delta, graph.K > 0 ? graph.FarthestDist2(i) : 0.0);
+      // On a cloud too coarse for its curvature (a few points on a sphere) the normals cannot tell
+      // sheets apart; when the test leaves fewer than 3 neighbours, all of them are placed.
+      bool sheets = true;
       for (;;)
       {
         search.WithinRadius2(p, reach2, ids, d2);
         clipper.Reset(delta);
+        Index across = 0;
         placedIds.clear();
         placedDist.clear();
         placedAt.clear();
@@ -379,8 +383,13 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           const Eigen::Vector3d v = points.col(j) - p;
           const Eigen::Vector3d vp = v - v.dot(np) * np;
           const double dp = vp.norm();
-          if (dp <= tiny || !OnSameSheet(v, np, normals.col(j), spacing[i]))
+          if (dp <= tiny)
           {
+            continue;
+          }
+          if (sheets && !OnSameSheet(v, np, normals.col(j), spacing[i]))
+          {
+            ++across;
             continue;
           }
           double placed = dp;
@@ -398,6 +407,11 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           placedIds.push_back(j);
           placedDist.push_back(placed);
           placedAt.push_back(site);
+        }
+        if (sheets && across > 0 && placedIds.size() < 3)
+        {
+          sheets = false;
+          continue;
         }
         const double needed2 = 4.0 * clipper.GetMaxNorm2();
         if (needed2 <= reach2 || reach2 >= cap2)

@@ -62,6 +62,22 @@ bool TestPbmh()
   return true;
 }
 
+// Geodesic on the same sphere: the chord placement is within 1e-4 of 4 pi (see
+// Core.Cells.GeodesicSphereArea), and recorded.
+bool TestGeodesic()
+{
+  vtkNew<vtkLaplaceBeltramiAreaElements> filter;
+  filter->SetAreaMethodToGeodesic();
+  filter->SetInputData(MakeSphereCloud(8000));
+  filter->Update();
+  vtkPointSet* out = filter->GetOutput();
+  LB_CHECK(vtkMathUtilities::FuzzyCompare(
+    Total(out->GetPointData()->GetArray("AreaElement")), 4.0 * M_PI, 1e-4 * 4.0 * M_PI));
+  LB_CHECK(
+    out->GetFieldData()->GetAbstractArray("AreaMethod")->GetVariantValue(0).ToString() == "Geodesic");
+  return true;
+}
+
 // Scaling the cloud by s scales the areas by s^2.
 bool TestScale()
 {
@@ -130,7 +146,7 @@ bool TestNonFinitePoint()
 
 int TestLaplaceBeltramiAreaElements(int, char*[])
 {
-  const bool ok = TestSphereArea() && TestPbmh() && TestScale() && TestUsesInputNormals() && TestMeshInput() &&
+  const bool ok = TestSphereArea() && TestPbmh() && TestGeodesic() && TestScale() && TestUsesInputNormals() && TestMeshInput() &&
     TestNonFinitePoint();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

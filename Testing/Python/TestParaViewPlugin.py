@@ -102,6 +102,7 @@ areas = LaplaceBeltramiAreaElements(Input=normals)  # noqa: F821
 eigen = LaplaceBeltramiEigenvectors(Input=areas, NumberOfEigenpairs=9)  # noqa: F821
 check(eigen.NumberOfNeighbors == 20 and areas.Radius == 0.0, "proxy defaults")
 check(eigen.OperatorType == "FiniteVolume" and areas.AreaMethod == "AVD", "enumeration defaults")
+check("Geodesic" in areas.GetProperty("AreaMethod").Available, "the Geodesic area method is offered")
 eigen.UpdatePipeline()
 
 out = servermanager.Fetch(eigen)

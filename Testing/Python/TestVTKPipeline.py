@@ -44,6 +44,18 @@ area = numpy_support.vtk_to_numpy(pd.GetArray("AreaElement"))
 # Core.AreaElements.UnitSphereTotalArea derives the 1 % bound.
 check(abs(area.sum() / (4 * math.pi) - 1) < 0.01, "total area %.6f within 1 %% of 4 pi" % area.sum())
 
+# The Geodesic placement from Python: on a sphere the chord falls short of the geodesic by a third
+# of what the projections do, so its total area is closer to 4 pi than AVD's
+# (Core.Cells.GeodesicSphereArea).
+geodesic = lb.vtkLaplaceBeltramiAreaElements()
+geodesic.SetAreaMethodToGeodesic()
+geodesic.SetInputConnection(normals.GetOutputPort())
+geodesic.Update()
+check(geodesic.GetAreaMethod() == 3 and geodesic.GetAreaMethodAsString() == "Geodesic", "Geodesic area method")
+garea = numpy_support.vtk_to_numpy(geodesic.GetOutput().GetPointData().GetArray("AreaElement"))
+check(abs(garea.sum() / (4 * math.pi) - 1) < abs(area.sum() / (4 * math.pi) - 1) + 1e-4,
+      "Geodesic total area %.6f at least as close to 4 pi as AVD's" % garea.sum())
+
 values = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("Eigenvalues"))
 check(len(values) == 16 and np.all(np.diff(values) >= 0), "16 eigenvalues, ascending")
 exact = np.array([0.0] + [2.0] * 3 + [6.0] * 5 + [12.0] * 7)
