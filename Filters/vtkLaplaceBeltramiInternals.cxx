@@ -190,7 +190,7 @@ std::string CheckSettings(vtkAlgorithm* self)
   {
     check("NumberOfNeighbors", a->GetNumberOfNeighbors(), 3, 1000);
     check("AreaMethod", a->GetAreaMethod(), vtkLaplaceBeltramiAlgorithm::AVD,
-      vtkLaplaceBeltramiAlgorithm::BSW);
+      vtkLaplaceBeltramiAlgorithm::Geodesic);
     check("Radius", a->GetRadius(), 0.0, VTK_DOUBLE_MAX);
     check("RadiusFactor", a->GetRadiusFactor(), 1.0, 20.0);
   }
@@ -688,6 +688,7 @@ lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self)
   const int method = self->GetAreaMethod();
   options.Method = method == vtkLaplaceBeltramiAlgorithm::PBMH ? lbo::AreaMethod::PBMH
     : method == vtkLaplaceBeltramiAlgorithm::BSW               ? lbo::AreaMethod::BSW
+    : method == vtkLaplaceBeltramiAlgorithm::Geodesic          ? lbo::AreaMethod::Geodesic
                                                                : lbo::AreaMethod::AVD;
   options.Radius = self->GetRadius();
   options.RadiusFactor = self->GetRadiusFactor();
