@@ -344,6 +344,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
   cells.Boundary.assign(static_cast<std::size_t>(n), 0);
   // Couplings are gathered per point, then packed.
   std::vector<std::vector<std::pair<Index, double>>> edges(options.Couplings ? n : 0);
+  const std::vector<double> sheetTolerance = SheetTolerance(points, graph, normals, spacing, pfor);
   pfor(n, [&](Index begin, Index end) {
     CellClipper clipper;
     std::vector<Index> ids, placedIds;
@@ -387,7 +388,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           {
             continue;
           }
-          if (sheets && !OnSameSheet(v, np, normals.col(j), spacing[i]))
+          if (sheets && !OnSameSheet(v, np, normals.col(j), sheetTolerance[i]))
           {
             ++across;
             continue;

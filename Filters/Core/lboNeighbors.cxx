@@ -126,6 +126,26 @@ std::vector<double> LocalSpacing(const KnnGraph& graph)
   return h;
 }
 
+std::vector<double> SheetTolerance(const Points& points, const KnnGraph& graph,
+  const Normals& normals, const std::vector<double>& spacing, const ParallelFor& pfor)
+{
+  const Index n = static_cast<Index>(spacing.size());
+  std::vector<double> tolerance(static_cast<std::size_t>(n));
+  pfor(n, [&](Index begin, Index end) {
+    std::vector<double> offsets(static_cast<std::size_t>(graph.K));
+    for (Index i = begin; i < end; ++i)
+    {
+      const Index* row = graph.Row(i);
+      for (Index k = 0; k < graph.K; ++k)
+      {
+        offsets[k] = std::abs((points.col(row[k]) - points.col(i)).dot(normals.col(i)));
+      }
+      tolerance[i] = SheetSlack * spacing[i] + 3.0 * 1.4826 * Median(offsets);
+    }
+  });
+  return tolerance;
+}
+
 double Median(std::vector<double> values)
 {
   if (values.empty())

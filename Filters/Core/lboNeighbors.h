@@ -70,24 +70,33 @@ KnnGraph BuildKnnGraph(const NeighborSearch& search, Index k, const ParallelFor&
 std::vector<double> LocalSpacing(const KnnGraph& graph);
 
 /// Whether q = p + v, with unit normal nq, can lie on the same sheet of the surface as p (unit
-/// normal np) at local spacing h, rather than across a thin part or a gap. A surface that turns
-/// from n_p to n_q (the angle theta between them, signs ignored) over the tangential distance t
-/// rises by about t tan(theta / 2) along n_p (a circular arc; a crease of any angle stays below
-/// t tan(theta)); q is on p's sheet when its offset |v . n_p| is at most t tan(min(theta, 80 deg))
-/// plus SheetSlack h for noise. Parallel sheets (theta near 0) a spacing or more apart fail it,
-/// and so do the far side of a closed surface and the other side of a thin part. Symmetric in
-/// the signs of the normals, not in p and q.
-constexpr double SheetSlack = 0.5;
+/// normal np), rather than across a thin part or a gap. A surface that turns from n_p to n_q (the
+/// angle theta between them, signs ignored) over the tangential distance t rises by about
+/// t tan(theta / 2) along n_p (a circular arc; a crease of any angle stays below t tan(theta)); q
+/// is on p's sheet when its offset |v . n_p| is at most t tan(min(theta, 80 deg)) plus
+/// `tolerance`, p's allowance for noise (SheetTolerance). Parallel sheets (theta near 0) a spacing
+/// or more apart fail it, and so do the far side of a closed surface and the other side of a thin
+/// part. Symmetric in the signs of the normals, not in p and q.
 inline bool OnSameSheet(
-  const Eigen::Vector3d& v, const Eigen::Vector3d& np, const Eigen::Vector3d& nq, double h)
+  const Eigen::Vector3d& v, const Eigen::Vector3d& np, const Eigen::Vector3d& nq, double tolerance)
 {
   const double offset = std::abs(v.dot(np));
   const double c = std::min(1.0, std::abs(np.dot(nq)));
   const double tangential = std::sqrt(std::max(0.0, v.squaredNorm() - offset * offset));
   // tan(theta) = sqrt(1 - c^2) / c, capped at tan(80 deg).
   const double tanTheta = c > 0.173648 ? std::sqrt(1.0 - c * c) / c : 5.67128;
-  return offset <= tangential * tanTheta + SheetSlack * h;
+  return offset <= tangential * tanTheta + tolerance;
 }
+
+/// The noise allowance of OnSameSheet for every point: SheetSlack h_p plus three standard
+/// deviations of the offsets |(q - p) . n_p| of p's k nearest neighbours, estimated robustly as
+/// 1.4826 times their median (a minority of neighbours on another sheet does not move it). On a
+/// clean sampling of a smooth surface it is about SheetSlack h_p; on a cloud with noise along the
+/// normal it grows with the noise, so that noise alone does not cut same-sheet neighbours out of
+/// a cell (which would tie the low eigenvectors to the noise).
+constexpr double SheetSlack = 0.5;
+std::vector<double> SheetTolerance(const Points& points, const KnnGraph& graph,
+  const Normals& normals, const std::vector<double>& spacing, const ParallelFor& pfor = SerialFor);
 
 /// The median of the values (the lower one for an even count); 0 for an empty vector.
 double Median(std::vector<double> values);

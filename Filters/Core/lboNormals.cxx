@@ -120,6 +120,7 @@ void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& no
 {
   const Index n = points.cols();
   const std::vector<double> spacing = LocalSpacing(graph);
+  const std::vector<double> tolerance = SheetTolerance(points, graph, normals, spacing);
   // The tree runs over the 10 nearest neighbours of each point (and the reverse edges): enough
   // to connect a sampled surface, and a third of the heap work of all k = 20.
   const Index k = std::min<Index>(graph.K, 10);
@@ -188,8 +189,8 @@ void OrientConsistently(const Points& points, const KnnGraph& graph, Normals& no
       const auto visit = [&](Index j) {
         // An edge to the other side of a thin part or a gap does not carry the orientation.
         const Eigen::Vector3d v = points.col(j) - points.col(i);
-        if (!OnSameSheet(v, normals.col(i), normals.col(j), spacing[i]) ||
-          !OnSameSheet(-v, normals.col(j), normals.col(i), spacing[j]))
+        if (!OnSameSheet(v, normals.col(i), normals.col(j), tolerance[i]) ||
+          !OnSameSheet(-v, normals.col(j), normals.col(i), tolerance[j]))
         {
           return;
         }
