@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <sstream>
@@ -120,10 +121,11 @@ void FillHash(Eigen::Ref<Eigen::VectorXd> v, Index col)
 class Krylov
 {
 public:
-  Krylov(Index n, Index b, Index mmax, const DisjointBasis& z)
+  Krylov(Index n, Index b, Index mmax, const DisjointBasis& z, const Eigen::MatrixXd* x)
     : N(n)
     , B(b)
     , Z(z)
+    , X(x && x->cols() > 0 ? x : nullptr)
     , V(n, mmax)
     , W(n, b)
     , Q(n, b)
@@ -137,7 +139,7 @@ public:
   /// norm ("twice is enough"). With local = 0 the first pass is the full one.
   void Orthogonalize(Eigen::MatrixXd& w, Index j, Index local, Eigen::MatrixXd& c)
   {
-    this->Z.Project(w);
+    this->Deflate(w);
     c.setZero(j, w.cols());
     if (j == 0)
     {
@@ -151,11 +153,26 @@ public:
       Gemm(true, 1.0, this->V.middleCols(from, j - from), w, 0.0, this->C2);
       Gemm(false, -1.0, this->V.middleCols(from, j - from), this->C2, 1.0, w);
       c.bottomRows(j - from) += this->C2;
-      this->Z.Project(w);
+      this->Deflate(w);
       const Eigen::RowVectorXd after = w.colwise().norm();
       if (from == 0 && !(after.array() < 0.7 * before.array()).any())
       {
         break;
+      }
+    }
+  }
+
+  /// w -= Z Z^T w, then w -= X X^T w twice (X: the locked vectors of the caller).
+  void Deflate(Eigen::MatrixXd& w)
+  {
+    this->Z.Project(w);
+    if (this->X)
+    {
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        this->C3.resize(this->X->cols(), w.cols());
+        Gemm(true, 1.0, *this->X, w, 0.0, this->C3);
+        Gemm(false, -1.0, *this->X, this->C3, 1.0, w);
       }
     }
   }
@@ -220,6 +237,8 @@ public:
   const Index N;
   const Index B;
   const DisjointBasis& Z;
+  const Eigen::MatrixXd* const X;
+  Eigen::MatrixXd C3;
   Eigen::MatrixXd V;
   Eigen::MatrixXd W;
   Eigen::MatrixXd Q;
@@ -259,7 +278,8 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   const SingleBlasThread blasThreads;
   BlockKrylovResult result;
   const Index want = options.NumberOfEigenpairs;
-  const Index free = n - deflation.Count;
+  const Index free =
+    n - deflation.Count - (options.Locked ? static_cast<Index>(options.Locked->cols()) : 0);
   const Index b = std::max<Index>(1, options.BlockSize);
   Index mmax = options.MaxBasis > 0 ? options.MaxBasis : 3 * want + 132;
   mmax = std::min(mmax, free - b);
@@ -269,7 +289,7 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
                                      "wanted pairs plus two blocks");
     return result;
   }
-  Krylov k(n, b, mmax, deflation);
+  Krylov k(n, b, mmax, deflation, options.Locked);
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(mmax, mmax); // projected operator, active part
   Eigen::MatrixXd coupling = Eigen::MatrixXd::Zero(b, mmax); // T V_a = V_a H + Q coupling
   Eigen::MatrixXd c, r;
@@ -334,11 +354,26 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
     }
     theta = es.eigenvalues().reverse();
     s = es.eigenvectors().rowwise().reverse();
+    if (options.Indefinite)
+    {
+      // Descending |theta| (ties by the ascending order's position, so the run is fixed).
+      std::vector<Index> by(active);
+      std::iota(by.begin(), by.end(), 0);
+      std::stable_sort(by.begin(), by.end(),
+        [&](Index a, Index b2) { return std::abs(theta[a]) > std::abs(theta[b2]); });
+      const Eigen::VectorXd t0 = theta;
+      const Eigen::MatrixXd s0 = s;
+      for (Index j = 0; j < active; ++j)
+      {
+        theta[j] = t0[by[j]];
+        s.col(j) = s0.col(by[j]);
+      }
+    }
     residual = (coupling.leftCols(active) * s).colwise().norm().transpose();
     const Index remaining = want - lockedCount;
     Index converged = 0;
     while (converged < std::min(remaining, active) &&
-      residual[converged] <= options.Tolerance * theta[converged])
+      residual[converged] <= options.Tolerance * std::abs(theta[converged]))
     {
       ++converged;
     }
@@ -365,7 +400,7 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
           << " of " << options.Deflated + want
           << " eigenpairs in " << result.Restarts << " restarts (limit " << options.MaxRestarts
           << ", " << result.Operations << " solves); the first unconverged relative residual was "
-          << residual[worst] / theta[worst] << " against the tolerance " << options.Tolerance;
+          << residual[worst] / std::abs(theta[worst]) << " against the tolerance " << options.Tolerance;
       result.Outcome = Status::Failure(msg.str());
       return result;
     }
@@ -390,7 +425,7 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   std::vector<Index> order(want);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(
-    order.begin(), order.end(), [&](Index a, Index b2) { return locked[a] > locked[b2]; });
+    order.begin(), order.end(), [&](Index a, Index b2) { return std::abs(locked[a]) > std::abs(locked[b2]); });
   result.Values.resize(want);
   result.Vectors.resize(n, want);
   for (Index j = 0; j < want; ++j)

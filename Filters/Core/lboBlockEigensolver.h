@@ -57,6 +57,12 @@ struct BlockKrylovOptions
   double Tolerance = 1e-10;      ///< converged when ||T y - theta y|| <= Tolerance * theta
   Index MaxRestarts = 1000;
   Index Deflated = 0; ///< added to the counts of pairs in messages (the caller's own pairs)
+  /// T may be indefinite: the wanted pairs are those of largest |theta| (shift-invert inside
+  /// the spectrum), converged when ||T y - theta y|| <= Tolerance |theta|.
+  bool Indefinite = false;
+  /// Orthonormal columns (n rows, may be null or empty) the solve is also confined to the
+  /// orthogonal complement of: eigenvectors of T found before (another slice of the spectrum).
+  const Eigen::MatrixXd* Locked = nullptr;
   std::function<bool()> Abort;          ///< polled before every application of T
   std::function<void(double)> Progress; ///< fraction of the wanted pairs converged, per check
 };
@@ -64,7 +70,7 @@ struct BlockKrylovOptions
 struct BlockKrylovResult
 {
   Status Outcome;
-  Eigen::VectorXd Values;  ///< descending eigenvalues of T
+  Eigen::VectorXd Values;  ///< eigenvalues of T, descending (in |theta| when Indefinite)
   Eigen::MatrixXd Vectors; ///< orthonormal, orthogonal to the deflated vectors
   Index Operations = 0;    ///< columns to which T was applied
   Index Restarts = 0;

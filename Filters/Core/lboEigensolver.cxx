@@ -10,7 +10,11 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <numeric>
+#include <string>
 #include <exception>
 #include <sstream>
 #include <vector>
@@ -20,6 +24,8 @@ namespace lbo
 namespace
 {
 constexpr Index DenseLimit = 400;
+constexpr Index AutomaticSlicingAbove = 500;
+constexpr Index AutomaticPairsPerSlice = 250;
 
 // Thrown by the shift-invert operation when EigenOptions::Abort asks to stop.
 struct Cancelled
@@ -231,6 +237,233 @@ Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis
   return Status::Success();
 }
 
+// Spectrum slicing: the `want` smallest eigenpairs of m above the deflated z.Count zeros, in
+// slices of about `per` pairs (see lboEigensolver.h). Slice 0 is the ordinary shift-invert
+// below the spectrum (first, the Cholesky factorization of `Factorization`); every further slice
+// factorizes M - sigma I (indefinite) by SimplicialLDLT, whose D gives by Sylvester's law of
+// inertia nu(sigma), the number of eigenvalues below sigma, and runs the block solver on
+// (M - sigma I)^-1 for the pairs of largest |theta| on the complement of the null modes and of
+// every pair already accepted above lowCut. A pair is accepted when its eigenvalue is at or
+// above `verified`, the largest shift below which the accepted pairs were counted complete.
+// The results include the zero modes: `values` and the columns of `vectors` (z.Count + want)
+// start with them.
+template <class Factorization>
+Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasis& z, Index want,
+  Index per, const EigenOptions& options, Eigen::VectorXd& values, Eigen::MatrixXd& vectors,
+  EigenStatistics& stats)
+{
+  using Clock = std::chrono::steady_clock;
+  const Index n = m.rows();
+  const Index total = want + z.Count; // the counts of inertia include the zero modes
+  const Index capacity = std::min(n - z.Count, want + 2 * per);
+  const Index zeros = z.Count;
+  Eigen::MatrixXd accepted(n, zeros + capacity);
+  accepted.leftCols(zeros) = z.Dense(zeros);
+  std::vector<double> lambda; // of accepted's columns zeros, zeros + 1, ...
+  auto progress = [&](double inSlice)
+  {
+    if (options.Progress)
+    {
+      const double done = static_cast<double>(lambda.size()) + inSlice * static_cast<double>(per);
+      options.Progress(std::min(1.0, done / static_cast<double>(want)));
+    }
+  };
+  {
+    EigenOptions first = options;
+    first.Progress = [&](double f) { progress(f); };
+    Eigen::VectorXd v;
+    Eigen::MatrixXd x;
+    EigenStatistics s0;
+    const Status st = BlockShiftInvert<Factorization>(m, sigma0, z, per, first, v, x, s0);
+    stats = s0;
+    if (!st.Ok)
+    {
+      return st;
+    }
+    accepted.middleCols(zeros, per) = x;
+    lambda.assign(v.data(), v.data() + per);
+  }
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt;
+  ldlt.analyzePattern(m);
+  double verified = sigma0; // nu(sigma0) = 0
+  double retry = 0.0;
+  bool retrying = false;
+  const Index maxSlices = 4 * (want / per) + 16;
+  for (Index slice = 1;; ++slice)
+  {
+    if (slice > maxSlices)
+    {
+      return Status::Failure("spectrum slicing did not complete its counts within " +
+        std::to_string(maxSlices) + " slices");
+    }
+    if (options.Abort && options.Abort())
+    {
+      return Status::Failure("cancelled");
+    }
+    std::vector<double> sorted = lambda;
+    std::sort(sorted.begin(), sorted.end());
+    const Index count = static_cast<Index>(sorted.size()) + z.Count;
+    // Density of eigenvalues (uniform on a surface by Weyl's law) and the half width of a slice.
+    const double top = sorted.back();
+    const double radius = 0.5 * static_cast<double>(per) * top / static_cast<double>(count);
+    double sigma = top + 0.6 * radius;
+    bool check = false;
+    if (retrying)
+    {
+      sigma = retry;
+    }
+    else if (count >= total)
+    {
+      // Enough pairs: count them at a point between the wanted last one and the next distinct one.
+      const double last = sorted[want - 1];
+      const auto next = std::upper_bound(
+        sorted.begin(), sorted.end(), last + 1e-8 * (std::abs(last) + sorted.front() + 1e-300));
+      if (next != sorted.end())
+      {
+        sigma = 0.5 * (last + *next);
+        check = true;
+      }
+    }
+    retrying = false;
+    const auto t0 = Clock::now();
+    ldlt.factorize(Shifted(m, sigma));
+    stats.FactorizationSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (ldlt.info() != Eigen::Success)
+    {
+      return Status::Failure("the LDL^T factorization of a shifted operator failed");
+    }
+    const Index nu = (ldlt.vectorD().array() < 0.0).count();
+    auto below = [&]()
+    { return z.Count + std::count_if(lambda.begin(), lambda.end(), [&](double l) { return l < sigma; }); };
+    if (below() > nu)
+    {
+      std::ostringstream msg;
+      msg << "spectrum slicing found " << below() << " eigenpairs below " << sigma
+          << " where the inertia counts " << nu;
+      return Status::Failure(msg.str());
+    }
+    if (check && below() == nu)
+    {
+      break; // the `total` smallest are all accepted, and nothing below sigma is missing
+    }
+    // The slice: pairs nearest sigma on the complement of every accepted pair above lowCut.
+    const double lowCut = std::min(verified, sigma - 2.0 * radius);
+    std::vector<Index> lockedCols;
+    for (Index j = 0; j < static_cast<Index>(lambda.size()); ++j)
+    {
+      if (lambda[j] >= lowCut)
+      {
+        lockedCols.push_back(j);
+      }
+    }
+    Eigen::MatrixXd locked(n, lockedCols.size());
+    for (size_t j = 0; j < lockedCols.size(); ++j)
+    {
+      locked.col(j) = accepted.col(zeros + lockedCols[j]);
+    }
+    const auto apply = [&ldlt](const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+    { out = ldlt.solve(in); };
+    BlockKrylovOptions o;
+    o.NumberOfEigenpairs = std::min(per, n - z.Count - locked.cols() - 2 * options.BlockSize);
+    o.BlockSize = options.BlockSize;
+    o.MaxBasis = options.MaxBasis;
+    o.Deflated = z.Count + locked.cols();
+    o.Tolerance = options.Tolerance;
+    o.MaxRestarts = options.MaxIterations;
+    o.Abort = options.Abort;
+    o.Progress = [&](double f) { progress(f); };
+    o.Indefinite = true;
+    o.Locked = &locked;
+    const auto t1 = Clock::now();
+    BlockKrylovResult r = BlockKrylovSchur(apply, n, z, o);
+    stats.IterationSeconds += std::chrono::duration<double>(Clock::now() - t1).count();
+    stats.Operations += r.Operations;
+    stats.Restarts += r.Restarts;
+    if (!r.Outcome.Ok)
+    {
+      return r.Outcome;
+    }
+    locked.resize(0, 0);
+    double lowestNew = sigma;
+    for (Index j = 0; j < r.Values.size(); ++j)
+    {
+      const double l = sigma + 1.0 / r.Values[j];
+      if (l < verified)
+      {
+        continue; // counted complete before: found again only as a numerical echo
+      }
+      if (static_cast<Index>(lambda.size()) >= capacity)
+      {
+        return Status::Failure("spectrum slicing accepted more pairs than it has room for");
+      }
+      accepted.col(zeros + lambda.size()) = r.Vectors.col(j);
+      lambda.push_back(l);
+      lowestNew = std::min(lowestNew, l);
+    }
+    const Index now = below();
+    if (now > nu)
+    {
+      std::ostringstream msg;
+      msg << "spectrum slicing found " << now << " eigenpairs below " << sigma
+          << " where the inertia counts " << nu;
+      return Status::Failure(msg.str());
+    }
+    if (now == nu)
+    {
+      verified = std::max(verified, sigma);
+    }
+    else
+    {
+      // Some eigenvalue between `verified` and this slice's reach was missed: a slice between.
+      retry = 0.5 * (verified + lowestNew);
+      retrying = true;
+    }
+    progress(0.0);
+  }
+  // The `want` smallest accepted, ascending.
+  std::vector<Index> order(lambda.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return lambda[a] < lambda[b]; });
+  // Columns permuted in place (one cycle at a time), then the unwanted ones dropped: no second
+  // n x want copy.
+  values = Eigen::VectorXd::Zero(zeros + want);
+  std::vector<char> done(order.size(), 0);
+  Eigen::VectorXd hold;
+  for (size_t start = 0; start < order.size(); ++start)
+  {
+    if (done[start] || order[start] == static_cast<Index>(start))
+    {
+      continue;
+    }
+    hold = accepted.col(zeros + start);
+    size_t at = start;
+    while (static_cast<size_t>(order[at]) != start)
+    {
+      accepted.col(zeros + at) = accepted.col(zeros + order[at]);
+      done[at] = 1;
+      at = order[at];
+    }
+    accepted.col(zeros + at) = hold;
+    done[at] = 1;
+  }
+  for (Index j = 0; j < want; ++j)
+  {
+    values[zeros + j] = lambda[order[j]];
+  }
+  accepted.conservativeResize(n, zeros + want);
+  vectors.swap(accepted);
+  return Status::Success();
+}
+
+// Pairs per slice when spectrum slicing is to be used for `pairs` pairs (beyond the zero modes),
+// else 0 (a single shift).
+Index SlicePairs(const EigenOptions& options, Index pairs)
+{
+  const Index per = options.PairsPerSlice > 0 ? options.PairsPerSlice : AutomaticPairsPerSlice;
+  const Index above = options.PairsPerSlice > 0 ? options.PairsPerSlice : AutomaticSlicingAbove;
+  return pairs > above ? per : 0;
+}
+
 void FixSigns(Eigen::MatrixXd& vectors)
 {
   for (Index j = 0; j < vectors.cols(); ++j)
@@ -315,6 +548,22 @@ EigenResult Smallest(
       values = Eigen::VectorXd::Zero(nev);
       y = z.Dense(nev);
     }
+    else if (block && SlicePairs(options, nev - z.Count) > 0)
+    {
+      const Index per = SlicePairs(options, nev - z.Count);
+#ifdef LBO_HAVE_CHOLMOD
+      if (cholmod)
+      {
+        result.Outcome = SlicedEigenpairs<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>(
+          m, sigma, z, nev - z.Count, per, options, values, y, result.Statistics);
+      }
+#endif
+      if (!cholmod)
+      {
+        result.Outcome = SlicedEigenpairs<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
+          m, sigma, z, nev - z.Count, per, options, values, y, result.Statistics);
+      }
+    }
     else if (block)
     {
       const Index zeros = z.Count;
@@ -363,7 +612,8 @@ EigenResult Smallest(
     }
   }
   result.Values = values / unit;
-  result.Vectors = (d / std::sqrt(unit)).asDiagonal() * y;
+  y.array().colwise() *= (d / std::sqrt(unit)).array(); // in place: no second N x nev copy
+  result.Vectors.swap(y);
   FixSigns(result.Vectors);
   return result;
 }

@@ -65,6 +65,10 @@ struct EigenOptions
   /// Basis vectors kept by the block solver (memory: N x MaxBasis doubles); 0 (default) chooses
   /// 3 NumberOfEigenpairs + 132. Must exceed the pairs not deflated by two blocks.
   Index MaxBasis = 0;
+  /// Spectrum slicing (block solver only, see the file comment): pairs per slice. 0 (default)
+  /// chooses automatically: one shift up to 500 pairs (beyond the zero modes), slices of 250
+  /// above. A positive value slices whenever more pairs than it are wanted.
+  Index PairsPerSlice = 0;
   /// Polled before every solve with the factorization (the iterative path); when it returns
   /// true the solve stops and the outcome says "cancelled".
   std::function<bool()> Abort;

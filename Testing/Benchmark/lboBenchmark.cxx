@@ -5,7 +5,11 @@
 //
 // usage: lboBenchmark [--sizes 8000,32000,128000,1000000] [--clouds uniform,random,noisy]
 //                     [--threads 2] [--eigenpairs 36] [--operator fv|hk] [--factorization auto|ldlt]
-//                     [--eigensolver block,spectra]
+//                     [--eigensolver block,single,spectra] [--ply FILE] [--pairs-per-slice P]
+// --ply runs on the vertices of an ASCII PLY file (x y z first on every vertex line) instead of
+// generated spheres (the sphere columns "area" and "max err" then mean nothing).
+// --pairs-per-slice sets EigenOptions::PairsPerSlice for "block" (0: automatic); "single" is the
+// block solver with a single shift whatever the number of pairs.
 // With several eigensolvers, each configuration runs them in turn (each in its own process) and
 // the later rows print their eigensolve time as a ratio to the first one's.
 #include "lboCloud.h"
@@ -25,6 +29,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,7 +48,43 @@ struct Settings
   std::string Operator = "fv";
   std::string Factorization = "auto";
   std::vector<std::string> Eigensolvers{ "block" };
+  std::string Ply;
+  long PairsPerSlice = 0;
 };
+
+// The vertices of an ASCII PLY file (x, y, z the first three properties of a vertex), empty when
+// the file cannot be read.
+Points ReadPlyVertices(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string line;
+  long count = -1;
+  while (std::getline(in, line) && line.rfind("end_header", 0) != 0)
+  {
+    std::istringstream words(line);
+    std::string a, b;
+    words >> a >> b;
+    if (a == "element" && b == "vertex")
+    {
+      words >> count;
+    }
+  }
+  if (!in || count <= 0)
+  {
+    return Points();
+  }
+  Points p(3, count);
+  for (long i = 0; i < count && std::getline(in, line); ++i)
+  {
+    std::istringstream words(line);
+    words >> p(0, i) >> p(1, i) >> p(2, i);
+    if (!words)
+    {
+      return Points();
+    }
+  }
+  return p;
+}
 
 template <class T>
 std::vector<T> Split(const char* text)
@@ -60,8 +102,12 @@ std::vector<T> Split(const char* text)
   return out;
 }
 
-Points MakeCloud(const std::string& kind, Index n)
+Points MakeCloud(const Settings& s, const std::string& kind, Index n)
 {
+  if (kind == "ply")
+  {
+    return ReadPlyVertices(s.Ply);
+  }
   if (kind == "random")
   {
     return shapes::RandomSphere(n, 17);
@@ -94,7 +140,7 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
 {
   vtkSMPTools::Initialize(threads);
   const ParallelFor pfor = vtkLaplaceBeltramiInternals::MakeSchedule(nullptr);
-  const Points p = MakeCloud(kind, n);
+  const Points p = MakeCloud(s, kind, n);
   auto t = std::chrono::steady_clock::now();
   const Cloud cloud(p, 20, pfor);
   const double tNeighbors = Seconds(t);
@@ -119,6 +165,8 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     EigenOptions options;
     options.NumberOfEigenpairs = nev;
     options.Factorization = s.Factorization == "ldlt" ? FactorizationType::SimplicialLDLT : FactorizationType::Automatic;
+    // "single": the block solver with one shift whatever the number of pairs.
+    options.PairsPerSlice = solver == "single" ? std::numeric_limits<Index>::max() : s.PairsPerSlice;
     options.Eigensolver = solver == "spectra" ? EigensolverType::Spectra : EigensolverType::Block;
     r = SmallestEigenpairs(S, Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), n), options);
     if (!r.Outcome.Ok)
@@ -165,11 +213,26 @@ int main(int argc, char* argv[])
       s.Factorization = argv[i + 1];
     else if (!std::strcmp(argv[i], "--eigensolver"))
       s.Eigensolvers = Split<std::string>(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--pairs-per-slice"))
+      s.PairsPerSlice = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--ply"))
+      s.Ply = argv[i + 1];
     else
     {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
     }
+  }
+  if (!s.Ply.empty())
+  {
+    const Points p = ReadPlyVertices(s.Ply);
+    if (p.cols() == 0)
+    {
+      std::fprintf(stderr, "cannot read the vertices of %s\n", s.Ply.c_str());
+      return 2;
+    }
+    s.Clouds = { "ply" };
+    s.Sizes = { static_cast<long>(p.cols()) };
   }
   // The benchmark picks the thread count itself: make the schedule keep it.
   setenv("VTK_SMP_BACKEND_IN_USE", "STDThread", 1);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <vector>
 
 using namespace lbo;
@@ -321,5 +322,101 @@ TEST(Eigensolver, ExceptionsBecomeFailures)
     EXPECT_NO_THROW(r = SmallestEigenpairs(p.S, p.A, options));
     EXPECT_FALSE(r.Outcome.Ok);
     EXPECT_NE(r.Outcome.Message.find("from the callback"), std::string::npos) << r.Outcome.Message;
+  }
+}
+
+// ---- Spectrum slicing against a single shift ----
+namespace
+{
+EigenResult SolveSliced(const Problem& p, Index nev, Index perSlice)
+{
+  EigenOptions options;
+  options.NumberOfEigenpairs = nev;
+  options.PairsPerSlice = perSlice; // std::numeric_limits<Index>::max(): one shift
+  return SmallestEigenpairs(p.S, p.A, options);
+}
+
+// Slice k stops when ||T y - theta y|| <= tol |theta| for T = (M - sigma_k I)^-1, so lambda is
+// within about tol |lambda - sigma_k| of an eigenvalue; the accepted eigenvalues of a slice lie
+// between the previous shift and the next, where |lambda - sigma_k| < 2 lambda: within 2e-10
+// lambda, and the single shift within 1e-10 (lambda + 1 / sum A). ExpectSameValues' bound
+// 1e-9 (|lambda| + 1 / sum A) keeps a factor 3. A missing or doubled eigenvalue moves every
+// later index by one, which the clusters' gaps (far above the bound) show.
+void CompareSlicedWithSingle(const Problem& p, Index nev, Index perSlice)
+{
+  const EigenResult single = SolveSliced(p, nev, std::numeric_limits<Index>::max());
+  const EigenResult sliced = SolveSliced(p, nev, perSlice);
+  ASSERT_TRUE(single.Outcome.Ok) << single.Outcome.Message;
+  ASSERT_TRUE(sliced.Outcome.Ok) << sliced.Outcome.Message;
+  ExpectSameValues(sliced.Values, single.Values, p.A.sum());
+  ExpectAOrthonormal(sliced, p.A);
+}
+}
+
+TEST(Eigensolver, SlicingMatchesSingleShift)
+{
+  // 200 pairs in slices of 40: five or more slices, each edge between two shifts.
+  CompareSlicedWithSingle(FiniteVolumeProblem(shapes::RandomSphere(3000, 5)), 200, 40);
+}
+
+// Slices of 8 pairs cut the unit sphere's clusters of 9 (l = 4) and 11 (l = 5): every cluster
+// near a slice edge is found in parts by two slices and must come out complete and orthonormal.
+// Complete: every eigenvalue within 5 % of l (l + 1) (the finite-volume error at 4000 points is
+// far below; the windows of consecutive l are (l + 2) / l >= 1.4 apart, so they are disjoint).
+TEST(Eigensolver, SlicingSphereClustersAcrossSliceEdges)
+{
+  const Problem p = FiniteVolumeProblem(shapes::FibonacciSphere(4000));
+  CompareSlicedWithSingle(p, 36, 8);
+  const EigenResult r = SolveSliced(p, 36, 8);
+  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+  EXPECT_EQ(r.Values[0], 0.0);
+  Index k = 1;
+  for (int l = 1; l <= 5; ++l)
+  {
+    for (int m = 0; m < 2 * l + 1; ++m, ++k)
+    {
+      EXPECT_NEAR(r.Values[k], l * (l + 1.0), 0.05 * l * (l + 1.0)) << "l = " << l << ", k = " << k;
+    }
+  }
+}
+
+// Two identical disconnected spheres: two exact zeros, then every eigenvalue twice, so every
+// slice edge cuts a pair of equal eigenvalues or lies next to one.
+TEST(Eigensolver, SlicingTwoComponents)
+{
+  const Problem two = Doubled(FiniteVolumeProblem(shapes::FibonacciSphere(2000)));
+  CompareSlicedWithSingle(two, 60, 13);
+  const EigenResult r = SolveSliced(two, 60, 13);
+  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+  EXPECT_EQ(r.Values[0], 0.0);
+  EXPECT_EQ(r.Values[1], 0.0);
+  EXPECT_GT(r.Values[2], 1.0);
+}
+
+TEST(Eigensolver, SlicingCancelsAndReportsProgress)
+{
+  const Problem p = FiniteVolumeProblem(shapes::FibonacciSphere(3000));
+  EigenOptions options;
+  options.NumberOfEigenpairs = 60;
+  options.PairsPerSlice = 20;
+  // Cancelled in a later slice (the first slice alone needs more than 20 solves of 8 columns).
+  int calls = 0;
+  options.Abort = [&calls]() { return ++calls > 40; };
+  const EigenResult cancelled = SmallestEigenpairs(p.S, p.A, options);
+  EXPECT_FALSE(cancelled.Outcome.Ok);
+  EXPECT_EQ(cancelled.Outcome.Message, "cancelled");
+  EXPECT_EQ(calls, 41);
+
+  std::vector<double> progress;
+  options.Abort = nullptr;
+  options.Progress = [&progress](double f) { progress.push_back(f); };
+  const EigenResult r = SmallestEigenpairs(p.S, p.A, options);
+  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+  ASSERT_FALSE(progress.empty());
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+  for (const double f : progress)
+  {
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.0);
   }
 }
