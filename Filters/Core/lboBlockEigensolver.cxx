@@ -153,27 +153,28 @@ public:
       Gemm(true, 1.0, this->V.middleCols(from, j - from), w, 0.0, this->C2);
       Gemm(false, -1.0, this->V.middleCols(from, j - from), this->C2, 1.0, w);
       c.bottomRows(j - from) += this->C2;
-      this->Deflate(w);
+      this->Z.Project(w);
       const Eigen::RowVectorXd after = w.colwise().norm();
       if (from == 0 && !(after.array() < 0.7 * before.array()).any())
       {
         break;
       }
     }
+    if (this->X)
+    {
+      this->Deflate(w); // V is orthogonal to X: the passes brought back only rounding
+    }
   }
 
-  /// w -= Z Z^T w, then w -= X X^T w twice (X: the locked vectors of the caller).
+  /// w -= Z Z^T w, then w -= X X^T w (X: the locked vectors of the caller), one pass each.
   void Deflate(Eigen::MatrixXd& w)
   {
     this->Z.Project(w);
     if (this->X)
     {
-      for (int pass = 0; pass < 2; ++pass)
-      {
-        this->C3.resize(this->X->cols(), w.cols());
-        Gemm(true, 1.0, *this->X, w, 0.0, this->C3);
-        Gemm(false, -1.0, *this->X, this->C3, 1.0, w);
-      }
+      this->C3.resize(this->X->cols(), w.cols());
+      Gemm(true, 1.0, *this->X, w, 0.0, this->C3);
+      Gemm(false, -1.0, *this->X, this->C3, 1.0, w);
     }
   }
 
@@ -400,7 +401,8 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
           << " of " << options.Deflated + want
           << " eigenpairs in " << result.Restarts << " restarts (limit " << options.MaxRestarts
           << ", " << result.Operations << " solves); the first unconverged relative residual was "
-          << residual[worst] / std::abs(theta[worst]) << " against the tolerance " << options.Tolerance;
+          << residual[worst] / std::abs(theta[worst]) << " against the tolerance "
+          << options.Tolerance;
       result.Outcome = Status::Failure(msg.str());
       return result;
     }
@@ -425,7 +427,8 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   std::vector<Index> order(want);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(
-    order.begin(), order.end(), [&](Index a, Index b2) { return std::abs(locked[a]) > std::abs(locked[b2]); });
+    order.begin(), order.end(),
+    [&](Index a, Index b2) { return std::abs(locked[a]) > std::abs(locked[b2]); });
   result.Values.resize(want);
   result.Vectors.resize(n, want);
   for (Index j = 0; j < want; ++j)

@@ -237,6 +237,43 @@ Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis
   return Status::Success();
 }
 
+// The number of negative entries of D in an LDL^T factorization: by Sylvester's law of inertia,
+// the number of eigenvalues below sigma of the factorized M - sigma I.
+Index Negatives(const Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>& f)
+{
+  return (f.vectorD().array() < 0.0).count();
+}
+
+#ifdef LBO_HAVE_CHOLMOD
+// CHOLMOD's simplicial LDL^T (no pivoting; it factorizes indefinite matrices unless a pivot is
+// exactly zero), with access to D: the first entry of each column of the simplicial factor.
+class CholmodLDLT : public Eigen::CholmodSimplicialLDLT<SparseMatrix, Eigen::Lower>
+{
+public:
+  Index Negatives() const
+  {
+    const cholmod_factor* f = this->m_cholmodFactor;
+    if (!f || f->is_super || f->is_ll || f->xtype != CHOLMOD_REAL)
+    {
+      return -1;
+    }
+    const auto* p = static_cast<const SparseMatrix::StorageIndex*>(f->p);
+    const auto* x = static_cast<const double*>(f->x);
+    Index count = 0;
+    for (size_t j = 0; j < f->n; ++j)
+    {
+      count += x[p[j]] < 0.0 ? 1 : 0;
+    }
+    return count;
+  }
+};
+
+Index Negatives(const CholmodLDLT& f)
+{
+  return f.Negatives();
+}
+#endif
+
 // Spectrum slicing: the `want` smallest eigenpairs of m above the deflated z.Count zeros, in
 // slices of about `per` pairs (see lboEigensolver.h). Slice 0 is the ordinary shift-invert
 // below the spectrum (first, the Cholesky factorization of `Factorization`); every further slice
@@ -247,7 +284,7 @@ Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis
 // above `verified`, the largest shift below which the accepted pairs were counted complete.
 // The results include the zero modes: `values` and the columns of `vectors` (z.Count + want)
 // start with them.
-template <class Factorization>
+template <class Factorization, class LDLT>
 Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasis& z, Index want,
   Index per, const EigenOptions& options, Eigen::VectorXd& values, Eigen::MatrixXd& vectors,
   EigenStatistics& stats)
@@ -283,7 +320,7 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     accepted.middleCols(zeros, per) = x;
     lambda.assign(v.data(), v.data() + per);
   }
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt;
+  LDLT ldlt;
   ldlt.analyzePattern(m);
   double verified = sigma0; // nu(sigma0) = 0
   double retry = 0.0;
@@ -332,9 +369,16 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     {
       return Status::Failure("the LDL^T factorization of a shifted operator failed");
     }
-    const Index nu = (ldlt.vectorD().array() < 0.0).count();
+    const Index nu = Negatives(ldlt);
+    if (nu < 0)
+    {
+      return Status::Failure("the LDL^T factorization gave no inertia");
+    }
     auto below = [&]()
-    { return z.Count + std::count_if(lambda.begin(), lambda.end(), [&](double l) { return l < sigma; }); };
+    {
+      return z.Count +
+        std::count_if(lambda.begin(), lambda.end(), [&](double l) { return l < sigma; });
+    };
     if (below() > nu)
     {
       std::ostringstream msg;
@@ -423,7 +467,8 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
   // The `want` smallest accepted, ascending.
   std::vector<Index> order(lambda.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return lambda[a] < lambda[b]; });
+  std::stable_sort(
+    order.begin(), order.end(), [&](Index a, Index b) { return lambda[a] < lambda[b]; });
   // Columns permuted in place (one cycle at a time), then the unwanted ones dropped: no second
   // n x want copy.
   values = Eigen::VectorXd::Zero(zeros + want);
@@ -455,15 +500,6 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
   return Status::Success();
 }
 
-// Pairs per slice when spectrum slicing is to be used for `pairs` pairs (beyond the zero modes),
-// else 0 (a single shift).
-Index SlicePairs(const EigenOptions& options, Index pairs)
-{
-  const Index per = options.PairsPerSlice > 0 ? options.PairsPerSlice : AutomaticPairsPerSlice;
-  const Index above = options.PairsPerSlice > 0 ? options.PairsPerSlice : AutomaticSlicingAbove;
-  return pairs > above ? per : 0;
-}
-
 void FixSigns(Eigen::MatrixXd& vectors)
 {
   for (Index j = 0; j < vectors.cols(); ++j)
@@ -476,6 +512,13 @@ void FixSigns(Eigen::MatrixXd& vectors)
     }
   }
 }
+}
+
+Index SlicePairs(Index pairsPerSlice, Index pairs)
+{
+  const Index per = pairsPerSlice > 0 ? pairsPerSlice : AutomaticPairsPerSlice;
+  const Index above = pairsPerSlice > 0 ? pairsPerSlice : AutomaticSlicingAbove;
+  return pairs > above ? per : 0;
 }
 
 bool HaveCholmod()
@@ -548,19 +591,21 @@ EigenResult Smallest(
       values = Eigen::VectorXd::Zero(nev);
       y = z.Dense(nev);
     }
-    else if (block && SlicePairs(options, nev - z.Count) > 0)
+    else if (block && SlicePairs(options.PairsPerSlice, nev - z.Count) > 0)
     {
-      const Index per = SlicePairs(options, nev - z.Count);
+      const Index per = SlicePairs(options.PairsPerSlice, nev - z.Count);
 #ifdef LBO_HAVE_CHOLMOD
       if (cholmod)
       {
-        result.Outcome = SlicedEigenpairs<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>(
+        result.Outcome =
+          SlicedEigenpairs<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>, CholmodLDLT>(
           m, sigma, z, nev - z.Count, per, options, values, y, result.Statistics);
       }
 #endif
       if (!cholmod)
       {
-        result.Outcome = SlicedEigenpairs<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
+        result.Outcome = SlicedEigenpairs<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>,
+          Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
           m, sigma, z, nev - z.Count, per, options, values, y, result.Statistics);
       }
     }

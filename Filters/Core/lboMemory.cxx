@@ -29,8 +29,8 @@ MemoryEstimate EstimateOperatorMemory(Index n, double entriesPerRow)
   return m;
 }
 
-MemoryEstimate EstimateEigenMemory(
-  Index n, Index nev, double entriesPerRow, Index outputPoints, EigensolverType solver)
+MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Index outputPoints,
+  EigensolverType solver, Index pairsPerSlice)
 {
   const double nd = static_cast<double>(n);
   MemoryEstimate m = EstimateOperatorMemory(n, entriesPerRow);
@@ -42,6 +42,19 @@ MemoryEstimate EstimateEigenMemory(
   {
     m.Factorization = 10.0 * 0.6 * entriesPerRow * nd * std::log2(nd);
     const Index block = 8;
+    const Index per = solver == EigensolverType::Block ? SlicePairs(pairsPerSlice, nev) : 0;
+    if (per > 0)
+    {
+      // Spectrum slicing: one slice's basis, its locked copy of earlier pairs and its Ritz
+      // vectors (at most 2 per and per columns), and one array of the accepted pairs (nev + 2 per
+      // columns) that becomes the result in place; a second factor (LDL^T) beside the first.
+      m.Factorization *= 2.0;
+      const Index ncv = std::min(3 * per + 132, n - block) + 2 * block + 3 * per;
+      m.Basis = 8.0 * nd * static_cast<double>(ncv);
+      m.Vectors = 8.0 * (static_cast<double>(nev + 2 * per) * nd +
+                          static_cast<double>(nev) * static_cast<double>(outputPoints));
+      return m;
+    }
     const Index ncv = solver == EigensolverType::Block
       ? std::min(3 * nev + 132, n - block) + 2 * block
       : std::min(n, std::max<Index>(2 * nev + 1, nev + 20));

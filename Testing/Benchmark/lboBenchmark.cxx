@@ -166,7 +166,8 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     options.NumberOfEigenpairs = nev;
     options.Factorization = s.Factorization == "ldlt" ? FactorizationType::SimplicialLDLT : FactorizationType::Automatic;
     // "single": the block solver with one shift whatever the number of pairs.
-    options.PairsPerSlice = solver == "single" ? std::numeric_limits<Index>::max() : s.PairsPerSlice;
+    options.PairsPerSlice =
+      solver == "single" ? std::numeric_limits<Index>::max() : s.PairsPerSlice;
     options.Eigensolver = solver == "spectra" ? EigensolverType::Spectra : EigensolverType::Block;
     r = SmallestEigenpairs(S, Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), n), options);
     if (!r.Outcome.Ok)

@@ -187,6 +187,26 @@ Problem Doubled(const Problem& p)
 }
 }
 
+namespace
+{
+// Solves without Abort: the progress reports stay within [0, 1] and end at 1.
+void ExpectProgressToOne(const Problem& p, EigenOptions options)
+{
+  std::vector<double> progress;
+  options.Abort = nullptr;
+  options.Progress = [&progress](double f) { progress.push_back(f); };
+  const EigenResult r = SmallestEigenpairs(p.S, p.A, options);
+  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+  ASSERT_FALSE(progress.empty());
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+  for (const double f : progress)
+  {
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.0);
+  }
+}
+}
+
 TEST(Eigensolver, BlockMatchesSpectraOnSphere)
 {
   CompareWithSpectra(FiniteVolumeProblem(shapes::FibonacciSphere(4000)), 36);
@@ -283,18 +303,7 @@ TEST(Eigensolver, BlockCancelsAndReportsProgress)
   EXPECT_EQ(cancelled.Outcome.Message, "cancelled");
   EXPECT_EQ(calls, 4);
 
-  std::vector<double> progress;
-  options.Abort = nullptr;
-  options.Progress = [&progress](double f) { progress.push_back(f); };
-  const EigenResult r = SmallestEigenpairs(p.S, p.A, options);
-  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
-  ASSERT_FALSE(progress.empty());
-  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
-  for (size_t i = 0; i < progress.size(); ++i)
-  {
-    EXPECT_GE(progress[i], 0.0);
-    EXPECT_LE(progress[i], 1.0);
-  }
+  ExpectProgressToOne(p, options);
 }
 
 TEST(Eigensolver, BlockReportsNonConvergence)
@@ -328,10 +337,12 @@ TEST(Eigensolver, ExceptionsBecomeFailures)
 // ---- Spectrum slicing against a single shift ----
 namespace
 {
-EigenResult SolveSliced(const Problem& p, Index nev, Index perSlice)
+EigenResult SolveSliced(const Problem& p, Index nev, Index perSlice,
+  FactorizationType factorization = FactorizationType::Automatic)
 {
   EigenOptions options;
   options.NumberOfEigenpairs = nev;
+  options.Factorization = factorization;
   options.PairsPerSlice = perSlice; // std::numeric_limits<Index>::max(): one shift
   return SmallestEigenpairs(p.S, p.A, options);
 }
@@ -342,10 +353,11 @@ EigenResult SolveSliced(const Problem& p, Index nev, Index perSlice)
 // lambda, and the single shift within 1e-10 (lambda + 1 / sum A). ExpectSameValues' bound
 // 1e-9 (|lambda| + 1 / sum A) keeps a factor 3. A missing or doubled eigenvalue moves every
 // later index by one, which the clusters' gaps (far above the bound) show.
-void CompareSlicedWithSingle(const Problem& p, Index nev, Index perSlice)
+void CompareSlicedWithSingle(const Problem& p, Index nev, Index perSlice,
+  FactorizationType factorization = FactorizationType::Automatic)
 {
   const EigenResult single = SolveSliced(p, nev, std::numeric_limits<Index>::max());
-  const EigenResult sliced = SolveSliced(p, nev, perSlice);
+  const EigenResult sliced = SolveSliced(p, nev, perSlice, factorization);
   ASSERT_TRUE(single.Outcome.Ok) << single.Outcome.Message;
   ASSERT_TRUE(sliced.Outcome.Ok) << sliced.Outcome.Message;
   ExpectSameValues(sliced.Values, single.Values, p.A.sum());
@@ -380,6 +392,14 @@ TEST(Eigensolver, SlicingSphereClustersAcrossSliceEdges)
   }
 }
 
+// The same with Eigen's SimplicialLDLT for every factorization (the inertia from its D; the
+// build without CHOLMOD, or FactorizationType::SimplicialLDLT).
+TEST(Eigensolver, SlicingWithEigenLDLT)
+{
+  CompareSlicedWithSingle(FiniteVolumeProblem(shapes::FibonacciSphere(4000)), 36, 8,
+    FactorizationType::SimplicialLDLT);
+}
+
 // Two identical disconnected spheres: two exact zeros, then every eigenvalue twice, so every
 // slice edge cuts a pair of equal eigenvalues or lies next to one.
 TEST(Eigensolver, SlicingTwoComponents)
@@ -407,16 +427,5 @@ TEST(Eigensolver, SlicingCancelsAndReportsProgress)
   EXPECT_EQ(cancelled.Outcome.Message, "cancelled");
   EXPECT_EQ(calls, 41);
 
-  std::vector<double> progress;
-  options.Abort = nullptr;
-  options.Progress = [&progress](double f) { progress.push_back(f); };
-  const EigenResult r = SmallestEigenpairs(p.S, p.A, options);
-  ASSERT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
-  ASSERT_FALSE(progress.empty());
-  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
-  for (const double f : progress)
-  {
-    EXPECT_GE(f, 0.0);
-    EXPECT_LE(f, 1.0);
-  }
+  ExpectProgressToOne(p, options);
 }
