@@ -480,8 +480,9 @@ bool TestPointSetTypes()
 
 // A request over the memory the filters may use (capped here by LAPLACEBELTRAMI_MEMORY_LIMIT, as
 // the physical memory of any machine cannot be exceeded in a test): refused up front, with the
-// amount, and an empty output. 1000 eigenpairs of 4000 points need about 201 MB (vectors 96 MB,
-// the block solver's basis of 3 nev + 132 + 16 columns 101 MB, operator and factor 4 MB;
+// amount, and an empty output. 1000 eigenpairs of 4000 points need about 139 MB (spectrum
+// slicing, 250 pairs per slice: accepted pairs (1500 columns) and output arrays 80 MB, one
+// slice's basis of 3 per + 132 + 16 and 3 per columns 53 MB, operator and factors 6 MB;
 // lboMemory.h); the heat kernel of width 100 on the unit
 // sphere couples all 4000 x 4000 pairs (770 MB); the limit is 100 MB.
 bool TestMemoryRefusal()
@@ -496,8 +497,8 @@ bool TestMemoryRefusal()
   op->SetOperatorTypeToHeatKernel();
   op->SetKernelWidth(100.0);
   const std::pair<vtkPointSetAlgorithm*, const char*> cases[] = {
-    { eigen, "1000 eigenpairs of 4000 points need about 201 MB" },
-    { reconstruction, "1000 bases of 4000 points need about 201 MB" },
+    { eigen, "1000 eigenpairs of 4000 points need about 139 MB" },
+    { reconstruction, "1000 bases of 4000 points need about 139 MB" },
     { op, "choose a smaller KernelWidth" }
   };
   bool ok = true;
