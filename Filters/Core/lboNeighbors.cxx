@@ -132,11 +132,12 @@ std::vector<double> SheetTolerance(const Points& points, const KnnGraph& graph,
   const Index n = static_cast<Index>(spacing.size());
   std::vector<double> tolerance(static_cast<std::size_t>(n));
   pfor(n, [&](Index begin, Index end) {
-    std::vector<double> offsets(static_cast<std::size_t>(graph.K));
+    const Index m = std::min<Index>(graph.K, SheetNoiseNeighbors);
+    std::vector<double> offsets(static_cast<std::size_t>(m));
     for (Index i = begin; i < end; ++i)
     {
       const Index* row = graph.Row(i);
-      for (Index k = 0; k < graph.K; ++k)
+      for (Index k = 0; k < m; ++k)
       {
         offsets[k] = std::abs((points.col(row[k]) - points.col(i)).dot(normals.col(i)));
       }

@@ -89,12 +89,14 @@ inline bool OnSameSheet(
 }
 
 /// The noise allowance of OnSameSheet for every point: SheetSlack h_p plus three standard
-/// deviations of the offsets |(q - p) . n_p| of p's k nearest neighbours, estimated robustly as
-/// 1.4826 times their median (a minority of neighbours on another sheet does not move it). On a
-/// clean sampling of a smooth surface it is about SheetSlack h_p; on a cloud with noise along the
-/// normal it grows with the noise, so that noise alone does not cut same-sheet neighbours out of
-/// a cell (which would tie the low eigenvectors to the noise).
+/// deviations of the offsets |(q - p) . n_p| of p's SheetNoiseNeighbors nearest neighbours,
+/// estimated robustly as 1.4826 times their median. The nearest few lie within about 1.4 spacings,
+/// closer than the other side of a thin part, so the estimate sees the noise and not the other
+/// sheet. On a clean sampling of a smooth surface it is about SheetSlack h_p; on a cloud with
+/// noise along the normal it grows with the noise, so that noise alone does not cut same-sheet
+/// neighbours out of a cell (which would tie the low eigenvectors to the noise).
 constexpr double SheetSlack = 0.5;
+constexpr Index SheetNoiseNeighbors = 6;
 std::vector<double> SheetTolerance(const Points& points, const KnnGraph& graph,
   const Normals& normals, const std::vector<double>& spacing, const ParallelFor& pfor = SerialFor);
 
