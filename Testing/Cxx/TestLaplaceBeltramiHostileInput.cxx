@@ -181,6 +181,13 @@ bool TestExceptionBecomesError()
     vtkNew<vtkTest::ErrorObserver> observer;
     RunObserved(filter, cloud, observer);
     filter->RemoveObserver(tag);
+    // vtkObject::InvokeEvent holds a reference to the command while it runs it; the exception left
+    // it before that reference was let go (the only leak, seen by LeakSanitizer), so it is dropped
+    // here: only the vtkNew's own reference remains.
+    while (thrower->GetReferenceCount() > 1)
+    {
+      thrower->UnRegister(nullptr);
+    }
     LB_CHECK(Contains(observer->GetErrorMessage(), "TridiagEigen: eigen decomposition failed"));
     LB_CHECK(OutputPoints(filter) == 0);
   }
