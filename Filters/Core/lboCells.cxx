@@ -347,7 +347,9 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
   const std::vector<double> sheetTolerance = SheetTolerance(points, graph, normals, spacing, pfor);
   pfor(n, [&](Index begin, Index end) {
     CellClipper clipper;
-    std::vector<Index> ids, placedIds;
+    SurfacePaths paths;
+    std::vector<Index> ids, placedIds, unreached;
+    std::vector<std::size_t> placedPosition;
     std::vector<double> d2, placedDist;
     std::vector<Eigen::Vector2d> placedAt, near, hull;
     Eigen::Vector3d u, w;
@@ -367,16 +369,22 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       // On a cloud too coarse for its curvature (a few points on a sphere) the normals cannot tell
       // sheets apart; when the test leaves fewer than 3 neighbours, all of them are placed.
       bool sheets = true;
+      const Index direct = std::min<Index>(graph.K, SurfacePathNeighbors);
+      const Index* nearest = graph.K > 0 ? graph.Row(i) : nullptr;
+      unreached.clear();
       for (;;)
       {
         search.WithinRadius2(p, reach2, ids, d2);
         clipper.Reset(delta);
+        paths.Reset();
         Index across = 0;
         placedIds.clear();
+        placedPosition.clear();
         placedDist.clear();
         placedAt.clear();
-        for (const Index j : ids)
+        for (std::size_t k = 0; k < ids.size(); ++k)
         {
+          const Index j = ids[k];
           if (j == i)
           {
             continue;
@@ -388,7 +396,9 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           {
             continue;
           }
-          if (sheets && !OnSameSheet(v, np, normals.col(j), sheetTolerance[i]))
+          if (sheets &&
+            (!OnSameSheet(v, np, normals.col(j), sheetTolerance[i]) ||
+              std::find(unreached.begin(), unreached.end(), j) != unreached.end()))
           {
             ++across;
             continue;
@@ -406,6 +416,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           const Eigen::Vector2d site = (placed / dp) * Eigen::Vector2d(vp.dot(u), vp.dot(w));
           clipper.Clip(site, static_cast<int>(placedIds.size()));
           placedIds.push_back(j);
+          placedPosition.push_back(k);
           placedDist.push_back(placed);
           placedAt.push_back(site);
         }
@@ -417,7 +428,30 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
         const double needed2 = 4.0 * clipper.GetMaxNorm2();
         if (needed2 <= reach2 || reach2 >= cap2)
         {
-          break;
+          // The neighbours that bound the cell at an angle where OnSameSheet cannot judge must be
+          // reached over the surface (SurfacePaths, lboNeighbors.h); the nearest ones are reached
+          // directly. Those that are not are left out, and the cell is made again (others may
+          // bound it then).
+          bool cut = false;
+          if (sheets && graph.K > 0)
+          {
+            clipper.ForEachSiteEdge([&](int label, double length) {
+              const Index j = placedIds[label];
+              if (length > tiny && std::abs(np.dot(normals.col(j))) < CosSurfacePathAngle &&
+                std::find(nearest, nearest + direct, j) == nearest + direct &&
+                std::find(unreached.begin(), unreached.end(), j) == unreached.end() &&
+                !paths.Reaches(points, graph, i, ids, placedPosition[label]))
+              {
+                unreached.push_back(j);
+                cut = true;
+              }
+            });
+          }
+          if (!cut)
+          {
+            break;
+          }
+          continue;
         }
         reach2 = std::min(cap2, needed2 * (1.0 + 1e-9));
       }

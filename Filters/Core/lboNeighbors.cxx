@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboNeighbors.h"
 
+#include <limits>
+
 #include <nanoflann.hpp>
 
 #include <algorithm>
@@ -145,6 +147,87 @@ std::vector<double> SheetTolerance(const Points& points, const KnnGraph& graph,
     }
   });
   return tolerance;
+}
+
+void SurfacePaths::Compute(
+  const Points& points, const KnnGraph& graph, Index source, const std::vector<Index>& ids)
+{
+  const Index m = static_cast<Index>(ids.size());
+  this->Local.resize(static_cast<std::size_t>(m) + 1);
+  for (Index k = 0; k < m; ++k)
+  {
+    this->Local[k] = { ids[k], k };
+  }
+  // The source is one of the nodes even if ids does not hold it.
+  this->Local[m] = { source, m };
+  std::sort(this->Local.begin(), this->Local.end());
+  const auto position = [this](Index id) -> Index {
+    const auto it = std::lower_bound(
+      this->Local.begin(), this->Local.end(), std::make_pair(id, Index(-1)));
+    return it != this->Local.end() && it->first == id ? it->second : -1;
+  };
+  // Undirected edges: a - b when b is among the nearest neighbours of a, or a among b's.
+  const Index nodes = m + 1;
+  const Index kk = std::min<Index>(graph.K, SurfacePathNeighbors);
+  std::vector<std::pair<Index, Index>>& pairs = this->PairScratch;
+  pairs.clear();
+  for (Index a = 0; a < nodes; ++a)
+  {
+    const Index id = a < m ? ids[a] : source;
+    const Index* row = graph.Row(id);
+    for (Index e = 0; e < kk; ++e)
+    {
+      const Index b = position(row[e]);
+      if (b >= 0 && b != a)
+      {
+        pairs.emplace_back(a, b);
+        pairs.emplace_back(b, a);
+      }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  this->Offsets.assign(static_cast<std::size_t>(nodes) + 1, 0);
+  this->Adjacent.resize(pairs.size());
+  for (std::size_t e = 0; e < pairs.size(); ++e)
+  {
+    ++this->Offsets[pairs[e].first + 1];
+    this->Adjacent[e] = pairs[e].second;
+  }
+  for (Index a = 0; a < nodes; ++a)
+  {
+    this->Offsets[a + 1] += this->Offsets[a];
+  }
+  // Dijkstra from the source.
+  const auto at = [&](Index a) { return points.col(a < m ? ids[a] : source); };
+  this->Lengths.assign(static_cast<std::size_t>(nodes), std::numeric_limits<double>::infinity());
+  this->Lengths[m] = 0.0;
+  this->Heap.assign(1, { 0.0, m });
+  const auto later = [](const std::pair<double, Index>& x, const std::pair<double, Index>& y) {
+    return x.first > y.first;
+  };
+  while (!this->Heap.empty())
+  {
+    std::pop_heap(this->Heap.begin(), this->Heap.end(), later);
+    const auto [d, a] = this->Heap.back();
+    this->Heap.pop_back();
+    if (d > this->Lengths[a])
+    {
+      continue;
+    }
+    for (Index e = this->Offsets[a]; e < this->Offsets[a + 1]; ++e)
+    {
+      const Index b = this->Adjacent[e];
+      const double length = d + (at(b) - at(a)).norm();
+      if (length < this->Lengths[b])
+      {
+        this->Lengths[b] = length;
+        this->Heap.emplace_back(length, b);
+        std::push_heap(this->Heap.begin(), this->Heap.end(), later);
+      }
+    }
+  }
+  this->Lengths.resize(static_cast<std::size_t>(m));
 }
 
 double Median(std::vector<double> values)

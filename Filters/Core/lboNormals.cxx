@@ -49,6 +49,22 @@ Normals EstimateNormals(const Points& points, const KnnGraph& graph,
       }
       mean /= static_cast<double>(k0 + 1);
       Eigen::Vector3d normal = FitNormal(points, i, row, k0, mean, [](const Eigen::Vector3d&) { return 1.0; }, solver);
+      if (options.RobustIterations == 0 && graph.K > NearSheetNeighbors)
+      {
+        // Two sheets: see TwoSheetAngle.
+        Eigen::Vector3d nearMean = points.col(i);
+        for (Index j = 0; j < NearSheetNeighbors; ++j)
+        {
+          nearMean += points.col(row[j]);
+        }
+        nearMean /= static_cast<double>(NearSheetNeighbors + 1);
+        const Eigen::Vector3d nearNormal = FitNormal(
+          points, i, row, NearSheetNeighbors, nearMean, [](const Eigen::Vector3d&) { return 1.0; }, solver);
+        if (std::abs(nearNormal.dot(normal)) < CosTwoSheetAngle)
+        {
+          normal = nearNormal;
+        }
+      }
       const double sigma2 = std::pow(options.RobustScale * spacing[i], 2);
       for (int it = 0; it < options.RobustIterations && sigma2 > 0.0; ++it)
       {

@@ -4,7 +4,8 @@
  * @brief Unit normals of a point cloud: PCA, a robust iterative refinement, and orientation.
  *
  * 1. PCA [Pauly, Gross, Kobbelt 2002]: the eigenvector of the smallest eigenvalue of the
- *    covariance of p and its k nearest neighbours about their centroid.
+ *    covariance of p and its k nearest neighbours about their centroid (that of the nearest 8
+ *    where the k hold two facing sheets: TwoSheetAngle below).
  * 2. Robust refinement (the paper's section 3.5 asks for a robust, iterative, convergent filter
  *    after PCA): an iteratively reweighted plane fit through p, in the spirit of mean shift.
  *    Each neighbour q gets the weight exp(-(r_q / sigma)^2) from its distance r_q = |(q - p).n| to
@@ -47,6 +48,17 @@ enum class NormalOrientation
   Centroid,
   None
 };
+
+/// Two sheets in one neighbourhood. Where two parts of a shape face each other a few spacings
+/// apart (a dragon's tail along its flank), the k nearest neighbours hold both sheets, and when
+/// the gap is wider than the sheets' extent in the neighbourhood the least-variance direction
+/// lies in the sheets, 90 degrees off. The NearSheetNeighbors nearest lie within about 1.6
+/// spacings, on p's own sheet; when their plane and the k-neighbour plane differ by more than
+/// TwoSheetAngle (60 degrees), the near plane is taken. Curvature, noise and creases move the two
+/// planes apart by much less (at a 120 degree fold the k-neighbour plane bisects, 30 degrees from
+/// either face), so elsewhere the k-neighbour PCA normal stays as it was.
+constexpr Index NearSheetNeighbors = 8;
+constexpr double CosTwoSheetAngle = 0.5;
 
 struct NormalOptions
 {
