@@ -205,6 +205,13 @@ inline Reference MeshReference(const Mesh& mesh)
     const Eigen::Vector3d cross = (b - a).cross(c - a);
     const double area = 0.5 * cross.norm();
     r.Area += area;
+    // A face with no area (collinear corners: the 437k dragon has some) has no cotangents; its
+    // limit depends on how it collapsed, and it adds nothing to the area, so it is left out.
+    const double longest2 = std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+    if (!(cross.norm() > 1e-12 * longest2))
+    {
+      continue;
+    }
     for (int k = 0; k < 3; ++k)
     {
       r.VertexNormals.col(t[k]) += cross; // |cross| = twice the area: area-weighted

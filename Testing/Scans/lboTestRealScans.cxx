@@ -103,3 +103,9 @@ TEST(RealScans, Dragon100k)
 {
   Check("dragon_100k.ply");
 }
+
+// The Stanford dragon as scanned (437 645 vertices; its largest component).
+TEST(RealScans, Dragon437k)
+{
+  Check("dragon_437k.ply");
+}
