@@ -1,5 +1,7 @@
-# The benchmark (not a test): build/bin/lboBenchmark prints per-stage figures.
+# The benchmark (not a test): build/bin/lboBenchmark prints per-stage figures; with --pipeline it
+# also times the chained VTK filters.
 add_executable(lboBenchmark lboBenchmark.cxx)
 target_include_directories(lboBenchmark PRIVATE
   "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Testing/Core")
-target_link_libraries(lboBenchmark PRIVATE LaplaceBeltramiCore VTK::CommonCore)
+target_link_libraries(lboBenchmark PRIVATE LaplaceBeltramiCore LaplaceBeltrami::Filters
+  VTK::CommonCore VTK::CommonDataModel)

@@ -6,17 +6,30 @@
 // usage: lboBenchmark [--sizes 8000,32000,128000,1000000] [--clouds uniform,random,noisy]
 //                     [--threads 2] [--eigenpairs 36] [--operator fv|hk] [--factorization auto|ldlt]
 //                     [--eigensolver block,single,spectra] [--ply FILE] [--pairs-per-slice P]
+//                     [--pipeline 1]
 // --ply runs on the vertices of an ASCII PLY file (x y z first on every vertex line) instead of
 // generated spheres (the sphere columns "area" and "max err" then mean nothing).
 // --pairs-per-slice sets EigenOptions::PairsPerSlice for "block" (0: automatic); "single" is the
 // block solver with a single shift whatever the number of pairs.
 // With several eigensolvers, each configuration runs them in turn (each in its own process) and
 // the later rows print their eigensolve time as a ratio to the first one's.
+// --pipeline 1 also runs, after each configuration's core row and in a process of its own, the
+// chained VTK filters Normals -> AreaElements -> Eigenvectors (finite volume, the first solver)
+// on the same cloud, and prints every filter's time against the core stages it corresponds to.
 #include "lboCloud.h"
 #include "lboEigensolver.h"
 #include "lboTestShapes.h"
+#include "vtkLaplaceBeltramiAreaElements.h"
+#include "vtkLaplaceBeltramiEigenvectors.h"
+#include "vtkLaplaceBeltramiNormals.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkFieldData.h"
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
 #include <sys/resource.h>
@@ -50,6 +63,21 @@ struct Settings
   std::vector<std::string> Eigensolvers{ "block" };
   std::string Ply;
   long PairsPerSlice = 0;
+  bool Pipeline = false;
+};
+
+// What a core run reports to the parent, in seconds: the stages of the benchmark's row and, with
+// --pipeline, the cells without couplings (the area elements alone).
+enum CoreTime
+{
+  CoreEigen,
+  CoreValues,
+  CoreNeighbors,
+  CoreNormals,
+  CoreAreaCells,
+  CoreCells,
+  CoreAssembly,
+  CoreTimes
 };
 
 // The vertices of an ASCII PLY file (x, y, z the first three properties of a vertex), empty when
@@ -146,6 +174,13 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
   const double tNeighbors = Seconds(t);
   const Normals normals = cloud.ComputeNormals();
   const double tNormals = Seconds(t);
+  double tAreaCells = 0.0;
+  if (s.Pipeline)
+  {
+    // The area elements alone, as vtkLaplaceBeltramiAreaElements computes them.
+    const Cells areas = cloud.ComputeCells(normals, CellOptions());
+    tAreaCells = Seconds(t);
+  }
   CellOptions cellOptions;
   cellOptions.Couplings = s.Operator == "fv";
   const Cells cells = cloud.ComputeCells(normals, cellOptions);
@@ -187,11 +222,163 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     100.0 * (total / (4.0 * M_PI) - 1.0), 100.0 * worst);
   std::fflush(stdout);
   // The eigensolve time and the eigenvalues go back to the parent for the comparison.
-  const double head[2] = { tEigen, static_cast<double>(r.Values.size()) };
+  const double head[CoreTimes] = { tEigen, static_cast<double>(r.Values.size()), tNeighbors,
+    tNormals, tAreaCells, tCells, tAssembly };
   bool ok = write(pipe, head, sizeof(head)) == sizeof(head);
   ok = ok && write(pipe, r.Values.data(), sizeof(double) * r.Values.size()) ==
       static_cast<ssize_t>(sizeof(double) * r.Values.size());
   return ok ? 0 : 1;
+}
+
+// What a pipeline run reports to the parent, in seconds (then the eigenvalues).
+enum PipelineTime
+{
+  FilterNormals,
+  FilterAreas,
+  FilterEigenBuild,
+  FilterEigen,
+  FilterValues,
+  FilterTimes
+};
+
+// Records when the Eigenvectors filter starts its eigensolve (the progress text "factorization").
+struct EigensolveStart
+{
+  std::chrono::steady_clock::time_point Time;
+  bool Seen = false;
+};
+
+void OnProgress(vtkObject* caller, unsigned long, void* clientData, void*)
+{
+  auto* start = static_cast<EigensolveStart*>(clientData);
+  const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+  if (!start->Seen && text && !std::strcmp(text, "factorization"))
+  {
+    start->Time = std::chrono::steady_clock::now();
+    start->Seen = true;
+  }
+}
+
+// The chained filters on the cloud of Run, in the child process: each Update() runs one filter
+// (its input is up to date by then).
+int RunPipeline(const Settings& s, const std::string& kind, long n, int threads, long nev,
+  int pipe)
+{
+  vtkSMPTools::Initialize(threads);
+  const Points p = MakeCloud(s, kind, n);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(p.cols());
+  std::copy(p.data(), p.data() + p.size(), static_cast<double*>(points->GetVoidPointer(0)));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  vtkNew<vtkLaplaceBeltramiNormals> normals;
+  normals->SetInputData(cloud);
+  vtkNew<vtkLaplaceBeltramiAreaElements> areas;
+  areas->SetInputConnection(normals->GetOutputPort());
+  vtkNew<vtkLaplaceBeltramiEigenvectors> eigen;
+  eigen->SetInputConnection(areas->GetOutputPort());
+  eigen->SetNumberOfEigenpairs(static_cast<int>(nev));
+  if (s.Eigensolvers[0] == "spectra")
+  {
+    eigen->SetEigensolverToSpectra();
+  }
+  EigensolveStart start;
+  vtkNew<vtkCallbackCommand> watch;
+  watch->SetCallback(OnProgress);
+  watch->SetClientData(&start);
+  eigen->AddObserver(vtkCommand::ProgressEvent, watch);
+
+  auto t = std::chrono::steady_clock::now();
+  normals->Update();
+  const double tNormals = Seconds(t);
+  areas->Update();
+  const double tAreas = Seconds(t);
+  const auto eigenStart = t;
+  eigen->Update();
+  const double tEigen = Seconds(t);
+  const double tBuild =
+    start.Seen ? std::chrono::duration<double>(start.Time - eigenStart).count() : 0.0;
+  vtkDataArray* values = eigen->GetOutput()->GetFieldData()->GetArray("Eigenvalues");
+  const long count = values ? values->GetNumberOfTuples() : 0;
+  std::vector<double> out = { tNormals, tAreas, tBuild, tEigen, static_cast<double>(count) };
+  for (long k = 0; k < count; ++k)
+  {
+    out.push_back(values->GetComponent(k, 0));
+  }
+  const ssize_t bytes = static_cast<ssize_t>(sizeof(double) * out.size());
+  return write(pipe, out.data(), bytes) == bytes && count == nev ? 0 : 1;
+}
+
+// Runs the chained filters in a child process and prints each against the core stages of `core`
+// (CoreTime, from Run on the same cloud) it corresponds to.
+void ComparePipeline(const Settings& s, const std::string& kind, long n, int threads, long nev,
+  const double* core, const std::vector<double>& coreValues)
+{
+  std::fflush(stdout);
+  int fds[2];
+  if (pipe(fds) != 0)
+  {
+    return;
+  }
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    close(fds[0]);
+    std::_Exit(RunPipeline(s, kind, n, threads, nev, fds[1]));
+  }
+  close(fds[1]);
+  std::vector<double> got(FilterTimes + static_cast<size_t>(nev), 0.0);
+  const ssize_t want = static_cast<ssize_t>(sizeof(double) * got.size());
+  ssize_t have = 0;
+  for (ssize_t r = 1; have < want && r > 0; have += r)
+  {
+    r = read(fds[0], reinterpret_cast<char*>(got.data()) + have, static_cast<size_t>(want - have));
+  }
+  close(fds[0]);
+  int status = 0;
+  struct rusage usage;
+  wait4(child, &status, 0, &usage);
+  if (have != want || status != 0)
+  {
+    std::printf("%*s chained filters failed\n", 8, "");
+    return;
+  }
+  double worst = 0.0;
+  for (long k = 0; k < nev; ++k)
+  {
+    const double scale = std::abs(coreValues[k]) + (nev > 1 ? coreValues[1] : 1.0);
+    worst = std::max(worst, std::abs(got[FilterTimes + k] - coreValues[k]) / scale);
+  }
+  const double build = core[CoreNeighbors] + core[CoreCells] + core[CoreAssembly];
+  const double filterSolve = got[FilterEigen] - got[FilterEigenBuild];
+  const struct
+  {
+    const char* Filter;
+    const char* Core;
+    double FilterTime, CoreTime;
+  } rows[] = {
+    { "Normals", "neigh + normal", got[FilterNormals], core[CoreNeighbors] + core[CoreNormals] },
+    { "AreaElements", "neigh + cells (areas only)", got[FilterAreas],
+      core[CoreNeighbors] + core[CoreAreaCells] },
+    { "Eigenvectors to its eigensolve", "neigh + cells + assem", got[FilterEigenBuild], build },
+    { "Eigenvectors' eigensolve and output", "eigensolve", filterSolve, core[CoreEigen] },
+    { "Eigenvectors", "neigh + cells + assem + eigensolve", got[FilterEigen],
+      build + core[CoreEigen] },
+    { "the three filters", "neigh + normal + cells + assem + eigensolve",
+      got[FilterNormals] + got[FilterAreas] + got[FilterEigen],
+      build + core[CoreNormals] + core[CoreEigen] },
+  };
+  std::printf("%*s chained filters, %s %ld points, %d threads, %ld pairs (peak RSS %.2f GB, "
+              "eigenvalues equal to the core's to %.1e):\n",
+    8, "", kind.c_str(), n, threads, nev, usage.ru_maxrss / 1048576.0, worst);
+  std::printf("%*s %-36s %-44s %8s %8s %7s\n", 8, "", "filter", "core stages", "core s",
+    "filter s", "ratio");
+  for (const auto& row : rows)
+  {
+    std::printf("%*s %-36s %-44s %8.2f %8.2f %6.2fx\n", 8, "", row.Filter, row.Core, row.CoreTime,
+      row.FilterTime, row.CoreTime > 0.0 ? row.FilterTime / row.CoreTime : 0.0);
+  }
 }
 }
 
@@ -216,6 +403,8 @@ int main(int argc, char* argv[])
       s.Eigensolvers = Split<std::string>(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--pairs-per-slice"))
       s.PairsPerSlice = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--pipeline"))
+      s.Pipeline = std::atoi(argv[i + 1]) != 0;
     else if (!std::strcmp(argv[i], "--ply"))
       s.Ply = argv[i + 1];
     else
@@ -267,11 +456,11 @@ int main(int argc, char* argv[])
               std::_Exit(Run(s, kind, n, threads, nev, s.Eigensolvers[e], fds[1]));
             }
             close(fds[1]);
-            double head[2] = { 0.0, 0.0 };
+            double head[CoreTimes] = {};
             std::vector<double> values;
             if (read(fds[0], head, sizeof(head)) == sizeof(head))
             {
-              values.resize(static_cast<size_t>(head[1]));
+              values.resize(static_cast<size_t>(head[CoreValues]));
               const ssize_t want = static_cast<ssize_t>(sizeof(double) * values.size());
               if (read(fds[0], values.data(), want) != want)
               {
@@ -283,10 +472,10 @@ int main(int argc, char* argv[])
             struct rusage usage;
             wait4(child, &status, 0, &usage);
             std::printf("%*s peak RSS %.2f GB, eigensolve %.2f s", 8, "", usage.ru_maxrss / 1048576.0,
-              head[0]);
+              head[CoreEigen]);
             if (e == 0)
             {
-              firstTime = head[0];
+              firstTime = head[CoreEigen];
               firstValues = values;
             }
             else if (firstTime > 0.0 && values.size() == firstValues.size())
@@ -299,10 +488,14 @@ int main(int argc, char* argv[])
                 const double scale = std::abs(firstValues[k]) + (values.size() > 1 ? firstValues[1] : 1.0);
                 worst = std::max(worst, std::abs(values[k] - firstValues[k]) / scale);
               }
-              std::printf(" = %.2fx %s's; eigenvalues equal to %.1e", head[0] / firstTime,
+              std::printf(" = %.2fx %s's; eigenvalues equal to %.1e", head[CoreEigen] / firstTime,
                 s.Eigensolvers[0].c_str(), worst);
             }
             std::printf("\n");
+            if (e == 0 && s.Pipeline && values.size() == static_cast<size_t>(nev))
+            {
+              ComparePipeline(s, kind, n, threads, nev, head, values);
+            }
           }
         }
       }
