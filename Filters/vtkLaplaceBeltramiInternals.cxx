@@ -12,6 +12,7 @@
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -98,6 +99,27 @@ Eigen::Vector3d MedianPoint(const lbo::Points& points)
   return centre;
 }
 
+// Copies the first n tuples of a 3-component array into `out` (3 x n, column-major), straight
+// from the values when they are doubles or floats.
+void CopyTuples3(vtkDataArray* array, vtkIdType n, double* out)
+{
+  if (auto* d = vtkDoubleArray::FastDownCast(array))
+  {
+    std::copy(d->GetPointer(0), d->GetPointer(0) + 3 * n, out);
+  }
+  else if (auto* f = vtkFloatArray::FastDownCast(array))
+  {
+    std::copy(f->GetPointer(0), f->GetPointer(0) + 3 * n, out);
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      array->GetTuple(i, out + 3 * i);
+    }
+  }
+}
+
 // The coordinates the core can work with: squared distances (and the products of four lengths
 // the operator forms) must neither overflow nor underflow double. Checked before any neighbour
 // search, so that such clouds are not refused for a consequence ("one straight line", "one
@@ -137,8 +159,7 @@ std::string CheckScale(const lbo::Points& centred, const Eigen::Vector3d& center
 // Warns when a tenth or more of the distinct points do not look like parts of a surface.
 void WarnShapes(vtkAlgorithm* self, const Geometry& g)
 {
-  const lbo::ShapeCount count = lbo::CountShapes(
-    lbo::Neighborhoods(g.Merged->GetPoints(), g.Cloud->GetGraph(), g.Cloud->GetSchedule()));
+  const lbo::ShapeCount count = lbo::CountShapes(g.Merged->GetNeighborhoods());
   const lbo::Index m = g.Size();
   const lbo::Index odd = count.Curve + count.Strip + count.Volume;
   if (m == 0 || static_cast<double>(odd) < lbo::NonSurfaceShare * static_cast<double>(m))
@@ -421,10 +442,10 @@ std::string GetPoints(vtkPointSet* input, lbo::Points& points, Eigen::Vector3d& 
 {
   const vtkIdType n = input->GetNumberOfPoints();
   points.resize(3, n);
+  CopyTuples3(input->GetPoints()->GetData(), n, points.data());
   vtkIdType bad = 0, first = -1;
   for (vtkIdType i = 0; i < n; ++i)
   {
-    input->GetPoint(i, points.col(i).data());
     if (!points.col(i).allFinite())
     {
       first = bad++ == 0 ? i : first;
@@ -466,9 +487,9 @@ bool GetNormals(vtkPointSet* input, lbo::Normals& normals, std::string& why)
     return false;
   }
   normals.resize(3, n);
+  CopyTuples3(array, n, normals.data());
   for (vtkIdType i = 0; i < n; ++i)
   {
-    array->GetTuple(i, normals.col(i).data());
     const double length = normals.col(i).norm();
     if (!std::isfinite(length) || length < 1e-12)
     {
@@ -656,7 +677,7 @@ void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g)
   lbo::Normals given;
   if (GetNormals(input, given, why))
   {
-    g.Normals = lbo::GatherColumns(given, g.Map());
+    g.Normals = g.Map().IsIdentity() ? std::move(given) : lbo::GatherColumns(given, g.Map());
     g.NormalsComputed = false;
     return;
   }

@@ -76,8 +76,8 @@ ShapeCount CountShapes(const std::vector<Neighborhood>& neighborhoods)
   return count;
 }
 
-std::vector<Index> BackgroundOutliers(
-  const KnnGraph& graph, const std::vector<Neighborhood>& neighborhoods)
+std::vector<Index> BackgroundOutliers(const KnnGraph& graph,
+  const std::vector<Neighborhood>& neighborhoods, const ParallelFor& pfor)
 {
   const Index n = graph.Size();
   std::vector<Index> outliers;
@@ -91,27 +91,38 @@ std::vector<Index> BackgroundOutliers(
     rk2[i] = graph.FarthestDist2(i);
   }
   const double median2 = Median(rk2);
-  std::vector<double> around(static_cast<std::size_t>(graph.K));
+  std::vector<unsigned char> flag(static_cast<std::size_t>(n), 0);
+  pfor(n,
+    [&](Index begin, Index end)
+    {
+      std::vector<double> around(static_cast<std::size_t>(graph.K));
+      for (Index i = begin; i < end; ++i)
+      {
+        for (Index k = 0; k < graph.K; ++k)
+        {
+          around[k] = rk2[graph.Row(i)[k]];
+        }
+        const double local2 = Median(around);
+        const double offset = neighborhoods[i].Offset;
+        // Farther than 0.6 times the neighbours' reach (points of a surface, even at a sharp
+        // crease or a corner, lie within about 0.4 of it) and than 5 standard deviations of their
+        // own noise.
+        const double noise2 = 25.0 * neighborhoods[i].Variances[2];
+        const bool offPlane =
+          offset * offset > std::max(OffPlaneFactor * OffPlaneFactor * local2, noise2);
+        // Twice as sparse as the median point (its reach) and not on a surface of its own: a
+        // volume-like scatter, or off the plane of its neighbours by more than half its own
+        // reach. (With sqrt 2 instead of 2 more of the background is caught, but a surface with
+        // noise of about one spacing, volume-like everywhere, loses points.)
+        const bool sparseScatter = rk2[i] > 4.0 * median2 &&
+          (neighborhoods[i].Variances[2] > ScatterRatio * neighborhoods[i].Variances[1] ||
+            4.0 * offset * offset > rk2[i]);
+        flag[i] = offPlane || sparseScatter;
+      }
+    });
   for (Index i = 0; i < n; ++i)
   {
-    for (Index k = 0; k < graph.K; ++k)
-    {
-      around[k] = rk2[graph.Row(i)[k]];
-    }
-    const double local2 = Median(around);
-    const double offset = neighborhoods[i].Offset;
-    // Farther than 0.6 times the neighbours' reach (points of a surface, even at a sharp crease
-    // or a corner, lie within about 0.4 of it) and than 5 standard deviations of their own noise.
-    const double noise2 = 25.0 * neighborhoods[i].Variances[2];
-    const bool offPlane = offset * offset > std::max(OffPlaneFactor * OffPlaneFactor * local2, noise2);
-    // Twice as sparse as the median point (its reach) and not on a surface of its own: a
-    // volume-like scatter, or off the plane of its neighbours by more than half its own reach.
-    // (With sqrt 2 instead of 2 more of the background is caught, but a surface with noise of
-    // about one spacing, volume-like everywhere, loses points.)
-    const bool sparseScatter = rk2[i] > 4.0 * median2 &&
-      (neighborhoods[i].Variances[2] > ScatterRatio * neighborhoods[i].Variances[1] ||
-        4.0 * offset * offset > rk2[i]);
-    if (offPlane || sparseScatter)
+    if (flag[i])
     {
       outliers.push_back(i);
     }

@@ -102,9 +102,10 @@ struct ShapeCount
 };
 ShapeCount CountShapes(const std::vector<Neighborhood>& neighborhoods);
 
-/// The off-surface points of a sparse background, ascending (see the file comment).
-std::vector<Index> BackgroundOutliers(
-  const KnnGraph& graph, const std::vector<Neighborhood>& neighborhoods);
+/// The off-surface points of a sparse background, ascending (see the file comment). The same for
+/// any schedule.
+std::vector<Index> BackgroundOutliers(const KnnGraph& graph,
+  const std::vector<Neighborhood>& neighborhoods, const ParallelFor& pfor = SerialFor);
 }
 
 #endif

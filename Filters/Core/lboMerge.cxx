@@ -94,28 +94,59 @@ PointMap Compose(const PointMap& first, const PointMap& second)
 PointMap ExactDuplicates(const Points& points)
 {
   const Index n = points.cols();
-  std::vector<Index> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), Index(0));
-  const auto less = [&](Index a, Index b)
+  // Sorted by coordinates, then index: contiguous keys rather than indices into the points, so
+  // that the sort does not chase pointers (several times faster on large clouds).
+  struct Key
+  {
+    double X[3];
+    Index I;
+  };
+  std::vector<Key> keys(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i)
+  {
+    keys[i] = Key{ { points(0, i), points(1, i), points(2, i) }, i };
+  }
+  const auto less = [](const Key& a, const Key& b)
   {
     for (int d = 0; d < 3; ++d)
     {
-      if (points(d, a) != points(d, b))
+      if (a.X[d] != b.X[d])
       {
-        return points(d, a) < points(d, b);
+        return a.X[d] < b.X[d];
       }
     }
-    return a < b;
+    return a.I < b.I;
   };
-  std::sort(order.begin(), order.end(), less);
+  std::sort(keys.begin(), keys.end(), less);
   std::vector<Index> representative(static_cast<std::size_t>(n));
-  for (std::size_t k = 0; k < order.size(); ++k)
+  for (std::size_t k = 0; k < keys.size(); ++k)
   {
-    const bool same = k > 0 && points.col(order[k]) == points.col(order[k - 1]);
+    const bool same = k > 0 && keys[k].X[0] == keys[k - 1].X[0] &&
+      keys[k].X[1] == keys[k - 1].X[1] && keys[k].X[2] == keys[k - 1].X[2];
     // Equal points are sorted by index, so a run starts with its lowest index.
-    representative[order[k]] = same ? representative[order[k - 1]] : order[k];
+    representative[keys[k].I] = same ? representative[keys[k - 1].I] : keys[k].I;
   }
   return FromRepresentatives(representative);
+}
+
+bool HasNearDuplicates(const KnnGraph& graph, const std::vector<double>& spacing,
+  double tolerance, const ParallelFor& pfor)
+{
+  std::vector<unsigned char> near(static_cast<std::size_t>(graph.Size()), 0);
+  const bool done = pfor(graph.Size(),
+    [&](Index begin, Index end)
+    {
+      for (Index i = begin; i < end; ++i)
+      {
+        for (Index k = 0; k < graph.K && !near[i]; ++k)
+        {
+          const double limit = tolerance * std::min(spacing[i], spacing[graph.Row(i)[k]]);
+          near[i] = graph.Dist2[i * graph.K + k] <= limit * limit;
+        }
+      }
+    });
+  // (When cancelled, the caller discards what it built.)
+  return done && std::find(near.begin(), near.end(), 1) != near.end();
 }
 
 PointMap NearDuplicates(const KnnGraph& graph, const std::vector<double>& spacing, double tolerance)
@@ -299,9 +330,13 @@ MergedCloud::MergedCloud(const Points& points, Index numberOfNeighbors, Parallel
   {
     return;
   }
+  // Most clouds have no such pair: looked for in parallel before grouping serially.
   const PointMap near =
-    NearDuplicates(this->Distinct->GetGraph(), this->Distinct->GetSpacing(), tolerance);
-  if (!near.IsIdentity())
+    HasNearDuplicates(this->Distinct->GetGraph(), this->Distinct->GetSpacing(), tolerance,
+      this->Schedule)
+    ? NearDuplicates(this->Distinct->GetGraph(), this->Distinct->GetSpacing(), tolerance)
+    : PointMap();
+  if (near.Size() > 0 && !near.IsIdentity())
   {
     this->Map = Compose(this->Map, near);
     this->Rebuild(GatherPoints(points, this->Map));
@@ -321,8 +356,8 @@ MergedCloud::MergedCloud(const Points& points, Index numberOfNeighbors, Parallel
   {
     const KnnGraph& graph = this->Distinct->GetGraph();
     const std::vector<Index> isolated = IsolatedOutliers(graph, this->Schedule);
-    const std::vector<Index> background = BackgroundOutliers(
-      graph, Neighborhoods(this->DistinctPoints, graph, this->Schedule));
+    const std::vector<Index> background =
+      BackgroundOutliers(graph, this->GetNeighborhoods(), this->Schedule);
     std::vector<Index> outliers;
     std::set_union(isolated.begin(), isolated.end(), background.begin(), background.end(),
       std::back_inserter(outliers));
@@ -425,8 +460,18 @@ bool MergedCloud::Detach(const std::vector<Index>& points, Index& count, Index& 
   return true;
 }
 
+const std::vector<Neighborhood>& MergedCloud::GetNeighborhoods()
+{
+  if (this->Shapes.empty())
+  {
+    this->Shapes = Neighborhoods(this->DistinctPoints, this->Distinct->GetGraph(), this->Schedule);
+  }
+  return this->Shapes;
+}
+
 void MergedCloud::Rebuild(Points points)
 {
+  this->Shapes.clear();
   this->Distinct.reset();
   this->DistinctPoints = std::move(points);
   this->Distinct =

@@ -89,6 +89,9 @@ PointMap ExactDuplicates(const Points& points);
 /// Groups points closer than tolerance * min(h_p, h_q) along the k-NN graph (h the local spacing).
 PointMap NearDuplicates(
   const KnnGraph& graph, const std::vector<double>& spacing, double tolerance);
+/// Whether NearDuplicates would group any two points (a parallel scan, no map built).
+bool HasNearDuplicates(const KnnGraph& graph, const std::vector<double>& spacing,
+  double tolerance, const ParallelFor& pfor = SerialFor);
 
 /// The isolated outliers of the graph's points, ascending (see the file comment).
 std::vector<Index> IsolatedOutliers(const KnnGraph& graph, const ParallelFor& pfor = SerialFor);
@@ -153,6 +156,10 @@ public:
   const MergeSummary& GetSummary() const { return this->Summary; }
   double GetTolerance() const { return this->Tolerance; }
 
+  /// The Neighborhood (lboDimension.h) of every distinct point over the current neighbour
+  /// structures: those the outlier detection computed, or computed now (after a rebuild).
+  const std::vector<Neighborhood>& GetNeighborhoods();
+
   /// Detaches the given distinct points (ascending; from DegenerateCells) and rebuilds the
   /// neighbour structures. Returns false, changing nothing, when fewer than 4 would remain.
   bool DetachDegenerate(const std::vector<Index>& points);
@@ -169,6 +176,7 @@ private:
   PointMap Map;
   Points DistinctPoints;
   std::unique_ptr<Cloud> Distinct;
+  std::vector<Neighborhood> Shapes; ///< GetNeighborhoods(), empty until asked for
   MergeSummary Summary;
 };
 }

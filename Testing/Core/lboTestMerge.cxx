@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
+#include <random>
 
 using namespace lbo;
 
@@ -267,4 +269,63 @@ TEST(Merge, PrincipalExtentsOfASegment)
   // The discrete uniform spread: L sqrt((n + 1) / (12 (n - 1))) for n points.
   EXPECT_NEAR(e[0], std::sqrt(1002.0 / (12.0 * 1000.0)), 1e-12);
   EXPECT_LT(e[1], 1e-7); // the square root of a round-off-sized variance (eps = 2e-16)
+}
+
+// The merge is the same whatever the schedule (here: ranges of 7 points run last to first),
+// including its parallel near-duplicate scan and background test, and the neighbourhoods it keeps
+// are those of its current neighbour structures.
+TEST(Merge, ScheduleDoesNotChangeTheMerge)
+{
+  const ParallelFor backwards = [](Index n, const RangeFunction& kernel)
+  {
+    for (Index end = n; end > 0; end -= std::min<Index>(end, 7))
+    {
+      kernel(std::max<Index>(end - 7, 0), end);
+    }
+    return true;
+  };
+  const Points clean = shapes::RandomSphere(3000, 11);
+  const double h = std::sqrt(4.0 * M_PI / 3000.0);
+  Points p = Append(Append(clean, clean.leftCols(40)), clean.middleCols(100, 30));
+  for (Index i = 3040; i < 3070; ++i)
+  {
+    p.col(i) += 1e-8 * h * Eigen::Vector3d(0.3, 1.0, -0.2).normalized();
+  }
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> box(-3.0, 3.0);
+  Points background(3, 200);
+  for (Index i = 0; i < background.cols(); ++i)
+  {
+    background.col(i) = Eigen::Vector3d(box(rng), box(rng), box(rng));
+  }
+  p = Append(p, background);
+  MergedCloud serial(p, 20);
+  MergedCloud scheduled(p, 20, backwards);
+  EXPECT_EQ(serial.GetMap().Target, scheduled.GetMap().Target);
+  EXPECT_EQ(serial.GetMap().Share, scheduled.GetMap().Share);
+  EXPECT_EQ(serial.GetSummary().Background, scheduled.GetSummary().Background);
+  EXPECT_GT(serial.GetSummary().Background, 0);
+  EXPECT_EQ(serial.GetMap().Size(),
+    3200 - serial.GetSummary().Outliers - serial.GetSummary().Background);
+
+  const KnnGraph& graph = scheduled.GetCloud().GetGraph();
+  const std::vector<Neighborhood> fresh = Neighborhoods(scheduled.GetPoints(), graph);
+  const std::vector<Neighborhood>& kept = scheduled.GetNeighborhoods();
+  ASSERT_EQ(kept.size(), fresh.size());
+  for (std::size_t i = 0; i < kept.size(); ++i)
+  {
+    EXPECT_EQ(kept[i].Variances, fresh[i].Variances);
+    EXPECT_EQ(kept[i].Offset, fresh[i].Offset);
+  }
+  EXPECT_EQ(BackgroundOutliers(graph, fresh), BackgroundOutliers(graph, fresh, backwards));
+
+  // The parallel scan finds the near pairs that the grouping merges, and none after the merge.
+  const Points nearPairs = Append(clean, p.middleCols(3040, 30));
+  const Cloud withPairs(nearPairs, 20);
+  const double tolerance = DuplicateTolerance;
+  EXPECT_TRUE(
+    HasNearDuplicates(withPairs.GetGraph(), withPairs.GetSpacing(), tolerance, backwards));
+  EXPECT_EQ(NearDuplicates(withPairs.GetGraph(), withPairs.GetSpacing(), tolerance).Size(), 3000);
+  EXPECT_FALSE(
+    HasNearDuplicates(graph, scheduled.GetCloud().GetSpacing(), tolerance, backwards));
 }
