@@ -16,6 +16,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboNeighbors.cxx
   lboNormals.cxx
   lboSignatures.cxx
+  lboSkeleton.cxx
   lboSolve.cxx
   lboSparse.cxx
   lboSpectral.cxx)

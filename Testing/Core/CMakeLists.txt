@@ -11,6 +11,7 @@ add_executable(lboCoreTests
   lboTestProperties.cxx
   lboTestRobustness.cxx
   lboTestSignatures.cxx
+  lboTestSkeleton.cxx
   lboTestSpectral.cxx
   lboTestSphereSpectrum.cxx)
 target_include_directories(lboCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file lboSkeleton.h
+ * @brief Curve skeletons of point clouds by Laplacian contraction (after Cao, Tagliasacchi,
+ * Olson, Zhang, Huang and Zhang 2010, "Point cloud skeletons via Laplacian-based contraction";
+ * the paper's [TAOZ12] application).
+ *
+ * 1. Contraction. With S the operator's symmetric stiffness (S 1 = 0; the finite-volume weights
+ *    w_pq = l_pq / d_pq are the cotangent weights of the local Voronoi cells, dimensionless) the
+ *    points X (N x 3) are moved by iterated implicit least-squares steps
+ *      min |W_L S X'|^2 + sum_p W_H,p^2 |X'_p - X_p|^2,  i.e.  (W_L^2 S^T S + W_H^2) X' = W_H^2 X,
+ *    one sparse Cholesky factorization per step (lboSolve.h). The contraction weight grows,
+ *    W_L <- s_L W_L, from W_L0 = ContractionWeight D / sqrt(mean A) (D the bounding-box
+ *    diagonal, A the area elements: Cao et al. take 1/(5 sqrt(mean one-ring area)) on a cloud
+ *    scaled to unit size, i.e. ContractionWeight 0.2). The attraction weights follow the shrink
+ *    of each point's neighbourhood, W_H,p = W_H0 sqrt(a_p^0 / a_p^t) (a_p^t / a_p^0 kept above
+ *    1e-8), which pins the parts that have already collapsed onto a curve.
+ *    The operator is NOT rebuilt from the contracted points (a contracted cloud is no longer a
+ *    surface, so its cells cannot be computed): S keeps the weights of the input surface, and the
+ *    re-weighting is carried by W_H alone. The local area a_p is measured without cells: the
+ *    square root of the product of the two largest eigenvalues of the covariance of the offsets
+ *    to the neighbours of p in S (a disc of spacing h gives about h^2 / 4, a curve 0), so
+ *    a_p^t / a_p^0 is the shrink ratio of the neighbourhood's area.
+ *    It stops when the area ratio r_t = sum_p A_p a_p^t / a_p^0 / sum_p A_p drops below AreaRatio
+ *    or after MaximumIterations steps, and it undoes and stops at a step that stalls: one whose
+ *    factor f_t = r_t / r_{t-1} exceeds StallRatio and the factor f_{t-1} of the step before
+ *    (the shrinking slows down after it sped up; r_0 = 1, not for the first step): the surface has then collapsed onto a curve (the ratio levels off
+ *    at the curve's residual thickness, about 0.1 on a torus of radii 1 and 0.3), and further
+ *    steps only shorten the curve along itself (measured on that torus: the nodes' mean distance
+ *    to the core circle 0.013 at the stalled step's predecessor, 0.11 after it, 0.48 one more).
+ * 2. Curve. The contracted points are covered by balls of radius SampleRadius, chosen by
+ *    farthest-point sampling (each new centre is the point farthest from all centres so far,
+ *    from point 0, until every point lies within the radius); every point joins its nearest
+ *    centre (its node). Two nodes are joined when some pair of neighbours in S lies in their two
+ *    clusters (the adjacency of the input surface, so the topology follows the surface, not the
+ *    contracted positions). The graph is then simplified to a curve: while an edge lies on a
+ *    triangle, the shortest such edge is collapsed (Cao et al.); then every cycle shorter than
+ *    LoopLength SampleRadius is collapsed through its shortest edge (short loops that a band of
+ *    nodes across a not fully contracted part leaves). A node sits at the mean of its cluster's
+ *    contracted points.
+ * 3. Topology: loops = E - V + C (the cycle rank), branches = the paths between nodes of degree
+ *    other than 2 (half the sum of their degrees), junctions = nodes of degree >= 3.
+ */
+#ifndef lboSkeleton_h
+#define lboSkeleton_h
+
+#include "lboSolve.h"
+
+#include <utility>
+#include <vector>
+
+namespace lbo
+{
+struct ContractionOptions
+{
+  double ContractionWeight = 0.2; ///< W_L0 in units of sqrt(mean A) / D (> 0)
+  double ContractionGrowth = 3.0; ///< s_L (> 1)
+  double AttractionWeight = 1.0;  ///< W_H0 (> 0)
+  double AreaRatio = 0.01;        ///< stop below this area ratio (in (0, 1))
+  double StallRatio = 0.5;        ///< a slower step with a larger factor stalls (in (0, 1])
+  int MaximumIterations = 20;     ///< >= 1
+};
+
+struct ContractionResult
+{
+  Points Contracted;             ///< the contracted points
+  int Iterations = 0;            ///< the steps kept
+  bool Stalled = false;          ///< whether a stalled step was undone
+  std::vector<double> AreaRatio; ///< after each step
+};
+
+/// The local area a_p of the file comment: of the offsets from column p to its neighbours in
+/// the pattern of `stiffness`.
+std::vector<double> LocalArea(const Points& points, const SparseMatrix& stiffness);
+
+/// Step 1 of the file comment. `stiffness` and `area` (> 0) per point. Fails with a message
+/// when a factorization fails (non-finite numbers).
+Status Contract(const Points& points, const SparseMatrix& stiffness,
+  const std::vector<double>& area, const ContractionOptions& options, ContractionResult& result);
+
+struct SkeletonOptions
+{
+  double SampleRadius = 0.0; ///< the ball radius of the cover, in coordinate units (> 0)
+  double LoopLength = 8.0;   ///< cycles shorter than LoopLength SampleRadius are removed (>= 0)
+};
+
+struct CurveSkeleton
+{
+  Points Nodes;                            ///< one column per node
+  std::vector<std::pair<Index, Index>> Edges; ///< node pairs, first < second
+  std::vector<Index> NodeOfPoint;          ///< per contracted point, its node
+};
+
+/// Step 2 of the file comment: the skeleton of the contracted points, with the adjacency of the
+/// pattern of `stiffness`.
+CurveSkeleton BuildCurveSkeleton(
+  const Points& contracted, const SparseMatrix& stiffness, const SkeletonOptions& options);
+
+struct SkeletonTopology
+{
+  Index Components = 0;
+  Index Loops = 0;
+  Index Branches = 0;
+  Index Junctions = 0;
+  Index Endpoints = 0;
+};
+
+/// Step 3 of the file comment.
+SkeletonTopology Topology(const CurveSkeleton& skeleton);
+}
+
+#endif
