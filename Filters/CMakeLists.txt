@@ -10,6 +10,7 @@ set(classes
   vtkLaplaceBeltramiOperatorAlgorithm
   vtkLaplaceBeltramiReconstruction
   vtkLaplaceBeltramiSignatures
+  vtkLaplaceBeltramiSkeleton
   vtkLaplaceBeltramiSpectralFilter)
 
 vtk_module_add_module(LaplaceBeltrami::Filters

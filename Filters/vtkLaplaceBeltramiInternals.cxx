@@ -20,6 +20,7 @@
 #include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
 #include "vtkLaplaceBeltramiSignatures.h"
+#include "vtkLaplaceBeltramiSkeleton.h"
 #include "vtkLaplaceBeltramiSpectralFilter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -233,6 +234,16 @@ std::string CheckSettings(vtkAlgorithm* self)
   if (auto* geo = vtkLaplaceBeltramiGeodesicDistance::SafeDownCast(self))
   {
     check("TimeFactor", geo->GetTimeFactor(), 0.1, 100.0);
+  }
+  if (auto* sk = vtkLaplaceBeltramiSkeleton::SafeDownCast(self))
+  {
+    check("ContractionWeight", sk->GetContractionWeight(), 0.001, 100.0);
+    check("ContractionGrowth", sk->GetContractionGrowth(), 1.1, 10.0);
+    check("AttractionWeight", sk->GetAttractionWeight(), 0.01, 100.0);
+    check("AreaRatio", sk->GetAreaRatio(), 1e-6, 0.5);
+    check("MaximumIterations", sk->GetMaximumIterations(), 1, 100);
+    check("SampleRadiusFactor", sk->GetSampleRadiusFactor(), 0.5, 100.0);
+    check("LoopLength", sk->GetLoopLength(), 0.0, 1000.0);
   }
   if (auto* normals = vtkLaplaceBeltramiNormals::SafeDownCast(self))
   {

@@ -590,5 +590,69 @@
         <ShowInMenu category="Laplace-Beltrami"/>
       </Hints>
     </SourceProxy>
+
+    <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiSkeleton"
+                 class="vtkLaplaceBeltramiSkeleton"
+                 label="Laplace-Beltrami Skeleton"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation
+        long_help="The curve skeleton of a point cloud by Laplacian contraction on the Laplace-Beltrami operator."
+        short_help="Curve skeleton of a point cloud.">
+        Contracts the cloud by iterated implicit least-squares steps
+        (W_L^2 S^T S + W_H^2) X' = W_H^2 X on the operator's stiffness S, the contraction weight
+        W_L growing per step and the attraction weights W_H following the shrink of each point's
+        neighbourhood (Cao et al. 2010), until the area ratio falls below AreaRatio or the
+        shrinking stalls; then covers the contracted points with balls, joins the nodes whose
+        clusters are adjacent on the input surface and collapses triangles and short loops, so
+        that the graph is a curve. Output 0 is the input with the point arrays ContractedPoints
+        and SkeletonNode; output 1 is the skeleton as lines, with NodeDegree, NumberOfPoints and
+        the field data NumberOfLoops, NumberOfBranches and NumberOfJunctions.
+      </Documentation>
+      <OutputPort name="Output" index="0"/>
+      <OutputPort name="Skeleton" index="1"/>
+      <DoubleVectorProperty name="ContractionWeight" command="SetContractionWeight"
+                            number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0.001" max="100"/>
+        <Documentation>The initial contraction weight W_L0 in units of D / sqrt(mean AreaElement), D the bounding-box diagonal. Default 0.2 (Cao et al.'s 1 / (5 sqrt(mean area)) on a cloud of unit size), range 0.001-100; larger values contract faster and coarser.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ContractionGrowth" command="SetContractionGrowth"
+                            number_of_elements="1" default_values="3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1.1" max="10"/>
+        <Documentation>The factor by which the contraction weight grows per step. Default 3, range 1.1-10.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AttractionWeight" command="SetAttractionWeight"
+                            number_of_elements="1" default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <Documentation>The initial attraction weight W_H0, against W_L0. Default 1, range 0.01-100; larger values hold the points nearer their positions.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AreaRatio" command="SetAreaRatio"
+                            number_of_elements="1" default_values="0.01"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-06" max="0.5"/>
+        <Documentation>The contraction stops when the area ratio (the area-weighted mean shrink of the points' neighbourhoods) falls below this. Default 0.01, range 1e-6 - 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
+                         number_of_elements="1" default_values="20"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>The most contraction steps. Default 20, range 1-100.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SampleRadiusFactor" command="SetSampleRadiusFactor"
+                            number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="0.5" max="100"/>
+        <Documentation>The radius of the balls that sample the contracted points into skeleton nodes, in multiples of the median point spacing. Default 3, range 0.5-100; larger values give fewer, farther nodes.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LoopLength" command="SetLoopLength"
+                            number_of_elements="1" default_values="8">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Cycles of the node graph shorter than LoopLength sample radii are collapsed (0 keeps every cycle that is not a triangle). Default 8, range 0-1000; a true loop of the shape must be longer.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

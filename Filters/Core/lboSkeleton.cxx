@@ -251,7 +251,8 @@ std::vector<double> LocalArea(const Points& points, const SparseMatrix& stiffnes
 }
 
 Status Contract(const Points& points, const SparseMatrix& stiffness,
-  const std::vector<double>& area, const ContractionOptions& options, ContractionResult& result)
+  const std::vector<double>& area, const ContractionOptions& options, ContractionResult& result,
+  const StepFunction& step)
 {
   const Index n = points.cols();
   result = ContractionResult();
@@ -278,20 +279,20 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
   std::vector<double> attraction2(static_cast<std::size_t>(n),
     options.AttractionWeight * options.AttractionWeight);
   Eigen::MatrixXd x = points.transpose();
-  for (int step = 0; step < options.MaximumIterations; ++step)
+  for (int iteration = 0; iteration < options.MaximumIterations; ++iteration)
   {
     SpdSolver solver;
     const Status factored = solver.Compute(MassPlusStiffness(s2, attraction2, 1.0, wl * wl));
     if (!factored.Ok)
     {
-      return Status::Failure("contraction step " + std::to_string(step + 1) + ": " +
+      return Status::Failure("contraction step " + std::to_string(iteration + 1) + ": " +
         factored.Message);
     }
     const Eigen::Map<const Eigen::VectorXd> w2(attraction2.data(), n);
     x = solver.Solve(w2.asDiagonal() * x);
     if (!x.allFinite())
     {
-      return Status::Failure("contraction step " + std::to_string(step + 1) +
+      return Status::Failure("contraction step " + std::to_string(iteration + 1) +
         " gave non-finite positions");
     }
     const Points moved = x.transpose();
@@ -322,7 +323,7 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
     ++result.Iterations;
     result.AreaRatio.push_back(shrunk);
     attraction2.swap(next);
-    if (shrunk < options.AreaRatio)
+    if (shrunk < options.AreaRatio || (step && !step(result.Iterations)))
     {
       break;
     }

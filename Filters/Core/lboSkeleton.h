@@ -46,6 +46,7 @@
 
 #include "lboSolve.h"
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -73,10 +74,15 @@ struct ContractionResult
 /// the pattern of `stiffness`.
 std::vector<double> LocalArea(const Points& points, const SparseMatrix& stiffness);
 
+/// Called after every contraction step with the number of steps so far; returning false stops
+/// the contraction (cancelled: the result holds the steps kept so far).
+using StepFunction = std::function<bool(int)>;
+
 /// Step 1 of the file comment. `stiffness` and `area` (> 0) per point. Fails with a message
 /// when a factorization fails (non-finite numbers).
 Status Contract(const Points& points, const SparseMatrix& stiffness,
-  const std::vector<double>& area, const ContractionOptions& options, ContractionResult& result);
+  const std::vector<double>& area, const ContractionOptions& options, ContractionResult& result,
+  const StepFunction& step = {});
 
 struct SkeletonOptions
 {

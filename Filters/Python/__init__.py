@@ -23,6 +23,8 @@ Classes:
                                     'GlobalPointSignature' (multi-component point arrays)
   vtkLaplaceBeltramiGeodesicDistance  heat-method distance from the points where the selected
                                     array is nonzero -> 'GeodesicDistance'
+  vtkLaplaceBeltramiSkeleton        curve skeleton by Laplacian contraction -> 'ContractedPoints',
+                                    'SkeletonNode'; the skeleton's lines on output port 1
 Base classes (settings the filters share): vtkLaplaceBeltramiAlgorithm (neighbourhood, cells),
 vtkLaplaceBeltramiOperatorAlgorithm (operator type and heat-kernel settings).
 

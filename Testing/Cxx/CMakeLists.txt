@@ -12,6 +12,7 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   TestLaplaceBeltramiReconstruction.cxx
   TestLaplaceBeltramiRobustness.cxx
   TestLaplaceBeltramiSignatures.cxx
+  TestLaplaceBeltramiSkeleton.cxx
   TestLaplaceBeltramiSpectralFilter.cxx)
 vtk_test_cxx_executable(LaplaceBeltramiFiltersCxxTests tests)
 # The determinism test runs the filters' SMP schedule (Filters/vtkLaplaceBeltramiSchedule.h, a

@@ -148,6 +148,19 @@ bool TestNaNSettings()
     geodesic->SetTimeFactor(nan);
     cases.emplace_back("TimeFactor", geodesic);
   }
+  for (const char* name : { "ContractionWeight", "ContractionGrowth", "AttractionWeight",
+         "AreaRatio", "SampleRadiusFactor", "LoopLength" })
+  {
+    auto filter = vtkSmartPointer<vtkLaplaceBeltramiSkeleton>::New();
+    const std::string n = name;
+    n == "ContractionWeight"   ? filter->SetContractionWeight(nan)
+      : n == "ContractionGrowth" ? filter->SetContractionGrowth(nan)
+      : n == "AttractionWeight"  ? filter->SetAttractionWeight(nan)
+      : n == "AreaRatio"         ? filter->SetAreaRatio(nan)
+      : n == "SampleRadiusFactor" ? filter->SetSampleRadiusFactor(nan)
+                                  : filter->SetLoopLength(nan);
+    cases.emplace_back(name, filter);
+  }
   for (const auto& test : cases)
   {
     vtkNew<vtkTest::ErrorObserver> observer;

@@ -10,6 +10,7 @@
 #include "vtkLaplaceBeltramiNormals.h"
 #include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiReconstruction.h"
+#include "vtkLaplaceBeltramiSkeleton.h"
 
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -84,7 +85,8 @@ inline std::vector<vtkSmartPointer<vtkPointSetAlgorithm>> AllFilters()
     vtkSmartPointer<vtkLaplaceBeltramiAreaElements>::New(),
     vtkSmartPointer<vtkLaplaceBeltramiEigenvectors>::New(),
     vtkSmartPointer<vtkLaplaceBeltramiOperator>::New(),
-    vtkSmartPointer<vtkLaplaceBeltramiReconstruction>::New() };
+    vtkSmartPointer<vtkLaplaceBeltramiReconstruction>::New(),
+    vtkSmartPointer<vtkLaplaceBeltramiSkeleton>::New() };
 }
 
 /// Runs `filter` on `input` with an observer on its errors and warnings.

@@ -93,7 +93,7 @@ if helpdir:
               % (proxy.get("name"), len(names), missing))
 check({p.get("name") for p in filters} >= {"LaplaceBeltrami" + s for s in (
     "Normals", "AreaElements", "Eigenvectors", "Operator", "Reconstruction", "SpectralFilter", "Signatures",
-    "GeodesicDistance")},
+    "GeodesicDistance", "Skeleton")},
     "a proxy for every filter")
 for proxy in filters:
     cxx = getattr(lb, proxy.get("class"))()
