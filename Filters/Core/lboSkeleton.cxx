@@ -279,6 +279,7 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
   std::vector<double> attraction2(static_cast<std::size_t>(n),
     options.AttractionWeight * options.AttractionWeight);
   Eigen::MatrixXd x = points.transpose();
+  bool spedUp = false; // whether a step shrank the area ratio by StallRatio or more
   for (int iteration = 0; iteration < options.MaximumIterations; ++iteration)
   {
     SpdSolver solver;
@@ -308,17 +309,14 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
       next[i] = options.AttractionWeight * options.AttractionWeight / ratio;
     }
     shrunk /= totalArea;
-    // The factor of this step against the one before: a stall slows down after speeding up.
-    const std::size_t kept = result.AreaRatio.size();
-    const double factor = shrunk / (kept > 0 ? result.AreaRatio[kept - 1] : 1.0);
-    const double previous = kept > 0
-      ? result.AreaRatio[kept - 1] / (kept > 1 ? result.AreaRatio[kept - 2] : 1.0)
-      : 1.0;
-    if (kept > 0 && factor > options.StallRatio && factor > previous)
+    // The factor of this step: a stall slows down after the shrinking sped up.
+    const double factor = shrunk / (result.AreaRatio.empty() ? 1.0 : result.AreaRatio.back());
+    if (spedUp && factor > options.StallRatio)
     {
       result.Stalled = true; // this step only shortens the curve: undone
       break;
     }
+    spedUp = spedUp || factor <= options.StallRatio;
     result.Contracted = moved;
     ++result.Iterations;
     result.AreaRatio.push_back(shrunk);

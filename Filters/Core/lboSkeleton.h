@@ -23,8 +23,8 @@
  *    a_p^t / a_p^0 is the shrink ratio of the neighbourhood's area.
  *    It stops when the area ratio r_t = sum_p A_p a_p^t / a_p^0 / sum_p A_p drops below AreaRatio
  *    or after MaximumIterations steps, and it undoes and stops at a step that stalls: one whose
- *    factor f_t = r_t / r_{t-1} exceeds StallRatio and the factor f_{t-1} of the step before
- *    (the shrinking slows down after it sped up; r_0 = 1, not for the first step): the surface has then collapsed onto a curve (the ratio levels off
+ *    factor f_t = r_t / r_{t-1} (r_0 = 1) exceeds StallRatio after an earlier step's factor did
+ *    not (the shrinking slows down after it sped up): the surface has then collapsed onto a curve (the ratio levels off
  *    at the curve's residual thickness, about 0.1 on a torus of radii 1 and 0.3), and further
  *    steps only shorten the curve along itself (measured on that torus: the nodes' mean distance
  *    to the core circle 0.013 at the stalled step's predecessor, 0.11 after it, 0.48 one more).
@@ -58,7 +58,7 @@ struct ContractionOptions
   double ContractionGrowth = 3.0; ///< s_L (> 1)
   double AttractionWeight = 1.0;  ///< W_H0 (> 0)
   double AreaRatio = 0.01;        ///< stop below this area ratio (in (0, 1))
-  double StallRatio = 0.5;        ///< a slower step with a larger factor stalls (in (0, 1])
+  double StallRatio = 0.5;        ///< a step of a larger factor after a faster one stalls (in (0, 1])
   int MaximumIterations = 20;     ///< >= 1
 };
 
