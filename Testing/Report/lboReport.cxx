@@ -2,12 +2,14 @@
 // The accuracy report: the paper's experiments for every area method and both operators, against
 // analytic values. Prints Markdown tables, and with --csv FILE the series the plots need.
 //
-// usage: lboReport [--quick] [--scans-only] [--csv series.csv]
+// usage: lboReport [--quick] [--scans-only] [--skeletons-only] [--csv series.csv]
 #include "lboApply.h"
 #include "lboCloud.h"
 #include "lboEigensolver.h"
+#include "lboSkeleton.h"
 #include "lboTestScans.h"
 #include "lboTestShapes.h"
+#include "lboTestSkeletonShapes.h"
 
 #include <cstdio>
 #include <cstring>
@@ -182,7 +184,7 @@ void Row(const char* name, const std::vector<std::string>& cells)
 
 int main(int argc, char* argv[])
 {
-  bool quick = false, scansOnly = false;
+  bool quick = false, scansOnly = false, skeletonsOnly = false;
   std::ofstream csv;
   for (int i = 1; i < argc; ++i)
   {
@@ -190,6 +192,8 @@ int main(int argc, char* argv[])
       quick = true;
     else if (!std::strcmp(argv[i], "--scans-only"))
       scansOnly = true;
+    else if (!std::strcmp(argv[i], "--skeletons-only"))
+      scansOnly = skeletonsOnly = true;
     else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
       csv.open(argv[++i]);
   }
@@ -423,6 +427,7 @@ int main(int argc, char* argv[])
   }
   // Real scans (Testing/Data/scans): the vertices as the cloud, the mesh as the reference (its
   // area, the spectrum of its cotan Laplacian with lumped mass, its vertex normals).
+  if (!skeletonsOnly)
   {
     std::vector<std::string> names = { "bunny_1k8.ply", "dragon_5k.ply", "dragon_23k.ply",
       "dragon_100k.ply" };
@@ -478,6 +483,87 @@ int main(int argc, char* argv[])
         }
       }
       Row((name + " (" + std::to_string(mesh.P.cols()) + " points)").c_str(), row);
+    }
+  }
+  // Skeletons (the paper's Fig. 12): Laplacian contraction on the finite-volume operator of each
+  // area method's cells, then the curve skeleton (lboSkeleton.h, defaults, sample radius 3 h).
+  // Sharp shapes with known medial curves: a square bar (its axis) and a Y of capsules (creases
+  // where the arms meet); and the bunny scan (no reference curve: counts only).
+  {
+    Header("Skeletons (Fig. 12): nodes' distance to the true medial curve (mean / max, relative "
+           "to the half-thickness), nodes, loops, branches, junctions",
+      { "square bar (half-side 0.2, axis 1.6)", "Y of capsules (r = 0.2)", "bunny_1k8 (scan)" });
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double a = 0.2;
+    Points bar(3, 4000);
+    for (Index i = 0; i < bar.cols(); ++i)
+    {
+      // Four sides of 2a x 2 and two ends of 2a x 2a, uniform by area.
+      const double pick = unit(rng) * (4 * 2 * a * 2 + 2 * 4 * a * a);
+      const double u = (2 * unit(rng) - 1) * a, z = 2 * unit(rng) - 1;
+      const int side = static_cast<int>(pick / (4 * a));
+      if (side < 4)
+      {
+        const double s = side % 2 ? a : -a;
+        bar.col(i) = side < 2 ? Eigen::Vector3d(s, u, z) : Eigen::Vector3d(u, s, z);
+      }
+      else
+      {
+        bar.col(i) = Eigen::Vector3d((2 * unit(rng) - 1) * a, u, side % 2 ? 1.0 : -1.0);
+      }
+    }
+    const std::vector<shapes::Segment> barAxis = { { Eigen::Vector3d(0, 0, -(1 - a)),
+      Eigen::Vector3d(0, 0, 1 - a) } };
+    const std::vector<shapes::Segment> yAxes = shapes::YAxes(1.0);
+    const Points y = shapes::CapsuleUnion(yAxes, 0.2, 4000, 5);
+    scans::Mesh bunny;
+    const bool haveBunny = scans::ReadMesh(scans::Directory() + "/bunny_1k8.ply", bunny);
+    for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH })
+    {
+      std::vector<std::string> row;
+      for (int shape = 0; shape < 3; ++shape)
+      {
+        if (shape == 2 && !haveBunny)
+        {
+          row.push_back("not found (run .ci/fetch-scans)");
+          continue;
+        }
+        const Points& p = shape == 0 ? bar : shape == 1 ? y : bunny.P;
+        const Cloud cloud(p, 20);
+        const Operator op = Build(cloud, cloud.ComputeNormals(), { "", true, method });
+        ContractionResult contraction;
+        const Status status = Contract(p, op.S, op.Area, {}, contraction);
+        if (!status.Ok)
+        {
+          row.push_back(status.Message);
+          continue;
+        }
+        SkeletonOptions options;
+        options.SampleRadius = 3.0 * Median(cloud.GetSpacing());
+        const CurveSkeleton skeleton = BuildCurveSkeleton(contraction.Contracted, op.S, options);
+        const SkeletonTopology t = Topology(skeleton);
+        char cell[160];
+        std::string distance;
+        if (shape < 2)
+        {
+          double mean = 0.0, worst = 0.0;
+          for (Index k = 0; k < skeleton.Nodes.cols(); ++k)
+          {
+            const double d =
+              shapes::CurveDistance(shape == 0 ? barAxis : yAxes, skeleton.Nodes.col(k)) / 0.2;
+            mean += d / static_cast<double>(skeleton.Nodes.cols());
+            worst = std::max(worst, d);
+          }
+          std::snprintf(cell, sizeof(cell), "%.3f / %.3f; ", mean, worst);
+          distance = cell;
+        }
+        std::snprintf(cell, sizeof(cell), "%lld nodes, %lld loops, %lld branches, %lld junctions",
+          static_cast<long long>(skeleton.Nodes.cols()), static_cast<long long>(t.Loops),
+          static_cast<long long>(t.Branches), static_cast<long long>(t.Junctions));
+        row.push_back(distance + cell);
+      }
+      Row((std::string("FiniteVolume+") + AreaName(method)).c_str(), row);
     }
   }
   return 0;
