@@ -1,6 +1,6 @@
 """The applications of the operator on real scans, as pictures: spectral low-pass and implicit heat
-filtering of a noisy scan, geodesic distance isolines, the heat kernel signature, and (with
---fig13) the paper's Fig. 13 multi-scale reconstruction.
+filtering of a noisy scan, geodesic distance isolines, the heat kernel signature, the curve
+skeleton, and (with --fig13) the paper's Fig. 13 multi-scale reconstruction.
 
 usage: xvfb-run -a pvbatch Examples/applications.py OUTPUT_DIR [--plugin PLUGIN.so]
            [--dragon Testing/Data/scans/dragon_23k.ply] [--bunny Testing/Data/scans/bunny_1k8.ply]
@@ -11,6 +11,8 @@ Writes into OUTPUT_DIR:
                              bases) and implicit heat flow, coloured by |Displacement|
   applications_geodesic.png  geodesic distance on the dragon from one point, banded (isolines)
   applications_hks.png       the dragon's heat kernel signature at a small and a middle time
+  applications_skeleton.png  the curve skeletons (Laplacian contraction) of the dragon and the
+                             bunny over their clouds, coloured by SkeletonNode
   fig13_reconstruction.png   (--fig13) the scan rebuilt from 100, 500, 1000, 1500 eigenvectors
 """
 import argparse
@@ -25,7 +27,8 @@ sys.path.insert(0, here)
 from lbo_images import tile  # noqa: E402
 from paraview import servermanager  # noqa: E402
 from paraview.simple import (  # noqa: E402
-    ColorBy, CreateView, Delete, LoadPlugin, PVTrivialProducer, SaveScreenshot, Show, Text)
+    ColorBy, CreateView, Delete, LoadPlugin, OutputPort, PVTrivialProducer, SaveScreenshot, Show,
+    Text)
 from vtkmodules.util import numpy_support  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
@@ -149,7 +152,49 @@ times = numpy_support.vtk_to_numpy(servermanager.Fetch(signatures).GetFieldData(
 tile([panel(signatures, "HeatKernelSignature", temp("k%d" % c), front, "HKS, t = %.2g" % times[c], component=c)
       for c in (0, 4)], 2, os.path.join(args.output, "applications_hks.png"))
 
-# 4. The paper's Fig. 13: the scan rebuilt from 100, 500, 1000, 1500 bases (one eigensolve).
+# 4. Curve skeletons over their clouds: the lines of port 1 over the points, coloured by node.
+def skeleton_panel(source, path, direction, title):
+    view = CreateView("RenderView", ViewSize=PANEL, OrientationAxesVisibility=0,
+                      UseColorPaletteForBackground=0, Background=[1, 1, 1])
+    cloud = Show(source, view, Representation="Points", PointSize=2, Opacity=0.35,
+                 UseSeparateColorMap=1)
+    ColorBy(cloud, ("POINTS", "SkeletonNode"))
+    cloud.LookupTable.ApplyPreset("Rainbow Uniform", True)
+    cloud.RescaleTransferFunctionToDataRange(False, True)
+    lines = Show(OutputPort(source, 1), view, Representation="Wireframe", LineWidth=5,
+                 RenderLinesAsTubes=1, AmbientColor=[0.1, 0.1, 0.1], DiffuseColor=[0.1, 0.1, 0.1])
+    lines.ColorArrayName = ["POINTS", ""]
+    view.CameraPosition = list(direction)
+    view.CameraFocalPoint = [0, 0, 0]
+    view.ResetCamera()
+    view.GetActiveCamera().Dolly(1.3)
+    Show(Text(Text=title), view, FontSize=18, Color=[0.1, 0.1, 0.1], WindowLocation="Upper Center")
+    SaveScreenshot(path, view, ImageResolution=PANEL)
+    Delete(view)
+    return path
+
+
+# The defaults over-contract the dragon (its skeleton's nodes span 0.42 of the cloud's length):
+# a slower growth, an earlier stop and fewer collapsed loops keep more of it (0.79).
+paths = []
+for name, cloud, settings in (
+        ("dragon", dragon, dict(ContractionGrowth=2, AreaRatio=0.1, LoopLength=3)),
+        ("bunny", read_cloud(args.bunny)[0], {})):
+    skeleton = LaplaceBeltramiSkeleton(Input=cloud, **settings)  # noqa: F821
+    start = time.time()
+    skeleton.UpdatePipeline()
+    lines = servermanager.Fetch(skeleton, idx=1)
+    field = lines.GetFieldData()
+    counts = tuple(int(field.GetArray(a).GetValue(0))
+                   for a in ("NumberOfLoops", "NumberOfBranches", "NumberOfJunctions"))
+    print("skeleton of the %s: %.1f s, %d nodes, %d loops, %d branches, %d junctions"
+          % ((name, time.time() - start, lines.GetNumberOfPoints()) + counts))
+    assert lines.GetNumberOfPoints() > 1 and lines.GetNumberOfLines() > 0
+    paths.append(skeleton_panel(skeleton, temp("s" + name), front,
+                                "%s: %d nodes, %d branches" % (name, lines.GetNumberOfPoints(), counts[1])))
+tile(paths, 2, os.path.join(args.output, "applications_skeleton.png"))
+
+# 5. The paper's Fig. 13: the scan rebuilt from 100, 500, 1000, 1500 bases (one eigensolve).
 if args.fig13:
     bases = [int(b) for b in args.fig13_bases.split(",")]
     scan, xyz = read_cloud(args.fig13_scan)
