@@ -90,6 +90,11 @@ def panel(source, name, path, direction, title, component=-1, bands=0, up=(0, 1,
     if bands:
         lut.Discretize = 1
         lut.NumberOfTableValues = bands
+    return save(view, source, path, direction, title, up)
+
+
+def save(view, source, path, direction, title, up=(0, 1, 0)):
+    """Looks at `source` from `direction`, adds the title, writes the view to `path`, deletes it."""
     bounds = source.GetDataInformation().GetBounds()
     centre = np.array([bounds[0] + bounds[1], bounds[2] + bounds[3], bounds[4] + bounds[5]]) / 2
     view.CameraFocalPoint = centre
@@ -164,14 +169,7 @@ def skeleton_panel(source, path, direction, title):
     lines = Show(OutputPort(source, 1), view, Representation="Wireframe", LineWidth=5,
                  RenderLinesAsTubes=1, AmbientColor=[0.1, 0.1, 0.1], DiffuseColor=[0.1, 0.1, 0.1])
     lines.ColorArrayName = ["POINTS", ""]
-    view.CameraPosition = list(direction)
-    view.CameraFocalPoint = [0, 0, 0]
-    view.ResetCamera()
-    view.GetActiveCamera().Dolly(1.3)
-    Show(Text(Text=title), view, FontSize=18, Color=[0.1, 0.1, 0.1], WindowLocation="Upper Center")
-    SaveScreenshot(path, view, ImageResolution=PANEL)
-    Delete(view)
-    return path
+    return save(view, source, path, direction, title)
 
 
 # The defaults over-contract the dragon (its skeleton's nodes span 0.42 of the cloud's length):

@@ -113,8 +113,8 @@ public:
           continue;
         }
         const auto& nv = this->Neighbors(v);
-        const bool triangle = std::any_of(
-          nu.begin(), nu.end(), [&nv](Index w) { return nv.count(w) != 0; });
+        const bool triangle =
+          std::any_of(nu.begin(), nu.end(), [&nv](Index w) { return nv.count(w) != 0; });
         const double length = triangle ? this->Length(u, v) : best;
         if (length < best)
         {
@@ -131,8 +131,8 @@ public:
   /// shortest path from u to v without it (Dijkstra, cut at the limit).
   bool ShortLoopEdge(double limit, Index& bestU, Index& bestV) const
   {
-    std::vector<double> distance(static_cast<std::size_t>(this->Size()),
-      std::numeric_limits<double>::infinity());
+    std::vector<double> distance(
+      static_cast<std::size_t>(this->Size()), std::numeric_limits<double>::infinity());
     std::vector<Index> previous(static_cast<std::size_t>(this->Size()), -1);
     std::vector<Index> touched;
     for (Index u = 0; u < this->Size(); ++u)
@@ -179,8 +179,7 @@ public:
             const double e = d + this->Length(w, x);
             if (e < bound && e < distance[static_cast<std::size_t>(x)])
             {
-              if (distance[static_cast<std::size_t>(x)] ==
-                std::numeric_limits<double>::infinity())
+              if (distance[static_cast<std::size_t>(x)] == std::numeric_limits<double>::infinity())
               {
                 touched.push_back(x);
               }
@@ -270,14 +269,14 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
   meanArea /= static_cast<double>(n);
   if (!(meanArea > 0.0) || !std::isfinite(meanArea))
   {
-    return Status::Failure("the area elements sum to " + std::to_string(totalArea) +
-      ", not a positive number");
+    return Status::Failure(
+      "the area elements sum to " + std::to_string(totalArea) + ", not a positive number");
   }
   const SparseMatrix s2 = SparseMatrix(stiffness * stiffness).pruned();
   double wl = options.ContractionWeight * Diagonal(points) / std::sqrt(meanArea);
   const std::vector<double> initial = LocalArea(points, stiffness);
-  std::vector<double> attraction2(static_cast<std::size_t>(n),
-    options.AttractionWeight * options.AttractionWeight);
+  std::vector<double> attraction2(
+    static_cast<std::size_t>(n), options.AttractionWeight * options.AttractionWeight);
   Eigen::MatrixXd x = points.transpose();
   bool spedUp = false; // whether a step shrank the area ratio by StallRatio or more
   for (int iteration = 0; iteration < options.MaximumIterations; ++iteration)
@@ -286,15 +285,15 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
     const Status factored = solver.Compute(MassPlusStiffness(s2, attraction2, 1.0, wl * wl));
     if (!factored.Ok)
     {
-      return Status::Failure("contraction step " + std::to_string(iteration + 1) + ": " +
-        factored.Message);
+      return Status::Failure(
+        "contraction step " + std::to_string(iteration + 1) + ": " + factored.Message);
     }
     const Eigen::Map<const Eigen::VectorXd> w2(attraction2.data(), n);
     x = solver.Solve(w2.asDiagonal() * x);
     if (!x.allFinite())
     {
-      return Status::Failure("contraction step " + std::to_string(iteration + 1) +
-        " gave non-finite positions");
+      return Status::Failure(
+        "contraction step " + std::to_string(iteration + 1) + " gave non-finite positions");
     }
     const Points moved = x.transpose();
     const std::vector<double> now = LocalArea(moved, stiffness);
@@ -303,8 +302,7 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
     for (Index p = 0; p < n; ++p)
     {
       const std::size_t i = static_cast<std::size_t>(p);
-      const double ratio =
-        initial[i] > 0.0 ? std::max(SmallestRatio, now[i] / initial[i]) : 1.0;
+      const double ratio = initial[i] > 0.0 ? std::max(SmallestRatio, now[i] / initial[i]) : 1.0;
       shrunk += area[i] * ratio;
       next[i] = options.AttractionWeight * options.AttractionWeight / ratio;
     }
@@ -341,8 +339,8 @@ CurveSkeleton BuildCurveSkeleton(
     return skeleton;
   }
   // Farthest-point cover.
-  std::vector<double> distance(static_cast<std::size_t>(n),
-    std::numeric_limits<double>::infinity());
+  std::vector<double> distance(
+    static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
   std::vector<Index> owner(static_cast<std::size_t>(n), 0);
   Index count = 0;
   for (Index centre = 0;;)
@@ -378,7 +376,8 @@ CurveSkeleton BuildCurveSkeleton(
   for (;;)
   {
     Index u = -1, v = -1;
-    if (graph.ShortestTriangleEdge(u, v) || (loopLimit > 0.0 && graph.ShortLoopEdge(loopLimit, u, v)))
+    if (graph.ShortestTriangleEdge(u, v) ||
+      (loopLimit > 0.0 && graph.ShortLoopEdge(loopLimit, u, v)))
     {
       graph.Collapse(u, v);
       continue;

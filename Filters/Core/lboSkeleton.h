@@ -21,13 +21,14 @@
  *    square root of the product of the two largest eigenvalues of the covariance of the offsets
  *    to the neighbours of p in S (a disc of spacing h gives about h^2 / 4, a curve 0), so
  *    a_p^t / a_p^0 is the shrink ratio of the neighbourhood's area.
- *    It stops when the area ratio r_t = sum_p A_p a_p^t / a_p^0 / sum_p A_p drops below AreaRatio
- *    or after MaximumIterations steps, and it undoes and stops at a step that stalls: one whose
- *    factor f_t = r_t / r_{t-1} (r_0 = 1) exceeds StallRatio after an earlier step's factor did
- *    not (the shrinking slows down after it sped up): the surface has then collapsed onto a curve (the ratio levels off
- *    at the curve's residual thickness, about 0.1 on a torus of radii 1 and 0.3), and further
- *    steps only shorten the curve along itself (measured on that torus: the nodes' mean distance
- *    to the core circle 0.013 at the stalled step's predecessor, 0.11 after it, 0.48 one more).
+ *    It stops when the area ratio r_t = sum_p A_p a_p^t / a_p^0 / sum_p A_p drops below
+ *    AreaRatio or after MaximumIterations steps, and it undoes and stops at a step that stalls:
+ *    one whose factor f_t = r_t / r_{t-1} (r_0 = 1) exceeds StallRatio after an earlier step's
+ *    factor did not (the shrinking slows down after it sped up): the surface has then collapsed
+ *    onto a curve (the ratio levels off at the curve's residual thickness, about 0.1 on a torus
+ *    of radii 1 and 0.3), and further steps only shorten the curve along itself (measured on that
+ *    torus: the nodes' mean distance to the core circle 0.013 at the stalled step's predecessor,
+ *    0.11 after it, 0.48 one more).
  * 2. Curve. The contracted points are covered by balls of radius SampleRadius, chosen by
  *    farthest-point sampling (each new centre is the point farthest from all centres so far,
  *    from point 0, until every point lies within the radius); every point joins its nearest
@@ -58,8 +59,8 @@ struct ContractionOptions
   double ContractionGrowth = 3.0; ///< s_L (> 1)
   double AttractionWeight = 1.0;  ///< W_H0 (> 0)
   double AreaRatio = 0.01;        ///< stop below this area ratio (in (0, 1))
-  double StallRatio = 0.5;        ///< a step of a larger factor after a faster one stalls (in (0, 1])
-  int MaximumIterations = 20;     ///< >= 1
+  double StallRatio = 0.5;    ///< a step of a larger factor after a faster one stalls (in (0, 1])
+  int MaximumIterations = 20; ///< >= 1
 };
 
 struct ContractionResult
@@ -92,9 +93,9 @@ struct SkeletonOptions
 
 struct CurveSkeleton
 {
-  Points Nodes;                            ///< one column per node
+  Points Nodes;                               ///< one column per node
   std::vector<std::pair<Index, Index>> Edges; ///< node pairs, first < second
-  std::vector<Index> NodeOfPoint;          ///< per contracted point, its node
+  std::vector<Index> NodeOfPoint;             ///< per contracted point, its node
 };
 
 /// Step 2 of the file comment: the skeleton of the contracted points, with the adjacency of the

@@ -94,8 +94,8 @@ TEST(Skeleton, TorusCoreCircle)
   EXPECT_EQ(run.Shape.Components, 1);
   EXPECT_EQ(run.Shape.Loops, 1);
   EXPECT_EQ(run.Shape.Branches, 0);
-  EXPECT_LT(run.MaxDistance,
-    minor * minor / (2.0 * major) + run.Radius * run.Radius / (6.0 * major));
+  EXPECT_LT(
+    run.MaxDistance, minor * minor / (2.0 * major) + run.Radius * run.Radius / (6.0 * major));
   // The loop goes round: the nodes cover every sixth of the circle.
   std::vector<int> sixths(6, 0);
   for (Index k = 0; k < run.Skeleton.Nodes.cols(); ++k)
@@ -126,8 +126,8 @@ TEST(Skeleton, CapsuleAxis)
   ASSERT_EQ(run.Ends.size(), 2u);
   const double top = std::max(run.Ends[0].z(), run.Ends[1].z());
   const double bottom = std::min(run.Ends[0].z(), run.Ends[1].z());
-  std::printf("ends at z = %.4f and %.4f (axis ends +-1), bound %.4f\n", top, bottom,
-    run.Radius + r / 2.0);
+  std::printf(
+    "ends at z = %.4f and %.4f (axis ends +-1), bound %.4f\n", top, bottom, run.Radius + r / 2.0);
   EXPECT_LT(std::abs(top - 1.0), run.Radius + r / 2.0);
   EXPECT_LT(std::abs(bottom + 1.0), run.Radius + r / 2.0);
 }

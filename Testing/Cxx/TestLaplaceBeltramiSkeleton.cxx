@@ -93,8 +93,7 @@ bool TestTorus()
     lines->GetPoint(k, p);
     worst = std::max(worst, std::hypot(std::hypot(p[0], p[1]) - Major, p[2]));
   }
-  std::cout << "node distance to the core circle at most " << worst << " (bound " << bound
-            << ")\n";
+  std::cout << "node distance to the core circle at most " << worst << " (bound " << bound << ")\n";
   LB_CHECK(worst < bound);
   for (vtkIdType i = 0; i < 4000; ++i)
   {
