@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiAreaElements.h"
 
+#include "vtkLaplaceBeltramiDistributed.h"
 #include "vtkLaplaceBeltramiInternals.h"
 
 #include "vtkObjectFactory.h"
@@ -17,8 +18,17 @@ void vtkLaplaceBeltramiAreaElements::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 int vtkLaplaceBeltramiAreaElements::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  int status = 0;
+  if (vtkLaplaceBeltramiDistributed::Run(this, "Cannot compute area elements",
+        vtkLaplaceBeltramiDistributed::Reach::Cells, inputVector, outputVector,
+        [&](vtkInformationVector** in, vtkInformationVector* out)
+        { return this->RequestData(request, in, out); },
+        status))
+  {
+    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
+  }
   return internals::Guard(this, "Cannot compute area elements", outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiEigenvectors.h"
 
+#include "vtkLaplaceBeltramiDistributed.h"
 #include "vtkLaplaceBeltramiInternals.h"
 
 #include "vtkDataObject.h"
@@ -60,6 +61,11 @@ int vtkLaplaceBeltramiEigenvectors::RequestDataObject(
 int vtkLaplaceBeltramiEigenvectors::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  int status = 0;
+  if (vtkLaplaceBeltramiDistributed::RunEigenvectors(this, inputVector, outputVector, status))
+  {
+    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
+  }
   return internals::Guard(this, "Cannot compute eigenvectors", outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiNormals.h"
 
+#include "vtkLaplaceBeltramiDistributed.h"
 #include "vtkLaplaceBeltramiInternals.h"
 
 #include "vtkDoubleArray.h"
@@ -23,8 +24,17 @@ void vtkLaplaceBeltramiNormals::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 int vtkLaplaceBeltramiNormals::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  int status = 0;
+  if (vtkLaplaceBeltramiDistributed::Run(this, "Cannot estimate normals",
+        vtkLaplaceBeltramiDistributed::Reach::Normals, inputVector, outputVector,
+        [&](vtkInformationVector** in, vtkInformationVector* out)
+        { return this->RequestData(request, in, out); },
+        status))
+  {
+    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
+  }
   return internals::Guard(this, "Cannot estimate normals", outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;

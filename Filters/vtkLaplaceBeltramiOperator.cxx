@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiOperator.h"
 
+#include "vtkLaplaceBeltramiDistributed.h"
 #include "vtkLaplaceBeltramiInternals.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
@@ -39,8 +40,17 @@ void vtkLaplaceBeltramiOperator::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 int vtkLaplaceBeltramiOperator::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  int status = 0;
+  if (vtkLaplaceBeltramiDistributed::Run(this, "Cannot apply the operator",
+        vtkLaplaceBeltramiDistributed::Reach::Operator, inputVector, outputVector,
+        [&](vtkInformationVector** in, vtkInformationVector* out)
+        { return this->RequestData(request, in, out); },
+        status))
+  {
+    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
+  }
   return internals::Guard(this, "Cannot apply the operator", outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;
@@ -124,7 +134,7 @@ int vtkLaplaceBeltramiOperator::RequestData(
     Eigen::MatrixXd laplacian = lbo::ApplyLaplacian(stiffness, g.Area, f);
     if (this->Smoothing && this->OperatorType == FiniteVolume)
     {
-      const double h = lbo::Median(g.Cloud->GetSpacing());
+      const double h = vtkLaplaceBeltramiDistributed::MedianSpacing(g); // global when distributed
       laplacian = lbo::GaussianSmooth(g.Cloud->GetSearch(), g.Area,
         this->SmoothingWidthFactor * h * h, 9.0, laplacian, g.Cloud->GetSchedule());
     }

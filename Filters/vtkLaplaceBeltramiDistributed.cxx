@@ -1,0 +1,1006 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiDistributed.h"
+
+#include "vtkLaplaceBeltramiInternals.h"
+
+#include "lboNeighbors.h"
+
+namespace vtkLaplaceBeltramiDistributed
+{
+namespace
+{
+// Set while a filter runs serially on a rank's piece: the nested RequestData must not distribute
+// again, and the Operator's smoothing takes the global median spacing.
+thread_local int InPiece = 0;
+thread_local double GlobalMedianSpacing = 0.0;
+}
+
+double MedianSpacing(const vtkLaplaceBeltramiInternals::Geometry& g)
+{
+  return GlobalMedianSpacing > 0.0 ? GlobalMedianSpacing : lbo::Median(g.Cloud->GetSpacing());
+}
+}
+
+#if !defined(LAPLACEBELTRAMI_HAVE_MPI)
+
+namespace vtkLaplaceBeltramiDistributed
+{
+// Without VTK's MPI modules there is no MPI controller: every input is serial.
+bool Run(vtkAlgorithm*, const char*, Reach, vtkInformationVector**, vtkInformationVector*,
+  const SerialRequest&, int&)
+{
+  return false;
+}
+
+bool RunEigenvectors(
+  vtkLaplaceBeltramiEigenvectors*, vtkInformationVector**, vtkInformationVector*, int&)
+{
+  return false;
+}
+}
+
+#else
+
+#include "vtkLaplaceBeltramiEigenvectors.h"
+#include "vtkLaplaceBeltramiNormals.h"
+#include "vtkLaplaceBeltramiOperator.h"
+#if defined(LAPLACEBELTRAMI_HAVE_SLEPC)
+#include "vtkLaplaceBeltramiSlepc.h"
+#endif
+
+#include "vtkCommunicator.h"
+#include "vtkDataObject.h"
+#include "vtkDistributedPointCloudFilter.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMPI.h"
+#include "vtkMPICommunicator.h"
+#include "vtkMPIController.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <limits>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace vtkLaplaceBeltramiDistributed
+{
+namespace internals = vtkLaplaceBeltramiInternals;
+
+namespace
+{
+// Names of the helper arrays carried through the exchanges (never in an output).
+constexpr const char* GidName = "vtkLaplaceBeltramiGlobalId";
+constexpr const char* OwnerName = "vtkLaplaceBeltramiOwner";
+constexpr const char* RowName = "vtkLaplaceBeltramiRow";
+constexpr const char* CoordinatesName = "vtkLaplaceBeltramiCoordinates";
+
+bool IsHelper(const char* name)
+{
+  const std::string n = name ? name : "";
+  return n == GidName || n == OwnerName || n == RowName || n == CoordinatesName;
+}
+
+struct Scope
+{
+  explicit Scope(double medianSpacing)
+    : Saved(GlobalMedianSpacing)
+  {
+    ++InPiece;
+    GlobalMedianSpacing = medianSpacing;
+  }
+  ~Scope()
+  {
+    --InPiece;
+    GlobalMedianSpacing = this->Saved;
+  }
+  double Saved;
+};
+
+vtkMPIController* Controller()
+{
+  if (InPiece)
+  {
+    return nullptr;
+  }
+  auto* c = vtkMPIController::SafeDownCast(vtkMultiProcessController::GetGlobalController());
+  return c && c->GetNumberOfProcesses() > 1 ? c : nullptr;
+}
+
+// A rank's part of a distributed run: its owned points and, once extended, its piece with ghosts.
+struct Piece
+{
+  vtkMPIController* Controller = nullptr;
+  int Rank = 0;
+  int Size = 1;
+  vtkSmartPointer<vtkPointSet> Input;
+  vtkIdType Owned = 0;
+  vtkIdType GlobalSize = 0;
+  vtkIdType FirstRow = 0;           // the global row of the first owned point (rank offset)
+  std::vector<vtkIdType> Gid;       // per owned point
+  double Bounds[6] = { 1, -1, 1, -1, 1, -1 };
+  double Diagonal = 0.0;            // of the whole cloud's bounding box
+
+  // The piece with its ghosts, in ascending global id.
+  vtkSmartPointer<vtkPolyData> Extended;
+  std::vector<vtkIdType> ExtendedGid;
+  std::vector<int> ExtendedOwner;
+  std::vector<vtkIdType> ExtendedRow;
+  std::vector<vtkIdType> OwnedAt; // per owned point: its index in Extended
+
+  double AllMax(double v) const
+  {
+    double r = v;
+    this->Controller->AllReduce(&v, &r, 1, vtkCommunicator::MAX_OP);
+    return r;
+  }
+  int AllMin(int v) const
+  {
+    int r = v;
+    this->Controller->AllReduce(&v, &r, 1, vtkCommunicator::MIN_OP);
+    return r;
+  }
+};
+
+// Owned point i's coordinates, in double.
+void OwnedPoint(const Piece& piece, vtkIdType i, double x[3])
+{
+  piece.Input->GetPoints()->GetData()->GetTuple(i, x);
+}
+
+void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input)
+{
+  piece.Controller = controller;
+  piece.Rank = controller->GetLocalProcessId();
+  piece.Size = controller->GetNumberOfProcesses();
+  piece.Input = input;
+  piece.Owned = input ? input->GetNumberOfPoints() : 0;
+  std::vector<vtkIdType> counts(piece.Size, 0);
+  controller->AllGather(&piece.Owned, counts.data(), 1);
+  piece.FirstRow = 0;
+  for (int r = 0; r < piece.Size; ++r)
+  {
+    piece.FirstRow += r < piece.Rank ? counts[r] : 0;
+    piece.GlobalSize += counts[r];
+  }
+  // Global ids: the input's global-id attribute when it is one id per point, else the row.
+  auto* ids = vtkIdTypeArray::SafeDownCast(input ? input->GetPointData()->GetGlobalIds() : nullptr);
+  int haveIds = piece.Owned == 0 ||
+    (ids && ids->GetNumberOfComponents() == 1 && ids->GetNumberOfTuples() == piece.Owned);
+  haveIds = piece.AllMin(haveIds);
+  piece.Gid.resize(piece.Owned);
+  double low[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double high[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    piece.Gid[i] = haveIds ? ids->GetValue(i) : piece.FirstRow + i;
+    double x[3];
+    OwnedPoint(piece, i, x);
+    for (int d = 0; d < 3; ++d)
+    {
+      low[d] = std::min(low[d], x[d]);
+      high[d] = std::max(high[d], x[d]);
+    }
+  }
+  if (piece.Owned > 0)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      piece.Bounds[2 * d] = low[d];
+      piece.Bounds[2 * d + 1] = high[d];
+    }
+  }
+  double all[6];
+  double mine[6] = { -low[0], -low[1], -low[2], high[0], high[1], high[2] };
+  controller->AllReduce(mine, all, 6, vtkCommunicator::MAX_OP);
+  piece.Diagonal =
+    std::sqrt(std::pow(all[3] + all[0], 2) + std::pow(all[4] + all[1], 2) + std::pow(all[5] + all[2], 2));
+}
+
+// The largest k-th neighbour distance r_k of the owned points among themselves (at least the
+// distance among all points, so an upper bound), maximised over the ranks; the whole cloud's
+// diagonal when a rank has too few points to tell.
+double LargestReach(const Piece& piece, int k)
+{
+  double local = 0.0;
+  if (piece.Owned > k)
+  {
+    lbo::Points points(3, piece.Owned);
+    for (vtkIdType i = 0; i < piece.Owned; ++i)
+    {
+      double x[3];
+      OwnedPoint(piece, i, x);
+      points.col(i) = Eigen::Vector3d(x[0] - piece.Bounds[0], x[1] - piece.Bounds[2], x[2] - piece.Bounds[4]);
+    }
+    const lbo::NeighborSearch search(points);
+    const lbo::KnnGraph graph = lbo::BuildKnnGraph(search, k);
+    for (lbo::Index i = 0; i < graph.Size(); ++i)
+    {
+      local = std::max(local, graph.FarthestDist2(i));
+    }
+    local = std::sqrt(local);
+  }
+  else if (piece.Owned > 0)
+  {
+    local = piece.Diagonal;
+  }
+  return std::min(piece.AllMax(local), piece.Diagonal);
+}
+
+// The owned points with the named arrays of `arrays` (all of the input's when null), their
+// coordinates in double, global ids, owner and global row, for an exchange.
+vtkSmartPointer<vtkPolyData> Source(const Piece& piece, vtkPointData* extra)
+{
+  auto source = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(piece.Owned);
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetName(CoordinatesName);
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(piece.Owned);
+  vtkNew<vtkIdTypeArray> gid, row;
+  gid->SetName(GidName);
+  gid->SetNumberOfTuples(piece.Owned);
+  row->SetName(RowName);
+  row->SetNumberOfTuples(piece.Owned);
+  vtkNew<vtkIntArray> owner;
+  owner->SetName(OwnerName);
+  owner->SetNumberOfTuples(piece.Owned);
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    double x[3];
+    OwnedPoint(piece, i, x);
+    points->SetPoint(i, x);
+    xyz->SetTuple(i, x);
+    gid->SetValue(i, piece.Gid[i]);
+    row->SetValue(i, piece.FirstRow + i);
+    owner->SetValue(i, piece.Rank);
+  }
+  source->SetPoints(points);
+  vtkPointData* pd = source->GetPointData();
+  if (piece.Input)
+  {
+    vtkPointData* in = piece.Input->GetPointData();
+    for (int a = 0; a < in->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = in->GetAbstractArray(a);
+      const char* name = array->GetName();
+      if (name && !IsHelper(name) && !(extra && extra->GetAbstractArray(name)) &&
+        array->GetNumberOfTuples() == piece.Owned)
+      {
+        pd->AddArray(array);
+      }
+    }
+    // Active attributes, except global and pedigree ids: point-data copies (as in the
+    // exchange) drop those.
+    for (int t = 0; t < vtkDataSetAttributes::NUM_ATTRIBUTES; ++t)
+    {
+      vtkAbstractArray* active = in->GetAbstractAttribute(t);
+      if (t != vtkDataSetAttributes::GLOBALIDS && t != vtkDataSetAttributes::PEDIGREEIDS &&
+        active && active->GetName() && pd->GetAbstractArray(active->GetName()))
+      {
+        pd->SetActiveAttribute(active->GetName(), t);
+      }
+    }
+  }
+  for (int a = 0; extra && a < extra->GetNumberOfArrays(); ++a)
+  {
+    pd->AddArray(extra->GetAbstractArray(a));
+  }
+  pd->AddArray(xyz);
+  pd->AddArray(gid);
+  pd->AddArray(row);
+  pd->AddArray(owner);
+  return source;
+}
+
+// Every other rank's points within `width` of this rank's bounding box (collective).
+vtkSmartPointer<vtkPolyData> Exchange(const Piece& piece, vtkPolyData* source, double width)
+{
+  double box[6];
+  for (int d = 0; d < 3; ++d)
+  {
+    box[2 * d] = piece.Owned > 0 ? piece.Bounds[2 * d] - width : 1.0;
+    box[2 * d + 1] = piece.Owned > 0 ? piece.Bounds[2 * d + 1] + width : -1.0;
+  }
+  auto received = vtkSmartPointer<vtkPolyData>::New();
+  vtkDistributedPointCloudFilter::GetPointsInsideBounds(piece.Controller, source, received, box);
+  return received;
+}
+
+// piece.Extended: the owned points of `source` and the ghosts of `received`, in ascending global
+// id, with the source's arrays (helpers excluded) and the input's field data.
+void Extend(Piece& piece, vtkPolyData* source, vtkPolyData* received)
+{
+  vtkPointData* rpd = received->GetPointData();
+  auto* rgid = vtkIdTypeArray::SafeDownCast(rpd->GetAbstractArray(GidName));
+  auto* rowner = vtkIntArray::SafeDownCast(rpd->GetAbstractArray(OwnerName));
+  auto* rrow = vtkIdTypeArray::SafeDownCast(rpd->GetAbstractArray(RowName));
+  auto* rxyz = vtkDoubleArray::SafeDownCast(rpd->GetAbstractArray(CoordinatesName));
+  // (global id, index): owned points as -1 - i, ghosts as their index in `received`.
+  std::vector<std::pair<vtkIdType, vtkIdType>> entries;
+  entries.reserve(piece.Owned + received->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    entries.emplace_back(piece.Gid[i], -1 - i);
+  }
+  if (rgid && rowner && rrow && rxyz)
+  {
+    for (vtkIdType j = 0; j < received->GetNumberOfPoints(); ++j)
+    {
+      if (rowner->GetValue(j) != piece.Rank)
+      {
+        entries.emplace_back(rgid->GetValue(j), j);
+      }
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end(),
+                  [](const auto& a, const auto& b) { return a.first == b.first; }),
+    entries.end());
+  const vtkIdType m = static_cast<vtkIdType>(entries.size());
+  piece.Extended = vtkSmartPointer<vtkPolyData>::New();
+  piece.ExtendedGid.resize(m);
+  piece.ExtendedOwner.resize(m);
+  piece.ExtendedRow.resize(m);
+  piece.OwnedAt.assign(piece.Owned, -1);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(m);
+  vtkPointData* spd = source->GetPointData();
+  auto* srow = vtkIdTypeArray::SafeDownCast(spd->GetAbstractArray(RowName));
+  for (vtkIdType e = 0; e < m; ++e)
+  {
+    const vtkIdType at = entries[e].second;
+    double x[3];
+    piece.ExtendedGid[e] = entries[e].first;
+    if (at < 0)
+    {
+      const vtkIdType i = -1 - at;
+      OwnedPoint(piece, i, x);
+      piece.ExtendedOwner[e] = piece.Rank;
+      piece.ExtendedRow[e] = srow->GetValue(i);
+      piece.OwnedAt[i] = e;
+    }
+    else
+    {
+      rxyz->GetTuple(at, x);
+      piece.ExtendedOwner[e] = rowner->GetValue(at);
+      piece.ExtendedRow[e] = rrow->GetValue(at);
+    }
+    points->SetPoint(e, x);
+  }
+  piece.Extended->SetPoints(points);
+  vtkPointData* epd = piece.Extended->GetPointData();
+  for (int a = 0; a < spd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* from = spd->GetAbstractArray(a);
+    const char* name = from->GetName();
+    vtkAbstractArray* ghosts = rpd->GetAbstractArray(name);
+    if (!name || IsHelper(name) || (m > piece.Owned && !ghosts))
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkAbstractArray> to = vtk::TakeSmartPointer(from->NewInstance());
+    to->SetName(name);
+    to->SetNumberOfComponents(from->GetNumberOfComponents());
+    to->SetNumberOfTuples(m);
+    for (vtkIdType e = 0; e < m; ++e)
+    {
+      const vtkIdType at = entries[e].second;
+      to->SetTuple(e, at < 0 ? -1 - at : at, at < 0 ? from : ghosts);
+    }
+    epd->AddArray(to);
+  }
+  for (int t = 0; t < vtkDataSetAttributes::NUM_ATTRIBUTES; ++t)
+  {
+    vtkAbstractArray* active = spd->GetAbstractAttribute(t);
+    if (active && active->GetName() && epd->GetAbstractArray(active->GetName()))
+    {
+      epd->SetActiveAttribute(active->GetName(), t);
+    }
+  }
+  if (piece.Input)
+  {
+    piece.Extended->GetFieldData()->ShallowCopy(piece.Input->GetFieldData());
+  }
+}
+
+// The output on the owned points: the input passed through, plus the arrays the piece's run
+// computed (or that were `injected` into the piece), restricted to the owned points.
+void Restrict(const Piece& piece, vtkPointSet* extendedOutput, const std::set<std::string>& injected,
+  vtkPointSet* output)
+{
+  internals::PassInput(piece.Input, output);
+  vtkPointData* opd = output->GetPointData();
+  vtkPointData* ipd = piece.Input->GetPointData();
+  vtkPointData* xpd = piece.Extended->GetPointData();
+  vtkPointData* epd = extendedOutput->GetPointData();
+  for (int a = 0; a < epd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = epd->GetAbstractArray(a);
+    const char* name = array->GetName();
+    if (!name || (xpd->GetAbstractArray(name) == array && ipd->GetAbstractArray(name) &&
+                   !injected.count(name)))
+    {
+      continue; // passed through: the input's own array is in the output already
+    }
+    vtkSmartPointer<vtkAbstractArray> owned = vtk::TakeSmartPointer(array->NewInstance());
+    owned->SetName(name);
+    owned->SetNumberOfComponents(array->GetNumberOfComponents());
+    owned->SetNumberOfTuples(piece.Owned);
+    for (vtkIdType i = 0; i < piece.Owned; ++i)
+    {
+      owned->SetTuple(i, piece.OwnedAt[i], array);
+    }
+    opd->AddArray(owned);
+  }
+  std::vector<std::string> dropped;
+  for (int a = 0; a < opd->GetNumberOfArrays(); ++a)
+  {
+    const char* name = opd->GetArrayName(a);
+    if (name && xpd->GetAbstractArray(name) && !epd->GetAbstractArray(name))
+    {
+      dropped.emplace_back(name); // the filter removed it (a family it replaces)
+    }
+  }
+  for (const std::string& name : dropped)
+  {
+    opd->RemoveArray(name.c_str());
+  }
+  for (int t = 0; t < vtkDataSetAttributes::NUM_ATTRIBUTES; ++t)
+  {
+    vtkAbstractArray* active = epd->GetAbstractAttribute(t);
+    if (active && active->GetName() && opd->GetAbstractArray(active->GetName()))
+    {
+      opd->SetActiveAttribute(active->GetName(), t);
+    }
+  }
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(extendedOutput->GetFieldData());
+  output->SetFieldData(fd);
+}
+
+// Runs `serial` on piece.Extended; the piece's output (a vtkPolyData) in `result`, other ports
+// in `others`.
+int RunOnPiece(const Piece& piece, const SerialRequest& serial, vtkInformationVector* outputVector,
+  double medianSpacing, vtkSmartPointer<vtkPolyData>& result)
+{
+  vtkNew<vtkInformationVector> in;
+  vtkNew<vtkInformation> inInfo;
+  inInfo->Set(vtkDataObject::DATA_OBJECT(), piece.Extended);
+  in->Append(inInfo);
+  vtkInformationVector* ports[1] = { in };
+  vtkNew<vtkInformationVector> out;
+  result = vtkSmartPointer<vtkPolyData>::New();
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    vtkNew<vtkInformation> info;
+    vtkDataObject* original = outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT());
+    vtkSmartPointer<vtkDataObject> object = port == 0
+      ? vtkSmartPointer<vtkDataObject>(result)
+      : vtk::TakeSmartPointer(original ? original->NewInstance() : vtkPolyData::New());
+    info->Set(vtkDataObject::DATA_OBJECT(), object);
+    out->Append(info);
+  }
+  const Scope scope(medianSpacing);
+  return serial(ports, out);
+}
+
+// The cell settings of the filter (k, delta) for the ghost widths.
+void Settings(vtkAlgorithm* self, int& k, double& radius, double& radiusFactor)
+{
+  k = 20;
+  radius = 0.0;
+  radiusFactor = 0.0;
+  if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
+  {
+    k = a->GetNumberOfNeighbors();
+    radius = a->GetRadius();
+    radiusFactor = a->GetRadiusFactor();
+  }
+  else if (auto* n = vtkLaplaceBeltramiNormals::SafeDownCast(self))
+  {
+    k = n->GetNumberOfNeighbors();
+  }
+}
+
+// What this build cannot do distributed, or empty.
+std::string Unsupported(vtkAlgorithm* self)
+{
+  auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self);
+  if (o && o->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
+  {
+    return "the heat-kernel operator is not available on a distributed cloud (its default width "
+           "is a median over the whole cloud and its adaptive widths spread over many neighbour "
+           "rings); use OperatorType FiniteVolume, or run on one process";
+  }
+  auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
+  if (op && op->GetExportOperator())
+  {
+    return "ExportOperator is not available on a distributed cloud (each rank holds only its "
+           "rows); turn it off, or run on one process";
+  }
+  auto* n = vtkLaplaceBeltramiNormals::SafeDownCast(self);
+  if (n && n->GetOrientation() == vtkLaplaceBeltramiNormals::Centroid)
+  {
+    return "Centroid orientation is not available on a distributed cloud; use Consistent, or run "
+           "on one process";
+  }
+  return {};
+}
+
+// One error on every rank: this rank's own message, or that another rank failed.
+int Failed(vtkAlgorithm* self, const char* what, int mine)
+{
+  if (mine)
+  {
+    vtkErrorWithObjectMacro(self, << what << ": another process of the distributed run failed "
+                                             "(see its message).");
+  }
+  return 0;
+}
+
+// The agreed, consistently oriented normals of the owned points (3 x Owned), computed on the
+// piece grown by 3 r_k, or taken from the input; and the global median spacing when asked for.
+// Returns 0 on failure (an error was reported on every rank).
+int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
+  bool needMedian, lbo::Normals& owned, bool& computed, double& median)
+{
+  auto* normalsFilter = vtkLaplaceBeltramiNormals::SafeDownCast(self);
+  lbo::Normals given;
+  std::string why;
+  int useInput = piece.Owned == 0 ||
+    ((!normalsFilter || normalsFilter->GetKeepInputNormals()) &&
+      internals::GetNormals(piece.Input, given, why));
+  useInput = piece.AllMin(useInput);
+  computed = !useInput;
+  if (useInput && !needMedian)
+  {
+    owned = given;
+    return 1;
+  }
+  int k, dummy;
+  double radius, factor;
+  Settings(self, k, radius, factor);
+  (void)dummy;
+  vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr);
+  Extend(piece, source, Exchange(piece, source, 3.0 * rk));
+  internals::Geometry g;
+  int status = 1;
+  int ok = piece.Owned == 0 ? 1 : 0;
+  lbo::Normals extended;
+  if (piece.Owned > 0)
+  {
+    const Scope scope(0.0);
+    if (internals::StartRequest(self, piece.Extended, k, what, g, status))
+    {
+      ok = 1;
+      if (computed)
+      {
+        lbo::NormalOptions options;
+        if (normalsFilter)
+        {
+          options.RobustIterations = normalsFilter->GetRobustIterations();
+          options.RobustScale = normalsFilter->GetRobustScale();
+          options.Orientation = normalsFilter->GetOrientation() == vtkLaplaceBeltramiNormals::NoOrientation
+            ? lbo::NormalOrientation::None
+            : lbo::NormalOrientation::Consistent;
+        }
+        extended = lbo::ExpandColumns(g.Cloud->ComputeNormals(options), g.Map());
+      }
+    }
+  }
+  if (!piece.AllMin(ok))
+  {
+    return Failed(self, what, ok);
+  }
+  if (needMedian)
+  {
+    // The global median over the owned distinct points: gathered, then the serial Median.
+    std::vector<double> mine;
+    if (piece.Owned > 0)
+    {
+      const std::vector<double>& spacing = g.Cloud->GetSpacing();
+      for (std::size_t d = 0; d < spacing.size(); ++d)
+      {
+        const lbo::Index e = g.Map().Source[d];
+        if (piece.ExtendedOwner[e] == piece.Rank)
+        {
+          mine.push_back(spacing[d]);
+        }
+      }
+    }
+    std::vector<vtkIdType> counts(piece.Size), offsets(piece.Size, 0);
+    const vtkIdType count = static_cast<vtkIdType>(mine.size());
+    piece.Controller->AllGather(&count, counts.data(), 1);
+    vtkIdType total = 0;
+    for (int r = 0; r < piece.Size; ++r)
+    {
+      offsets[r] = total;
+      total += counts[r];
+    }
+    std::vector<double> all(total);
+    piece.Controller->AllGatherV(mine.data(), all.data(), count, counts.data(), offsets.data());
+    median = lbo::Median(all);
+  }
+  if (useInput)
+  {
+    owned = given;
+    return 1;
+  }
+  owned.resize(3, piece.Owned);
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    owned.col(i) = extended.col(piece.OwnedAt[i]);
+  }
+  if (normalsFilter && normalsFilter->GetOrientation() == vtkLaplaceBeltramiNormals::NoOrientation)
+  {
+    return 1;
+  }
+  // Agreement: compare this piece's normals at its ghosts with their owners' normals.
+  vtkNew<vtkPointData> extra;
+  extra->AddArray(internals::MakeNormalsArray(owned));
+  extra->GetAbstractArray(0)->SetName("vtkLaplaceBeltramiAgreement");
+  vtkSmartPointer<vtkPolyData> received = Exchange(piece, Source(piece, extra), 3.0 * rk);
+  std::vector<double> agreement(piece.Size, 0.0), all(piece.Size * piece.Size, 0.0);
+  {
+    std::unordered_map<vtkIdType, vtkIdType> at;
+    for (vtkIdType e = 0; e < static_cast<vtkIdType>(piece.ExtendedGid.size()); ++e)
+    {
+      at.emplace(piece.ExtendedGid[e], e);
+    }
+    vtkPointData* rpd = received->GetPointData();
+    auto* theirs = vtkDataArray::SafeDownCast(rpd->GetAbstractArray("vtkLaplaceBeltramiAgreement"));
+    auto* gid = vtkIdTypeArray::SafeDownCast(rpd->GetAbstractArray(GidName));
+    auto* owner = vtkIntArray::SafeDownCast(rpd->GetAbstractArray(OwnerName));
+    for (vtkIdType j = 0; theirs && gid && owner && j < received->GetNumberOfPoints(); ++j)
+    {
+      const auto found = at.find(gid->GetValue(j));
+      if (owner->GetValue(j) != piece.Rank && found != at.end())
+      {
+        double n[3];
+        theirs->GetTuple(j, n);
+        agreement[owner->GetValue(j)] += extended.col(found->second).dot(Eigen::Vector3d(n[0], n[1], n[2]));
+      }
+    }
+  }
+  piece.Controller->AllGather(agreement.data(), all.data(), piece.Size);
+  // The seed: the highest owned point of all (ties: the lowest global id), as in serial.
+  double top[3] = { -VTK_DOUBLE_MAX, 0.0, 0.0 };
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    double x[3];
+    OwnedPoint(piece, i, x);
+    if (x[2] > top[0] || (x[2] == top[0] && static_cast<double>(piece.Gid[i]) < top[1]))
+    {
+      top[0] = x[2];
+      top[1] = static_cast<double>(piece.Gid[i]);
+    }
+  }
+  top[2] = piece.Rank;
+  std::vector<double> tops(3 * piece.Size);
+  piece.Controller->AllGather(top, tops.data(), 3);
+  int root = 0;
+  for (int r = 1; r < piece.Size; ++r)
+  {
+    if (tops[3 * r] > tops[3 * root] || (tops[3 * r] == tops[3 * root] && tops[3 * r + 1] < tops[3 * root + 1]))
+    {
+      root = r;
+    }
+  }
+  // Flips along a breadth-first spanning tree of the pieces that share points.
+  std::vector<int> flip(piece.Size, 0);
+  std::deque<int> queue{ root };
+  flip[root] = 1;
+  while (!queue.empty())
+  {
+    const int r = queue.front();
+    queue.pop_front();
+    for (int s = 0; s < piece.Size; ++s)
+    {
+      const double w = all[r * piece.Size + s] + all[s * piece.Size + r];
+      if (!flip[s] && w != 0.0)
+      {
+        flip[s] = w > 0.0 ? flip[r] : -flip[r];
+        queue.push_back(s);
+      }
+    }
+  }
+  if (flip[piece.Rank] < 0)
+  {
+    owned = -owned;
+  }
+  return 1;
+}
+
+// The ghost width of the filter's reach (see the header).
+double GhostWidth(vtkAlgorithm* self, Reach reach, double rk, int k, double median)
+{
+  int kk;
+  double radius, factor;
+  Settings(self, kk, radius, factor);
+  const double h = rk * std::sqrt(3.14159265358979323846 / (k + 0.5)); // the largest spacing
+  const double delta = radius > 0.0 ? radius : factor * h;
+  double width = 3.0 * rk + (reach == Reach::Operator ? 4.0 : 2.0) * delta;
+  auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
+  if (reach == Reach::Operator && op && op->GetSmoothing())
+  {
+    width += 6.0 * std::sqrt(op->GetSmoothingWidthFactor()) * median;
+  }
+  return width;
+}
+
+// Both distributed runs up to the piece with its ghosts and agreed normals. Returns 0 on
+// failure (reported on every rank).
+int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController* controller,
+  vtkPointSet* input, Piece& piece, std::set<std::string>& injected, bool& done,
+  vtkPointSet* output, double& median)
+{
+  done = false;
+  std::string why = internals::CheckSettings(self);
+  if (why.empty())
+  {
+    why = Unsupported(self);
+  }
+  if (!why.empty())
+  {
+    vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+    return 0;
+  }
+  Begin(piece, controller, input);
+  int k, kk;
+  double radius, factor;
+  Settings(self, k, radius, factor);
+  (void)kk;
+  const double rk = LargestReach(piece, k);
+  auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
+  const bool needMedian = reach == Reach::Operator && op && op->GetSmoothing();
+  lbo::Normals normals;
+  bool computed = false;
+  median = 0.0;
+  if (!AgreedNormals(self, what, piece, rk, needMedian, normals, computed, median))
+  {
+    return 0;
+  }
+  if (reach == Reach::Normals)
+  {
+    if (piece.Owned > 0)
+    {
+      internals::PassInput(input, output);
+      internals::SetNormals(output->GetPointData(), internals::MakeNormalsArray(normals));
+    }
+    done = true;
+    return 1;
+  }
+  vtkNew<vtkPointData> extra;
+  if (computed)
+  {
+    extra->AddArray(internals::MakeNormalsArray(normals));
+    injected.insert(internals::NormalsName);
+  }
+  vtkSmartPointer<vtkPolyData> source = Source(piece, extra);
+  if (computed)
+  {
+    source->GetPointData()->SetActiveNormals(internals::NormalsName);
+  }
+  Extend(piece, source, Exchange(piece, source, GhostWidth(self, reach, rk, k, median)));
+  return 1;
+}
+}
+
+bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, const SerialRequest& serial, int& status)
+{
+  vtkMPIController* controller = Controller();
+  if (!controller)
+  {
+    return false;
+  }
+  const vtkSmartPointer<vtkPointSet> input = internals::PointSetInput(inputVector);
+  int mine = input && input->GetNumberOfPoints() > 0 ? 1 : 0, holding = 0;
+  controller->AllReduce(&mine, &holding, 1, vtkCommunicator::SUM_OP);
+  if (holding <= 1)
+  {
+    return false;
+  }
+  status = internals::Guard(self, what, outputVector, [&]() -> int {
+    vtkPointSet* output = vtkPointSet::GetData(outputVector);
+    Piece piece;
+    std::set<std::string> injected;
+    bool done = false;
+    double median = 0.0;
+    if (!Prepare(self, what, reach, controller, input, piece, injected, done, output, median))
+    {
+      return 0;
+    }
+    if (done)
+    {
+      return 1;
+    }
+    vtkSmartPointer<vtkPolyData> result;
+    const int ok = piece.Owned > 0 ? RunOnPiece(piece, serial, outputVector, median, result) : 1;
+    if (!piece.AllMin(ok))
+    {
+      return Failed(self, what, ok);
+    }
+    if (piece.Owned > 0 && !self->GetAbortExecute())
+    {
+      Restrict(piece, result, injected, output);
+    }
+    return 1;
+  });
+  return true;
+}
+
+bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, int& status)
+{
+  vtkMPIController* controller = Controller();
+  if (!controller)
+  {
+    return false;
+  }
+  const vtkSmartPointer<vtkPointSet> input = internals::PointSetInput(inputVector);
+  int mine = input && input->GetNumberOfPoints() > 0 ? 1 : 0, holding = 0;
+  controller->AllReduce(&mine, &holding, 1, vtkCommunicator::SUM_OP);
+  if (holding <= 1)
+  {
+    return false;
+  }
+  const char* what = "Cannot compute eigenvectors";
+#if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
+  vtkErrorWithObjectMacro(self, << what << ": the cloud is distributed over "
+                                << controller->GetNumberOfProcesses()
+                                << " processes and this build has no distributed eigensolver "
+                                   "(PETSc/SLEPc were not found when it was built: install "
+                                   "libslepc-real-dev and rebuild), or run on one process.");
+  status = 0;
+  return true;
+#else
+  status = internals::Guard(self, what, outputVector, [&]() -> int {
+    vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
+    vtkTable* table = vtkTable::GetData(outputVector, 1);
+    Piece piece;
+    std::set<std::string> injected;
+    bool done = false;
+    double median = 0.0;
+    if (!Prepare(self, what, Reach::Operator, controller, input, piece, injected, done, output, median))
+    {
+      return 0;
+    }
+    // The operator on the piece, its owned rows in global numbering.
+    internals::Geometry g;
+    lbo::SparseMatrix stiffness;
+    vtkSmartPointer<vtkPolyData> result = vtkSmartPointer<vtkPolyData>::New();
+    vtkLaplaceBeltramiSlepc::Problem problem;
+    problem.Communicator =
+      static_cast<vtkMPICommunicator*>(controller->GetCommunicator())->GetMPIComm()->GetHandle();
+    problem.FirstRow = piece.FirstRow;
+    problem.GlobalRows = piece.GlobalSize;
+    problem.Offsets.assign(1, 0);
+    int ok = 1;
+    std::string why;
+    if (piece.Owned > 0)
+    {
+      const Scope scope(median);
+      int st = 1;
+      ok = internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st) ? 1 : 0;
+      if (ok)
+      {
+        why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
+        ok = why.empty() ? 1 : 0;
+      }
+      const lbo::PointMap& map = g.Map();
+      for (vtkIdType i = 0; ok && i < piece.Owned; ++i)
+      {
+        const vtkIdType e = piece.OwnedAt[i];
+        const lbo::Index d = map.Target[e];
+        if (map.Source[d] != e || map.Share[e] != 1.0)
+        {
+          why = "the distributed eigensolve needs every point distinct and kept, and point " +
+            std::to_string(piece.Gid[i]) +
+            " is coincident with another or detached as an outlier; remove such points first, "
+            "or run on one process";
+          ok = 0;
+          break;
+        }
+        for (lbo::SparseMatrix::InnerIterator it(stiffness, d); it; ++it)
+        {
+          const lbo::Index column = map.Source[it.index()];
+          if (map.Share[column] != 1.0)
+          {
+            why = "the distributed eigensolve needs every point distinct and kept, and a "
+                  "neighbour of point " + std::to_string(piece.Gid[i]) +
+              " is coincident with another; remove such points first, or run on one process";
+            ok = 0;
+            break;
+          }
+          problem.Columns.push_back(piece.ExtendedRow[column]);
+          problem.Values.push_back(it.value());
+        }
+        problem.Offsets.push_back(static_cast<std::int64_t>(problem.Columns.size()));
+        problem.Mass.push_back(g.Area[d]);
+        problem.Order.push_back(piece.Gid[i]);
+      }
+      if (!ok && !why.empty())
+      {
+        vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+      }
+    }
+    if (!piece.AllMin(ok))
+    {
+      return Failed(self, what, ok);
+    }
+    problem.Pairs = static_cast<int>(std::min<vtkIdType>(self->GetNumberOfEigenpairs(), piece.GlobalSize));
+    if (problem.Pairs < self->GetNumberOfEigenpairs() && piece.Rank == 0)
+    {
+      vtkWarningWithObjectMacro(self, "Asked for " << self->GetNumberOfEigenpairs()
+        << " eigenpairs of " << piece.GlobalSize << " points; computing " << problem.Pairs << ".");
+    }
+    self->SetProgressText("distributed eigensolve");
+    self->UpdateProgress(0.6);
+    vtkLaplaceBeltramiSlepc::Result spectrum;
+    why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
+    if (!why.empty())
+    {
+      vtkErrorWithObjectMacro(self, << what << ": " << why << "; ask for fewer eigenpairs.");
+      return 0;
+    }
+    self->UpdateProgress(0.9);
+    const int count = static_cast<int>(spectrum.Values.size());
+    if (piece.Owned > 0)
+    {
+      internals::PassInput(piece.Extended, result);
+      vtkPointData* rpd = result->GetPointData();
+      internals::AddComputedArrays(g, rpd);
+      internals::RemoveFamily(rpd, "Eigenvector_");
+      internals::RecordSettings(self, g, piece.Extended, result)
+        ->AddArray(internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
+      Restrict(piece, result, injected, output);
+      vtkPointData* pd = output->GetPointData();
+      for (int j = 0; j < count; ++j)
+      {
+        char name[32];
+        std::snprintf(name, sizeof(name), "Eigenvector_%03d", j);
+        pd->AddArray(internals::MakeScalarArray(name, spectrum.Vectors.col(j).data(), piece.Owned));
+      }
+      if (count > 0)
+      {
+        pd->SetActiveScalars(count > 1 ? "Eigenvector_001" : "Eigenvector_000");
+      }
+    }
+    vtkNew<vtkIntArray> index;
+    index->SetName("Index");
+    index->SetNumberOfTuples(count);
+    for (int j = 0; j < count; ++j)
+    {
+      index->SetValue(j, j);
+    }
+    table->AddColumn(index);
+    table->AddColumn(internals::MakeScalarArray("Eigenvalue", spectrum.Values.data(), count));
+    self->UpdateProgress(1.0);
+    return 1;
+  });
+  return true;
+#endif
+}
+}
+
+#endif

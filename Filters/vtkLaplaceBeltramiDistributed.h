@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkLaplaceBeltramiDistributed.h
+ * @brief The LaplaceBeltrami filters on a cloud distributed over MPI ranks (ParaView's MPI
+ * engine: pvbatch, pvserver): ghost points, reductions and the distributed eigensolve (private,
+ * not wrapped).
+ *
+ * A filter's input is distributed when the global controller (vtkMultiProcessController) is an
+ * MPI controller with more than one process and more than one rank holds points. Otherwise
+ * nothing here communicates and the filter runs serially, exactly as without MPI.
+ *
+ * On distributed input every rank computes on its own (owned) points, with a layer of ghost
+ * points from the other ranks within a width w of its points' bounding box, so that the values
+ * on owned points equal those of the serial run on the whole cloud (to round-off):
+ * 1. Normals: the rank's points plus ghosts within w_n = 3 r_k (r_k the largest k-th neighbour
+ *    distance of any rank's owned points, reduced over the ranks: the PCA of a point needs its k
+ *    nearest neighbours, whose merge and outlier decisions need theirs, and those the k-th
+ *    distances of their neighbours). The consistent orientation is then made to agree across the
+ *    pieces: every rank compares its normals on the ghost points with their owners' (one more
+ *    exchange), and whole pieces are flipped along a spanning tree of the pieces from the piece
+ *    holding the highest point (the seed of the serial orientation).
+ * 2. Cells (areas, boundary flags): the rank's points, with the agreed normals, plus ghosts
+ *    within w_c = 2 delta + 3 r_k (delta the largest cell radius, Radius or RadiusFactor times the
+ *    largest local spacing: a cell is bounded by neighbours within 2 delta, and their merge and
+ *    outlier decisions reach 3 r_k further).
+ * 3. The finite-volume operator: w_o = 4 delta + 3 r_k (a row couples p to the points j that
+ *    bound its cell, within 2 delta, and the weight l_jp needs j's cell too); with the operator's
+ *    Smoothing also the Gaussian's radius 6 sqrt(SmoothingWidthFactor) h (h the median spacing,
+ *    a global median over the owned points of all ranks).
+ * Global ids order the points on every rank (the input's global-id attribute, else rank offset
+ * plus local index), so that a piece sees its points in the serial order.
+ *
+ * Not distributed (an error saying so): the heat-kernel operator (its default width is a global
+ * median and its adaptive widths spread over many neighbour rings), Centroid orientation, and
+ * the operator's ExportOperator. The eigensolve needs PETSc/SLEPc in the build.
+ */
+#ifndef vtkLaplaceBeltramiDistributed_h
+#define vtkLaplaceBeltramiDistributed_h
+
+#include <functional>
+
+class vtkAlgorithm;
+class vtkInformationVector;
+class vtkLaplaceBeltramiEigenvectors;
+
+namespace vtkLaplaceBeltramiInternals
+{
+struct Geometry;
+}
+
+namespace vtkLaplaceBeltramiDistributed
+{
+/// What a filter computes on owned points, for the ghost width.
+enum class Reach
+{
+  Normals,
+  Cells,
+  Operator
+};
+
+/// The serial RequestData, called on the rank's piece with its ghosts.
+using SerialRequest = std::function<int(vtkInformationVector**, vtkInformationVector*)>;
+
+/// When the input is distributed: runs the filter on the rank's piece (normals agreed first,
+/// then `serial` on the piece grown by ghosts of width `reach`, unless reach is Normals), keeps
+/// the owned points in the output, sets `status` (what RequestData returns) and returns true.
+/// Returns false at once, without communicating on one process, when it is not distributed.
+/// Collective: every rank's filter must call it.
+bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, const SerialRequest& serial, int& status);
+
+/// The same for vtkLaplaceBeltramiEigenvectors: the operator rows of the owned points go into
+/// a distributed eigensolve (vtkLaplaceBeltramiSlepc.h), or, in a build without SLEPc, an error
+/// says that this build has no distributed eigensolver.
+bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, int& status);
+
+/// The median spacing of the whole cloud: the global median over all ranks during a
+/// distributed run, else the median of g's spacings.
+double MedianSpacing(const vtkLaplaceBeltramiInternals::Geometry& g);
+}
+
+#endif
