@@ -37,6 +37,11 @@ bool RunEigenvectors(
 {
   return false;
 }
+
+bool Refuse(vtkAlgorithm*, const char*, vtkInformationVector**, int&)
+{
+  return false;
+}
 }
 
 #else
@@ -805,18 +810,46 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
 }
 }
 
-bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector, const SerialRequest& serial, int& status)
+namespace
+{
+// The MPI controller when the input is distributed (more than one rank holds points), else null.
+vtkMPIController* Distributed(vtkInformationVector** inputVector, vtkSmartPointer<vtkPointSet>& input)
 {
   vtkMPIController* controller = Controller();
   if (!controller)
   {
-    return false;
+    return nullptr;
   }
-  const vtkSmartPointer<vtkPointSet> input = internals::PointSetInput(inputVector);
+  input = internals::PointSetInput(inputVector);
   int mine = input && input->GetNumberOfPoints() > 0 ? 1 : 0, holding = 0;
   controller->AllReduce(&mine, &holding, 1, vtkCommunicator::SUM_OP);
-  if (holding <= 1)
+  return holding > 1 ? controller : nullptr;
+}
+}
+
+bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status)
+{
+  vtkSmartPointer<vtkPointSet> input;
+  vtkMPIController* controller = Distributed(inputVector, input);
+  if (!controller)
+  {
+    return false;
+  }
+  vtkErrorWithObjectMacro(self, << what << ": the cloud is distributed over "
+                                << controller->GetNumberOfProcesses()
+                                << " processes, and this filter's sums over the whole cloud do "
+                                   "not run distributed yet; gather the cloud onto one rank "
+                                   "first, or run on one process.");
+  status = 0;
+  return true;
+}
+
+bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, const SerialRequest& serial, int& status)
+{
+  vtkSmartPointer<vtkPointSet> input;
+  vtkMPIController* controller = Distributed(inputVector, input);
+  if (!controller)
   {
     return false;
   }
@@ -852,15 +885,9 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
 bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, int& status)
 {
-  vtkMPIController* controller = Controller();
+  vtkSmartPointer<vtkPointSet> input;
+  vtkMPIController* controller = Distributed(inputVector, input);
   if (!controller)
-  {
-    return false;
-  }
-  const vtkSmartPointer<vtkPointSet> input = internals::PointSetInput(inputVector);
-  int mine = input && input->GetNumberOfPoints() > 0 ? 1 : 0, holding = 0;
-  controller->AllReduce(&mine, &holding, 1, vtkCommunicator::SUM_OP);
-  if (holding <= 1)
   {
     return false;
   }

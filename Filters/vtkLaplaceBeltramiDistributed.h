@@ -75,6 +75,12 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
 bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, int& status);
 
+/// For the filters that do not run distributed yet (GeodesicDistance, Signatures,
+/// SpectralFilter, Reconstruction: their sums run over the whole cloud): on distributed input
+/// one error saying so, `status` 0, and true; false (no communication on one process) otherwise.
+/// Collective.
+bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status);
+
 /// The median spacing of the whole cloud: the global median over all ranks during a
 /// distributed run, else the median of g's spacings.
 double MedianSpacing(const vtkLaplaceBeltramiInternals::Geometry& g);

@@ -23,6 +23,9 @@ Classes:
                                     'GlobalPointSignature' (multi-component point arrays)
   vtkLaplaceBeltramiGeodesicDistance  heat-method distance from the points where the selected
                                     array is nonzero -> 'GeodesicDistance'
+  vtkLaplaceBeltramiDistribute      spreads a cloud over the MPI ranks (pvbatch, pvserver) ->
+                                    'GlobalPointIds'; the filters then compute on the
+                                    distributed cloud (README, Running in parallel)
 Base classes (settings the filters share): vtkLaplaceBeltramiAlgorithm (neighbourhood, cells),
 vtkLaplaceBeltramiOperatorAlgorithm (operator type and heat-kernel settings).
 

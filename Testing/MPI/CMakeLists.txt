@@ -6,6 +6,10 @@ find_program(LaplaceBeltrami_MPIEXEC NAMES mpiexec mpirun DOC "mpiexec for the M
 add_executable(TestLaplaceBeltramiMPI TestLaplaceBeltramiMPI.cxx)
 target_link_libraries(TestLaplaceBeltramiMPI PRIVATE LaplaceBeltrami::Filters VTK::ParallelMPI
   VTK::ParallelCore VTK::CommonDataModel VTK::mpi)
+# Strong scaling (prints figures, not a test): README, "Running in parallel".
+add_executable(BenchmarkLaplaceBeltramiMPI BenchmarkLaplaceBeltramiMPI.cxx)
+target_link_libraries(BenchmarkLaplaceBeltramiMPI PRIVATE LaplaceBeltrami::Filters
+  VTK::ParallelMPI VTK::ParallelCore VTK::CommonDataModel VTK::mpi)
 get_property(lb_slepc GLOBAL PROPERTY LaplaceBeltrami_SLEPC)
 if (lb_slepc)
   target_compile_definitions(TestLaplaceBeltramiMPI PRIVATE LAPLACEBELTRAMI_HAVE_SLEPC=1)
@@ -20,4 +24,16 @@ if (LaplaceBeltrami_MPIEXEC)
     set_tests_properties(MPI.Filters.${ranks} PROPERTIES
       LABELS MPI TIMEOUT 300 ENVIRONMENT "${lb_mpi_environment}")
   endforeach ()
+endif ()
+
+# pvbatch under mpiexec with the plugin loaded on every rank (TestPvbatchMPI.py).
+find_program(LaplaceBeltrami_PVBATCH NAMES pvbatch DOC "ParaView's pvbatch")
+if (LaplaceBeltrami_MPIEXEC AND LaplaceBeltrami_PVBATCH AND lb_slepc)
+  add_test(NAME MPI.Pvbatch.2
+    COMMAND "${LaplaceBeltrami_MPIEXEC}" --oversubscribe --mca mpi_yield_when_idle 1 -n 2
+            "${LaplaceBeltrami_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPvbatchMPI.py"
+            "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so"
+            "${CMAKE_CURRENT_BINARY_DIR}/pvbatch")
+  set_tests_properties(MPI.Pvbatch.2 PROPERTIES
+    LABELS MPI TIMEOUT 300 ENVIRONMENT "${lb_mpi_environment}")
 endif ()

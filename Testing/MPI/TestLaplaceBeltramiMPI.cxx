@@ -309,9 +309,9 @@ int main(int argc, char* argv[])
   controller->Initialize(&argc, &argv, 0);
   vtkMultiProcessController::SetGlobalController(controller);
   Controller = controller;
-  bool ok = CheckShape("sphere", MakeSphereCloud(3000), 16);
-  ok = CheckShape("open surface", MakeOpenSurface(50), 12) && ok;
-  ok = CheckShape("non-uniform", MakeNonUniform(3000), 12) && ok;
+  bool ok = CheckShape("sphere", MakeSphereCloud(2000), 16);
+  ok = CheckShape("open surface", MakeOpenSurface(40), 12) && ok;
+  ok = CheckShape("non-uniform", MakeNonUniform(2000), 12) && ok;
   int failed = ok ? 0 : 1, any = 0;
   controller->AllReduce(&failed, &any, 1, vtkCommunicator::MAX_OP);
   vtkMultiProcessController::SetGlobalController(nullptr);
