@@ -92,8 +92,10 @@ PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& co
   PetscCall(KSPSetType(ksp, KSPPREONLY));
   PC pc;
   PetscCall(KSPGetPC(ksp, &pc));
-  PetscCall(PCSetType(pc, PCCHOLESKY));
-  PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  // SuperLU_dist's LU: 3.3 times faster than MUMPS's Cholesky on 2 ranks at 30 000 points
+  // (README, Running in parallel).
+  PetscCall(PCSetType(pc, PCLU));
+  PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERSUPERLU_DIST));
   PetscCall(EPSSetFromOptions(eps));
   PetscCall(EPSSolve(eps));
   PetscCall(EPSGetConverged(eps, &converged));

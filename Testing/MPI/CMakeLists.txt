@@ -1,7 +1,7 @@
 # The filters under MPI (label MPI): TestLaplaceBeltramiMPI on 1, 2 and 3 ranks, compared with
 # the serial run on every rank. mpiexec as root needs OpenMPI's two ALLOW_RUN_AS_ROOT variables;
 # --oversubscribe runs 3 ranks on 2 cores, and mpi_yield_when_idle keeps waiting ranks from
-# spinning; one OpenBLAS thread per rank.
+# spinning; one OpenBLAS and one OpenMP thread (SuperLU_dist, MUMPS) per rank.
 find_program(LaplaceBeltrami_MPIEXEC NAMES mpiexec mpirun DOC "mpiexec for the MPI tests")
 add_executable(TestLaplaceBeltramiMPI TestLaplaceBeltramiMPI.cxx)
 target_link_libraries(TestLaplaceBeltramiMPI PRIVATE LaplaceBeltrami::Filters VTK::ParallelMPI
@@ -15,7 +15,7 @@ if (lb_slepc)
   target_compile_definitions(TestLaplaceBeltramiMPI PRIVATE LAPLACEBELTRAMI_HAVE_SLEPC=1)
 endif ()
 set(lb_mpi_environment
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OPENBLAS_NUM_THREADS=1)
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1)
 if (LaplaceBeltrami_MPIEXEC)
   foreach (ranks IN ITEMS 1 2 3)
     add_test(NAME MPI.Filters.${ranks}
