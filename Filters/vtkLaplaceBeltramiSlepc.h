@@ -9,8 +9,8 @@
  * SLEPc's Krylov-Schur on the generalized Hermitian problem, in shift-and-invert mode about
  * sigma = -1 / sum_i A_i (below the spectrum, as the serial solver, lboEigensolver.h), with a
  * parallel direct factorization of S - sigma A: SuperLU_dist's LU by default, picked by
- * measurement against MUMPS's Cholesky (README, "Running in parallel"; both need
- * OMP_NUM_THREADS=1 per rank on a machine whose cores the ranks already fill). Tolerance 1e-10,
+ * measurement against MUMPS's Cholesky (README, "Running in parallel"; set OMP_NUM_THREADS=1
+ * per rank on a machine whose cores the ranks already fill). Tolerance 1e-10,
  * as the serial solver. Any setting can be overridden through the standard PETSC_OPTIONS
  * variable (the EPS, ST, KSP and PC objects have no prefix, e.g. PETSC_OPTIONS="-st_pc_type
  * cholesky -st_pc_factor_mat_solver_type mumps").
