@@ -482,8 +482,8 @@ void Restrict(const Piece& piece, vtkPointSet* extendedOutput, const std::set<st
   output->SetFieldData(fd);
 }
 
-// Runs `serial` on piece.Extended; the piece's output (a vtkPolyData) in `result`, other ports
-// in `others`.
+// Runs `serial` on piece.Extended; the piece's output on port 0 (a vtkPolyData) in `result`,
+// the other ports in new objects of their types.
 int RunOnPiece(const Piece& piece, const SerialRequest& serial, vtkInformationVector* outputVector,
   double medianSpacing, vtkSmartPointer<vtkPolyData>& result)
 {
@@ -508,23 +508,27 @@ int RunOnPiece(const Piece& piece, const SerialRequest& serial, vtkInformationVe
   return serial(ports, out);
 }
 
-// The cell settings of the filter (k, delta) for the ghost widths.
-void Settings(vtkAlgorithm* self, int& k, double& radius, double& radiusFactor)
+// The neighbourhood and cell settings of the filter, for the ghost widths.
+struct Settings
 {
-  k = 20;
-  radius = 0.0;
-  radiusFactor = 0.0;
-  if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
+  int K = 20;
+  double Radius = 0.0;
+  double RadiusFactor = 0.0;
+
+  explicit Settings(vtkAlgorithm* self)
   {
-    k = a->GetNumberOfNeighbors();
-    radius = a->GetRadius();
-    radiusFactor = a->GetRadiusFactor();
+    if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
+    {
+      this->K = a->GetNumberOfNeighbors();
+      this->Radius = a->GetRadius();
+      this->RadiusFactor = a->GetRadiusFactor();
+    }
+    else if (auto* n = vtkLaplaceBeltramiNormals::SafeDownCast(self))
+    {
+      this->K = n->GetNumberOfNeighbors();
+    }
   }
-  else if (auto* n = vtkLaplaceBeltramiNormals::SafeDownCast(self))
-  {
-    k = n->GetNumberOfNeighbors();
-  }
-}
+};
 
 // What this build cannot do distributed, or empty.
 std::string Unsupported(vtkAlgorithm* self)
@@ -581,10 +585,7 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
     owned = given;
     return 1;
   }
-  int k, dummy;
-  double radius, factor;
-  Settings(self, k, radius, factor);
-  (void)dummy;
+  const int k = Settings(self).K;
   vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr);
   Extend(piece, source, Exchange(piece, source, 3.0 * rk));
   internals::Geometry g;
@@ -736,13 +737,12 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
 }
 
 // The ghost width of the filter's reach (see the header).
-double GhostWidth(vtkAlgorithm* self, Reach reach, double rk, int k, double median)
+double GhostWidth(vtkAlgorithm* self, Reach reach, double rk, double median)
 {
-  int kk;
-  double radius, factor;
-  Settings(self, kk, radius, factor);
-  const double h = rk * std::sqrt(3.14159265358979323846 / (k + 0.5)); // the largest spacing
-  const double delta = radius > 0.0 ? radius : factor * h;
+  const Settings settings(self);
+  // The largest local spacing h = r_k sqrt(pi / (k + 1/2)), and the largest cell radius.
+  const double h = rk * std::sqrt(3.14159265358979323846 / (settings.K + 0.5));
+  const double delta = settings.Radius > 0.0 ? settings.Radius : settings.RadiusFactor * h;
   double width = 3.0 * rk + (reach == Reach::Operator ? 4.0 : 2.0) * delta;
   auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
   if (reach == Reach::Operator && op && op->GetSmoothing())
@@ -770,11 +770,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
     return 0;
   }
   Begin(piece, controller, input);
-  int k, kk;
-  double radius, factor;
-  Settings(self, k, radius, factor);
-  (void)kk;
-  const double rk = LargestReach(piece, k);
+  const double rk = LargestReach(piece, Settings(self).K);
   auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
   const bool needMedian = reach == Reach::Operator && op && op->GetSmoothing();
   lbo::Normals normals;
@@ -805,7 +801,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   {
     source->GetPointData()->SetActiveNormals(internals::NormalsName);
   }
-  Extend(piece, source, Exchange(piece, source, GhostWidth(self, reach, rk, k, median)));
+  Extend(piece, source, Exchange(piece, source, GhostWidth(self, reach, rk, median)));
   return 1;
 }
 }
