@@ -64,8 +64,10 @@ int vtkLaplaceBeltramiDistribute::RequestData(
   {
     offset += counts[r];
   }
-  auto* given = vtkIdTypeArray::SafeDownCast(input ? input->GetPointData()->GetGlobalIds() : nullptr);
-  int haveIds = n == 0 || (given && given->GetNumberOfComponents() == 1 && given->GetNumberOfTuples() == n);
+  auto* given =
+    vtkIdTypeArray::SafeDownCast(input ? input->GetPointData()->GetGlobalIds() : nullptr);
+  int haveIds =
+    n == 0 || (given && given->GetNumberOfComponents() == 1 && given->GetNumberOfTuples() == n);
   if (ranks > 1)
   {
     int all = haveIds;
@@ -175,7 +177,7 @@ int vtkLaplaceBeltramiDistribute::RequestData(
     {
       vtkAbstractArray* active = in->GetAbstractAttribute(t);
       if (t != vtkDataSetAttributes::GLOBALIDS && active && active->GetName() &&
-        opd->GetAbstractArray(active->GetName()))
+          opd->GetAbstractArray(active->GetName()))
       {
         opd->SetActiveAttribute(active->GetName(), t);
       }

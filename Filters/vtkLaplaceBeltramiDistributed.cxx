@@ -136,10 +136,10 @@ struct Piece
   vtkSmartPointer<vtkPointSet> Input;
   vtkIdType Owned = 0;
   vtkIdType GlobalSize = 0;
-  vtkIdType FirstRow = 0;           // the global row of the first owned point (rank offset)
-  std::vector<vtkIdType> Gid;       // per owned point
+  vtkIdType FirstRow = 0;     // the global row of the first owned point (rank offset)
+  std::vector<vtkIdType> Gid; // per owned point
   double Bounds[6] = { 1, -1, 1, -1, 1, -1 };
-  double Diagonal = 0.0;            // of the whole cloud's bounding box
+  double Diagonal = 0.0; // of the whole cloud's bounding box
 
   // The piece with its ghosts, in ascending global id.
   vtkSmartPointer<vtkPolyData> Extended;
@@ -185,8 +185,8 @@ void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input)
   }
   // Global ids: the input's global-id attribute when it is one id per point, else the row.
   auto* ids = vtkIdTypeArray::SafeDownCast(input ? input->GetPointData()->GetGlobalIds() : nullptr);
-  int haveIds = piece.Owned == 0 ||
-    (ids && ids->GetNumberOfComponents() == 1 && ids->GetNumberOfTuples() == piece.Owned);
+  int haveIds = piece.Owned == 0 || (ids && ids->GetNumberOfComponents() == 1 &&
+                                      ids->GetNumberOfTuples() == piece.Owned);
   haveIds = piece.AllMin(haveIds);
   piece.Gid.resize(piece.Owned);
   double low[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
@@ -213,8 +213,8 @@ void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input)
   double all[6];
   double mine[6] = { -low[0], -low[1], -low[2], high[0], high[1], high[2] };
   controller->AllReduce(mine, all, 6, vtkCommunicator::MAX_OP);
-  piece.Diagonal =
-    std::sqrt(std::pow(all[3] + all[0], 2) + std::pow(all[4] + all[1], 2) + std::pow(all[5] + all[2], 2));
+  piece.Diagonal = std::sqrt(
+    std::pow(all[3] + all[0], 2) + std::pow(all[4] + all[1], 2) + std::pow(all[5] + all[2], 2));
 }
 
 // The largest k-th neighbour distance r_k of the owned points among themselves (at least the
@@ -230,7 +230,8 @@ double LargestReach(const Piece& piece, int k)
     {
       double x[3];
       OwnedPoint(piece, i, x);
-      points.col(i) = Eigen::Vector3d(x[0] - piece.Bounds[0], x[1] - piece.Bounds[2], x[2] - piece.Bounds[4]);
+      points.col(i) =
+        Eigen::Vector3d(x[0] - piece.Bounds[0], x[1] - piece.Bounds[2], x[2] - piece.Bounds[4]);
     }
     const lbo::NeighborSearch search(points);
     const lbo::KnnGraph graph = lbo::BuildKnnGraph(search, k);
@@ -287,7 +288,7 @@ vtkSmartPointer<vtkPolyData> Source(const Piece& piece, vtkPointData* extra)
       vtkAbstractArray* array = in->GetAbstractArray(a);
       const char* name = array->GetName();
       if (name && !IsHelper(name) && !(extra && extra->GetAbstractArray(name)) &&
-        array->GetNumberOfTuples() == piece.Owned)
+          array->GetNumberOfTuples() == piece.Owned)
       {
         pd->AddArray(array);
       }
@@ -298,7 +299,7 @@ vtkSmartPointer<vtkPolyData> Source(const Piece& piece, vtkPointData* extra)
     {
       vtkAbstractArray* active = in->GetAbstractAttribute(t);
       if (t != vtkDataSetAttributes::GLOBALIDS && t != vtkDataSetAttributes::PEDIGREEIDS &&
-        active && active->GetName() && pd->GetAbstractArray(active->GetName()))
+          active && active->GetName() && pd->GetAbstractArray(active->GetName()))
       {
         pd->SetActiveAttribute(active->GetName(), t);
       }
@@ -429,8 +430,8 @@ void Extend(Piece& piece, vtkPolyData* source, vtkPolyData* received)
 
 // The output on the owned points: the input passed through, plus the arrays the piece's run
 // computed (or that were `injected` into the piece), restricted to the owned points.
-void Restrict(const Piece& piece, vtkPointSet* extendedOutput, const std::set<std::string>& injected,
-  vtkPointSet* output)
+void Restrict(const Piece& piece, vtkPointSet* extendedOutput,
+  const std::set<std::string>& injected, vtkPointSet* output)
 {
   internals::PassInput(piece.Input, output);
   vtkPointData* opd = output->GetPointData();
@@ -497,10 +498,11 @@ int RunOnPiece(const Piece& piece, const SerialRequest& serial, vtkInformationVe
   for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
   {
     vtkNew<vtkInformation> info;
-    vtkDataObject* original = outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT());
-    vtkSmartPointer<vtkDataObject> object = port == 0
-      ? vtkSmartPointer<vtkDataObject>(result)
-      : vtk::TakeSmartPointer(original ? original->NewInstance() : vtkPolyData::New());
+    vtkDataObject* original =
+      outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT());
+    vtkSmartPointer<vtkDataObject> object =
+      port == 0 ? vtkSmartPointer<vtkDataObject>(result)
+                : vtk::TakeSmartPointer(original ? original->NewInstance() : vtkPolyData::New());
     info->Set(vtkDataObject::DATA_OBJECT(), object);
     out->Append(info);
   }
@@ -560,8 +562,9 @@ int Failed(vtkAlgorithm* self, const char* what, int mine)
 {
   if (mine)
   {
-    vtkErrorWithObjectMacro(self, << what << ": another process of the distributed run failed "
-                                             "(see its message).");
+    vtkErrorWithObjectMacro(self, << what
+                                  << ": another process of the distributed run failed "
+                                     "(see its message).");
   }
   return 0;
 }
@@ -569,15 +572,14 @@ int Failed(vtkAlgorithm* self, const char* what, int mine)
 // The agreed, consistently oriented normals of the owned points (3 x Owned), computed on the
 // piece grown by 3 r_k, or taken from the input; and the global median spacing when asked for.
 // Returns 0 on failure (an error was reported on every rank).
-int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
-  bool needMedian, lbo::Normals& owned, bool& computed, double& median)
+int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk, bool needMedian,
+  lbo::Normals& owned, bool& computed, double& median)
 {
   auto* normalsFilter = vtkLaplaceBeltramiNormals::SafeDownCast(self);
   lbo::Normals given;
   std::string why;
-  int useInput = piece.Owned == 0 ||
-    ((!normalsFilter || normalsFilter->GetKeepInputNormals()) &&
-      internals::GetNormals(piece.Input, given, why));
+  int useInput = piece.Owned == 0 || ((!normalsFilter || normalsFilter->GetKeepInputNormals()) &&
+                                       internals::GetNormals(piece.Input, given, why));
   useInput = piece.AllMin(useInput);
   computed = !useInput;
   if (useInput && !needMedian)
@@ -605,9 +607,10 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
         {
           options.RobustIterations = normalsFilter->GetRobustIterations();
           options.RobustScale = normalsFilter->GetRobustScale();
-          options.Orientation = normalsFilter->GetOrientation() == vtkLaplaceBeltramiNormals::NoOrientation
-            ? lbo::NormalOrientation::None
-            : lbo::NormalOrientation::Consistent;
+          options.Orientation =
+            normalsFilter->GetOrientation() == vtkLaplaceBeltramiNormals::NoOrientation
+              ? lbo::NormalOrientation::None
+              : lbo::NormalOrientation::Consistent;
         }
         extended = lbo::ExpandColumns(g.Cloud->ComputeNormals(options), g.Map());
       }
@@ -683,7 +686,8 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
       {
         double n[3];
         theirs->GetTuple(j, n);
-        agreement[owner->GetValue(j)] += extended.col(found->second).dot(Eigen::Vector3d(n[0], n[1], n[2]));
+        agreement[owner->GetValue(j)] +=
+          extended.col(found->second).dot(Eigen::Vector3d(n[0], n[1], n[2]));
       }
     }
   }
@@ -706,7 +710,8 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
   int root = 0;
   for (int r = 1; r < piece.Size; ++r)
   {
-    if (tops[3 * r] > tops[3 * root] || (tops[3 * r] == tops[3 * root] && tops[3 * r + 1] < tops[3 * root + 1]))
+    if (tops[3 * r] > tops[3 * root] ||
+        (tops[3 * r] == tops[3 * root] && tops[3 * r + 1] < tops[3 * root + 1]))
     {
       root = r;
     }
@@ -809,7 +814,8 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
 namespace
 {
 // The MPI controller when the input is distributed (more than one rank holds points), else null.
-vtkMPIController* Distributed(vtkInformationVector** inputVector, vtkSmartPointer<vtkPointSet>& input)
+vtkMPIController* Distributed(
+  vtkInformationVector** inputVector, vtkSmartPointer<vtkPointSet>& input)
 {
   vtkMPIController* controller = Controller();
   if (!controller)
@@ -849,32 +855,34 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
   {
     return false;
   }
-  status = internals::Guard(self, what, outputVector, [&]() -> int {
-    vtkPointSet* output = vtkPointSet::GetData(outputVector);
-    Piece piece;
-    std::set<std::string> injected;
-    bool done = false;
-    double median = 0.0;
-    if (!Prepare(self, what, reach, controller, input, piece, injected, done, output, median))
+  status = internals::Guard(self, what, outputVector,
+    [&]() -> int
     {
-      return 0;
-    }
-    if (done)
-    {
+      vtkPointSet* output = vtkPointSet::GetData(outputVector);
+      Piece piece;
+      std::set<std::string> injected;
+      bool done = false;
+      double median = 0.0;
+      if (!Prepare(self, what, reach, controller, input, piece, injected, done, output, median))
+      {
+        return 0;
+      }
+      if (done)
+      {
+        return 1;
+      }
+      vtkSmartPointer<vtkPolyData> result;
+      const int ok = piece.Owned > 0 ? RunOnPiece(piece, serial, outputVector, median, result) : 1;
+      if (!piece.AllMin(ok))
+      {
+        return Failed(self, what, ok);
+      }
+      if (piece.Owned > 0 && !self->GetAbortExecute())
+      {
+        Restrict(piece, result, injected, output);
+      }
       return 1;
-    }
-    vtkSmartPointer<vtkPolyData> result;
-    const int ok = piece.Owned > 0 ? RunOnPiece(piece, serial, outputVector, median, result) : 1;
-    if (!piece.AllMin(ok))
-    {
-      return Failed(self, what, ok);
-    }
-    if (piece.Owned > 0 && !self->GetAbortExecute())
-    {
-      Restrict(piece, result, injected, output);
-    }
-    return 1;
-  });
+    });
   return true;
 }
 
@@ -897,130 +905,141 @@ bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector*
   status = 0;
   return true;
 #else
-  status = internals::Guard(self, what, outputVector, [&]() -> int {
-    vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
-    vtkTable* table = vtkTable::GetData(outputVector, 1);
-    Piece piece;
-    std::set<std::string> injected;
-    bool done = false;
-    double median = 0.0;
-    if (!Prepare(self, what, Reach::Operator, controller, input, piece, injected, done, output, median))
+  status = internals::Guard(self, what, outputVector,
+    [&]() -> int
     {
-      return 0;
-    }
-    // The operator on the piece, its owned rows in global numbering.
-    internals::Geometry g;
-    lbo::SparseMatrix stiffness;
-    vtkSmartPointer<vtkPolyData> result = vtkSmartPointer<vtkPolyData>::New();
-    vtkLaplaceBeltramiSlepc::Problem problem;
-    problem.Communicator =
-      static_cast<vtkMPICommunicator*>(controller->GetCommunicator())->GetMPIComm()->GetHandle();
-    problem.FirstRow = piece.FirstRow;
-    problem.GlobalRows = piece.GlobalSize;
-    problem.Offsets.assign(1, 0);
-    int ok = 1;
-    std::string why;
-    if (piece.Owned > 0)
-    {
-      const Scope scope(median);
-      int st = 1;
-      ok = internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st) ? 1 : 0;
-      if (ok)
+      vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
+      vtkTable* table = vtkTable::GetData(outputVector, 1);
+      Piece piece;
+      std::set<std::string> injected;
+      bool done = false;
+      double median = 0.0;
+      if (!Prepare(
+            self, what, Reach::Operator, controller, input, piece, injected, done, output, median))
       {
-        why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
-        ok = why.empty() ? 1 : 0;
+        return 0;
       }
-      const lbo::PointMap& map = g.Map();
-      for (vtkIdType i = 0; ok && i < piece.Owned; ++i)
+      // The operator on the piece, its owned rows in global numbering.
+      internals::Geometry g;
+      lbo::SparseMatrix stiffness;
+      vtkSmartPointer<vtkPolyData> result = vtkSmartPointer<vtkPolyData>::New();
+      vtkLaplaceBeltramiSlepc::Problem problem;
+      problem.Communicator =
+        static_cast<vtkMPICommunicator*>(controller->GetCommunicator())->GetMPIComm()->GetHandle();
+      problem.FirstRow = piece.FirstRow;
+      problem.GlobalRows = piece.GlobalSize;
+      problem.Offsets.assign(1, 0);
+      int ok = 1;
+      std::string why;
+      if (piece.Owned > 0)
       {
-        const vtkIdType e = piece.OwnedAt[i];
-        const lbo::Index d = map.Target[e];
-        if (map.Source[d] != e || map.Share[e] != 1.0)
+        const Scope scope(median);
+        int st = 1;
+        ok =
+          internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st)
+            ? 1
+            : 0;
+        if (ok)
         {
-          why = "the distributed eigensolve needs every point distinct and kept, and point " +
-            std::to_string(piece.Gid[i]) +
-            " is coincident with another or detached as an outlier; remove such points first, "
-            "or run on one process";
-          ok = 0;
-          break;
+          why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
+          ok = why.empty() ? 1 : 0;
         }
-        for (lbo::SparseMatrix::InnerIterator it(stiffness, d); it; ++it)
+        const lbo::PointMap& map = g.Map();
+        for (vtkIdType i = 0; ok && i < piece.Owned; ++i)
         {
-          const lbo::Index column = map.Source[it.index()];
-          if (map.Share[column] != 1.0)
+          const vtkIdType e = piece.OwnedAt[i];
+          const lbo::Index d = map.Target[e];
+          if (map.Source[d] != e || map.Share[e] != 1.0)
           {
-            why = "the distributed eigensolve needs every point distinct and kept, and a "
-                  "neighbour of point " + std::to_string(piece.Gid[i]) +
-              " is coincident with another; remove such points first, or run on one process";
+            why =
+              "the distributed eigensolve needs every point distinct and kept, and point " +
+              std::to_string(piece.Gid[i]) +
+              " is coincident with another or detached as an outlier; remove such points first, "
+              "or run on one process";
             ok = 0;
             break;
           }
-          problem.Columns.push_back(piece.ExtendedRow[column]);
-          problem.Values.push_back(it.value());
+          for (lbo::SparseMatrix::InnerIterator it(stiffness, d); it; ++it)
+          {
+            const lbo::Index column = map.Source[it.index()];
+            if (map.Share[column] != 1.0)
+            {
+              why = "the distributed eigensolve needs every point distinct and kept, and a "
+                    "neighbour of point " +
+                    std::to_string(piece.Gid[i]) +
+                    " is coincident with another; remove such points first, or run on one process";
+              ok = 0;
+              break;
+            }
+            problem.Columns.push_back(piece.ExtendedRow[column]);
+            problem.Values.push_back(it.value());
+          }
+          problem.Offsets.push_back(static_cast<std::int64_t>(problem.Columns.size()));
+          problem.Mass.push_back(g.Area[d]);
+          problem.Order.push_back(piece.Gid[i]);
         }
-        problem.Offsets.push_back(static_cast<std::int64_t>(problem.Columns.size()));
-        problem.Mass.push_back(g.Area[d]);
-        problem.Order.push_back(piece.Gid[i]);
+        if (!ok && !why.empty())
+        {
+          vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+        }
       }
-      if (!ok && !why.empty())
+      if (!piece.AllMin(ok))
       {
-        vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+        return Failed(self, what, ok);
       }
-    }
-    if (!piece.AllMin(ok))
-    {
-      return Failed(self, what, ok);
-    }
-    problem.Pairs = static_cast<int>(std::min<vtkIdType>(self->GetNumberOfEigenpairs(), piece.GlobalSize));
-    if (problem.Pairs < self->GetNumberOfEigenpairs() && piece.Rank == 0)
-    {
-      vtkWarningWithObjectMacro(self, "Asked for " << self->GetNumberOfEigenpairs()
-        << " eigenpairs of " << piece.GlobalSize << " points; computing " << problem.Pairs << ".");
-    }
-    self->SetProgressText("distributed eigensolve");
-    self->UpdateProgress(0.6);
-    vtkLaplaceBeltramiSlepc::Result spectrum;
-    why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
-    if (!why.empty())
-    {
-      vtkErrorWithObjectMacro(self, << what << ": " << why << "; ask for fewer eigenpairs.");
-      return 0;
-    }
-    self->UpdateProgress(0.9);
-    const int count = static_cast<int>(spectrum.Values.size());
-    if (piece.Owned > 0)
-    {
-      internals::PassInput(piece.Extended, result);
-      vtkPointData* rpd = result->GetPointData();
-      internals::AddComputedArrays(g, rpd);
-      internals::RemoveFamily(rpd, "Eigenvector_");
-      internals::RecordSettings(self, g, piece.Extended, result)
-        ->AddArray(internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
-      Restrict(piece, result, injected, output);
-      vtkPointData* pd = output->GetPointData();
+      problem.Pairs =
+        static_cast<int>(std::min<vtkIdType>(self->GetNumberOfEigenpairs(), piece.GlobalSize));
+      if (problem.Pairs < self->GetNumberOfEigenpairs() && piece.Rank == 0)
+      {
+        vtkWarningWithObjectMacro(
+          self, "Asked for " << self->GetNumberOfEigenpairs() << " eigenpairs of "
+                             << piece.GlobalSize << " points; computing " << problem.Pairs << ".");
+      }
+      self->SetProgressText("distributed eigensolve");
+      self->UpdateProgress(0.6);
+      vtkLaplaceBeltramiSlepc::Result spectrum;
+      why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
+      if (!why.empty())
+      {
+        vtkErrorWithObjectMacro(self, << what << ": " << why << "; ask for fewer eigenpairs.");
+        return 0;
+      }
+      self->UpdateProgress(0.9);
+      const int count = static_cast<int>(spectrum.Values.size());
+      if (piece.Owned > 0)
+      {
+        internals::PassInput(piece.Extended, result);
+        vtkPointData* rpd = result->GetPointData();
+        internals::AddComputedArrays(g, rpd);
+        internals::RemoveFamily(rpd, "Eigenvector_");
+        internals::RecordSettings(self, g, piece.Extended, result)
+          ->AddArray(internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
+        Restrict(piece, result, injected, output);
+        vtkPointData* pd = output->GetPointData();
+        for (int j = 0; j < count; ++j)
+        {
+          char name[32];
+          std::snprintf(name, sizeof(name), "Eigenvector_%03d", j);
+          pd->AddArray(
+            internals::MakeScalarArray(name, spectrum.Vectors.col(j).data(), piece.Owned));
+        }
+        if (count > 0)
+        {
+          pd->SetActiveScalars(count > 1 ? "Eigenvector_001" : "Eigenvector_000");
+        }
+      }
+      vtkNew<vtkIntArray> index;
+      index->SetName("Index");
+      index->SetNumberOfTuples(count);
       for (int j = 0; j < count; ++j)
       {
-        char name[32];
-        std::snprintf(name, sizeof(name), "Eigenvector_%03d", j);
-        pd->AddArray(internals::MakeScalarArray(name, spectrum.Vectors.col(j).data(), piece.Owned));
+        index->SetValue(j, j);
       }
-      if (count > 0)
-      {
-        pd->SetActiveScalars(count > 1 ? "Eigenvector_001" : "Eigenvector_000");
-      }
-    }
-    vtkNew<vtkIntArray> index;
-    index->SetName("Index");
-    index->SetNumberOfTuples(count);
-    for (int j = 0; j < count; ++j)
-    {
-      index->SetValue(j, j);
-    }
-    table->AddColumn(index);
-    table->AddColumn(internals::MakeScalarArray("Eigenvalue", spectrum.Values.data(), count));
-    self->UpdateProgress(1.0);
-    return 1;
-  });
+      table->AddColumn(index);
+      table->AddColumn(internals::MakeScalarArray("Eigenvalue", spectrum.Values.data(), count));
+      self->UpdateProgress(1.0);
+      return 1;
+    });
   return true;
 #endif
 }

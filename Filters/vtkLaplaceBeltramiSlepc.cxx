@@ -50,10 +50,10 @@ PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& co
     }
   }
   Mat S, A;
-  PetscCall(MatCreateAIJ(comm, local, local, PETSC_DETERMINE, PETSC_DETERMINE, 0,
-    diagonal.data(), 0, offDiagonal.data(), &S));
-  PetscCall(MatCreateAIJ(comm, local, local, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0,
-    nullptr, &A));
+  PetscCall(MatCreateAIJ(comm, local, local, PETSC_DETERMINE, PETSC_DETERMINE, 0, diagonal.data(),
+    0, offDiagonal.data(), &S));
+  PetscCall(
+    MatCreateAIJ(comm, local, local, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A));
   std::vector<PetscInt> columns;
   double localMass = 0.0;
   for (PetscInt r = 0; r < local; ++r)
@@ -105,7 +105,7 @@ PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& co
     MatSolverType solver = nullptr;
     PetscCall(PCFactorGetMatSolverType(pc, &solver));
     result.Info = std::string("SLEPc Krylov-Schur, shift-invert, ") + (type ? type : "?") + " " +
-      (solver ? solver : "");
+                  (solver ? solver : "");
   }
   const PetscInt count = std::min<PetscInt>(converged, p.Pairs);
   std::vector<double> values(count);
@@ -139,7 +139,8 @@ PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& co
   // Ascending order (SLEPc sorts by distance to the target, the same below the spectrum).
   std::vector<PetscInt> order(count);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](PetscInt a, PetscInt b) { return values[a] < values[b]; });
+  std::stable_sort(
+    order.begin(), order.end(), [&](PetscInt a, PetscInt b) { return values[a] < values[b]; });
   result.Values.resize(count);
   result.Vectors.resize(local, count);
   for (PetscInt j = 0; j < count; ++j)
@@ -208,12 +209,12 @@ std::string Solve(const Problem& problem, Result& result)
     const char* text = nullptr;
     PetscErrorMessage(code, &text, nullptr);
     return std::string("SLEPc failed (") + (text ? text : "unknown error") +
-      "); PETSC_OPTIONS may hold a setting that does not fit";
+           "); PETSC_OPTIONS may hold a setting that does not fit";
   }
   if (converged < problem.Pairs)
   {
     return "SLEPc converged " + std::to_string(converged) + " of the " +
-      std::to_string(problem.Pairs) + " eigenpairs";
+           std::to_string(problem.Pairs) + " eigenpairs";
   }
   return {};
 }

@@ -32,15 +32,15 @@ namespace vtkLaplaceBeltramiSlepc
 /// One rank's rows of the problem. Row r of this rank is global row FirstRow + r.
 struct Problem
 {
-  void* Communicator = nullptr;        ///< an MPI_Comm* of every rank taking part
-  std::int64_t FirstRow = 0;           ///< the global index of this rank's first row
-  std::int64_t GlobalRows = 0;         ///< the rows over all ranks
-  std::vector<std::int64_t> Offsets;   ///< CSR of S: LocalRows + 1 offsets
-  std::vector<std::int64_t> Columns;   ///< global column indices
-  std::vector<double> Values;          ///< the entries of S
-  std::vector<double> Mass;            ///< A_ii of this rank's rows
-  std::vector<std::int64_t> Order;     ///< per row: the key deciding ties of the sign convention
-  int Pairs = 0;                       ///< how many of the smallest eigenpairs
+  void* Communicator = nullptr;      ///< an MPI_Comm* of every rank taking part
+  std::int64_t FirstRow = 0;         ///< the global index of this rank's first row
+  std::int64_t GlobalRows = 0;       ///< the rows over all ranks
+  std::vector<std::int64_t> Offsets; ///< CSR of S: LocalRows + 1 offsets
+  std::vector<std::int64_t> Columns; ///< global column indices
+  std::vector<double> Values;        ///< the entries of S
+  std::vector<double> Mass;          ///< A_ii of this rank's rows
+  std::vector<std::int64_t> Order;   ///< per row: the key deciding ties of the sign convention
+  int Pairs = 0;                     ///< how many of the smallest eigenpairs
 };
 
 /// The result: ascending eigenvalues (the same on every rank) and this rank's rows of the

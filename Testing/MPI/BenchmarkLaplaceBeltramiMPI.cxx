@@ -92,8 +92,8 @@ int main(int argc, char* argv[])
 
   double peak = PeakMegabytes(), maxPeak = 0.0;
   controller->Reduce(&peak, &maxPeak, 1, vtkCommunicator::MAX_OP, 0);
-  vtkDataArray* values = vtkDataArray::SafeDownCast(
-    eigen->GetOutput()->GetFieldData()->GetArray("Eigenvalues"));
+  vtkDataArray* values =
+    vtkDataArray::SafeDownCast(eigen->GetOutput()->GetFieldData()->GetArray("Eigenvalues"));
   if (rank == 0)
   {
     std::printf("ranks %d, %lld points, %d pairs: distribute %.2f s, area elements (build) %.2f s, "

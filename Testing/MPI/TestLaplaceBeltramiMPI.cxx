@@ -196,10 +196,14 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   bool missing = false;
   const double normals = ArrayDifference(serial.Normals, distributed.Normals, "Normals", missing);
   const double areas = ArrayDifference(serial.Areas, distributed.Areas, "AreaElement", missing);
-  const double boundary = ArrayDifference(serial.Areas, distributed.Areas, "BoundaryPoints", missing);
-  const double laplacian = ArrayDifference(serial.Operator, distributed.Operator, "F_Laplacian", missing);
-  const double curvature = ArrayDifference(serial.Operator, distributed.Operator, "MeanCurvature", missing);
-  const double eigenAreas = ArrayDifference(serial.Eigen, distributed.Eigen, "AreaElement", missing);
+  const double boundary =
+    ArrayDifference(serial.Areas, distributed.Areas, "BoundaryPoints", missing);
+  const double laplacian =
+    ArrayDifference(serial.Operator, distributed.Operator, "F_Laplacian", missing);
+  const double curvature =
+    ArrayDifference(serial.Operator, distributed.Operator, "MeanCurvature", missing);
+  const double eigenAreas =
+    ArrayDifference(serial.Eigen, distributed.Eigen, "AreaElement", missing);
 
 #if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
   // A build without PETSc/SLEPc: the distributed eigensolve is refused (an error, empty output).
@@ -214,7 +218,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
         refused ? "yes" : "NO");
     }
     return ok && refused && !missing && normals <= 1e-12 && areas <= 1e-12 && boundary == 0.0 &&
-      laplacian <= 1e-12 && curvature <= 1e-12;
+           laplacian <= 1e-12 && curvature <= 1e-12;
   }
 #endif
   // Eigenvalues: the same on every rank, equal to serial.
@@ -228,7 +232,8 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
     for (int j = 0; j < pairs; ++j)
     {
       const double s = sv->GetComponent(j, 0);
-      values = std::max(values, std::abs(dv->GetComponent(j, 0) - s) / std::max(std::abs(s), 1e-3 * top));
+      values =
+        std::max(values, std::abs(dv->GetComponent(j, 0) - s) / std::max(std::abs(s), 1e-3 * top));
     }
   }
   values = AllMax(values);
@@ -242,7 +247,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   {
     int end = j + 1;
     while (end < pairs && sv->GetComponent(end, 0) - sv->GetComponent(end - 1, 0) <
-        1e-3 * std::max(1.0, sv->GetComponent(end, 0)))
+                            1e-3 * std::max(1.0, sv->GetComponent(end, 0)))
     {
       ++end;
     }
@@ -260,8 +265,8 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
         vtkDataArray* d = distributed.Eigen->GetPointData()->GetArray(dname);
         for (vtkIdType i = 0; s && d && ids && area && i < piece->GetNumberOfPoints(); ++i)
         {
-          overlap[a * m + b] += area->GetComponent(i, 0) * s->GetComponent(ids->GetValue(i), 0) *
-            d->GetComponent(i, 0);
+          overlap[a * m + b] +=
+            area->GetComponent(i, 0) * s->GetComponent(ids->GetValue(i), 0) * d->GetComponent(i, 0);
         }
       }
     }
@@ -293,8 +298,8 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
       laplacian, curvature, eigenAreas, values, vectors, signs);
   }
   ok = ok && !missing && normals <= 1e-12 && areas <= 1e-12 && boundary == 0.0 &&
-    laplacian <= 1e-12 && curvature <= 1e-12 && eigenAreas <= 1e-12 && values <= 1e-9 &&
-    vectors <= 1e-7 && signs <= 1e-7;
+       laplacian <= 1e-12 && curvature <= 1e-12 && eigenAreas <= 1e-12 && values <= 1e-9 &&
+       vectors <= 1e-7 && signs <= 1e-7;
   if (!ok && rank == 0)
   {
     std::printf("%s: FAILED\n", shape);
