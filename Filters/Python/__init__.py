@@ -25,6 +25,9 @@ Classes:
                                     array is nonzero -> 'GeodesicDistance'
   vtkLaplaceBeltramiSkeleton        curve skeleton by Laplacian contraction -> 'ContractedPoints',
                                     'SkeletonNode'; the skeleton's lines on output port 1
+  vtkLaplaceBeltramiDistribute      spreads a cloud over the MPI ranks (pvbatch, pvserver) ->
+                                    'GlobalPointIds'; the filters then compute on the
+                                    distributed cloud (README, Running in parallel)
 Base classes (settings the filters share): vtkLaplaceBeltramiAlgorithm (neighbourhood, cells),
 vtkLaplaceBeltramiOperatorAlgorithm (operator type and heat-kernel settings).
 
