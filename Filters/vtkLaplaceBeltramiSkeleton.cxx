@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiSkeleton.h"
+#include "vtkLaplaceBeltramiDistributed.h"
 
 #include "vtkLaplaceBeltramiInternals.h"
 
@@ -125,6 +126,11 @@ void FillSkeleton(const lbo::CurveSkeleton& skeleton, const Eigen::Vector3d& cen
 int vtkLaplaceBeltramiSkeleton::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  int status = 0;
+  if (vtkLaplaceBeltramiDistributed::Refuse(this, "Cannot extract the skeleton", inputVector, status))
+  {
+    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
+  }
   return internals::Guard(this, "Cannot extract the skeleton", outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;
