@@ -136,24 +136,24 @@ public:
   /// Gram-Schmidt as matrix products: a first pass over the columns [local, j) only (the
   /// previous and current blocks, where a Lanczos block has its large components), then one
   /// over all j columns, and one more when that one still removed more than 0.3 of a column's
-  /// norm ("twice is enough"). With local = 0 the first pass is the full one.
+  /// norm ("twice is enough"). With local = 0 the first pass is the full one. Then one pass over
+  /// the caller's locked vectors X (and again over V and X when that removed more than 0.3 of a
+  /// column's norm).
   void Orthogonalize(Eigen::MatrixXd& w, Index j, Index local, Eigen::MatrixXd& c)
   {
-    this->Deflate(w);
+    // Z first and last; X, which V is orthogonal to, once after the passes: the projections on
+    // V and on Z and X commute, so one pass over X (two products with n x |X|) is enough.
+    this->Z.Project(w);
     c.setZero(j, w.cols());
-    if (j == 0)
-    {
-      return;
-    }
-    for (int pass = 0; pass < 3; ++pass)
+    for (int pass = 0; pass < 3 && j > 0; ++pass)
     {
       const Index from = pass == 0 ? local : 0;
       const Eigen::RowVectorXd before = w.colwise().norm();
       this->C2.resize(j - from, w.cols());
       Gemm(true, 1.0, this->V.middleCols(from, j - from), w, 0.0, this->C2);
       Gemm(false, -1.0, this->V.middleCols(from, j - from), this->C2, 1.0, w);
+      this->Reads += 2 * (j - from);
       c.bottomRows(j - from) += this->C2;
-      this->Z.Project(w);
       const Eigen::RowVectorXd after = w.colwise().norm();
       if (from == 0 && !(after.array() < 0.7 * before.array()).any())
       {
@@ -162,7 +162,23 @@ public:
     }
     if (this->X)
     {
-      this->Deflate(w); // V is orthogonal to X: the passes brought back only rounding
+      const Eigen::RowVectorXd before = w.colwise().norm();
+      this->Deflate(w);
+      // A column that was mostly in span(X) (a start or replacement vector, not T applied to
+      // the basis) loses its V-part's accuracy with it: one more pass over V and X then.
+      if (j > 0 && (w.colwise().norm().array() < 0.7 * before.array()).any())
+      {
+        this->C2.resize(j, w.cols());
+        Gemm(true, 1.0, this->V.leftCols(j), w, 0.0, this->C2);
+        Gemm(false, -1.0, this->V.leftCols(j), this->C2, 1.0, w);
+        this->Reads += 2 * j;
+        c += this->C2;
+        this->Deflate(w);
+      }
+    }
+    else
+    {
+      this->Z.Project(w);
     }
   }
 
@@ -175,6 +191,7 @@ public:
       this->C3.resize(this->X->cols(), w.cols());
       Gemm(true, 1.0, *this->X, w, 0.0, this->C3);
       Gemm(false, -1.0, *this->X, this->C3, 1.0, w);
+      this->Reads += 2 * this->X->cols();
     }
   }
 
@@ -224,6 +241,7 @@ public:
   /// V's columns [c0, c0 + k) = V's columns [c0, c0 + j) times s (j x k), in place by row chunks.
   void Rotate(Index c0, Index j, const Eigen::MatrixXd& s)
   {
+    this->Reads += j;
     const Index k = s.cols();
     const Index chunk = 4096;
     for (Index r0 = 0; r0 < this->N; r0 += chunk)
@@ -246,6 +264,7 @@ public:
   Eigen::MatrixXd C2;
   Eigen::MatrixXd Tmp;
   Index Replacements = 0;
+  Index Reads = 0; ///< columns of V and X read by the products (memory-bound: their cost)
 };
 }
 
@@ -429,6 +448,7 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   std::stable_sort(
     order.begin(), order.end(),
     [&](Index a, Index b2) { return std::abs(locked[a]) > std::abs(locked[b2]); });
+  result.BasisReads = k.Reads;
   result.Values.resize(want);
   result.Vectors.resize(n, want);
   for (Index j = 0; j < want; ++j)

@@ -74,6 +74,9 @@ struct BlockKrylovResult
   Eigen::MatrixXd Vectors; ///< orthonormal, orthogonal to the deflated vectors
   Index Operations = 0;    ///< columns to which T was applied
   Index Restarts = 0;
+  /// Columns of n entries read by the orthogonalization and rotation products (a dense
+  /// product with a block of b columns is memory-bound: its cost is about this count times n).
+  Index BasisReads = 0;
 };
 
 /// T applied to a block: out = T in (in and out are n x b; out is sized by the callee).

@@ -211,8 +211,14 @@ Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis
                            "matrix symmetric and the mass positive?)");
   }
   auto t1 = std::chrono::steady_clock::now();
-  const BlockOperator apply = [&solver](const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
-  { out = solver.solve(in); };
+  double solveSeconds = 0.0;
+  const BlockOperator apply = [&solver, &solveSeconds](const Eigen::MatrixXd& in,
+                                Eigen::MatrixXd& out)
+  {
+    const auto ts = std::chrono::steady_clock::now();
+    out = solver.solve(in);
+    solveSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+  };
   BlockKrylovOptions o;
   o.NumberOfEigenpairs = want;
   o.BlockSize = options.BlockSize;
@@ -226,8 +232,11 @@ Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis
   stats.FactorizationSeconds = std::chrono::duration<double>(t1 - t0).count();
   stats.IterationSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  stats.SolveSeconds = solveSeconds;
+  stats.BasisReads = r.BasisReads;
   stats.Operations = r.Operations;
   stats.Restarts = r.Restarts;
+  stats.Factorizations = 1;
   if (!r.Outcome.Ok)
   {
     return r.Outcome;
@@ -292,7 +301,9 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
   using Clock = std::chrono::steady_clock;
   const Index n = m.rows();
   const Index total = want + z.Count; // the counts of inertia include the zero modes
-  const Index capacity = std::min(n - z.Count, want + 2 * per);
+  // Room for the wanted pairs and one slice beyond (the last slice's overshoot); a slice put in
+  // between after a count that did not match grows it by another slice (a copy, rarely needed).
+  Index capacity = std::min(n - z.Count, want + per);
   const Index zeros = z.Count;
   Eigen::MatrixXd accepted(n, zeros + capacity);
   accepted.leftCols(zeros) = z.Dense(zeros);
@@ -306,8 +317,13 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     }
   };
   {
+    if (options.SliceStarted)
+    {
+      options.SliceStarted(0, 0);
+    }
     EigenOptions first = options;
     first.Progress = [&](double f) { progress(f); };
+    first.MaxBasis = SliceBasis(options.MaxBasis, per, options.BlockSize);
     Eigen::VectorXd v;
     Eigen::MatrixXd x;
     EigenStatistics s0;
@@ -337,6 +353,10 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     {
       return Status::Failure("cancelled");
     }
+    if (options.SliceStarted)
+    {
+      options.SliceStarted(slice, static_cast<Index>(lambda.size()));
+    }
     std::vector<double> sorted = lambda;
     std::sort(sorted.begin(), sorted.end());
     const Index count = static_cast<Index>(sorted.size()) + z.Count;
@@ -365,6 +385,7 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     const auto t0 = Clock::now();
     ldlt.factorize(Shifted(m, sigma));
     stats.FactorizationSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    ++stats.Factorizations;
     if (ldlt.info() != Eigen::Success)
     {
       return Status::Failure("the LDL^T factorization of a shifted operator failed");
@@ -405,12 +426,17 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     {
       locked.col(j) = accepted.col(zeros + lockedCols[j]);
     }
-    const auto apply = [&ldlt](const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
-    { out = ldlt.solve(in); };
+    double solveSeconds = 0.0;
+    const auto apply = [&ldlt, &solveSeconds](const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+    {
+      const auto ts = Clock::now();
+      out = ldlt.solve(in);
+      solveSeconds += std::chrono::duration<double>(Clock::now() - ts).count();
+    };
     BlockKrylovOptions o;
     o.NumberOfEigenpairs = std::min(per, n - z.Count - locked.cols() - 2 * options.BlockSize);
     o.BlockSize = options.BlockSize;
-    o.MaxBasis = options.MaxBasis;
+    o.MaxBasis = SliceBasis(options.MaxBasis, per, options.BlockSize);
     o.Deflated = z.Count + locked.cols();
     o.Tolerance = options.Tolerance;
     o.MaxRestarts = options.MaxIterations;
@@ -421,8 +447,11 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     const auto t1 = Clock::now();
     BlockKrylovResult r = BlockKrylovSchur(apply, n, z, o);
     stats.IterationSeconds += std::chrono::duration<double>(Clock::now() - t1).count();
+    stats.SolveSeconds += solveSeconds;
+    stats.BasisReads += r.BasisReads;
     stats.Operations += r.Operations;
     stats.Restarts += r.Restarts;
+    stats.Slices = slice + 1;
     if (!r.Outcome.Ok)
     {
       return r.Outcome;
@@ -438,7 +467,12 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
       }
       if (static_cast<Index>(lambda.size()) >= capacity)
       {
-        return Status::Failure("spectrum slicing accepted more pairs than it has room for");
+        if (capacity >= n - z.Count)
+        {
+          return Status::Failure("spectrum slicing accepted more pairs than there are");
+        }
+        capacity = std::min(n - z.Count, capacity + per);
+        accepted.conservativeResize(n, zeros + capacity);
       }
       accepted.col(zeros + lambda.size()) = r.Vectors.col(j);
       lambda.push_back(l);
@@ -519,6 +553,11 @@ Index SlicePairs(Index pairsPerSlice, Index pairs)
   const Index per = pairsPerSlice > 0 ? pairsPerSlice : AutomaticPairsPerSlice;
   const Index above = pairsPerSlice > 0 ? pairsPerSlice : AutomaticSlicingAbove;
   return pairs > above ? per : 0;
+}
+
+Index SliceBasis(Index maxBasis, Index per, Index blockSize)
+{
+  return maxBasis > 0 ? maxBasis : std::max(2 * per, per + 4 * std::max<Index>(1, blockSize));
 }
 
 bool HaveCholmod()

@@ -34,8 +34,13 @@
  *   they lie above the last shift whose count matched, and the slicing ends when the count at a
  *   point between the last wanted eigenvalue and the next one found matches the pairs found
  *   below it exactly. A count that does not match puts another slice in between; more pairs
- *   than the count is a failure (never silently doubled). Memory: one slice's basis and the
- *   accepted pairs once (lboMemory.h). 1000 pairs of a 100k-point scan: README, Speed.
+ *   than the count is a failure (never silently doubled). Every slice's block solver keeps a
+ *   basis of SliceBasis (2 per by default) with thick restarts: its orthogonalization, memory-bound
+ *   dense products that read the basis once per block, dominates the time (about 9/10 of it at
+ *   23k to 437k points), and a basis of 2 per instead of 3 per + 132 halves it (measured:
+ *   EigenStatistics, README). The LDL^T's symbolic analysis is done once for all slices (the
+ *   pattern is the same, only the shift changes). Memory: one slice's basis and the accepted
+ *   pairs once (lboMemory.h). 1000 pairs of a 100k-point scan, 1500 of a 437k one: README, Speed.
  * - Spectra: Spectra's single-vector Lanczos (SymEigsShiftSolver, ncv = 2 nev + 1), the
  *   previous default, kept as a reference.
  * Both converge when the residual of the shift-inverted operator is below Tolerance times the
@@ -68,6 +73,14 @@ enum class EigensolverType
 /// `pairs` wanted pairs (beyond the exact zero modes), or 0 when one shift is used.
 Index SlicePairs(Index pairsPerSlice, Index pairs);
 
+/// The basis of the block solver in each slice of spectrum slicing with `per` pairs per slice:
+/// an EigenOptions::MaxBasis setting when positive, else the larger of 2 per and per + 4 blocks
+/// (small slices need room for their blocks to converge). A basis of 2 per with thick
+/// restarts needs fewer solves than 3 per + 132 without (2824 against 3520 for 1000 pairs of the
+/// 23k-point dragon in slices of 250) and reads the basis about half as often in the
+/// orthogonalization, which dominates the time (README, Speed).
+Index SliceBasis(Index maxBasis, Index per, Index blockSize = 8);
+
 /// Whether this build can factorize with CHOLMOD (SuiteSparse).
 bool HaveCholmod();
 
@@ -94,6 +107,9 @@ struct EigenOptions
   /// Called by the block solver after every block iteration at which it checked convergence,
   /// with the fraction of the wanted pairs that have converged (0 to 1).
   std::function<void(double)> Progress;
+  /// Spectrum slicing only: called when a slice starts, with its number (0 is the slice below the
+  /// spectrum) and the pairs accepted so far (beyond the zero modes), for a progress message.
+  std::function<void(Index slice, Index accepted)> SliceStarted;
 };
 
 /// Where an iterative solve spent its time (zero for the dense path).
@@ -101,8 +117,14 @@ struct EigenStatistics
 {
   double FactorizationSeconds = 0.0;
   double IterationSeconds = 0.0;
+  /// The part of IterationSeconds spent in solves with the factorizations (the rest is the
+  /// orthogonalization and the projected problems of the block solver).
+  double SolveSeconds = 0.0;
   Index Operations = 0; ///< solves with the factorization
   Index Restarts = 0;
+  Index BasisReads = 0;     ///< block solver: see BlockKrylovResult::BasisReads
+  Index Factorizations = 0; ///< numeric factorizations (one per shift)
+  Index Slices = 0;         ///< slices of spectrum slicing (0: one shift)
 };
 
 struct EigenResult

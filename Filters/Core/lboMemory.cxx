@@ -46,12 +46,12 @@ MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Ind
     if (per > 0)
     {
       // Spectrum slicing: one slice's basis, its locked copy of earlier pairs and its Ritz
-      // vectors (at most 2 per and per columns), and one array of the accepted pairs (nev + 2 per
+      // vectors (at most 2 per and per columns), and one array of the accepted pairs (nev + per
       // columns) that becomes the result in place; a second factor (LDL^T) beside the first.
       m.Factorization *= 2.0;
-      const Index ncv = std::min(3 * per + 132, n - block) + 2 * block + 3 * per;
+      const Index ncv = std::min(SliceBasis(0, per, block), n - block) + 2 * block + 3 * per;
       m.Basis = 8.0 * nd * static_cast<double>(ncv);
-      m.Vectors = 8.0 * (static_cast<double>(nev + 2 * per) * nd +
+      m.Vectors = 8.0 * (static_cast<double>(nev + per) * nd +
                           static_cast<double>(nev) * static_cast<double>(outputPoints));
       return m;
     }

@@ -17,9 +17,9 @@
  * - eigenvectors: N nev doubles, twice (the solver's Ritz vectors and the A-scaled result), plus
  *   the output arrays, one per input point;
  * - with spectrum slicing (block solver, more pairs than EigenOptions::PairsPerSlice allows for
- *   one shift, SlicePairs): per = pairs per slice; the basis of one slice (3 per + 132 + 2 b
- *   columns) plus its copy of the locked earlier pairs and its Ritz vectors (3 per columns), the
- *   accepted pairs once (nev + 2 per columns, scaled in place into the result), the output
+ *   one shift, SlicePairs): per = pairs per slice; the basis of one slice (SliceBasis, 2 per,
+ *   and 2 b columns) plus its copy of the locked earlier pairs and its Ritz vectors (3 per
+ *   columns), the accepted pairs once (nev + per columns, scaled in place into the result), the output
  *   arrays, and a second factor (the LDL^T of the slice beside the first slice's Cholesky);
  * - the dense path (N <= 400 or nev >= N / 2) instead holds three N x N matrices.
  * Entries per row: about 7 for the finite-volume operator, 4 pi KernelSupport t / h^2 for the

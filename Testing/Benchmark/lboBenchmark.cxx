@@ -6,10 +6,13 @@
 // usage: lboBenchmark [--sizes 8000,32000,128000,1000000] [--clouds uniform,random,noisy]
 //                     [--threads 2] [--eigenpairs 36] [--operator fv|hk] [--factorization auto|ldlt]
 //                     [--eigensolver block,single,spectra] [--ply FILE] [--pairs-per-slice P]
+//                     [--block-size B] [--max-basis M]
 // --ply runs on the vertices of an ASCII PLY file (x y z first on every vertex line) instead of
 // generated spheres (the sphere columns "area" and "max err" then mean nothing).
 // --pairs-per-slice sets EigenOptions::PairsPerSlice for "block" (0: automatic); "single" is the
-// block solver with a single shift whatever the number of pairs.
+// block solver with a single shift whatever the number of pairs. --block-size and --max-basis set
+// EigenOptions::BlockSize and MaxBasis (defaults 8 and 0, automatic); with slicing or either set a
+// second line splits the eigensolve into factorizations, solves and the rest of the iteration.
 // With several eigensolvers, each configuration runs them in turn (each in its own process) and
 // the later rows print their eigensolve time as a ratio to the first one's.
 #include "lboCloud.h"
@@ -50,6 +53,8 @@ struct Settings
   std::vector<std::string> Eigensolvers{ "block" };
   std::string Ply;
   long PairsPerSlice = 0;
+  long BlockSize = 8;
+  long MaxBasis = 0;
 };
 
 // The vertices of an ASCII PLY file (x, y, z the first three properties of a vertex), empty when
@@ -169,6 +174,8 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     options.PairsPerSlice =
       solver == "single" ? std::numeric_limits<Index>::max() : s.PairsPerSlice;
     options.Eigensolver = solver == "spectra" ? EigensolverType::Spectra : EigensolverType::Block;
+    options.BlockSize = s.BlockSize;
+    options.MaxBasis = s.MaxBasis;
     r = SmallestEigenpairs(S, Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), n), options);
     if (!r.Outcome.Ok)
     {
@@ -185,6 +192,17 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     build > 0 ? "" : "", r.Statistics.FactorizationSeconds, r.Statistics.IterationSeconds,
     static_cast<long>(r.Statistics.Operations), static_cast<double>(S.nonZeros()) / n,
     100.0 * (total / (4.0 * M_PI) - 1.0), 100.0 * worst);
+  if (r.Statistics.Slices > 0 || s.BlockSize != 8 || s.MaxBasis != 0)
+  {
+    // Where the eigensolve went: factorizations, solves, and the rest of the iteration
+    // (orthogonalization, projected problems, rotations).
+    std::printf("%*s %ld slices, %ld factorizations %.1f s, solves %.1f s, orthogonalization "
+                "and projections %.1f s (%.0fk basis columns read), block %ld, max basis %ld\n",
+      8, "", static_cast<long>(r.Statistics.Slices), static_cast<long>(r.Statistics.Factorizations),
+      r.Statistics.FactorizationSeconds, r.Statistics.SolveSeconds,
+      r.Statistics.IterationSeconds - r.Statistics.SolveSeconds,
+      static_cast<double>(r.Statistics.BasisReads) / 1000.0, s.BlockSize, s.MaxBasis);
+  }
   std::fflush(stdout);
   // The eigensolve time and the eigenvalues go back to the parent for the comparison.
   const double head[2] = { tEigen, static_cast<double>(r.Values.size()) };
@@ -216,6 +234,10 @@ int main(int argc, char* argv[])
       s.Eigensolvers = Split<std::string>(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--pairs-per-slice"))
       s.PairsPerSlice = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--block-size"))
+      s.BlockSize = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--max-basis"))
+      s.MaxBasis = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--ply"))
       s.Ply = argv[i + 1];
     else

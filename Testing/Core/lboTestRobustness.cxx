@@ -156,10 +156,12 @@ TEST(Memory, MillionPointsThousandsOfEigenpairs)
   // The block solver's basis with one shift: 3 nev + 132 columns and two blocks of 8.
   EXPECT_DOUBLE_EQ(EstimateEigenMemory(1000000, 2000, FiniteVolumeEntriesPerRow, 1000000,
                      EigensolverType::Block, 1000000).Basis, 8.0 * 1e6 * 6148);
-  // Spectrum slicing (automatic above 500 pairs, 250 per slice): one slice's basis (3 per + 132
-  // and two blocks) and 3 per columns of locked pairs and Ritz vectors.
-  EXPECT_DOUBLE_EQ(
-    EstimateEigenMemory(1000000, 2000, FiniteVolumeEntriesPerRow, 1000000).Basis, 8.0 * 1e6 * 1648);
+  // Spectrum slicing (automatic above 500 pairs, 250 per slice): one slice's basis (2 per and
+  // two blocks) and 3 per columns of locked pairs and Ritz vectors; the accepted pairs (nev + per
+  // columns) and the output arrays.
+  const MemoryEstimate sliced = EstimateEigenMemory(1000000, 2000, FiniteVolumeEntriesPerRow, 1000000);
+  EXPECT_DOUBLE_EQ(sliced.Basis, 8.0 * 1e6 * (500 + 16 + 750));
+  EXPECT_DOUBLE_EQ(sliced.Vectors, 8.0 * 1e6 * (2250 + 2000));
   EXPECT_DOUBLE_EQ(m.Operator, 48.0 * 1e6 * FiniteVolumeEntriesPerRow);
   EXPECT_NEAR(m.Factorization, 10.0 * 0.6 * 8.0 * 1e6 * std::log2(1e6), 1.0);
   EXPECT_GT(m.Total(), 80e9);
