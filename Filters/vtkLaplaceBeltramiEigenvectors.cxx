@@ -80,7 +80,8 @@ int vtkLaplaceBeltramiEigenvectors::RequestData(
     lbo::EigenResult spectrum;
     const std::string failure =
       internals::ComputeSpectrum(this, input, g, this->NumberOfEigenpairs, "eigenpairs", spectrum,
-        this->Eigensolver == SPECTRA ? lbo::EigensolverType::Spectra : lbo::EigensolverType::Block);
+        this->Eigensolver == SPECTRA ? lbo::EigensolverType::Spectra : lbo::EigensolverType::Block,
+        true);
     if (this->CheckAbort())
     {
       return 1;

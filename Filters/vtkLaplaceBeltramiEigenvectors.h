@@ -28,9 +28,11 @@
  * (CHOLMOD's supernodal Cholesky, or Eigen's SimplicialLDLT without it) and iterates with it:
  * the block solver solves 8 right-hand sides at a time and needs N x (3 NumberOfEigenpairs + 132)
  * doubles for its basis, Spectra about N x 2 NumberOfEigenpairs. Above 500 pairs the block
- * solver slices the spectrum (lboEigensolver.h): slices of 250 pairs, each around its own
- * shift with an LDL^T factorization whose inertia proves that no eigenpair is missed or doubled;
- * its basis is then that of one slice, about N x 1650 doubles, plus the eigenvectors once.
+ * solver slices the spectrum (lboEigensolver.h; PairsPerSlice, see
+ * vtkLaplaceBeltramiOperatorAlgorithm): slices of 250 pairs, each around its own shift with an
+ * LDL^T factorization whose inertia proves that no eigenpair is missed or doubled; its basis is
+ * then that of one slice, about N x 1270 doubles, plus the eigenvectors once in the solver and
+ * once as output arrays.
  * Progress is reported per block iteration of every slice, and Abort stops between solves.
  *
  * @sa vtkLaplaceBeltramiAreaElements vtkLaplaceBeltramiNormals vtkLaplaceBeltramiOperatorAlgorithm

@@ -201,6 +201,7 @@ std::string CheckSettings(vtkAlgorithm* self)
     check("KernelWidth", o->GetKernelWidth(), 0.0, VTK_DOUBLE_MAX);
     check("KernelWidthFactor", o->GetKernelWidthFactor(), 0.1, 100.0);
     check("KernelSupport", o->GetKernelSupport(), 1.0, 50.0);
+    check("PairsPerSlice", o->GetPairsPerSlice(), 0, 10000);
   }
   if (auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self))
   {
@@ -828,7 +829,7 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
 }
 
 std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometry& g,
-  lbo::Index numberOfEigenpairs, const char* countName)
+  lbo::Index numberOfEigenpairs, const char* countName, lbo::Index outputPoints)
 {
   const lbo::Index m = g.Size();
   double entries = lbo::FiniteVolumeEntriesPerRow;
@@ -839,7 +840,8 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
       g.Cloud->KernelWidth(options), options.KernelSupport, lbo::Median(g.Cloud->GetSpacing()), m);
   }
   const lbo::MemoryEstimate need = numberOfEigenpairs > 0
-    ? lbo::EstimateEigenMemory(m, numberOfEigenpairs, entries, g.InputSize())
+    ? lbo::EstimateEigenMemory(m, numberOfEigenpairs, entries, outputPoints,
+        lbo::EigensolverType::Block, self->GetPairsPerSlice())
     : lbo::EstimateOperatorMemory(m, entries);
   std::string what;
   const double limit = MemoryLimit(what);
@@ -868,12 +870,16 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
 
 std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
   Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum,
-  lbo::EigensolverType solver)
+  lbo::EigensolverType solver, bool outputArrays)
 {
   // The memory check comes first, with the distinct points before any degenerate one is detached
-  // (an upper bound).
-  const std::string memory =
-    CheckMemory(self, g, std::min<lbo::Index>(numberOfEigenpairs, g.Size()), countName);
+  // (an upper bound). Beside the solver's own, the eigenvectors are held once more per input
+  // point: as output arrays, or as the basis expanded to the input points (Eigenbasis) when
+  // they are not the distinct points.
+  const lbo::Index outputPoints =
+    outputArrays || !g.Map().IsIdentity() ? g.InputSize() : 0;
+  const std::string memory = CheckMemory(
+    self, g, std::min<lbo::Index>(numberOfEigenpairs, g.Size()), countName, outputPoints);
   if (!memory.empty())
   {
     return memory;
@@ -917,6 +923,14 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
     return self->GetAbortExecute() != 0;
   };
   options.Progress = [self](double fraction) { self->UpdateProgress(0.6 + 0.3 * fraction); };
+  options.PairsPerSlice = self->GetPairsPerSlice();
+  // Spectrum slicing: the slice and the pairs found so far beside the progress bar.
+  options.SliceStarted = [self, &options](lbo::Index slice, lbo::Index accepted)
+  {
+    const std::string text = "eigensolve (" + std::to_string(options.NumberOfEigenpairs) +
+      " pairs): slice " + std::to_string(slice + 1) + ", " + std::to_string(accepted) + " found";
+    self->SetProgressText(text.c_str());
+  };
   spectrum = lbo::SmallestEigenpairs(stiffness, Eigen::Map<const Eigen::VectorXd>(g.Area.data(), n), options);
   if (!spectrum.Outcome.Ok)
   {
@@ -1070,7 +1084,7 @@ std::string Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* i
 std::string BuildOperatorWithinMemory(vtkLaplaceBeltramiOperatorAlgorithm* self,
   vtkPointSet* input, Geometry& g, lbo::SparseMatrix& stiffness)
 {
-  const std::string memory = CheckMemory(self, g, 0, "");
+  const std::string memory = CheckMemory(self, g, 0, "", 0);
   return memory.empty() ? BuildOperator(self, input, g, stiffness) : memory;
 }
 

@@ -142,18 +142,22 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
   Geometry& g, lbo::SparseMatrix& stiffness);
 
 /// Refuses (returns why and what to do) when the operator of the filter, and with
-/// numberOfEigenpairs > 0 the eigensolve, would need more memory than the machine has (or
+/// numberOfEigenpairs > 0 the eigensolve (with the filter's PairsPerSlice, its eigenvectors held
+/// once more for outputPoints points), would need more memory than the machine has (or
 /// LAPLACEBELTRAMI_MEMORY_LIMIT allows). Estimates by lboMemory.h; call after PrepareCloud.
 std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometry& g,
-  lbo::Index numberOfEigenpairs, const char* countName);
+  lbo::Index numberOfEigenpairs, const char* countName, lbo::Index outputPoints);
 
 /// The NumberOfEigenpairs smallest eigenpairs of the filter's operator on the distinct points
 /// (reduced to their number with a warning when larger). Returns an empty string on success,
 /// else what went wrong and what to do ("ask for fewer <countName>"), for the caller's error
-/// message. Progress runs from 0.6 to 0.9 during the solve.
+/// message. Progress runs from 0.6 to 0.9 during the solve (per block iteration; with spectrum
+/// slicing, the progress text names the slice). The filter's PairsPerSlice is passed to the
+/// core. outputArrays: the caller writes the eigenvectors as point arrays (for the memory check;
+/// otherwise only the basis itself, expanded to the input points when they differ, is counted).
 std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
   Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum,
-  lbo::EigensolverType solver = lbo::EigensolverType::Block);
+  lbo::EigensolverType solver = lbo::EigensolverType::Block, bool outputArrays = false);
 
 /// Adds to `pd` the arrays the filter computed rather than took from its input: "Normals" (also
 /// the active normals), "AreaElement" and "BoundaryPoints", one value per input point.

@@ -88,7 +88,7 @@ int vtkLaplaceBeltramiOperator::RequestData(
       return status;
     }
     this->UpdateProgress(0.1);
-    std::string failure = internals::CheckMemory(this, g, 0, "");
+    std::string failure = internals::CheckMemory(this, g, 0, "", 0);
     lbo::SparseMatrix stiffness;
     if (failure.empty())
     {

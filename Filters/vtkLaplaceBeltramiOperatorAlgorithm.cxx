@@ -11,6 +11,7 @@ void vtkLaplaceBeltramiOperatorAlgorithm::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "AdaptiveKernelWidth: " << this->AdaptiveKernelWidth << "\n";
   os << indent << "NormalizeKernel: " << this->NormalizeKernel << "\n";
   os << indent << "CreaseAwareDistance: " << this->CreaseAwareDistance << "\n";
+  os << indent << "PairsPerSlice: " << this->PairsPerSlice << "\n";
 }
 
 const char* vtkLaplaceBeltramiOperatorAlgorithm::GetOperatorTypeAsString() const

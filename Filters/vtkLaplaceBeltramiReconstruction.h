@@ -13,7 +13,10 @@
  * the input holds at least NumberOfBases of them (the output of vtkLaplaceBeltramiEigenvectors);
  * otherwise they are computed with this filter's operator settings. They are also computed, with a
  * warning naming both, when the input's field data records another OperatorType or AreaMethod
- * than this filter's. The selected array follows the rules of vtkLaplaceBeltramiOperator (a
+ * than this filter's. Computed bases are held once (the solver's result, projected in place; a
+ * second copy only when coincident points make the input points differ from the distinct ones),
+ * never as output arrays, so large NumberOfBases need no upstream vtkLaplaceBeltramiEigenvectors
+ * (above 500 they come by spectrum slicing, PairsPerSlice). The selected array follows the rules of vtkLaplaceBeltramiOperator (a
  * numeric point array with one tuple per point, else an error naming the cause).
  *
  * Output: the input's cells and all its point data, with the points replaced by the

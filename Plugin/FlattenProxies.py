@@ -1,7 +1,7 @@
 """Writes the plugin's server-manager XML with the shared base proxies expanded.
 
 LaplaceBeltrami.xml keeps the properties that several filters share in base proxies (group
-laplacebeltrami_base: CellSettings, OperatorSettings), inherited with base_proxygroup /
+laplacebeltrami_base: CellSettings, OperatorSettings, SpectrumSettings), inherited with base_proxygroup /
 base_proxyname. ParaView resolves that inheritance when it loads the XML, but the help pages that
 paraview_add_plugin generates from the XML list only a proxy's own properties, and list the base
 proxies as if they were filters. This script copies every inherited property and PropertyGroup

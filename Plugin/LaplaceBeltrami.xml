@@ -124,6 +124,24 @@
         </Hints>
       </PropertyGroup>
     </SourceProxy>
+
+    <SourceProxy name="SpectrumSettings" class="vtkLaplaceBeltramiOperatorAlgorithm"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+      <Documentation>
+        Not a filter: OperatorSettings plus the settings of the eigensolve, inherited by the
+        filters that compute eigenpairs (Eigenvectors, Reconstruction, SpectralFilter,
+        Signatures).
+      </Documentation>
+      <IntVectorProperty name="PairsPerSlice" command="SetPairsPerSlice"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Spectrum slicing of the block eigensolver: the eigenpairs computed around each shift. 0 (default) chooses automatically: one shift up to 500 pairs beyond the constant modes, slices of 250 above. A positive value slices whenever more pairs than it are wanted. Each slice factorizes the shifted operator once (its inertia proves that no pair is missed or doubled at a slice edge) and holds a basis of about 3 PairsPerSlice + 150 vectors: smaller slices need less memory and more factorizations. The eigenvalues do not depend on it beyond the convergence tolerance. Range 0-10000.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Eigensolver">
+        <Property name="PairsPerSlice"/>
+      </PropertyGroup>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="filters">
@@ -215,7 +233,7 @@
     <SourceProxy name="LaplaceBeltramiEigenvectors"
                  class="vtkLaplaceBeltramiEigenvectors"
                  label="Laplace-Beltrami Eigenvectors"
-                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="SpectrumSettings">
       <Documentation
         long_help="The smallest eigenpairs of the Laplace-Beltrami operator of a point cloud."
         short_help="Laplace-Beltrami eigenvectors of a point cloud.">
@@ -315,7 +333,7 @@
     <SourceProxy name="LaplaceBeltramiReconstruction"
                  class="vtkLaplaceBeltramiReconstruction"
                  label="Laplace-Beltrami Reconstruction"
-                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="SpectrumSettings">
       <Documentation
         long_help="Spectral reconstruction of the points (and optionally a point array) from the first eigenvectors."
         short_help="Spectral reconstruction of a point cloud.">
@@ -423,7 +441,7 @@
     <SourceProxy name="LaplaceBeltramiSpectralFilter"
                  class="vtkLaplaceBeltramiSpectralFilter"
                  label="Laplace-Beltrami Spectral Filter"
-                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="SpectrumSettings">
       <Documentation
         long_help="Low-pass, band gain or heat diffusion of the points (and optionally a point array) through the Laplace-Beltrami eigenbasis."
         short_help="Spectral filtering of a point cloud.">
@@ -511,7 +529,7 @@
     <SourceProxy name="LaplaceBeltramiSignatures"
                  class="vtkLaplaceBeltramiSignatures"
                  label="Laplace-Beltrami Signatures"
-                 base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="SpectrumSettings">
       <Documentation
         long_help="Heat kernel, wave kernel and global point signatures of every point, from the Laplace-Beltrami eigenpairs."
         short_help="Spectral shape signatures of a point cloud.">

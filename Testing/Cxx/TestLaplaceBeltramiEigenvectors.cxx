@@ -4,6 +4,7 @@
 #include "TestLaplaceBeltramiCloud.h"
 
 #include "vtkAbstractArray.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -15,7 +16,11 @@
 #include "vtkTable.h"
 #include "vtkTestErrorObserver.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <vector>
 
 namespace
 {
@@ -132,6 +137,93 @@ bool TestEigensolverSetting()
   return true;
 }
 
+// PairsPerSlice: 0 (automatic) by default, clamped to 0-10000. 60 pairs of a 3000-point sphere in
+// slices of 16 against one shift (PairsPerSlice 0: fewer than 500 pairs): the same eigenvalues to
+// 1e-9 of (lambda + 1 / total area), as for the two solvers above (both converge to 1.05e-10 of
+// that scale); the clusters l = 0..6 (1 + 3 + ... + 13 = 49 pairs, each within 2 % of l(l+1), the
+// finite-volume operator's error at 3000 points being below 1 %) complete although slice edges
+// cut them; A-orthonormal to 1e-10 (the solver's Gram-Schmidt keeps its basis orthonormal to a few
+// ulps times the basis size, far below); and the progress text names the slices.
+bool TestPairsPerSlice()
+{
+  vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
+  LB_CHECK(filter->GetPairsPerSlice() == 0);
+  filter->SetPairsPerSlice(-3);
+  LB_CHECK(filter->GetPairsPerSlice() == 0);
+  filter->SetPairsPerSlice(20000);
+  LB_CHECK(filter->GetPairsPerSlice() == 10000);
+  filter->SetPairsPerSlice(0);
+  filter->SetNumberOfEigenpairs(60);
+  filter->SetInputData(MakeSphereCloud(3000));
+  filter->Update();
+  vtkNew<vtkDoubleArray> single;
+  single->DeepCopy(filter->GetOutput()->GetFieldData()->GetArray("Eigenvalues"));
+  filter->SetPairsPerSlice(16);
+  bool sliceText = false;
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(&sliceText);
+  progress->SetCallback(
+    [](vtkObject* caller, unsigned long, void* data, void*)
+    {
+      const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+      if (text && std::strstr(text, "slice 3"))
+      {
+        *static_cast<bool*>(data) = true;
+      }
+    });
+  filter->AddObserver(vtkCommand::ProgressEvent, progress);
+  filter->Update();
+  LB_CHECK(sliceText);
+  vtkPointSet* out = filter->GetOutput();
+  vtkDataArray* sliced = out->GetFieldData()->GetArray("Eigenvalues");
+  LB_CHECK(sliced && sliced->GetNumberOfTuples() == 60 && single->GetNumberOfTuples() == 60);
+  vtkDataArray* area = out->GetPointData()->GetArray("AreaElement");
+  const vtkIdType n = out->GetNumberOfPoints();
+  double total = 0.0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    total += area->GetComponent(i, 0);
+  }
+  for (vtkIdType k = 0; k < 60; ++k)
+  {
+    const double a = sliced->GetComponent(k, 0), b = single->GetComponent(k, 0);
+    LB_CHECK(std::abs(a - b) <= 1e-9 * (std::abs(b) + 1.0 / total));
+  }
+  int k = 1;
+  for (int l = 1; l <= 6; ++l)
+  {
+    for (int m = 0; m < 2 * l + 1; ++m, ++k)
+    {
+      LB_CHECK(std::abs(sliced->GetComponent(k, 0) - l * (l + 1.0)) < 0.02 * l * (l + 1.0));
+    }
+  }
+  LB_CHECK(sliced->GetComponent(49, 0) > 1.02 * 42.0);
+  // A-orthonormality of every pair.
+  std::vector<vtkDataArray*> h(60);
+  for (int j = 0; j < 60; ++j)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", j);
+    h[j] = out->GetPointData()->GetArray(name);
+    LB_CHECK(h[j]);
+  }
+  double worst = 0.0;
+  for (int j = 0; j < 60; ++j)
+  {
+    for (int l = j; l < 60; ++l)
+    {
+      double dot = 0.0;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        dot += area->GetComponent(i, 0) * h[j]->GetComponent(i, 0) * h[l]->GetComponent(i, 0);
+      }
+      worst = std::max(worst, std::abs(dot - (j == l ? 1.0 : 0.0)));
+    }
+  }
+  LB_CHECK(worst < 1e-10);
+  return true;
+}
+
 bool TestEmptyInput()
 {
   vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
@@ -149,6 +241,6 @@ int TestLaplaceBeltramiEigenvectors(int, char*[])
   const bool ok = TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::FiniteVolume) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel, true) && TestTooManyEigenpairs() &&
-    TestEigensolverSetting() && TestEmptyInput();
+    TestEigensolverSetting() && TestPairsPerSlice() && TestEmptyInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

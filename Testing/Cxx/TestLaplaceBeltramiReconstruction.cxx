@@ -9,6 +9,8 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace
@@ -56,10 +58,56 @@ bool TestReusesEigenvectors()
   }
   return true;
 }
+
+// With spectrum slicing (49 bases = the complete clusters l = 0..6 of the sphere, in slices of 16
+// that cut them): the reconstruction from a basis computed inside the filter (no Eigenvector_
+// arrays on its input) equals the one from the arrays of vtkLaplaceBeltramiEigenvectors (the same
+// computation: 1e-12 of the unit radius), and equals the single-shift one to 1e-7: the projector
+// on a complete cluster is unique, and its error is bounded by Davis-Kahan, residual over gap:
+// 1e-10 theta / (0.25 theta) (theta_6 - theta_7 = 1/42 - 1/56 relative to 1/42) = 4e-10 per
+// vector, times sqrt(49) vectors and |x|_A = sqrt(4 pi / 3) ~ 2 for each coordinate: 6e-9.
+bool TestSlicedComputedBasisEqualsStored()
+{
+  vtkNew<vtkLaplaceBeltramiEigenvectors> eigen;
+  eigen->SetInputData(MakeSphereCloud(2000));
+  eigen->SetNumberOfEigenpairs(49);
+  eigen->SetPairsPerSlice(16);
+  vtkNew<vtkLaplaceBeltramiReconstruction> chained, computed, single;
+  for (vtkLaplaceBeltramiReconstruction* f : { chained.Get(), computed.Get(), single.Get() })
+  {
+    f->SetNumberOfBases(49);
+    f->SetPairsPerSlice(16);
+  }
+  single->SetPairsPerSlice(0);
+  LB_CHECK(computed->GetPairsPerSlice() == 16);
+  chained->SetInputConnection(eigen->GetOutputPort());
+  computed->SetInputData(MakeSphereCloud(2000));
+  single->SetInputData(MakeSphereCloud(2000));
+  chained->Update();
+  computed->Update();
+  single->Update();
+  LB_CHECK(!computed->GetOutput()->GetPointData()->GetArray("Eigenvector_000"));
+  double stored = 0.0, shift = 0.0;
+  for (vtkIdType i = 0; i < 2000; ++i)
+  {
+    double a[3], b[3], c[3];
+    chained->GetOutput()->GetPoint(i, a);
+    computed->GetOutput()->GetPoint(i, b);
+    single->GetOutput()->GetPoint(i, c);
+    for (int d = 0; d < 3; ++d)
+    {
+      stored = std::max(stored, std::abs(a[d] - b[d]));
+      shift = std::max(shift, std::abs(c[d] - b[d]));
+    }
+  }
+  LB_CHECK(stored < 1e-12);
+  LB_CHECK(shift < 1e-7);
+  return true;
+}
 }
 
 int TestLaplaceBeltramiReconstruction(int, char*[])
 {
-  const bool ok = TestAllBases() && TestReusesEigenvectors();
+  const bool ok = TestAllBases() && TestReusesEigenvectors() && TestSlicedComputedBasisEqualsStored();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
