@@ -43,8 +43,17 @@ if (LaplaceBeltrami_XVFB_RUN AND LaplaceBeltrami_PVBATCH)
             --dragon "${PROJECT_SOURCE_DIR}/Testing/Data/scans/dragon_5k.ply"
             --bunny "${PROJECT_SOURCE_DIR}/Testing/Data/scans/bunny_1k8.ply"
             --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so")
+  # The paper's Fig. 13 on the 23k-point dragon with 100 and 300 bases in slices of 100 (the
+  # smaller variant: the full run, 1500 pairs of the 437k-point scan, is in README, Speed).
+  add_test(NAME Example.Fig13Small
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-retry" 151 "${LaplaceBeltrami_PVBATCH}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/fig13.py" "${CMAKE_CURRENT_BINARY_DIR}/fig13"
+            --scan "${PROJECT_SOURCE_DIR}/Testing/Data/scans/dragon_23k.ply"
+            --bases 100,300 --pairs-per-slice 100
+            --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so")
   set_tests_properties(Example.Demo Example.PipelinePvbatch Example.Gallery Example.Applications PROPERTIES
     LABELS "GUI" TIMEOUT 300)
+  set_tests_properties(Example.Fig13Small PROPERTIES LABELS "GUI;Fig13Small" TIMEOUT 600)
 else ()
   message(WARNING "xvfb-run or pvbatch not found: the demo is not tested.")
 endif ()

@@ -1,19 +1,16 @@
 """The applications of the operator on real scans, as pictures: spectral low-pass and implicit heat
-filtering of a noisy scan, geodesic distance isolines, the heat kernel signature, and (with
---fig13) the paper's Fig. 13 multi-scale reconstruction.
+filtering of a noisy scan, geodesic distance isolines and the heat kernel signature (the paper's
+Fig. 13 multi-scale reconstruction is Examples/fig13.py).
 
 usage: xvfb-run -a pvbatch Examples/applications.py OUTPUT_DIR [--plugin PLUGIN.so]
            [--dragon Testing/Data/scans/dragon_23k.ply] [--bunny Testing/Data/scans/bunny_1k8.ply]
-           [--fig13 [--fig13-scan Testing/Data/scans/dragon_437k.ply] [--fig13-bases 100,500,1000,1500]]
 
 Writes into OUTPUT_DIR:
   applications_denoise.png   the bunny with Gaussian noise of half its spacing; low-pass (200
                              bases) and implicit heat flow, coloured by |Displacement|
   applications_geodesic.png  geodesic distance on the dragon from one point, banded (isolines)
   applications_hks.png       the dragon's heat kernel signature at a small and a middle time
-  fig13_reconstruction.png   (--fig13) the scan rebuilt from 100, 500, 1000, 1500 eigenvectors
 """
-import argparse
 import os
 import sys
 import time
@@ -22,7 +19,7 @@ import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
-from lbo_images import tile  # noqa: E402
+from lbo_images import SCANS, example_arguments, tile  # noqa: E402
 from paraview import servermanager  # noqa: E402
 from paraview.simple import (  # noqa: E402
     ColorBy, CreateView, Delete, LoadPlugin, PVTrivialProducer, SaveScreenshot, Show, Text)
@@ -31,16 +28,10 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
 from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
 
-scans = os.path.join(here, "..", "Testing", "Data", "scans")
-parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("output")
-parser.add_argument("--plugin", default=os.path.join(
-    here, "..", "build", "lib", "paraview-plugins", "LaplaceBeltrami", "LaplaceBeltrami.so"))
+scans = SCANS
+parser = example_arguments(__doc__)
 parser.add_argument("--dragon", default=os.path.join(scans, "dragon_23k.ply"))
 parser.add_argument("--bunny", default=os.path.join(scans, "bunny_1k8.ply"))
-parser.add_argument("--fig13", action="store_true", help="also the multi-scale reconstruction")
-parser.add_argument("--fig13-scan", default=os.path.join(scans, "dragon_437k.ply"))
-parser.add_argument("--fig13-bases", default="100,500,1000,1500")
 args = parser.parse_args()
 os.makedirs(args.output, exist_ok=True)
 LoadPlugin(args.plugin, remote=False, ns=globals())
@@ -148,19 +139,3 @@ print("signatures (200 eigenpairs): %.1f s" % (time.time() - start))
 times = numpy_support.vtk_to_numpy(servermanager.Fetch(signatures).GetFieldData().GetArray("HeatKernelTimes"))
 tile([panel(signatures, "HeatKernelSignature", temp("k%d" % c), front, "HKS, t = %.2g" % times[c], component=c)
       for c in (0, 4)], 2, os.path.join(args.output, "applications_hks.png"))
-
-# 4. The paper's Fig. 13: the scan rebuilt from 100, 500, 1000, 1500 bases (one eigensolve).
-if args.fig13:
-    bases = [int(b) for b in args.fig13_bases.split(",")]
-    scan, xyz = read_cloud(args.fig13_scan)
-    start = time.time()
-    eigen = LaplaceBeltramiEigenvectors(Input=scan, NumberOfEigenpairs=max(bases))  # noqa: F821
-    eigen.UpdatePipeline()
-    print("fig13: %d eigenpairs of %d points: %.1f s" % (max(bases), len(xyz), time.time() - start))
-    paths = []
-    for b in bases:
-        rebuilt = LaplaceBeltramiReconstruction(Input=eigen, NumberOfBases=b)  # noqa: F821
-        rebuilt.UpdatePipeline()
-        paths.append(panel(rebuilt, "ReconstructionError", temp("r%d" % b), front, "%d bases" % b))
-    print("fig13: all reconstructions after %.1f s" % (time.time() - start))
-    tile(paths, len(paths), os.path.join(args.output, "fig13_reconstruction.png"))

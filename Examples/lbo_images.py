@@ -1,4 +1,5 @@
 """Picture helpers shared by the examples that write the gallery (pvbatch)."""
+import argparse
 import os
 
 import numpy as np
@@ -7,6 +8,20 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from vtkmodules.util import numpy_support  # noqa: E402
 from vtkmodules.vtkIOImage import vtkPNGReader  # noqa: E402
+
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCANS = os.path.join(HERE, "..", "Testing", "Data", "scans")
+
+
+def example_arguments(doc):
+    """The arguments every gallery example takes: the output folder and the plugin (by default
+    the one of build/ beside the examples)."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("output")
+    parser.add_argument("--plugin", default=os.path.join(
+        HERE, "..", "build", "lib", "paraview-plugins", "LaplaceBeltrami", "LaplaceBeltrami.so"))
+    return parser
 
 
 def tile(paths, columns, output):
