@@ -480,15 +480,15 @@ bool TestPointSetTypes()
 
 // A request over the memory the filters may use (capped here by LAPLACEBELTRAMI_MEMORY_LIMIT, as
 // the physical memory of any machine cannot be exceeded in a test): refused up front, with the
-// amount, and an empty output. 1000 eigenpairs of 4000 points need about 139 MB (spectrum
-// slicing, 250 pairs per slice: accepted pairs (1500 columns) and output arrays 80 MB, one
-// slice's basis of 3 per + 132 + 16 and 3 per columns 53 MB, operator and factors 6 MB;
-// lboMemory.h); the heat kernel of width 100 on the unit
-// sphere couples all 4000 x 4000 pairs (770 MB); the limit is 100 MB.
+// amount, and an empty output. 1000 eigenpairs of 4000 points need about 119 MB (spectrum
+// slicing, 250 pairs per slice: accepted pairs (1250 columns) 40 MB and output arrays 32 MB, one
+// slice's basis of 2 per + 16 and 3 per columns 41 MB, operator and factors 6 MB;
+// lboMemory.h), 1000 bases of the Reconstruction (no output arrays) 87 MB; the heat kernel of
+// width 100 on the unit sphere couples all 4000 x 4000 pairs (770 MB); the limit is 80 MB.
 bool TestMemoryRefusal()
 {
   auto cloud = MakeSphereCloud(4000);
-  setenv("LAPLACEBELTRAMI_MEMORY_LIMIT", "1e8", 1);
+  setenv("LAPLACEBELTRAMI_MEMORY_LIMIT", "8e7", 1);
   vtkNew<vtkLaplaceBeltramiEigenvectors> eigen;
   eigen->SetNumberOfEigenpairs(1000);
   vtkNew<vtkLaplaceBeltramiReconstruction> reconstruction;
@@ -497,8 +497,8 @@ bool TestMemoryRefusal()
   op->SetOperatorTypeToHeatKernel();
   op->SetKernelWidth(100.0);
   const std::pair<vtkPointSetAlgorithm*, const char*> cases[] = {
-    { eigen, "1000 eigenpairs of 4000 points need about 139 MB" },
-    { reconstruction, "1000 bases of 4000 points need about 139 MB" },
+    { eigen, "1000 eigenpairs of 4000 points need about 119 MB" },
+    { reconstruction, "1000 bases of 4000 points need about 87 MB" },
     { op, "choose a smaller KernelWidth" }
   };
   bool ok = true;
@@ -508,7 +508,7 @@ bool TestMemoryRefusal()
     RunObserved(test.first, cloud, observer);
     const std::string message = observer->GetErrorMessage();
     if (message.find(test.second) == std::string::npos ||
-      message.find("the limit of 100 MB set by LAPLACEBELTRAMI_MEMORY_LIMIT") ==
+      message.find("the limit of 80 MB set by LAPLACEBELTRAMI_MEMORY_LIMIT") ==
         std::string::npos ||
       test.first->GetOutput()->GetNumberOfPoints() != 0)
     {
