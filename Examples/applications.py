@@ -19,10 +19,10 @@ import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
-from lbo_images import SCANS, example_arguments, tile  # noqa: E402
+from lbo_images import SCANS, example_arguments, frame_and_save, tile  # noqa: E402
 from paraview import servermanager  # noqa: E402
 from paraview.simple import (  # noqa: E402
-    ColorBy, CreateView, Delete, LoadPlugin, PVTrivialProducer, SaveScreenshot, Show, Text)
+    ColorBy, CreateView, LoadPlugin, PVTrivialProducer, Show)
 from vtkmodules.util import numpy_support  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
@@ -78,17 +78,7 @@ def panel(source, name, path, direction, title, component=-1, bands=0, up=(0, 1,
     if bands:
         lut.Discretize = 1
         lut.NumberOfTableValues = bands
-    bounds = source.GetDataInformation().GetBounds()
-    centre = np.array([bounds[0] + bounds[1], bounds[2] + bounds[3], bounds[4] + bounds[5]]) / 2
-    view.CameraFocalPoint = centre
-    view.CameraPosition = centre + np.array(direction)
-    view.CameraViewUp = list(up)
-    view.ResetCamera()
-    view.GetActiveCamera().Dolly(1.3)
-    Show(Text(Text=title), view, FontSize=18, Color=[0.1, 0.1, 0.1], WindowLocation="Upper Center")
-    SaveScreenshot(path, view, ImageResolution=PANEL)
-    Delete(view)
-    return path
+    return frame_and_save(view, source, direction, up, title, path, PANEL)
 
 
 def temp(name):

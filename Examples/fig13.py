@@ -24,9 +24,9 @@ import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
-from lbo_images import SCANS, example_arguments, tile  # noqa: E402
+from lbo_images import SCANS, example_arguments, frame_and_save, tile  # noqa: E402
 from paraview.simple import (  # noqa: E402
-    CreateView, Delete, LoadPlugin, PVTrivialProducer, SaveScreenshot, Show, Text)
+    CreateView, Delete, LoadPlugin, PVTrivialProducer, Show)
 from vtkmodules.util import numpy_support  # noqa: E402
 from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
 
@@ -64,17 +64,7 @@ def panel(source, path, title):
     display.DiffuseColor = [0.78, 0.78, 0.8]
     display.AmbientColor = [0.78, 0.78, 0.8]
     display.Specular = 0.2
-    bounds = source.GetDataInformation().GetBounds()
-    centre = np.array([bounds[0] + bounds[1], bounds[2] + bounds[3], bounds[4] + bounds[5]]) / 2
-    view.CameraFocalPoint = centre
-    view.CameraPosition = centre + np.array((0, 0, 1))
-    view.CameraViewUp = [0, 1, 0]
-    view.ResetCamera()
-    view.GetActiveCamera().Dolly(1.3)
-    Show(Text(Text=title), view, FontSize=18, Color=[0.1, 0.1, 0.1], WindowLocation="Upper Center")
-    SaveScreenshot(path, view, ImageResolution=PANEL)
-    Delete(view)
-    return path
+    return frame_and_save(view, source, (0, 0, 1), (0, 1, 0), title, path, PANEL)
 
 
 start = time.time()

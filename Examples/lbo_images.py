@@ -24,6 +24,23 @@ def example_arguments(doc):
     return parser
 
 
+def frame_and_save(view, source, direction, up, title, path, size):
+    """Looks at `source` from `direction` (its bounds' centre in the middle), puts `title` on
+    top, saves the view as `path` and deletes it. Returns path."""
+    from paraview.simple import Delete, SaveScreenshot, Show, Text
+    bounds = source.GetDataInformation().GetBounds()
+    centre = np.array([bounds[0] + bounds[1], bounds[2] + bounds[3], bounds[4] + bounds[5]]) / 2
+    view.CameraFocalPoint = centre
+    view.CameraPosition = centre + np.array(direction)
+    view.CameraViewUp = list(up)
+    view.ResetCamera()
+    view.GetActiveCamera().Dolly(1.3)
+    Show(Text(Text=title), view, FontSize=18, Color=[0.1, 0.1, 0.1], WindowLocation="Upper Center")
+    SaveScreenshot(path, view, ImageResolution=size)
+    Delete(view)
+    return path
+
+
 def tile(paths, columns, output):
     """Puts equally sized PNGs side by side, `columns` per row, into one PNG."""
     images = []
