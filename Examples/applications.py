@@ -1,10 +1,9 @@
 """The applications of the operator on real scans, as pictures: spectral low-pass and implicit heat
-filtering of a noisy scan, geodesic distance isolines, the heat kernel signature, the curve
-skeleton, and (with --fig13) the paper's Fig. 13 multi-scale reconstruction.
+filtering of a noisy scan, geodesic distance isolines, the heat kernel signature and the curve
+skeleton (the paper's Fig. 13 multi-scale reconstruction is Examples/fig13.py).
 
 usage: xvfb-run -a pvbatch Examples/applications.py OUTPUT_DIR [--plugin PLUGIN.so]
            [--dragon Testing/Data/scans/dragon_23k.ply] [--bunny Testing/Data/scans/bunny_1k8.ply]
-           [--fig13 [--fig13-scan Testing/Data/scans/dragon_437k.ply] [--fig13-bases 100,500,1000,1500]]
 
 Writes into OUTPUT_DIR:
   applications_denoise.png   the bunny with Gaussian noise of half its spacing; low-pass (200
@@ -13,9 +12,7 @@ Writes into OUTPUT_DIR:
   applications_hks.png       the dragon's heat kernel signature at a small and a middle time
   applications_skeleton.png  the curve skeletons (Laplacian contraction) of the dragon and the
                              bunny over their clouds, coloured by SkeletonNode
-  fig13_reconstruction.png   (--fig13) the scan rebuilt from 100, 500, 1000, 1500 eigenvectors
 """
-import argparse
 import os
 import sys
 import time
@@ -24,26 +21,19 @@ import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
-from lbo_images import tile  # noqa: E402
+from lbo_images import SCANS, example_arguments, frame_and_save, tile  # noqa: E402
 from paraview import servermanager  # noqa: E402
 from paraview.simple import (  # noqa: E402
-    ColorBy, CreateView, Delete, LoadPlugin, OutputPort, PVTrivialProducer, SaveScreenshot, Show,
-    Text)
+    ColorBy, CreateView, LoadPlugin, OutputPort, PVTrivialProducer, Show)
 from vtkmodules.util import numpy_support  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: E402
 from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
 
-scans = os.path.join(here, "..", "Testing", "Data", "scans")
-parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-parser.add_argument("output")
-parser.add_argument("--plugin", default=os.path.join(
-    here, "..", "build", "lib", "paraview-plugins", "LaplaceBeltrami", "LaplaceBeltrami.so"))
+scans = SCANS
+parser = example_arguments(__doc__)
 parser.add_argument("--dragon", default=os.path.join(scans, "dragon_23k.ply"))
 parser.add_argument("--bunny", default=os.path.join(scans, "bunny_1k8.ply"))
-parser.add_argument("--fig13", action="store_true", help="also the multi-scale reconstruction")
-parser.add_argument("--fig13-scan", default=os.path.join(scans, "dragon_437k.ply"))
-parser.add_argument("--fig13-bases", default="100,500,1000,1500")
 args = parser.parse_args()
 os.makedirs(args.output, exist_ok=True)
 LoadPlugin(args.plugin, remote=False, ns=globals())
@@ -90,22 +80,7 @@ def panel(source, name, path, direction, title, component=-1, bands=0, up=(0, 1,
     if bands:
         lut.Discretize = 1
         lut.NumberOfTableValues = bands
-    return save(view, source, path, direction, title, up)
-
-
-def save(view, source, path, direction, title, up=(0, 1, 0)):
-    """Looks at `source` from `direction`, adds the title, writes the view to `path`, deletes it."""
-    bounds = source.GetDataInformation().GetBounds()
-    centre = np.array([bounds[0] + bounds[1], bounds[2] + bounds[3], bounds[4] + bounds[5]]) / 2
-    view.CameraFocalPoint = centre
-    view.CameraPosition = centre + np.array(direction)
-    view.CameraViewUp = list(up)
-    view.ResetCamera()
-    view.GetActiveCamera().Dolly(1.3)
-    Show(Text(Text=title), view, FontSize=18, Color=[0.1, 0.1, 0.1], WindowLocation="Upper Center")
-    SaveScreenshot(path, view, ImageResolution=PANEL)
-    Delete(view)
-    return path
+    return frame_and_save(view, source, direction, up, title, path, PANEL)
 
 
 def temp(name):
@@ -169,7 +144,7 @@ def skeleton_panel(source, path, direction, title):
     lines = Show(OutputPort(source, 1), view, Representation="Wireframe", LineWidth=5,
                  RenderLinesAsTubes=1, AmbientColor=[0.1, 0.1, 0.1], DiffuseColor=[0.1, 0.1, 0.1])
     lines.ColorArrayName = ["POINTS", ""]
-    return save(view, source, path, direction, title)
+    return frame_and_save(view, source, direction, (0, 1, 0), title, path, PANEL)
 
 
 # The defaults over-contract the dragon (its skeleton's nodes span 0.42 of the cloud's length):
@@ -191,19 +166,3 @@ for name, cloud, settings in (
     paths.append(skeleton_panel(skeleton, temp("s" + name), front,
                                 "%s: %d nodes, %d branches" % (name, lines.GetNumberOfPoints(), counts[1])))
 tile(paths, 2, os.path.join(args.output, "applications_skeleton.png"))
-
-# 5. The paper's Fig. 13: the scan rebuilt from 100, 500, 1000, 1500 bases (one eigensolve).
-if args.fig13:
-    bases = [int(b) for b in args.fig13_bases.split(",")]
-    scan, xyz = read_cloud(args.fig13_scan)
-    start = time.time()
-    eigen = LaplaceBeltramiEigenvectors(Input=scan, NumberOfEigenpairs=max(bases))  # noqa: F821
-    eigen.UpdatePipeline()
-    print("fig13: %d eigenpairs of %d points: %.1f s" % (max(bases), len(xyz), time.time() - start))
-    paths = []
-    for b in bases:
-        rebuilt = LaplaceBeltramiReconstruction(Input=eigen, NumberOfBases=b)  # noqa: F821
-        rebuilt.UpdatePipeline()
-        paths.append(panel(rebuilt, "ReconstructionError", temp("r%d" % b), front, "%d bases" % b))
-    print("fig13: all reconstructions after %.1f s" % (time.time() - start))
-    tile(paths, len(paths), os.path.join(args.output, "fig13_reconstruction.png"))

@@ -7,10 +7,13 @@
 //                     [--threads 2] [--eigenpairs 36] [--operator fv|hk] [--factorization auto|ldlt]
 //                     [--eigensolver block,single,spectra] [--ply FILE] [--pairs-per-slice P]
 //                     [--pipeline 1]
+//                     [--block-size B] [--max-basis M]
 // --ply runs on the vertices of an ASCII PLY file (x y z first on every vertex line) instead of
 // generated spheres (the sphere columns "area" and "max err" then mean nothing).
 // --pairs-per-slice sets EigenOptions::PairsPerSlice for "block" (0: automatic); "single" is the
-// block solver with a single shift whatever the number of pairs.
+// block solver with a single shift whatever the number of pairs. --block-size and --max-basis set
+// EigenOptions::BlockSize and MaxBasis (defaults 8 and 0, automatic); with slicing or either set a
+// second line splits the eigensolve into factorizations, solves and the rest of the iteration.
 // With several eigensolvers, each configuration runs them in turn (each in its own process) and
 // the later rows print their eigensolve time as a ratio to the first one's.
 // --pipeline 1 also runs, after each configuration's core row and in a process of its own, the
@@ -63,6 +66,8 @@ struct Settings
   std::vector<std::string> Eigensolvers{ "block" };
   std::string Ply;
   long PairsPerSlice = 0;
+  long BlockSize = 8;
+  long MaxBasis = 0;
   bool Pipeline = false;
 };
 
@@ -204,6 +209,8 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     options.PairsPerSlice =
       solver == "single" ? std::numeric_limits<Index>::max() : s.PairsPerSlice;
     options.Eigensolver = solver == "spectra" ? EigensolverType::Spectra : EigensolverType::Block;
+    options.BlockSize = s.BlockSize;
+    options.MaxBasis = s.MaxBasis;
     r = SmallestEigenpairs(S, Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), n), options);
     if (!r.Outcome.Ok)
     {
@@ -220,6 +227,17 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     build > 0 ? "" : "", r.Statistics.FactorizationSeconds, r.Statistics.IterationSeconds,
     static_cast<long>(r.Statistics.Operations), static_cast<double>(S.nonZeros()) / n,
     100.0 * (total / (4.0 * M_PI) - 1.0), 100.0 * worst);
+  if (r.Statistics.Slices > 0 || s.BlockSize != 8 || s.MaxBasis != 0)
+  {
+    // Where the eigensolve went: factorizations, solves, and the rest of the iteration
+    // (orthogonalization, projected problems, rotations).
+    std::printf("%*s %ld slices, %ld factorizations %.1f s, solves %.1f s, orthogonalization "
+                "and projections %.1f s (%.0fk basis columns read), block %ld, max basis %ld\n",
+      8, "", static_cast<long>(r.Statistics.Slices), static_cast<long>(r.Statistics.Factorizations),
+      r.Statistics.FactorizationSeconds, r.Statistics.SolveSeconds,
+      r.Statistics.IterationSeconds - r.Statistics.SolveSeconds,
+      static_cast<double>(r.Statistics.BasisReads) / 1000.0, s.BlockSize, s.MaxBasis);
+  }
   std::fflush(stdout);
   // The eigensolve time and the eigenvalues go back to the parent for the comparison.
   const double head[CoreTimes] = { tEigen, static_cast<double>(r.Values.size()), tNeighbors,
@@ -405,6 +423,10 @@ int main(int argc, char* argv[])
       s.PairsPerSlice = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--pipeline"))
       s.Pipeline = std::atoi(argv[i + 1]) != 0;
+    else if (!std::strcmp(argv[i], "--block-size"))
+      s.BlockSize = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--max-basis"))
+      s.MaxBasis = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--ply"))
       s.Ply = argv[i + 1];
     else
