@@ -30,7 +30,10 @@
  *    Only neighbours on p's sheet of the surface are placed (OnSameSheet, lboNeighbors.h): a
  *    sample across a thin part or a gap (its offset along n_p too large for its tangential
  *    distance and the angle between the normals), or on the far side of a closed surface when
- *    Radius is large, neither cuts p's cell nor is coupled to p.
+ *    Radius is large, neither cuts p's cell nor is coupled to p. A neighbour that bounds the cell
+ *    at more than 30 degrees to n_p, where that test must allow a large offset, must also be
+ *    reached over the surface (SurfacePaths, lboNeighbors.h); if it is not, it is left out and
+ *    the cell is made again.
  *
  * BSW area: a third of the area of the triangles around p in the local Delaunay triangulation of
  * the projected neighbours. The Delaunay triangles at p are dual to the vertices of p's Voronoi
