@@ -39,27 +39,24 @@ Normals EstimateNormals(const Points& points, const KnnGraph& graph,
     for (Index i = begin; i < end; ++i)
     {
       const Index* row = graph.Row(i);
+      // The PCA plane of p and its `count` nearest neighbours, about their centroid.
+      const auto plane = [&](Index count) {
+        Eigen::Vector3d mean = points.col(i);
+        for (Index j = 0; j < count; ++j)
+        {
+          mean += points.col(row[j]);
+        }
+        mean /= static_cast<double>(count + 1);
+        return FitNormal(points, i, row, count, mean, [](const Eigen::Vector3d&) { return 1.0; }, solver);
+      };
       // The refinement starts from the plane of the nearest few neighbours, which lie on p's
-      // own side of a nearby crease more often than all k do; plain PCA uses all k.
-      const Index k0 = options.RobustIterations > 0 ? std::min<Index>(graph.K, 8) : graph.K;
-      Eigen::Vector3d mean = points.col(i);
-      for (Index j = 0; j < k0; ++j)
-      {
-        mean += points.col(row[j]);
-      }
-      mean /= static_cast<double>(k0 + 1);
-      Eigen::Vector3d normal = FitNormal(points, i, row, k0, mean, [](const Eigen::Vector3d&) { return 1.0; }, solver);
+      // own side of a nearby crease more often than all k do; plain PCA uses all k, unless they
+      // hold two sheets (TwoSheetAngle), where the nearest few lie on p's own sheet.
+      const Index few = std::min<Index>(graph.K, NearSheetNeighbors);
+      Eigen::Vector3d normal = plane(options.RobustIterations > 0 ? few : graph.K);
       if (options.RobustIterations == 0 && graph.K > NearSheetNeighbors)
       {
-        // Two sheets: see TwoSheetAngle.
-        Eigen::Vector3d nearMean = points.col(i);
-        for (Index j = 0; j < NearSheetNeighbors; ++j)
-        {
-          nearMean += points.col(row[j]);
-        }
-        nearMean /= static_cast<double>(NearSheetNeighbors + 1);
-        const Eigen::Vector3d nearNormal = FitNormal(
-          points, i, row, NearSheetNeighbors, nearMean, [](const Eigen::Vector3d&) { return 1.0; }, solver);
+        const Eigen::Vector3d nearNormal = plane(NearSheetNeighbors);
         if (std::abs(nearNormal.dot(normal)) < CosTwoSheetAngle)
         {
           normal = nearNormal;
