@@ -153,21 +153,27 @@ void SurfacePaths::Compute(
   const Points& points, const KnnGraph& graph, Index source, const std::vector<Index>& ids)
 {
   const Index m = static_cast<Index>(ids.size());
-  this->Local.resize(static_cast<std::size_t>(m) + 1);
+  this->Local.resize(static_cast<std::size_t>(m));
   for (Index k = 0; k < m; ++k)
   {
     this->Local[k] = { ids[k], k };
   }
-  // The source is one of the nodes even if ids does not hold it.
-  this->Local[m] = { source, m };
   std::sort(this->Local.begin(), this->Local.end());
   const auto position = [this](Index id) -> Index {
     const auto it = std::lower_bound(
       this->Local.begin(), this->Local.end(), std::make_pair(id, Index(-1)));
     return it != this->Local.end() && it->first == id ? it->second : -1;
   };
+  // The source is a node: its place in ids, or one more node after them.
+  Index start = position(source);
+  Index nodes = m;
+  if (start < 0)
+  {
+    start = nodes++;
+    const std::pair<Index, Index> entry(source, start);
+    this->Local.insert(std::lower_bound(this->Local.begin(), this->Local.end(), entry), entry);
+  }
   // Undirected edges: a - b when b is among the nearest neighbours of a, or a among b's.
-  const Index nodes = m + 1;
   const Index kk = std::min<Index>(graph.K, SurfacePathNeighbors);
   std::vector<std::pair<Index, Index>>& pairs = this->PairScratch;
   pairs.clear();
@@ -201,8 +207,8 @@ void SurfacePaths::Compute(
   // Dijkstra from the source.
   const auto at = [&](Index a) { return points.col(a < m ? ids[a] : source); };
   this->Lengths.assign(static_cast<std::size_t>(nodes), std::numeric_limits<double>::infinity());
-  this->Lengths[m] = 0.0;
-  this->Heap.assign(1, { 0.0, m });
+  this->Lengths[start] = 0.0;
+  this->Heap.assign(1, { 0.0, start });
   const auto later = [](const std::pair<double, Index>& x, const std::pair<double, Index>& y) {
     return x.first > y.first;
   };
