@@ -956,6 +956,7 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
   };
   options.Progress = [self](double fraction) { self->UpdateProgress(0.6 + 0.3 * fraction); };
   options.PairsPerSlice = self->GetPairsPerSlice();
+  options.Schedule = MakeSchedule(self);
   // Spectrum slicing: the slice and the pairs found so far beside the progress bar.
   options.SliceStarted = [self, &options](lbo::Index slice, lbo::Index accepted)
   {

@@ -6,8 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
 #include <numeric>
 #include <sstream>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace lbo
 {
@@ -110,6 +115,50 @@ double Hash(Index row, Index col)
   return static_cast<double>(x >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
+// The dense products over the rows of the basis run on pieces of at most ChunkRows rows: the
+// schedule's ranges cut at the multiples of ChunkRows. f(r0, rows, chunk, whole) gets a piece, the
+// number of its chunk and whether it is the whole chunk (always so when the schedule cuts its
+// ranges at multiples of ChunkRows, as lbo::SerialFor and the filters' schedule do: then every
+// product is made of the same pieces whatever the thread count, and so are its results).
+constexpr Index ChunkRows = 1024;
+
+template <class F>
+bool ForChunks(const ParallelFor& pfor, Index n, const F& f)
+{
+  return pfor(n,
+    [&](Index begin, Index end)
+    {
+      for (Index r0 = begin; r0 < end;)
+      {
+        const Index chunk = r0 / ChunkRows;
+        const Index r1 = std::min(end, (chunk + 1) * ChunkRows);
+        f(r0, r1 - r0, chunk,
+          r0 == chunk * ChunkRows && (r1 == (chunk + 1) * ChunkRows || r1 == n));
+        r0 = r1;
+      }
+    });
+}
+
+// Asks Linux to back a large array with transparent huge pages where the system allows it
+// (madvise mode): the basis is touched first column by column, and 4 KiB page faults cost about
+// a tenth of the block iteration at 128k points in a virtual machine.
+void AdviseHugePages(double* data, Index count)
+{
+#ifdef __linux__
+  const std::uintptr_t page = 4096;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) & ~(page - 1);
+  const std::uintptr_t end =
+    reinterpret_cast<std::uintptr_t>(data + count) & ~(page - 1);
+  if (end > begin + (std::uintptr_t(2) << 20))
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // advice only
+  }
+#else
+  (void)data;
+  (void)count;
+#endif
+}
+
 void FillHash(Eigen::Ref<Eigen::VectorXd> v, Index col)
 {
   for (Index i = 0; i < v.size(); ++i)
@@ -121,15 +170,63 @@ void FillHash(Eigen::Ref<Eigen::VectorXd> v, Index col)
 class Krylov
 {
 public:
-  Krylov(Index n, Index b, Index mmax, const DisjointBasis& z, const Eigen::MatrixXd* x)
+  Krylov(Index n, Index b, Index mmax, const DisjointBasis& z, const Eigen::MatrixXd* x,
+    const ParallelFor& pfor)
     : N(n)
     , B(b)
     , Z(z)
     , X(x && x->cols() > 0 ? x : nullptr)
+    , Schedule(pfor)
     , V(n, mmax)
     , W(n, b)
     , Q(n, b)
   {
+    AdviseHugePages(this->V.data(), this->V.size());
+  }
+
+  /// c = a^T w (a: n rows, k columns; c: k x b), as a sum of the products of the chunks of rows
+  /// in the order of the chunks.
+  void TransposeTimes(
+    const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::MatrixXd& w, Eigen::MatrixXd& c)
+  {
+    const Index k = a.cols(), b = w.cols(), size = k * b;
+    const Index chunks = (this->N + ChunkRows - 1) / ChunkRows;
+    this->Partials.assign(static_cast<size_t>(size * chunks), 0.0);
+    this->Reads += k;
+    this->Cancelled |= !ForChunks(this->Schedule, this->N,
+      [&](Index r0, Index rows, Index chunk, bool whole)
+      {
+        Eigen::Map<Eigen::MatrixXd> part(this->Partials.data() + chunk * size, k, b);
+        if (whole)
+        {
+          Gemm(true, 1.0, a.middleRows(r0, rows), w.middleRows(r0, rows), 1.0, part);
+          return;
+        }
+        const std::lock_guard<std::mutex> lock(this->PartialsMutex); // a chunk split in two
+        Gemm(true, 1.0, a.middleRows(r0, rows), w.middleRows(r0, rows), 1.0, part);
+      });
+    c.setZero(k, b);
+    for (Index chunk = 0; chunk < chunks; ++chunk)
+    {
+      c += Eigen::Map<const Eigen::MatrixXd>(this->Partials.data() + chunk * size, k, b);
+    }
+  }
+
+  /// w -= a c, row chunk by row chunk.
+  void SubtractTimes(
+    const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::MatrixXd& c, Eigen::MatrixXd& w)
+  {
+    this->Reads += a.cols();
+    this->Cancelled |= !ForChunks(this->Schedule, this->N,
+      [&](Index r0, Index rows, Index, bool)
+      { Gemm(false, -1.0, a.middleRows(r0, rows), c, 1.0, w.middleRows(r0, rows)); });
+  }
+
+  /// w -= a a^T w, and c = a^T w.
+  void Project(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::MatrixXd& w, Eigen::MatrixXd& c)
+  {
+    this->TransposeTimes(a, w, c);
+    this->SubtractTimes(a, c, w);
   }
 
   /// w -= Z Z^T w and w -= V V^T w over the first j columns of V, c = V^T w. Classical
@@ -149,10 +246,7 @@ public:
     {
       const Index from = pass == 0 ? local : 0;
       const Eigen::RowVectorXd before = w.colwise().norm();
-      this->C2.resize(j - from, w.cols());
-      Gemm(true, 1.0, this->V.middleCols(from, j - from), w, 0.0, this->C2);
-      Gemm(false, -1.0, this->V.middleCols(from, j - from), this->C2, 1.0, w);
-      this->Reads += 2 * (j - from);
+      this->Project(this->V.middleCols(from, j - from), w, this->C2);
       c.bottomRows(j - from) += this->C2;
       const Eigen::RowVectorXd after = w.colwise().norm();
       if (from == 0 && !(after.array() < 0.7 * before.array()).any())
@@ -168,10 +262,7 @@ public:
       // the basis) loses its V-part's accuracy with it: one more pass over V and X then.
       if (j > 0 && (w.colwise().norm().array() < 0.7 * before.array()).any())
       {
-        this->C2.resize(j, w.cols());
-        Gemm(true, 1.0, this->V.leftCols(j), w, 0.0, this->C2);
-        Gemm(false, -1.0, this->V.leftCols(j), this->C2, 1.0, w);
-        this->Reads += 2 * j;
+        this->Project(this->V.leftCols(j), w, this->C2);
         c += this->C2;
         this->Deflate(w);
       }
@@ -188,10 +279,7 @@ public:
     this->Z.Project(w);
     if (this->X)
     {
-      this->C3.resize(this->X->cols(), w.cols());
-      Gemm(true, 1.0, *this->X, w, 0.0, this->C3);
-      Gemm(false, -1.0, *this->X, this->C3, 1.0, w);
-      this->Reads += 2 * this->X->cols();
+      this->Project(*this->X, w, this->C3);
     }
   }
 
@@ -243,26 +331,29 @@ public:
   {
     this->Reads += j;
     const Index k = s.cols();
-    const Index chunk = 4096;
-    for (Index r0 = 0; r0 < this->N; r0 += chunk)
-    {
-      const Index rows = std::min(chunk, this->N - r0);
-      this->Tmp.resize(rows, k);
-      Gemm(false, 1.0, this->V.block(r0, c0, rows, j), s, 0.0, this->Tmp);
-      this->V.block(r0, c0, rows, k) = this->Tmp;
-    }
+    this->Cancelled |= !ForChunks(this->Schedule, this->N,
+      [&](Index r0, Index rows, Index, bool)
+      {
+        thread_local Eigen::MatrixXd tmp; // at most ChunkRows x k, kept by each thread
+        tmp.resize(rows, k);
+        Gemm(false, 1.0, this->V.block(r0, c0, rows, j), s, 0.0, tmp);
+        this->V.block(r0, c0, rows, k) = tmp;
+      });
   }
 
   const Index N;
   const Index B;
   const DisjointBasis& Z;
   const Eigen::MatrixXd* const X;
+  const ParallelFor& Schedule;
+  std::vector<double> Partials; ///< the chunks' terms of TransposeTimes
+  std::mutex PartialsMutex;
+  bool Cancelled = false; ///< a product was cut short by the schedule's abort
   Eigen::MatrixXd C3;
   Eigen::MatrixXd V;
   Eigen::MatrixXd W;
   Eigen::MatrixXd Q;
   Eigen::MatrixXd C2;
-  Eigen::MatrixXd Tmp;
   Index Replacements = 0;
   Index Reads = 0; ///< columns of V and X read by the products (memory-bound: their cost)
 };
@@ -292,6 +383,11 @@ struct SingleBlasThread
 };
 }
 
+Index BlockBasis(Index maxBasis, Index pairs, Index blockSize)
+{
+  return maxBasis > 0 ? maxBasis : std::max(2 * pairs, pairs + 8 * std::max<Index>(1, blockSize));
+}
+
 BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   const DisjointBasis& deflation, const BlockKrylovOptions& options)
 {
@@ -301,7 +397,7 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   const Index free =
     n - deflation.Count - (options.Locked ? static_cast<Index>(options.Locked->cols()) : 0);
   const Index b = std::max<Index>(1, options.BlockSize);
-  Index mmax = options.MaxBasis > 0 ? options.MaxBasis : 3 * want + 132;
+  Index mmax = BlockBasis(options.MaxBasis, want, b);
   mmax = std::min(mmax, free - b);
   if (want < 1 || mmax < want + b)
   {
@@ -309,7 +405,7 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
                                      "wanted pairs plus two blocks");
     return result;
   }
-  Krylov k(n, b, mmax, deflation, options.Locked);
+  Krylov k(n, b, mmax, deflation, options.Locked, options.Schedule);
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(mmax, mmax); // projected operator, active part
   Eigen::MatrixXd coupling = Eigen::MatrixXd::Zero(b, mmax); // T V_a = V_a H + Q coupling
   Eigen::MatrixXd c, r;
@@ -338,7 +434,7 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
     h.block(col, 0, b, col) = coupling.leftCols(col);
     h.block(0, col, col, b) = coupling.leftCols(col).transpose();
     active += b;
-    if (options.Abort && options.Abort())
+    if (k.Cancelled || (options.Abort && options.Abort()))
     {
       result.Outcome = Status::Failure("cancelled");
       return result;
@@ -441,6 +537,11 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
     h.diagonal().head(keep) = theta.segment(converged, keep);
     coupling.setZero();
     coupling.leftCols(keep) = kept;
+  }
+  if (k.Cancelled)
+  {
+    result.Outcome = Status::Failure("cancelled");
+    return result;
   }
   // Ascending order of lambda = descending theta; the order of locking may differ slightly.
   std::vector<Index> order(want);

@@ -23,8 +23,11 @@
  * disjoint supports (Deflation): the constant mode of every connected component, which T maps
  * to itself exactly, so every component's zero eigenvalue is exact and complete.
  *
- * Every step is serial (or a BLAS call on fixed shapes) and the start block is a fixed hash of
- * the row and column indices, so results are identical from run to run.
+ * The products with the basis (Gram-Schmidt and the restarts' rotations) run over pieces of 1024
+ * rows on the caller's schedule; a product's terms are summed in the order of the pieces, so the
+ * result does not depend on the thread count. Every other step is serial (or a BLAS call on
+ * fixed shapes) and the start block is a fixed hash of the row and column indices, so results
+ * are identical from run to run.
  */
 #ifndef lboBlockEigensolver_h
 #define lboBlockEigensolver_h
@@ -53,7 +56,7 @@ struct BlockKrylovOptions
 {
   Index NumberOfEigenpairs = 20; ///< wanted: the largest eigenvalues of T
   Index BlockSize = 8;           ///< columns per application of T
-  Index MaxBasis = 0;            ///< columns of V; 0 chooses 3 nev + 132 (capped by the space)
+  Index MaxBasis = 0;            ///< columns of V; 0 chooses BlockBasis (capped by the space)
   double Tolerance = 1e-10;      ///< converged when ||T y - theta y|| <= Tolerance * theta
   Index MaxRestarts = 1000;
   Index Deflated = 0; ///< added to the counts of pairs in messages (the caller's own pairs)
@@ -63,6 +66,9 @@ struct BlockKrylovOptions
   /// Orthonormal columns (n rows, may be null or empty) the solve is also confined to the
   /// orthogonal complement of: eigenvectors of T found before (another slice of the spectrum).
   const Eigen::MatrixXd* Locked = nullptr;
+  /// Runs the dense products over the basis's rows (pieces of 1024 rows; see lboCommon.h). A
+  /// schedule that returns false (cancelled) stops the solve with the outcome "cancelled".
+  ParallelFor Schedule = SerialFor;
   std::function<bool()> Abort;          ///< polled before every application of T
   std::function<void(double)> Progress; ///< fraction of the wanted pairs converged, per check
 };
@@ -78,6 +84,16 @@ struct BlockKrylovResult
   /// product with a block of b columns is memory-bound: its cost is about this count times n).
   Index BasisReads = 0;
 };
+
+/// The basis of the block solver for `pairs` wanted pairs (one shift, or one slice of spectrum
+/// slicing): `maxBasis` when positive, else the larger of 2 pairs and pairs + 8 blocks (few pairs
+/// need room for their blocks to converge). With thick restarts a basis about twice the wanted
+/// pairs needs about as many solves as a larger one and reads less in the orthogonalization,
+/// which is most of the time: on the 128k-point sphere 36 pairs took 216 solves and 5.4k basis
+/// columns read with 100 columns against 232 and 8.1k with the 240 of the rule before (3 pairs +
+/// 132), 100 pairs 408 and 17.6k with 200 against 424 and 25.0k with 432; 1000 pairs of the
+/// 23k-point dragon in slices of 250, 2944 solves and 362k reads with 500, 3064 and 385k with 532.
+Index BlockBasis(Index maxBasis, Index pairs, Index blockSize = 8);
 
 /// T applied to a block: out = T in (in and out are n x b; out is sized by the callee).
 using BlockOperator = std::function<void(const Eigen::MatrixXd& in, Eigen::MatrixXd& out)>;

@@ -16,6 +16,7 @@
 #include <numeric>
 #include <string>
 #include <exception>
+#include <new>
 #include <sstream>
 #include <vector>
 
@@ -196,6 +197,90 @@ DisjointBasis ConstantModes(const SparseMatrix& s, const Eigen::VectorXd& sqrtMa
   return z;
 }
 
+// out = f^-1 in for a block of right-hand sides.
+template <class Factorization>
+void SolveInto(Factorization& f, const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+{
+  out = f.solve(in);
+}
+
+#ifdef LBO_HAVE_CHOLMOD
+// A CHOLMOD factorization whose block solves keep their arrays: cholmod_solve2 reuses the
+// solution and its two work arrays from one call to the next, where Eigen's solve() allocates
+// three n x b arrays and frees them on every call. For the simplicial LDL^T (no pivoting; it factorizes indefinite matrices unless
+// a pivot is exactly zero) it also gives D: the first entry of each column of the factor.
+template <class Base>
+class CholmodFactor : public Base
+{
+public:
+  CholmodFactor() = default;
+  CholmodFactor(const CholmodFactor&) = delete;
+  CholmodFactor& operator=(const CholmodFactor&) = delete;
+  ~CholmodFactor()
+  {
+    cholmod_free_dense(&this->X, &this->cholmod());
+    cholmod_free_dense(&this->Y, &this->cholmod());
+    cholmod_free_dense(&this->E, &this->cholmod());
+  }
+
+  void SolveInto(const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+  {
+    cholmod_dense b{};
+    b.nrow = static_cast<size_t>(in.rows());
+    b.ncol = static_cast<size_t>(in.cols());
+    b.nzmax = b.nrow * b.ncol;
+    b.d = b.nrow;
+    b.x = const_cast<double*>(in.data()); // read only
+    b.xtype = CHOLMOD_REAL;
+    b.dtype = CHOLMOD_DOUBLE;
+    if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &b, nullptr, &this->X, nullptr,
+          &this->Y, &this->E, &this->cholmod()))
+    {
+      throw std::bad_alloc(); // CHOLMOD fails a solve only when it cannot allocate
+    }
+    out = Eigen::Map<const Eigen::MatrixXd>(
+      static_cast<const double*>(this->X->x), in.rows(), in.cols());
+  }
+
+  /// The number of negative entries of D (simplicial LDL^T only; -1 for any other factor).
+  Index Negatives() const
+  {
+    const cholmod_factor* f = this->m_cholmodFactor;
+    if (!f || f->is_super || f->is_ll || f->xtype != CHOLMOD_REAL)
+    {
+      return -1;
+    }
+    const auto* p = static_cast<const SparseMatrix::StorageIndex*>(f->p);
+    const auto* x = static_cast<const double*>(f->x);
+    Index count = 0;
+    for (size_t j = 0; j < f->n; ++j)
+    {
+      count += x[p[j]] < 0.0 ? 1 : 0;
+    }
+    return count;
+  }
+
+private:
+  cholmod_dense* X = nullptr;
+  cholmod_dense* Y = nullptr;
+  cholmod_dense* E = nullptr;
+};
+
+using CholmodLLT = CholmodFactor<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>;
+using CholmodLDLT = CholmodFactor<Eigen::CholmodSimplicialLDLT<SparseMatrix, Eigen::Lower>>;
+
+template <class Base>
+void SolveInto(CholmodFactor<Base>& f, const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+{
+  f.SolveInto(in, out);
+}
+
+Index Negatives(const CholmodLDLT& f)
+{
+  return f.Negatives();
+}
+#endif
+
 // The block Krylov-Schur solver on (M - sigma I)^-1, on the complement of z: `want` pairs.
 template <class Factorization>
 Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis& z, Index want,
@@ -216,7 +301,7 @@ Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis
                                 Eigen::MatrixXd& out)
   {
     const auto ts = std::chrono::steady_clock::now();
-    out = solver.solve(in);
+    SolveInto(solver, in, out);
     solveSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
   };
   BlockKrylovOptions o;
@@ -227,6 +312,7 @@ Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis
   o.Tolerance = options.Tolerance;
   o.MaxRestarts = options.MaxIterations;
   o.Abort = options.Abort;
+  o.Schedule = options.Schedule;
   o.Progress = options.Progress;
   BlockKrylovResult r = BlockKrylovSchur(apply, m.rows(), z, o);
   stats.FactorizationSeconds = std::chrono::duration<double>(t1 - t0).count();
@@ -253,35 +339,6 @@ Index Negatives(const Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>& f)
   return (f.vectorD().array() < 0.0).count();
 }
 
-#ifdef LBO_HAVE_CHOLMOD
-// CHOLMOD's simplicial LDL^T (no pivoting; it factorizes indefinite matrices unless a pivot is
-// exactly zero), with access to D: the first entry of each column of the simplicial factor.
-class CholmodLDLT : public Eigen::CholmodSimplicialLDLT<SparseMatrix, Eigen::Lower>
-{
-public:
-  Index Negatives() const
-  {
-    const cholmod_factor* f = this->m_cholmodFactor;
-    if (!f || f->is_super || f->is_ll || f->xtype != CHOLMOD_REAL)
-    {
-      return -1;
-    }
-    const auto* p = static_cast<const SparseMatrix::StorageIndex*>(f->p);
-    const auto* x = static_cast<const double*>(f->x);
-    Index count = 0;
-    for (size_t j = 0; j < f->n; ++j)
-    {
-      count += x[p[j]] < 0.0 ? 1 : 0;
-    }
-    return count;
-  }
-};
-
-Index Negatives(const CholmodLDLT& f)
-{
-  return f.Negatives();
-}
-#endif
 
 // Spectrum slicing: the `want` smallest eigenpairs of m above the deflated z.Count zeros, in
 // slices of about `per` pairs (see lboEigensolver.h). Slice 0 is the ordinary shift-invert
@@ -323,7 +380,7 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     }
     EigenOptions first = options;
     first.Progress = [&](double f) { progress(f); };
-    first.MaxBasis = SliceBasis(options.MaxBasis, per, options.BlockSize);
+    first.MaxBasis = BlockBasis(options.MaxBasis, per, options.BlockSize);
     Eigen::VectorXd v;
     Eigen::MatrixXd x;
     EigenStatistics s0;
@@ -430,17 +487,18 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     const auto apply = [&ldlt, &solveSeconds](const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
     {
       const auto ts = Clock::now();
-      out = ldlt.solve(in);
+      SolveInto(ldlt, in, out);
       solveSeconds += std::chrono::duration<double>(Clock::now() - ts).count();
     };
     BlockKrylovOptions o;
     o.NumberOfEigenpairs = std::min(per, n - z.Count - locked.cols() - 2 * options.BlockSize);
     o.BlockSize = options.BlockSize;
-    o.MaxBasis = SliceBasis(options.MaxBasis, per, options.BlockSize);
+    o.MaxBasis = BlockBasis(options.MaxBasis, per, options.BlockSize);
     o.Deflated = z.Count + locked.cols();
     o.Tolerance = options.Tolerance;
     o.MaxRestarts = options.MaxIterations;
     o.Abort = options.Abort;
+    o.Schedule = options.Schedule;
     o.Progress = [&](double f) { progress(f); };
     o.Indefinite = true;
     o.Locked = &locked;
@@ -555,11 +613,6 @@ Index SlicePairs(Index pairsPerSlice, Index pairs)
   return pairs > above ? per : 0;
 }
 
-Index SliceBasis(Index maxBasis, Index per, Index blockSize)
-{
-  return maxBasis > 0 ? maxBasis : std::max(2 * per, per + 4 * std::max<Index>(1, blockSize));
-}
-
 bool HaveCholmod()
 {
 #ifdef LBO_HAVE_CHOLMOD
@@ -637,7 +690,7 @@ EigenResult Smallest(
       if (cholmod)
       {
         result.Outcome =
-          SlicedEigenpairs<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>, CholmodLDLT>(
+          SlicedEigenpairs<CholmodLLT, CholmodLDLT>(
           m, sigma, z, nev - z.Count, per, options, values, y, result.Statistics);
       }
 #endif
@@ -656,7 +709,7 @@ EigenResult Smallest(
 #ifdef LBO_HAVE_CHOLMOD
       if (cholmod)
       {
-        result.Outcome = BlockShiftInvert<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>(
+        result.Outcome = BlockShiftInvert<CholmodLLT>(
           m, sigma, z, nev - zeros, options, v, x, result.Statistics);
       }
 #endif

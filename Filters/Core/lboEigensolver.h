@@ -35,7 +35,7 @@
  *   point between the last wanted eigenvalue and the next one found matches the pairs found
  *   below it exactly. A count that does not match puts another slice in between; more pairs
  *   than the count is a failure (never silently doubled). Every slice's block solver keeps a
- *   basis of SliceBasis (2 per by default) with thick restarts: its orthogonalization, memory-bound
+ *   basis of BlockBasis (2 per by default, lboBlockEigensolver.h) with thick restarts: its orthogonalization, memory-bound
  *   dense products that read the basis once per block, dominates the time (about 9/10 of it at
  *   23k to 437k points), and a basis of 2 per instead of 3 per + 132 halves it (measured:
  *   EigenStatistics, README). The LDL^T's symbolic analysis is done once for all slices (the
@@ -73,14 +73,6 @@ enum class EigensolverType
 /// `pairs` wanted pairs (beyond the exact zero modes), or 0 when one shift is used.
 Index SlicePairs(Index pairsPerSlice, Index pairs);
 
-/// The basis of the block solver in each slice of spectrum slicing with `per` pairs per slice:
-/// an EigenOptions::MaxBasis setting when positive, else the larger of 2 per and per + 4 blocks
-/// (small slices need room for their blocks to converge). A basis of 2 per with thick
-/// restarts needs fewer solves than 3 per + 132 without (2824 against 3520 for 1000 pairs of the
-/// 23k-point dragon in slices of 250) and reads the basis about half as often in the
-/// orthogonalization, which dominates the time (README, Speed).
-Index SliceBasis(Index maxBasis, Index per, Index blockSize = 8);
-
 /// Whether this build can factorize with CHOLMOD (SuiteSparse).
 bool HaveCholmod();
 
@@ -95,12 +87,17 @@ struct EigenOptions
   /// Right-hand sides per solve of the block solver, >= 1 (default 8).
   Index BlockSize = 8;
   /// Basis vectors kept by the block solver (memory: N x MaxBasis doubles); 0 (default) chooses
-  /// 3 NumberOfEigenpairs + 132. Must exceed the pairs not deflated by two blocks.
+  /// BlockBasis (lboBlockEigensolver.h): the larger of 2 and 1 NumberOfEigenpairs + 8 blocks, or
+  /// of 2 and 1 PairsPerSlice + 8 blocks per slice. Must exceed the pairs not deflated by two
+  /// blocks.
   Index MaxBasis = 0;
   /// Spectrum slicing (block solver only, see the file comment): pairs per slice. 0 (default)
   /// chooses automatically: one shift up to 500 pairs (beyond the zero modes), slices of 250
   /// above. A positive value slices whenever more pairs than it are wanted.
   Index PairsPerSlice = 0;
+  /// Block solver: runs its dense products with the basis over pieces of 1024 rows (the same
+  /// results for any thread count, see lboBlockEigensolver.h).
+  ParallelFor Schedule = SerialFor;
   /// Polled before every solve with the factorization (the iterative path); when it returns
   /// true the solve stops and the outcome says "cancelled".
   std::function<bool()> Abort;

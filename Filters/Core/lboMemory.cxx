@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboMemory.h"
 
+#include "lboBlockEigensolver.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -49,14 +51,14 @@ MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Ind
       // vectors (at most 2 per and per columns), and one array of the accepted pairs (nev + per
       // columns) that becomes the result in place; a second factor (LDL^T) beside the first.
       m.Factorization *= 2.0;
-      const Index ncv = std::min(SliceBasis(0, per, block), n - block) + 2 * block + 3 * per;
+      const Index ncv = std::min(BlockBasis(0, per, block), n - block) + 2 * block + 3 * per;
       m.Basis = 8.0 * nd * static_cast<double>(ncv);
       m.Vectors = 8.0 * (static_cast<double>(nev + per) * nd +
                           static_cast<double>(nev) * static_cast<double>(outputPoints));
       return m;
     }
     const Index ncv = solver == EigensolverType::Block
-      ? std::min(3 * nev + 132, n - block) + 2 * block
+      ? std::min(BlockBasis(0, nev, block), n - block) + 2 * block
       : std::min(n, std::max<Index>(2 * nev + 1, nev + 20));
     m.Basis = 8.0 * nd * static_cast<double>(ncv);
   }

@@ -12,12 +12,12 @@
  *   spheres of 8 000 to 96 000 points: 0.45-0.47 for the finite-volume operator, e = 7, and for
  *   the heat kernel, e = 110); 0.6 with 10 bytes per entry (value and index) is used;
  * - basis: for the block solver (lboBlockEigensolver.h, the default) N (MaxBasis + 2 b)
- *   doubles, MaxBasis = min(3 nev + 132, N - b), b = 8, the basis and two blocks; for Spectra's
+ *   doubles, MaxBasis = min(BlockBasis, N - b), b = 8, the basis and two blocks; for Spectra's
  *   Lanczos N ncv doubles, ncv = min(N, max(2 nev + 1, nev + 20));
  * - eigenvectors: N nev doubles, twice (the solver's Ritz vectors and the A-scaled result), plus
  *   the output arrays, one per input point;
  * - with spectrum slicing (block solver, more pairs than EigenOptions::PairsPerSlice allows for
- *   one shift, SlicePairs): per = pairs per slice; the basis of one slice (SliceBasis, 2 per,
+ *   one shift, SlicePairs): per = pairs per slice; the basis of one slice (BlockBasis, 2 per,
  *   and 2 b columns) plus its copy of the locked earlier pairs and its Ritz vectors (3 per
  *   columns), the accepted pairs once (nev + per columns, scaled in place into the result), the output
  *   arrays, and a second factor (the LDL^T of the slice beside the first slice's Cholesky);

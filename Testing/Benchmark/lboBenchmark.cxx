@@ -211,6 +211,7 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     options.Eigensolver = solver == "spectra" ? EigensolverType::Spectra : EigensolverType::Block;
     options.BlockSize = s.BlockSize;
     options.MaxBasis = s.MaxBasis;
+    options.Schedule = pfor;
     r = SmallestEigenpairs(S, Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), n), options);
     if (!r.Outcome.Ok)
     {

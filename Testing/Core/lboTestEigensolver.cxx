@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstring>
 #include <limits>
+#include <memory>
+#include <thread>
 #include <vector>
 
 using namespace lbo;
@@ -289,6 +293,72 @@ TEST(Eigensolver, BlockIsDeterministic)
   ASSERT_EQ(a.Vectors.size(), b.Vectors.size());
   EXPECT_EQ(0, std::memcmp(a.Values.data(), b.Values.data(), sizeof(double) * a.Values.size()));
   EXPECT_EQ(0, std::memcmp(a.Vectors.data(), b.Vectors.data(), sizeof(double) * a.Vectors.size()));
+}
+
+// A schedule that runs the ranges [k step, (k + 1) step) on `threads` threads at once (k taken in
+// turn), and returns false (cancelled) once `cancelAfter` ranges have run over all its calls.
+ParallelFor ThreadedSchedule(Index step, int threads, int cancelAfter = -1)
+{
+  auto ran = std::make_shared<std::atomic<int>>(0);
+  return [=](Index n, const RangeFunction& kernel)
+  {
+    std::atomic<Index> next(0);
+    std::atomic<bool> cancelled(false);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+    {
+      pool.emplace_back(
+        [&]()
+        {
+          for (Index k = next++; k * step < n; k = next++)
+          {
+            if (cancelAfter >= 0 && *ran >= cancelAfter)
+            {
+              cancelled = true;
+              return;
+            }
+            kernel(k * step, std::min(n, (k + 1) * step));
+            ++*ran;
+          }
+        });
+    }
+    for (auto& t : pool)
+    {
+      t.join();
+    }
+    return !cancelled;
+  };
+}
+
+// The block solver's products run on the caller's schedule in pieces of 1024 rows summed in their
+// order: bit for bit the serial result on 3 threads with ranges of 1024 or 2048 rows; to round-off
+// with ranges that split the pieces (700 rows: a piece's terms are then added in the order the
+// threads take them); a schedule that cancels ends the solve with "cancelled".
+TEST(Eigensolver, BlockIsIndependentOfTheSchedule)
+{
+  const Problem p = FiniteVolumeProblem(shapes::RandomSphere(5000, 11));
+  EigenOptions options;
+  options.NumberOfEigenpairs = 20;
+  const EigenResult serial = SmallestEigenpairs(p.S, p.A, options);
+  ASSERT_TRUE(serial.Outcome.Ok) << serial.Outcome.Message;
+  for (Index step : { 1024, 2048 })
+  {
+    options.Schedule = ThreadedSchedule(step, 3);
+    const EigenResult threaded = SmallestEigenpairs(p.S, p.A, options);
+    ASSERT_TRUE(threaded.Outcome.Ok) << threaded.Outcome.Message;
+    EXPECT_EQ(0,
+      std::memcmp(serial.Values.data(), threaded.Values.data(), sizeof(double) * serial.Values.size()));
+    EXPECT_EQ(0,
+      std::memcmp(serial.Vectors.data(), threaded.Vectors.data(), sizeof(double) * serial.Vectors.size()));
+  }
+  options.Schedule = ThreadedSchedule(700, 3);
+  const EigenResult split = SmallestEigenpairs(p.S, p.A, options);
+  ASSERT_TRUE(split.Outcome.Ok) << split.Outcome.Message;
+  ExpectSameValues(serial.Values, split.Values, p.A.sum());
+  options.Schedule = ThreadedSchedule(1024, 2, 40);
+  const EigenResult cancelled = SmallestEigenpairs(p.S, p.A, options);
+  EXPECT_FALSE(cancelled.Outcome.Ok);
+  EXPECT_EQ(cancelled.Outcome.Message, "cancelled");
 }
 
 TEST(Eigensolver, BlockCancelsAndReportsProgress)

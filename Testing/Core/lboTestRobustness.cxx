@@ -153,9 +153,9 @@ TEST(Memory, MillionPointsThousandsOfEigenpairs)
     1000000, 2000, FiniteVolumeEntriesPerRow, 1000000, EigensolverType::Spectra);
   EXPECT_DOUBLE_EQ(m.Vectors, 8.0 * 2000 * 3e6);
   EXPECT_DOUBLE_EQ(m.Basis, 8.0 * 1e6 * 4001);
-  // The block solver's basis with one shift: 3 nev + 132 columns and two blocks of 8.
+  // The block solver's basis with one shift: 2 nev columns and two blocks of 8.
   EXPECT_DOUBLE_EQ(EstimateEigenMemory(1000000, 2000, FiniteVolumeEntriesPerRow, 1000000,
-                     EigensolverType::Block, 1000000).Basis, 8.0 * 1e6 * 6148);
+                     EigensolverType::Block, 1000000).Basis, 8.0 * 1e6 * 4016);
   // Spectrum slicing (automatic above 500 pairs, 250 per slice): one slice's basis (2 per and
   // two blocks) and 3 per columns of locked pairs and Ritz vectors; the accepted pairs (nev + per
   // columns) and the output arrays.
@@ -168,7 +168,7 @@ TEST(Memory, MillionPointsThousandsOfEigenpairs)
   // Twenty pairs of the same cloud fit in a few GB.
   EXPECT_LT(EstimateEigenMemory(1000000, 20, FiniteVolumeEntriesPerRow, 1000000,
               EigensolverType::Spectra).Total(), 3e9);
-  // The block solver's larger basis (208 columns, 1.7 GB) still fits in a few GB.
+  // The block solver's larger basis (84 + 16 columns, 0.8 GB) still fits in a few GB.
   EXPECT_LT(EstimateEigenMemory(1000000, 20, FiniteVolumeEntriesPerRow, 1000000).Total(), 4e9);
 }
 
