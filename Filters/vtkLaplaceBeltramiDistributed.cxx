@@ -38,6 +38,23 @@ bool RunEigenvectors(
   return false;
 }
 
+int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformationVector**,
+  vtkPointSet*, int, const char*, vtkLaplaceBeltramiInternals::Geometry&, Eigen::MatrixXd&,
+  std::vector<double>&)
+{
+  return -1;
+}
+
+bool Agree(vtkAlgorithm*, const char*, bool ok)
+{
+  return ok;
+}
+
+Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local)
+{
+  return local;
+}
+
 bool Refuse(vtkAlgorithm*, const char*, vtkInformationVector**, int&)
 {
   return false;
@@ -569,6 +586,25 @@ int Failed(vtkAlgorithm* self, const char* what, int mine)
   return 0;
 }
 
+// The median of the values of all ranks (gathered, then the serial lbo::Median: the same
+// value as on the whole cloud, on every rank). Collective.
+double GlobalMedian(vtkMPIController* controller, const std::vector<double>& mine)
+{
+  const int size = controller->GetNumberOfProcesses();
+  std::vector<vtkIdType> counts(size), offsets(size, 0);
+  const vtkIdType count = static_cast<vtkIdType>(mine.size());
+  controller->AllGather(&count, counts.data(), 1);
+  vtkIdType total = 0;
+  for (int r = 0; r < size; ++r)
+  {
+    offsets[r] = total;
+    total += counts[r];
+  }
+  std::vector<double> all(total);
+  controller->AllGatherV(mine.data(), all.data(), count, counts.data(), offsets.data());
+  return lbo::Median(std::move(all));
+}
+
 // The agreed, consistently oriented normals of the owned points (3 x Owned), computed on the
 // piece grown by 3 r_k, or taken from the input; and the global median spacing when asked for.
 // Returns 0 on failure (an error was reported on every rank).
@@ -636,18 +672,7 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
         }
       }
     }
-    std::vector<vtkIdType> counts(piece.Size), offsets(piece.Size, 0);
-    const vtkIdType count = static_cast<vtkIdType>(mine.size());
-    piece.Controller->AllGather(&count, counts.data(), 1);
-    vtkIdType total = 0;
-    for (int r = 0; r < piece.Size; ++r)
-    {
-      offsets[r] = total;
-      total += counts[r];
-    }
-    std::vector<double> all(total);
-    piece.Controller->AllGatherV(mine.data(), all.data(), count, counts.data(), offsets.data());
-    median = lbo::Median(all);
+    median = GlobalMedian(piece.Controller, mine);
   }
   if (useInput)
   {
@@ -886,6 +911,133 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
   return true;
 }
 
+namespace
+{
+// A distributed eigensolve in a build without PETSc/SLEPc: the error saying so.
+int NoEigensolver(vtkAlgorithm* self, const char* what, vtkMPIController* controller)
+{
+  vtkErrorWithObjectMacro(self, << what << ": the cloud is distributed over "
+                                << controller->GetNumberOfProcesses()
+                                << " processes and this build has no distributed eigensolver "
+                                   "(PETSc/SLEPc were not found when it was built: install "
+                                   "libslepc-real-dev and rebuild), or run on one process.");
+  return 0;
+}
+
+#if defined(LAPLACEBELTRAMI_HAVE_SLEPC)
+// The distributed eigensolve of the filter's operator: the piece with its ghosts (Prepare), the
+// operator rows of the owned points in global numbering, and SLEPc (vtkLaplaceBeltramiSlepc.h)
+// for the `pairs` smallest pairs (at most the points of all ranks; a warning naming `countName`
+// when fewer). On a rank with points, `output` gets the owned points with the input passed
+// through, the arrays the piece computed (Normals, AreaElement, BoundaryPoints) and the
+// recorded settings, and `area` their A. Returns 0 after one error on every rank.
+int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+  vtkMPIController* controller, vtkPointSet* input, int pairs, const char* countName,
+  vtkPointSet* output, Piece& piece, vtkLaplaceBeltramiSlepc::Result& spectrum,
+  std::vector<double>& area)
+{
+  std::set<std::string> injected;
+  bool done = false;
+  double median = 0.0;
+  if (!Prepare(
+        self, what, Reach::Operator, controller, input, piece, injected, done, output, median))
+  {
+    return 0;
+  }
+  // The operator on the piece, its owned rows in global numbering.
+  internals::Geometry g;
+  lbo::SparseMatrix stiffness;
+  vtkLaplaceBeltramiSlepc::Problem problem;
+  problem.Communicator =
+    static_cast<vtkMPICommunicator*>(controller->GetCommunicator())->GetMPIComm()->GetHandle();
+  problem.FirstRow = piece.FirstRow;
+  problem.GlobalRows = piece.GlobalSize;
+  problem.Offsets.assign(1, 0);
+  int ok = 1;
+  std::string why;
+  if (piece.Owned > 0)
+  {
+    const Scope scope(median);
+    int st = 1;
+    ok =
+      internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st) ? 1
+                                                                                               : 0;
+    if (ok)
+    {
+      why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
+      ok = why.empty() ? 1 : 0;
+    }
+    const lbo::PointMap& map = g.Map();
+    for (vtkIdType i = 0; ok && i < piece.Owned; ++i)
+    {
+      const vtkIdType e = piece.OwnedAt[i];
+      const lbo::Index d = map.Target[e];
+      if (map.Source[d] != e || map.Share[e] != 1.0)
+      {
+        why = "the distributed eigensolve needs every point distinct and kept, and point " +
+              std::to_string(piece.Gid[i]) +
+              " is coincident with another or detached as an outlier; remove such points first, "
+              "or run on one process";
+        ok = 0;
+        break;
+      }
+      for (lbo::SparseMatrix::InnerIterator it(stiffness, d); it; ++it)
+      {
+        const lbo::Index column = map.Source[it.index()];
+        if (map.Share[column] != 1.0)
+        {
+          why = "the distributed eigensolve needs every point distinct and kept, and a "
+                "neighbour of point " +
+                std::to_string(piece.Gid[i]) +
+                " is coincident with another; remove such points first, or run on one process";
+          ok = 0;
+          break;
+        }
+        problem.Columns.push_back(piece.ExtendedRow[column]);
+        problem.Values.push_back(it.value());
+      }
+      problem.Offsets.push_back(static_cast<std::int64_t>(problem.Columns.size()));
+      problem.Mass.push_back(g.Area[d]);
+      problem.Order.push_back(piece.Gid[i]);
+    }
+    if (!ok && !why.empty())
+    {
+      vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+    }
+  }
+  if (!piece.AllMin(ok))
+  {
+    return Failed(self, what, ok);
+  }
+  problem.Pairs = static_cast<int>(std::min<vtkIdType>(pairs, piece.GlobalSize));
+  if (problem.Pairs < pairs && piece.Rank == 0)
+  {
+    vtkWarningWithObjectMacro(self, "Asked for " << pairs << " " << countName << " of "
+                                                 << piece.GlobalSize << " points; computing "
+                                                 << problem.Pairs << ".");
+  }
+  self->SetProgressText("distributed eigensolve");
+  self->UpdateProgress(0.6);
+  why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
+  if (!why.empty())
+  {
+    vtkErrorWithObjectMacro(self, << what << ": " << why << "; ask for fewer " << countName << ".");
+    return 0;
+  }
+  if (piece.Owned > 0)
+  {
+    vtkNew<vtkPolyData> result;
+    internals::PassInput(piece.Extended, result);
+    internals::AddComputedArrays(g, result->GetPointData());
+    internals::RecordSettings(self, g, piece.Extended, result);
+    Restrict(piece, result, injected, output);
+    area = std::move(problem.Mass);
+  }
+  return 1;
+}
+#endif
+}
+
 bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, int& status)
 {
@@ -897,12 +1049,7 @@ bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector*
   }
   const char* what = "Cannot compute eigenvectors";
 #if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
-  vtkErrorWithObjectMacro(self, << what << ": the cloud is distributed over "
-                                << controller->GetNumberOfProcesses()
-                                << " processes and this build has no distributed eigensolver "
-                                   "(PETSc/SLEPc were not found when it was built: install "
-                                   "libslepc-real-dev and rebuild), or run on one process.");
-  status = 0;
+  status = NoEigensolver(self, what, controller);
   return true;
 #else
   status = internals::Guard(self, what, outputVector,
@@ -911,111 +1058,20 @@ bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector*
       vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
       vtkTable* table = vtkTable::GetData(outputVector, 1);
       Piece piece;
-      std::set<std::string> injected;
-      bool done = false;
-      double median = 0.0;
-      if (!Prepare(
-            self, what, Reach::Operator, controller, input, piece, injected, done, output, median))
-      {
-        return 0;
-      }
-      // The operator on the piece, its owned rows in global numbering.
-      internals::Geometry g;
-      lbo::SparseMatrix stiffness;
-      vtkSmartPointer<vtkPolyData> result = vtkSmartPointer<vtkPolyData>::New();
-      vtkLaplaceBeltramiSlepc::Problem problem;
-      problem.Communicator =
-        static_cast<vtkMPICommunicator*>(controller->GetCommunicator())->GetMPIComm()->GetHandle();
-      problem.FirstRow = piece.FirstRow;
-      problem.GlobalRows = piece.GlobalSize;
-      problem.Offsets.assign(1, 0);
-      int ok = 1;
-      std::string why;
-      if (piece.Owned > 0)
-      {
-        const Scope scope(median);
-        int st = 1;
-        ok =
-          internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st)
-            ? 1
-            : 0;
-        if (ok)
-        {
-          why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
-          ok = why.empty() ? 1 : 0;
-        }
-        const lbo::PointMap& map = g.Map();
-        for (vtkIdType i = 0; ok && i < piece.Owned; ++i)
-        {
-          const vtkIdType e = piece.OwnedAt[i];
-          const lbo::Index d = map.Target[e];
-          if (map.Source[d] != e || map.Share[e] != 1.0)
-          {
-            why =
-              "the distributed eigensolve needs every point distinct and kept, and point " +
-              std::to_string(piece.Gid[i]) +
-              " is coincident with another or detached as an outlier; remove such points first, "
-              "or run on one process";
-            ok = 0;
-            break;
-          }
-          for (lbo::SparseMatrix::InnerIterator it(stiffness, d); it; ++it)
-          {
-            const lbo::Index column = map.Source[it.index()];
-            if (map.Share[column] != 1.0)
-            {
-              why = "the distributed eigensolve needs every point distinct and kept, and a "
-                    "neighbour of point " +
-                    std::to_string(piece.Gid[i]) +
-                    " is coincident with another; remove such points first, or run on one process";
-              ok = 0;
-              break;
-            }
-            problem.Columns.push_back(piece.ExtendedRow[column]);
-            problem.Values.push_back(it.value());
-          }
-          problem.Offsets.push_back(static_cast<std::int64_t>(problem.Columns.size()));
-          problem.Mass.push_back(g.Area[d]);
-          problem.Order.push_back(piece.Gid[i]);
-        }
-        if (!ok && !why.empty())
-        {
-          vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
-        }
-      }
-      if (!piece.AllMin(ok))
-      {
-        return Failed(self, what, ok);
-      }
-      problem.Pairs =
-        static_cast<int>(std::min<vtkIdType>(self->GetNumberOfEigenpairs(), piece.GlobalSize));
-      if (problem.Pairs < self->GetNumberOfEigenpairs() && piece.Rank == 0)
-      {
-        vtkWarningWithObjectMacro(
-          self, "Asked for " << self->GetNumberOfEigenpairs() << " eigenpairs of "
-                             << piece.GlobalSize << " points; computing " << problem.Pairs << ".");
-      }
-      self->SetProgressText("distributed eigensolve");
-      self->UpdateProgress(0.6);
       vtkLaplaceBeltramiSlepc::Result spectrum;
-      why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
-      if (!why.empty())
+      std::vector<double> area;
+      if (!SolveOnPiece(self, what, controller, input, self->GetNumberOfEigenpairs(),
+            "eigenpairs", output, piece, spectrum, area))
       {
-        vtkErrorWithObjectMacro(self, << what << ": " << why << "; ask for fewer eigenpairs.");
         return 0;
       }
       self->UpdateProgress(0.9);
       const int count = static_cast<int>(spectrum.Values.size());
       if (piece.Owned > 0)
       {
-        internals::PassInput(piece.Extended, result);
-        vtkPointData* rpd = result->GetPointData();
-        internals::AddComputedArrays(g, rpd);
-        internals::RemoveFamily(rpd, "Eigenvector_");
-        internals::RecordSettings(self, g, piece.Extended, result)
-          ->AddArray(internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
-        Restrict(piece, result, injected, output);
         vtkPointData* pd = output->GetPointData();
+        // The whole family is replaced, as in serial.
+        internals::RemoveFamily(pd, "Eigenvector_");
         for (int j = 0; j < count; ++j)
         {
           char name[32];
@@ -1027,6 +1083,8 @@ bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector*
         {
           pd->SetActiveScalars(count > 1 ? "Eigenvector_001" : "Eigenvector_000");
         }
+        output->GetFieldData()->AddArray(
+          internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
       }
       vtkNew<vtkIntArray> index;
       index->SetName("Index");
@@ -1042,6 +1100,151 @@ bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector*
     });
   return true;
 #endif
+}
+
+int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+  vtkInformationVector** inputVector, vtkPointSet* output, int count, const char* countName,
+  internals::Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area)
+{
+  vtkSmartPointer<vtkPointSet> input;
+  vtkMPIController* controller = Distributed(inputVector, input);
+  if (!controller)
+  {
+    return -1;
+  }
+  std::string why = internals::CheckSettings(self);
+  if (why.empty())
+  {
+    why = Unsupported(self);
+  }
+  if (!why.empty())
+  {
+    vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+    return 0;
+  }
+  const vtkIdType owned = input ? input->GetNumberOfPoints() : 0;
+  vtkIdType total = 0;
+  controller->AllReduce(&owned, &total, 1, vtkCommunicator::SUM_OP);
+  // The owned points, centred on the per-axis median of all points as in serial (GetPoints).
+  int ok = 1;
+  if (owned > 0)
+  {
+    why = internals::GetPoints(input, g.InputPoints, g.Center);
+    ok = why.empty() ? 1 : 0;
+    if (!ok)
+    {
+      vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+    }
+  }
+  if (!Agree(self, what, ok))
+  {
+    return 0;
+  }
+  g.InputPoints.resize(3, owned);
+  for (int d = 0; d < 3; ++d)
+  {
+    std::vector<double> axis(owned);
+    for (vtkIdType i = 0; i < owned; ++i)
+    {
+      axis[i] = input->GetPoints()->GetData()->GetComponent(i, d);
+    }
+    g.Center[d] = GlobalMedian(controller, axis);
+    for (vtkIdType i = 0; i < owned; ++i)
+    {
+      g.InputPoints(d, i) = axis[i] - g.Center[d];
+    }
+  }
+  // The input's eigenbasis when every piece holds it, made with the filter's settings.
+  const int m = static_cast<int>(std::min<vtkIdType>(count, total));
+  int given = 1;
+  if (owned > 0)
+  {
+    const bool has = input->GetPointData()->GetArray("Eigenvector_000") != nullptr;
+    const std::string mismatch = has ? internals::RecordedMismatch(self, input, true) : "";
+    given = mismatch.empty() && internals::GetEigenbasis(input, m, basis, area) ? 1 : 0;
+    if (!mismatch.empty())
+    {
+      vtkWarningWithObjectMacro(
+        self, "Computing the eigenvectors instead of using the input's: " << mismatch << ".");
+    }
+  }
+  int all = 0;
+  controller->AllReduce(&given, &all, 1, vtkCommunicator::MIN_OP);
+  if (all)
+  {
+    if (owned > 0)
+    {
+      internals::PassInput(input, output);
+      internals::RecordSettings(self, g, input, output);
+    }
+    else
+    {
+      basis.resize(0, m);
+      area.clear();
+    }
+    return 1;
+  }
+#if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
+  (void)countName;
+  return NoEigensolver(self, what, controller);
+#else
+  Piece piece;
+  vtkLaplaceBeltramiSlepc::Result spectrum;
+  area.clear();
+  if (!SolveOnPiece(self, what, controller, input, count, countName, output, piece, spectrum, area))
+  {
+    return 0;
+  }
+  basis = std::move(spectrum.Vectors);
+  return 1;
+#endif
+}
+
+bool Agree(vtkAlgorithm* self, const char* what, bool ok)
+{
+  vtkMPIController* controller = Controller();
+  if (!controller)
+  {
+    return ok;
+  }
+  int mine = ok ? 1 : 0, all = 0;
+  controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+  if (!all)
+  {
+    Failed(self, what, mine);
+  }
+  return all != 0;
+}
+
+Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local)
+{
+  vtkMPIController* controller = Controller();
+  if (!controller)
+  {
+    return local;
+  }
+  const vtkIdType shape[2] = { local.rows(), local.cols() };
+  vtkIdType largest[2] = { 0, 0 };
+  controller->AllReduce(shape, largest, 2, vtkCommunicator::MAX_OP);
+  Eigen::MatrixXd mine = Eigen::MatrixXd::Zero(largest[0], largest[1]);
+  if (local.rows() == largest[0] && local.cols() == largest[1])
+  {
+    mine = local; // else an empty piece's: zero
+  }
+  const vtkIdType size = mine.size();
+  if (size == 0)
+  {
+    return mine;
+  }
+  const int ranks = controller->GetNumberOfProcesses();
+  std::vector<double> all(static_cast<std::size_t>(size) * ranks);
+  controller->AllGather(mine.data(), all.data(), size);
+  Eigen::MatrixXd sum = Eigen::Map<const Eigen::MatrixXd>(all.data(), largest[0], largest[1]);
+  for (int r = 1; r < ranks; ++r)
+  {
+    sum += Eigen::Map<const Eigen::MatrixXd>(all.data() + r * size, largest[0], largest[1]);
+  }
+  return sum;
 }
 }
 

@@ -37,11 +37,16 @@
 #ifndef vtkLaplaceBeltramiDistributed_h
 #define vtkLaplaceBeltramiDistributed_h
 
+#include <Eigen/Core>
+
 #include <functional>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkInformationVector;
 class vtkLaplaceBeltramiEigenvectors;
+class vtkLaplaceBeltramiOperatorAlgorithm;
+class vtkPointSet;
 
 namespace vtkLaplaceBeltramiInternals
 {
@@ -75,8 +80,33 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
 bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, int& status);
 
+/// For the filters built on the first eigenpairs (vtkLaplaceBeltramiReconstruction): the
+/// distributed counterpart of vtkLaplaceBeltramiInternals::Eigenbasis. When the input is
+/// distributed, the first `count` eigenpairs (at most the number of points of all ranks) on this
+/// rank's owned points: the input's Eigenvector_000... and AreaElement when every rank's piece
+/// has them, made with the filter's settings (else a warning, as in serial), otherwise the
+/// distributed eigensolve of RunEigenvectors. `g` gets the owned points centred on the whole
+/// cloud's per-axis median, as in serial (only InputPoints and Center are set), and `output`
+/// the owned points with the input passed through, the arrays the eigensolve computed (Normals,
+/// AreaElement, BoundaryPoints) and the recorded settings, as the serial filter's output holds
+/// them. Returns -1 at once when the input is not distributed (no communication on one
+/// process), 1 on success (a rank without points gets empty matrices and output), and 0 after
+/// one error on every rank. Collective.
+int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+  vtkInformationVector** inputVector, vtkPointSet* output, int count, const char* countName,
+  vtkLaplaceBeltramiInternals::Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area);
+
+/// During a distributed run (after Eigenbasis returned 1): whether `ok` holds on every rank;
+/// the ranks where it held report that another process failed. Collective.
+bool Agree(vtkAlgorithm* self, const char* what, bool ok);
+
+/// During a distributed run (after Eigenbasis returned 1): the sum over the ranks of each
+/// rank's `local`, added in rank order so that every rank gets the same bits whatever MPI's
+/// reduction order (a rank without points may pass an empty or smaller zero matrix). Collective.
+Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local);
+
 /// For the filters that do not run distributed yet (GeodesicDistance, Signatures,
-/// SpectralFilter, Reconstruction: their sums run over the whole cloud): on distributed input
+/// SpectralFilter: their sums run over the whole cloud): on distributed input
 /// one error saying so, `status` 0, and true; false (no communication on one process) otherwise.
 /// Collective.
 bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status);

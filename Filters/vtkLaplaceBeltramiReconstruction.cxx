@@ -6,6 +6,8 @@
 
 #include "lboApply.h"
 
+#include <Eigen/Core>
+
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -27,61 +29,87 @@ void vtkLaplaceBeltramiReconstruction::PrintSelf(ostream& os, vtkIndent indent)
 int vtkLaplaceBeltramiReconstruction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  int status = 0;
-  if (vtkLaplaceBeltramiDistributed::Refuse(this, "Cannot reconstruct", inputVector, status))
-  {
-    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
-  }
-  return internals::Guard(this, "Cannot reconstruct", outputVector, [&]() -> int {
+  const char* what = "Cannot reconstruct";
+  return internals::Guard(this, what, outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;
     vtkPointSet* output = vtkPointSet::GetData(outputVector);
-    if (!input || input->GetNumberOfPoints() == 0)
-    {
-      return 1;
-    }
     internals::Geometry g;
-    int status = 1;
-    if (!internals::StartRequest(
-          this, input, this->NumberOfNeighbors, "Cannot reconstruct", g, status))
-    {
-      return status;
-    }
-    // The reconstruction runs over the input points, with their area shares.
-    const lbo::Index n = g.InputSize();
     Eigen::MatrixXd basis;
     std::vector<double> area;
-    const std::string failure =
-      internals::Eigenbasis(this, input, g, this->NumberOfBases, "bases", basis, area);
-    if (this->CheckAbort())
+    // On a cloud distributed over MPI ranks: the owned points' rows of the basis, and the output
+    // already holding the passed input and the computed arrays (vtkLaplaceBeltramiDistributed.h).
+    const int distributed = vtkLaplaceBeltramiDistributed::Eigenbasis(
+      this, what, inputVector, output, this->NumberOfBases, "bases", g, basis, area);
+    if (distributed == 0)
     {
-      return 1;
-    }
-    if (!failure.empty())
-    {
-      vtkErrorMacro("Cannot reconstruct: " << failure << ".");
       return 0;
+    }
+    const bool empty = !input || input->GetNumberOfPoints() == 0;
+    if (distributed < 0)
+    {
+      if (empty)
+      {
+        return 1;
+      }
+      int status = 1;
+      if (!internals::StartRequest(this, input, this->NumberOfNeighbors, what, g, status))
+      {
+        return status;
+      }
+      // The reconstruction runs over the input points, with their area shares.
+      const std::string failure =
+        internals::Eigenbasis(this, input, g, this->NumberOfBases, "bases", basis, area);
+      if (this->CheckAbort())
+      {
+        return 1;
+      }
+      if (!failure.empty())
+      {
+        vtkErrorMacro(<< what << ": " << failure << ".");
+        return 0;
+      }
     }
     this->UpdateProgress(0.9);
 
     // An array is reconstructed only when one was selected.
     vtkDataArray* selected = nullptr;
-    const std::string unusable = internals::SelectedArray(this, input, selected);
-    if (!unusable.empty())
+    Eigen::MatrixXd f(0, 3);
+    std::string bad;
+    if (!empty)
     {
-      vtkErrorMacro("Cannot reconstruct: " << unusable << ".");
+      bad = internals::SelectedArray(this, input, selected);
+      if (bad.empty())
+      {
+        bad = internals::PointFunctions(g, selected, f);
+      }
+      if (!bad.empty())
+      {
+        vtkErrorMacro(<< what << ": " << bad << ".");
+      }
+    }
+    if ((distributed > 0 && !vtkLaplaceBeltramiDistributed::Agree(this, what, bad.empty())) ||
+      !bad.empty())
+    {
       return 0;
     }
-    Eigen::MatrixXd f;
-    const std::string bad = internals::PointFunctions(g, selected, f);
-    if (!bad.empty())
+    // The coefficients sum over the points: over the ranks' owned points when distributed.
+    Eigen::MatrixXd coefficients = lbo::ProjectionCoefficients(basis, area, f);
+    if (distributed > 0)
     {
-      vtkErrorMacro("Cannot reconstruct: " << bad << ".");
-      return 0;
+      coefficients = vtkLaplaceBeltramiDistributed::SumOverRanks(coefficients);
     }
-    const Eigen::MatrixXd r = lbo::Reconstruct(basis, area, f);
+    if (empty)
+    {
+      return 1;
+    }
+    const Eigen::MatrixXd r = basis * coefficients;
 
-    internals::PassInput(input, output);
+    const lbo::Index n = g.InputSize();
+    if (distributed < 0)
+    {
+      internals::PassInput(input, output);
+    }
     internals::SetPointFunctions(g, r, selected, "_Reconstruction", output);
     vtkNew<vtkDoubleArray> error;
     error->SetName("ReconstructionError");
@@ -91,9 +119,15 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
       error->SetValue(i, (r.row(i).head<3>() - f.row(i).head<3>()).norm());
     }
     vtkPointData* pd = output->GetPointData();
-    internals::AddComputedArrays(g, pd);
+    if (distributed < 0)
+    {
+      internals::AddComputedArrays(g, pd);
+    }
     pd->AddArray(error);
-    internals::RecordSettings(this, g, input, output);
+    if (distributed < 0)
+    {
+      internals::RecordSettings(this, g, input, output);
+    }
     this->UpdateProgress(1.0);
     return 1;
   });

@@ -40,11 +40,16 @@ Eigen::MatrixXd GaussianSmooth(const NeighborSearch& search, const std::vector<d
   return out;
 }
 
+Eigen::MatrixXd ProjectionCoefficients(const Eigen::MatrixXd& basis,
+  const std::vector<double>& area, const Eigen::MatrixXd& f)
+{
+  const Eigen::Map<const Eigen::VectorXd> a(area.data(), static_cast<Index>(area.size()));
+  return basis.transpose() * (a.asDiagonal() * f);
+}
+
 Eigen::MatrixXd Reconstruct(const Eigen::MatrixXd& basis, const std::vector<double>& area,
   const Eigen::MatrixXd& f)
 {
-  const Eigen::Map<const Eigen::VectorXd> a(area.data(), static_cast<Index>(area.size()));
-  const Eigen::MatrixXd coefficients = basis.transpose() * (a.asDiagonal() * f);
-  return basis * coefficients;
+  return basis * ProjectionCoefficients(basis, area, f);
 }
 }

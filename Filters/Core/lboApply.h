@@ -31,6 +31,11 @@ Eigen::MatrixXd ApplyLaplacian(const SparseMatrix& stiffness, const std::vector<
 Eigen::MatrixXd GaussianSmooth(const NeighborSearch& search, const std::vector<double>& area,
   double t, double support, const Eigen::MatrixXd& g, const ParallelFor& pfor = SerialFor);
 
+/// The coefficients of Eq. 18, c_k = <f, h_k>_A = sum_i A_i h_k(i) f_i (m x columns of f): a
+/// sum over the points, so the sum of the coefficients of disjoint parts of the cloud.
+Eigen::MatrixXd ProjectionCoefficients(const Eigen::MatrixXd& basis,
+  const std::vector<double>& area, const Eigen::MatrixXd& f);
+
 /// Eq. 18: the A-orthogonal projection of f on the span of the given A-orthonormal basis
 /// (N x m), sum_k <f, h_k>_A h_k.
 Eigen::MatrixXd Reconstruct(const Eigen::MatrixXd& basis, const std::vector<double>& area,

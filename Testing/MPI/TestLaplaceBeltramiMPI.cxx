@@ -10,11 +10,14 @@
 // eigenvalue cluster (degenerate on the sphere: any basis of the subspace is right) and, for
 // simple eigenvalues, as vectors with the serial sign convention; their error is bounded by the
 // residual tolerance over the relative gap to the rest of the spectrum, here 1e-10 / 1e-3 = 1e-7.
+// Reconstruction (computed bases, and the Eigenvectors output's) is compared on the owned points
+// with a bound derived from the measured agreement of the two bases (see ReconstructionBound).
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiDistribute.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
 #include "vtkLaplaceBeltramiNormals.h"
 #include "vtkLaplaceBeltramiOperator.h"
+#include "vtkLaplaceBeltramiReconstruction.h"
 
 #include "../Cxx/TestLaplaceBeltramiCloud.h"
 
@@ -26,6 +29,8 @@
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <map>
 #include <random>
@@ -114,8 +119,20 @@ void AddFunction(vtkPolyData* cloud)
 
 struct Results
 {
-  vtkSmartPointer<vtkPointSet> Normals, Areas, Operator, Eigen;
+  vtkSmartPointer<vtkPointSet> Normals, Areas, Operator, Eigen, Reconstruction, FromEigen;
 };
+
+// Reconstruction of the points and of "F" from `bases` eigenvectors of `input` (computed, or
+// the input's Eigenvector_ arrays when it has them).
+vtkSmartPointer<vtkPointSet> Reconstruct(vtkDataObject* input, int bases)
+{
+  vtkNew<vtkLaplaceBeltramiReconstruction> reconstruction;
+  reconstruction->SetInputData(input);
+  reconstruction->SetNumberOfBases(bases);
+  reconstruction->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
+  reconstruction->Update();
+  return vtkPointSet::SafeDownCast(reconstruction->GetOutputDataObject(0));
+}
 
 Results RunAll(vtkDataObject* cloud, int pairs)
 {
@@ -138,6 +155,8 @@ Results RunAll(vtkDataObject* cloud, int pairs)
   eigen->SetNumberOfEigenpairs(pairs);
   eigen->Update();
   r.Eigen = vtkPointSet::SafeDownCast(eigen->GetOutputDataObject(0));
+  r.Reconstruction = Reconstruct(cloud, pairs);
+  r.FromEigen = Reconstruct(r.Eigen, pairs);
   return r;
 }
 
@@ -171,6 +190,131 @@ double ArrayDifference(vtkPointSet* serial, vtkPointSet* piece, const char* name
     }
   }
   return AllMax(diff) / (scale > 0.0 ? scale : 1.0);
+}
+
+// G = V_s^T A V_d for the eigenvectors first ... first + m - 1 (m x m, row-major, [a * m + b]
+// = sum_i A_i h^s_{first+a}(i) h^d_{first+b}(i)), over the owned points, summed over the ranks.
+std::vector<double> Overlap(vtkPointSet* serial, vtkPointSet* distributed, int first, int m)
+{
+  auto* ids = vtkIdTypeArray::SafeDownCast(distributed->GetPointData()->GetGlobalIds());
+  vtkDataArray* area = distributed->GetPointData()->GetArray("AreaElement");
+  std::vector<double> overlap(m * m, 0.0), all(m * m, 0.0);
+  for (int a = 0; a < m; ++a)
+  {
+    char sname[32];
+    std::snprintf(sname, sizeof(sname), "Eigenvector_%03d", first + a);
+    vtkDataArray* s = serial->GetPointData()->GetArray(sname);
+    for (int b = 0; b < m; ++b)
+    {
+      char dname[32];
+      std::snprintf(dname, sizeof(dname), "Eigenvector_%03d", first + b);
+      vtkDataArray* d = distributed->GetPointData()->GetArray(dname);
+      for (vtkIdType i = 0; s && d && ids && area && i < distributed->GetNumberOfPoints(); ++i)
+      {
+        overlap[a * m + b] +=
+          area->GetComponent(i, 0) * s->GetComponent(ids->GetValue(i), 0) * d->GetComponent(i, 0);
+      }
+    }
+  }
+  Controller->AllReduce(overlap.data(), all.data(), m * m, vtkCommunicator::SUM_OP);
+  return all;
+}
+
+// The sine of the largest principal angle between the spans of the serial and distributed
+// eigenvectors 0 ... m-1 (both A-orthonormal): ||(I - P_s) V_d||_A <= ||A^1/2 (V_d - V_s G)||_F,
+// computed from differences, without the cancellation of 1 - cos^2. Any basis of a complete
+// eigenvalue cluster spans the same space, so this is small only when m ends at a cluster edge.
+double SubspaceSine(vtkPointSet* serial, vtkPointSet* distributed, int m)
+{
+  const std::vector<double> g = Overlap(serial, distributed, 0, m);
+  auto* ids = vtkIdTypeArray::SafeDownCast(distributed->GetPointData()->GetGlobalIds());
+  vtkDataArray* area = distributed->GetPointData()->GetArray("AreaElement");
+  std::vector<vtkDataArray*> s(m), d(m);
+  bool have = ids && area;
+  for (int k = 0; k < m; ++k)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", k);
+    s[k] = serial->GetPointData()->GetArray(name);
+    d[k] = distributed->GetPointData()->GetArray(name);
+    have = have && s[k] && d[k];
+  }
+  double sum = 0.0;
+  for (vtkIdType i = 0; have && i < distributed->GetNumberOfPoints(); ++i)
+  {
+    for (int b = 0; b < m; ++b)
+    {
+      double e = d[b]->GetComponent(i, 0);
+      for (int a = 0; a < m; ++a)
+      {
+        e -= s[a]->GetComponent(ids->GetValue(i), 0) * g[a * m + b];
+      }
+      sum += area->GetComponent(i, 0) * e * e;
+    }
+  }
+  const bool unusable = AllMax(!have && distributed->GetNumberOfPoints() > 0) > 0.0;
+  return unusable ? 1.0 : std::sqrt(AllSum(sum));
+}
+
+// max over owned points and components of |distributed - serial| of the points (name null) or
+// of a point array, absolute; 1e300 when missing.
+double AbsoluteDifference(vtkPointSet* serial, vtkPointSet* piece, const char* name)
+{
+  auto* ids = vtkIdTypeArray::SafeDownCast(piece->GetPointData()->GetGlobalIds());
+  vtkDataArray* s = name ? serial->GetPointData()->GetArray(name) : serial->GetPoints()->GetData();
+  vtkDataArray* d = name ? piece->GetPointData()->GetArray(name)
+                         : (piece->GetPoints() ? piece->GetPoints()->GetData() : nullptr);
+  if (AllMax(!s || (piece->GetNumberOfPoints() > 0 && (!d || !ids))))
+  {
+    return 1e300;
+  }
+  double diff = 0.0;
+  for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
+  {
+    for (int c = 0; c < s->GetNumberOfComponents(); ++c)
+    {
+      diff = std::max(
+        diff, std::abs(d->GetComponent(i, c) - s->GetComponent(ids->GetValue(i), c)));
+    }
+  }
+  return AllMax(diff);
+}
+
+// The bound on |r_d(i) - r_s(i)| (each owned point and component) of the reconstruction of a
+// function f from m bases, with |f_i - c| <= range for the centre c the filter subtracts (the
+// same in both runs) and X = range sqrt(sum A):
+// - the bases: r - c = P (f - c) with P the A-orthogonal projector on their span, so
+//   ||r_d - r_s||_A <= ||P_d - P_s||_A ||f - c||_A <= sine X, and one point's value is at most
+//   the A-norm over sqrt(A_i): sine X / sqrt(min A);
+// - round-off in each run: the coefficients are sums of N terms (error <= N u ||f - c||_A, the
+//   bases being A-normalised) and the values sums of m (error <= m u hmax |c_k|), so at most
+//   m hmax (N + m) u X per run (hmax the largest |h_k(i)|), twice;
+// - the areas' measured difference dA changes a coefficient by at most (dA / min A) X.
+double ReconstructionBound(vtkPointSet* serialEigen, int m, double sine, double areaDifference,
+  double range)
+{
+  vtkDataArray* area = serialEigen->GetPointData()->GetArray("AreaElement");
+  const vtkIdType n = serialEigen->GetNumberOfPoints();
+  double total = 0.0, smallest = 1e300, hmax = 0.0;
+  for (vtkIdType i = 0; area && i < n; ++i)
+  {
+    total += area->GetComponent(i, 0);
+    smallest = std::min(smallest, area->GetComponent(i, 0));
+  }
+  for (int k = 0; k < m; ++k)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", k);
+    vtkDataArray* h = serialEigen->GetPointData()->GetArray(name);
+    for (vtkIdType i = 0; h && i < n; ++i)
+    {
+      hmax = std::max(hmax, std::abs(h->GetComponent(i, 0)));
+    }
+  }
+  const double u = 0.5 * std::numeric_limits<double>::epsilon();
+  const double x = range * std::sqrt(total);
+  return x * (sine / std::sqrt(smallest) + 2.0 * m * hmax * static_cast<double>(n + m) * u +
+               m * hmax * areaDifference / smallest);
 }
 
 bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs)
@@ -217,7 +361,14 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
         shape, Controller->GetNumberOfProcesses(), normals, areas, boundary, laplacian, curvature,
         refused ? "yes" : "NO");
     }
-    return ok && refused && !missing && normals <= 1e-12 && areas <= 1e-12 && boundary == 0.0 &&
+    // ... and so is the reconstruction that needs it.
+    const bool noBases = AllMax(distributed.Reconstruction->GetNumberOfPoints()) == 0.0;
+    if (rank == 0)
+    {
+      std::printf("%-12s reconstruction refused: %s\n", shape, noBases ? "yes" : "NO");
+    }
+    return ok && refused && noBases && !missing && normals <= 1e-12 && areas <= 1e-12 &&
+           boundary == 0.0 &&
            laplacian <= 1e-12 && curvature <= 1e-12;
   }
 #endif
@@ -240,8 +391,6 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   // Eigenvectors: clusters of eigenvalues within 1e-3 relative; per cluster the A-weighted
   // overlaps G = V_serial^T A V_distributed (over the owned points, summed over the ranks) must
   // be orthogonal, |G^T G - I| small; a simple eigenvalue's G is 1 with the sign convention.
-  auto* ids = vtkIdTypeArray::SafeDownCast(distributed.Eigen->GetPointData()->GetGlobalIds());
-  vtkDataArray* area = distributed.Eigen->GetPointData()->GetArray("AreaElement");
   double vectors = 0.0, signs = 0.0;
   for (int j = 0; sv && j < pairs;)
   {
@@ -252,25 +401,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
       ++end;
     }
     const int m = end - j;
-    std::vector<double> overlap(m * m, 0.0), all(m * m, 0.0);
-    for (int a = 0; a < m; ++a)
-    {
-      char sname[32];
-      std::snprintf(sname, sizeof(sname), "Eigenvector_%03d", j + a);
-      vtkDataArray* s = serial.Eigen->GetPointData()->GetArray(sname);
-      for (int b = 0; b < m; ++b)
-      {
-        char dname[32];
-        std::snprintf(dname, sizeof(dname), "Eigenvector_%03d", j + b);
-        vtkDataArray* d = distributed.Eigen->GetPointData()->GetArray(dname);
-        for (vtkIdType i = 0; s && d && ids && area && i < piece->GetNumberOfPoints(); ++i)
-        {
-          overlap[a * m + b] +=
-            area->GetComponent(i, 0) * s->GetComponent(ids->GetValue(i), 0) * d->GetComponent(i, 0);
-        }
-      }
-    }
-    Controller->AllReduce(overlap.data(), all.data(), m * m, vtkCommunicator::SUM_OP);
+    const std::vector<double> all = Overlap(serial.Eigen, distributed.Eigen, j, m);
     for (int a = 0; a < m; ++a)
     {
       for (int b = 0; b < m; ++b)
@@ -289,6 +420,43 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
     }
     j = end;
   }
+  // Reconstruction, from the computed bases and from the Eigenvectors output's (the same
+  // problem, so the same bases as serial.Eigen and distributed.Eigen): points, F_Reconstruction
+  // and ReconstructionError (|r - x| moves at most as much as r) within the derived bound;
+  // the input's arrays passed through unchanged.
+  const double sine = SubspaceSine(serial.Eigen, distributed.Eigen, pairs);
+  const double dA = AbsoluteDifference(serial.Eigen, distributed.Eigen, "AreaElement");
+  double bounds[6];
+  serial.Eigen->GetBounds(bounds);
+  const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) +
+    std::pow(bounds[3] - bounds[2], 2) + std::pow(bounds[5] - bounds[4], 2));
+  vtkDataArray* fs = serial.Eigen->GetPointData()->GetArray("F");
+  const double pointBound = ReconstructionBound(serial.Eigen, pairs, sine, dA, diagonal);
+  const double fRange =
+    fs ? std::max(std::abs(fs->GetRange()[0]), std::abs(fs->GetRange()[1])) : 0.0;
+  const double fBound = ReconstructionBound(serial.Eigen, pairs, sine, dA, fRange);
+  double worstPoints = 0.0, worstF = 0.0, worstError = 0.0, passed = 0.0;
+  for (const auto& [s, d] :
+    { std::make_pair(serial.Reconstruction, distributed.Reconstruction),
+      std::make_pair(serial.FromEigen, distributed.FromEigen) })
+  {
+    worstPoints = std::max(worstPoints, AbsoluteDifference(s, d, nullptr));
+    worstF = std::max(worstF, AbsoluteDifference(s, d, "F_Reconstruction"));
+    worstError = std::max(worstError, AbsoluteDifference(s, d, "ReconstructionError"));
+    passed = std::max(passed, AbsoluteDifference(s, d, "F"));
+  }
+  const double reconstructionAreas =
+    ArrayDifference(serial.Reconstruction, distributed.Reconstruction, "AreaElement", missing);
+  if (rank == 0)
+  {
+    std::printf("%-12s ranks %d, %d bases: reconstruction subspace sine %.2e; largest difference "
+                "to serial: points %.2e (bound %.2e), F_Reconstruction %.2e (bound %.2e), "
+                "ReconstructionError %.2e, passed arrays %.2e, AreaElement %.2e\n",
+      shape, Controller->GetNumberOfProcesses(), pairs, sine, worstPoints, pointBound, worstF,
+      fBound, worstError, passed, reconstructionAreas);
+  }
+  ok = ok && sine <= 1e-7 && worstPoints <= pointBound && worstF <= fBound &&
+       worstError <= pointBound && passed == 0.0 && reconstructionAreas <= 1e-12;
   if (rank == 0)
   {
     std::printf("%-12s ranks %d, %d points: relative differences to serial: Normals %.2e, "
