@@ -37,3 +37,19 @@ if (LaplaceBeltrami_MPIEXEC AND LaplaceBeltrami_PVBATCH AND lb_slepc)
   set_tests_properties(MPI.Pvbatch.2 PROPERTIES
     LABELS MPI TIMEOUT 300 ENVIRONMENT "${lb_mpi_environment}")
 endif ()
+
+# A pvserver on 2 ranks with a pvpython client: TestPvserverMPI.py starts the server on a free
+# port, runs the session checks of lbo_mpi_session.py (shared with TestPvbatchMPI.py) through the
+# connection, and ends the server in any case (its own watchdog fires before this timeout).
+find_program(LaplaceBeltrami_PVSERVER NAMES pvserver DOC "ParaView's pvserver")
+find_program(LaplaceBeltrami_PVPYTHON NAMES pvpython DOC "ParaView's pvpython")
+if (LaplaceBeltrami_MPIEXEC AND LaplaceBeltrami_PVSERVER AND LaplaceBeltrami_PVPYTHON AND lb_slepc)
+  add_test(NAME MPI.Pvserver.2
+    COMMAND "${LaplaceBeltrami_PVPYTHON}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPvserverMPI.py" "${LaplaceBeltrami_MPIEXEC}" 2
+            "${LaplaceBeltrami_PVSERVER}"
+            "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so"
+            "${CMAKE_CURRENT_BINARY_DIR}/pvserver" --oversubscribe --mca mpi_yield_when_idle 1)
+  set_tests_properties(MPI.Pvserver.2 PROPERTIES
+    LABELS MPI TIMEOUT 300 ENVIRONMENT "${lb_mpi_environment}")
+endif ()
