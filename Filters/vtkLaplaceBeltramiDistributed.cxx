@@ -265,9 +265,10 @@ double LargestReach(const Piece& piece, int k)
   return std::min(piece.AllMax(local), piece.Diagonal);
 }
 
-// The owned points with the named arrays of `arrays` (all of the input's when null), their
-// coordinates in double, global ids, owner and global row, for an exchange.
-vtkSmartPointer<vtkPolyData> Source(const Piece& piece, vtkPointData* extra)
+// The owned points with the arrays of `extra` and, with `inputArrays`, the input's other point
+// arrays, their coordinates in double, global ids, owner and global row, for an exchange. The
+// normals' exchanges need no input array: each array left out is one less to send per point.
+vtkSmartPointer<vtkPolyData> Source(const Piece& piece, vtkPointData* extra, bool inputArrays)
 {
   auto source = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -297,7 +298,7 @@ vtkSmartPointer<vtkPolyData> Source(const Piece& piece, vtkPointData* extra)
   }
   source->SetPoints(points);
   vtkPointData* pd = source->GetPointData();
-  if (piece.Input)
+  if (piece.Input && inputArrays)
   {
     vtkPointData* in = piece.Input->GetPointData();
     for (int a = 0; a < in->GetNumberOfArrays(); ++a)
@@ -605,6 +606,14 @@ double GlobalMedian(vtkMPIController* controller, const std::vector<double>& min
   return lbo::Median(std::move(all));
 }
 
+// The stage of a distributed run, shown beside ParaView's progress bar (before the piece's own
+// stages, which start at 0.05).
+void Stage(vtkAlgorithm* self, const char* text, double progress)
+{
+  self->SetProgressText(text);
+  self->UpdateProgress(progress);
+}
+
 // The agreed, consistently oriented normals of the owned points (3 x Owned), computed on the
 // piece grown by 3 r_k, or taken from the input; and the global median spacing when asked for.
 // Returns 0 on failure (an error was reported on every rank).
@@ -624,7 +633,8 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
     return 1;
   }
   const int k = Settings(self).K;
-  vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr);
+  Stage(self, "ghost points of the normals", 0.02);
+  vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr, false);
   Extend(piece, source, Exchange(piece, source, 3.0 * rk));
   internals::Geometry g;
   int status = 1;
@@ -689,10 +699,11 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
     return 1;
   }
   // Agreement: compare this piece's normals at its ghosts with their owners' normals.
+  Stage(self, "orientation of the pieces", 0.03);
   vtkNew<vtkPointData> extra;
   extra->AddArray(internals::MakeNormalsArray(owned));
   extra->GetAbstractArray(0)->SetName("vtkLaplaceBeltramiAgreement");
-  vtkSmartPointer<vtkPolyData> received = Exchange(piece, Source(piece, extra), 3.0 * rk);
+  vtkSmartPointer<vtkPolyData> received = Exchange(piece, Source(piece, extra, false), 3.0 * rk);
   std::vector<double> agreement(piece.Size, 0.0), all(piece.Size * piece.Size, 0.0);
   {
     std::unordered_map<vtkIdType, vtkIdType> at;
@@ -799,6 +810,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
     vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
     return 0;
   }
+  Stage(self, "reach", 0.01);
   Begin(piece, controller, input);
   const double rk = LargestReach(piece, Settings(self).K);
   auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
@@ -820,13 +832,14 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
     done = true;
     return 1;
   }
+  Stage(self, "ghost points", 0.04);
   vtkNew<vtkPointData> extra;
   if (computed)
   {
     extra->AddArray(internals::MakeNormalsArray(normals));
     injected.insert(internals::NormalsName);
   }
-  vtkSmartPointer<vtkPolyData> source = Source(piece, extra);
+  vtkSmartPointer<vtkPolyData> source = Source(piece, extra, true);
   if (computed)
   {
     source->GetPointData()->SetActiveNormals(internals::NormalsName);
@@ -904,6 +917,7 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
       }
       if (piece.Owned > 0 && !self->GetAbortExecute())
       {
+        Stage(self, "owned points", 0.95);
         Restrict(piece, result, injected, output);
       }
       return 1;

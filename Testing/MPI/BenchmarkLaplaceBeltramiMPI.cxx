@@ -6,11 +6,18 @@
 // normals, cells) and vtkLaplaceBeltramiEigenvectors (default 36 pairs: operator and eigensolve;
 // on one rank the serial block solver, on several SLEPc). Prints the wall times and the largest
 // resident memory of any rank. PETSC_OPTIONS selects the distributed factorization.
+//   mpiexec -n P BenchmarkLaplaceBeltramiMPI [points] [pairs] stages
+// measures the build alone, stage by stage (the filter's progress texts), in CPU seconds of each
+// rank, after the serial build of the whole cloud on rank 0 in the same run: CPU times and their
+// ratios hold up better than wall times on a machine that other jobs load.
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiDistribute.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDummyController.h"
 #include "vtkFieldData.h"
 #include "vtkMPIController.h"
 #include "vtkNew.h"
@@ -20,11 +27,16 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <random>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -38,6 +50,151 @@ double PeakMegabytes()
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;
+}
+
+// CPU seconds of this process (all its threads).
+double Cpu()
+{
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+// The CPU seconds a filter spends in each of its stages (the progress texts, in order).
+struct Stages
+{
+  std::vector<std::string> Names;
+  std::vector<double> Seconds;
+  double Mark = 0.0;
+  double Total = 0.0; // the whole Update, also before the first stage
+
+  static void Progress(vtkObject* caller, unsigned long, void* data, void*)
+  {
+    auto* self = static_cast<Stages*>(data);
+    const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+    const std::string name = text ? text : "";
+    if (self->Names.empty() || self->Names.back() != name)
+    {
+      self->Close();
+      self->Names.push_back(name);
+      self->Seconds.push_back(0.0);
+    }
+  }
+  void Close()
+  {
+    const double now = Cpu();
+    if (!this->Seconds.empty())
+    {
+      this->Seconds.back() += now - this->Mark;
+    }
+    this->Mark = now;
+  }
+  void Watch(vtkAlgorithm* filter)
+  {
+    vtkNew<vtkCallbackCommand> command;
+    command->SetCallback(&Stages::Progress);
+    command->SetClientData(this);
+    filter->AddObserver(vtkCommand::ProgressEvent, command);
+    this->Mark = Cpu();
+  }
+};
+
+// The build (vtkLaplaceBeltramiAreaElements) of `input`, stage by stage in CPU seconds.
+Stages Build(vtkDataObject* input)
+{
+  Stages stages;
+  vtkNew<vtkLaplaceBeltramiAreaElements> areas;
+  const double start = Cpu();
+  stages.Watch(areas);
+  areas->SetInputData(input);
+  areas->Update();
+  stages.Close();
+  stages.Total = Cpu() - start;
+  return stages;
+}
+
+// Per-stage CPU seconds of the serial build (rank 0, whole cloud) and of each rank's share of
+// the distributed one, printed by rank 0.
+int MeasureStages(vtkMPIController* controller, vtkPolyData* cloud)
+{
+  const int rank = controller->GetLocalProcessId();
+  const int ranks = controller->GetNumberOfProcesses();
+  Stages serial;
+  if (rank == 0)
+  {
+    vtkNew<vtkDummyController> dummy;
+    vtkMultiProcessController::SetGlobalController(dummy);
+    serial = Build(cloud);
+    vtkMultiProcessController::SetGlobalController(controller);
+  }
+  controller->Barrier();
+  vtkNew<vtkLaplaceBeltramiDistribute> distribute;
+  distribute->SetInputData(cloud);
+  distribute->Update();
+  controller->Barrier();
+  const Stages mine = Build(distribute->GetOutput());
+  const double total = mine.Total;
+  controller->Barrier();
+  // Every rank's stages (names joined by newlines), then their seconds.
+  std::string names;
+  for (const std::string& name : mine.Names)
+  {
+    names += name + "\n";
+  }
+  const vtkIdType length = static_cast<vtkIdType>(names.size()) + 1;
+  std::vector<vtkIdType> lengths(ranks);
+  controller->AllGather(&length, lengths.data(), 1);
+  std::vector<vtkIdType> offsets(ranks, 0);
+  vtkIdType all = 0;
+  for (int r = 0; r < ranks; ++r)
+  {
+    offsets[r] = all;
+    all += lengths[r];
+  }
+  std::vector<char> joined(all);
+  controller->AllGatherV(names.c_str(), joined.data(), length, lengths.data(), offsets.data());
+  const vtkIdType count = static_cast<vtkIdType>(mine.Seconds.size());
+  std::vector<vtkIdType> counts(ranks), starts(ranks, 0);
+  controller->AllGather(&count, counts.data(), 1);
+  vtkIdType values = 0;
+  for (int r = 0; r < ranks; ++r)
+  {
+    starts[r] = values;
+    values += counts[r];
+  }
+  std::vector<double> seconds(values);
+  controller->AllGatherV(mine.Seconds.data(), seconds.data(), count, counts.data(), starts.data());
+  std::vector<double> totals(ranks);
+  controller->AllGather(&total, totals.data(), 1);
+  if (rank == 0)
+  {
+    const double serialTotal = serial.Total;
+    std::printf("build (area elements), %lld points, CPU seconds per stage\nserial, rank 0:",
+      static_cast<long long>(cloud->GetNumberOfPoints()));
+    for (std::size_t j = 0; j < serial.Names.size(); ++j)
+    {
+      std::printf(" %s %.2f;", serial.Names[j].c_str(), serial.Seconds[j]);
+    }
+    std::printf(" total %.2f\n", serialTotal);
+    double largest = 0.0, sum = 0.0;
+    for (int r = 0; r < ranks; ++r)
+    {
+      std::printf("distributed, rank %d:", r);
+      const char* text = joined.data() + offsets[r];
+      for (vtkIdType j = 0; j < counts[r]; ++j)
+      {
+        const char* end = std::strchr(text, '\n');
+        std::printf(" %.*s %.2f;", static_cast<int>(end - text), text, seconds[starts[r] + j]);
+        text = end + 1;
+      }
+      std::printf(" total %.2f\n", totals[r]);
+      largest = std::max(largest, totals[r]);
+      sum += totals[r];
+    }
+    std::printf("ratios to serial: largest rank %.2f, all ranks together %.2f\n",
+      largest / serialTotal, sum / serialTotal);
+  }
+  return 0;
 }
 }
 
@@ -66,6 +223,13 @@ int main(int argc, char* argv[])
     }
   }
   cloud->SetPoints(points);
+  if (argc > 3 && std::string(argv[3]) == "stages")
+  {
+    MeasureStages(controller, cloud);
+    vtkMultiProcessController::SetGlobalController(nullptr);
+    controller->Finalize();
+    return 0;
+  }
 
   controller->Barrier();
   double t0 = Now();
