@@ -793,13 +793,9 @@ double GhostWidth(vtkAlgorithm* self, Reach reach, double rk, double median)
   return width;
 }
 
-// Both distributed runs up to the piece with its ghosts and agreed normals. Returns 0 on
-// failure (reported on every rank).
-int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController* controller,
-  vtkPointSet* input, Piece& piece, std::set<std::string>& injected, bool& done,
-  vtkPointSet* output, double& median)
+// Whether the filter's settings are valid and available distributed; else one error.
+bool Supported(vtkAlgorithm* self, const char* what)
 {
-  done = false;
   std::string why = internals::CheckSettings(self);
   if (why.empty())
   {
@@ -808,6 +804,20 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   if (!why.empty())
   {
     vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+    return false;
+  }
+  return true;
+}
+
+// Both distributed runs up to the piece with its ghosts and agreed normals. Returns 0 on
+// failure (reported on every rank).
+int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController* controller,
+  vtkPointSet* input, Piece& piece, std::set<std::string>& injected, bool& done,
+  vtkPointSet* output, double& median)
+{
+  done = false;
+  if (!Supported(self, what))
+  {
     return 0;
   }
   Stage(self, "reach", 0.01);
@@ -1126,14 +1136,8 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     return -1;
   }
-  std::string why = internals::CheckSettings(self);
-  if (why.empty())
+  if (!Supported(self, what))
   {
-    why = Unsupported(self);
-  }
-  if (!why.empty())
-  {
-    vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
     return 0;
   }
   const vtkIdType owned = input ? input->GetNumberOfPoints() : 0;
@@ -1143,7 +1147,7 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   int ok = 1;
   if (owned > 0)
   {
-    why = internals::GetPoints(input, g.InputPoints, g.Center);
+    const std::string why = internals::GetPoints(input, g.InputPoints, g.Center);
     ok = why.empty() ? 1 : 0;
     if (!ok)
     {

@@ -113,6 +113,32 @@ Stages Build(vtkDataObject* input)
   return stages;
 }
 
+// Every rank's `mine`, one after the other; `offsets` where each rank's begin, `counts` (when
+// given) how many each sent.
+template <typename T>
+std::vector<T> Gather(vtkMPIController* controller, const std::vector<T>& mine,
+  std::vector<vtkIdType>& offsets, std::vector<vtkIdType>* counts = nullptr)
+{
+  const int ranks = controller->GetNumberOfProcesses();
+  const vtkIdType count = static_cast<vtkIdType>(mine.size());
+  std::vector<vtkIdType> sizes(ranks);
+  controller->AllGather(&count, sizes.data(), 1);
+  offsets.assign(ranks, 0);
+  vtkIdType total = 0;
+  for (int r = 0; r < ranks; ++r)
+  {
+    offsets[r] = total;
+    total += sizes[r];
+  }
+  std::vector<T> all(total);
+  controller->AllGatherV(mine.data(), all.data(), count, sizes.data(), offsets.data());
+  if (counts)
+  {
+    *counts = sizes;
+  }
+  return all;
+}
+
 // Per-stage CPU seconds of the serial build (rank 0, whole cloud) and of each rank's share of
 // the distributed one, printed by rank 0.
 int MeasureStages(vtkMPIController* controller, vtkPolyData* cloud)
@@ -141,29 +167,10 @@ int MeasureStages(vtkMPIController* controller, vtkPolyData* cloud)
   {
     names += name + "\n";
   }
-  const vtkIdType length = static_cast<vtkIdType>(names.size()) + 1;
-  std::vector<vtkIdType> lengths(ranks);
-  controller->AllGather(&length, lengths.data(), 1);
-  std::vector<vtkIdType> offsets(ranks, 0);
-  vtkIdType all = 0;
-  for (int r = 0; r < ranks; ++r)
-  {
-    offsets[r] = all;
-    all += lengths[r];
-  }
-  std::vector<char> joined(all);
-  controller->AllGatherV(names.c_str(), joined.data(), length, lengths.data(), offsets.data());
-  const vtkIdType count = static_cast<vtkIdType>(mine.Seconds.size());
-  std::vector<vtkIdType> counts(ranks), starts(ranks, 0);
-  controller->AllGather(&count, counts.data(), 1);
-  vtkIdType values = 0;
-  for (int r = 0; r < ranks; ++r)
-  {
-    starts[r] = values;
-    values += counts[r];
-  }
-  std::vector<double> seconds(values);
-  controller->AllGatherV(mine.Seconds.data(), seconds.data(), count, counts.data(), starts.data());
+  const std::vector<char> local(names.c_str(), names.c_str() + names.size() + 1);
+  std::vector<vtkIdType> offsets, starts, counts;
+  const std::vector<char> joined = Gather(controller, local, offsets);
+  const std::vector<double> seconds = Gather(controller, mine.Seconds, starts, &counts);
   std::vector<double> totals(ranks);
   controller->AllGather(&total, totals.data(), 1);
   if (rank == 0)
