@@ -180,7 +180,10 @@ int MeasureStages(vtkMPIController* controller, vtkPolyData* cloud)
       static_cast<long long>(cloud->GetNumberOfPoints()));
     for (std::size_t j = 0; j < serial.Names.size(); ++j)
     {
-      std::printf(" %s %.2f;", serial.Names[j].c_str(), serial.Seconds[j]);
+      if (!serial.Names[j].empty()) // the time before the first stage is in the total only
+      {
+        std::printf(" %s %.2f;", serial.Names[j].c_str(), serial.Seconds[j]);
+      }
     }
     std::printf(" total %.2f\n", serialTotal);
     double largest = 0.0, sum = 0.0;
@@ -191,7 +194,10 @@ int MeasureStages(vtkMPIController* controller, vtkPolyData* cloud)
       for (vtkIdType j = 0; j < counts[r]; ++j)
       {
         const char* end = std::strchr(text, '\n');
-        std::printf(" %.*s %.2f;", static_cast<int>(end - text), text, seconds[starts[r] + j]);
+        if (end > text)
+        {
+          std::printf(" %.*s %.2f;", static_cast<int>(end - text), text, seconds[starts[r] + j]);
+        }
         text = end + 1;
       }
       std::printf(" total %.2f\n", totals[r]);
