@@ -2,6 +2,7 @@
 #include "vtkLaplaceBeltramiDistributed.h"
 
 #include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiSchedule.h"
 
 #include "lboNeighbors.h"
 
@@ -236,8 +237,8 @@ void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input)
 
 // The largest k-th neighbour distance r_k of the owned points among themselves (at least the
 // distance among all points, so an upper bound), maximised over the ranks; the whole cloud's
-// diagonal when a rank has too few points to tell.
-double LargestReach(const Piece& piece, int k)
+// diagonal when a rank has too few points to tell. The search runs on the filters' threads.
+double LargestReach(vtkAlgorithm* self, const Piece& piece, int k)
 {
   double local = 0.0;
   if (piece.Owned > k)
@@ -251,7 +252,7 @@ double LargestReach(const Piece& piece, int k)
         Eigen::Vector3d(x[0] - piece.Bounds[0], x[1] - piece.Bounds[2], x[2] - piece.Bounds[4]);
     }
     const lbo::NeighborSearch search(points);
-    const lbo::KnnGraph graph = lbo::BuildKnnGraph(search, k);
+    const lbo::KnnGraph graph = lbo::BuildKnnGraph(search, k, internals::MakeSchedule(self));
     for (lbo::Index i = 0; i < graph.Size(); ++i)
     {
       local = std::max(local, graph.FarthestDist2(i));
@@ -822,7 +823,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   }
   Stage(self, "reach", 0.01);
   Begin(piece, controller, input);
-  const double rk = LargestReach(piece, Settings(self).K);
+  const double rk = LargestReach(self, piece, Settings(self).K);
   auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
   const bool needMedian = reach == Reach::Operator && op && op->GetSmoothing();
   lbo::Normals normals;
