@@ -11,11 +11,18 @@
  *    contraction weight starts at W_L0 = ContractionWeight D / sqrt(mean AreaElement) (D the
  *    bounding-box diagonal) and grows by ContractionGrowth per step; the attraction weight of
  *    each point is AttractionWeight sqrt(a^0 / a^t), a^t / a^0 the shrink of its neighbourhood's
- *    area (from the covariance of the offsets to its neighbours in S). S is built once from the
- *    input surface and not rebuilt from the contracted points (they no longer form a surface);
- *    the re-weighting is carried by the attraction weights. It stops when the area ratio falls
- *    below AreaRatio, after MaximumIterations steps, or when a step stalls (the surface has
- *    collapsed onto a curve and the step would only shorten it: it is undone).
+ *    area (from the covariance of the offsets to its neighbours in S). Once a point's
+ *    neighbourhood is thin (the square root of the ratio of the covariance's second to first
+ *    eigenvalue below 0.1: it lies on a curve), its attraction weight grows by ContractionGrowth
+ *    per step from then on, like W_L, so parts that collapsed early (a scan's thin limbs, the
+ *    bunny's ears) keep their length while the thick parts still contract. The rule is a ratio of
+ *    lengths, free of the scale and the sampling density, so the defaults suit raw scans. S is
+ *    built once from the input surface and not rebuilt from the contracted points (they no
+ *    longer form a surface); the re-weighting is carried by the attraction weights. It stops
+ *    when the area ratio falls below AreaRatio, after MaximumIterations steps, when a step
+ *    shrinks the area ratio by less than 5 % after an earlier one shrank it more (converged), or
+ *    when a step stalls (the surface has collapsed onto a curve and the step would only shorten
+ *    it: it is undone).
  * 2. Curve: the contracted points are covered by balls of radius SampleRadiusFactor h (h the
  *    median point spacing), chosen by farthest-point sampling; every point joins its nearest
  *    centre. Nodes whose clusters hold neighbours in S (adjacent on the input surface) are joined,

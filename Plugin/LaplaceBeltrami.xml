@@ -620,8 +620,13 @@
         Contracts the cloud by iterated implicit least-squares steps
         (W_L^2 S^T S + W_H^2) X' = W_H^2 X on the operator's stiffness S, the contraction weight
         W_L growing per step and the attraction weights W_H following the shrink of each point's
-        neighbourhood (Cao et al. 2010), until the area ratio falls below AreaRatio or the
-        shrinking stalls; then covers the contracted points with balls, joins the nodes whose
+        neighbourhood (Cao et al. 2010); a point whose neighbourhood has become thin (its width
+        under a tenth of its length: it lies on a curve) has its W_H grow with W_L from then on,
+        so parts that collapse early (thin limbs, ears) are not shortened while the thick parts
+        still contract. The rule is scale-free (a ratio of lengths), so the defaults suit raw
+        scans at any scale and density. The contraction stops when the area ratio falls below
+        AreaRatio, when a step shrinks it by less than 5 % (converged) or when the shrinking
+        stalls; then covers the contracted points with balls, joins the nodes whose
         clusters are adjacent on the input surface and collapses triangles and short loops, so
         that the graph is a curve. Output 0 is the input with the point arrays ContractedPoints
         and SkeletonNode; output 1 is the skeleton as lines, with NodeDegree, NumberOfPoints and

@@ -16,6 +16,9 @@ namespace
 {
 // The smallest area ratio a point keeps (W_H stays below 1e4 W_H0).
 constexpr double SmallestRatio = 1e-8;
+// A step that shrinks the area ratio by less than 5 % after an earlier one shrank it more ends
+// the contraction (kept): what is left has settled.
+constexpr double ConvergedFactor = 0.95;
 
 double Diagonal(const Points& p)
 {
@@ -222,9 +225,18 @@ private:
 };
 }
 
-std::vector<double> LocalArea(const Points& points, const SparseMatrix& stiffness)
+namespace
 {
-  std::vector<double> area(static_cast<std::size_t>(points.cols()), 0.0);
+// The local area of the file comment and the thinness sqrt(l_2 / l_1) of the same covariance
+// (l_1 >= l_2 its two largest eigenvalues), per column of `points`.
+void LocalShape(const Points& points, const SparseMatrix& stiffness, std::vector<double>& area,
+  std::vector<double>* thinness)
+{
+  area.assign(static_cast<std::size_t>(points.cols()), 0.0);
+  if (thinness)
+  {
+    thinness->assign(static_cast<std::size_t>(points.cols()), 1.0);
+  }
   for (Index p = 0; p < points.cols(); ++p)
   {
     Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
@@ -244,8 +256,19 @@ std::vector<double> LocalArea(const Points& points, const SparseMatrix& stiffnes
       eigen.computeDirect(moment / count, Eigen::EigenvaluesOnly);
       const Eigen::Vector3d values = eigen.eigenvalues(); // ascending
       area[static_cast<std::size_t>(p)] = std::sqrt(std::max(0.0, values[1] * values[2]));
+      if (thinness && values[2] > 0.0)
+      {
+        (*thinness)[static_cast<std::size_t>(p)] = std::sqrt(std::max(0.0, values[1] / values[2]));
+      }
     }
   }
+}
+}
+
+std::vector<double> LocalArea(const Points& points, const SparseMatrix& stiffness)
+{
+  std::vector<double> area;
+  LocalShape(points, stiffness, area, nullptr);
   return area;
 }
 
@@ -278,7 +301,12 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
   std::vector<double> attraction2(
     static_cast<std::size_t>(n), options.AttractionWeight * options.AttractionWeight);
   Eigen::MatrixXd x = points.transpose();
+  // Per point, W_H^2 / (W_H0^2 a^0 / a^t): 1 until its neighbourhood is thin, then s_L^2 more at
+  // every step, so that W_L / W_H stays where it was when the point reached the curve.
+  std::vector<double> held(static_cast<std::size_t>(n), 1.0);
+  const double growth2 = options.ContractionGrowth * options.ContractionGrowth;
   bool spedUp = false; // whether a step shrank the area ratio by StallRatio or more
+  bool shrinking = false; // whether a step shrank it by more than ConvergedFactor
   for (int iteration = 0; iteration < options.MaximumIterations; ++iteration)
   {
     SpdSolver solver;
@@ -296,15 +324,20 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
         "contraction step " + std::to_string(iteration + 1) + " gave non-finite positions");
     }
     const Points moved = x.transpose();
-    const std::vector<double> now = LocalArea(moved, stiffness);
+    std::vector<double> now, thinness;
+    LocalShape(moved, stiffness, now, &thinness);
     double shrunk = 0.0;
-    std::vector<double> next(attraction2.size());
+    std::vector<double> next(attraction2.size()), nextHeld = held;
     for (Index p = 0; p < n; ++p)
     {
       const std::size_t i = static_cast<std::size_t>(p);
       const double ratio = initial[i] > 0.0 ? std::max(SmallestRatio, now[i] / initial[i]) : 1.0;
       shrunk += area[i] * ratio;
-      next[i] = options.AttractionWeight * options.AttractionWeight / ratio;
+      if (nextHeld[i] > 1.0 || thinness[i] < options.ThinRatio)
+      {
+        nextHeld[i] *= growth2;
+      }
+      next[i] = options.AttractionWeight * options.AttractionWeight / ratio * nextHeld[i];
     }
     shrunk /= totalArea;
     // The factor of this step: a stall slows down after the shrinking sped up.
@@ -315,12 +348,16 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
       break;
     }
     spedUp = spedUp || factor <= options.StallRatio;
+    const bool converged = shrinking && factor > ConvergedFactor;
+    shrinking = shrinking || factor <= ConvergedFactor;
     result.Contracted = moved;
     ++result.Iterations;
     result.AreaRatio.push_back(shrunk);
     attraction2.swap(next);
-    if (shrunk < options.AreaRatio || (step && !step(result.Iterations)))
+    held.swap(nextHeld);
+    if (shrunk < options.AreaRatio || converged || (step && !step(result.Iterations)))
     {
+      result.Converged = converged;
       break;
     }
     wl *= options.ContractionGrowth;

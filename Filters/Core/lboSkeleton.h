@@ -14,7 +14,18 @@
  *    diagonal, A the area elements: Cao et al. take 1/(5 sqrt(mean one-ring area)) on a cloud
  *    scaled to unit size, i.e. ContractionWeight 0.2). The attraction weights follow the shrink
  *    of each point's neighbourhood, W_H,p = W_H0 sqrt(a_p^0 / a_p^t) (a_p^t / a_p^0 kept above
- *    1e-8), which pins the parts that have already collapsed onto a curve.
+ *    1e-8), which slows the parts that have already collapsed onto a curve. Once a point's
+ *    neighbourhood is thin, sqrt(l_2 / l_1) < ThinRatio (0.1; l_1 >= l_2 the two largest
+ *    eigenvalues of the covariance below: its width under a tenth of its length, so it lies on a
+ *    curve to about a tenth of the spacing), its W_H grows by s_L per step from then on, like
+ *    W_L: the point keeps the balance W_L / W_H it had when it reached the curve. Without that,
+ *    W_H is bounded by the residual thickness of the contracted curve (the sampling's
+ *    irregularity leaves a_p^t / a_p^0 near 0.1, not 0) while W_L grows by s_L per step, so a part
+ *    that collapsed early (a thin limb, a scan's ears) went on shortening along itself for as
+ *    many steps as the thick parts still needed (measured on the 23k-point dragon scan: its
+ *    nodes spanned 0.50 of its length after the 8 steps to an area ratio of 0.01, 0.90 after 2;
+ *    the bunny's ears were stubs after 6 steps). The ratio is dimensionless: the rule does not
+ *    depend on the scale or the sampling density.
  *    The operator is NOT rebuilt from the contracted points (a contracted cloud is no longer a
  *    surface, so its cells cannot be computed): S keeps the weights of the input surface, and the
  *    re-weighting is carried by W_H alone. The local area a_p is measured without cells: the
@@ -22,7 +33,10 @@
  *    to the neighbours of p in S (a disc of spacing h gives about h^2 / 4, a curve 0), so
  *    a_p^t / a_p^0 is the shrink ratio of the neighbourhood's area.
  *    It stops when the area ratio r_t = sum_p A_p a_p^t / a_p^0 / sum_p A_p drops below
- *    AreaRatio or after MaximumIterations steps, and it undoes and stops at a step that stalls:
+ *    AreaRatio, after MaximumIterations steps, or when a step shrinks r_t by less than 5 % after an
+ *    earlier one shrank it more (converged: the held thin parts no longer shrink and the rest has
+ *    settled; the 23k dragon after 8 steps, 0.86 of its length), and it undoes and stops at a step
+ *    that stalls:
  *    one whose factor f_t = r_t / r_{t-1} (r_0 = 1) exceeds StallRatio after an earlier step's
  *    factor did not (the shrinking slows down after it sped up): the surface has then collapsed
  *    onto a curve (the ratio levels off at the curve's residual thickness, about 0.1 on a torus
@@ -60,6 +74,7 @@ struct ContractionOptions
   double AttractionWeight = 1.0;  ///< W_H0 (> 0)
   double AreaRatio = 0.01;        ///< stop below this area ratio (in (0, 1))
   double StallRatio = 0.5;    ///< a step of a larger factor after a faster one stalls (in (0, 1])
+  double ThinRatio = 0.1;     ///< a neighbourhood thinner than this has reached the curve (>= 0)
   int MaximumIterations = 20; ///< >= 1
 };
 
@@ -68,6 +83,7 @@ struct ContractionResult
   Points Contracted;             ///< the contracted points
   int Iterations = 0;            ///< the steps kept
   bool Stalled = false;          ///< whether a stalled step was undone
+  bool Converged = false;        ///< whether the last step shrank the area ratio by < 5 %
   std::vector<double> AreaRatio; ///< after each step
 };
 
