@@ -147,13 +147,10 @@ def skeleton_panel(source, path, direction, title):
     return frame_and_save(view, source, direction, (0, 1, 0), title, path, PANEL)
 
 
-# The defaults over-contract the dragon (its skeleton's nodes span 0.42 of the cloud's length):
-# a slower growth, an earlier stop and fewer collapsed loops keep more of it (0.79).
+# Both at the filter's defaults.
 paths = []
-for name, cloud, settings in (
-        ("dragon", dragon, dict(ContractionGrowth=2, AreaRatio=0.1, LoopLength=3)),
-        ("bunny", read_cloud(args.bunny)[0], {})):
-    skeleton = LaplaceBeltramiSkeleton(Input=cloud, **settings)  # noqa: F821
+for name, cloud in (("dragon", dragon), ("bunny", read_cloud(args.bunny)[0])):
+    skeleton = LaplaceBeltramiSkeleton(Input=cloud)  # noqa: F821
     start = time.time()
     skeleton.UpdatePipeline()
     lines = servermanager.Fetch(skeleton, idx=1)

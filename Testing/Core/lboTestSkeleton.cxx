@@ -153,14 +153,16 @@ TEST(Skeleton, YJunction)
   {
     EXPECT_LT(std::abs(end.norm() - 1.0), run.Radius + r / 2.0);
   }
+  double arms = 0.0;
   for (Index k = 0; k < run.Skeleton.Nodes.cols(); ++k)
   {
     if (run.Skeleton.Nodes.col(k).norm() > run.Radius + r)
     {
-      EXPECT_LT(shapes::CurveDistance(axes, run.Skeleton.Nodes.col(k)),
-        3.0 * r / std::sqrt(2.0 * 2.0 * M_PI * r / run.Spacing));
+      arms = std::max(arms, shapes::CurveDistance(axes, run.Skeleton.Nodes.col(k)));
     }
   }
+  std::printf("arm nodes at most %.4f from the arms\n", arms);
+  EXPECT_LT(arms, 3.0 * r / std::sqrt(2.0 * 2.0 * M_PI * r / run.Spacing));
 }
 
 // Scale invariance: S is dimensionless and W_L0 = ContractionWeight D / sqrt(mean A) is scale-free,
