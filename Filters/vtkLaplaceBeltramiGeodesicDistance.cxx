@@ -173,6 +173,10 @@ int vtkLaplaceBeltramiGeodesicDistance::RequestData(
       distinct.push_back(g.Map().Target[static_cast<std::size_t>(i)]);
     }
     this->UpdateProgress(0.8);
+    if (this->CheckAbort())
+    {
+      return 1; // cancelled (also when the factorizations were reused: no stage before this one)
+    }
     Eigen::VectorXd distance;
     const lbo::Status solved = this->Prepared->Method.Distance(distinct, distance);
     if (!solved.Ok)

@@ -14,11 +14,15 @@
 
 namespace
 {
-// Every filter gives exactly one error containing `what` (and no output) on `input`.
-bool ExpectErrorFromEveryFilter(vtkPointSet* input, const std::string& what)
+// Every filter gives exactly one error containing `what` (and no output) on `input`; the geodesic
+// distance `geodesic` instead, when given (it checks its sources before the cloud).
+bool ExpectErrorFromEveryFilter(
+  vtkPointSet* input, const std::string& expected, const std::string& geodesic = "")
 {
   for (const auto& filter : AllFilters())
   {
+    const std::string what =
+      !geodesic.empty() && filter->IsA("vtkLaplaceBeltramiGeodesicDistance") ? geodesic : expected;
     vtkNew<vtkTest::ErrorObserver> observer;
     RunObserved(filter, input, observer);
     const std::string message = observer->GetErrorMessage();
@@ -59,7 +63,9 @@ bool TestTooFewPoints()
 {
   for (const vtkIdType n : { 1, 2, 3 })
   {
-    LB_CHECK(ExpectErrorFromEveryFilter(MakeSphereCloud(n), "needs at least 4"));
+    // A single point's "Tag" is 0: the geodesic distance has no source.
+    LB_CHECK(ExpectErrorFromEveryFilter(
+      MakeSphereCloud(n), "needs at least 4", n == 1 ? "'Tag' is zero at every point" : ""));
   }
   return true;
 }

@@ -50,6 +50,14 @@ void Configure(vtkAlgorithm* filter)
   {
     reconstruction->SetNumberOfBases(40);
   }
+  if (auto* spectral = vtkLaplaceBeltramiSpectralFilter::SafeDownCast(filter))
+  {
+    spectral->SetNumberOfBases(40);
+  }
+  if (auto* signatures = vtkLaplaceBeltramiSignatures::SafeDownCast(filter))
+  {
+    signatures->SetNumberOfEigenpairs(40);
+  }
 }
 
 // For each filter on 20 000 points: a full run records the progress values and the time; then a

@@ -48,6 +48,16 @@ Snapshot RunAll(int threads)
       op->SetOperatorType(
         op->IsA("vtkLaplaceBeltramiEigenvectors") ? op->FiniteVolume : op->HeatKernel);
     }
+    // The spectral filter and the signatures on 40 eigenpairs instead of their default 100 (which
+    // take about three times as long and check nothing more about determinism).
+    if (auto* spectral = vtkLaplaceBeltramiSpectralFilter::SafeDownCast(filter))
+    {
+      spectral->SetNumberOfBases(40);
+    }
+    if (auto* signatures = vtkLaplaceBeltramiSignatures::SafeDownCast(filter))
+    {
+      signatures->SetNumberOfEigenpairs(40);
+    }
     filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Tag");
     filter->SetInputData(cloud);
     filter->Update();

@@ -302,7 +302,7 @@ bool TestActiveNormalsOfAnotherName()
     LB_CHECK(!observer->GetError());
     vtkPointSet* out = vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));
     LB_CHECK(PassesThrough(
-      cloud, out, filter->IsA("vtkLaplaceBeltramiReconstruction") != 0, { "Normals" }));
+      cloud, out, MovesPoints(filter), { "Normals" }));
     LB_CHECK(out->GetPointData()->GetNormals() &&
       std::string(out->GetPointData()->GetNormals()->GetName()) == "Normals");
   }

@@ -7,10 +7,13 @@
 
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
+#include "vtkLaplaceBeltramiGeodesicDistance.h"
 #include "vtkLaplaceBeltramiNormals.h"
 #include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiReconstruction.h"
+#include "vtkLaplaceBeltramiSignatures.h"
 #include "vtkLaplaceBeltramiSkeleton.h"
+#include "vtkLaplaceBeltramiSpectralFilter.h"
 
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -78,15 +81,27 @@ inline vtkSmartPointer<vtkPolyData> AppendCopies(vtkPolyData* cloud, vtkPolyData
   return out;
 }
 
-/// One of each filter, with default settings.
+/// One of each filter, with default settings; the geodesic distance takes its sources from
+/// "Tag" (nonzero on every point but the first; without a source array it refuses to run).
 inline std::vector<vtkSmartPointer<vtkPointSetAlgorithm>> AllFilters()
 {
+  auto geodesic = vtkSmartPointer<vtkLaplaceBeltramiGeodesicDistance>::New();
+  geodesic->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Tag");
   return { vtkSmartPointer<vtkLaplaceBeltramiNormals>::New(),
     vtkSmartPointer<vtkLaplaceBeltramiAreaElements>::New(),
     vtkSmartPointer<vtkLaplaceBeltramiEigenvectors>::New(),
     vtkSmartPointer<vtkLaplaceBeltramiOperator>::New(),
     vtkSmartPointer<vtkLaplaceBeltramiReconstruction>::New(),
-    vtkSmartPointer<vtkLaplaceBeltramiSkeleton>::New() };
+    vtkSmartPointer<vtkLaplaceBeltramiSkeleton>::New(),
+    vtkSmartPointer<vtkLaplaceBeltramiSpectralFilter>::New(),
+    vtkSmartPointer<vtkLaplaceBeltramiSignatures>::New(), geodesic };
+}
+
+/// Whether the filter replaces the points (the reconstruction and the spectral filter).
+inline bool MovesPoints(vtkAlgorithm* filter)
+{
+  return filter->IsA("vtkLaplaceBeltramiReconstruction") ||
+    filter->IsA("vtkLaplaceBeltramiSpectralFilter");
 }
 
 /// Runs `filter` on `input` with an observer on its errors and warnings.

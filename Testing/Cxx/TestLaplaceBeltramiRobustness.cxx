@@ -6,6 +6,7 @@
 
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkMathUtilities.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
@@ -460,6 +461,15 @@ bool TestPointSetTypes()
   vtkPointSet* inputs[] = { sphere->GetOutput(), grid, sheet };
   for (vtkPointSet* input : inputs)
   {
+    // The point index as "Tag": the geodesic distance's sources (AllFilters).
+    vtkNew<vtkIdTypeArray> tag;
+    tag->SetName("Tag");
+    tag->SetNumberOfTuples(input->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      tag->SetValue(i, i);
+    }
+    input->GetPointData()->AddArray(tag);
     for (const auto& filter : AllFilters())
     {
       vtkNew<vtkTest::ErrorObserver> observer;
@@ -470,7 +480,7 @@ bool TestPointSetTypes()
       LB_CHECK(out->GetNumberOfCells() == input->GetNumberOfCells());
       // The normals filter's job is to replace "Normals"; the reconstruction's to move the points.
       const bool normals = filter->IsA("vtkLaplaceBeltramiNormals") != 0;
-      LB_CHECK(PassesThrough(input, out, filter->IsA("vtkLaplaceBeltramiReconstruction") != 0,
+      LB_CHECK(PassesThrough(input, out, MovesPoints(filter),
         normals ? std::vector<std::string>{ "Normals" } : std::vector<std::string>{}));
       LB_CHECK(AllFinite(out->GetPointData()->GetNormals()));
     }
