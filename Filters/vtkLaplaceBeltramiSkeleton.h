@@ -11,11 +11,18 @@
  *    contraction weight starts at W_L0 = ContractionWeight D / sqrt(mean AreaElement) (D the
  *    bounding-box diagonal) and grows by ContractionGrowth per step; the attraction weight of
  *    each point is AttractionWeight sqrt(a^0 / a^t), a^t / a^0 the shrink of its neighbourhood's
- *    area (from the covariance of the offsets to its neighbours in S). S is built once from the
- *    input surface and not rebuilt from the contracted points (they no longer form a surface);
- *    the re-weighting is carried by the attraction weights. It stops when the area ratio falls
- *    below AreaRatio, after MaximumIterations steps, or when a step stalls (the surface has
- *    collapsed onto a curve and the step would only shorten it: it is undone).
+ *    area (from the covariance of the offsets to its neighbours in S). Once a point's
+ *    neighbourhood is thin (the square root of the ratio of the covariance's second to first
+ *    eigenvalue below 0.1: it lies on a curve), its attraction weight grows by ContractionGrowth
+ *    per step from then on, like W_L, so parts that collapsed early (a scan's thin limbs, the
+ *    bunny's ears) keep their length while the thick parts still contract. The rule is a ratio of
+ *    lengths, free of the scale and the sampling density, so the defaults suit raw scans. S is
+ *    built once from the input surface and not rebuilt from the contracted points (they no
+ *    longer form a surface); the re-weighting is carried by the attraction weights. It stops
+ *    when the area ratio falls below AreaRatio, after MaximumIterations steps, when a step
+ *    shrinks the area ratio by less than 5 % after an earlier one shrank it more (converged), or
+ *    when a step stalls (the surface has collapsed onto a curve and the step would only shorten
+ *    it: it is undone).
  * 2. Curve: the contracted points are covered by balls of radius SampleRadiusFactor h (h the
  *    median point spacing), chosen by farthest-point sampling; every point joins its nearest
  *    centre. Nodes whose clusters hold neighbours in S (adjacent on the input surface) are joined,
@@ -35,11 +42,13 @@
  *
  * Measured (Testing/Core/lboTestSkeleton.cxx, defaults): torus of radii 1 and 0.3, 4000 i.i.d.
  * points: one loop, nodes at most 0.026 (0.09 of the tube radius) from the core circle; capsule
- * (radius 0.2, axis length 2, 3000 points): one branch, nodes within 0.009 of the axis, ends
- * within 0.013 of the axis ends; a Y of three capsules: three branches at one junction.
+ * (radius 0.2, axis length 2, 3000 points): one branch, nodes within 0.018 of the axis, ends
+ * within 0.015 of the axis ends; a Y of three capsules: three branches at one junction. Real
+ * scans (Testing/Scans/lboTestScanSkeleton.cxx): the bunny keeps both ears as branches; the
+ * nodes of the 23k-point dragon span 0.86 of its length (0.88 on the 100k-point one).
  *
  * Cost: per contraction step one sparse Cholesky factorization of S^T S (about 40 entries per row
- * for the finite-volume operator; the heat kernel's S^2 is much denser), typically 3-6 steps; the
+ * for the finite-volume operator; the heat kernel's S^2 is much denser), typically 3-8 steps; the
  * cover is O(N K) for K nodes.
  *
  * @sa vtkLaplaceBeltramiOperatorAlgorithm vtkLaplaceBeltramiSpectralFilter
