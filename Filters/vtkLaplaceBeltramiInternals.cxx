@@ -939,15 +939,16 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
   {
     return "cancelled";
   }
-  // Polled before every solve with the factorization. Every 16 solves it also reports progress
-  // (0.7: the number of solves is not known in advance), so that an observer, or ParaView's
-  // Cancel, can stop the longest stage while it runs.
+  // Polled before every solve with the factorization. At the first solve and every 16 after it
+  // also reports progress (0.7: the number of solves is not known in advance; a short eigensolve
+  // may need fewer than 16), so that an observer, or ParaView's Cancel, can stop the longest
+  // stage while it runs.
   int solves = 0;
   const std::string eigensolve =
     "eigensolve (" + std::to_string(options.NumberOfEigenpairs) + " pairs): solve ";
   options.Abort = [self, &solves, &eigensolve]()
   {
-    if (++solves % 16 == 0)
+    if (solves++ % 16 == 0)
     {
       self->SetProgressText((eigensolve + std::to_string(solves)).c_str());
       self->UpdateProgress(0.7);
