@@ -26,8 +26,10 @@
  *
  * Cost: the operator build is O(N m); the eigensolve factorizes an N x N sparse matrix once
  * (CHOLMOD's supernodal Cholesky, or Eigen's SimplicialLDLT without it) and iterates with it:
- * the block solver solves 8 right-hand sides at a time and needs N x (3 NumberOfEigenpairs + 132)
- * doubles for its basis, Spectra about N x 2 NumberOfEigenpairs. Above 500 pairs the block
+ * the block solver solves 8 right-hand sides at a time and needs N x max(2 NumberOfEigenpairs,
+ * NumberOfEigenpairs + 64) doubles for its basis, Spectra about N x 2 NumberOfEigenpairs; the
+ * block solver's dense products run on the vtkSMPTools threads (the same results for any thread
+ * count). Above 500 pairs the block
  * solver slices the spectrum (lboEigensolver.h; PairsPerSlice, see
  * vtkLaplaceBeltramiOperatorAlgorithm): slices of 250 pairs, each around its own shift with an
  * LDL^T factorization whose inertia proves that no eigenpair is missed or doubled; its basis is
