@@ -197,12 +197,11 @@ public:
       [&](Index r0, Index rows, Index chunk, bool whole)
       {
         Eigen::Map<Eigen::MatrixXd> part(this->Partials.data() + chunk * size, k, b);
-        if (whole)
+        std::unique_lock<std::mutex> lock(this->PartialsMutex, std::defer_lock);
+        if (!whole)
         {
-          Gemm(true, 1.0, a.middleRows(r0, rows), w.middleRows(r0, rows), 1.0, part);
-          return;
+          lock.lock(); // a chunk split in two: its pieces add to the same term
         }
-        const std::lock_guard<std::mutex> lock(this->PartialsMutex); // a chunk split in two
         Gemm(true, 1.0, a.middleRows(r0, rows), w.middleRows(r0, rows), 1.0, part);
       });
     c.setZero(k, b);
