@@ -309,6 +309,18 @@ double WidestGap(const std::vector<Eigen::Vector2d>& sites,
   return widest;
 }
 
+// A neighbour of a cell's point, as the cell's rounds on one neighbourhood see it: its place
+// in the neighbourhood, its site in p's tangent plane at the placed distance, whether it passes
+// the sheet test, and whether it was cut as not reached over the surface.
+struct Candidate
+{
+  std::size_t Position;
+  double Placed;
+  Eigen::Vector2d Site;
+  bool SameSheet;
+  bool Cut;
+};
+
 // An orthonormal basis (u, w) of the plane orthogonal to the unit vector n.
 void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& u, Eigen::Vector3d& w)
 {
@@ -349,7 +361,8 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
     CellClipper clipper;
     SurfacePaths paths;
     std::vector<Index> ids, placedIds, unreached;
-    std::vector<std::size_t> placedPosition;
+    std::vector<std::size_t> placedPosition, placedCandidate;
+    std::vector<Candidate> candidates;
     std::vector<double> d2, placedDist;
     std::vector<Eigen::Vector2d> placedAt, near, hull;
     Eigen::Vector3d u, w;
@@ -371,54 +384,74 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       bool sheets = true;
       const Index direct = std::min<Index>(graph.K, SurfacePathNeighbors);
       const Index* nearest = graph.K > 0 ? graph.Row(i) : nullptr;
+      // Sorted, for the lookups below: a hostile cloud (a small blob, its radius ball holding
+      // nearly all of it) may cut a neighbour at a time, for hundreds of rounds.
       unreached.clear();
+      // A round that only cuts neighbours keeps the search radius: its neighbourhood and the
+      // paths over it are those of the round before.
+      double searched2 = -1.0;
       for (;;)
       {
-        search.WithinRadius2(p, reach2, ids, d2);
+        if (reach2 != searched2)
+        {
+          search.WithinRadius2(p, reach2, ids, d2);
+          paths.Reset();
+          searched2 = reach2;
+          // Every neighbour's site and sheet test, for all the rounds on this neighbourhood.
+          candidates.clear();
+          for (std::size_t k = 0; k < ids.size(); ++k)
+          {
+            const Index j = ids[k];
+            if (j == i)
+            {
+              continue;
+            }
+            const Eigen::Vector3d v = points.col(j) - p;
+            const Eigen::Vector3d vp = v - v.dot(np) * np;
+            const double dp = vp.norm();
+            if (dp <= tiny)
+            {
+              continue;
+            }
+            Candidate c;
+            c.Position = k;
+            c.SameSheet = OnSameSheet(v, np, normals.col(j), sheetTolerance[i]);
+            c.Cut = std::binary_search(unreached.begin(), unreached.end(), j);
+            c.Placed = dp;
+            if (options.Method == AreaMethod::AVD)
+            {
+              const Eigen::Vector3d nq = normals.col(j);
+              c.Placed = 0.5 * (dp + (v - v.dot(nq) * nq).norm());
+            }
+            else if (options.Method == AreaMethod::Geodesic)
+            {
+              c.Placed = GeodesicEstimate(v);
+            }
+            c.Site = (c.Placed / dp) * Eigen::Vector2d(vp.dot(u), vp.dot(w));
+            candidates.push_back(c);
+          }
+        }
         clipper.Reset(delta);
-        paths.Reset();
         Index across = 0;
         placedIds.clear();
         placedPosition.clear();
+        placedCandidate.clear();
         placedDist.clear();
         placedAt.clear();
-        for (std::size_t k = 0; k < ids.size(); ++k)
+        for (std::size_t c = 0; c < candidates.size(); ++c)
         {
-          const Index j = ids[k];
-          if (j == i)
-          {
-            continue;
-          }
-          const Eigen::Vector3d v = points.col(j) - p;
-          const Eigen::Vector3d vp = v - v.dot(np) * np;
-          const double dp = vp.norm();
-          if (dp <= tiny)
-          {
-            continue;
-          }
-          if (sheets &&
-            (!OnSameSheet(v, np, normals.col(j), sheetTolerance[i]) ||
-              std::find(unreached.begin(), unreached.end(), j) != unreached.end()))
+          const Candidate& candidate = candidates[c];
+          if (sheets && (!candidate.SameSheet || candidate.Cut))
           {
             ++across;
             continue;
           }
-          double placed = dp;
-          if (options.Method == AreaMethod::AVD)
-          {
-            const Eigen::Vector3d nq = normals.col(j);
-            placed = 0.5 * (dp + (v - v.dot(nq) * nq).norm());
-          }
-          else if (options.Method == AreaMethod::Geodesic)
-          {
-            placed = GeodesicEstimate(v);
-          }
-          const Eigen::Vector2d site = (placed / dp) * Eigen::Vector2d(vp.dot(u), vp.dot(w));
-          clipper.Clip(site, static_cast<int>(placedIds.size()));
-          placedIds.push_back(j);
-          placedPosition.push_back(k);
-          placedDist.push_back(placed);
-          placedAt.push_back(site);
+          clipper.Clip(candidate.Site, static_cast<int>(placedIds.size()));
+          placedIds.push_back(ids[candidate.Position]);
+          placedPosition.push_back(candidate.Position);
+          placedCandidate.push_back(c);
+          placedDist.push_back(candidate.Placed);
+          placedAt.push_back(candidate.Site);
         }
         if (sheets && across > 0 && placedIds.size() < 3)
         {
@@ -439,10 +472,11 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
               const Index j = placedIds[label];
               if (length > tiny && std::abs(np.dot(normals.col(j))) < CosSurfacePathAngle &&
                 std::find(nearest, nearest + direct, j) == nearest + direct &&
-                std::find(unreached.begin(), unreached.end(), j) == unreached.end() &&
+                !candidates[placedCandidate[label]].Cut &&
                 !paths.Reaches(points, graph, i, ids, placedPosition[label]))
               {
-                unreached.push_back(j);
+                candidates[placedCandidate[label]].Cut = true;
+                unreached.insert(std::lower_bound(unreached.begin(), unreached.end(), j), j);
                 cut = true;
               }
             });

@@ -173,10 +173,13 @@ void SurfacePaths::Compute(
     const std::pair<Index, Index> entry(source, start);
     this->Local.insert(std::lower_bound(this->Local.begin(), this->Local.end(), entry), entry);
   }
-  // Undirected edges: a - b when b is among the nearest neighbours of a, or a among b's.
+  // Undirected edges: a - b when b is among the nearest neighbours of a, or a among b's; each
+  // directed edge is listed at both ends (a pair that are each other's neighbours twice, which
+  // leaves the shortest lengths as they are), by counting, without sorting.
   const Index kk = std::min<Index>(graph.K, SurfacePathNeighbors);
   std::vector<std::pair<Index, Index>>& pairs = this->PairScratch;
   pairs.clear();
+  this->Offsets.assign(static_cast<std::size_t>(nodes) + 1, 0);
   for (Index a = 0; a < nodes; ++a)
   {
     const Index id = a < m ? ids[a] : source;
@@ -187,22 +190,21 @@ void SurfacePaths::Compute(
       if (b >= 0 && b != a)
       {
         pairs.emplace_back(a, b);
-        pairs.emplace_back(b, a);
+        ++this->Offsets[a + 1];
+        ++this->Offsets[b + 1];
       }
     }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  this->Offsets.assign(static_cast<std::size_t>(nodes) + 1, 0);
-  this->Adjacent.resize(pairs.size());
-  for (std::size_t e = 0; e < pairs.size(); ++e)
-  {
-    ++this->Offsets[pairs[e].first + 1];
-    this->Adjacent[e] = pairs[e].second;
   }
   for (Index a = 0; a < nodes; ++a)
   {
     this->Offsets[a + 1] += this->Offsets[a];
+  }
+  this->Cursor.assign(this->Offsets.begin(), this->Offsets.end() - 1);
+  this->Adjacent.resize(2 * pairs.size());
+  for (const auto& [a, b] : pairs)
+  {
+    this->Adjacent[this->Cursor[a]++] = b;
+    this->Adjacent[this->Cursor[b]++] = a;
   }
   // Dijkstra from the source.
   const auto at = [&](Index a) { return points.col(a < m ? ids[a] : source); };

@@ -132,7 +132,7 @@ private:
   std::vector<double> Lengths;
   std::vector<std::pair<Index, Index>> Local; // (point id, position in ids), sorted by id
   std::vector<std::pair<Index, Index>> PairScratch;
-  std::vector<Index> Offsets, Adjacent;
+  std::vector<Index> Offsets, Cursor, Adjacent;
   std::vector<std::pair<double, Index>> Heap;
 };
 
