@@ -41,7 +41,7 @@ bool RunEigenvectors(
 
 int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformationVector**,
   vtkPointSet*, int, const char*, vtkLaplaceBeltramiInternals::Geometry&, Eigen::MatrixXd&,
-  std::vector<double>&)
+  std::vector<double>&, Eigen::VectorXd*, double*)
 {
   return -1;
 }
@@ -56,7 +56,7 @@ Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local)
   return local;
 }
 
-bool Refuse(vtkAlgorithm*, const char*, vtkInformationVector**, int&)
+bool Refuse(vtkAlgorithm*, const char*, vtkInformationVector**, int&, const char*)
 {
   return false;
 }
@@ -810,11 +810,12 @@ bool Supported(vtkAlgorithm* self, const char* what)
   return true;
 }
 
-// Both distributed runs up to the piece with its ghosts and agreed normals. Returns 0 on
+// Both distributed runs up to the piece with its ghosts and agreed normals (and the global
+// median spacing when the operator's smoothing needs it or `wantMedian`). Returns 0 on
 // failure (reported on every rank).
 int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController* controller,
   vtkPointSet* input, Piece& piece, std::set<std::string>& injected, bool& done,
-  vtkPointSet* output, double& median)
+  vtkPointSet* output, double& median, bool wantMedian = false)
 {
   done = false;
   if (!Supported(self, what))
@@ -825,7 +826,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   Begin(piece, controller, input);
   const double rk = LargestReach(self, piece, Settings(self).K);
   auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
-  const bool needMedian = reach == Reach::Operator && op && op->GetSmoothing();
+  const bool needMedian = wantMedian || (reach == Reach::Operator && op && op->GetSmoothing());
   lbo::Normals normals;
   bool computed = false;
   median = 0.0;
@@ -878,7 +879,8 @@ vtkMPIController* Distributed(
 }
 }
 
-bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status)
+bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status,
+  const char* why)
 {
   vtkSmartPointer<vtkPointSet> input;
   vtkMPIController* controller = Distributed(inputVector, input);
@@ -887,10 +889,11 @@ bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVe
     return false;
   }
   vtkErrorWithObjectMacro(self, << what << ": the cloud is distributed over "
-                                << controller->GetNumberOfProcesses()
-                                << " processes, and this filter's sums over the whole cloud do "
-                                   "not run distributed yet; gather the cloud onto one rank "
-                                   "first, or run on one process.");
+                                << controller->GetNumberOfProcesses() << " processes, and "
+                                << (why ? why : "this filter's sums over the whole cloud do not "
+                                                "run distributed yet")
+                                << "; gather the cloud onto one rank first, or run on one "
+                                   "process.");
   status = 0;
   return true;
 }
@@ -955,19 +958,24 @@ int NoEigensolver(vtkAlgorithm* self, const char* what, vtkMPIController* contro
 // for the `pairs` smallest pairs (at most the points of all ranks; a warning naming `countName`
 // when fewer). On a rank with points, `output` gets the owned points with the input passed
 // through, the arrays the piece computed (Normals, AreaElement, BoundaryPoints) and the
-// recorded settings, and `area` their A. Returns 0 after one error on every rank.
+// recorded settings, and `area` their A; with `medianSpacing` also the global median spacing.
+// Returns 0 after one error on every rank.
 int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkMPIController* controller, vtkPointSet* input, int pairs, const char* countName,
   vtkPointSet* output, Piece& piece, vtkLaplaceBeltramiSlepc::Result& spectrum,
-  std::vector<double>& area)
+  std::vector<double>& area, double* medianSpacing = nullptr)
 {
   std::set<std::string> injected;
   bool done = false;
   double median = 0.0;
-  if (!Prepare(
-        self, what, Reach::Operator, controller, input, piece, injected, done, output, median))
+  if (!Prepare(self, what, Reach::Operator, controller, input, piece, injected, done, output,
+        median, medianSpacing != nullptr))
   {
     return 0;
+  }
+  if (medianSpacing)
+  {
+    *medianSpacing = median;
   }
   // The operator on the piece, its owned rows in global numbering.
   internals::Geometry g;
@@ -1129,7 +1137,8 @@ bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector*
 
 int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkInformationVector** inputVector, vtkPointSet* output, int count, const char* countName,
-  internals::Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area)
+  internals::Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area,
+  Eigen::VectorXd* values, double* medianSpacing)
 {
   vtkSmartPointer<vtkPointSet> input;
   vtkMPIController* controller = Distributed(inputVector, input);
@@ -1180,7 +1189,7 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     const bool has = input->GetPointData()->GetArray("Eigenvector_000") != nullptr;
     const std::string mismatch = has ? internals::RecordedMismatch(self, input, true) : "";
-    given = mismatch.empty() && internals::GetEigenbasis(input, m, basis, area) ? 1 : 0;
+    given = mismatch.empty() && internals::GetEigenbasis(input, m, basis, area, values) ? 1 : 0;
     if (!mismatch.empty())
     {
       vtkWarningWithObjectMacro(
@@ -1191,6 +1200,31 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   controller->AllReduce(&given, &all, 1, vtkCommunicator::MIN_OP);
   if (all)
   {
+    if (medianSpacing)
+    {
+      // The spacings need the neighbours: the piece with ghosts of the normals' width.
+      Piece piece;
+      Begin(piece, controller, input);
+      const double rk = LargestReach(self, piece, Settings(self).K);
+      lbo::Normals normals;
+      bool computed = false;
+      if (!AgreedNormals(self, what, piece, rk, true, normals, computed, *medianSpacing))
+      {
+        return 0;
+      }
+    }
+    if (values)
+    {
+      // The input's eigenvalues, from the first rank holding points (every piece holds the
+      // same), onto every rank.
+      const int rank = controller->GetLocalProcessId();
+      int mine = owned > 0 ? rank : controller->GetNumberOfProcesses(), root = 0;
+      controller->AllReduce(&mine, &root, 1, vtkCommunicator::MIN_OP);
+      vtkIdType size = values->size();
+      controller->Broadcast(&size, 1, root);
+      values->resize(size);
+      controller->Broadcast(values->data(), size, root);
+    }
     if (owned > 0)
     {
       internals::PassInput(input, output);
@@ -1210,11 +1244,17 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   Piece piece;
   vtkLaplaceBeltramiSlepc::Result spectrum;
   area.clear();
-  if (!SolveOnPiece(self, what, controller, input, count, countName, output, piece, spectrum, area))
+  if (!SolveOnPiece(self, what, controller, input, count, countName, output, piece, spectrum, area,
+        medianSpacing))
   {
     return 0;
   }
   basis = std::move(spectrum.Vectors);
+  if (values)
+  {
+    *values = Eigen::Map<const Eigen::VectorXd>(
+      spectrum.Values.data(), static_cast<Eigen::Index>(spectrum.Values.size()));
+  }
   return 1;
 #endif
 }

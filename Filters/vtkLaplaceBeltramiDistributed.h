@@ -30,7 +30,15 @@
  * Global ids order the points on every rank (the input's global-id attribute, else rank offset
  * plus local index), so that a piece sees its points in the serial order.
  *
- * Not distributed (an error saying so): the heat-kernel operator (its default width is a global
+ * The filters built on the eigenbasis (Reconstruction, SpectralFilter, Signatures) take the
+ * owned points' rows of the distributed eigensolve (Eigenbasis); their only sums over the whole
+ * cloud, the coefficients <f, h_k>_A, are the ranks' partial sums added in rank order
+ * (SumOverRanks), and their parameters that follow the spectrum or the spacing use the global
+ * eigenvalues and median spacing; the rest is per point.
+ *
+ * Not distributed (an error saying so): GeodesicDistance and Skeleton (their sums and searches
+ * run over the whole cloud), SpectralFilter's Implicit method (a sparse factorization of the
+ * whole cloud's operator), the heat-kernel operator (its default width is a global
  * median and its adaptive widths spread over many neighbour rings), Centroid orientation, and
  * the operator's ExportOperator. The eigensolve needs PETSc/SLEPc in the build.
  */
@@ -80,7 +88,8 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
 bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, int& status);
 
-/// For the filters built on the first eigenpairs (vtkLaplaceBeltramiReconstruction): the
+/// For the filters built on the first eigenpairs (vtkLaplaceBeltramiReconstruction,
+/// SpectralFilter, Signatures): the
 /// distributed counterpart of vtkLaplaceBeltramiInternals::Eigenbasis. When the input is
 /// distributed, the first `count` eigenpairs (at most the number of points of all ranks) on this
 /// rank's owned points: the input's Eigenvector_000... and AreaElement when every rank's piece
@@ -89,12 +98,18 @@ bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector*
 /// cloud's per-axis median, as in serial (only InputPoints and Center are set), and `output`
 /// the owned points with the input passed through, the arrays the eigensolve computed (Normals,
 /// AreaElement, BoundaryPoints) and the recorded settings, as the serial filter's output holds
-/// them. Returns -1 at once when the input is not distributed (no communication on one
-/// process), 1 on success (a rank without points gets empty matrices and output), and 0 after
-/// one error on every rank. Collective.
+/// them. With `values`, also the eigenvalues (the input's field data Eigenvalues are then
+/// required, as in serial), the same on every rank, a rank without points included. With
+/// `medianSpacing`, also the median point spacing of the whole cloud (the global median over the
+/// owned points of all ranks, each spacing computed on the piece with its ghosts: the serial
+/// lbo::Median of the cloud's spacings), on every rank. Returns -1 at once when the input is
+/// not distributed (no communication on one process; nothing set), 1 on success (a rank
+/// without points gets empty matrices and output), and 0 after one error on every rank.
+/// Collective.
 int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkInformationVector** inputVector, vtkPointSet* output, int count, const char* countName,
-  vtkLaplaceBeltramiInternals::Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area);
+  vtkLaplaceBeltramiInternals::Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area,
+  Eigen::VectorXd* values = nullptr, double* medianSpacing = nullptr);
 
 /// During a distributed run (after Eigenbasis returned 1): whether `ok` holds on every rank;
 /// the ranks where it held report that another process failed. Collective.
@@ -105,11 +120,12 @@ bool Agree(vtkAlgorithm* self, const char* what, bool ok);
 /// reduction order (a rank without points may pass an empty or smaller zero matrix). Collective.
 Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local);
 
-/// For the filters that do not run distributed yet (GeodesicDistance, Signatures,
-/// SpectralFilter: their sums run over the whole cloud): on distributed input
-/// one error saying so, `status` 0, and true; false (no communication on one process) otherwise.
-/// Collective.
-bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status);
+/// For the filters that do not run distributed yet (GeodesicDistance, Skeleton, and
+/// SpectralFilter's Implicit method): on distributed input one error saying so (`why`, or by
+/// default that the filter's sums over the whole cloud do not run distributed yet), `status` 0,
+/// and true; false (no communication on one process) otherwise. Collective.
+bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status,
+  const char* why = nullptr);
 
 /// The median spacing of the whole cloud: the global median over all ranks during a
 /// distributed run, else the median of g's spacings.

@@ -33,47 +33,56 @@ void vtkLaplaceBeltramiSignatures::PrintSelf(ostream& os, vtkIndent indent)
 int vtkLaplaceBeltramiSignatures::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  int status = 0;
-  if (vtkLaplaceBeltramiDistributed::Refuse(this, "Cannot compute signatures", inputVector, status))
-  {
-    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
-  }
-  return internals::Guard(this, "Cannot compute signatures", outputVector, [&]() -> int {
+  const char* what = "Cannot compute signatures";
+  return internals::Guard(this, what, outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;
     vtkPointSet* output = vtkPointSet::GetData(outputVector);
-    if (!input || input->GetNumberOfPoints() == 0)
-    {
-      return 1;
-    }
     internals::Geometry g;
-    int status = 1;
-    if (!internals::StartRequest(
-          this, input, this->NumberOfNeighbors, "Cannot compute signatures", g, status))
-    {
-      return status;
-    }
     Eigen::MatrixXd basis;
     Eigen::VectorXd values;
     std::vector<double> area;
-    const std::string failure = internals::Eigenbasis(
-      this, input, g, this->NumberOfEigenpairs, "eigenpairs", basis, area, &values);
-    if (this->CheckAbort())
+    // On a cloud distributed over MPI ranks: the owned points' rows of the basis, the
+    // eigenvalues on every rank, and the output already holding the passed input and the
+    // computed arrays (vtkLaplaceBeltramiDistributed.h). The signatures are per point, and
+    // their times and energies follow the eigenvalues only: nothing else is summed.
+    const int distributed = vtkLaplaceBeltramiDistributed::Eigenbasis(this, what, inputVector,
+      output, this->NumberOfEigenpairs, "eigenpairs", g, basis, area, &values);
+    if (distributed == 0)
     {
-      return 1;
-    }
-    if (!failure.empty())
-    {
-      vtkErrorMacro("Cannot compute signatures: " << failure << ".");
       return 0;
     }
+    const bool empty = !input || input->GetNumberOfPoints() == 0;
+    if (distributed < 0)
+    {
+      if (empty)
+      {
+        return 1;
+      }
+      int status = 1;
+      if (!internals::StartRequest(this, input, this->NumberOfNeighbors, what, g, status))
+      {
+        return status;
+      }
+      const std::string failure = internals::Eigenbasis(
+        this, input, g, this->NumberOfEigenpairs, "eigenpairs", basis, area, &values);
+      if (this->CheckAbort())
+      {
+        return 1;
+      }
+      if (!failure.empty())
+      {
+        vtkErrorMacro(<< what << ": " << failure << ".");
+        return 0;
+      }
+    }
+    // The same eigenvalues on every rank: every rank decides alike.
     const lbo::Index first = lbo::FirstNonConstantMode(values);
     if (first >= values.size())
     {
-      vtkErrorMacro("Cannot compute signatures: all " << values.size()
-                                                      << " eigenvalues are zero (each connected "
-                                                         "component gives one); ask for more "
-                                                         "eigenpairs.");
+      vtkErrorMacro(<< what << ": all " << values.size()
+                    << " eigenvalues are zero (each connected component gives one); ask for more "
+                       "eigenpairs.");
       return 0;
     }
     this->UpdateProgress(0.9);
@@ -82,19 +91,29 @@ int vtkLaplaceBeltramiSignatures::RequestData(
     const double hi = this->MaximumTime > 0.0 ? this->MaximumTime : c / values[first];
     if (!(lo <= hi))
     {
-      vtkErrorMacro("Cannot compute signatures: the times run from "
-        << lo << " to " << hi << ", and MinimumTime must not exceed MaximumTime; set them so (0 "
-        << "selects them from the spectrum).");
+      vtkErrorMacro(<< what << ": the times run from " << lo << " to " << hi
+                    << ", and MinimumTime must not exceed MaximumTime; set them so (0 "
+                    << "selects them from the spectrum).");
       return 0;
+    }
+    if (empty)
+    {
+      return 1;
     }
     const Eigen::VectorXd times = lbo::LogSpaced(lo, hi, this->NumberOfTimes);
     double sigma = 0.0;
     const Eigen::VectorXd energies =
       lbo::DefaultWaveEnergies(values, this->NumberOfEnergies, sigma);
 
-    internals::PassInput(input, output);
+    if (distributed < 0)
+    {
+      internals::PassInput(input, output);
+    }
     vtkPointData* pd = output->GetPointData();
-    internals::AddComputedArrays(g, pd);
+    if (distributed < 0)
+    {
+      internals::AddComputedArrays(g, pd);
+    }
     pd->AddArray(internals::MakeMatrixArray(
       "HeatKernelSignature", lbo::HeatKernelSignature(basis, values, times)));
     if (energies.size() > 0)
@@ -109,7 +128,8 @@ int vtkLaplaceBeltramiSignatures::RequestData(
     }
     pd->AddArray(internals::MakeMatrixArray("GlobalPointSignature",
       lbo::GlobalPointSignature(basis, values, this->NumberOfGPSComponents)));
-    vtkFieldData* fd = internals::RecordSettings(this, g, input, output);
+    vtkFieldData* fd = distributed < 0 ? internals::RecordSettings(this, g, input, output)
+                                       : output->GetFieldData();
     fd->AddArray(internals::MakeScalarArray("HeatKernelTimes", times.data(), times.size()));
     fd->AddArray(internals::MakeScalarArray("WaveKernelEnergies", energies.data(), energies.size()));
     fd->AddArray(internals::MakeScalarArray("WaveKernelSigma", &sigma, 1));

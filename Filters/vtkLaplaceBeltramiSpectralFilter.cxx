@@ -4,6 +4,7 @@
 #include "vtkLaplaceBeltramiDistributed.h"
 #include "vtkLaplaceBeltramiInternals.h"
 
+#include "lboApply.h"
 #include "lboSpectral.h"
 
 #include "vtkDataArray.h"
@@ -47,46 +48,79 @@ const char* vtkLaplaceBeltramiSpectralFilter::GetTransferAsString() const
 int vtkLaplaceBeltramiSpectralFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const char* what = "Cannot filter";
   int status = 0;
-  if (vtkLaplaceBeltramiDistributed::Refuse(this, "Cannot filter", inputVector, status))
+  if (this->Method == Implicit &&
+    vtkLaplaceBeltramiDistributed::Refuse(this, what, inputVector, status,
+      "the Implicit method factors the operator of the whole cloud, which does not run "
+      "distributed yet (the Spectral method does)"))
   {
     return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
   }
-  return internals::Guard(this, "Cannot filter", outputVector, [&]() -> int {
+  return internals::Guard(this, what, outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;
     vtkPointSet* output = vtkPointSet::GetData(outputVector);
-    if (!input || input->GetNumberOfPoints() == 0)
+    internals::Geometry g;
+    Eigen::MatrixXd basis;
+    std::vector<double> area;
+    Eigen::VectorXd values;
+    double h = 0.0;
+    // On a cloud distributed over MPI ranks (Spectral method): the owned points' rows of the
+    // basis, the eigenvalues and median spacing of the whole cloud, and the output already
+    // holding the passed input and the computed arrays (vtkLaplaceBeltramiDistributed.h).
+    const int distributed = this->Method == Spectral
+      ? vtkLaplaceBeltramiDistributed::Eigenbasis(this, what, inputVector, output,
+          this->NumberOfBases, "bases", g, basis, area, &values, &h)
+      : -1;
+    if (distributed == 0)
     {
-      return 1;
-    }
-    if (this->Method == Implicit && this->Transfer != Heat)
-    {
-      vtkErrorMacro("Cannot filter: the Implicit method computes the heat flow only (Transfer "
-        << this->GetTransferAsString() << " was chosen); choose Transfer Heat or Method Spectral.");
       return 0;
     }
-    internals::Geometry g;
-    int status = 1;
-    if (!internals::StartRequest(this, input, this->NumberOfNeighbors, "Cannot filter", g, status))
+    const bool empty = !input || input->GetNumberOfPoints() == 0;
+    if (distributed < 0)
     {
-      return status;
+      if (empty)
+      {
+        return 1;
+      }
+      if (this->Method == Implicit && this->Transfer != Heat)
+      {
+        vtkErrorMacro(<< what << ": the Implicit method computes the heat flow only (Transfer "
+                      << this->GetTransferAsString()
+                      << " was chosen); choose Transfer Heat or Method Spectral.");
+        return 0;
+      }
+      int started = 1;
+      if (!internals::StartRequest(this, input, this->NumberOfNeighbors, what, g, started))
+      {
+        return started;
+      }
     }
     vtkDataArray* selected = nullptr;
-    const std::string unusable = internals::SelectedArray(this, input, selected);
-    if (!unusable.empty())
+    Eigen::MatrixXd f(0, 3);
+    std::string bad;
+    if (!empty)
     {
-      vtkErrorMacro("Cannot filter: " << unusable << ".");
+      bad = internals::SelectedArray(this, input, selected);
+      if (bad.empty())
+      {
+        bad = internals::PointFunctions(g, selected, f);
+      }
+      if (!bad.empty())
+      {
+        vtkErrorMacro(<< what << ": " << bad << ".");
+      }
+    }
+    if ((distributed > 0 && !vtkLaplaceBeltramiDistributed::Agree(this, what, bad.empty())) ||
+      !bad.empty())
+    {
       return 0;
     }
-    Eigen::MatrixXd f;
-    const std::string bad = internals::PointFunctions(g, selected, f);
-    if (!bad.empty())
+    if (distributed < 0)
     {
-      vtkErrorMacro("Cannot filter: " << bad << ".");
-      return 0;
+      h = lbo::Median(g.Cloud->GetSpacing());
     }
-    const double h = lbo::Median(g.Cloud->GetSpacing());
     lbo::TransferOptions options;
     options.Type = this->Transfer == BandGain ? lbo::TransferType::BandGain
       : this->Transfer == Heat                ? lbo::TransferType::Heat
@@ -96,7 +130,7 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
     options.Time = this->Time > 0.0 ? this->Time : 10.0 * h * h;
 
     Eigen::MatrixXd r;
-    Eigen::VectorXd transfer, values;
+    Eigen::VectorXd transfer;
     if (this->Method == Implicit)
     {
       lbo::SparseMatrix stiffness;
@@ -117,25 +151,27 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
       }
       if (!failure.empty())
       {
-        vtkErrorMacro("Cannot filter: " << failure << ".");
+        vtkErrorMacro(<< what << ": " << failure << ".");
         return 0;
       }
     }
     else
     {
-      Eigen::MatrixXd basis;
-      std::vector<double> area;
-      const std::string failure = internals::Eigenbasis(
-        this, input, g, this->NumberOfBases, "bases", basis, area, &values);
-      if (this->CheckAbort())
+      if (distributed < 0)
       {
-        return 1;
+        const std::string failure = internals::Eigenbasis(
+          this, input, g, this->NumberOfBases, "bases", basis, area, &values);
+        if (this->CheckAbort())
+        {
+          return 1;
+        }
+        if (!failure.empty())
+        {
+          vtkErrorMacro(<< what << ": " << failure << ".");
+          return 0;
+        }
       }
-      if (!failure.empty())
-      {
-        vtkErrorMacro("Cannot filter: " << failure << ".");
-        return 0;
-      }
+      // The eigenvalues are the whole cloud's on every rank, so every rank decides alike.
       const lbo::Index count = values.size();
       const double last = values[count - 1];
       const double edge = 1.0 + this->TaperWidth;
@@ -144,15 +180,14 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
       options.BandHigh = this->BandHigh > 0.0 ? this->BandHigh : last / edge;
       if (options.Type == lbo::TransferType::BandGain && !(options.BandHigh > options.BandLow))
       {
-        vtkErrorMacro("Cannot filter: the band [" << options.BandLow << ", " << options.BandHigh
-                                                  << "] is empty; give a BandHigh above BandLow, or "
-                                                     "more bases.");
+        vtkErrorMacro(<< what << ": the band [" << options.BandLow << ", " << options.BandHigh
+                      << "] is empty; give a BandHigh above BandLow, or more bases.");
         return 0;
       }
       const bool truncated = options.Type == lbo::TransferType::BandGain
         ? options.BandHigh * edge > last * (1.0 + 1e-12)
         : lbo::Transfer(options, last) > 1e-3;
-      if (truncated)
+      if (truncated && !empty)
       {
         vtkWarningMacro("The " << this->GetTransferAsString() << " transfer has not ended at the "
                                << count << "-th basis (eigenvalue " << last
@@ -165,10 +200,24 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
         transfer[k] = lbo::Transfer(options, values[k]);
       }
       this->UpdateProgress(0.9);
-      r = lbo::SpectralFilter(basis, values, area, f, options);
+      // The coefficients <f, h_k>_A sum over the points: over the ranks' owned points when
+      // distributed (the rest of the filter is per point).
+      Eigen::MatrixXd coefficients = lbo::ProjectionCoefficients(basis, area, f);
+      if (distributed > 0)
+      {
+        coefficients = vtkLaplaceBeltramiDistributed::SumOverRanks(coefficients);
+      }
+      if (empty)
+      {
+        return 1;
+      }
+      r = lbo::ApplyTransfer(basis, values, coefficients, f, options);
     }
 
-    internals::PassInput(input, output);
+    if (distributed < 0)
+    {
+      internals::PassInput(input, output);
+    }
     internals::SetPointFunctions(g, r, selected, "_Filtered", output);
     const lbo::Index n = g.InputSize();
     vtkNew<vtkDoubleArray> displacement;
@@ -183,9 +232,13 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
       }
     }
     vtkPointData* pd = output->GetPointData();
-    internals::AddComputedArrays(g, pd);
+    if (distributed < 0)
+    {
+      internals::AddComputedArrays(g, pd);
+    }
     pd->AddArray(displacement);
-    vtkFieldData* fd = internals::RecordSettings(this, g, input, output);
+    vtkFieldData* fd = distributed < 0 ? internals::RecordSettings(this, g, input, output)
+                                       : output->GetFieldData();
     if (this->Method == Implicit)
     {
       fd->AddArray(internals::MakeScalarArray("HeatTime", &options.Time, 1));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboSpectral.h"
 
+#include "lboApply.h"
 #include "lboSolve.h"
 
 #include <algorithm>
@@ -50,8 +51,12 @@ double TransferBeyondBasis(const TransferOptions& options)
 Eigen::MatrixXd SpectralFilter(const Eigen::MatrixXd& basis, const Eigen::VectorXd& values,
   const std::vector<double>& area, const Eigen::MatrixXd& f, const TransferOptions& options)
 {
-  const Eigen::Map<const Eigen::VectorXd> a(area.data(), static_cast<Index>(area.size()));
-  const Eigen::MatrixXd c = basis.transpose() * (a.asDiagonal() * f);
+  return ApplyTransfer(basis, values, ProjectionCoefficients(basis, area, f), f, options);
+}
+
+Eigen::MatrixXd ApplyTransfer(const Eigen::MatrixXd& basis, const Eigen::VectorXd& values,
+  const Eigen::MatrixXd& c, const Eigen::MatrixXd& f, const TransferOptions& options)
+{
   Eigen::VectorXd gain(values.size());
   for (Index k = 0; k < values.size(); ++k)
   {

@@ -67,9 +67,19 @@ double Transfer(const TransferOptions& options, double lambda);
 double TransferBeyondBasis(const TransferOptions& options);
 
 /// f' of the file comment, given the basis (N x m, A-orthonormal), its eigenvalues and the area
-/// elements.
+/// elements: ApplyTransfer of the coefficients lbo::ProjectionCoefficients(basis, area, f)
+/// (lboApply.h).
 Eigen::MatrixXd SpectralFilter(const Eigen::MatrixXd& basis, const Eigen::VectorXd& values,
   const std::vector<double>& area, const Eigen::MatrixXd& f, const TransferOptions& options);
+
+/// f' of the file comment from given coefficients c = H^T A f (m x c), the only sum over the
+/// points: everything else is per point (row). So f' on a subset of the points (the rows of
+/// `basis` and `f`, e.g. a rank's owned points) needs only c summed over all points (the
+/// rows' partial sums ProjectionCoefficients added up); with the whole cloud's c,
+/// SpectralFilter(basis, values, area, f, options) is ApplyTransfer(basis, values,
+/// ProjectionCoefficients(basis, area, f), f, options), bit for bit.
+Eigen::MatrixXd ApplyTransfer(const Eigen::MatrixXd& basis, const Eigen::VectorXd& values,
+  const Eigen::MatrixXd& coefficients, const Eigen::MatrixXd& f, const TransferOptions& options);
 
 /// `steps` backward-Euler steps of the heat flow of total time `time` (file comment), in place.
 /// Fails with a message when the factorization fails (an area element that is not positive).

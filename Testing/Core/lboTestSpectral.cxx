@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 
 using namespace lbo;
 
@@ -265,5 +267,62 @@ TEST(Spectral, ImplicitHeatFlowMatchesSpectralOnLowModes)
                 "(bound %.3g)\n",
       steps, worstRational, worstHeat, bound);
     EXPECT_LT(worstRational, 1e-9 * c.cwiseAbs().maxCoeff());
+  }
+}
+
+// The split for distributed runs: ApplyTransfer of the whole cloud's ProjectionCoefficients is
+// SpectralFilter bit for bit, and on two disjoint row blocks (a rank's owned points) with the
+// sum of the blocks' coefficients it gives those rows of SpectralFilter to round-off: the sums
+// of N = 1000 terms differ only in their order, by at most 2 N u times the sum of the terms'
+// magnitudes (each at most max_i A_i |h_k(i)| |f_i|), then m = 16 terms more.
+TEST(Spectral, CoefficientsSplitOverRowBlocks)
+{
+  const Points p = shapes::FibonacciSphere(1000);
+  const Spectrum s = FiniteVolumeSpectrum(p, 16);
+  ASSERT_TRUE(s.Pairs.Outcome.Ok) << s.Pairs.Outcome.Message;
+  const Eigen::MatrixXd f = p.transpose();
+  const Eigen::MatrixXd& h = s.Pairs.Vectors;
+  const std::vector<double>& area = s.Cell.Area;
+  for (const TransferType type : { TransferType::LowPass, TransferType::BandGain,
+         TransferType::Heat })
+  {
+    TransferOptions o;
+    o.Type = type;
+    o.Cutoff = s.Pairs.Values[15] / 1.5;
+    o.BandLow = s.Pairs.Values[4] / 1.5;
+    o.BandHigh = s.Pairs.Values[15] / 1.5;
+    o.Time = 0.05;
+    const Eigen::MatrixXd whole = SpectralFilter(h, s.Pairs.Values, area, f, o);
+    const Eigen::MatrixXd c = ProjectionCoefficients(h, area, f);
+    const Eigen::MatrixXd again = ApplyTransfer(h, s.Pairs.Values, c, f, o);
+    EXPECT_TRUE((again.array() == whole.array()).all());
+
+    const Index split = 377, n = f.rows();
+    const std::vector<double> a0(area.begin(), area.begin() + split);
+    const std::vector<double> a1(area.begin() + split, area.end());
+    const Eigen::MatrixXd c0 = ProjectionCoefficients(h.topRows(split), a0, f.topRows(split));
+    const Eigen::MatrixXd c1 =
+      ProjectionCoefficients(h.bottomRows(n - split), a1, f.bottomRows(n - split));
+    const Eigen::MatrixXd sum = c0 + c1;
+    const Eigen::MatrixXd top =
+      ApplyTransfer(h.topRows(split), s.Pairs.Values, sum, f.topRows(split), o);
+    const Eigen::MatrixXd bottom =
+      ApplyTransfer(h.bottomRows(n - split), s.Pairs.Values, sum, f.bottomRows(n - split), o);
+    double terms = 0.0;
+    for (Index i = 0; i < n; ++i)
+    {
+      terms = std::max(terms, area[i] * h.row(i).cwiseAbs().maxCoeff() * f.row(i).norm());
+    }
+    // |T_k - T_inf| <= 1 here; each c_k moves by at most 2 n u n terms, and the m-term sums
+    // of the rows may round apart by m u hmax max |c| in each run.
+    const double u = 0.5 * std::numeric_limits<double>::epsilon();
+    const double hmax = h.cwiseAbs().maxCoeff(), m = 16.0;
+    const double bound = m * hmax * (2.0 * n * u * n * terms + 2.0 * u * c.cwiseAbs().maxCoeff());
+    EXPECT_LE((top - whole.topRows(split)).cwiseAbs().maxCoeff(), bound);
+    EXPECT_LE((bottom - whole.bottomRows(n - split)).cwiseAbs().maxCoeff(), bound);
+    // Without the other block's sum the rows are not the filter's.
+    const Eigen::MatrixXd alone =
+      ApplyTransfer(h.topRows(split), s.Pairs.Values, c0, f.topRows(split), o);
+    EXPECT_GT((alone - whole.topRows(split)).cwiseAbs().maxCoeff(), 1e-3);
   }
 }

@@ -11,13 +11,18 @@
 // simple eigenvalues, as vectors with the serial sign convention; their error is bounded by the
 // residual tolerance over the relative gap to the rest of the spectrum, here 1e-10 / 1e-3 = 1e-7.
 // Reconstruction (computed bases, and the Eigenvectors output's) is compared on the owned points
-// with a bound derived from the measured agreement of the two bases (see ReconstructionBound).
+// with a bound derived from the measured agreement of the two bases (see ReconstructionBound);
+// so are SpectralFilter (LowPass on computed bases, Heat and BandGain on the Eigenvectors
+// output's; SpectralBound) and Signatures (computed, and on the Eigenvectors output's;
+// DiagonalBound), whose sums over the points must be reduced over the ranks.
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiDistribute.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
 #include "vtkLaplaceBeltramiNormals.h"
 #include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiReconstruction.h"
+#include "vtkLaplaceBeltramiSignatures.h"
+#include "vtkLaplaceBeltramiSpectralFilter.h"
 
 #include "../Cxx/TestLaplaceBeltramiCloud.h"
 
@@ -35,6 +40,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace
@@ -120,7 +126,34 @@ void AddFunction(vtkPolyData* cloud)
 struct Results
 {
   vtkSmartPointer<vtkPointSet> Normals, Areas, Operator, Eigen, Reconstruction, FromEigen;
+  // SpectralFilter: LowPass (defaults) on computed bases; Heat (default Time: the median
+  // spacing) and BandGain (defaults) on the Eigenvectors output's. Signatures: computed, and on
+  // the Eigenvectors output's.
+  vtkSmartPointer<vtkPointSet> LowPass, Heat, Band, Signatures, SignaturesFromEigen;
 };
+
+vtkSmartPointer<vtkPointSet> Filter(vtkDataObject* input, int bases, int transfer)
+{
+  vtkNew<vtkLaplaceBeltramiSpectralFilter> filter;
+  filter->SetInputData(input);
+  filter->SetNumberOfBases(bases);
+  filter->SetTransfer(transfer);
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
+  filter->Update();
+  return vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));
+}
+
+vtkSmartPointer<vtkPointSet> Signatures(vtkDataObject* input, int pairs)
+{
+  vtkNew<vtkLaplaceBeltramiSignatures> signatures;
+  signatures->SetInputData(input);
+  signatures->SetNumberOfEigenpairs(pairs);
+  signatures->SetNumberOfTimes(8);
+  signatures->SetNumberOfEnergies(8);
+  signatures->SetNumberOfGPSComponents(pairs);
+  signatures->Update();
+  return vtkPointSet::SafeDownCast(signatures->GetOutputDataObject(0));
+}
 
 // Reconstruction of the points and of "F" from `bases` eigenvectors of `input` (computed, or
 // the input's Eigenvector_ arrays when it has them).
@@ -157,6 +190,11 @@ Results RunAll(vtkDataObject* cloud, int pairs)
   r.Eigen = vtkPointSet::SafeDownCast(eigen->GetOutputDataObject(0));
   r.Reconstruction = Reconstruct(cloud, pairs);
   r.FromEigen = Reconstruct(r.Eigen, pairs);
+  r.LowPass = Filter(cloud, pairs, vtkLaplaceBeltramiSpectralFilter::LowPass);
+  r.Heat = Filter(r.Eigen, pairs, vtkLaplaceBeltramiSpectralFilter::Heat);
+  r.Band = Filter(r.Eigen, pairs, vtkLaplaceBeltramiSpectralFilter::BandGain);
+  r.Signatures = Signatures(cloud, pairs);
+  r.SignaturesFromEigen = Signatures(r.Eigen, pairs);
   return r;
 }
 
@@ -317,6 +355,369 @@ double ReconstructionBound(vtkPointSet* serialEigen, int m, double sine, double 
                m * hmax * areaDifference / smallest);
 }
 
+// A field-data array of `object` as a vector (empty when missing).
+std::vector<double> FieldValues(vtkPointSet* object, const char* name)
+{
+  std::vector<double> v;
+  vtkDataArray* a =
+    object ? vtkDataArray::SafeDownCast(object->GetFieldData()->GetAbstractArray(name)) : nullptr;
+  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+  {
+    v.push_back(a->GetComponent(i, 0));
+  }
+  return v;
+}
+
+// The measured agreement of the serial and distributed eigenvectors 0 ... m-1 of the
+// Eigenvectors outputs, from which the bounds below follow: G = V_s^T A V_d (Overlap), and the
+// distributed basis V_d = V_s G + E with E A-orthogonal to the serial span, ||E||_A <= sine
+// (SubspaceSine). With a weight matrix W = diag(w_k), V_d W V_d^T - V_s W V_s^T =
+// V_s (G W G^T - W) V_s^T + V_s G W E^T + E W G^T V_s^T + E W E^T: within the span only the
+// measured rotation G matters (nothing when W is constant on every cluster that G mixes, which
+// needs m at a cluster edge), outside it the sine.
+struct Agreement
+{
+  int M = 0;
+  std::vector<double> G;
+  double Sine = 1.0;
+
+  // ||G W G^T - W||_F for the weights w (w_k for k < M).
+  double Rotation(const std::vector<double>& w) const
+  {
+    double sum = 0.0;
+    for (int a = 0; a < this->M; ++a)
+    {
+      for (int b = 0; b < this->M; ++b)
+      {
+        double e = a == b ? -w[a] : 0.0;
+        for (int k = 0; k < this->M; ++k)
+        {
+          e += this->G[a * this->M + k] * w[k] * this->G[b * this->M + k];
+        }
+        sum += e * e;
+      }
+    }
+    return std::sqrt(sum);
+  }
+};
+
+// Sizes of the serial Eigenvectors output used by the bounds: N, min A, sum A, the largest
+// |h_k(i)| (hmax) and the largest row norm rho = max_i (sum_k h_k(i)^2)^1/2.
+struct BasisScales
+{
+  vtkIdType N = 0;
+  double MinArea = 1e300, TotalArea = 0.0, HMax = 0.0, Rho = 0.0;
+};
+
+BasisScales Scales(vtkPointSet* serialEigen, int m)
+{
+  BasisScales b;
+  vtkDataArray* area = serialEigen->GetPointData()->GetArray("AreaElement");
+  b.N = serialEigen->GetNumberOfPoints();
+  std::vector<double> rows(b.N, 0.0);
+  for (vtkIdType i = 0; area && i < b.N; ++i)
+  {
+    b.TotalArea += area->GetComponent(i, 0);
+    b.MinArea = std::min(b.MinArea, area->GetComponent(i, 0));
+  }
+  for (int k = 0; k < m; ++k)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", k);
+    vtkDataArray* h = serialEigen->GetPointData()->GetArray(name);
+    for (vtkIdType i = 0; h && i < b.N; ++i)
+    {
+      const double v = h->GetComponent(i, 0);
+      b.HMax = std::max(b.HMax, std::abs(v));
+      rows[i] += v * v;
+    }
+  }
+  for (double r : rows)
+  {
+    b.Rho = std::max(b.Rho, std::sqrt(r));
+  }
+  return b;
+}
+
+// The bound on |f'_d(i) - f'_s(i)| of SpectralFilter (each owned point and component), with
+// D = diag(T_k - T_inf) the serial transfer less the gain beyond the basis (f' = T_inf f +
+// V D V^T A f) and |f_i - c| <= range, X = range sqrt(sum A), as for ReconstructionBound:
+// - the bases: ||V_d D V_d^T A f - V_s D V_s^T A f||_A <= (||G D G^T - D|| + (2 sine + sine^2)
+//   max |D|) X, plus max |dD| X for the distributed transfer's own difference dD (from its
+//   eigenvalues, measured), and one point's value is at most that over sqrt(min A);
+// - round-off and the areas' difference dA as in ReconstructionBound, times max |D|, and the
+//   T_inf f term's rounding 2 u range.
+double SpectralBound(const Agreement& agreement, const BasisScales& b,
+  const std::vector<double>& d, double dD, double areaDifference, double range)
+{
+  const int m = agreement.M;
+  double dmax = 0.0;
+  for (double v : d)
+  {
+    dmax = std::max(dmax, std::abs(v));
+  }
+  const double u = 0.5 * std::numeric_limits<double>::epsilon();
+  const double x = range * std::sqrt(b.TotalArea);
+  const double s = agreement.Sine;
+  return x *
+      ((agreement.Rotation(d) + (2.0 * s + s * s) * dmax + dD) / std::sqrt(b.MinArea) +
+        dmax * (2.0 * m * b.HMax * static_cast<double>(b.N + m) * u +
+                 m * b.HMax * areaDifference / b.MinArea)) +
+    2.0 * u * range;
+}
+
+// The bound on |s_d(i) - s_s(i)| of a signature s(i) = sum_k w_k h_k(i)^2 (HKS, WKS, and the
+// squared norm of the GPS, w_k = 1 / lambda_k), each owned point: the weights' rotation term
+// rho^2 ||G W G^T - W|| (rows of V_s are at most rho long), the part outside the serial span
+// max |w| (2 rho sine / sqrt(min A) + sine^2 / min A) (a row of E is at most ||E||_A /
+// sqrt(min A)), the distributed weights' own difference rho^2 dW (measured), and the rounding of
+// the m-term sums, 2 m u rho^2 max |w| per run.
+double DiagonalBound(
+  const Agreement& agreement, const BasisScales& b, const std::vector<double>& w, double dW)
+{
+  double wmax = 0.0;
+  for (double v : w)
+  {
+    wmax = std::max(wmax, std::abs(v));
+  }
+  const double u = 0.5 * std::numeric_limits<double>::epsilon();
+  const double s = agreement.Sine, rho = b.Rho;
+  return rho * rho * agreement.Rotation(w) +
+    wmax * (2.0 * rho * s / std::sqrt(b.MinArea) + s * s / b.MinArea) + rho * rho * dW +
+    4.0 * agreement.M * u * rho * rho * wmax;
+}
+
+// max over owned points of |d - s| of component c of a point array (column `c`), or of the
+// squared norm of all its components (c < 0); 1e300 when missing.
+double ColumnDifference(vtkPointSet* serial, vtkPointSet* piece, const char* name, int c)
+{
+  auto* ids = vtkIdTypeArray::SafeDownCast(piece->GetPointData()->GetGlobalIds());
+  vtkDataArray* s = serial->GetPointData()->GetArray(name);
+  vtkDataArray* d = piece->GetPointData()->GetArray(name);
+  if (AllMax(!s || (piece->GetNumberOfPoints() > 0 &&
+                     (!d || !ids || d->GetNumberOfComponents() != s->GetNumberOfComponents()))))
+  {
+    return 1e300;
+  }
+  auto value = [c](vtkDataArray* a, vtkIdType i)
+  {
+    if (c >= 0)
+    {
+      return a->GetComponent(i, c);
+    }
+    double sum = 0.0;
+    for (int j = 0; j < a->GetNumberOfComponents(); ++j)
+    {
+      sum += a->GetComponent(i, j) * a->GetComponent(i, j);
+    }
+    return sum;
+  };
+  double diff = 0.0;
+  for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
+  {
+    diff = std::max(diff, std::abs(value(d, i) - value(s, ids->GetValue(i))));
+  }
+  return AllMax(diff);
+}
+
+// The largest relative difference of two field-data arrays (over max |serial|), the largest
+// over the ranks holding the distributed one; 1 when the sizes differ.
+double FieldDifference(vtkPointSet* serial, vtkPointSet* piece, const char* name)
+{
+  const std::vector<double> s = FieldValues(serial, name), d = FieldValues(piece, name);
+  double diff = 0.0, scale = 0.0;
+  for (double v : s)
+  {
+    scale = std::max(scale, std::abs(v));
+  }
+  if (piece->GetNumberOfPoints() > 0)
+  {
+    if (s.size() != d.size() || s.empty())
+    {
+      diff = 1.0;
+    }
+    for (std::size_t k = 0; diff < 1.0 && k < s.size(); ++k)
+    {
+      diff = std::max(diff, std::abs(d[k] - s[k]) / (scale > 0.0 ? scale : 1.0));
+    }
+  }
+  return AllMax(diff);
+}
+
+// SpectralFilter and Signatures on the owned points against serial, within the bounds derived
+// from the measured agreement of the bases (the Eigenvectors outputs'). Prints the largest
+// differences and the bounds.
+bool CheckSpectral(const char* shape, const Results& serial, const Results& distributed, int m,
+  double diagonal, double fRange, double areaDifference)
+{
+  const int rank = Controller->GetLocalProcessId();
+  Agreement agreement;
+  agreement.M = m;
+  agreement.G = Overlap(serial.Eigen, distributed.Eigen, 0, m);
+  agreement.Sine = SubspaceSine(serial.Eigen, distributed.Eigen, m);
+  const BasisScales b = Scales(serial.Eigen, m);
+  bool ok = true;
+
+  // SpectralFilter: the filtered points (range: the diagonal, as for the reconstruction),
+  // F_Filtered and the Displacement (which moves as the points do).
+  double worstRatio = 0.0, worstPoints = 0.0, worstF = 0.0, worstTransfer = 0.0;
+  for (const auto& [s, d, beyond] :
+    { std::make_tuple(serial.LowPass, distributed.LowPass, 0.0),
+      std::make_tuple(serial.Heat, distributed.Heat, 0.0),
+      std::make_tuple(serial.Band, distributed.Band, 1.0) })
+  {
+    // The transfers must agree as the eigenvalues do: T's relative slope lambda |T'| is at
+    // most pi (1 + w) / (4 w) = 2.4 for the default taper w = 0.5 (times |G - 1| = 1 for the
+    // band), and 1/e for the heat (whose time, from the median spacing, is the same in both
+    // runs), so within 2.4 times the eigenvalues' 1e-9.
+    const double transferDifference = FieldDifference(s, d, "TransferFunction");
+    const double valueDifference = FieldDifference(s, d, "FilterEigenvalues");
+    worstTransfer = std::max(worstTransfer, transferDifference);
+    std::vector<double> t = FieldValues(s, "TransferFunction");
+    const std::vector<double> td = FieldValues(d, "TransferFunction");
+    double dD = 0.0;
+    for (std::size_t k = 0; k < t.size() && k < td.size(); ++k)
+    {
+      dD = std::max(dD, std::abs(td[k] - t[k]));
+    }
+    dD = AllMax(dD);
+    t.resize(m, 0.0);
+    for (double& v : t)
+    {
+      v -= beyond;
+    }
+    const double pointBound = SpectralBound(agreement, b, t, dD, areaDifference, diagonal);
+    const double fBound = SpectralBound(agreement, b, t, dD, areaDifference, fRange);
+    const double points = AbsoluteDifference(s, d, nullptr);
+    const double f = AbsoluteDifference(s, d, "F_Filtered");
+    const double displacement = AbsoluteDifference(s, d, "Displacement");
+    const double passed = AbsoluteDifference(s, d, "F");
+    worstPoints = std::max(worstPoints, points);
+    worstF = std::max(worstF, f);
+    worstRatio = std::max(
+      { worstRatio, points / pointBound, displacement / pointBound, f / fBound });
+    ok = ok && points <= pointBound && displacement <= pointBound && f <= fBound &&
+      passed == 0.0 && transferDifference <= 2.4e-9 && valueDifference <= 1e-9;
+    if (rank == 0)
+    {
+      std::printf("%-12s ranks %d, SpectralFilter %s: points %.2e (bound %.2e), F_Filtered %.2e "
+                  "(bound %.2e), Displacement %.2e, passed F %.2e, TransferFunction %.2e, "
+                  "FilterEigenvalues %.2e\n",
+        shape, Controller->GetNumberOfProcesses(),
+        beyond > 0.0 ? "BandGain" : (s == serial.Heat ? "Heat" : "LowPass"), points, pointBound, f,
+        fBound, displacement, passed, transferDifference, valueDifference);
+    }
+  }
+
+  // Signatures: each HKS and WKS column, and the GPS's squared norm, within DiagonalBound, with
+  // the weights recomputed from the serial and distributed eigenvalues and the recorded times
+  // and energies (whose own difference, with the eigenvalues', makes dW).
+  const std::vector<double> sv = FieldValues(serial.Eigen, "Eigenvalues");
+  std::vector<double> dv = FieldValues(distributed.Eigen, "Eigenvalues");
+  if (static_cast<int>(sv.size()) != m)
+  {
+    return false;
+  }
+  if (dv.size() != sv.size())
+  {
+    dv = sv; // a rank without points: its values do not enter (dW is the largest over ranks)
+  }
+  int first = 0;
+  while (first < m && !(sv[first] > 1e-8 * sv[m - 1]))
+  {
+    ++first;
+  }
+  double worstHKS = 0.0, worstWKS = 0.0, worstGPS = 0.0, worstSignatureRatio = 0.0;
+  double worstParameters = 0.0;
+  for (const auto& [s, d] : { std::make_pair(serial.Signatures, distributed.Signatures),
+         std::make_pair(serial.SignaturesFromEigen, distributed.SignaturesFromEigen) })
+  {
+    const std::vector<double> times = FieldValues(s, "HeatKernelTimes");
+    std::vector<double> dtimes = FieldValues(d, "HeatKernelTimes");
+    const std::vector<double> energies = FieldValues(s, "WaveKernelEnergies");
+    std::vector<double> denergies = FieldValues(d, "WaveKernelEnergies");
+    const std::vector<double> sigma = FieldValues(s, "WaveKernelSigma");
+    std::vector<double> dsigma = FieldValues(d, "WaveKernelSigma");
+    const bool have = d->GetNumberOfPoints() > 0;
+    if (!have)
+    {
+      dtimes = times;
+      denergies = energies;
+      dsigma = sigma;
+    }
+    const double parameters = std::max({ FieldDifference(s, d, "HeatKernelTimes"),
+      FieldDifference(s, d, "WaveKernelEnergies"), FieldDifference(s, d, "WaveKernelSigma") });
+    worstParameters = std::max(worstParameters, parameters);
+    const bool sizes = times.size() == 8 && dtimes.size() == 8 && energies.size() == 8 &&
+      denergies.size() == 8 && sigma.size() == 1 && dsigma.size() == 1;
+    if (AllMax(sizes ? 0.0 : 1.0) > 0.0) // on every rank alike: the loop below is collective
+    {
+      ok = false;
+      continue;
+    }
+    // The weights of column j of every signature, serial and distributed.
+    auto weights = [&](const std::vector<double>& values, const std::vector<double>& t,
+                     const std::vector<double>& e, double sg, int kind, int j)
+    {
+      std::vector<double> w(m, 0.0);
+      if (kind == 0)
+      {
+        for (int k = 0; k < m; ++k)
+        {
+          w[k] = std::exp(-t[j] * std::max(0.0, values[k]));
+        }
+        return w;
+      }
+      double sum = 0.0;
+      for (int k = first; k < m; ++k)
+      {
+        const double x = e[j] - std::log(values[k]);
+        w[k] = kind == 1 ? std::exp(-x * x / (2.0 * sg * sg)) : 1.0 / values[k];
+        sum += w[k];
+      }
+      for (int k = first; kind == 1 && k < m; ++k)
+      {
+        w[k] /= sum;
+      }
+      return w;
+    };
+    const char* names[3] = { "HeatKernelSignature", "WaveKernelSignature",
+      "GlobalPointSignature" };
+    for (int kind = 0; kind < 3; ++kind)
+    {
+      for (int j = 0; j < (kind < 2 ? 8 : 1); ++j)
+      {
+        const std::vector<double> w = weights(sv, times, energies, sigma[0], kind, j);
+        const std::vector<double> wd = weights(dv, dtimes, denergies, dsigma[0], kind, j);
+        double dW = 0.0;
+        for (int k = 0; have && k < m; ++k)
+        {
+          dW = std::max(dW, std::abs(wd[k] - w[k]));
+        }
+        dW = AllMax(dW);
+        const double bound = DiagonalBound(agreement, b, w, dW);
+        const double diff = ColumnDifference(s, d, names[kind], kind < 2 ? j : -1);
+        double& worst = kind == 0 ? worstHKS : (kind == 1 ? worstWKS : worstGPS);
+        worst = std::max(worst, diff);
+        worstSignatureRatio = std::max(worstSignatureRatio, diff / bound);
+        ok = ok && diff <= bound;
+      }
+    }
+    ok = ok && parameters <= 1e-9 && AbsoluteDifference(s, d, "F") == 0.0;
+  }
+  if (rank == 0)
+  {
+    std::printf("%-12s ranks %d, %d eigenpairs: sine %.2e, ||G G^T - I|| %.2e; SpectralFilter: "
+                "largest difference / bound %.2e, TransferFunction %.2e; Signatures: HKS %.2e, "
+                "WKS %.2e, |GPS|^2 %.2e (largest difference / bound %.2e), times and energies "
+                "%.2e\n",
+      shape, Controller->GetNumberOfProcesses(), m, agreement.Sine,
+      agreement.Rotation(std::vector<double>(m, 1.0)), worstRatio, worstTransfer, worstHKS,
+      worstWKS, worstGPS, worstSignatureRatio, worstParameters);
+  }
+  return ok;
+}
+
 bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs)
 {
   const int rank = Controller->GetLocalProcessId();
@@ -361,11 +762,14 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
         shape, Controller->GetNumberOfProcesses(), normals, areas, boundary, laplacian, curvature,
         refused ? "yes" : "NO");
     }
-    // ... and so is the reconstruction that needs it.
-    const bool noBases = AllMax(distributed.Reconstruction->GetNumberOfPoints()) == 0.0;
+    // ... and so are the reconstruction, the spectral filter and the signatures that need it.
+    const bool noBases = AllMax(distributed.Reconstruction->GetNumberOfPoints()) == 0.0 &&
+      AllMax(distributed.LowPass->GetNumberOfPoints()) == 0.0 &&
+      AllMax(distributed.Signatures->GetNumberOfPoints()) == 0.0;
     if (rank == 0)
     {
-      std::printf("%-12s reconstruction refused: %s\n", shape, noBases ? "yes" : "NO");
+      std::printf("%-12s reconstruction, spectral filter, signatures refused: %s\n", shape,
+        noBases ? "yes" : "NO");
     }
     return ok && refused && noBases && !missing && normals <= 1e-12 && areas <= 1e-12 &&
            boundary == 0.0 &&
@@ -457,6 +861,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   }
   ok = ok && sine <= 1e-7 && worstPoints <= pointBound && worstF <= fBound &&
        worstError <= pointBound && passed == 0.0 && reconstructionAreas <= 1e-12;
+  ok = CheckSpectral(shape, serial, distributed, pairs, diagonal, fRange, dA) && ok;
   if (rank == 0)
   {
     std::printf("%-12s ranks %d, %d points: relative differences to serial: Normals %.2e, "
