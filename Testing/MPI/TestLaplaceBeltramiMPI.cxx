@@ -592,6 +592,9 @@ bool CheckSpectral(const char* shape, const Results& serial, const Results& dist
     const double f = AbsoluteDifference(s, d, "F_Filtered");
     const double displacement = AbsoluteDifference(s, d, "Displacement");
     const double passed = AbsoluteDifference(s, d, "F");
+    bool missing = false;
+    const double relative = ArrayDifference(s, d, "F_Filtered", missing);
+    ok = ok && !missing;
     worstPoints = std::max(worstPoints, points);
     worstF = std::max(worstF, f);
     worstRatio = std::max(
@@ -601,11 +604,11 @@ bool CheckSpectral(const char* shape, const Results& serial, const Results& dist
     if (rank == 0)
     {
       std::printf("%-12s ranks %d, SpectralFilter %s: points %.2e (bound %.2e), F_Filtered %.2e "
-                  "(bound %.2e), Displacement %.2e, passed F %.2e, TransferFunction %.2e, "
-                  "FilterEigenvalues %.2e\n",
+                  "(bound %.2e; relative %.2e), Displacement %.2e, passed F %.2e, "
+                  "TransferFunction %.2e, FilterEigenvalues %.2e\n",
         shape, Controller->GetNumberOfProcesses(),
         beyond > 0.0 ? "BandGain" : (s == serial.Heat ? "Heat" : "LowPass"), points, pointBound, f,
-        fBound, displacement, passed, transferDifference, valueDifference);
+        fBound, relative, displacement, passed, transferDifference, valueDifference);
     }
   }
 
@@ -704,6 +707,20 @@ bool CheckSpectral(const char* shape, const Results& serial, const Results& dist
       }
     }
     ok = ok && parameters <= 1e-9 && AbsoluteDifference(s, d, "F") == 0.0;
+    // Relative to each array's largest value, for the record (the GPS components themselves are
+    // unique only for simple eigenvalues, so they are printed, not checked).
+    bool missing = false;
+    const double hks = ArrayDifference(s, d, names[0], missing);
+    const double wks = ArrayDifference(s, d, names[1], missing);
+    const double gps = ArrayDifference(s, d, names[2], missing);
+    ok = ok && !missing;
+    if (rank == 0)
+    {
+      std::printf("%-12s ranks %d, Signatures (%s): relative differences HKS %.2e, WKS %.2e, GPS "
+                  "components %.2e\n",
+        shape, Controller->GetNumberOfProcesses(),
+        s == serial.Signatures ? "computed" : "from Eigenvectors", hks, wks, gps);
+    }
   }
   if (rank == 0)
   {
