@@ -34,7 +34,7 @@ int vtkLaplaceBeltramiSignatures::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const char* what = "Cannot compute signatures";
-  return internals::Guard(this, what, outputVector, [&]() -> int {
+  const int ok = internals::Guard(this, what, outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;
     vtkPointSet* output = vtkPointSet::GetData(outputVector);
@@ -136,4 +136,10 @@ int vtkLaplaceBeltramiSignatures::RequestData(
     this->UpdateProgress(1.0);
     return 1;
   });
+  if (!ok)
+  {
+    // An error after the distributed Eigenbasis had filled the output: empty, as in serial.
+    vtkPointSet::GetData(outputVector)->Initialize();
+  }
+  return ok;
 }

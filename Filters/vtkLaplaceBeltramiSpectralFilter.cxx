@@ -57,7 +57,7 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
   {
     return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
   }
-  return internals::Guard(this, what, outputVector, [&]() -> int {
+  const int ok = internals::Guard(this, what, outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;
     vtkPointSet* output = vtkPointSet::GetData(outputVector);
@@ -67,11 +67,13 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
     Eigen::VectorXd values;
     double h = 0.0;
     // On a cloud distributed over MPI ranks (Spectral method): the owned points' rows of the
-    // basis, the eigenvalues and median spacing of the whole cloud, and the output already
-    // holding the passed input and the computed arrays (vtkLaplaceBeltramiDistributed.h).
+    // basis, the eigenvalues and (for the default Time only: it costs a neighbour search on
+    // the pieces) the median spacing of the whole cloud, and the output already holding the
+    // passed input and the computed arrays (vtkLaplaceBeltramiDistributed.h).
+    const bool needSpacing = this->Transfer == Heat && !(this->Time > 0.0);
     const int distributed = this->Method == Spectral
       ? vtkLaplaceBeltramiDistributed::Eigenbasis(this, what, inputVector, output,
-          this->NumberOfBases, "bases", g, basis, area, &values, &h)
+          this->NumberOfBases, "bases", g, basis, area, &values, needSpacing ? &h : nullptr)
       : -1;
     if (distributed == 0)
     {
@@ -251,4 +253,10 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
     this->UpdateProgress(1.0);
     return 1;
   });
+  if (!ok)
+  {
+    // An error after the distributed Eigenbasis had filled the output: empty, as in serial.
+    vtkPointSet::GetData(outputVector)->Initialize();
+  }
+  return ok;
 }

@@ -735,6 +735,51 @@ bool CheckSpectral(const char* shape, const Results& serial, const Results& dist
   return ok;
 }
 
+// Errors on distributed input stop every rank (none waits for another) with an empty output:
+// SpectralFilter's Implicit method (not distributed; on one process it runs), an empty band (decided from the whole
+// cloud's eigenvalues, alike on every rank), Signatures' MinimumTime above MaximumTime.
+bool CheckErrors(const char* shape, vtkPolyData* piece, vtkPointSet* eigen)
+{
+  vtkObject::GlobalWarningDisplayOff(); // the expected errors
+  vtkNew<vtkLaplaceBeltramiSpectralFilter> implicit;
+  implicit->SetInputData(piece);
+  implicit->SetMethodToImplicit();
+  implicit->SetTransferToHeat();
+  implicit->Update();
+  vtkNew<vtkLaplaceBeltramiSpectralFilter> band;
+  band->SetInputData(eigen);
+  band->SetTransferToBandGain();
+  band->SetBandLow(5.0);
+  band->SetBandHigh(4.0);
+  band->Update();
+  vtkNew<vtkLaplaceBeltramiSignatures> times;
+  times->SetInputData(eigen);
+  times->SetMinimumTime(2.0);
+  times->SetMaximumTime(1.0);
+  times->Update();
+  vtkObject::GlobalWarningDisplayOn();
+  // Points in each output over all ranks (on one process the Implicit method runs).
+  double points[3];
+  int j = 0;
+  for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(implicit), static_cast<vtkAlgorithm*>(band),
+         static_cast<vtkAlgorithm*>(times) })
+  {
+    auto* out = vtkPointSet::SafeDownCast(a->GetOutputDataObject(0));
+    points[j++] = AllSum(out ? out->GetNumberOfPoints() : 1);
+  }
+  const double total = AllSum(piece->GetNumberOfPoints());
+  const bool distributed = Controller->GetNumberOfProcesses() > 1;
+  const bool ok = points[0] == (distributed ? 0.0 : total) && points[1] == 0.0 && points[2] == 0.0;
+  if (Controller->GetLocalProcessId() == 0)
+  {
+    std::printf("%-12s ranks %d: points out of Implicit %g, empty band %g, MinimumTime > "
+                "MaximumTime %g (expected %g, 0, 0)\n",
+      shape, Controller->GetNumberOfProcesses(), points[0], points[1], points[2],
+      distributed ? 0.0 : total);
+  }
+  return ok;
+}
+
 bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs)
 {
   const int rank = Controller->GetLocalProcessId();
@@ -879,6 +924,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   ok = ok && sine <= 1e-7 && worstPoints <= pointBound && worstF <= fBound &&
        worstError <= pointBound && passed == 0.0 && reconstructionAreas <= 1e-12;
   ok = CheckSpectral(shape, serial, distributed, pairs, diagonal, fRange, dA) && ok;
+  ok = CheckErrors(shape, piece, distributed.Eigen) && ok;
   if (rank == 0)
   {
     std::printf("%-12s ranks %d, %d points: relative differences to serial: Normals %.2e, "
