@@ -1,6 +1,7 @@
 """pvbatch under mpiexec: the plugin loaded on every rank and the session checks of
 lbo_mpi_session.py (a sphere cloud spread by LaplaceBeltramiDistribute, Normals, Area Elements,
-Eigenvectors and Reconstruction against the serial run and the sphere's spectrum).
+Eigenvectors, Reconstruction, Spectral Filter and Signatures against the serial run and the
+sphere's spectrum).
 
 Usage: mpiexec -n P pvbatch TestPvbatchMPI.py <plugin.so> <work dir>
 """

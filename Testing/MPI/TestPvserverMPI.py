@@ -1,8 +1,8 @@
 """A client-server session: `mpiexec -n P pvserver` on a free port of this machine, this pvpython
 connected to it, the plugin loaded on the server's ranks, and the session checks of
 lbo_mpi_session.py (a sphere cloud spread by LaplaceBeltramiDistribute, Normals, Area Elements,
-Eigenvectors and Reconstruction, fetched to the client and compared with the serial run and the
-sphere's spectrum).
+Eigenvectors, Reconstruction, Spectral Filter and Signatures, fetched to the client and compared
+with the serial run and the sphere's spectrum).
 
 The server runs in a process group of its own, which is ended at the end in any case (also on a
 failure, an exception, or when the watchdog fires after WATCHDOG seconds, before ctest's timeout).

@@ -1,8 +1,8 @@
 """The MPI session checks shared by TestPvbatchMPI.py (mpiexec pvbatch) and TestPvserverMPI.py
 (mpiexec pvserver with a pvpython client): the plugin loaded on every rank, a cloud read on rank 0
 (a one-piece .vtp, as a serial reader gives it), spread by LaplaceBeltramiDistribute and taken
-through Normals, Area Elements, Eigenvectors and Reconstruction, and the same pipeline without the
-partition (the whole cloud on rank 0: the serial run).
+through Normals, Area Elements, Eigenvectors, Reconstruction, Spectral Filter and Signatures,
+and the same pipeline without the partition (the whole cloud on rank 0: the serial run).
 
 Checked: the cloud is split (its points carry every rank's id in ParaView's ProcessIdScalars,
 all points are there); the area elements equal serial to 1e-12 relative and the eigenvalues to
@@ -10,8 +10,9 @@ all points are there); the area elements equal serial to 1e-12 relative and the 
 clusters l = 0, 1, 2 of the unit sphere, each within 5 % of l (l + 1) (the sphere bound of
 TestParaViewPlugin.py and Core.Eigensolver: the finite-volume error at these sizes is far below,
 and the windows of consecutive l are (l + 2) / l >= 2 apart, so they cannot swap clusters); the
-reconstruction is back on every point with the input's arrays (its values against serial, with a
-derived bound, are TestLaplaceBeltramiMPI's; the largest difference is printed here).
+reconstruction, the filtered cloud and the signatures are back on every point (their values
+against serial, with derived bounds, are TestLaplaceBeltramiMPI's; the largest differences are
+printed here).
 """
 import math
 import os
@@ -53,18 +54,24 @@ def write_sphere(work, n=POINTS):
 
 
 def pipeline(source):
-    """Normals -> Area Elements -> Eigenvectors -> Reconstruction on `source`: the number of
-    points, the fetched areas and reconstruction (every rank's points, with GlobalPointIds when
-    distributed), and the eigenvalues."""
+    """Normals -> Area Elements -> Eigenvectors -> Reconstruction, Spectral Filter and
+    Signatures on `source`: the number of points, the fetched areas, reconstruction, filtered
+    cloud and signatures (every rank's points, with GlobalPointIds when distributed), and the
+    eigenvalues."""
     normals = LaplaceBeltramiNormals(Input=source)  # noqa: F821 (from the plugin)
     areas = LaplaceBeltramiAreaElements(Input=normals)  # noqa: F821
     eigen = LaplaceBeltramiEigenvectors(Input=areas, NumberOfEigenpairs=PAIRS)  # noqa: F821
     rebuilt = LaplaceBeltramiReconstruction(Input=eigen, NumberOfBases=PAIRS)  # noqa: F821
     rebuilt.UpdatePipeline()
+    filtered = LaplaceBeltramiSpectralFilter(Input=eigen, NumberOfBases=PAIRS)  # noqa: F821
+    filtered.UpdatePipeline()
+    signatures = LaplaceBeltramiSignatures(Input=eigen, NumberOfEigenpairs=PAIRS)  # noqa: F821
+    signatures.UpdatePipeline()
     values = servermanager.Fetch(eigen).GetFieldData().GetArray("Eigenvalues")
     return (areas.GetDataInformation().GetNumberOfPoints(), servermanager.Fetch(areas),
             servermanager.Fetch(rebuilt),
-            [values.GetValue(j) for j in range(values.GetNumberOfTuples())] if values else [])
+            [values.GetValue(j) for j in range(values.GetNumberOfTuples())] if values else [],
+            servermanager.Fetch(filtered), servermanager.Fetch(signatures))
 
 
 def largest_difference(serial, distributed, name, ids):
@@ -85,9 +92,10 @@ def check(ranks, path):
     """Runs both pipelines on the sphere file `path`; returns the failures."""
     failures = []
     reader = simple.XMLPolyDataReader(FileName=[path])
-    serial_total, serial_areas, serial_rebuilt, serial_values = pipeline(reader)
+    serial_total, serial_areas, serial_rebuilt, serial_values, serial_filtered, serial_signatures = \
+        pipeline(reader)
     distribute = LaplaceBeltramiDistribute(Input=reader)  # noqa: F821
-    total, areas, rebuilt, values = pipeline(distribute)
+    total, areas, rebuilt, values, filtered, signatures = pipeline(distribute)
     owners = simple.ProcessIdScalars(Input=distribute)
     owners.UpdatePipeline()
     spread = owners.PointData["ProcessId"].GetRange()
@@ -126,6 +134,20 @@ def check(ranks, path):
     else:
         print("Reconstruction (%d bases): largest difference of the points to serial %.2e of the radius"
               % (PAIRS, largest_difference(serial_rebuilt, rebuilt, None, rebuilt_ids)))
+    # The filtered cloud and the signatures are back on every point (their values against
+    # serial, with derived bounds, are TestLaplaceBeltramiMPI's; the largest differences of the
+    # arrays that do not depend on the eigensolver's basis within a cluster are printed here).
+    for name, serial_out, out, array, compared in (
+            ("Spectral Filter", serial_filtered, filtered, "Displacement", None),
+            ("Signatures", serial_signatures, signatures, "HeatKernelSignature", "HeatKernelSignature")):
+        out_ids = out.GetPointData().GetArray("GlobalPointIds")
+        if out.GetNumberOfPoints() != n or out_ids is None or out.GetPointData().GetArray(array) is None:
+            failures.append("%s: %d points, GlobalPointIds %s, %s %s"
+                            % (name, out.GetNumberOfPoints(), "passed" if out_ids else "missing", array,
+                               "present" if out.GetPointData().GetArray(array) else "missing"))
+        else:
+            print("%s (%d pairs): largest relative difference of the %s to serial %.2e"
+                  % (name, PAIRS, compared or "points", largest_difference(serial_out, out, compared, out_ids)))
     return failures
 
 
