@@ -99,6 +99,30 @@ struct Stages
   }
 };
 
+// The wall clock time at which a filter's eigensolve starts, factorization included: its progress
+// text "factorization" serially, "distributed eigensolve" on several ranks.
+struct EigensolveStart
+{
+  double At = -1.0;
+  static void Progress(vtkObject* caller, unsigned long, void* data, void*)
+  {
+    auto* self = static_cast<EigensolveStart*>(data);
+    const char* text = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+    if (self->At < 0.0 && text &&
+      (std::strcmp(text, "factorization") == 0 || std::strstr(text, "eigensolve")))
+    {
+      self->At = Now();
+    }
+  }
+  void Watch(vtkAlgorithm* filter)
+  {
+    vtkNew<vtkCallbackCommand> command;
+    command->SetCallback(&EigensolveStart::Progress);
+    command->SetClientData(this);
+    filter->AddObserver(vtkCommand::ProgressEvent, command);
+  }
+};
+
 // The build (vtkLaplaceBeltramiAreaElements) of `input`, stage by stage in CPU seconds.
 Stages Build(vtkDataObject* input)
 {
@@ -263,9 +287,15 @@ int main(int argc, char* argv[])
   vtkNew<vtkLaplaceBeltramiEigenvectors> eigen;
   eigen->SetInputConnection(distribute->GetOutputPort());
   eigen->SetNumberOfEigenpairs(pairs);
+  EigensolveStart solveStart;
+  solveStart.Watch(eigen);
   eigen->Update();
+  const double tEnd = Now();
   controller->Barrier();
   const double tEigen = Now() - t0;
+  // The eigensolve alone: from its first progress text to the end of this rank's Update (rank 0
+  // reports its own; every rank takes part in the distributed solve to its end).
+  const double tSolve = solveStart.At >= 0.0 ? tEnd - solveStart.At : -1.0;
 
   double peak = PeakMegabytes(), maxPeak = 0.0;
   controller->Reduce(&peak, &maxPeak, 1, vtkCommunicator::MAX_OP, 0);
@@ -274,10 +304,10 @@ int main(int argc, char* argv[])
   if (rank == 0)
   {
     std::printf("ranks %d, %lld points, %d pairs: distribute %.2f s, area elements (build) %.2f s, "
-                "eigenvectors (operator + eigensolve) %.2f s, peak memory of a rank %.0f MB, "
-                "eigenvalue %d = %.6f\n",
+                "eigenvectors (operator + eigensolve) %.2f s (eigensolve %.2f s), peak memory of "
+                "a rank %.0f MB, eigenvalue %d = %.6f\n",
       controller->GetNumberOfProcesses(), static_cast<long long>(n), pairs, tDistribute, tBuild,
-      tEigen, maxPeak, pairs - 1, values ? values->GetComponent(pairs - 1, 0) : -1.0);
+      tEigen, tSolve, maxPeak, pairs - 1, values ? values->GetComponent(pairs - 1, 0) : -1.0);
   }
   vtkMultiProcessController::SetGlobalController(nullptr);
   controller->Finalize();
