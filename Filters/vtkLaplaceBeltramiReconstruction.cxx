@@ -30,7 +30,7 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const char* what = "Cannot reconstruct";
-  return internals::Guard(this, what, outputVector, [&]() -> int {
+  const int ok = internals::Guard(this, what, outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;
     vtkPointSet* output = vtkPointSet::GetData(outputVector);
@@ -131,4 +131,10 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
     this->UpdateProgress(1.0);
     return 1;
   });
+  if (!ok)
+  {
+    // An error after the distributed Eigenbasis had filled the output: empty, as in serial.
+    vtkPointSet::GetData(outputVector)->Initialize();
+  }
+  return ok;
 }

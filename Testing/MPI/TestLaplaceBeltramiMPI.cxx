@@ -780,6 +780,28 @@ bool CheckErrors(const char* shape, vtkPolyData* piece, vtkPointSet* eigen)
   return ok;
 }
 
+// Reconstruction of an array that no piece has: the error comes after the distributed
+// Eigenbasis filled the output, which must then be empty on every rank, as in serial.
+bool CheckReconstructionError(const char* shape, vtkPointSet* eigen)
+{
+  vtkObject::GlobalWarningDisplayOff(); // the expected error
+  vtkNew<vtkLaplaceBeltramiReconstruction> reconstruction;
+  reconstruction->SetInputData(eigen);
+  reconstruction->SetNumberOfBases(4);
+  reconstruction->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "NoSuchArray");
+  reconstruction->Update();
+  vtkObject::GlobalWarningDisplayOn();
+  auto* out = vtkPointSet::SafeDownCast(reconstruction->GetOutputDataObject(0));
+  const double points = AllSum(out ? out->GetNumberOfPoints() : 1);
+  if (Controller->GetLocalProcessId() == 0)
+  {
+    std::printf("%-12s ranks %d: points out of Reconstruction of a missing array %g (expected 0)\n",
+      shape, Controller->GetNumberOfProcesses(), points);
+  }
+  return points == 0.0;
+}
+
 bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs)
 {
   const int rank = Controller->GetLocalProcessId();
@@ -925,6 +947,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
        worstError <= pointBound && passed == 0.0 && reconstructionAreas <= 1e-12;
   ok = CheckSpectral(shape, serial, distributed, pairs, diagonal, fRange, dA) && ok;
   ok = CheckErrors(shape, piece, distributed.Eigen) && ok;
+  ok = CheckReconstructionError(shape, distributed.Eigen) && ok;
   if (rank == 0)
   {
     std::printf("%-12s ranks %d, %d points: relative differences to serial: Normals %.2e, "
