@@ -46,6 +46,13 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformation
   return -1;
 }
 
+int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformationVector**,
+  vtkPointSet*, int, double, double&, vtkLaplaceBeltramiInternals::Geometry&,
+  const PointFunctions&, Eigen::MatrixXd&, Eigen::MatrixXd&)
+{
+  return -1;
+}
+
 bool Agree(vtkAlgorithm*, const char*, bool ok)
 {
   return ok;
@@ -941,31 +948,68 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
 
 namespace
 {
-// A distributed eigensolve in a build without PETSc/SLEPc: the error saying so.
-int NoEigensolver(vtkAlgorithm* self, const char* what, vtkMPIController* controller)
+// A distributed eigensolve or linear solve (`solver`) in a build without PETSc/SLEPc: the
+// error saying so.
+int NoSolver(vtkAlgorithm* self, const char* what, vtkMPIController* controller,
+  const char* solver = "eigensolver")
 {
   vtkErrorWithObjectMacro(self, << what << ": the cloud is distributed over "
                                 << controller->GetNumberOfProcesses()
-                                << " processes and this build has no distributed eigensolver "
-                                   "(PETSc/SLEPc were not found when it was built: install "
+                                << " processes and this build has no distributed " << solver
+                                << " (PETSc/SLEPc were not found when it was built: install "
                                    "libslepc-real-dev and rebuild), or run on one process.");
   return 0;
 }
 
-#if defined(LAPLACEBELTRAMI_HAVE_SLEPC)
-// The distributed eigensolve of the filter's operator: the piece with its ghosts (Prepare), the
-// operator rows of the owned points in global numbering, and SLEPc (vtkLaplaceBeltramiSlepc.h)
-// for the `pairs` smallest pairs (at most the points of all ranks; a warning naming `countName`
-// when fewer). On a rank with points, `output` gets the owned points with the input passed
-// through, the arrays the piece computed (Normals, AreaElement, BoundaryPoints) and the
-// recorded settings, and `area` their A; with `medianSpacing` also the global median spacing.
-// Returns 0 after one error on every rank.
-int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
-  vtkMPIController* controller, vtkPointSet* input, int pairs, const char* countName,
-  vtkPointSet* output, Piece& piece, vtkLaplaceBeltramiSlepc::Result& spectrum,
-  std::vector<double>& area, double* medianSpacing = nullptr)
+// g.InputPoints: the owned points, centred on the per-axis median of all points (g.Center,
+// the same on every rank), as in serial (GetPoints). Returns false after one error on every
+// rank. Collective.
+bool CentredPoints(vtkAlgorithm* self, const char* what, vtkMPIController* controller,
+  vtkPointSet* input, internals::Geometry& g)
 {
-  std::set<std::string> injected;
+  const vtkIdType owned = input ? input->GetNumberOfPoints() : 0;
+  int ok = 1;
+  if (owned > 0)
+  {
+    const std::string why = internals::GetPoints(input, g.InputPoints, g.Center);
+    ok = why.empty() ? 1 : 0;
+    if (!ok)
+    {
+      vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+    }
+  }
+  if (!Agree(self, what, ok))
+  {
+    return false;
+  }
+  g.InputPoints.resize(3, owned);
+  for (int d = 0; d < 3; ++d)
+  {
+    std::vector<double> axis(owned);
+    for (vtkIdType i = 0; i < owned; ++i)
+    {
+      axis[i] = input->GetPoints()->GetData()->GetComponent(i, d);
+    }
+    g.Center[d] = GlobalMedian(controller, axis);
+    for (vtkIdType i = 0; i < owned; ++i)
+    {
+      g.InputPoints(d, i) = axis[i] - g.Center[d];
+    }
+  }
+  return true;
+}
+
+#if defined(LAPLACEBELTRAMI_HAVE_SLEPC)
+// The whole cloud's operator for a distributed solve: the piece with its ghosts (Prepare), the
+// operator on it, and the operator rows of the owned points in global numbering in `problem`
+// (its Pairs left 0), their A in problem.Mass; with `medianSpacing` also the global median
+// spacing. Every point must be distinct and kept (a row of a merged or detached point has no
+// single global row). Returns 0 after one error on every rank. Collective.
+int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+  vtkMPIController* controller, vtkPointSet* input, vtkPointSet* output, Piece& piece,
+  std::set<std::string>& injected, internals::Geometry& g,
+  vtkLaplaceBeltramiSlepc::Problem& problem, double* medianSpacing)
+{
   bool done = false;
   double median = 0.0;
   if (!Prepare(self, what, Reach::Operator, controller, input, piece, injected, done, output,
@@ -978,9 +1022,7 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     *medianSpacing = median;
   }
   // The operator on the piece, its owned rows in global numbering.
-  internals::Geometry g;
   lbo::SparseMatrix stiffness;
-  vtkLaplaceBeltramiSlepc::Problem problem;
   problem.Communicator =
     static_cast<vtkMPICommunicator*>(controller->GetCommunicator())->GetMPIComm()->GetHandle();
   problem.FirstRow = piece.FirstRow;
@@ -1007,7 +1049,7 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
       const lbo::Index d = map.Target[e];
       if (map.Source[d] != e || map.Share[e] != 1.0)
       {
-        why = "the distributed eigensolve needs every point distinct and kept, and point " +
+        why = "the distributed solve needs every point distinct and kept, and point " +
               std::to_string(piece.Gid[i]) +
               " is coincident with another or detached as an outlier; remove such points first, "
               "or run on one process";
@@ -1019,7 +1061,7 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
         const lbo::Index column = map.Source[it.index()];
         if (map.Share[column] != 1.0)
         {
-          why = "the distributed eigensolve needs every point distinct and kept, and a "
+          why = "the distributed solve needs every point distinct and kept, and a "
                 "neighbour of point " +
                 std::to_string(piece.Gid[i]) +
                 " is coincident with another; remove such points first, or run on one process";
@@ -1042,6 +1084,40 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     return Failed(self, what, ok);
   }
+  return 1;
+}
+
+// After OperatorOnPiece, on a rank with points: `output` gets the owned points with the input
+// passed through, the arrays the piece computed (Normals, AreaElement, BoundaryPoints) and the
+// recorded settings, as the serial filter's output holds them.
+void OwnedOutput(vtkLaplaceBeltramiOperatorAlgorithm* self, const Piece& piece,
+  const internals::Geometry& g, const std::set<std::string>& injected, vtkPointSet* output)
+{
+  vtkNew<vtkPolyData> result;
+  internals::PassInput(piece.Extended, result);
+  internals::AddComputedArrays(g, result->GetPointData());
+  internals::RecordSettings(self, g, piece.Extended, result);
+  Restrict(piece, result, injected, output);
+}
+
+// The distributed eigensolve of the filter's operator (OperatorOnPiece) by SLEPc
+// (vtkLaplaceBeltramiSlepc.h) for the `pairs` smallest pairs (at most the points of all ranks;
+// a warning naming `countName` when fewer). On a rank with points, `output` as OwnedOutput
+// gives it, and `area` the owned points' A; with `medianSpacing` also the global median
+// spacing. Returns 0 after one error on every rank.
+int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+  vtkMPIController* controller, vtkPointSet* input, int pairs, const char* countName,
+  vtkPointSet* output, Piece& piece, vtkLaplaceBeltramiSlepc::Result& spectrum,
+  std::vector<double>& area, double* medianSpacing = nullptr)
+{
+  std::set<std::string> injected;
+  internals::Geometry g;
+  vtkLaplaceBeltramiSlepc::Problem problem;
+  if (!OperatorOnPiece(
+        self, what, controller, input, output, piece, injected, g, problem, medianSpacing))
+  {
+    return 0;
+  }
   problem.Pairs = static_cast<int>(std::min<vtkIdType>(pairs, piece.GlobalSize));
   if (problem.Pairs < pairs && piece.Rank == 0)
   {
@@ -1051,7 +1127,7 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   }
   self->SetProgressText("distributed eigensolve");
   self->UpdateProgress(0.6);
-  why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
+  const std::string why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
   if (!why.empty())
   {
     vtkErrorWithObjectMacro(self, << what << ": " << why << "; ask for fewer " << countName << ".");
@@ -1059,11 +1135,7 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   }
   if (piece.Owned > 0)
   {
-    vtkNew<vtkPolyData> result;
-    internals::PassInput(piece.Extended, result);
-    internals::AddComputedArrays(g, result->GetPointData());
-    internals::RecordSettings(self, g, piece.Extended, result);
-    Restrict(piece, result, injected, output);
+    OwnedOutput(self, piece, g, injected, output);
     area = std::move(problem.Mass);
   }
   return 1;
@@ -1082,7 +1154,7 @@ bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector*
   }
   const char* what = "Cannot compute eigenvectors";
 #if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
-  status = NoEigensolver(self, what, controller);
+  status = NoSolver(self, what, controller);
   return true;
 #else
   status = internals::Guard(self, what, outputVector,
@@ -1154,33 +1226,9 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkIdType total = 0;
   controller->AllReduce(&owned, &total, 1, vtkCommunicator::SUM_OP);
   // The owned points, centred on the per-axis median of all points as in serial (GetPoints).
-  int ok = 1;
-  if (owned > 0)
-  {
-    const std::string why = internals::GetPoints(input, g.InputPoints, g.Center);
-    ok = why.empty() ? 1 : 0;
-    if (!ok)
-    {
-      vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
-    }
-  }
-  if (!Agree(self, what, ok))
+  if (!CentredPoints(self, what, controller, input, g))
   {
     return 0;
-  }
-  g.InputPoints.resize(3, owned);
-  for (int d = 0; d < 3; ++d)
-  {
-    std::vector<double> axis(owned);
-    for (vtkIdType i = 0; i < owned; ++i)
-    {
-      axis[i] = input->GetPoints()->GetData()->GetComponent(i, d);
-    }
-    g.Center[d] = GlobalMedian(controller, axis);
-    for (vtkIdType i = 0; i < owned; ++i)
-    {
-      g.InputPoints(d, i) = axis[i] - g.Center[d];
-    }
   }
   // The input's eigenbasis when every piece holds it, made with the filter's settings.
   const int m = static_cast<int>(std::min<vtkIdType>(count, total));
@@ -1239,7 +1287,7 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   }
 #if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
   (void)countName;
-  return NoEigensolver(self, what, controller);
+  return NoSolver(self, what, controller);
 #else
   Piece piece;
   vtkLaplaceBeltramiSlepc::Result spectrum;
@@ -1254,6 +1302,96 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     *values = Eigen::Map<const Eigen::VectorXd>(
       spectrum.Values.data(), static_cast<Eigen::Index>(spectrum.Values.size()));
+  }
+  return 1;
+#endif
+}
+
+int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+  vtkInformationVector** inputVector, vtkPointSet* output, int steps, double timeFactor,
+  double& time, internals::Geometry& g, const PointFunctions& functions, Eigen::MatrixXd& f,
+  Eigen::MatrixXd& r)
+{
+  vtkSmartPointer<vtkPointSet> input;
+  vtkMPIController* controller = Distributed(inputVector, input);
+  if (!controller)
+  {
+    return -1;
+  }
+  if (!Supported(self, what) || !CentredPoints(self, what, controller, input, g))
+  {
+    return 0;
+  }
+  // The functions on the owned points (every rank: the filter's own checks), as many columns
+  // on every rank (a rank without points has none of the array).
+  std::string why = functions(f);
+  if (!why.empty())
+  {
+    vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+  }
+  if (!Agree(self, what, why.empty()))
+  {
+    return 0;
+  }
+  vtkIdType columns = f.cols(), widest = 0;
+  controller->AllReduce(&columns, &widest, 1, vtkCommunicator::MAX_OP);
+  if (f.rows() == 0)
+  {
+    f.resize(0, widest);
+  }
+  if (steps < 1)
+  {
+    vtkErrorWithObjectMacro(self, << what << ": the heat flow needs at least one step.");
+    return 0;
+  }
+#if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
+  (void)output;
+  (void)timeFactor;
+  (void)time;
+  (void)r;
+  return NoSolver(self, what, controller, "linear solver");
+#else
+  Piece piece;
+  std::set<std::string> injected;
+  internals::Geometry onPiece; // the piece's own, with its ghosts (g keeps the owned points)
+  vtkLaplaceBeltramiSlepc::Problem problem;
+  double h = 0.0;
+  if (!OperatorOnPiece(self, what, controller, input, output, piece, injected, onPiece, problem,
+        time > 0.0 ? nullptr : &h))
+  {
+    return 0;
+  }
+  if (!(time > 0.0))
+  {
+    time = timeFactor * h * h;
+  }
+  // lbo::ImplicitHeatFlow on the whole cloud's operator: (A + (t / m) S) f_{j+1} = A f_j,
+  // factorized once.
+  r = f;
+  if (time > 0.0)
+  {
+    self->SetProgressText("distributed factorization");
+    self->UpdateProgress(0.6);
+    vtkLaplaceBeltramiSlepc::LinearSolver solver;
+    why = solver.Factor(problem, 1.0, time / static_cast<double>(steps));
+    const Eigen::Map<const Eigen::VectorXd> a(
+      problem.Mass.data(), static_cast<Eigen::Index>(problem.Mass.size()));
+    self->SetProgressText("distributed solves");
+    for (int s = 0; why.empty() && s < steps; ++s)
+    {
+      const Eigen::MatrixXd rhs = a.asDiagonal() * r;
+      why = solver.Solve(rhs, r);
+      self->UpdateProgress(0.6 + 0.3 * (s + 1) / steps);
+    }
+    if (!why.empty())
+    {
+      vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+      return 0;
+    }
+  }
+  if (piece.Owned > 0)
+  {
+    OwnedOutput(self, piece, onPiece, injected, output);
   }
   return 1;
 #endif

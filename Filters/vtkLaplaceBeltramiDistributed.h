@@ -36,11 +36,16 @@
  * (SumOverRanks), and their parameters that follow the spectrum or the spacing use the global
  * eigenvalues and median spacing; the rest is per point.
  *
+ * SpectralFilter's Implicit method (ImplicitHeatFlow) solves with the whole cloud's A + t S:
+ * the same owned operator rows in global numbering go into a distributed factorization
+ * (vtkLaplaceBeltramiSlepc.h LinearSolver: PETSc, SuperLU_dist's LU, assembled by the one
+ * function that assembles the eigensolve's S), factorized once for all steps and components.
+ *
  * Not distributed (an error saying so): GeodesicDistance and Skeleton (their sums and searches
- * run over the whole cloud), SpectralFilter's Implicit method (a sparse factorization of the
- * whole cloud's operator), the heat-kernel operator (its default width is a global
+ * run over the whole cloud), the heat-kernel operator (its default width is a global
  * median and its adaptive widths spread over many neighbour rings), Centroid orientation, and
- * the operator's ExportOperator. The eigensolve needs PETSc/SLEPc in the build.
+ * the operator's ExportOperator. The eigensolve and the linear solves need PETSc/SLEPc in the
+ * build.
  */
 #ifndef vtkLaplaceBeltramiDistributed_h
 #define vtkLaplaceBeltramiDistributed_h
@@ -48,6 +53,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 class vtkAlgorithm;
@@ -111,6 +117,25 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkLaplaceBeltramiInternals::Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area,
   Eigen::VectorXd* values = nullptr, double* medianSpacing = nullptr);
 
+/// Fills the functions to filter (rows: g's owned points) or says why it cannot.
+using PointFunctions = std::function<std::string(Eigen::MatrixXd&)>;
+
+/// For SpectralFilter's Implicit method: when the input is distributed, the heat flow of
+/// lbo::ImplicitHeatFlow, `steps` backward-Euler steps (A + (time / steps) S) f_{j+1} = A f_j, on
+/// the whole cloud's operator: the owned points' operator rows as for the eigensolve (the piece
+/// grown by ghosts, global rows), one distributed factorization (vtkLaplaceBeltramiSlepc.h
+/// LinearSolver) for all steps and columns. `g` gets the owned points centred on the whole
+/// cloud's per-axis median (InputPoints, Center), then `functions` (called on every rank, also
+/// one without points) fills `f`; `r` gets the flowed functions. A `time` that is not positive
+/// becomes timeFactor h^2, h the whole cloud's median spacing. `output` as for Eigenbasis.
+/// Returns -1 at once when the input is not distributed (no communication on one process), 1 on
+/// success, 0 after one error on every rank (a build without SLEPc: that it has no distributed
+/// linear solver). Collective.
+int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+  vtkInformationVector** inputVector, vtkPointSet* output, int steps, double timeFactor,
+  double& time, vtkLaplaceBeltramiInternals::Geometry& g, const PointFunctions& functions,
+  Eigen::MatrixXd& f, Eigen::MatrixXd& r);
+
 /// During a distributed run (after Eigenbasis returned 1): whether `ok` holds on every rank;
 /// the ranks where it held report that another process failed. Collective.
 bool Agree(vtkAlgorithm* self, const char* what, bool ok);
@@ -120,8 +145,8 @@ bool Agree(vtkAlgorithm* self, const char* what, bool ok);
 /// reduction order (a rank without points may pass an empty or smaller zero matrix). Collective.
 Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local);
 
-/// For the filters that do not run distributed yet (GeodesicDistance, Skeleton, and
-/// SpectralFilter's Implicit method): on distributed input one error saying so (`why`, or by
+/// For the filters that do not run distributed yet (GeodesicDistance, Skeleton): on distributed
+/// input one error saying so (`why`, or by
 /// default that the filter's sums over the whole cloud do not run distributed yet), `status` 0,
 /// and true; false (no communication on one process) otherwise. Collective.
 bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status,

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 
 namespace vtkLaplaceBeltramiSlepc
@@ -35,42 +36,107 @@ PetscErrorCode Initialize(MPI_Comm comm)
   return 0;
 }
 
-PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& converged)
+// M = a A + b S of the problem's rows (MPIAIJ, this rank's rows FirstRow ... in global
+// numbering; off-rank columns by their global ids), the one assembly of the eigensolve and the
+// linear solves. Each entry is computed as in serial (lbo::MassPlusStiffness): b S_pq, plus
+// a A_p on the diagonal, so a = 0, b = 1 gives S exactly. A row without a diagonal entry gets
+// one.
+PetscErrorCode Assemble(const Problem& p, MPI_Comm comm, double a, double b, Mat* m)
 {
   const PetscInt local = static_cast<PetscInt>(p.Mass.size());
   const PetscInt first = static_cast<PetscInt>(p.FirstRow);
   // Preallocation: entries per row in this rank's column block and outside it.
   std::vector<PetscInt> diagonal(local, 0), offDiagonal(local, 0);
+  std::vector<char> hasDiagonal(local, 0);
   for (PetscInt r = 0; r < local; ++r)
   {
     for (std::int64_t e = p.Offsets[r]; e < p.Offsets[r + 1]; ++e)
     {
       const std::int64_t c = p.Columns[e];
       (c >= first && c < first + local ? diagonal[r] : offDiagonal[r])++;
+      hasDiagonal[r] = hasDiagonal[r] || c == first + r;
     }
+    diagonal[r] += hasDiagonal[r] ? 0 : 1;
   }
-  Mat S, A;
   PetscCall(MatCreateAIJ(comm, local, local, PETSC_DETERMINE, PETSC_DETERMINE, 0, diagonal.data(),
-    0, offDiagonal.data(), &S));
-  PetscCall(
-    MatCreateAIJ(comm, local, local, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A));
+    0, offDiagonal.data(), m));
   std::vector<PetscInt> columns;
-  double localMass = 0.0;
+  std::vector<PetscScalar> values;
   for (PetscInt r = 0; r < local; ++r)
   {
     const PetscInt row = first + r;
     const std::int64_t begin = p.Offsets[r], count = p.Offsets[r + 1] - begin;
     columns.assign(p.Columns.begin() + begin, p.Columns.begin() + begin + count);
-    PetscCall(MatSetValues(S, 1, &row, static_cast<PetscInt>(count), columns.data(),
-      p.Values.data() + begin, INSERT_VALUES));
-    PetscCall(MatSetValue(A, row, row, p.Mass[r], INSERT_VALUES));
+    values.resize(static_cast<std::size_t>(count));
+    for (std::int64_t e = 0; e < count; ++e)
+    {
+      values[e] = b * p.Values[begin + e];
+      if (columns[e] == row)
+      {
+        values[e] += a * p.Mass[r];
+      }
+    }
+    if (!hasDiagonal[r])
+    {
+      columns.push_back(row);
+      values.push_back(a * p.Mass[r]);
+    }
+    PetscCall(MatSetValues(*m, 1, &row, static_cast<PetscInt>(columns.size()), columns.data(),
+      values.data(), INSERT_VALUES));
+  }
+  PetscCall(MatAssemblyBegin(*m, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(*m, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatSetOption(*m, MAT_SYMMETRIC, PETSC_TRUE));
+  return 0;
+}
+
+// KSPPREONLY with a parallel direct factorization: SuperLU_dist's LU by default (3.3 times
+// faster than MUMPS's Cholesky on 2 ranks at 30 000 points, README, Running in parallel), the
+// PC's type and solver package as PETSC_OPTIONS leave them (on `ksp`'s prefix).
+PetscErrorCode DirectSolver(KSP ksp, PC* pc)
+{
+  PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PetscCall(KSPGetPC(ksp, pc));
+  PetscCall(PCSetType(*pc, PCLU));
+  PetscCall(PCFactorSetMatSolverType(*pc, MATSOLVERSUPERLU_DIST));
+  return 0;
+}
+
+// What PC `pc` factorizes with, for the Info strings.
+PetscErrorCode Describe(PC pc, std::string& info)
+{
+  const char* type = nullptr;
+  PetscCall(PCGetType(pc, &type));
+  MatSolverType solver = nullptr;
+  PetscCall(PCFactorGetMatSolverType(pc, &solver));
+  info = std::string(type ? type : "?") + " " + (solver ? solver : "");
+  return 0;
+}
+
+std::string Failure(PetscErrorCode code, const char* who)
+{
+  const char* text = nullptr;
+  PetscErrorMessage(code, &text, nullptr);
+  return std::string(who) + " failed (" + (text ? text : "unknown error") +
+         "); PETSC_OPTIONS may hold a setting that does not fit";
+}
+
+PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& converged)
+{
+  const PetscInt local = static_cast<PetscInt>(p.Mass.size());
+  const PetscInt first = static_cast<PetscInt>(p.FirstRow);
+  Mat S, A;
+  PetscCall(Assemble(p, comm, 0.0, 1.0, &S));
+  PetscCall(
+    MatCreateAIJ(comm, local, local, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A));
+  double localMass = 0.0;
+  for (PetscInt r = 0; r < local; ++r)
+  {
+    PetscCall(MatSetValue(A, first + r, first + r, p.Mass[r], INSERT_VALUES));
     localMass += p.Mass[r];
   }
-  PetscCall(MatAssemblyBegin(S, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(S, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatSetOption(S, MAT_SYMMETRIC, PETSC_TRUE));
   PetscCall(MatSetOption(A, MAT_SYMMETRIC, PETSC_TRUE));
   double totalMass = 0.0;
   MPI_Allreduce(&localMass, &totalMass, 1, MPI_DOUBLE, MPI_SUM, comm);
@@ -89,24 +155,14 @@ PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& co
   PetscCall(STSetType(st, STSINVERT));
   KSP ksp;
   PetscCall(STGetKSP(st, &ksp));
-  PetscCall(KSPSetType(ksp, KSPPREONLY));
   PC pc;
-  PetscCall(KSPGetPC(ksp, &pc));
-  // SuperLU_dist's LU: 3.3 times faster than MUMPS's Cholesky on 2 ranks at 30 000 points
-  // (README, Running in parallel).
-  PetscCall(PCSetType(pc, PCLU));
-  PetscCall(PCFactorSetMatSolverType(pc, MATSOLVERSUPERLU_DIST));
+  PetscCall(DirectSolver(ksp, &pc));
   PetscCall(EPSSetFromOptions(eps));
   PetscCall(EPSSolve(eps));
   PetscCall(EPSGetConverged(eps, &converged));
-  {
-    const char* type = nullptr;
-    PetscCall(PCGetType(pc, &type));
-    MatSolverType solver = nullptr;
-    PetscCall(PCFactorGetMatSolverType(pc, &solver));
-    result.Info = std::string("SLEPc Krylov-Schur, shift-invert, ") + (type ? type : "?") + " " +
-                  (solver ? solver : "");
-  }
+  std::string factorization;
+  PetscCall(Describe(pc, factorization));
+  result.Info = "SLEPc Krylov-Schur, shift-invert, " + factorization;
   const PetscInt count = std::min<PetscInt>(converged, p.Pairs);
   std::vector<double> values(count);
   Eigen::MatrixXd vectors(local, count);
@@ -206,15 +262,123 @@ std::string Solve(const Problem& problem, Result& result)
   const PetscErrorCode code = Run(problem, result, comm, converged);
   if (code != 0)
   {
-    const char* text = nullptr;
-    PetscErrorMessage(code, &text, nullptr);
-    return std::string("SLEPc failed (") + (text ? text : "unknown error") +
-           "); PETSC_OPTIONS may hold a setting that does not fit";
+    return Failure(code, "SLEPc");
   }
   if (converged < problem.Pairs)
   {
     return "SLEPc converged " + std::to_string(converged) + " of the " +
            std::to_string(problem.Pairs) + " eigenpairs";
+  }
+  return {};
+}
+}
+
+namespace vtkLaplaceBeltramiSlepc
+{
+struct LinearSolver::Implementation
+{
+  MPI_Comm Communicator = MPI_COMM_NULL;
+  Mat M = nullptr;
+  KSP Solver = nullptr;
+  Vec X = nullptr, B = nullptr;
+  PetscInt Rows = 0;
+
+  ~Implementation()
+  {
+    VecDestroy(&this->X);
+    VecDestroy(&this->B);
+    KSPDestroy(&this->Solver);
+    MatDestroy(&this->M);
+  }
+
+  PetscErrorCode Factor(const Problem& p, double a, double b, std::string& info)
+  {
+    this->Rows = static_cast<PetscInt>(p.Mass.size());
+    PetscCall(Assemble(p, this->Communicator, a, b, &this->M));
+    PetscCall(KSPCreate(this->Communicator, &this->Solver));
+    PetscCall(KSPSetOperators(this->Solver, this->M, this->M));
+    PC pc;
+    PetscCall(DirectSolver(this->Solver, &pc));
+    PetscCall(KSPSetFromOptions(this->Solver));
+    PetscCall(KSPSetUp(this->Solver)); // the factorization, once
+    PetscCall(MatCreateVecs(this->M, &this->X, &this->B));
+    std::string factorization;
+    PetscCall(Describe(pc, factorization));
+    info = "PETSc KSP " + std::string("preonly, ") + factorization;
+    return 0;
+  }
+
+  PetscErrorCode Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, KSPConvergedReason& reason)
+  {
+    x.resize(this->Rows, rhs.cols());
+    reason = KSP_CONVERGED_ITS;
+    for (Eigen::Index j = 0; j < rhs.cols(); ++j)
+    {
+      PetscScalar* data = nullptr;
+      PetscCall(VecGetArray(this->B, &data));
+      for (PetscInt r = 0; r < this->Rows; ++r)
+      {
+        data[r] = rhs(r, j);
+      }
+      PetscCall(VecRestoreArray(this->B, &data));
+      PetscCall(KSPSolve(this->Solver, this->B, this->X));
+      KSPConvergedReason column;
+      PetscCall(KSPGetConvergedReason(this->Solver, &column));
+      reason = column < 0 ? column : reason;
+      const PetscScalar* solved = nullptr;
+      PetscCall(VecGetArrayRead(this->X, &solved));
+      for (PetscInt r = 0; r < this->Rows; ++r)
+      {
+        x(r, j) = PetscRealPart(solved[r]);
+      }
+      PetscCall(VecRestoreArrayRead(this->X, &solved));
+    }
+    int mine = static_cast<int>(reason), all = 0; // the same verdict on every rank
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, this->Communicator);
+    reason = static_cast<KSPConvergedReason>(all);
+    return 0;
+  }
+};
+
+LinearSolver::LinearSolver() = default;
+
+LinearSolver::~LinearSolver() = default;
+
+std::string LinearSolver::Factor(const Problem& problem, double a, double b)
+{
+  this->Impl.reset();
+  MPI_Comm comm = *static_cast<MPI_Comm*>(problem.Communicator);
+  if (Initialize(comm) != 0)
+  {
+    return "PETSc/SLEPc could not be initialised";
+  }
+  auto impl = std::make_unique<Implementation>();
+  impl->Communicator = comm;
+  const PetscErrorCode code = impl->Factor(problem, a, b, this->Info);
+  if (code != 0)
+  {
+    return Failure(code, "the distributed factorization (PETSc)");
+  }
+  this->Impl = std::move(impl);
+  return {};
+}
+
+std::string LinearSolver::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) const
+{
+  if (!this->Impl)
+  {
+    return "the distributed linear solver was not factorized";
+  }
+  KSPConvergedReason reason = KSP_CONVERGED_ITS;
+  const PetscErrorCode code = this->Impl->Solve(rhs, x, reason);
+  if (code != 0)
+  {
+    return Failure(code, "the distributed solve (PETSc)");
+  }
+  if (reason < 0)
+  {
+    return std::string("the distributed solve failed (") + KSPConvergedReasons[reason] +
+           "): the matrix may be singular (an area element that is not positive)";
   }
   return {};
 }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file vtkLaplaceBeltramiSlepc.h
- * @brief The distributed eigensolve of the LaplaceBeltrami filters on PETSc/SLEPc (private,
- * built only when pkg-config finds SLEPc).
+ * @brief The distributed eigensolve and linear solves of the LaplaceBeltrami filters on
+ * PETSc/SLEPc (private, built only when pkg-config finds SLEPc).
  *
  * Solves S h = lambda A h for the smallest eigenpairs, with S (symmetric, positive
  * semi-definite) distributed by rows over the ranks of an MPI communicator and A diagonal:
@@ -15,6 +15,13 @@
  * variable (the EPS, ST, KSP and PC objects have no prefix, e.g. PETSC_OPTIONS="-st_pc_type
  * cholesky -st_pc_factor_mat_solver_type mumps").
  *
+ * The linear solves (LinearSolver: SpectralFilter's Implicit method, GeodesicDistance's heat
+ * method) factorize M = a A + b S once, assembled from the same rows by the same function as the
+ * eigensolve's S (entry by entry as lbo::MassPlusStiffness computes it in serial), with the same
+ * direct solver: KSPPREONLY and SuperLU_dist's LU, then solve for any number of right-hand
+ * sides. The KSP and PC have no prefix either (e.g. PETSC_OPTIONS="-pc_type cholesky
+ * -pc_factor_mat_solver_type mumps"; the eigensolve's are under -st_).
+ *
  * PETSc is initialised on the first call, on the given communicator (ParaView's), with PETSc's
  * signal handler off, and never finalised here: ParaView or the application finalises MPI.
  */
@@ -24,6 +31,7 @@
 #include <Eigen/Dense>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,6 +64,30 @@ struct Result
 /// Returns an empty string on success, else what went wrong (SLEPc's error, no convergence).
 /// Collective over the communicator.
 std::string Solve(const Problem& problem, Result& result);
+
+/// x = M^-1 b with M = a A + b S of a Problem's rows (its Pairs and Order are not used), on
+/// this rank's rows, factorized once. Collective: every rank calls each method alike (with
+/// right-hand sides of the same number of columns).
+class LinearSolver
+{
+public:
+  LinearSolver();
+  ~LinearSolver();
+  LinearSolver(const LinearSolver&) = delete;
+  LinearSolver& operator=(const LinearSolver&) = delete;
+
+  /// Assembles and factorizes M. Returns an empty string on success, else what went wrong.
+  std::string Factor(const Problem& problem, double a, double b);
+  /// x = M^-1 rhs, column by column, for this rank's rows (LocalRows x columns). Returns an
+  /// empty string on success, else what went wrong (the same on every rank).
+  std::string Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) const;
+  /// Which solver ran (after Factor).
+  std::string Info;
+
+private:
+  struct Implementation;
+  std::unique_ptr<Implementation> Impl;
+};
 }
 
 #endif

@@ -49,14 +49,6 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const char* what = "Cannot filter";
-  int status = 0;
-  if (this->Method == Implicit &&
-    vtkLaplaceBeltramiDistributed::Refuse(this, what, inputVector, status,
-      "the Implicit method factors the operator of the whole cloud, which does not run "
-      "distributed yet (the Spectral method does)"))
-  {
-    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
-  }
   const int ok = internals::Guard(this, what, outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
     vtkPointSet* input = held;
@@ -70,16 +62,43 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
     // basis, the eigenvalues and (for the default Time only: it costs a neighbour search on
     // the pieces) the median spacing of the whole cloud, and the output already holding the
     // passed input and the computed arrays (vtkLaplaceBeltramiDistributed.h).
+    // With the Implicit method: the heat flow of the owned points' functions on the whole
+    // cloud's operator, its time from the whole cloud's median spacing by default.
     const bool needSpacing = this->Transfer == Heat && !(this->Time > 0.0);
+    const bool empty = !input || input->GetNumberOfPoints() == 0;
+    vtkDataArray* selected = nullptr;
+    Eigen::MatrixXd f(0, 3);
+    Eigen::MatrixXd r;
+    double implicitTime = this->Time;
     const int distributed = this->Method == Spectral
       ? vtkLaplaceBeltramiDistributed::Eigenbasis(this, what, inputVector, output,
           this->NumberOfBases, "bases", g, basis, area, &values, needSpacing ? &h : nullptr)
-      : -1;
+      : vtkLaplaceBeltramiDistributed::ImplicitHeatFlow(this, what, inputVector, output,
+          this->ImplicitSteps, 10.0, implicitTime, g,
+          [&](Eigen::MatrixXd& functions) -> std::string
+          {
+            if (this->Transfer != Heat)
+            {
+              return std::string("the Implicit method computes the heat flow only (Transfer ") +
+                this->GetTransferAsString() + " was chosen); choose Transfer Heat or Method " +
+                "Spectral";
+            }
+            if (empty)
+            {
+              return {};
+            }
+            const std::string bad = internals::SelectedArray(this, input, selected);
+            return bad.empty() ? internals::PointFunctions(g, selected, functions) : bad;
+          },
+          f, r);
     if (distributed == 0)
     {
       return 0;
     }
-    const bool empty = !input || input->GetNumberOfPoints() == 0;
+    if (distributed > 0 && this->Method == Implicit && empty)
+    {
+      return 1;
+    }
     if (distributed < 0)
     {
       if (empty)
@@ -99,10 +118,8 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
         return started;
       }
     }
-    vtkDataArray* selected = nullptr;
-    Eigen::MatrixXd f(0, 3);
     std::string bad;
-    if (!empty)
+    if (!empty && !(distributed > 0 && this->Method == Implicit))
     {
       bad = internals::SelectedArray(this, input, selected);
       if (bad.empty())
@@ -131,9 +148,12 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
     options.Gain = this->Gain;
     options.Time = this->Time > 0.0 ? this->Time : 10.0 * h * h;
 
-    Eigen::MatrixXd r;
     Eigen::VectorXd transfer;
-    if (this->Method == Implicit)
+    if (this->Method == Implicit && distributed > 0)
+    {
+      options.Time = implicitTime; // the flow ran distributed (r holds it)
+    }
+    else if (this->Method == Implicit)
     {
       lbo::SparseMatrix stiffness;
       std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);

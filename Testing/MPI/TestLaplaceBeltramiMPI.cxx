@@ -14,7 +14,9 @@
 // with a bound derived from the measured agreement of the two bases (see ReconstructionBound);
 // so are SpectralFilter (LowPass on computed bases, Heat and BandGain on the Eigenvectors
 // output's; SpectralBound) and Signatures (computed, and on the Eigenvectors output's;
-// DiagonalBound), whose sums over the points must be reduced over the ranks.
+// DiagonalBound), whose sums over the points must be reduced over the ranks. SpectralFilter's
+// Implicit method (a distributed factorization of the whole cloud's A + t S) is compared with a
+// worst-case round-off bound from the serial operator (ImplicitBound).
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiDistribute.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
@@ -130,6 +132,9 @@ struct Results
   // spacing) and BandGain (defaults) on the Eigenvectors output's. Signatures: computed, and on
   // the Eigenvectors output's.
   vtkSmartPointer<vtkPointSet> LowPass, Heat, Band, Signatures, SignaturesFromEigen;
+  // SpectralFilter's Implicit method (Heat, default Time: 10 h^2 from the median spacing) in
+  // one step and in three (one factorization for all).
+  vtkSmartPointer<vtkPointSet> Implicit, Implicit3;
 };
 
 vtkSmartPointer<vtkPointSet> Filter(vtkDataObject* input, int bases, int transfer)
@@ -138,6 +143,18 @@ vtkSmartPointer<vtkPointSet> Filter(vtkDataObject* input, int bases, int transfe
   filter->SetInputData(input);
   filter->SetNumberOfBases(bases);
   filter->SetTransfer(transfer);
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
+  filter->Update();
+  return vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));
+}
+
+vtkSmartPointer<vtkPointSet> Implicit(vtkDataObject* input, int steps)
+{
+  vtkNew<vtkLaplaceBeltramiSpectralFilter> filter;
+  filter->SetInputData(input);
+  filter->SetMethodToImplicit();
+  filter->SetTransferToHeat();
+  filter->SetImplicitSteps(steps);
   filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
   filter->Update();
   return vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));
@@ -195,6 +212,8 @@ Results RunAll(vtkDataObject* cloud, int pairs)
   r.Band = Filter(r.Eigen, pairs, vtkLaplaceBeltramiSpectralFilter::BandGain);
   r.Signatures = Signatures(cloud, pairs);
   r.SignaturesFromEigen = Signatures(r.Eigen, pairs);
+  r.Implicit = Implicit(cloud, 1);
+  r.Implicit3 = Implicit(cloud, 3);
   return r;
 }
 
@@ -735,16 +754,142 @@ bool CheckSpectral(const char* shape, const Results& serial, const Results& dist
   return ok;
 }
 
+// The bound on |r_d(i) - r_s(i)| (each owned point, one column f of the functions) of the
+// Implicit method's `steps` backward-Euler steps y_{j+1} = M^-1 A y_j, M = A + tau S, from the
+// serial operator (S, A: `exported`):
+// - a solve with the symmetric factorization of M (CHOLMOD in serial; SuperLU_dist's LU in the
+//   distributed run, with static pivoting on this diagonally dominant M-matrix the same
+//   elimination as LDL^T) leaves a residual rho = A y_j - M y_{j+1} with |rho| <= gamma |R^T| |R|
+//   |y| (Higham, Thm 10.4, gamma = gamma_{3n+1}), and (|R^T| |R|)_pq <= sqrt(M_pp M_qq) by
+//   Cauchy-Schwarz (R^T R = M), so |rho_p| <= gamma sqrt(M_pp) sum_q sqrt(M_qq) |y_q|, and
+//   |y_q| <= range: M^-1 A is non-negative with unit row sums (M 1 = A 1), a maximum principle;
+// - the distributed operator's own round-off difference, taken as the measured relative area
+//   difference delta for every entry of M, adds delta (|M| 1)_p range to its residual;
+// - a residual rho moves y by M^-1 rho, whose A-norm is at most ||A^-1/2 rho|| (A^1/2 M^-1 A^1/2
+//   has norm <= 1 as S >= 0), and one point's value by at most that over sqrt(min A); M^-1 A is a
+//   contraction in the A-norm, so the steps' errors add up;
+// - the heat times' measured relative difference dt moves the result by at most
+//   dt ||f||_A / sqrt(min A) (d/dt of (1 + t lambda / m)^-m is at most 1 / t);
+// - adding the centre back and the subtraction of the Displacement: 2 u |x| each run.
+double ImplicitBound(vtkPointSet* exported, int steps, double time, double areaDifference,
+  double timeDifference, double range, double magnitude)
+{
+  auto* offsets = vtkIdTypeArray::SafeDownCast(
+    exported->GetFieldData()->GetAbstractArray("StiffnessRowOffsets"));
+  auto* columns =
+    vtkIdTypeArray::SafeDownCast(exported->GetFieldData()->GetAbstractArray("StiffnessColumns"));
+  auto* values =
+    vtkDataArray::SafeDownCast(exported->GetFieldData()->GetAbstractArray("StiffnessValues"));
+  vtkDataArray* area = exported->GetPointData()->GetArray("AreaElement");
+  const vtkIdType n = exported->GetNumberOfPoints();
+  if (!offsets || !columns || !values || !area || offsets->GetNumberOfTuples() != n + 1)
+  {
+    return 0.0; // fails the comparison
+  }
+  const double u = 0.5 * std::numeric_limits<double>::epsilon();
+  const double gamma = (3.0 * n + 1.0) * u / (1.0 - (3.0 * n + 1.0) * u);
+  const double tau = time / steps;
+  std::vector<double> diagonal(n, 0.0), absolute(n, 0.0);
+  double minArea = 1e300, totalArea = 0.0, delta = 0.0, sumRoots = 0.0;
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    const double a = area->GetComponent(p, 0);
+    minArea = std::min(minArea, a);
+    totalArea += a;
+    diagonal[p] = a;
+    absolute[p] = a;
+    for (vtkIdType e = offsets->GetValue(p); e < offsets->GetValue(p + 1); ++e)
+    {
+      const double v = tau * values->GetComponent(e, 0);
+      absolute[p] += std::abs(v);
+      diagonal[p] += columns->GetValue(e) == p ? v : 0.0;
+    }
+    sumRoots += std::sqrt(diagonal[p]);
+  }
+  delta = areaDifference / minArea;
+  double sum = 0.0;
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    const double serial = gamma * std::sqrt(diagonal[p]) * sumRoots * range;
+    const double distributed = serial + delta * absolute[p] * range;
+    sum += (serial + distributed) * (serial + distributed) / area->GetComponent(p, 0);
+  }
+  return steps * std::sqrt(sum / minArea) +
+    timeDifference * range * std::sqrt(totalArea / minArea) + 4.0 * u * magnitude;
+}
+
+// SpectralFilter's Implicit method on the owned points against serial: the points, F_Filtered
+// and the Displacement within ImplicitBound, the heat time (10 h^2: h a distance between
+// points rounded at u |x| after the pieces' centring, so within 4 u D / h relative, D the
+// diagonal, twice for h^2), the passed arrays unchanged. Prints the differences.
+bool CheckImplicit(const char* shape, vtkPointSet* exported, const Results& serial,
+  const Results& distributed, double diagonal)
+{
+  bool ok = true;
+  const double u = 0.5 * std::numeric_limits<double>::epsilon();
+  double bounds[6];
+  exported->GetBounds(bounds);
+  double pointRange = 0.0, magnitude = 0.0;
+  for (int d = 0; d < 3; ++d)
+  {
+    pointRange = std::max({ pointRange, bounds[2 * d + 1] - bounds[2 * d], std::abs(bounds[2 * d]),
+      std::abs(bounds[2 * d + 1]) });
+    magnitude = std::max({ magnitude, std::abs(bounds[2 * d]), std::abs(bounds[2 * d + 1]) });
+  }
+  vtkDataArray* f = exported->GetPointData()->GetArray("F");
+  const double fRange = f ? std::max({ f->GetRange()[1] - f->GetRange()[0],
+                              std::abs(f->GetRange()[0]), std::abs(f->GetRange()[1]) })
+                          : 0.0;
+  for (const auto& [steps, s, d] : { std::make_tuple(1, serial.Implicit, distributed.Implicit),
+         std::make_tuple(3, serial.Implicit3, distributed.Implicit3) })
+  {
+    const std::vector<double> time = FieldValues(s, "HeatTime");
+    const double timeDifference = FieldDifference(s, d, "HeatTime");
+    const double areaDifference = AbsoluteDifference(s, d, "AreaElement");
+    if (time.size() != 1)
+    {
+      return false;
+    }
+    const double h = std::sqrt(time[0] / 10.0);
+    const double timeBound = 2.0 * 4.0 * u * diagonal / h;
+    const double pointBound = ImplicitBound(
+      exported, steps, time[0], areaDifference, timeDifference, pointRange, magnitude);
+    const double fBound =
+      ImplicitBound(exported, steps, time[0], areaDifference, timeDifference, fRange, fRange);
+    const double points = AbsoluteDifference(s, d, nullptr);
+    const double filtered = AbsoluteDifference(s, d, "F_Filtered");
+    const double displacement = AbsoluteDifference(s, d, "Displacement");
+    const double passed = AbsoluteDifference(s, d, "F");
+    bool missing = false;
+    const double relativePoints = points / pointRange;
+    const double relativeF = ArrayDifference(s, d, "F_Filtered", missing);
+    const double relativeDisplacement = ArrayDifference(s, d, "Displacement", missing);
+    ok = ok && !missing && points <= pointBound && displacement <= pointBound &&
+      filtered <= fBound && passed == 0.0 && timeDifference <= timeBound;
+    if (Controller->GetLocalProcessId() == 0)
+    {
+      std::printf("%-12s ranks %d, SpectralFilter Implicit, %d step(s): points %.2e (bound "
+                  "%.2e; relative %.2e), F_Filtered %.2e (bound %.2e; relative %.2e), "
+                  "Displacement %.2e (relative %.2e), passed F %.2e, HeatTime %.2e (bound %.2e)\n",
+        shape, Controller->GetNumberOfProcesses(), steps, points, pointBound, relativePoints,
+        filtered, fBound, relativeF, displacement, relativeDisplacement, passed, timeDifference,
+        timeBound);
+    }
+  }
+  return ok;
+}
+
 // Errors on distributed input stop every rank (none waits for another) with an empty output:
-// SpectralFilter's Implicit method (not distributed; on one process it runs), an empty band (decided from the whole
-// cloud's eigenvalues, alike on every rank), Signatures' MinimumTime above MaximumTime.
+// SpectralFilter's Implicit method with a Transfer other than Heat, an empty band (decided from
+// the whole cloud's eigenvalues, alike on every rank), Signatures' MinimumTime above
+// MaximumTime.
 bool CheckErrors(const char* shape, vtkPolyData* piece, vtkPointSet* eigen)
 {
   vtkObject::GlobalWarningDisplayOff(); // the expected errors
   vtkNew<vtkLaplaceBeltramiSpectralFilter> implicit;
   implicit->SetInputData(piece);
   implicit->SetMethodToImplicit();
-  implicit->SetTransferToHeat();
+  implicit->SetTransferToLowPass();
   implicit->Update();
   vtkNew<vtkLaplaceBeltramiSpectralFilter> band;
   band->SetInputData(eigen);
@@ -758,7 +903,7 @@ bool CheckErrors(const char* shape, vtkPolyData* piece, vtkPointSet* eigen)
   times->SetMaximumTime(1.0);
   times->Update();
   vtkObject::GlobalWarningDisplayOn();
-  // Points in each output over all ranks (on one process the Implicit method runs).
+  // Points in each output over all ranks.
   double points[3];
   int j = 0;
   for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(implicit), static_cast<vtkAlgorithm*>(band),
@@ -767,15 +912,12 @@ bool CheckErrors(const char* shape, vtkPolyData* piece, vtkPointSet* eigen)
     auto* out = vtkPointSet::SafeDownCast(a->GetOutputDataObject(0));
     points[j++] = AllSum(out ? out->GetNumberOfPoints() : 1);
   }
-  const double total = AllSum(piece->GetNumberOfPoints());
-  const bool distributed = Controller->GetNumberOfProcesses() > 1;
-  const bool ok = points[0] == (distributed ? 0.0 : total) && points[1] == 0.0 && points[2] == 0.0;
+  const bool ok = points[0] == 0.0 && points[1] == 0.0 && points[2] == 0.0;
   if (Controller->GetLocalProcessId() == 0)
   {
-    std::printf("%-12s ranks %d: points out of Implicit %g, empty band %g, MinimumTime > "
-                "MaximumTime %g (expected %g, 0, 0)\n",
-      shape, Controller->GetNumberOfProcesses(), points[0], points[1], points[2],
-      distributed ? 0.0 : total);
+    std::printf("%-12s ranks %d: points out of Implicit LowPass %g, empty band %g, MinimumTime > "
+                "MaximumTime %g (expected 0, 0, 0)\n",
+      shape, Controller->GetNumberOfProcesses(), points[0], points[1], points[2]);
   }
   return ok;
 }
@@ -788,6 +930,11 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   vtkNew<vtkDummyController> dummy;
   vtkMultiProcessController::SetGlobalController(dummy);
   const Results serial = RunAll(cloud, pairs);
+  vtkNew<vtkLaplaceBeltramiOperator> exporter; // S for the Implicit method's bound
+  exporter->SetInputData(cloud);
+  exporter->ExportOperatorOn();
+  exporter->Update();
+  vtkPointSet* exported = vtkPointSet::SafeDownCast(exporter->GetOutputDataObject(0));
   vtkMultiProcessController::SetGlobalController(Controller);
 
   // The cloud on rank 0 only (as a serial reader gives it), spread over the ranks.
@@ -827,11 +974,12 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
     // ... and so are the reconstruction, the spectral filter and the signatures that need it.
     const bool noBases = AllMax(distributed.Reconstruction->GetNumberOfPoints()) == 0.0 &&
       AllMax(distributed.LowPass->GetNumberOfPoints()) == 0.0 &&
-      AllMax(distributed.Signatures->GetNumberOfPoints()) == 0.0;
+      AllMax(distributed.Signatures->GetNumberOfPoints()) == 0.0 &&
+      AllMax(distributed.Implicit->GetNumberOfPoints()) == 0.0;
     if (rank == 0)
     {
-      std::printf("%-12s reconstruction, spectral filter, signatures refused: %s\n", shape,
-        noBases ? "yes" : "NO");
+      std::printf("%-12s reconstruction, spectral filter (both methods), signatures refused: %s\n",
+        shape, noBases ? "yes" : "NO");
     }
     return ok && refused && noBases && !missing && normals <= 1e-12 && areas <= 1e-12 &&
            boundary == 0.0 &&
@@ -924,6 +1072,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   ok = ok && sine <= 1e-7 && worstPoints <= pointBound && worstF <= fBound &&
        worstError <= pointBound && passed == 0.0 && reconstructionAreas <= 1e-12;
   ok = CheckSpectral(shape, serial, distributed, pairs, diagonal, fRange, dA) && ok;
+  ok = CheckImplicit(shape, exported, serial, distributed, diagonal) && ok;
   ok = CheckErrors(shape, piece, distributed.Eigen) && ok;
   if (rank == 0)
   {
