@@ -4,6 +4,7 @@
 #include "vtkLaplaceBeltramiInternals.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
+#include "lboGeodesic.h"
 #include "lboNeighbors.h"
 
 namespace vtkLaplaceBeltramiDistributed
@@ -49,6 +50,12 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformation
 int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformationVector**,
   vtkPointSet*, int, double, double&, vtkLaplaceBeltramiInternals::Geometry&,
   const PointFunctions&, Eigen::MatrixXd&, Eigen::MatrixXd&)
+{
+  return -1;
+}
+
+int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformationVector**,
+  vtkPointSet*, double, const SourcePoints&, Eigen::VectorXd&, double&)
 {
   return -1;
 }
@@ -1008,7 +1015,8 @@ bool CentredPoints(vtkAlgorithm* self, const char* what, vtkMPIController* contr
 int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkMPIController* controller, vtkPointSet* input, vtkPointSet* output, Piece& piece,
   std::set<std::string>& injected, internals::Geometry& g,
-  vtkLaplaceBeltramiSlepc::Problem& problem, double* medianSpacing)
+  vtkLaplaceBeltramiSlepc::Problem& problem, double* medianSpacing,
+  lbo::SparseMatrix* pieceStiffness = nullptr)
 {
   bool done = false;
   double median = 0.0;
@@ -1084,7 +1092,92 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     return Failed(self, what, ok);
   }
+  if (pieceStiffness)
+  {
+    *pieceStiffness = std::move(stiffness);
+  }
   return 1;
+}
+
+// The values of the piece's points (Extended x columns) from the owned points' values (Owned x
+// columns, every rank the same columns): the owned rows copied, each ghost's row sent by its
+// owner (one request and one reply per pair of ranks). Collective.
+Eigen::MatrixXd GhostValues(const Piece& piece, const Eigen::MatrixXd& owned)
+{
+  MPI_Comm comm = *static_cast<vtkMPICommunicator*>(piece.Controller->GetCommunicator())
+                     ->GetMPIComm()
+                     ->GetHandle();
+  const int size = piece.Size;
+  const Eigen::Index columns = owned.cols();
+  const vtkIdType m = static_cast<vtkIdType>(piece.ExtendedGid.size());
+  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(m, columns);
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    values.row(piece.OwnedAt[i]) = owned.row(i);
+  }
+  // Requests: the global rows of the ghosts, grouped by owner.
+  std::vector<std::vector<long long>> wanted(size);
+  std::vector<std::vector<vtkIdType>> at(size);
+  for (vtkIdType e = 0; e < m; ++e)
+  {
+    const int owner = piece.ExtendedOwner[e];
+    if (owner != piece.Rank)
+    {
+      wanted[owner].push_back(static_cast<long long>(piece.ExtendedRow[e]));
+      at[owner].push_back(e);
+    }
+  }
+  std::vector<int> sendCounts(size), receiveCounts(size), sendOffsets(size), receiveOffsets(size);
+  std::vector<long long> send;
+  for (int r = 0; r < size; ++r)
+  {
+    sendCounts[r] = static_cast<int>(wanted[r].size());
+    sendOffsets[r] = static_cast<int>(send.size());
+    send.insert(send.end(), wanted[r].begin(), wanted[r].end());
+  }
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receiveCounts.data(), 1, MPI_INT, comm);
+  int total = 0;
+  for (int r = 0; r < size; ++r)
+  {
+    receiveOffsets[r] = total;
+    total += receiveCounts[r];
+  }
+  std::vector<long long> asked(total);
+  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG, asked.data(),
+    receiveCounts.data(), receiveOffsets.data(), MPI_LONG_LONG, comm);
+  // Replies: the asked rows' values, `columns` per row.
+  std::vector<double> reply(static_cast<std::size_t>(total) * columns);
+  for (int k = 0; k < total; ++k)
+  {
+    const vtkIdType i = static_cast<vtkIdType>(asked[k]) - piece.FirstRow;
+    for (Eigen::Index c = 0; c < columns; ++c)
+    {
+      reply[static_cast<std::size_t>(k) * columns + c] =
+        i >= 0 && i < piece.Owned ? owned(i, c) : 0.0;
+    }
+  }
+  std::vector<int> replyCounts(size), replyOffsets(size), answerCounts(size), answerOffsets(size);
+  for (int r = 0; r < size; ++r)
+  {
+    replyCounts[r] = receiveCounts[r] * static_cast<int>(columns);
+    replyOffsets[r] = receiveOffsets[r] * static_cast<int>(columns);
+    answerCounts[r] = sendCounts[r] * static_cast<int>(columns);
+    answerOffsets[r] = sendOffsets[r] * static_cast<int>(columns);
+  }
+  std::vector<double> answer(send.size() * columns);
+  MPI_Alltoallv(reply.data(), replyCounts.data(), replyOffsets.data(), MPI_DOUBLE, answer.data(),
+    answerCounts.data(), answerOffsets.data(), MPI_DOUBLE, comm);
+  for (int r = 0; r < size; ++r)
+  {
+    for (std::size_t k = 0; k < at[r].size(); ++k)
+    {
+      for (Eigen::Index c = 0; c < columns; ++c)
+      {
+        values(at[r][k], c) = answer[(sendOffsets[r] + k) * columns + c];
+      }
+    }
+  }
+  return values;
 }
 
 // After OperatorOnPiece, on a rank with points: `output` gets the owned points with the input
@@ -1389,6 +1482,164 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
       return 0;
     }
   }
+  if (piece.Owned > 0)
+  {
+    OwnedOutput(self, piece, onPiece, injected, output);
+  }
+  return 1;
+#endif
+}
+
+int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+  vtkInformationVector** inputVector, vtkPointSet* output, double timeFactor,
+  const SourcePoints& sources, Eigen::VectorXd& distance, double& time)
+{
+  vtkSmartPointer<vtkPointSet> input;
+  vtkMPIController* controller = Distributed(inputVector, input);
+  if (!controller)
+  {
+    return -1;
+  }
+  if (!Supported(self, what))
+  {
+    return 0;
+  }
+  std::vector<vtkIdType> chosen;
+  const std::string why = sources(chosen);
+  if (!why.empty())
+  {
+    vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+  }
+  if (!Agree(self, what, why.empty()))
+  {
+    return 0;
+  }
+  vtkIdType mine = static_cast<vtkIdType>(chosen.size()), all = 0;
+  controller->AllReduce(&mine, &all, 1, vtkCommunicator::SUM_OP);
+  if (all == 0)
+  {
+    vtkErrorWithObjectMacro(self, << what << ": the source array is zero at every point of every "
+                                     "process; set it nonzero at the source points.");
+    return 0;
+  }
+#if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
+  (void)output;
+  (void)timeFactor;
+  (void)distance;
+  (void)time;
+  return NoSolver(self, what, controller, "linear solver");
+#else
+  Piece piece;
+  std::set<std::string> injected;
+  internals::Geometry onPiece;
+  vtkLaplaceBeltramiSlepc::Problem problem;
+  lbo::SparseMatrix stiffness;
+  double h = 0.0;
+  if (!OperatorOnPiece(self, what, controller, input, output, piece, injected, onPiece, problem,
+        &h, &stiffness))
+  {
+    return 0;
+  }
+  time = timeFactor * h * h;
+  auto fail = [&](const std::string& message)
+  {
+    vtkErrorWithObjectMacro(self, << what << ": " << message << ".");
+    return 0;
+  };
+  // 1. Heat: (A + t S) u = delta on the whole cloud.
+  self->SetProgressText("distributed heat solve");
+  self->UpdateProgress(0.6);
+  // (One factorization alive at a time: two SuperLU_dist factorizations of PETSc 3.18 on one
+  // communicator, destroyed one after the other, corrupted the heap on the open surface.)
+  std::string failure;
+  Eigen::MatrixXd u;
+  {
+    vtkLaplaceBeltramiSlepc::LinearSolver heat;
+    failure = heat.Factor(problem, 1.0, time);
+    Eigen::MatrixXd delta = Eigen::MatrixXd::Zero(piece.Owned, 1);
+    for (const vtkIdType i : chosen)
+    {
+      delta(i, 0) = 1.0;
+    }
+    if (failure.empty())
+    {
+      failure = heat.Solve(delta, u);
+    }
+  }
+  if (!failure.empty())
+  {
+    return fail(failure);
+  }
+  // 2. The normalised gradient on the owned points: their columns of the piece's operator and u
+  // at their neighbours (ghosts: from their owners).
+  const lbo::PointMap* map = piece.Owned > 0 ? &onPiece.Map() : nullptr;
+  std::vector<lbo::Index> rows(piece.Owned);
+  lbo::HeatFlux flux;
+  Eigen::VectorXd onDistinct;
+  const Eigen::MatrixXd uPiece = GhostValues(piece, u);
+  if (piece.Owned > 0)
+  {
+    for (vtkIdType i = 0; i < piece.Owned; ++i)
+    {
+      rows[i] = map->Target[piece.OwnedAt[i]];
+    }
+    internals::EnsureNormals(self, piece.Extended, onPiece);
+    flux.Prepare(onPiece.Merged->GetPoints(), onPiece.Normals, stiffness, rows);
+    onDistinct.resize(onPiece.Size());
+    for (lbo::Index d = 0; d < onPiece.Size(); ++d)
+    {
+      onDistinct[d] = uPiece(map->Source[d], 0);
+    }
+  }
+  const Eigen::Matrix3Xd x = piece.Owned > 0 ? flux.Field(onDistinct) : Eigen::Matrix3Xd();
+  // 3. -A div X on the owned points, with X at their neighbours (ghosts: from their owners).
+  Eigen::MatrixXd xOwned(piece.Owned, 3);
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    xOwned.row(i) = x.col(rows[i]).transpose();
+  }
+  const Eigen::MatrixXd xPiece = GhostValues(piece, xOwned);
+  Eigen::MatrixXd b(piece.Owned, 1);
+  double localScale = 0.0;
+  if (piece.Owned > 0)
+  {
+    Eigen::Matrix3Xd field(3, onPiece.Size());
+    for (lbo::Index d = 0; d < onPiece.Size(); ++d)
+    {
+      field.col(d) = xPiece.row(map->Source[d]).transpose();
+    }
+    const Eigen::VectorXd divergence = flux.Divergence(field);
+    for (vtkIdType i = 0; i < piece.Owned; ++i)
+    {
+      b(i, 0) = divergence[rows[i]];
+      localScale += stiffness.coeff(rows[i], rows[i]) / onPiece.Area[rows[i]];
+    }
+  }
+  // 4. Poisson: (S + eps A) phi = -A div X, eps = 1e-10 times the mean S_pp / A_p of all
+  // points (the ranks' sums added in rank order), phi shifted to a smallest value of 0.
+  self->SetProgressText("distributed Poisson solve");
+  self->UpdateProgress(0.8);
+  Eigen::MatrixXd sum = SumOverRanks(Eigen::MatrixXd::Constant(1, 1, localScale));
+  const double scale = sum(0, 0) / static_cast<double>(piece.GlobalSize);
+  vtkLaplaceBeltramiSlepc::LinearSolver poisson;
+  failure = poisson.Factor(problem, 1e-10 * scale, 1.0);
+  Eigen::MatrixXd phi;
+  if (failure.empty())
+  {
+    failure = poisson.Solve(b, phi);
+  }
+  if (!failure.empty())
+  {
+    return fail(failure);
+  }
+  int finite = phi.allFinite() ? 1 : 0;
+  if (!piece.AllMin(finite))
+  {
+    return fail("the Poisson solve gave non-finite values");
+  }
+  double lowest = piece.Owned > 0 ? phi.minCoeff() : VTK_DOUBLE_MAX, least = 0.0;
+  controller->AllReduce(&lowest, &least, 1, vtkCommunicator::MIN_OP);
+  distance = phi.col(0).array() - least;
   if (piece.Owned > 0)
   {
     OwnedOutput(self, piece, onPiece, injected, output);

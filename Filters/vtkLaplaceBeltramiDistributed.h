@@ -41,8 +41,14 @@
  * (vtkLaplaceBeltramiSlepc.h LinearSolver: PETSc, SuperLU_dist's LU, assembled by the one
  * function that assembles the eigensolve's S), factorized once for all steps and components.
  *
- * Not distributed (an error saying so): GeodesicDistance and Skeleton (their sums and searches
- * run over the whole cloud), the heat-kernel operator (its default width is a global
+ * GeodesicDistance (HeatGeodesics) factorizes A + t S and S + eps A the same way; its gradient and
+ * divergence steps read only the operator neighbours of an owned point (within 2 delta, inside
+ * w_o), so no wider ghost layer is needed: the heat solution u and then the field X are sent from
+ * their owners to the piece's ghosts by global row (GhostValues), and each rank computes both
+ * steps on its owned points.
+ *
+ * Not distributed (an error saying so): Skeleton (its contraction and searches run over the
+ * whole cloud), the heat-kernel operator (its default width is a global
  * median and its adaptive widths spread over many neighbour rings), Centroid orientation, and
  * the operator's ExportOperator. The eigensolve and the linear solves need PETSc/SLEPc in the
  * build.
@@ -136,6 +142,25 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
   double& time, vtkLaplaceBeltramiInternals::Geometry& g, const PointFunctions& functions,
   Eigen::MatrixXd& f, Eigen::MatrixXd& r);
 
+/// Fills the indices of the owned points that are sources or says why it cannot.
+using SourcePoints = std::function<std::string(std::vector<long long>&)>;
+
+/// For GeodesicDistance: when the input is distributed, the heat method of lbo::HeatGeodesics
+/// on the whole cloud's operator (the owned points' rows as for the eigensolve, each of its two
+/// matrices, A + t S and S + eps A, factorized by the distributed linear solver), t = timeFactor
+/// h^2 (h the whole cloud's median spacing, set in `time`), the sources given by `sources` on
+/// each rank (called on every rank, also one without points). The gradient and divergence steps
+/// are per point (lbo::HeatFlux): each rank computes them on its owned points from their columns
+/// of the operator on the piece, after u and then the field X were sent from their owners to the
+/// piece's ghosts, so the operator's ghost width suffices (both steps read only the operator's
+/// neighbours of an owned point). `distance` gets the owned points' distances, `output` as for
+/// Eigenbasis. Returns -1 at once when the input is not distributed, 1 on success, 0 after one
+/// error on every rank (a build without SLEPc: that it has no distributed linear solver).
+/// Collective.
+int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+  vtkInformationVector** inputVector, vtkPointSet* output, double timeFactor,
+  const SourcePoints& sources, Eigen::VectorXd& distance, double& time);
+
 /// During a distributed run (after Eigenbasis returned 1): whether `ok` holds on every rank;
 /// the ranks where it held report that another process failed. Collective.
 bool Agree(vtkAlgorithm* self, const char* what, bool ok);
@@ -145,10 +170,10 @@ bool Agree(vtkAlgorithm* self, const char* what, bool ok);
 /// reduction order (a rank without points may pass an empty or smaller zero matrix). Collective.
 Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local);
 
-/// For the filters that do not run distributed yet (GeodesicDistance, Skeleton): on distributed
-/// input one error saying so (`why`, or by
-/// default that the filter's sums over the whole cloud do not run distributed yet), `status` 0,
-/// and true; false (no communication on one process) otherwise. Collective.
+/// For the filters that do not run distributed yet (Skeleton): on distributed input one error
+/// saying so (`why`, or by default that the filter's sums over the whole cloud do not run
+/// distributed yet), `status` 0, and true; false (no communication on one process) otherwise.
+/// Collective.
 bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status,
   const char* why = nullptr);
 

@@ -84,10 +84,68 @@ void vtkLaplaceBeltramiGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent
 int vtkLaplaceBeltramiGeodesicDistance::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  int status = 0;
-  if (vtkLaplaceBeltramiDistributed::Refuse(this, "Cannot compute geodesic distances", inputVector, status))
+  // A cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h): the distributed heat
+  // method, no factorization kept.
+  int distributed = -1;
+  const int status = internals::Guard(this, "Cannot compute geodesic distances", outputVector,
+    [&]() -> int
+    {
+      const vtkSmartPointer<vtkPointSet> input = internals::PointSetInput(inputVector);
+      vtkPointSet* output = vtkPointSet::GetData(outputVector);
+      Eigen::VectorXd distance;
+      double t = 0.0;
+      distributed = vtkLaplaceBeltramiDistributed::HeatGeodesics(this,
+        "Cannot compute geodesic distances", inputVector, output, this->TimeFactor,
+        [&](std::vector<long long>& chosen) -> std::string
+        {
+          if (!input || input->GetNumberOfPoints() == 0)
+          {
+            return {};
+          }
+          vtkDataArray* sources = nullptr;
+          const std::string unusable = internals::SelectedArray(this, input, sources);
+          if (!unusable.empty())
+          {
+            return unusable;
+          }
+          if (!sources)
+          {
+            return "no source array; select a point array (SourceArray) that is nonzero at the "
+                   "source points";
+          }
+          for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+          {
+            for (int c = 0; c < sources->GetNumberOfComponents(); ++c)
+            {
+              if (sources->GetComponent(i, c) != 0.0)
+              {
+                chosen.push_back(i);
+                break;
+              }
+            }
+          }
+          return {};
+        },
+        distance, t);
+      if (distributed <= 0 || !input || input->GetNumberOfPoints() == 0)
+      {
+        return distributed == 0 ? 0 : 1;
+      }
+      vtkPointData* pd = output->GetPointData();
+      pd->AddArray(
+        internals::MakeScalarArray("GeodesicDistance", distance.data(), distance.size()));
+      pd->SetActiveScalars("GeodesicDistance");
+      output->GetFieldData()->AddArray(internals::MakeScalarArray("HeatTime", &t, 1));
+      this->UpdateProgress(1.0);
+      return 1;
+    });
+  if (distributed >= 0 || !status)
   {
-    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
+    if (!status)
+    {
+      vtkPointSet::GetData(outputVector)->Initialize(); // empty, as in serial
+    }
+    return status;
   }
   return internals::Guard(this, "Cannot compute geodesic distances", outputVector, [&]() -> int {
     const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);

@@ -29,6 +29,17 @@
  *
  * Points of a connected component without a source get meaningless values there.
  *
+ * On a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h HeatGeodesics): the
+ * owned points' rows of the whole cloud's operator (as for the eigensolve) and two distributed
+ * factorizations (PETSc, SuperLU_dist's LU: A + t S, then S + eps A, one alive at a time), t from
+ * the whole cloud's median spacing; the gradient and divergence per owned point on the rank's
+ * piece, with u and then the field X sent from their owners to the ghosts (the operator's ghost
+ * width suffices: both steps read only a point's neighbours in S); the shift by the smallest
+ * value of all ranks. Each rank's output is its own points as in the serial output, to
+ * round-off (measured: 1e-14 to 4e-13 relative). Nothing is kept between runs there (each run
+ * factorizes; NumberOfFactorizations counts serial rebuilds only). Without PETSc/SLEPc in the
+ * build, an error says that it has no distributed linear solver.
+ *
  * @sa vtkLaplaceBeltramiOperator
  */
 #ifndef vtkLaplaceBeltramiGeodesicDistance_h

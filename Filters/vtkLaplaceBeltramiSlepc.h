@@ -67,7 +67,10 @@ std::string Solve(const Problem& problem, Result& result);
 
 /// x = M^-1 b with M = a A + b S of a Problem's rows (its Pairs and Order are not used), on
 /// this rank's rows, factorized once. Collective: every rank calls each method alike (with
-/// right-hand sides of the same number of columns).
+/// right-hand sides of the same number of columns). Keep one solver alive at a time: two
+/// SuperLU_dist factorizations on one communicator (PETSc 3.18), destroyed one after the other,
+/// corrupted the heap (seen with GeodesicDistance's two matrices on the open surface of
+/// TestLaplaceBeltramiMPI; MUMPS did not).
 class LinearSolver
 {
 public:

@@ -691,10 +691,10 @@
         into compact, balanced pieces, one per rank, keeping the coordinates' type and value and
         every point array, and adds the point array GlobalPointIds (each point's index in the
         cloud). The Laplace-Beltrami Normals, Area Elements, Operator, Eigenvectors,
-        Reconstruction, Spectral Filter (both methods) and Signatures filters then compute on
-        the distributed cloud with ghost points and give on each rank's points the values of a
-        serial run; Geodesic Distance and Skeleton stop with an error on it. On one process it
-        only adds GlobalPointIds and vertex cells.
+        Reconstruction, Spectral Filter (both methods), Signatures and Geodesic Distance filters
+        then compute on the distributed cloud with ghost points and give on each rank's points
+        the values of a serial run; Skeleton stops with an error on it. On one process it only
+        adds GlobalPointIds and vertex cells.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

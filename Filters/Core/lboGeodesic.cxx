@@ -4,27 +4,25 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cmath>
 
 namespace lbo
 {
-Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
-  const SparseMatrix& stiffness, const std::vector<double>& area, double t)
+Index HeatFlux::Count() const
 {
-  this->Prepared = false;
-  const Index n = stiffness.rows();
-  if (points.cols() != n || normals.cols() != n || static_cast<Index>(area.size()) != n ||
-    !(t > 0.0))
-  {
-    return Status::Failure("the heat method needs one point, normal and area per row of the "
-                           "operator and a time t > 0");
-  }
+  return this->Rows.empty() ? this->Stiffness.cols() : static_cast<Index>(this->Rows.size());
+}
+
+void HeatFlux::Prepare(const Points& points, const Normals& normals,
+  const SparseMatrix& stiffness, const std::vector<Index>& rows)
+{
   this->Stiffness = stiffness;
   this->Positions = points;
-  this->Area = area;
-  this->HeatTime = t;
+  this->Rows = rows;
   this->Weights.assign(static_cast<std::size_t>(stiffness.nonZeros()), Eigen::Vector3d::Zero());
-  for (Index p = 0; p < n; ++p)
+  for (Index r = 0; r < this->Count(); ++r)
   {
+    const Index p = this->Row(r);
     const Eigen::Vector3d normal = normals.col(p);
     const Eigen::Matrix3d projection = Eigen::Matrix3d::Identity() - normal * normal.transpose();
     Eigen::Matrix3d moments = normal * normal.transpose(); // keeps the normal direction out
@@ -51,6 +49,74 @@ Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
       }
     }
   }
+}
+
+Eigen::Matrix3Xd HeatFlux::Gradient(const Eigen::VectorXd& u) const
+{
+  const SparseMatrix& s = this->Stiffness;
+  Eigen::Matrix3Xd g = Eigen::Matrix3Xd::Zero(3, s.cols());
+  for (Index r = 0; r < this->Count(); ++r)
+  {
+    const Index p = this->Row(r);
+    for (SparseMatrix::InnerIterator it(s, p); it; ++it)
+    {
+      if (it.row() != p)
+      {
+        const std::size_t k = static_cast<std::size_t>(&it.valueRef() - s.valuePtr());
+        g.col(p) += this->Weights[k] * (u[it.row()] - u[p]);
+      }
+    }
+  }
+  return g;
+}
+
+Eigen::Matrix3Xd HeatFlux::Field(const Eigen::VectorXd& u) const
+{
+  Eigen::Matrix3Xd x = this->Gradient(u);
+  for (Index r = 0; r < this->Count(); ++r)
+  {
+    const Index p = this->Row(r);
+    const double length = x.col(p).norm();
+    x.col(p) = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(-x.col(p) / length)
+                                                     : Eigen::Vector3d::Zero();
+  }
+  return x;
+}
+
+Eigen::VectorXd HeatFlux::Divergence(const Eigen::Matrix3Xd& x) const
+{
+  const SparseMatrix& s = this->Stiffness;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(s.cols());
+  for (Index r = 0; r < this->Count(); ++r)
+  {
+    const Index p = this->Row(r);
+    for (SparseMatrix::InnerIterator it(s, p); it; ++it)
+    {
+      const Index q = it.row();
+      if (q != p)
+      {
+        b[p] -= -it.value() * 0.5 *
+                (x.col(p) + x.col(q)).dot(this->Positions.col(q) - this->Positions.col(p));
+      }
+    }
+  }
+  return b;
+}
+
+Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
+  const SparseMatrix& stiffness, const std::vector<double>& area, double t)
+{
+  this->Prepared = false;
+  const Index n = stiffness.rows();
+  if (points.cols() != n || normals.cols() != n || static_cast<Index>(area.size()) != n ||
+    !(t > 0.0))
+  {
+    return Status::Failure("the heat method needs one point, normal and area per row of the "
+                           "operator and a time t > 0");
+  }
+  this->Size = n;
+  this->HeatTime = t;
+  this->Flux.Prepare(points, normals, stiffness);
   Status status = this->Heat.Compute(MassPlusStiffness(stiffness, area, 1.0, t));
   if (!status.Ok)
   {
@@ -73,25 +139,12 @@ Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
 
 Eigen::Matrix3Xd HeatGeodesics::Gradient(const Eigen::VectorXd& u) const
 {
-  const SparseMatrix& s = this->Stiffness;
-  Eigen::Matrix3Xd g = Eigen::Matrix3Xd::Zero(3, s.cols());
-  for (Index p = 0; p < s.cols(); ++p)
-  {
-    for (SparseMatrix::InnerIterator it(s, p); it; ++it)
-    {
-      if (it.row() != p)
-      {
-        const std::size_t k = static_cast<std::size_t>(&it.valueRef() - s.valuePtr());
-        g.col(p) += this->Weights[k] * (u[it.row()] - u[p]);
-      }
-    }
-  }
-  return g;
+  return this->Flux.Gradient(u);
 }
 
 Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorXd& distance) const
 {
-  const Index n = this->Stiffness.rows();
+  const Index n = this->Size;
   if (!this->Prepared)
   {
     return Status::Failure("the heat method was not prepared");
@@ -110,28 +163,8 @@ Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorX
     delta[s] = 1.0;
   }
   const Eigen::VectorXd u = this->Heat.Solve(delta);
-  Eigen::Matrix3Xd x = this->Gradient(u);
-  for (Index p = 0; p < n; ++p)
-  {
-    const double length = x.col(p).norm();
-    x.col(p) = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(-x.col(p) / length)
-                                                     : Eigen::Vector3d::Zero();
-  }
-  // -A div X, by the antisymmetric fluxes of the file comment.
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
-  const SparseMatrix& s = this->Stiffness;
-  for (Index p = 0; p < n; ++p)
-  {
-    for (SparseMatrix::InnerIterator it(s, p); it; ++it)
-    {
-      const Index q = it.row();
-      if (q != p)
-      {
-        b[p] -= -it.value() * 0.5 *
-                (x.col(p) + x.col(q)).dot(this->Positions.col(q) - this->Positions.col(p));
-      }
-    }
-  }
+  // -A div X of the normalised field X = -grad u / |grad u|.
+  const Eigen::VectorXd b = this->Flux.Divergence(this->Flux.Field(u));
   distance = this->Poisson.Solve(b);
   if (!distance.allFinite())
   {

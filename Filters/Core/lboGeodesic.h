@@ -40,6 +40,38 @@
 
 namespace lbo
 {
+/// Steps 2 and 3 of the file comment on the operator's couplings. Both are per point p: the
+/// gradient at p reads only p's column of the stiffness and u at p's neighbours in it, and
+/// -A_p div X only p's column and X at those neighbours. So a subset of the points (`rows`, e.g.
+/// a rank's owned points on a piece that holds their neighbours) gets the values of the whole
+/// cloud when its neighbours hold the whole cloud's u and X.
+class HeatFlux
+{
+public:
+  /// The gradient weights of the columns `rows` of `stiffness` (every column when empty).
+  /// `points` and `normals` (unit) per row of `stiffness`.
+  void Prepare(const Points& points, const Normals& normals, const SparseMatrix& stiffness,
+    const std::vector<Index>& rows = {});
+
+  /// The tangent-plane least-squares gradient of u at the rows (3 x N, 0 at other points).
+  Eigen::Matrix3Xd Gradient(const Eigen::VectorXd& u) const;
+  /// X = -grad u / |grad u| at the rows (0 at other points and where the gradient vanishes).
+  Eigen::Matrix3Xd Field(const Eigen::VectorXd& u) const;
+  /// -A div X at the rows, by the antisymmetric fluxes of the file comment (0 at other points).
+  Eigen::VectorXd Divergence(const Eigen::Matrix3Xd& x) const;
+
+private:
+  SparseMatrix Stiffness;
+  Points Positions;
+  std::vector<Index> Rows; ///< every column when empty
+  /// Per stored entry of Stiffness (column p, row q != p): the vector G_pq with
+  /// g_p = sum_q G_pq (u_q - u_p).
+  std::vector<Eigen::Vector3d> Weights;
+
+  Index Count() const;
+  Index Row(Index r) const { return this->Rows.empty() ? r : this->Rows[r]; }
+};
+
 class HeatGeodesics
 {
 public:
@@ -58,12 +90,8 @@ public:
   Eigen::Matrix3Xd Gradient(const Eigen::VectorXd& u) const;
 
 private:
-  SparseMatrix Stiffness;
-  Points Positions;
-  std::vector<double> Area;
-  /// Per stored entry of Stiffness (column p, row q != p): the vector G_pq with
-  /// g_p = sum_q G_pq (u_q - u_p).
-  std::vector<Eigen::Vector3d> Weights;
+  Index Size = 0;
+  HeatFlux Flux;
   SpdSolver Heat;
   SpdSolver Poisson;
   double HeatTime = 0.0;

@@ -16,10 +16,12 @@
 // output's; SpectralBound) and Signatures (computed, and on the Eigenvectors output's;
 // DiagonalBound), whose sums over the points must be reduced over the ranks. SpectralFilter's
 // Implicit method (a distributed factorization of the whole cloud's A + t S) is compared with a
-// worst-case round-off bound from the serial operator (ImplicitBound).
+// worst-case round-off bound from the serial operator (ImplicitBound), GeodesicDistance with the
+// issue's 1e-12 relative target (CheckGeodesic).
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiDistribute.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
+#include "vtkLaplaceBeltramiGeodesicDistance.h"
 #include "vtkLaplaceBeltramiNormals.h"
 #include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiReconstruction.h"
@@ -110,6 +112,18 @@ vtkSmartPointer<vtkPolyData> MakeNonUniform(vtkIdType n)
   return cloud;
 }
 
+// Adds "Source" = 1 at points 0 and n / 2, else 0, for the geodesic distance.
+void AddSources(vtkPolyData* cloud)
+{
+  vtkNew<vtkDoubleArray> source;
+  source->SetName("Source");
+  source->SetNumberOfTuples(cloud->GetNumberOfPoints());
+  source->Fill(0.0);
+  source->SetValue(0, 1.0);
+  source->SetValue(cloud->GetNumberOfPoints() / 2, 1.0);
+  cloud->GetPointData()->AddArray(source);
+}
+
 // Adds the scalar "F" = x y + z^2 for the operator.
 void AddFunction(vtkPolyData* cloud)
 {
@@ -135,6 +149,8 @@ struct Results
   // SpectralFilter's Implicit method (Heat, default Time: 10 h^2 from the median spacing) in
   // one step and in three (one factorization for all).
   vtkSmartPointer<vtkPointSet> Implicit, Implicit3;
+  // GeodesicDistance from the points where "Source" is nonzero.
+  vtkSmartPointer<vtkPointSet> Geodesic;
 };
 
 vtkSmartPointer<vtkPointSet> Filter(vtkDataObject* input, int bases, int transfer)
@@ -156,6 +172,15 @@ vtkSmartPointer<vtkPointSet> Implicit(vtkDataObject* input, int steps)
   filter->SetTransferToHeat();
   filter->SetImplicitSteps(steps);
   filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
+  filter->Update();
+  return vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));
+}
+
+vtkSmartPointer<vtkPointSet> Geodesic(vtkDataObject* input)
+{
+  vtkNew<vtkLaplaceBeltramiGeodesicDistance> filter;
+  filter->SetInputData(input);
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Source");
   filter->Update();
   return vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));
 }
@@ -214,6 +239,7 @@ Results RunAll(vtkDataObject* cloud, int pairs)
   r.SignaturesFromEigen = Signatures(r.Eigen, pairs);
   r.Implicit = Implicit(cloud, 1);
   r.Implicit3 = Implicit(cloud, 3);
+  r.Geodesic = Geodesic(cloud);
   return r;
 }
 
@@ -879,6 +905,39 @@ bool CheckImplicit(const char* shape, vtkPointSet* exported, const Results& seri
   return ok;
 }
 
+// GeodesicDistance on the owned points against serial: relative to the largest distance within
+// the target 1e-12, not a derived bound (the unit field X = -grad u / |grad u| of the
+// heat method has no finite round-off bound where the gradient vanishes, at the cut locus); the
+// heat time as in CheckImplicit (t = TimeFactor h^2, h within 4 u D / h relative), the source
+// array passed through unchanged.
+bool CheckGeodesic(
+  const char* shape, const Results& serial, const Results& distributed, double diagonal)
+{
+  const double u = 0.5 * std::numeric_limits<double>::epsilon();
+  vtkPointSet* s = serial.Geodesic;
+  vtkPointSet* d = distributed.Geodesic;
+  const std::vector<double> time = FieldValues(s, "HeatTime");
+  if (time.size() != 1)
+  {
+    return false;
+  }
+  const double timeDifference = FieldDifference(s, d, "HeatTime");
+  const double timeBound = 2.0 * 4.0 * u * diagonal / std::sqrt(time[0]); // TimeFactor 1: h^2
+  const double difference = AbsoluteDifference(s, d, "GeodesicDistance");
+  bool missing = false;
+  const double relative = ArrayDifference(s, d, "GeodesicDistance", missing);
+  const double passed = AbsoluteDifference(s, d, "Source");
+  const bool ok = !missing && passed == 0.0 && timeDifference <= timeBound && relative <= 1e-12;
+  if (Controller->GetLocalProcessId() == 0)
+  {
+    std::printf("%-12s ranks %d, GeodesicDistance: %.2e (relative %.2e), passed Source %.2e, "
+                "HeatTime %.2e (bound %.2e)\n",
+      shape, Controller->GetNumberOfProcesses(), difference, relative, passed, timeDifference,
+      timeBound);
+  }
+  return ok;
+}
+
 // Errors on distributed input stop every rank (none waits for another) with an empty output:
 // SpectralFilter's Implicit method with a Transfer other than Heat, an empty band (decided from
 // the whole cloud's eigenvalues, alike on every rank), Signatures' MinimumTime above
@@ -926,6 +985,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
 {
   const int rank = Controller->GetLocalProcessId();
   AddFunction(cloud);
+  AddSources(cloud);
   // Serial reference on every rank: the filters see a one-process controller.
   vtkNew<vtkDummyController> dummy;
   vtkMultiProcessController::SetGlobalController(dummy);
@@ -975,10 +1035,11 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
     const bool noBases = AllMax(distributed.Reconstruction->GetNumberOfPoints()) == 0.0 &&
       AllMax(distributed.LowPass->GetNumberOfPoints()) == 0.0 &&
       AllMax(distributed.Signatures->GetNumberOfPoints()) == 0.0 &&
-      AllMax(distributed.Implicit->GetNumberOfPoints()) == 0.0;
+      AllMax(distributed.Implicit->GetNumberOfPoints()) == 0.0 &&
+      AllMax(distributed.Geodesic->GetNumberOfPoints()) == 0.0;
     if (rank == 0)
     {
-      std::printf("%-12s reconstruction, spectral filter (both methods), signatures refused: %s\n",
+      std::printf("%-12s reconstruction, spectral filter, signatures, geodesic refused: %s\n",
         shape, noBases ? "yes" : "NO");
     }
     return ok && refused && noBases && !missing && normals <= 1e-12 && areas <= 1e-12 &&
@@ -1073,6 +1134,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
        worstError <= pointBound && passed == 0.0 && reconstructionAreas <= 1e-12;
   ok = CheckSpectral(shape, serial, distributed, pairs, diagonal, fRange, dA) && ok;
   ok = CheckImplicit(shape, exported, serial, distributed, diagonal) && ok;
+  ok = CheckGeodesic(shape, serial, distributed, diagonal) && ok;
   ok = CheckErrors(shape, piece, distributed.Eigen) && ok;
   if (rank == 0)
   {
