@@ -4,6 +4,8 @@
 #include "vtkLaplaceBeltramiInternals.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
+#include "vtkPointSet.h"
+
 #include "lboGeodesic.h"
 #include "lboNeighbors.h"
 
@@ -20,6 +22,25 @@ thread_local double GlobalMedianSpacing = 0.0;
 double MedianSpacing(const vtkLaplaceBeltramiInternals::Geometry& g)
 {
   return GlobalMedianSpacing > 0.0 ? GlobalMedianSpacing : lbo::Median(g.Cloud->GetSpacing());
+}
+
+bool SelectedFunctions(vtkAlgorithm* self, const char* what, vtkPointSet* input, bool distributed,
+  const vtkLaplaceBeltramiInternals::Geometry& g, vtkDataArray*& selected, Eigen::MatrixXd& f)
+{
+  std::string bad;
+  if (input && input->GetNumberOfPoints() > 0)
+  {
+    bad = vtkLaplaceBeltramiInternals::SelectedArray(self, input, selected);
+    if (bad.empty())
+    {
+      bad = vtkLaplaceBeltramiInternals::PointFunctions(g, selected, f);
+    }
+    if (!bad.empty())
+    {
+      vtkErrorWithObjectMacro(self, << what << ": " << bad << ".");
+    }
+  }
+  return distributed ? Agree(self, what, bad.empty()) : bad.empty();
 }
 }
 

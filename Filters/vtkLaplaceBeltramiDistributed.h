@@ -63,6 +63,7 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDataArray;
 class vtkInformationVector;
 class vtkLaplaceBeltramiEigenvectors;
 class vtkLaplaceBeltramiOperatorAlgorithm;
@@ -160,6 +161,13 @@ using SourcePoints = std::function<std::string(std::vector<long long>&)>;
 int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkInformationVector** inputVector, vtkPointSet* output, double timeFactor,
   const SourcePoints& sources, Eigen::VectorXd& distance, double& time);
+
+/// The point functions of the filter's selected array on `input`'s points (SelectedArray, then
+/// PointFunctions of vtkLaplaceBeltramiInternals.h; none when `input` is null or empty): false
+/// after one error "<what>: <why>." on this rank or, during a `distributed` run, on any rank
+/// (Agree, collective then). For the filters that take an array (Reconstruction, SpectralFilter).
+bool SelectedFunctions(vtkAlgorithm* self, const char* what, vtkPointSet* input, bool distributed,
+  const vtkLaplaceBeltramiInternals::Geometry& g, vtkDataArray*& selected, Eigen::MatrixXd& f);
 
 /// During a distributed run (after Eigenbasis returned 1): whether `ok` holds on every rank;
 /// the ranks where it held report that another process failed. Collective.

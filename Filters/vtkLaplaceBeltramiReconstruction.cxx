@@ -75,21 +75,8 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
     // An array is reconstructed only when one was selected.
     vtkDataArray* selected = nullptr;
     Eigen::MatrixXd f(0, 3);
-    std::string bad;
-    if (!empty)
-    {
-      bad = internals::SelectedArray(this, input, selected);
-      if (bad.empty())
-      {
-        bad = internals::PointFunctions(g, selected, f);
-      }
-      if (!bad.empty())
-      {
-        vtkErrorMacro(<< what << ": " << bad << ".");
-      }
-    }
-    if ((distributed > 0 && !vtkLaplaceBeltramiDistributed::Agree(this, what, bad.empty())) ||
-      !bad.empty())
+    if (!vtkLaplaceBeltramiDistributed::SelectedFunctions(
+          this, what, input, distributed > 0, g, selected, f))
     {
       return 0;
     }

@@ -118,21 +118,10 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
         return started;
       }
     }
-    std::string bad;
-    if (!empty && !(distributed > 0 && this->Method == Implicit))
-    {
-      bad = internals::SelectedArray(this, input, selected);
-      if (bad.empty())
-      {
-        bad = internals::PointFunctions(g, selected, f);
-      }
-      if (!bad.empty())
-      {
-        vtkErrorMacro(<< what << ": " << bad << ".");
-      }
-    }
-    if ((distributed > 0 && !vtkLaplaceBeltramiDistributed::Agree(this, what, bad.empty())) ||
-      !bad.empty())
+    // (The distributed Implicit method took its functions above.)
+    if (!(distributed > 0 && this->Method == Implicit) &&
+      !vtkLaplaceBeltramiDistributed::SelectedFunctions(
+        this, what, input, distributed > 0, g, selected, f))
     {
       return 0;
     }
