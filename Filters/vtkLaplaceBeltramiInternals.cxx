@@ -1081,9 +1081,12 @@ bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vecto
   return basis.allFinite();
 }
 
-std::string Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g,
-  int count, const char* countName, Eigen::MatrixXd& basis, std::vector<double>& area,
-  Eigen::VectorXd* values)
+namespace
+{
+// Eigenbasis's work: an empty string on success (or when aborted), else what went wrong.
+std::string EigenbasisOrFailure(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
+  Geometry& g, int count, const char* countName, Eigen::MatrixXd& basis,
+  std::vector<double>& area, Eigen::VectorXd* values)
 {
   const int m = static_cast<int>(std::min<lbo::Index>(count, g.Size()));
   // Input eigenvectors made with other settings (recorded in its field data) are not this
@@ -1113,6 +1116,27 @@ std::string Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* i
     *values = std::move(spectrum.Values);
   }
   return {};
+}
+}
+
+bool Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what, vtkPointSet* input,
+  Geometry& g, int count, const char* countName, Eigen::MatrixXd& basis,
+  std::vector<double>& area, Eigen::VectorXd* values, int& status)
+{
+  const std::string failure =
+    EigenbasisOrFailure(self, input, g, count, countName, basis, area, values);
+  if (self->CheckAbort())
+  {
+    status = 1;
+    return false;
+  }
+  if (!failure.empty())
+  {
+    vtkErrorWithObjectMacro(self, << what << ": " << failure << ".");
+    status = 0;
+    return false;
+  }
+  return true;
 }
 
 std::string BuildOperatorWithinMemory(vtkLaplaceBeltramiOperatorAlgorithm* self,

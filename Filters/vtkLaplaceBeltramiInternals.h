@@ -191,11 +191,12 @@ bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vecto
 /// The first m eigenpairs of the filter's operator over the input points: from the input
 /// (GetEigenbasis) when it has them, else computed (ComputeSpectrum, with "ask for fewer
 /// <countName>"), expanded to every input point with its area share. `values` is filled when
-/// given (and then also required from the input). Returns an empty string on success (or when
-/// aborted: check the abort flag), else what went wrong.
-std::string Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input, Geometry& g,
-  int count, const char* countName, Eigen::MatrixXd& basis, std::vector<double>& area,
-  Eigen::VectorXd* values = nullptr);
+/// given (and then also required from the input). Returns true to go on; false when the filter
+/// must stop, `status` then what its RequestData returns: 1 when cancelled, 0 after one error
+/// "<what>: <why>.".
+bool Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what, vtkPointSet* input,
+  Geometry& g, int count, const char* countName, Eigen::MatrixXd& basis,
+  std::vector<double>& area, Eigen::VectorXd* values, int& status);
 
 /// CheckMemory for the operator alone, then BuildOperator. Returns an empty string on success.
 std::string BuildOperatorWithinMemory(vtkLaplaceBeltramiOperatorAlgorithm* self,

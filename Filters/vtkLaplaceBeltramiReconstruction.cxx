@@ -58,16 +58,10 @@ int vtkLaplaceBeltramiReconstruction::RequestData(
         return status;
       }
       // The reconstruction runs over the input points, with their area shares.
-      const std::string failure =
-        internals::Eigenbasis(this, input, g, this->NumberOfBases, "bases", basis, area);
-      if (this->CheckAbort())
+      if (!internals::Eigenbasis(
+            this, what, input, g, this->NumberOfBases, "bases", basis, area, nullptr, status))
       {
-        return 1;
-      }
-      if (!failure.empty())
-      {
-        vtkErrorMacro(<< what << ": " << failure << ".");
-        return 0;
+        return status;
       }
     }
     this->UpdateProgress(0.9);

@@ -64,16 +64,10 @@ int vtkLaplaceBeltramiSignatures::RequestData(
       {
         return status;
       }
-      const std::string failure = internals::Eigenbasis(
-        this, input, g, this->NumberOfEigenpairs, "eigenpairs", basis, area, &values);
-      if (this->CheckAbort())
+      if (!internals::Eigenbasis(this, what, input, g, this->NumberOfEigenpairs, "eigenpairs",
+            basis, area, &values, status))
       {
-        return 1;
-      }
-      if (!failure.empty())
-      {
-        vtkErrorMacro(<< what << ": " << failure << ".");
-        return 0;
+        return status;
       }
     }
     // The same eigenvalues on every rank: every rank decides alike.

@@ -170,16 +170,11 @@ int vtkLaplaceBeltramiSpectralFilter::RequestData(
     {
       if (distributed < 0)
       {
-        const std::string failure = internals::Eigenbasis(
-          this, input, g, this->NumberOfBases, "bases", basis, area, &values);
-        if (this->CheckAbort())
+        int status = 1;
+        if (!internals::Eigenbasis(
+              this, what, input, g, this->NumberOfBases, "bases", basis, area, &values, status))
         {
-          return 1;
-        }
-        if (!failure.empty())
-        {
-          vtkErrorMacro(<< what << ": " << failure << ".");
-          return 0;
+          return status;
         }
       }
       // The eigenvalues are the whole cloud's on every rank, so every rank decides alike.
