@@ -361,7 +361,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
     CellClipper clipper;
     SurfacePaths paths;
     std::vector<Index> ids, placedIds, unreached;
-    std::vector<std::size_t> placedPosition, placedCandidate;
+    std::vector<std::size_t> placedCandidate;
     std::vector<Candidate> candidates;
     std::vector<double> d2, placedDist;
     std::vector<Eigen::Vector2d> placedAt, near, hull;
@@ -384,8 +384,8 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       bool sheets = true;
       const Index direct = std::min<Index>(graph.K, SurfacePathNeighbors);
       const Index* nearest = graph.K > 0 ? graph.Row(i) : nullptr;
-      // Sorted, for the lookups below: a hostile cloud (a small blob, its radius ball holding
-      // nearly all of it) may cut a neighbour at a time, for hundreds of rounds.
+      // The neighbours cut so far, sorted: a wider search marks them again. A hostile cloud (many
+      // tiny patches in each radius ball) may cut a neighbour at a time, for hundreds of rounds.
       unreached.clear();
       // A round that only cuts neighbours keeps the search radius: its neighbourhood and the
       // paths over it are those of the round before.
@@ -434,7 +434,6 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
         clipper.Reset(delta);
         Index across = 0;
         placedIds.clear();
-        placedPosition.clear();
         placedCandidate.clear();
         placedDist.clear();
         placedAt.clear();
@@ -448,7 +447,6 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           }
           clipper.Clip(candidate.Site, static_cast<int>(placedIds.size()));
           placedIds.push_back(ids[candidate.Position]);
-          placedPosition.push_back(candidate.Position);
           placedCandidate.push_back(c);
           placedDist.push_back(candidate.Placed);
           placedAt.push_back(candidate.Site);
@@ -473,7 +471,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
               if (length > tiny && std::abs(np.dot(normals.col(j))) < CosSurfacePathAngle &&
                 std::find(nearest, nearest + direct, j) == nearest + direct &&
                 !candidates[placedCandidate[label]].Cut &&
-                !paths.Reaches(points, graph, i, ids, placedPosition[label]))
+                !paths.Reaches(points, graph, i, ids, candidates[placedCandidate[label]].Position))
               {
                 candidates[placedCandidate[label]].Cut = true;
                 unreached.insert(std::lower_bound(unreached.begin(), unreached.end(), j), j);
