@@ -159,29 +159,86 @@ void AdviseHugePages(double* data, Index count)
 #endif
 }
 
-void FillHash(Eigen::Ref<Eigen::VectorXd> v, Index col)
+// Column `col` of the fixed pseudo-random block, on the rows first, first + 1, ...
+void FillHash(Eigen::Ref<Eigen::VectorXd> v, Index col, Index first)
 {
   for (Index i = 0; i < v.size(); ++i)
   {
-    v[i] = Hash(i, col);
+    v[i] = Hash(first + i, col);
   }
 }
+
+using Summation = std::function<void(double*, Index)>;
 
 class Krylov
 {
 public:
   Krylov(Index n, Index b, Index mmax, const DisjointBasis& z, const Eigen::MatrixXd* x,
-    const ParallelFor& pfor)
+    const ParallelFor& pfor, const Summation& sum, Index first)
     : N(n)
     , B(b)
     , Z(z)
     , X(x && x->cols() > 0 ? x : nullptr)
     , Schedule(pfor)
+    , Sum(sum)
+    , FirstRow(first)
     , V(n, mmax)
     , W(n, b)
     , Q(n, b)
   {
     AdviseHugePages(this->V.data(), this->V.size());
+  }
+
+  /// Adds `count` values over the processes (nothing on one process).
+  void Reduce(double* data, Index count) const
+  {
+    if (this->Sum)
+    {
+      this->Sum(data, count);
+    }
+  }
+
+  /// The columns' norms over all rows.
+  Eigen::RowVectorXd Norms(const Eigen::MatrixXd& w) const
+  {
+    if (!this->Sum)
+    {
+      return w.colwise().norm();
+    }
+    Eigen::RowVectorXd squares = w.colwise().squaredNorm();
+    this->Sum(squares.data(), squares.size());
+    return squares.cwiseSqrt();
+  }
+
+  double Dot(const Eigen::Ref<const Eigen::VectorXd>& a,
+    const Eigen::Ref<const Eigen::VectorXd>& b) const
+  {
+    double d = a.dot(b);
+    this->Reduce(&d, 1);
+    return d;
+  }
+
+  double Norm(const Eigen::Ref<const Eigen::VectorXd>& a) const
+  {
+    if (!this->Sum)
+    {
+      return a.norm();
+    }
+    double squares = a.squaredNorm();
+    this->Sum(&squares, 1);
+    return std::sqrt(squares);
+  }
+
+  /// Whether any process stops (`local` on this one).
+  bool Stop(bool local) const
+  {
+    if (!this->Sum)
+    {
+      return local;
+    }
+    double any = local ? 1.0 : 0.0;
+    this->Sum(&any, 1);
+    return any > 0.0;
   }
 
   /// c = a^T w (a: n rows, k columns; c: k x b), as a sum of the products of the chunks of rows
@@ -209,6 +266,7 @@ public:
     {
       c += Eigen::Map<const Eigen::MatrixXd>(this->Partials.data() + chunk * size, k, b);
     }
+    this->Reduce(c.data(), c.size());
   }
 
   /// w -= a c, row chunk by row chunk.
@@ -244,10 +302,10 @@ public:
     for (int pass = 0; pass < 3 && j > 0; ++pass)
     {
       const Index from = pass == 0 ? local : 0;
-      const Eigen::RowVectorXd before = w.colwise().norm();
+      const Eigen::RowVectorXd before = this->Norms(w);
       this->Project(this->V.middleCols(from, j - from), w, this->C2);
       c.bottomRows(j - from) += this->C2;
-      const Eigen::RowVectorXd after = w.colwise().norm();
+      const Eigen::RowVectorXd after = this->Norms(w);
       if (from == 0 && !(after.array() < 0.7 * before.array()).any())
       {
         break;
@@ -255,11 +313,11 @@ public:
     }
     if (this->X)
     {
-      const Eigen::RowVectorXd before = w.colwise().norm();
+      const Eigen::RowVectorXd before = this->Norms(w);
       this->Deflate(w);
       // A column that was mostly in span(X) (a start or replacement vector, not T applied to
       // the basis) loses its V-part's accuracy with it: one more pass over V and X then.
-      if (j > 0 && (w.colwise().norm().array() < 0.7 * before.array()).any())
+      if (j > 0 && (this->Norms(w).array() < 0.7 * before.array()).any())
       {
         this->Project(this->V.leftCols(j), w, this->C2);
         c += this->C2;
@@ -296,12 +354,12 @@ public:
       {
         for (Index l = 0; l < i; ++l)
         {
-          const double d = w.col(l).dot(w.col(i));
+          const double d = this->Dot(w.col(l), w.col(i));
           w.col(i) -= d * w.col(l);
           r(l, i) += d;
         }
       }
-      const double norm = w.col(i).norm();
+      const double norm = this->Norm(w.col(i));
       if (norm > 1e-13 * reference)
       {
         r(i, i) = norm;
@@ -310,16 +368,23 @@ public:
       }
       // Replacement: orthogonal to Z, V and the block, each twice.
       Eigen::MatrixXd x(this->N, 1);
-      FillHash(x.col(0), 1000003 + this->Replacements++);
+      FillHash(x.col(0), 1000003 + this->Replacements++, this->FirstRow);
       Eigen::MatrixXd unused;
       for (int pass = 0; pass < 2; ++pass)
       {
         this->Orthogonalize(x, j, 0, unused);
         for (Index l = 0; l < i; ++l)
         {
-          x.col(0) -= w.col(l).dot(x.col(0)) * w.col(l);
+          x.col(0) -= this->Dot(w.col(l), x.col(0)) * w.col(l);
         }
-        x.col(0).normalize();
+        if (this->Sum)
+        {
+          x.col(0) /= this->Norm(x.col(0));
+        }
+        else
+        {
+          x.col(0).normalize();
+        }
       }
       w.col(i) = x.col(0);
     }
@@ -345,6 +410,8 @@ public:
   const DisjointBasis& Z;
   const Eigen::MatrixXd* const X;
   const ParallelFor& Schedule;
+  const Summation& Sum;
+  const Index FirstRow;
   std::vector<double> Partials; ///< the chunks' terms of TransposeTimes
   std::mutex PartialsMutex;
   bool Cancelled = false; ///< a product was cut short by the schedule's abort
@@ -393,8 +460,18 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   const SingleBlasThread blasThreads;
   BlockKrylovResult result;
   const Index want = options.NumberOfEigenpairs;
+  const bool spread = static_cast<bool>(options.Sum);
+  if (spread &&
+    (deflation.Count > 0 || (options.Locked && options.Locked->cols() > 0) ||
+      options.GlobalRows < n || options.FirstRow < 0))
+  {
+    result.Outcome = Status::Failure("the block eigensolver on rows spread over processes takes "
+                                     "no deflation and needs the global row count");
+    return result;
+  }
+  const Index rows = spread ? options.GlobalRows : n; // over all processes
   const Index free =
-    n - deflation.Count - (options.Locked ? static_cast<Index>(options.Locked->cols()) : 0);
+    rows - deflation.Count - (options.Locked ? static_cast<Index>(options.Locked->cols()) : 0);
   const Index b = std::max<Index>(1, options.BlockSize);
   Index mmax = BlockBasis(options.MaxBasis, want, b);
   mmax = std::min(mmax, free - b);
@@ -404,7 +481,8 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
                                      "wanted pairs plus two blocks");
     return result;
   }
-  Krylov k(n, b, mmax, deflation, options.Locked, options.Schedule);
+  Krylov k(n, b, mmax, deflation, options.Locked, options.Schedule, options.Sum,
+    spread ? options.FirstRow : 0);
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(mmax, mmax); // projected operator, active part
   Eigen::MatrixXd coupling = Eigen::MatrixXd::Zero(b, mmax); // T V_a = V_a H + Q coupling
   Eigen::MatrixXd c, r;
@@ -413,7 +491,7 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   // The start block: fixed pseudo-random columns.
   for (Index j = 0; j < b; ++j)
   {
-    FillHash(k.Q.col(j), j);
+    FillHash(k.Q.col(j), j, k.FirstRow);
   }
   k.Orthogonalize(k.Q, 0, 0, c);
   k.Orthonormalize(k.Q, 0, 1.0, r);
@@ -433,14 +511,14 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
     h.block(col, 0, b, col) = coupling.leftCols(col);
     h.block(0, col, col, b) = coupling.leftCols(col).transpose();
     active += b;
-    if (k.Cancelled || (options.Abort && options.Abort()))
+    if (k.Stop(k.Cancelled || (options.Abort && options.Abort())))
     {
       result.Outcome = Status::Failure("cancelled");
       return result;
     }
     apply(k.Q, k.W);
     result.Operations += b;
-    const double reference = k.W.colwise().norm().maxCoeff();
+    const double reference = k.Norms(k.W).maxCoeff();
     k.Orthogonalize(k.W, lockedCount + active, lockedCount + window, c);
     window = col; // the previous block of the next iteration
     h.block(0, col, active, b) = c.bottomRows(active);
@@ -453,10 +531,11 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
 
     // The projected problem costs about 10 active^3 flops; it is solved when the basis is full
     // or when that is at most a fifth of the block iterations since the last check (about
-    // 50 n b flops each), a rule on sizes only, so the run is the same every time.
+    // 50 n b flops each), a rule on sizes only, so the run is the same every time (and on
+    // every process alike, with the rows of all of them).
     const bool full = lockedCount + active + b > mmax;
     const double checkCost = 10.0 * static_cast<double>(active) * active * active;
-    if (!full && static_cast<double>(sinceCheck) * 50.0 * n * b < 5.0 * checkCost)
+    if (!full && static_cast<double>(sinceCheck) * 50.0 * rows * b < 5.0 * checkCost)
     {
       continue;
     }
@@ -537,7 +616,7 @@ BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
     coupling.setZero();
     coupling.leftCols(keep) = kept;
   }
-  if (k.Cancelled)
+  if (k.Stop(k.Cancelled))
   {
     result.Outcome = Status::Failure("cancelled");
     return result;

@@ -70,6 +70,15 @@ struct BlockKrylovOptions
   /// schedule that returns false (cancelled) stops the solve with the outcome "cancelled".
   ParallelFor Schedule = SerialFor;
   std::function<bool()> Abort;          ///< polled before every application of T
+  /// Rows spread over several processes (T distributed by rows, each process holding n of
+  /// them): Sum adds a buffer over the processes, leaving the same result on every one (null:
+  /// this process holds every row). Every inner product, norm and stop decision then goes
+  /// through it, so every process takes the same steps; GlobalRows is the rows over all
+  /// processes and FirstRow this process's first one (the start block's hash is of the global
+  /// row, so it is the one-process start block). Deflation and Locked must be empty then.
+  std::function<void(double* data, Index count)> Sum;
+  Index GlobalRows = 0; ///< with Sum: the rows over all processes
+  Index FirstRow = 0;   ///< with Sum: the global index of this process's first row
   std::function<void(double)> Progress; ///< fraction of the wanted pairs converged, per check
 };
 
@@ -99,7 +108,7 @@ Index BlockBasis(Index maxBasis, Index pairs, Index blockSize = 8);
 using BlockOperator = std::function<void(const Eigen::MatrixXd& in, Eigen::MatrixXd& out)>;
 
 /// The NumberOfEigenpairs largest eigenpairs of the symmetric positive definite T on the
-/// orthogonal complement of `deflation` (n rows). Fails (never throws for numerical reasons)
+/// orthogonal complement of `deflation` (n rows, this process's with options.Sum). Fails (never throws for numerical reasons)
 /// when cancelled or when MaxRestarts is reached, saying how many pairs had converged.
 BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   const DisjointBasis& deflation, const BlockKrylovOptions& options);

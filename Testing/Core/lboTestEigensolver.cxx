@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -99,7 +101,10 @@ TEST(Eigensolver, SignIsFixed)
 }
 
 // ---- The block Krylov-Schur solver against Spectra, and its guarantees ----
+#include "lboBlockEigensolver.h"
 #include "lboCloud.h"
+
+#include <Eigen/SparseCholesky>
 
 #include <cstring>
 #include <stdexcept>
@@ -374,6 +379,150 @@ TEST(Eigensolver, BlockCancelsAndReportsProgress)
   EXPECT_EQ(calls, 4);
 
   ExpectProgressToOne(p, options);
+}
+
+namespace
+{
+// Holds `count` threads until all of them have arrived (C++17 has no std::barrier).
+class Barrier
+{
+public:
+  explicit Barrier(int count)
+    : Count(count)
+  {
+  }
+
+  void Wait()
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    const long generation = this->Generation;
+    if (++this->Arrived == this->Count)
+    {
+      this->Arrived = 0;
+      ++this->Generation;
+      this->Changed.notify_all();
+      return;
+    }
+    this->Changed.wait(lock, [&]() { return this->Generation != generation; });
+  }
+
+private:
+  std::mutex Mutex;
+  std::condition_variable Changed;
+  const int Count;
+  int Arrived = 0;
+  long Generation = 0;
+};
+}
+
+// The block solver with its rows spread over processes (BlockKrylovOptions::Sum), as the
+// distributed eigensolve runs it (vtkLaplaceBeltramiSlepc.cxx): three threads stand for three
+// ranks holding 1000, 1100 and 900 rows of T = D^-1 (S + A / sum A)^-1 D^-1, D^-1 = (A / mean)^1/2
+// (one thread solves for all three), their sums added in thread order. Every thread takes the
+// same steps, so their eigenvalues agree bit for bit; lambda = (sigma + 1 / theta) / mean, sigma =
+// -1 / N, agrees with the one-process solve (which deflates the constant mode) within
+// ExpectSameValues's bound, since both stop at the same residual test, and the rows put together
+// are A-orthonormal.
+TEST(Eigensolver, BlockRowsSpreadOverProcesses)
+{
+  const Problem p = FiniteVolumeProblem(shapes::RandomSphere(3000, 5));
+  const Index n = p.S.rows(), nev = 20, b = 8;
+  const EigenResult serial = Solve(p, nev, EigensolverType::Block);
+  ASSERT_TRUE(serial.Outcome.Ok) << serial.Outcome.Message;
+  const double total = p.A.sum(), unit = total / static_cast<double>(n);
+  SparseMatrix k = p.S;
+  for (Index i = 0; i < n; ++i)
+  {
+    k.coeffRef(i, i) += p.A[i] / total;
+  }
+  const Eigen::SimplicialLDLT<SparseMatrix> factor(k);
+  ASSERT_EQ(factor.info(), Eigen::Success);
+  const Eigen::VectorXd d = (p.A / unit).cwiseSqrt();
+
+  const int threads = 3;
+  const Index first[threads + 1] = { 0, 1000, 2100, 3000 };
+  Barrier barrier(threads);
+  Eigen::MatrixXd in(n, b), out(n, b);
+  std::vector<std::vector<double>> terms(threads);
+  std::vector<BlockKrylovResult> results(threads);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+  {
+    pool.emplace_back(
+      [&, t]()
+      {
+        const Index r0 = first[t], rows = first[t + 1] - first[t];
+        BlockKrylovOptions o;
+        o.NumberOfEigenpairs = nev;
+        o.BlockSize = b;
+        o.GlobalRows = n;
+        o.FirstRow = r0;
+        o.Sum = [&, t](double* data, Index count)
+        {
+          terms[t].assign(data, data + count);
+          barrier.Wait();
+          for (Index i = 0; i < count; ++i)
+          {
+            double sum = 0.0;
+            for (int q = 0; q < threads; ++q)
+            {
+              sum += terms[q][i];
+            }
+            data[i] = sum;
+          }
+          barrier.Wait();
+        };
+        const BlockOperator apply = [&, t, r0, rows](const Eigen::MatrixXd& x, Eigen::MatrixXd& y)
+        {
+          in.middleRows(r0, rows) = d.segment(r0, rows).asDiagonal() * x;
+          barrier.Wait();
+          if (t == 0)
+          {
+            out = factor.solve(in);
+          }
+          barrier.Wait();
+          y = d.segment(r0, rows).asDiagonal() * out.middleRows(r0, rows);
+          barrier.Wait();
+        };
+        results[t] = BlockKrylovSchur(apply, rows, DisjointBasis{}, o);
+      });
+  }
+  for (auto& t : pool)
+  {
+    t.join();
+  }
+  EigenResult spread;
+  spread.Values.resize(nev);
+  spread.Vectors.resize(n, nev);
+  for (int t = 0; t < threads; ++t)
+  {
+    ASSERT_TRUE(results[t].Outcome.Ok) << results[t].Outcome.Message;
+    ASSERT_EQ(results[t].Values.size(), nev);
+    EXPECT_EQ(0,
+      std::memcmp(results[0].Values.data(), results[t].Values.data(), sizeof(double) * nev));
+    const Index r0 = first[t], rows = first[t + 1] - first[t];
+    spread.Vectors.middleRows(r0, rows) =
+      d.segment(r0, rows).cwiseInverse().asDiagonal() * results[t].Vectors / std::sqrt(unit);
+  }
+  const double sigma = -1.0 / static_cast<double>(n);
+  for (Index j = 0; j < nev; ++j)
+  {
+    spread.Values[j] = (sigma + 1.0 / results[0].Values[j]) / unit;
+  }
+  ExpectSameValues(serial.Values, spread.Values, total);
+  ExpectAOrthonormal(spread, p.A);
+
+  // Deflation is not summed over processes: refused, not silently wrong.
+  BlockKrylovOptions o;
+  o.NumberOfEigenpairs = nev;
+  o.GlobalRows = n;
+  o.Sum = [](double*, Index) {};
+  DisjointBasis z;
+  z.Label.assign(n, 0);
+  z.Value = Eigen::VectorXd::Constant(n, 1.0 / std::sqrt(static_cast<double>(n)));
+  z.Count = 1;
+  const BlockOperator unused = [](const Eigen::MatrixXd& x, Eigen::MatrixXd& y) { y = x; };
+  EXPECT_FALSE(BlockKrylovSchur(unused, n, z, o).Outcome.Ok);
 }
 
 TEST(Eigensolver, BlockReportsNonConvergence)
