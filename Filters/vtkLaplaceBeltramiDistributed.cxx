@@ -1241,6 +1241,7 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   }
   self->SetProgressText("distributed eigensolve");
   self->UpdateProgress(0.6);
+  problem.Progress = [self](double converged) { self->UpdateProgress(0.6 + 0.3 * converged); };
   const std::string why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
   if (!why.empty())
   {

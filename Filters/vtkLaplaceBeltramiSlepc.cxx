@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiSlepc.h"
 
+#include "lboBlockEigensolver.h"
+
 #include <mpi.h>
 #include <slepceps.h>
 
@@ -23,6 +25,15 @@ PetscErrorCode Initialize(MPI_Comm comm)
     PETSC_COMM_WORLD = comm;
     PetscCall(PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr));
     PetscCall(SlepcInitializeNoArguments());
+    // Every matrix factorized here is symmetric positive definite, so SuperLU_dist needs no row
+    // permutation for stability; its default (MC64's, computed on one rank) took a quarter to a
+    // third of the factorization (README, Running in parallel). Unless PETSC_OPTIONS sets it.
+    PetscBool set = PETSC_FALSE;
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, "-mat_superlu_dist_rowperm", &set));
+    if (!set)
+    {
+      PetscCall(PetscOptionsSetValue(nullptr, "-mat_superlu_dist_rowperm", "NOROWPERM"));
+    }
   }
   else
   {
@@ -121,7 +132,10 @@ std::string Failure(PetscErrorCode code, const char* who)
          "); PETSC_OPTIONS may hold a setting that does not fit";
 }
 
-PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& converged)
+// SLEPc's Krylov-Schur (one vector per shift-invert solve): `values` and this rank's rows of the
+// A-orthonormal `vectors`, in SLEPc's order.
+PetscErrorCode KrylovSchur(const Problem& p, Result& result, MPI_Comm comm, PetscInt& converged,
+  std::vector<double>& values, Eigen::MatrixXd& vectors)
 {
   const PetscInt local = static_cast<PetscInt>(p.Mass.size());
   const PetscInt first = static_cast<PetscInt>(p.FirstRow);
@@ -164,8 +178,8 @@ PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& co
   PetscCall(Describe(pc, factorization));
   result.Info = "SLEPc Krylov-Schur, shift-invert, " + factorization;
   const PetscInt count = std::min<PetscInt>(converged, p.Pairs);
-  std::vector<double> values(count);
-  Eigen::MatrixXd vectors(local, count);
+  values.resize(count);
+  vectors.resize(local, count);
   Vec x, y;
   PetscCall(MatCreateVecs(S, &x, &y));
   for (PetscInt j = 0; j < count; ++j)
@@ -191,8 +205,16 @@ PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& co
   PetscCall(EPSDestroy(&eps));
   PetscCall(MatDestroy(&S));
   PetscCall(MatDestroy(&A));
+  return 0;
+}
 
-  // Ascending order (SLEPc sorts by distance to the target, the same below the spectrum).
+// The pairs in ascending order (SLEPc sorts by distance to the target, the same below the
+// spectrum), each vector with the serial sign convention.
+void Finish(const Problem& p, MPI_Comm comm, const std::vector<double>& values,
+  const Eigen::MatrixXd& vectors, Result& result)
+{
+  const PetscInt local = static_cast<PetscInt>(p.Mass.size());
+  const PetscInt count = static_cast<PetscInt>(values.size());
   std::vector<PetscInt> order(count);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(
@@ -247,6 +269,171 @@ PetscErrorCode Run(const Problem& p, Result& result, MPI_Comm comm, PetscInt& co
       result.Vectors.col(j) = -result.Vectors.col(j);
     }
   }
+}
+
+// Adds `count` values over the ranks in rank order, so every rank gets the same sum bit for bit
+// (the block solver's steps depend on it).
+struct RankSum
+{
+  MPI_Comm Communicator;
+  int Ranks = 1;
+  std::vector<double> Buffer;
+
+  void operator()(double* data, lbo::Index count)
+  {
+    this->Buffer.resize(static_cast<std::size_t>(count) * this->Ranks);
+    MPI_Allgather(data, static_cast<int>(count), MPI_DOUBLE, this->Buffer.data(),
+      static_cast<int>(count), MPI_DOUBLE, this->Communicator);
+    for (lbo::Index i = 0; i < count; ++i)
+    {
+      double sum = 0.0;
+      for (int q = 0; q < this->Ranks; ++q)
+      {
+        sum += this->Buffer[static_cast<std::size_t>(q) * count + i];
+      }
+      data[i] = sum;
+    }
+  }
+};
+
+// out = D K^-1 D in for a block of columns (D = diag(d)), one multi-right-hand-side solve with
+// the factorization in `ksp` (KSPMatSolve: SuperLU_dist's and MUMPS's MatMatSolve).
+PetscErrorCode ApplyBlock(KSP ksp, Mat b, Mat x, const Eigen::VectorXd& d,
+  const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+{
+  const Eigen::Index rows = d.size();
+  out.resize(rows, in.cols());
+  PetscInt ldb = 0, ldx = 0;
+  PetscCall(MatDenseGetLDA(b, &ldb));
+  PetscScalar* data = nullptr;
+  PetscCall(MatDenseGetArrayWrite(b, &data));
+  for (Eigen::Index j = 0; j < in.cols(); ++j)
+  {
+    for (Eigen::Index r = 0; r < rows; ++r)
+    {
+      data[r + j * ldb] = d[r] * in(r, j);
+    }
+  }
+  PetscCall(MatDenseRestoreArrayWrite(b, &data));
+  PetscCall(KSPMatSolve(ksp, b, x));
+  PetscCall(MatDenseGetLDA(x, &ldx));
+  const PetscScalar* solved = nullptr;
+  PetscCall(MatDenseGetArrayRead(x, &solved));
+  for (Eigen::Index j = 0; j < in.cols(); ++j)
+  {
+    for (Eigen::Index r = 0; r < rows; ++r)
+    {
+      out(r, j) = d[r] * PetscRealPart(solved[r + j * ldx]);
+    }
+  }
+  PetscCall(MatDenseRestoreArrayRead(x, &solved));
+  return 0;
+}
+
+// The block solver of the serial path (lboBlockEigensolver.h, blocks of BlockColumns) as the
+// serial path runs it (lboEigensolver.h): mass scaled to mean 1, M = D S D with D = (A / mean)^-1/2,
+// shift sigma = -1 / N, T = (M - sigma I)^-1 = D^-1 (S + A / sum A)^-1 D^-1, so one parallel
+// factorization of S + A / sum A (assembled as the linear solves' matrices) and a
+// multi-right-hand-side solve per block; its inner products summed over the ranks in rank order.
+// No deflation of the constant modes (their components are not known across the ranks): the zero
+// eigenvalues come out of the iteration, as from SLEPc's. `values` ascending in lambda,
+// `vectors` this rank's rows, A-orthonormal. `failure` says why the iteration stopped, if it did.
+// The right-hand sides per solve: 8 as in serial, or PETSC_OPTIONS's -lbo_block_size.
+PetscInt BlockColumns()
+{
+  PetscInt columns = 8;
+  PetscOptionsGetInt(nullptr, nullptr, "-lbo_block_size", &columns, nullptr);
+  return std::max<PetscInt>(1, columns);
+}
+
+PetscErrorCode BlockKrylovSchur(const Problem& p, Result& result, MPI_Comm comm,
+  std::string& failure, std::vector<double>& values, Eigen::MatrixXd& vectors)
+{
+  const PetscInt columns = BlockColumns();
+  const PetscInt local = static_cast<PetscInt>(p.Mass.size());
+  RankSum sum{ comm };
+  MPI_Comm_size(comm, &sum.Ranks);
+  double totalMass = std::accumulate(p.Mass.begin(), p.Mass.end(), 0.0);
+  sum(&totalMass, 1);
+  const double unit = totalMass / static_cast<double>(p.GlobalRows);
+  const double sigma = -1.0 / static_cast<double>(p.GlobalRows);
+  Mat K;
+  PetscCall(Assemble(p, comm, 1.0 / totalMass, 1.0, &K));
+  KSP ksp;
+  PetscCall(KSPCreate(comm, &ksp));
+  PetscCall(KSPSetOperators(ksp, K, K));
+  PC pc;
+  PetscCall(DirectSolver(ksp, &pc));
+  PetscCall(KSPSetFromOptions(ksp));
+  const double start = MPI_Wtime();
+  PetscCall(KSPSetUp(ksp)); // the factorization, once
+  const double factored = MPI_Wtime();
+  std::string factorization;
+  PetscCall(Describe(pc, factorization));
+  result.Info = "block Krylov-Schur (" + std::to_string(columns) +
+    " right-hand sides per solve), shift-invert, " + factorization;
+  Mat b, x;
+  PetscCall(MatCreateDense(comm, local, PETSC_DECIDE, PETSC_DETERMINE, columns, nullptr, &b));
+  PetscCall(MatCreateDense(comm, local, PETSC_DECIDE, PETSC_DETERMINE, columns, nullptr, &x));
+  Eigen::VectorXd d(local); // D^-1 = (A / mean)^1/2
+  for (PetscInt r = 0; r < local; ++r)
+  {
+    d[r] = std::sqrt(p.Mass[r] / unit);
+  }
+  PetscErrorCode failed = 0;
+  double solving = 0.0;
+  const lbo::BlockOperator apply = [&](const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+  {
+    if (failed == 0)
+    {
+      const double t = MPI_Wtime();
+      failed = ApplyBlock(ksp, b, x, d, in, out);
+      solving += MPI_Wtime() - t;
+    }
+  };
+  lbo::BlockKrylovOptions o;
+  o.NumberOfEigenpairs = p.Pairs;
+  o.BlockSize = columns;
+  o.Tolerance = 1e-10;
+  o.MaxRestarts = 1000;
+  o.Sum = std::ref(sum);
+  o.GlobalRows = p.GlobalRows;
+  o.FirstRow = p.FirstRow;
+  o.Abort = [&failed]() { return failed != 0; };
+  o.Progress = p.Progress;
+  lbo::BlockKrylovResult r = lbo::BlockKrylovSchur(apply, local, lbo::DisjointBasis{}, o);
+  PetscBool view = PETSC_FALSE;
+  PetscCall(PetscOptionsGetBool(nullptr, nullptr, "-lbo_eigensolver_view", &view, nullptr));
+  if (view)
+  {
+    PetscCall(PetscPrintf(comm,
+      "%s: factorization %.2f s, iteration %.2f s (solves %.2f s), %ld solves, %ld restarts\n",
+      result.Info.c_str(), factored - start, MPI_Wtime() - factored, solving,
+      static_cast<long>(r.Operations), static_cast<long>(r.Restarts)));
+  }
+  PetscCall(MatDestroy(&b));
+  PetscCall(MatDestroy(&x));
+  PetscCall(KSPDestroy(&ksp));
+  PetscCall(MatDestroy(&K));
+  PetscErrorCode any = failed;
+  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, comm);
+  PetscCall(any);
+  if (!r.Outcome.Ok)
+  {
+    failure = r.Outcome.Message;
+    return 0;
+  }
+  // As the serial path: lambda = (sigma + 1 / theta) / mean, h = D y / sqrt(mean).
+  values.resize(p.Pairs);
+  for (int j = 0; j < p.Pairs; ++j)
+  {
+    values[j] = (sigma + 1.0 / r.Values[j]) / unit;
+  }
+  vectors.swap(r.Vectors);
+  for (PetscInt i = 0; i < local; ++i)
+  {
+    vectors.row(i) *= 1.0 / d[i] / std::sqrt(unit);
+  }
   return 0;
 }
 }
@@ -258,17 +445,43 @@ std::string Solve(const Problem& problem, Result& result)
   {
     return "PETSc/SLEPc could not be initialised";
   }
-  PetscInt converged = 0;
-  const PetscErrorCode code = Run(problem, result, comm, converged);
-  if (code != 0)
+  // The block solver unless PETSC_OPTIONS says -lbo_eigensolver krylovschur, or the problem is
+  // too small for its basis (the wanted pairs and two blocks, lboBlockEigensolver.h).
+  char name[32] = "block";
+  PetscBool set = PETSC_FALSE;
+  PetscOptionsGetString(nullptr, nullptr, "-lbo_eigensolver", name, sizeof(name), &set);
+  const bool block = std::string(name) != "krylovschur" &&
+    problem.GlobalRows >= problem.Pairs + 2 * BlockColumns();
+  std::vector<double> values;
+  Eigen::MatrixXd vectors;
+  if (block)
   {
-    return Failure(code, "SLEPc");
+    std::string failure;
+    const PetscErrorCode code = BlockKrylovSchur(problem, result, comm, failure, values, vectors);
+    if (code != 0)
+    {
+      return Failure(code, "the distributed eigensolve (PETSc)");
+    }
+    if (!failure.empty())
+    {
+      return failure;
+    }
   }
-  if (converged < problem.Pairs)
+  else
   {
-    return "SLEPc converged " + std::to_string(converged) + " of the " +
-           std::to_string(problem.Pairs) + " eigenpairs";
+    PetscInt converged = 0;
+    const PetscErrorCode code = KrylovSchur(problem, result, comm, converged, values, vectors);
+    if (code != 0)
+    {
+      return Failure(code, "SLEPc");
+    }
+    if (converged < problem.Pairs)
+    {
+      return "SLEPc converged " + std::to_string(converged) + " of the " +
+        std::to_string(problem.Pairs) + " eigenpairs";
+    }
   }
+  Finish(problem, comm, values, vectors, result);
   return {};
 }
 }

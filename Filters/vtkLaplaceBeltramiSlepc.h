@@ -5,22 +5,31 @@
  * PETSc/SLEPc (private, built only when pkg-config finds SLEPc).
  *
  * Solves S h = lambda A h for the smallest eigenpairs, with S (symmetric, positive
- * semi-definite) distributed by rows over the ranks of an MPI communicator and A diagonal:
- * SLEPc's Krylov-Schur on the generalized Hermitian problem, in shift-and-invert mode about
- * sigma = -1 / sum_i A_i (below the spectrum, as the serial solver, lboEigensolver.h), with a
- * parallel direct factorization of S - sigma A: SuperLU_dist's LU by default, picked by
- * measurement against MUMPS's Cholesky (README, "Running in parallel"; set OMP_NUM_THREADS=1
- * per rank on a machine whose cores the ranks already fill). Tolerance 1e-10,
- * as the serial solver. Any setting can be overridden through the standard PETSC_OPTIONS
- * variable (the EPS, ST, KSP and PC objects have no prefix, e.g. PETSC_OPTIONS="-st_pc_type
- * cholesky -st_pc_factor_mat_solver_type mumps").
+ * semi-definite) distributed by rows over the ranks of an MPI communicator and A diagonal, in
+ * shift-and-invert mode below the spectrum as the serial solver (lboEigensolver.h): mass scaled
+ * to mean 1, shift sigma = -1 / N, one parallel direct factorization of S + A / sum_i A_i
+ * (SuperLU_dist's LU without row permutation by default: the matrix is symmetric positive
+ * definite), tolerance 1e-10. The iteration is the serial path's block Krylov-Schur
+ * (lboBlockEigensolver.h, 8 right-hand sides per solve with PETSc's KSPMatSolve) on each rank's
+ * rows, its inner products added over the ranks in rank order, so every rank takes the same
+ * steps; the constant modes are not deflated (their components are not known across the ranks)
+ * and come out of the iteration. SLEPc's Krylov-Schur (one right-hand side per solve, slower:
+ * README, Running in parallel) runs instead with PETSC_OPTIONS="-lbo_eigensolver krylovschur",
+ * and for problems too small for the block solver's basis (fewer points than the pairs and two
+ * blocks). Measured against MUMPS's Cholesky (README; set OMP_NUM_THREADS=1 per rank on a
+ * machine whose cores the ranks already fill). Any setting can be overridden through the
+ * standard PETSC_OPTIONS variable: the block solver's KSP and PC have no prefix (e.g.
+ * PETSC_OPTIONS="-pc_type cholesky -pc_factor_mat_solver_type mumps"), SLEPc's EPS, ST, KSP and
+ * PC have none either (its factorization under -st_, e.g. "-st_pc_factor_mat_solver_type
+ * mumps"). Two options of ours: -lbo_block_size B (right-hand sides per solve, default 8) and
+ * -lbo_eigensolver_view (rank 0 prints the block solver's factorization, its factorization and
+ * iteration times and its solves).
  *
  * The linear solves (LinearSolver: SpectralFilter's Implicit method, GeodesicDistance's heat
  * method) factorize M = a A + b S once, assembled from the same rows by the same function as the
  * eigensolve's S (entry by entry as lbo::MassPlusStiffness computes it in serial), with the same
  * direct solver: KSPPREONLY and SuperLU_dist's LU, then solve for any number of right-hand
- * sides. The KSP and PC have no prefix either (e.g. PETSC_OPTIONS="-pc_type cholesky
- * -pc_factor_mat_solver_type mumps"; the eigensolve's are under -st_).
+ * sides. Their KSP and PC have no prefix either, so the options above set them too.
  *
  * PETSc is initialised on the first call, on the given communicator (ParaView's), with PETSc's
  * signal handler off, and never finalised here: ParaView or the application finalises MPI.
@@ -31,6 +40,7 @@
 #include <Eigen/Dense>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +59,9 @@ struct Problem
   std::vector<double> Mass;          ///< A_ii of this rank's rows
   std::vector<std::int64_t> Order;   ///< per row: the key deciding ties of the sign convention
   int Pairs = 0;                     ///< how many of the smallest eigenpairs
+  /// The eigensolve's progress on every rank: the fraction of the pairs converged (0 to 1), at
+  /// every convergence check of the block solver; may be empty.
+  std::function<void(double)> Progress;
 };
 
 /// The result: ascending eigenvalues (the same on every rank) and this rank's rows of the
