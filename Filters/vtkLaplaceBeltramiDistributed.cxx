@@ -1214,7 +1214,7 @@ void OwnedOutput(vtkLaplaceBeltramiOperatorAlgorithm* self, const Piece& piece,
   Restrict(piece, result, injected, output);
 }
 
-// The distributed eigensolve of the filter's operator (OperatorOnPiece) by SLEPc
+// The distributed eigensolve of the filter's operator (OperatorOnPiece) on PETSc
 // (vtkLaplaceBeltramiSlepc.h) for the `pairs` smallest pairs (at most the points of all ranks;
 // a warning naming `countName` when fewer). On a rank with points, `output` as OwnedOutput
 // gives it, and `area` the owned points' A; with `medianSpacing` also the global median

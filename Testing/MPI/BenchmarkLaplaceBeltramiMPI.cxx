@@ -4,8 +4,10 @@
 // A seeded random cloud on the unit sphere (default 1M points) is made on rank 0, spread by
 // vtkLaplaceBeltramiDistribute, and run through vtkLaplaceBeltramiAreaElements (the build: k-NN,
 // normals, cells) and vtkLaplaceBeltramiEigenvectors (default 36 pairs: operator and eigensolve;
-// on one rank the serial block solver, on several SLEPc). Prints the wall times and the largest
-// resident memory of any rank. PETSC_OPTIONS selects the distributed factorization.
+// on one rank the serial block solver with CHOLMOD, on several the same block solver on a PETSc
+// factorization, vtkLaplaceBeltramiSlepc.h). Prints the wall times and the largest resident
+// memory of any rank. PETSC_OPTIONS selects the distributed factorization (and
+// -lbo_eigensolver_view prints its time and the iteration's).
 //   mpiexec -n P BenchmarkLaplaceBeltramiMPI [points] [pairs] stages
 // measures the build alone, stage by stage (the filter's progress texts), in CPU seconds of each
 // rank, after the serial build of the whole cloud on rank 0 in the same run: CPU times and their
