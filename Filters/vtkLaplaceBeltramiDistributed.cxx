@@ -602,12 +602,6 @@ std::string Unsupported(vtkAlgorithm* self)
     return "ExportOperator is not available on a distributed cloud (each rank holds only its "
            "rows); turn it off, or run on one process";
   }
-  auto* n = vtkLaplaceBeltramiNormals::SafeDownCast(self);
-  if (n && n->GetOrientation() == vtkLaplaceBeltramiNormals::Centroid)
-  {
-    return "Centroid orientation is not available on a distributed cloud; use Consistent, or run "
-           "on one process";
-  }
   return {};
 }
 
@@ -650,6 +644,42 @@ void Stage(vtkAlgorithm* self, const char* text, double progress)
   self->UpdateProgress(progress);
 }
 
+// The centroid of the whole cloud's distinct points (the serial Centroid orientation's centre:
+// the mean of the points the normals are computed on) in the frame of the piece's geometry `g`:
+// each rank adds its owned distinct points, and the ranks' sums are added in rank order, so
+// every rank has the same centre. Collective.
+Eigen::Vector3d GlobalCentroid(const Piece& piece, const internals::Geometry& g)
+{
+  double mine[4] = { 0.0, 0.0, 0.0, 0.0 };
+  if (piece.Owned > 0)
+  {
+    const lbo::Points& points = g.Cloud->GetPoints();
+    for (lbo::Index d = 0; d < g.Size(); ++d)
+    {
+      if (piece.ExtendedOwner[g.Map().Source[d]] == piece.Rank)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          mine[a] += points(a, d) + g.Center[a];
+        }
+        mine[3] += 1.0;
+      }
+    }
+  }
+  std::vector<double> all(4 * static_cast<std::size_t>(piece.Size));
+  piece.Controller->AllGather(mine, all.data(), 4);
+  double sum[4] = { 0.0, 0.0, 0.0, 0.0 };
+  for (int q = 0; q < piece.Size; ++q)
+  {
+    for (int a = 0; a < 4; ++a)
+    {
+      sum[a] += all[4 * q + a];
+    }
+  }
+  const Eigen::Vector3d center = Eigen::Vector3d(sum[0], sum[1], sum[2]) / std::max(1.0, sum[3]);
+  return piece.Owned > 0 ? Eigen::Vector3d(center - g.Center) : center;
+}
+
 // The agreed, consistently oriented normals of the owned points (3 x Owned), computed on the
 // piece grown by 3 r_k, or taken from the input; and the global median spacing when asked for.
 // Returns 0 on failure (an error was reported on every rank).
@@ -675,32 +705,39 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
   internals::Geometry g;
   int status = 1;
   int ok = piece.Owned == 0 ? 1 : 0;
-  lbo::Normals extended;
   if (piece.Owned > 0)
   {
     const Scope scope(0.0);
-    if (internals::StartRequest(self, piece.Extended, k, what, g, status))
-    {
-      ok = 1;
-      if (computed)
-      {
-        lbo::NormalOptions options;
-        if (normalsFilter)
-        {
-          options.RobustIterations = normalsFilter->GetRobustIterations();
-          options.RobustScale = normalsFilter->GetRobustScale();
-          options.Orientation =
-            normalsFilter->GetOrientation() == vtkLaplaceBeltramiNormals::NoOrientation
-              ? lbo::NormalOrientation::None
-              : lbo::NormalOrientation::Consistent;
-        }
-        extended = lbo::ExpandColumns(g.Cloud->ComputeNormals(options), g.Map());
-      }
-    }
+    ok = internals::StartRequest(self, piece.Extended, k, what, g, status) ? 1 : 0;
   }
   if (!piece.AllMin(ok))
   {
     return Failed(self, what, ok);
+  }
+  lbo::Normals extended;
+  const int orientation =
+    normalsFilter ? normalsFilter->GetOrientation() : vtkLaplaceBeltramiNormals::Consistent;
+  if (computed)
+  {
+    lbo::NormalOptions options;
+    if (normalsFilter)
+    {
+      options.RobustIterations = normalsFilter->GetRobustIterations();
+      options.RobustScale = normalsFilter->GetRobustScale();
+      options.Orientation = orientation == vtkLaplaceBeltramiNormals::NoOrientation
+        ? lbo::NormalOrientation::None
+        : orientation == vtkLaplaceBeltramiNormals::Centroid ? lbo::NormalOrientation::Centroid
+                                                             : lbo::NormalOrientation::Consistent;
+    }
+    if (options.Orientation == lbo::NormalOrientation::Centroid)
+    {
+      options.Center = GlobalCentroid(piece, g);
+    }
+    if (piece.Owned > 0)
+    {
+      const Scope scope(0.0);
+      extended = lbo::ExpandColumns(g.Cloud->ComputeNormals(options), g.Map());
+    }
   }
   if (needMedian)
   {
@@ -730,9 +767,9 @@ int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk,
   {
     owned.col(i) = extended.col(piece.OwnedAt[i]);
   }
-  if (normalsFilter && normalsFilter->GetOrientation() == vtkLaplaceBeltramiNormals::NoOrientation)
+  if (orientation != vtkLaplaceBeltramiNormals::Consistent)
   {
-    return 1;
+    return 1; // each normal's sign is its own (None) or set by the global centroid
   }
   // Agreement: compare this piece's normals at its ghosts with their owners' normals.
   Stage(self, "orientation of the pieces", 0.03);

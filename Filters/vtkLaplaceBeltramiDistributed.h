@@ -18,7 +18,9 @@
  *    distances of their neighbours). The consistent orientation is then made to agree across the
  *    pieces: every rank compares its normals on the ghost points with their owners' (one more
  *    exchange), and whole pieces are flipped along a spanning tree of the pieces from the piece
- *    holding the highest point (the seed of the serial orientation).
+ *    holding the highest point (the seed of the serial orientation). Centroid orientation
+ *    instead points every normal away from the whole cloud's centroid, the ranks' sums of their
+ *    owned distinct points added in rank order (no agreement needed).
  * 2. Cells (areas, boundary flags): the rank's points, with the agreed normals, plus ghosts
  *    within w_c = 2 delta + 3 r_k (delta the largest cell radius, Radius or RadiusFactor times the
  *    largest local spacing: a cell is bounded by neighbours within 2 delta, and their merge and
@@ -49,8 +51,8 @@
  *
  * Not distributed (an error saying so): Skeleton (its contraction and searches run over the
  * whole cloud), the heat-kernel operator (its default width is a global
- * median and its adaptive widths spread over many neighbour rings), Centroid orientation, and
- * the operator's ExportOperator. The eigensolve and the linear solves need PETSc/SLEPc in the
+ * median and its adaptive widths spread over many neighbour rings), and the operator's
+ * ExportOperator. The eigensolve and the linear solves need PETSc/SLEPc in the
  * build.
  */
 #ifndef vtkLaplaceBeltramiDistributed_h

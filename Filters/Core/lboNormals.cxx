@@ -33,7 +33,9 @@ Normals EstimateNormals(const Points& points, const KnnGraph& graph,
 {
   const Index n = points.cols();
   Normals normals(3, n);
-  const Eigen::Vector3d center = n > 0 ? Eigen::Vector3d(points.rowwise().mean()) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d center = options.Center ? *options.Center
+    : n > 0                                     ? Eigen::Vector3d(points.rowwise().mean())
+                                                : Eigen::Vector3d::Zero();
   pfor(n, [&](Index begin, Index end) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
     for (Index i = begin; i < end; ++i)

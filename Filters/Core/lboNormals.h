@@ -40,6 +40,8 @@
 
 #include "lboNeighbors.h"
 
+#include <optional>
+
 namespace lbo
 {
 enum class NormalOrientation
@@ -67,6 +69,9 @@ struct NormalOptions
   /// sigma of the robust weights in local spacings.
   double RobustScale = 0.5;
   NormalOrientation Orientation = NormalOrientation::Consistent;
+  /// Centroid orientation: the centre the normals point away from, when the points are a part of
+  /// a larger cloud (one rank's piece); unset, the centroid of the points.
+  std::optional<Eigen::Vector3d> Center;
 };
 
 /// Unit normals over the graph's K nearest neighbours of each point (plus the point itself).

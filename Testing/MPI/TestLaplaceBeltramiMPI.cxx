@@ -142,6 +142,8 @@ void AddFunction(vtkPolyData* cloud)
 struct Results
 {
   vtkSmartPointer<vtkPointSet> Normals, Areas, Operator, Eigen, Reconstruction, FromEigen;
+  // Normals oriented away from the cloud's centroid (the centre reduced over the ranks).
+  vtkSmartPointer<vtkPointSet> CentroidNormals;
   // SpectralFilter: LowPass (defaults) on computed bases; Heat (default Time: the median
   // spacing) and BandGain (defaults) on the Eigenvectors output's. Signatures: computed, and on
   // the Eigenvectors output's.
@@ -216,6 +218,11 @@ Results RunAll(vtkDataObject* cloud, int pairs)
   normals->SetInputData(cloud);
   normals->Update();
   r.Normals = vtkPointSet::SafeDownCast(normals->GetOutputDataObject(0));
+  vtkNew<vtkLaplaceBeltramiNormals> centroid;
+  centroid->SetInputData(cloud);
+  centroid->SetOrientationToCentroid();
+  centroid->Update();
+  r.CentroidNormals = vtkPointSet::SafeDownCast(centroid->GetOutputDataObject(0));
   vtkNew<vtkLaplaceBeltramiAreaElements> areas;
   areas->SetInputData(cloud);
   areas->Update();
@@ -1031,6 +1038,8 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
 
   bool missing = false;
   const double normals = ArrayDifference(serial.Normals, distributed.Normals, "Normals", missing);
+  const double centroidNormals =
+    ArrayDifference(serial.CentroidNormals, distributed.CentroidNormals, "Normals", missing);
   const double areas = ArrayDifference(serial.Areas, distributed.Areas, "AreaElement", missing);
   const double boundary =
     ArrayDifference(serial.Areas, distributed.Areas, "BoundaryPoints", missing);
@@ -1161,13 +1170,14 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   ok = CheckReconstructionError(shape, distributed.Eigen) && ok;
   if (rank == 0)
   {
-    std::printf("%-12s ranks %d, %d points: relative differences to serial: Normals %.2e, "
-                "AreaElement %.2e, BoundaryPoints %.2e, F_Laplacian %.2e, MeanCurvature %.2e, "
-                "eigen AreaElement %.2e, Eigenvalues %.2e, eigenspaces %.2e, simple vectors %.2e\n",
-      shape, Controller->GetNumberOfProcesses(), static_cast<int>(total), normals, areas, boundary,
-      laplacian, curvature, eigenAreas, values, vectors, signs);
+    std::printf("%-12s ranks %d, %d points: relative differences to serial: Normals %.2e "
+                "(Centroid orientation %.2e), AreaElement %.2e, BoundaryPoints %.2e, F_Laplacian "
+                "%.2e, MeanCurvature %.2e, eigen AreaElement %.2e, Eigenvalues %.2e, eigenspaces "
+                "%.2e, simple vectors %.2e\n",
+      shape, Controller->GetNumberOfProcesses(), static_cast<int>(total), normals,
+      centroidNormals, areas, boundary, laplacian, curvature, eigenAreas, values, vectors, signs);
   }
-  ok = ok && !missing && normals <= 1e-12 && areas <= 1e-12 && boundary == 0.0 &&
+  ok = ok && !missing && normals <= 1e-12 && centroidNormals <= 1e-12 && areas <= 1e-12 && boundary == 0.0 &&
        laplacian <= 1e-12 && curvature <= 1e-12 && eigenAreas <= 1e-12 && values <= 1e-9 &&
        vectors <= 1e-7 && signs <= 1e-7;
   if (!ok && rank == 0)
