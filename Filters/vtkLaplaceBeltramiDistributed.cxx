@@ -650,7 +650,7 @@ void Stage(vtkAlgorithm* self, const char* text, double progress)
 // every rank has the same centre. Collective.
 Eigen::Vector3d GlobalCentroid(const Piece& piece, const internals::Geometry& g)
 {
-  double mine[4] = { 0.0, 0.0, 0.0, 0.0 };
+  Eigen::MatrixXd mine = Eigen::MatrixXd::Zero(4, 1); // the coordinates' sums, the count
   if (piece.Owned > 0)
   {
     const lbo::Points& points = g.Cloud->GetPoints();
@@ -658,25 +658,13 @@ Eigen::Vector3d GlobalCentroid(const Piece& piece, const internals::Geometry& g)
     {
       if (piece.ExtendedOwner[g.Map().Source[d]] == piece.Rank)
       {
-        for (int a = 0; a < 3; ++a)
-        {
-          mine[a] += points(a, d) + g.Center[a];
-        }
-        mine[3] += 1.0;
+        mine.topRows(3) += points.col(d) + g.Center;
+        mine(3, 0) += 1.0;
       }
     }
   }
-  std::vector<double> all(4 * static_cast<std::size_t>(piece.Size));
-  piece.Controller->AllGather(mine, all.data(), 4);
-  double sum[4] = { 0.0, 0.0, 0.0, 0.0 };
-  for (int q = 0; q < piece.Size; ++q)
-  {
-    for (int a = 0; a < 4; ++a)
-    {
-      sum[a] += all[4 * q + a];
-    }
-  }
-  const Eigen::Vector3d center = Eigen::Vector3d(sum[0], sum[1], sum[2]) / std::max(1.0, sum[3]);
+  const Eigen::MatrixXd sum = SumOverRanks(mine);
+  const Eigen::Vector3d center = sum.topRows(3) / std::max(1.0, sum(3, 0));
   return piece.Owned > 0 ? Eigen::Vector3d(center - g.Center) : center;
 }
 

@@ -330,14 +330,6 @@ PetscErrorCode ApplyBlock(KSP ksp, Mat b, Mat x, const Eigen::VectorXd& d,
   return 0;
 }
 
-// The block solver of the serial path (lboBlockEigensolver.h, blocks of BlockColumns) as the
-// serial path runs it (lboEigensolver.h): mass scaled to mean 1, M = D S D with D = (A / mean)^-1/2,
-// shift sigma = -1 / N, T = (M - sigma I)^-1 = D^-1 (S + A / sum A)^-1 D^-1, so one parallel
-// factorization of S + A / sum A (assembled as the linear solves' matrices) and a
-// multi-right-hand-side solve per block; its inner products summed over the ranks in rank order.
-// No deflation of the constant modes (their components are not known across the ranks): the zero
-// eigenvalues come out of the iteration, as from SLEPc's. `values` ascending in lambda,
-// `vectors` this rank's rows, A-orthonormal. `failure` says why the iteration stopped, if it did.
 // The right-hand sides per solve: 8 as in serial, or PETSC_OPTIONS's -lbo_block_size.
 PetscInt BlockColumns()
 {
@@ -346,6 +338,14 @@ PetscInt BlockColumns()
   return std::max<PetscInt>(1, columns);
 }
 
+// The block solver of the serial path (lboBlockEigensolver.h, blocks of BlockColumns()) as the
+// serial path runs it (lboEigensolver.h): mass scaled to mean 1, M = D S D with D = (A / mean)^-1/2,
+// shift sigma = -1 / N, T = (M - sigma I)^-1 = D^-1 (S + A / sum A)^-1 D^-1, so one parallel
+// factorization of S + A / sum A (assembled as the linear solves' matrices) and a
+// multi-right-hand-side solve per block; its inner products summed over the ranks in rank order.
+// No deflation of the constant modes (their components are not known across the ranks): the zero
+// eigenvalues come out of the iteration, as from SLEPc's. `values` ascending in lambda,
+// `vectors` this rank's rows, A-orthonormal. `failure` says why the iteration stopped, if it did.
 PetscErrorCode BlockKrylovSchur(const Problem& p, Result& result, MPI_Comm comm,
   std::string& failure, std::vector<double>& values, Eigen::MatrixXd& vectors)
 {
