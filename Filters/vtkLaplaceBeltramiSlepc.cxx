@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <numeric>
 
@@ -330,15 +331,24 @@ PetscErrorCode ApplyBlock(KSP ksp, Mat b, Mat x, const Eigen::VectorXd& d,
   return 0;
 }
 
-// The right-hand sides per solve: 8 as in serial, or PETSC_OPTIONS's -lbo_block_size.
+// The right-hand sides per solve: 8 as in serial, or PETSC_OPTIONS's -lbo_block_size; 0 when
+// that is not an integer from 1 to 2^20 (read as text: PETSc's own parsing prints its error
+// trace and goes on).
 PetscInt BlockColumns()
 {
-  PetscInt columns = 8;
-  PetscOptionsGetInt(nullptr, nullptr, "-lbo_block_size", &columns, nullptr);
-  return std::max<PetscInt>(1, columns);
+  char text[64] = "";
+  PetscBool set = PETSC_FALSE;
+  PetscOptionsGetString(nullptr, nullptr, "-lbo_block_size", text, sizeof(text), &set);
+  if (!set)
+  {
+    return 8;
+  }
+  char* end = nullptr;
+  const long columns = std::strtol(text, &end, 10);
+  return end != text && *end == '\0' && columns > 0 && columns <= (1L << 20) ? columns : 0;
 }
 
-// The block solver of the serial path (lboBlockEigensolver.h, blocks of BlockColumns()) as the
+// The block solver of the serial path (lboBlockEigensolver.h, blocks of `columns`) as the
 // serial path runs it (lboEigensolver.h): mass scaled to mean 1, M = D S D with D = (A / mean)^-1/2,
 // shift sigma = -1 / N, T = (M - sigma I)^-1 = D^-1 (S + A / sum A)^-1 D^-1, so one parallel
 // factorization of S + A / sum A (assembled as the linear solves' matrices) and a
@@ -346,10 +356,9 @@ PetscInt BlockColumns()
 // No deflation of the constant modes (their components are not known across the ranks): the zero
 // eigenvalues come out of the iteration, as from SLEPc's. `values` ascending in lambda,
 // `vectors` this rank's rows, A-orthonormal. `failure` says why the iteration stopped, if it did.
-PetscErrorCode BlockKrylovSchur(const Problem& p, Result& result, MPI_Comm comm,
-  std::string& failure, std::vector<double>& values, Eigen::MatrixXd& vectors)
+PetscErrorCode BlockKrylovSchur(const Problem& p, PetscInt columns, Result& result,
+  MPI_Comm comm, std::string& failure, std::vector<double>& values, Eigen::MatrixXd& vectors)
 {
-  const PetscInt columns = BlockColumns();
   const PetscInt local = static_cast<PetscInt>(p.Mass.size());
   RankSum sum{ comm };
   MPI_Comm_size(comm, &sum.Ranks);
@@ -450,14 +459,20 @@ std::string Solve(const Problem& problem, Result& result)
   char name[32] = "block";
   PetscBool set = PETSC_FALSE;
   PetscOptionsGetString(nullptr, nullptr, "-lbo_eigensolver", name, sizeof(name), &set);
-  const bool block = std::string(name) != "krylovschur" &&
-    problem.GlobalRows >= problem.Pairs + 2 * BlockColumns();
+  const PetscInt columns = BlockColumns();
+  if (columns == 0)
+  {
+    return "PETSC_OPTIONS's -lbo_block_size (right-hand sides per solve) must be an integer "
+           "from 1 to 1048576";
+  }
+  const bool block =
+    std::string(name) != "krylovschur" && problem.GlobalRows >= problem.Pairs + 2 * columns;
   std::vector<double> values;
   Eigen::MatrixXd vectors;
   if (block)
   {
     std::string failure;
-    const PetscErrorCode code = BlockKrylovSchur(problem, result, comm, failure, values, vectors);
+    const PetscErrorCode code = BlockKrylovSchur(problem, columns, result, comm, failure, values, vectors);
     if (code != 0)
     {
       return Failure(code, "the distributed eigensolve (PETSc)");

@@ -21,9 +21,10 @@
  * standard PETSC_OPTIONS variable: the block solver's KSP and PC have no prefix (e.g.
  * PETSC_OPTIONS="-pc_type cholesky -pc_factor_mat_solver_type mumps"), SLEPc's EPS, ST, KSP and
  * PC have none either (its factorization under -st_, e.g. "-st_pc_factor_mat_solver_type
- * mumps"). Two options of ours: -lbo_block_size B (right-hand sides per solve, default 8) and
- * -lbo_eigensolver_view (rank 0 prints the block solver's factorization, its factorization and
- * iteration times and its solves).
+ * mumps"). Two options of ours: -lbo_block_size B (right-hand sides per solve, default 8; a
+ * value that is not an integer from 1 to 2^20 is an error) and -lbo_eigensolver_view (rank 0
+ * prints the block solver's factorization, its factorization and iteration times and its
+ * solves).
  *
  * The linear solves (LinearSolver: SpectralFilter's Implicit method, GeodesicDistance's heat
  * method) factorize M = a A + b S once, assembled from the same rows by the same function as the
