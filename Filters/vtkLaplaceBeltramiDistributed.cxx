@@ -200,6 +200,10 @@ struct Piece
   std::vector<int> ExtendedOwner;
   std::vector<vtkIdType> ExtendedRow;
   std::vector<vtkIdType> OwnedAt; // per owned point: its index in Extended
+  // The piece's cloud (PrepareCloud on Extended with K neighbours), built once for the normals
+  // and handed to the filter's run on the piece; empty when that run must build its own.
+  internals::Geometry Cloud;
+  int K = 20;
 
   double AllMax(double v) const
   {
@@ -539,7 +543,7 @@ void Restrict(const Piece& piece, vtkPointSet* extendedOutput,
 
 // Runs `serial` on piece.Extended; the piece's output on port 0 (a vtkPolyData) in `result`,
 // the other ports in new objects of their types.
-int RunOnPiece(const Piece& piece, const SerialRequest& serial, vtkInformationVector* outputVector,
+int RunOnPiece(Piece& piece, const SerialRequest& serial, vtkInformationVector* outputVector,
   double medianSpacing, vtkSmartPointer<vtkPolyData>& result)
 {
   vtkNew<vtkInformationVector> in;
@@ -561,6 +565,7 @@ int RunOnPiece(const Piece& piece, const SerialRequest& serial, vtkInformationVe
     out->Append(info);
   }
   const Scope scope(medianSpacing);
+  const internals::PreparedCloud prepared(piece.Extended, piece.K, piece.Cloud);
   return serial(ports, out);
 }
 
@@ -668,174 +673,207 @@ Eigen::Vector3d GlobalCentroid(const Piece& piece, const internals::Geometry& g)
   return piece.Owned > 0 ? Eigen::Vector3d(center - g.Center) : center;
 }
 
-// The agreed, consistently oriented normals of the owned points (3 x Owned), computed on the
-// piece grown by 3 r_k, or taken from the input; and the global median spacing when asked for.
-// Returns 0 on failure (an error was reported on every rank).
-int AgreedNormals(vtkAlgorithm* self, const char* what, Piece& piece, double rk, bool needMedian,
-  lbo::Normals& owned, bool& computed, double& median)
+// The values of the piece's points (Extended x columns) from the owned points' values (Owned x
+// columns, every rank the same columns): the owned rows copied, each ghost's row sent by its
+// owner (one request and one reply per pair of ranks). Collective.
+Eigen::MatrixXd GhostValues(const Piece& piece, const Eigen::MatrixXd& owned)
+{
+  MPI_Comm comm = *static_cast<vtkMPICommunicator*>(piece.Controller->GetCommunicator())
+                     ->GetMPIComm()
+                     ->GetHandle();
+  const int size = piece.Size;
+  const Eigen::Index columns = owned.cols();
+  const vtkIdType m = static_cast<vtkIdType>(piece.ExtendedGid.size());
+  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(m, columns);
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    values.row(piece.OwnedAt[i]) = owned.row(i);
+  }
+  // Requests: the global rows of the ghosts, grouped by owner.
+  std::vector<std::vector<long long>> wanted(size);
+  std::vector<std::vector<vtkIdType>> at(size);
+  for (vtkIdType e = 0; e < m; ++e)
+  {
+    const int owner = piece.ExtendedOwner[e];
+    if (owner != piece.Rank)
+    {
+      wanted[owner].push_back(static_cast<long long>(piece.ExtendedRow[e]));
+      at[owner].push_back(e);
+    }
+  }
+  std::vector<int> sendCounts(size), receiveCounts(size), sendOffsets(size), receiveOffsets(size);
+  std::vector<long long> send;
+  for (int r = 0; r < size; ++r)
+  {
+    sendCounts[r] = static_cast<int>(wanted[r].size());
+    sendOffsets[r] = static_cast<int>(send.size());
+    send.insert(send.end(), wanted[r].begin(), wanted[r].end());
+  }
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receiveCounts.data(), 1, MPI_INT, comm);
+  int total = 0;
+  for (int r = 0; r < size; ++r)
+  {
+    receiveOffsets[r] = total;
+    total += receiveCounts[r];
+  }
+  std::vector<long long> asked(total);
+  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG, asked.data(),
+    receiveCounts.data(), receiveOffsets.data(), MPI_LONG_LONG, comm);
+  // Replies: the asked rows' values, `columns` per row.
+  std::vector<double> reply(static_cast<std::size_t>(total) * columns);
+  for (int k = 0; k < total; ++k)
+  {
+    const vtkIdType i = static_cast<vtkIdType>(asked[k]) - piece.FirstRow;
+    for (Eigen::Index c = 0; c < columns; ++c)
+    {
+      reply[static_cast<std::size_t>(k) * columns + c] =
+        i >= 0 && i < piece.Owned ? owned(i, c) : 0.0;
+    }
+  }
+  std::vector<int> replyCounts(size), replyOffsets(size), answerCounts(size), answerOffsets(size);
+  for (int r = 0; r < size; ++r)
+  {
+    replyCounts[r] = receiveCounts[r] * static_cast<int>(columns);
+    replyOffsets[r] = receiveOffsets[r] * static_cast<int>(columns);
+    answerCounts[r] = sendCounts[r] * static_cast<int>(columns);
+    answerOffsets[r] = sendOffsets[r] * static_cast<int>(columns);
+  }
+  std::vector<double> answer(send.size() * columns);
+  MPI_Alltoallv(reply.data(), replyCounts.data(), replyOffsets.data(), MPI_DOUBLE, answer.data(),
+    answerCounts.data(), answerOffsets.data(), MPI_DOUBLE, comm);
+  for (int r = 0; r < size; ++r)
+  {
+    for (std::size_t k = 0; k < at[r].size(); ++k)
+    {
+      for (Eigen::Index c = 0; c < columns; ++c)
+      {
+        values(at[r][k], c) = answer[(sendOffsets[r] + k) * columns + c];
+      }
+    }
+  }
+  return values;
+}
+
+// The normals of the piece's points (3 x Extended) on the piece's cloud, made to agree across the
+// pieces: the owned points' columns are the serial run's normals; with `ghosts` each ghost's
+// column is its owner's, else the piece's own. Collective.
+void AgreedNormals(vtkAlgorithm* self, const Piece& piece, double rk, bool ghosts,
+  lbo::Normals& normals)
 {
   auto* normalsFilter = vtkLaplaceBeltramiNormals::SafeDownCast(self);
-  lbo::Normals given;
-  std::string why;
-  int useInput = piece.Owned == 0 || ((!normalsFilter || normalsFilter->GetKeepInputNormals()) &&
-                                       internals::GetNormals(piece.Input, given, why));
-  useInput = piece.AllMin(useInput);
-  computed = !useInput;
-  if (useInput && !needMedian)
+  const int orientation =
+    normalsFilter ? normalsFilter->GetOrientation() : vtkLaplaceBeltramiNormals::Consistent;
+  lbo::NormalOptions options;
+  if (normalsFilter)
   {
-    owned = given;
-    return 1;
+    options.RobustIterations = normalsFilter->GetRobustIterations();
+    options.RobustScale = normalsFilter->GetRobustScale();
+    options.Orientation = orientation == vtkLaplaceBeltramiNormals::NoOrientation
+      ? lbo::NormalOrientation::None
+      : orientation == vtkLaplaceBeltramiNormals::Centroid ? lbo::NormalOrientation::Centroid
+                                                           : lbo::NormalOrientation::Consistent;
   }
-  const int k = Settings(self).K;
-  Stage(self, "ghost points of the normals", 0.02);
-  vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr, false);
-  Extend(piece, source, Exchange(piece, source, 3.0 * rk));
-  internals::Geometry g;
-  int status = 1;
-  int ok = piece.Owned == 0 ? 1 : 0;
+  if (options.Orientation == lbo::NormalOrientation::Centroid)
+  {
+    options.Center = GlobalCentroid(piece, piece.Cloud);
+  }
+  const vtkIdType m = static_cast<vtkIdType>(piece.ExtendedGid.size());
+  normals = lbo::Normals::Zero(3, m);
   if (piece.Owned > 0)
   {
     const Scope scope(0.0);
-    ok = internals::StartRequest(self, piece.Extended, k, what, g, status) ? 1 : 0;
+    normals = lbo::ExpandColumns(piece.Cloud.Cloud->ComputeNormals(options), piece.Cloud.Map());
   }
-  if (!piece.AllMin(ok))
+  const bool agree = orientation == vtkLaplaceBeltramiNormals::Consistent;
+  if (!agree && !ghosts)
   {
-    return Failed(self, what, ok);
+    return; // each normal's sign is its own (None) or set by the global centroid
   }
-  lbo::Normals extended;
-  const int orientation =
-    normalsFilter ? normalsFilter->GetOrientation() : vtkLaplaceBeltramiNormals::Consistent;
-  if (computed)
+  lbo::Normals owned(3, piece.Owned);
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
   {
-    lbo::NormalOptions options;
-    if (normalsFilter)
-    {
-      options.RobustIterations = normalsFilter->GetRobustIterations();
-      options.RobustScale = normalsFilter->GetRobustScale();
-      options.Orientation = orientation == vtkLaplaceBeltramiNormals::NoOrientation
-        ? lbo::NormalOrientation::None
-        : orientation == vtkLaplaceBeltramiNormals::Centroid ? lbo::NormalOrientation::Centroid
-                                                             : lbo::NormalOrientation::Consistent;
-    }
-    if (options.Orientation == lbo::NormalOrientation::Centroid)
-    {
-      options.Center = GlobalCentroid(piece, g);
-    }
-    if (piece.Owned > 0)
-    {
-      const Scope scope(0.0);
-      extended = lbo::ExpandColumns(g.Cloud->ComputeNormals(options), g.Map());
-    }
+    owned.col(i) = normals.col(piece.OwnedAt[i]);
   }
-  if (needMedian)
+  // The owners' normals at the piece's points.
+  const Eigen::MatrixXd theirs = GhostValues(piece, owned.transpose());
+  std::vector<int> flip(piece.Size, 1);
+  if (agree)
   {
-    // The global median over the owned distinct points: gathered, then the serial Median.
-    std::vector<double> mine;
-    if (piece.Owned > 0)
+    // Agreement: this piece's normals at its ghosts within 3 r_k of its points' box against
+    // their owners' normals.
+    Stage(self, "orientation of the pieces", 0.03);
+    std::vector<double> agreement(piece.Size, 0.0), all(piece.Size * piece.Size, 0.0);
+    for (vtkIdType e = 0; e < m; ++e)
     {
-      const std::vector<double>& spacing = g.Cloud->GetSpacing();
-      for (std::size_t d = 0; d < spacing.size(); ++d)
+      const int owner = piece.ExtendedOwner[e];
+      double x[3];
+      piece.Extended->GetPoint(e, x);
+      bool near = owner != piece.Rank;
+      for (int d = 0; near && d < 3; ++d)
       {
-        const lbo::Index e = g.Map().Source[d];
-        if (piece.ExtendedOwner[e] == piece.Rank)
+        near = x[d] >= piece.Bounds[2 * d] - 3.0 * rk && x[d] <= piece.Bounds[2 * d + 1] + 3.0 * rk;
+      }
+      if (near)
+      {
+        agreement[owner] += normals.col(e).dot(theirs.row(e).transpose());
+      }
+    }
+    piece.Controller->AllGather(agreement.data(), all.data(), piece.Size);
+    // The seed: the highest owned point of all (ties: the lowest global id), as in serial.
+    double top[3] = { -VTK_DOUBLE_MAX, 0.0, 0.0 };
+    for (vtkIdType i = 0; i < piece.Owned; ++i)
+    {
+      double x[3];
+      OwnedPoint(piece, i, x);
+      if (x[2] > top[0] || (x[2] == top[0] && static_cast<double>(piece.Gid[i]) < top[1]))
+      {
+        top[0] = x[2];
+        top[1] = static_cast<double>(piece.Gid[i]);
+      }
+    }
+    top[2] = piece.Rank;
+    std::vector<double> tops(3 * piece.Size);
+    piece.Controller->AllGather(top, tops.data(), 3);
+    int root = 0;
+    for (int r = 1; r < piece.Size; ++r)
+    {
+      if (tops[3 * r] > tops[3 * root] ||
+        (tops[3 * r] == tops[3 * root] && tops[3 * r + 1] < tops[3 * root + 1]))
+      {
+        root = r;
+      }
+    }
+    // Flips along a breadth-first spanning tree of the pieces that share points.
+    std::fill(flip.begin(), flip.end(), 0);
+    std::deque<int> queue{ root };
+    flip[root] = 1;
+    while (!queue.empty())
+    {
+      const int r = queue.front();
+      queue.pop_front();
+      for (int s = 0; s < piece.Size; ++s)
+      {
+        const double w = all[r * piece.Size + s] + all[s * piece.Size + r];
+        if (!flip[s] && w != 0.0)
         {
-          mine.push_back(spacing[d]);
+          flip[s] = w > 0.0 ? flip[r] : -flip[r];
+          queue.push_back(s);
         }
       }
     }
-    median = GlobalMedian(piece.Controller, mine);
-  }
-  if (useInput)
-  {
-    owned = given;
-    return 1;
-  }
-  owned.resize(3, piece.Owned);
-  for (vtkIdType i = 0; i < piece.Owned; ++i)
-  {
-    owned.col(i) = extended.col(piece.OwnedAt[i]);
-  }
-  if (orientation != vtkLaplaceBeltramiNormals::Consistent)
-  {
-    return 1; // each normal's sign is its own (None) or set by the global centroid
-  }
-  // Agreement: compare this piece's normals at its ghosts with their owners' normals.
-  Stage(self, "orientation of the pieces", 0.03);
-  vtkNew<vtkPointData> extra;
-  extra->AddArray(internals::MakeNormalsArray(owned));
-  extra->GetAbstractArray(0)->SetName("vtkLaplaceBeltramiAgreement");
-  vtkSmartPointer<vtkPolyData> received = Exchange(piece, Source(piece, extra, false), 3.0 * rk);
-  std::vector<double> agreement(piece.Size, 0.0), all(piece.Size * piece.Size, 0.0);
-  {
-    std::unordered_map<vtkIdType, vtkIdType> at;
-    for (vtkIdType e = 0; e < static_cast<vtkIdType>(piece.ExtendedGid.size()); ++e)
+    for (int& f : flip)
     {
-      at.emplace(piece.ExtendedGid[e], e);
-    }
-    vtkPointData* rpd = received->GetPointData();
-    auto* theirs = vtkDataArray::SafeDownCast(rpd->GetAbstractArray("vtkLaplaceBeltramiAgreement"));
-    auto* gid = vtkIdTypeArray::SafeDownCast(rpd->GetAbstractArray(GidName));
-    auto* owner = vtkIntArray::SafeDownCast(rpd->GetAbstractArray(OwnerName));
-    for (vtkIdType j = 0; theirs && gid && owner && j < received->GetNumberOfPoints(); ++j)
-    {
-      const auto found = at.find(gid->GetValue(j));
-      if (owner->GetValue(j) != piece.Rank && found != at.end())
-      {
-        double n[3];
-        theirs->GetTuple(j, n);
-        agreement[owner->GetValue(j)] +=
-          extended.col(found->second).dot(Eigen::Vector3d(n[0], n[1], n[2]));
-      }
+      f = f == 0 ? 1 : f; // a piece sharing no point with the others keeps its orientation
     }
   }
-  piece.Controller->AllGather(agreement.data(), all.data(), piece.Size);
-  // The seed: the highest owned point of all (ties: the lowest global id), as in serial.
-  double top[3] = { -VTK_DOUBLE_MAX, 0.0, 0.0 };
-  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  for (vtkIdType e = 0; e < m; ++e)
   {
-    double x[3];
-    OwnedPoint(piece, i, x);
-    if (x[2] > top[0] || (x[2] == top[0] && static_cast<double>(piece.Gid[i]) < top[1]))
+    const int owner = piece.ExtendedOwner[e];
+    if (owner == piece.Rank || ghosts)
     {
-      top[0] = x[2];
-      top[1] = static_cast<double>(piece.Gid[i]);
+      normals.col(e) = flip[owner] * theirs.row(e).transpose();
     }
   }
-  top[2] = piece.Rank;
-  std::vector<double> tops(3 * piece.Size);
-  piece.Controller->AllGather(top, tops.data(), 3);
-  int root = 0;
-  for (int r = 1; r < piece.Size; ++r)
-  {
-    if (tops[3 * r] > tops[3 * root] ||
-        (tops[3 * r] == tops[3 * root] && tops[3 * r + 1] < tops[3 * root + 1]))
-    {
-      root = r;
-    }
-  }
-  // Flips along a breadth-first spanning tree of the pieces that share points.
-  std::vector<int> flip(piece.Size, 0);
-  std::deque<int> queue{ root };
-  flip[root] = 1;
-  while (!queue.empty())
-  {
-    const int r = queue.front();
-    queue.pop_front();
-    for (int s = 0; s < piece.Size; ++s)
-    {
-      const double w = all[r * piece.Size + s] + all[s * piece.Size + r];
-      if (!flip[s] && w != 0.0)
-      {
-        flip[s] = w > 0.0 ? flip[r] : -flip[r];
-        queue.push_back(s);
-      }
-    }
-  }
-  if (flip[piece.Rank] < 0)
-  {
-    owned = -owned;
-  }
-  return 1;
 }
 
 // The ghost width of the filter's reach (see the header).
@@ -870,53 +908,136 @@ bool Supported(vtkAlgorithm* self, const char* what)
   return true;
 }
 
-// Both distributed runs up to the piece with its ghosts and agreed normals (and the global
-// median spacing when the operator's smoothing needs it or `wantMedian`). Returns 0 on
-// failure (reported on every rank).
+// piece.Extended: the owned points and every other rank's points within `width` of their box,
+// with the input's arrays when `inputArrays`; and its cloud in piece.Cloud (PrepareCloud with
+// piece.K neighbours). Returns 0 on failure (reported on every rank).
+int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, bool inputArrays)
+{
+  Stage(self, "ghost points", 0.02);
+  vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr, inputArrays);
+  Extend(piece, source, Exchange(piece, source, width));
+  int status = 1;
+  int ok = piece.Owned == 0 ? 1 : 0;
+  if (piece.Owned > 0)
+  {
+    const Scope scope(0.0);
+    ok = internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status) ? 1 : 0;
+  }
+  return piece.AllMin(ok) ? 1 : Failed(self, what, ok);
+}
+
+// The whole cloud's median spacing: the spacings of the owned distinct points of piece.Cloud
+// gathered, then the serial Median. Collective.
+double WholeMedianSpacing(const Piece& piece)
+{
+  std::vector<double> mine;
+  if (piece.Owned > 0)
+  {
+    const std::vector<double>& spacing = piece.Cloud.Cloud->GetSpacing();
+    for (std::size_t d = 0; d < spacing.size(); ++d)
+    {
+      if (piece.ExtendedOwner[piece.Cloud.Map().Source[d]] == piece.Rank)
+      {
+        mine.push_back(spacing[d]);
+      }
+    }
+  }
+  return GlobalMedian(piece.Controller, mine);
+}
+
+// Both distributed runs up to the piece with its ghosts, its cloud (piece.Cloud, for the
+// filter's run on the piece) and agreed normals (and the global median spacing when the
+// operator's smoothing needs it or `wantMedian`). Returns 0 on failure (reported on every rank).
 int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController* controller,
   vtkPointSet* input, Piece& piece, std::set<std::string>& injected, bool& done,
   vtkPointSet* output, double& median, bool wantMedian = false)
 {
   done = false;
+  median = 0.0;
   if (!Supported(self, what))
   {
     return 0;
   }
   Stage(self, "reach", 0.01);
   Begin(piece, controller, input);
-  const double rk = LargestReach(self, piece, Settings(self).K);
+  piece.K = Settings(self).K;
+  const double rk = LargestReach(self, piece, piece.K);
   auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
   const bool needMedian = wantMedian || (reach == Reach::Operator && op && op->GetSmoothing());
-  lbo::Normals normals;
-  bool computed = false;
-  median = 0.0;
-  if (!AgreedNormals(self, what, piece, rk, needMedian, normals, computed, median))
+  auto* normalsFilter = vtkLaplaceBeltramiNormals::SafeDownCast(self);
+  lbo::Normals given;
+  std::string why;
+  int useInput = piece.Owned == 0 || ((!normalsFilter || normalsFilter->GetKeepInputNormals()) &&
+                                       internals::GetNormals(piece.Input, given, why));
+  useInput = piece.AllMin(useInput);
+  if (reach == Reach::Normals && useInput)
+  {
+    if (piece.Owned > 0)
+    {
+      internals::PassInput(input, output);
+      internals::SetNormals(output->GetPointData(), internals::MakeNormalsArray(given));
+    }
+    done = true;
+    return 1;
+  }
+  // One piece for the normals and for the filter's run: the points within the filter's ghost
+  // width (without the smoothing's term, which needs the median spacing of this piece's cloud).
+  const double width = reach == Reach::Normals ? 3.0 * rk : GhostWidth(self, reach, rk, 0.0);
+  if (!GrowPiece(self, what, piece, width, reach != Reach::Normals))
   {
     return 0;
+  }
+  lbo::Normals normals;
+  if (!useInput)
+  {
+    AgreedNormals(self, piece, rk, reach != Reach::Normals, normals);
+  }
+  if (needMedian)
+  {
+    median = WholeMedianSpacing(piece);
+  }
+  lbo::Normals owned(3, useInput ? 0 : piece.Owned);
+  for (vtkIdType i = 0; i < owned.cols(); ++i)
+  {
+    owned.col(i) = normals.col(piece.OwnedAt[i]);
   }
   if (reach == Reach::Normals)
   {
     if (piece.Owned > 0)
     {
       internals::PassInput(input, output);
-      internals::SetNormals(output->GetPointData(), internals::MakeNormalsArray(normals));
+      internals::SetNormals(output->GetPointData(), internals::MakeNormalsArray(owned));
     }
     done = true;
     return 1;
   }
-  Stage(self, "ghost points", 0.04);
-  vtkNew<vtkPointData> extra;
-  if (computed)
+  if (!useInput)
   {
-    extra->AddArray(internals::MakeNormalsArray(normals));
     injected.insert(internals::NormalsName);
   }
-  vtkSmartPointer<vtkPolyData> source = Source(piece, extra, true);
-  if (computed)
+  const double full = GhostWidth(self, reach, rk, median);
+  if (full > width)
   {
-    source->GetPointData()->SetActiveNormals(internals::NormalsName);
+    // The operator's smoothing reaches further: a wider piece, the owners' normals sent with its
+    // points; the filter's run on it builds its cloud again.
+    Stage(self, "ghost points of the smoothing", 0.04);
+    vtkNew<vtkPointData> extra;
+    if (!useInput)
+    {
+      extra->AddArray(internals::MakeNormalsArray(owned));
+    }
+    vtkSmartPointer<vtkPolyData> source = Source(piece, extra, true);
+    if (!useInput)
+    {
+      source->GetPointData()->SetActiveNormals(internals::NormalsName);
+    }
+    Extend(piece, source, Exchange(piece, source, full));
+    piece.Cloud = internals::Geometry();
   }
-  Extend(piece, source, Exchange(piece, source, GhostWidth(self, reach, rk, median)));
+  else if (!useInput && piece.Owned > 0)
+  {
+    internals::SetNormals(piece.Extended->GetPointData(), internals::MakeNormalsArray(normals));
+  }
   return 1;
 }
 }
@@ -1087,6 +1208,7 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   if (piece.Owned > 0)
   {
     const Scope scope(median);
+    const internals::PreparedCloud prepared(piece.Extended, piece.K, piece.Cloud);
     int st = 1;
     ok =
       internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st) ? 1
@@ -1143,87 +1265,6 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     *pieceStiffness = std::move(stiffness);
   }
   return 1;
-}
-
-// The values of the piece's points (Extended x columns) from the owned points' values (Owned x
-// columns, every rank the same columns): the owned rows copied, each ghost's row sent by its
-// owner (one request and one reply per pair of ranks). Collective.
-Eigen::MatrixXd GhostValues(const Piece& piece, const Eigen::MatrixXd& owned)
-{
-  MPI_Comm comm = *static_cast<vtkMPICommunicator*>(piece.Controller->GetCommunicator())
-                     ->GetMPIComm()
-                     ->GetHandle();
-  const int size = piece.Size;
-  const Eigen::Index columns = owned.cols();
-  const vtkIdType m = static_cast<vtkIdType>(piece.ExtendedGid.size());
-  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(m, columns);
-  for (vtkIdType i = 0; i < piece.Owned; ++i)
-  {
-    values.row(piece.OwnedAt[i]) = owned.row(i);
-  }
-  // Requests: the global rows of the ghosts, grouped by owner.
-  std::vector<std::vector<long long>> wanted(size);
-  std::vector<std::vector<vtkIdType>> at(size);
-  for (vtkIdType e = 0; e < m; ++e)
-  {
-    const int owner = piece.ExtendedOwner[e];
-    if (owner != piece.Rank)
-    {
-      wanted[owner].push_back(static_cast<long long>(piece.ExtendedRow[e]));
-      at[owner].push_back(e);
-    }
-  }
-  std::vector<int> sendCounts(size), receiveCounts(size), sendOffsets(size), receiveOffsets(size);
-  std::vector<long long> send;
-  for (int r = 0; r < size; ++r)
-  {
-    sendCounts[r] = static_cast<int>(wanted[r].size());
-    sendOffsets[r] = static_cast<int>(send.size());
-    send.insert(send.end(), wanted[r].begin(), wanted[r].end());
-  }
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receiveCounts.data(), 1, MPI_INT, comm);
-  int total = 0;
-  for (int r = 0; r < size; ++r)
-  {
-    receiveOffsets[r] = total;
-    total += receiveCounts[r];
-  }
-  std::vector<long long> asked(total);
-  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG, asked.data(),
-    receiveCounts.data(), receiveOffsets.data(), MPI_LONG_LONG, comm);
-  // Replies: the asked rows' values, `columns` per row.
-  std::vector<double> reply(static_cast<std::size_t>(total) * columns);
-  for (int k = 0; k < total; ++k)
-  {
-    const vtkIdType i = static_cast<vtkIdType>(asked[k]) - piece.FirstRow;
-    for (Eigen::Index c = 0; c < columns; ++c)
-    {
-      reply[static_cast<std::size_t>(k) * columns + c] =
-        i >= 0 && i < piece.Owned ? owned(i, c) : 0.0;
-    }
-  }
-  std::vector<int> replyCounts(size), replyOffsets(size), answerCounts(size), answerOffsets(size);
-  for (int r = 0; r < size; ++r)
-  {
-    replyCounts[r] = receiveCounts[r] * static_cast<int>(columns);
-    replyOffsets[r] = receiveOffsets[r] * static_cast<int>(columns);
-    answerCounts[r] = sendCounts[r] * static_cast<int>(columns);
-    answerOffsets[r] = sendOffsets[r] * static_cast<int>(columns);
-  }
-  std::vector<double> answer(send.size() * columns);
-  MPI_Alltoallv(reply.data(), replyCounts.data(), replyOffsets.data(), MPI_DOUBLE, answer.data(),
-    answerCounts.data(), answerOffsets.data(), MPI_DOUBLE, comm);
-  for (int r = 0; r < size; ++r)
-  {
-    for (std::size_t k = 0; k < at[r].size(); ++k)
-    {
-      for (Eigen::Index c = 0; c < columns; ++c)
-      {
-        values(at[r][k], c) = answer[(sendOffsets[r] + k) * columns + c];
-      }
-    }
-  }
-  return values;
 }
 
 // After OperatorOnPiece, on a rank with points: `output` gets the owned points with the input
@@ -1393,13 +1434,12 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
       // The spacings need the neighbours: the piece with ghosts of the normals' width.
       Piece piece;
       Begin(piece, controller, input);
-      const double rk = LargestReach(self, piece, Settings(self).K);
-      lbo::Normals normals;
-      bool computed = false;
-      if (!AgreedNormals(self, what, piece, rk, true, normals, computed, *medianSpacing))
+      piece.K = Settings(self).K;
+      if (!GrowPiece(self, what, piece, 3.0 * LargestReach(self, piece, piece.K), false))
       {
         return 0;
       }
+      *medianSpacing = WholeMedianSpacing(piece);
     }
     if (values)
     {

@@ -547,6 +547,28 @@ bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& 
   return true;
 }
 
+namespace
+{
+// The geometry a PreparedCloud offers, and for which input and neighbour count.
+struct Offer
+{
+  vtkPointSet* Input = nullptr;
+  int Neighbors = 0;
+  Geometry* Prepared = nullptr;
+};
+thread_local Offer Offered;
+}
+
+PreparedCloud::PreparedCloud(vtkPointSet* input, int numberOfNeighbors, Geometry& prepared)
+{
+  Offered = Offer{ input, numberOfNeighbors, &prepared };
+}
+
+PreparedCloud::~PreparedCloud()
+{
+  Offered = Offer{};
+}
+
 bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, const char* what,
   Geometry& g, int& status)
 {
@@ -556,7 +578,13 @@ bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors,
     return false; // cancelled before it started
   }
   std::string why = CheckSettings(self);
-  if (why.empty())
+  if (why.empty() && Offered.Prepared && Offered.Input == input &&
+    Offered.Neighbors == numberOfNeighbors && Offered.Prepared->Cloud)
+  {
+    g = std::move(*Offered.Prepared);
+    Offered = Offer{};
+  }
+  else if (why.empty())
   {
     why = PrepareCloud(self, input, numberOfNeighbors, g);
   }

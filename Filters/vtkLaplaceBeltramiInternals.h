@@ -118,6 +118,20 @@ void SetNormals(vtkPointData* pd, vtkDataArray* normals);
 bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, const char* what,
   Geometry& g, int& status);
 
+/// While it lives, the next StartRequest on `input` with `numberOfNeighbors` takes `prepared`
+/// (moved out, so it happens once) instead of running PrepareCloud again: a distributed run builds
+/// a piece's neighbour structures once, for the piece's normals and for the filter's own run on
+/// the same piece (vtkLaplaceBeltramiDistributed.cxx). `prepared` must come from PrepareCloud on
+/// the same points.
+class PreparedCloud
+{
+public:
+  PreparedCloud(vtkPointSet* input, int numberOfNeighbors, Geometry& prepared);
+  ~PreparedCloud();
+  PreparedCloud(const PreparedCloud&) = delete;
+  PreparedCloud& operator=(const PreparedCloud&) = delete;
+};
+
 /// Takes the input's "Normals" when usable, else computes PCA normals (with a warning if an
 /// unusable "Normals" array was present).
 void EnsureNormals(vtkAlgorithm* self, vtkPointSet* input, Geometry& g);
