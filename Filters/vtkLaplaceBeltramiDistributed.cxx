@@ -963,7 +963,9 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   piece.K = Settings(self).K;
   const double rk = LargestReach(self, piece, piece.K);
   auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
-  const bool needMedian = wantMedian || (reach == Reach::Operator && op && op->GetSmoothing());
+  // The operator's smoothing reaches further, by a width from the median spacing of the cloud.
+  const bool smoothing = reach == Reach::Operator && op && op->GetSmoothing();
+  const bool needMedian = wantMedian || smoothing;
   auto* normalsFilter = vtkLaplaceBeltramiNormals::SafeDownCast(self);
   lbo::Normals given;
   std::string why;
@@ -981,16 +983,17 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
     return 1;
   }
   // One piece for the normals and for the filter's run: the points within the filter's ghost
-  // width (without the smoothing's term, which needs the median spacing of this piece's cloud).
-  const double width = reach == Reach::Normals ? 3.0 * rk : GhostWidth(self, reach, rk, 0.0);
-  if (!GrowPiece(self, what, piece, width, reach != Reach::Normals))
+  // width. With the smoothing the normals' and the median's piece (3 r_k), then the wider one.
+  const bool onePiece = reach != Reach::Normals && !smoothing;
+  if (!GrowPiece(self, what, piece, onePiece ? GhostWidth(self, reach, rk, 0.0) : 3.0 * rk,
+        onePiece))
   {
     return 0;
   }
   lbo::Normals normals;
   if (!useInput)
   {
-    AgreedNormals(self, piece, rk, reach != Reach::Normals, normals);
+    AgreedNormals(self, piece, rk, onePiece, normals);
   }
   if (needMedian)
   {
@@ -1015,12 +1018,11 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   {
     injected.insert(internals::NormalsName);
   }
-  const double full = GhostWidth(self, reach, rk, median);
-  if (full > width)
+  if (!onePiece)
   {
-    // The operator's smoothing reaches further: a wider piece, the owners' normals sent with its
-    // points; the filter's run on it builds its cloud again.
-    Stage(self, "ghost points of the smoothing", 0.04);
+    // The smoothing's piece, the owners' normals sent with its points; the filter's run on it
+    // builds its cloud.
+    Stage(self, "ghost points", 0.04);
     vtkNew<vtkPointData> extra;
     if (!useInput)
     {
@@ -1031,7 +1033,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
     {
       source->GetPointData()->SetActiveNormals(internals::NormalsName);
     }
-    Extend(piece, source, Exchange(piece, source, full));
+    Extend(piece, source, Exchange(piece, source, GhostWidth(self, reach, rk, median)));
     piece.Cloud = internals::Geometry();
   }
   else if (!useInput && piece.Owned > 0)

@@ -144,6 +144,9 @@ struct Results
   vtkSmartPointer<vtkPointSet> Normals, Areas, Operator, Eigen, Reconstruction, FromEigen;
   // Normals oriented away from the cloud's centroid (the centre reduced over the ranks).
   vtkSmartPointer<vtkPointSet> CentroidNormals;
+  // Area elements on the Normals output (the input's normals taken), and the operator without
+  // its smoothing (one ghost layer for the normals and the cells).
+  vtkSmartPointer<vtkPointSet> AreasOnNormals, Unsmoothed;
   // SpectralFilter: LowPass (defaults) on computed bases; Heat (default Time: the median
   // spacing) and BandGain (defaults) on the Eigenvectors output's. Signatures: computed, and on
   // the Eigenvectors output's.
@@ -227,6 +230,16 @@ Results RunAll(vtkDataObject* cloud, int pairs)
   areas->SetInputData(cloud);
   areas->Update();
   r.Areas = vtkPointSet::SafeDownCast(areas->GetOutputDataObject(0));
+  vtkNew<vtkLaplaceBeltramiAreaElements> onNormals;
+  onNormals->SetInputData(r.Normals);
+  onNormals->Update();
+  r.AreasOnNormals = vtkPointSet::SafeDownCast(onNormals->GetOutputDataObject(0));
+  vtkNew<vtkLaplaceBeltramiOperator> unsmoothed;
+  unsmoothed->SetInputData(cloud);
+  unsmoothed->SetSmoothing(false);
+  unsmoothed->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
+  unsmoothed->Update();
+  r.Unsmoothed = vtkPointSet::SafeDownCast(unsmoothed->GetOutputDataObject(0));
   vtkNew<vtkLaplaceBeltramiOperator> op;
   op->SetInputData(cloud);
   op->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
@@ -1049,6 +1062,10 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
     ArrayDifference(serial.Operator, distributed.Operator, "MeanCurvature", missing);
   const double eigenAreas =
     ArrayDifference(serial.Eigen, distributed.Eigen, "AreaElement", missing);
+  const double areasOnNormals =
+    ArrayDifference(serial.AreasOnNormals, distributed.AreasOnNormals, "AreaElement", missing);
+  const double unsmoothed =
+    ArrayDifference(serial.Unsmoothed, distributed.Unsmoothed, "F_Laplacian", missing);
 
 #if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
   // A build without PETSc/SLEPc: the distributed eigensolve is refused (an error, empty output).
@@ -1171,15 +1188,18 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   if (rank == 0)
   {
     std::printf("%-12s ranks %d, %d points: relative differences to serial: Normals %.2e "
-                "(Centroid orientation %.2e), AreaElement %.2e, BoundaryPoints %.2e, F_Laplacian "
-                "%.2e, MeanCurvature %.2e, eigen AreaElement %.2e, Eigenvalues %.2e, eigenspaces "
-                "%.2e, simple vectors %.2e\n",
+                "(Centroid orientation %.2e), AreaElement %.2e (on the Normals output %.2e), "
+                "BoundaryPoints %.2e, F_Laplacian %.2e (unsmoothed %.2e), MeanCurvature %.2e, "
+                "eigen AreaElement %.2e, Eigenvalues %.2e, eigenspaces %.2e, simple vectors "
+                "%.2e\n",
       shape, Controller->GetNumberOfProcesses(), static_cast<int>(total), normals,
-      centroidNormals, areas, boundary, laplacian, curvature, eigenAreas, values, vectors, signs);
+      centroidNormals, areas, areasOnNormals, boundary, laplacian, unsmoothed, curvature,
+      eigenAreas, values, vectors, signs);
   }
-  ok = ok && !missing && normals <= 1e-12 && centroidNormals <= 1e-12 && areas <= 1e-12 && boundary == 0.0 &&
-       laplacian <= 1e-12 && curvature <= 1e-12 && eigenAreas <= 1e-12 && values <= 1e-9 &&
-       vectors <= 1e-7 && signs <= 1e-7;
+  ok = ok && !missing && normals <= 1e-12 && centroidNormals <= 1e-12 && areas <= 1e-12 &&
+    areasOnNormals <= 1e-12 && boundary == 0.0 && laplacian <= 1e-12 && unsmoothed <= 1e-12 &&
+    curvature <= 1e-12 && eigenAreas <= 1e-12 && values <= 1e-9 && vectors <= 1e-7 &&
+    signs <= 1e-7;
   if (!ok && rank == 0)
   {
     std::printf("%s: FAILED\n", shape);
