@@ -291,12 +291,7 @@ double LargestReach(vtkAlgorithm* self, const Piece& piece, int k)
         Eigen::Vector3d(x[0] - piece.Bounds[0], x[1] - piece.Bounds[2], x[2] - piece.Bounds[4]);
     }
     const lbo::NeighborSearch search(points);
-    const lbo::KnnGraph graph = lbo::BuildKnnGraph(search, k, internals::MakeSchedule(self));
-    for (lbo::Index i = 0; i < graph.Size(); ++i)
-    {
-      local = std::max(local, graph.FarthestDist2(i));
-    }
-    local = std::sqrt(local);
+    local = lbo::LargestKthDistance(search, k, internals::MakeSchedule(self));
   }
   else if (piece.Owned > 0)
   {

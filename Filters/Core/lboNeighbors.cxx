@@ -6,6 +6,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace lbo
@@ -26,6 +27,21 @@ struct PointsAdaptor
   {
     return false;
   }
+};
+
+// A nanoflann result set that counts the points closer than sqrt(Radius2) and ends the search
+// at Limit.
+struct Counter
+{
+  double Radius2;
+  std::size_t Limit;
+  std::size_t Count = 0;
+  bool full() const { return this->Count >= this->Limit; }
+  bool addPoint(double, std::size_t)
+  {
+    return ++this->Count < this->Limit;
+  }
+  double worstDist() const { return this->Radius2; }
 };
 
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
@@ -77,6 +93,50 @@ void NeighborSearch::WithinRadius2(
     ids[j] = static_cast<Index>(matches[j].first);
     dist2[j] = matches[j].second;
   }
+}
+
+double LargestKthDistance(const NeighborSearch& search, Index k, const ParallelFor& pfor)
+{
+  const Points& points = search.GetPoints();
+  const Index n = points.cols();
+  const Index kk = std::max<Index>(0, std::min(k, n - 1));
+  if (kk == 0)
+  {
+    return 0.0;
+  }
+  // The k-th distance without the point itself is the (k+1)-th with it (with more than k + 1
+  // coincident points both are 0).
+  std::atomic<double> largest{ 0.0 };
+  pfor(n, [&](Index begin, Index end) {
+    std::vector<Index> ids;
+    std::vector<double> d2;
+    for (Index i = begin; i < end; ++i)
+    {
+      const double bound = largest.load(std::memory_order_relaxed);
+      if (bound > 0.0 && search.CountCloser(points.col(i), bound, kk + 1) > kk)
+      {
+        continue; // k + 1 points, itself included, closer than the largest so far
+      }
+      search.Nearest(points.col(i), kk + 1, ids, d2);
+      const double mine = d2.back();
+      double seen = largest.load(std::memory_order_relaxed);
+      while (mine > seen && !largest.compare_exchange_weak(seen, mine))
+      {
+      }
+    }
+  });
+  return std::sqrt(largest.load());
+}
+
+Index NeighborSearch::CountCloser(const Eigen::Vector3d& q, double r2, Index limit) const
+{
+  if (limit <= 0)
+  {
+    return 0;
+  }
+  Counter counter{ r2, static_cast<std::size_t>(limit) };
+  this->Tree->Kd.findNeighbors(counter, q.data(), nanoflann::SearchParams());
+  return static_cast<Index>(counter.Count);
 }
 
 KnnGraph BuildKnnGraph(const NeighborSearch& search, Index k, const ParallelFor& pfor)

@@ -45,6 +45,10 @@ public:
   void WithinRadius2(const Eigen::Vector3d& q, double r2, std::vector<Index>& ids,
     std::vector<double>& dist2) const;
 
+  /// The number of points with squared distance to q below r2, counted up to `limit` (the
+  /// search ends there).
+  Index CountCloser(const Eigen::Vector3d& q, double r2, Index limit) const;
+
 private:
   struct Impl;
   const Points* Cloud;
@@ -65,6 +69,12 @@ struct KnnGraph
 
 /// k is clamped to N - 1. Requires N >= 2 and k >= 1.
 KnnGraph BuildKnnGraph(const NeighborSearch& search, Index k, const ParallelFor& pfor = SerialFor);
+
+/// The largest distance from a point to its k-th nearest neighbour (itself excluded; k clamped to
+/// N - 1): the largest FarthestDist2 of BuildKnnGraph, square-rooted, exactly, but a point with k
+/// other points closer than the largest distance found so far is only counted to k, not searched.
+/// Requires N >= 2 and k >= 1.
+double LargestKthDistance(const NeighborSearch& search, Index k, const ParallelFor& pfor = SerialFor);
 
 /// h_p = r_k sqrt(pi / (k + 1/2)) for every point (see the file comment).
 std::vector<double> LocalSpacing(const KnnGraph& graph);

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
+#include <thread>
 
 using namespace lbo;
 
@@ -46,6 +48,41 @@ TEST(Neighbors, KnnMatchesBruteForce)
     std::sort(d2.begin(), d2.end());
     EXPECT_NEAR(g.FarthestDist2(i), d2[7], 1e-14);
   }
+}
+
+// The pruned search gives exactly the largest k-th distance of the graph, on a cloud whose
+// largest one is a lone point far out and with coincident points (the point itself need not come
+// first), serially and on threads.
+TEST(Neighbors, LargestKthDistanceEqualsGraph)
+{
+  Points p = shapes::RandomSphere(3000, 3);
+  p.col(17) *= 1.5; // a point off the sphere: the largest k-th distance
+  for (Index j = 100; j < 130; ++j)
+  {
+    p.col(j) = p.col(99); // 31 coincident points: their 12-th distance is 0
+  }
+  NeighborSearch search(p);
+  for (const Index k : { Index(1), Index(12), Index(40) })
+  {
+    const KnnGraph g = BuildKnnGraph(search, k);
+    double largest = 0.0;
+    for (Index i = 0; i < g.Size(); ++i)
+    {
+      largest = std::max(largest, g.FarthestDist2(i));
+    }
+    EXPECT_EQ(LargestKthDistance(search, k), std::sqrt(largest)) << "k = " << k;
+    const ParallelFor threads = [](Index n, const RangeFunction& body) {
+      std::thread a(body, 0, n / 3);
+      std::thread b(body, n / 3, 2 * n / 3);
+      body(2 * n / 3, n);
+      a.join();
+      b.join();
+      return true;
+    };
+    EXPECT_EQ(LargestKthDistance(search, k, threads), std::sqrt(largest)) << "k = " << k;
+  }
+  EXPECT_EQ(search.CountCloser(p.col(99), 1e-30, 100), 31); // point 99 and its 30 copies
+  EXPECT_EQ(search.CountCloser(p.col(99), 1e-30, 5), 5);
 }
 
 TEST(Neighbors, KClampedToPointCount)
