@@ -1302,6 +1302,14 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
                                                  << piece.GlobalSize << " points; computing "
                                                  << problem.Pairs << ".");
   }
+  if (piece.Owned > 0)
+  {
+    OwnedOutput(self, piece, g, injected, output);
+  }
+  // The piece's cloud and ghosts are not needed any more: freed before the factorization.
+  g = internals::Geometry();
+  piece.Cloud = internals::Geometry();
+  piece.Extended = nullptr;
   self->SetProgressText("distributed eigensolve");
   self->UpdateProgress(0.6);
   problem.Progress = [self](double converged) { self->UpdateProgress(0.6 + 0.3 * converged); };
@@ -1313,7 +1321,6 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   }
   if (piece.Owned > 0)
   {
-    OwnedOutput(self, piece, g, injected, output);
     area = std::move(problem.Mass);
   }
   return 1;
