@@ -16,11 +16,16 @@
  *    distance of any rank's owned points, reduced over the ranks: the PCA of a point needs its k
  *    nearest neighbours, whose merge and outlier decisions need theirs, and those the k-th
  *    distances of their neighbours). The consistent orientation is then made to agree across the
- *    pieces: every rank compares its normals on the ghost points with their owners' (one more
- *    exchange), and whole pieces are flipped along a spanning tree of the pieces from the piece
- *    holding the highest point (the seed of the serial orientation). Centroid orientation
- *    instead points every normal away from the whole cloud's centroid, the ranks' sums of their
- *    owned distinct points added in rank order (no agreement needed).
+ *    pieces: every rank compares its normals on the ghost points within w_n of its box with
+ *    their owners' (sent by global row), and whole pieces are flipped along a spanning tree of
+ *    the pieces from the piece holding the highest point (the seed of the serial orientation).
+ *    Centroid orientation instead points every normal away from the whole cloud's centroid, the
+ *    ranks' sums of their owned distinct points added in rank order (no agreement needed).
+ *    The other filters compute the normals on their own, wider piece (below), which holds w_n:
+ *    one exchange and one neighbour structure (PrepareCloud) serve the normals and the filter's
+ *    run on the piece (vtkLaplaceBeltramiInternals::PreparedCloud), the ghosts' normals being
+ *    their owners'. Only the operator's smoothing, whose width needs the median spacing, builds
+ *    the normals' piece first and then the wider one.
  * 2. Cells (areas, boundary flags): the rank's points, with the agreed normals, plus ghosts
  *    within w_c = 2 delta + 3 r_k (delta the largest cell radius, Radius or RadiusFactor times the
  *    largest local spacing: a cell is bounded by neighbours within 2 delta, and their merge and
