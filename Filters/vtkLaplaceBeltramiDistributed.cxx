@@ -1316,7 +1316,9 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   const std::string why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
   if (!why.empty())
   {
-    vtkErrorWithObjectMacro(self, << what << ": " << why << "; ask for fewer " << countName << ".");
+    vtkErrorWithObjectMacro(self, << what << ": " << why
+                                  << (spectrum.Unconverged ? "; ask for fewer " : "")
+                                  << (spectrum.Unconverged ? countName : "") << ".");
     return 0;
   }
   if (piece.Owned > 0)

@@ -479,6 +479,7 @@ std::string Solve(const Problem& problem, Result& result)
     }
     if (!failure.empty())
     {
+      result.Unconverged = true;
       return failure;
     }
   }
@@ -492,6 +493,7 @@ std::string Solve(const Problem& problem, Result& result)
     }
     if (converged < problem.Pairs)
     {
+      result.Unconverged = true;
       return "SLEPc converged " + std::to_string(converged) + " of the " +
         std::to_string(problem.Pairs) + " eigenpairs";
     }

@@ -73,6 +73,7 @@ struct Result
   std::vector<double> Values;
   Eigen::MatrixXd Vectors;
   std::string Info;
+  bool Unconverged = false; ///< set when the failure is that the pairs did not converge
 };
 
 /// Returns an empty string on success, else what went wrong (SLEPc's error, no convergence).
