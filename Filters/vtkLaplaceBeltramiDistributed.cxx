@@ -1057,6 +1057,24 @@ vtkMPIController* Distributed(
 }
 }
 
+namespace
+{
+// The MPI controller of a distributed run (Distributed) with settings that run distributed
+// (Supported); null otherwise, with `status` 0 after the error, or left as it is when the input is
+// not distributed.
+vtkMPIController* SupportedRun(vtkAlgorithm* self, const char* what,
+  vtkInformationVector** inputVector, vtkSmartPointer<vtkPointSet>& input, int& status)
+{
+  vtkMPIController* controller = Distributed(inputVector, input);
+  if (controller && !Supported(self, what))
+  {
+    status = 0;
+    return nullptr;
+  }
+  return controller;
+}
+}
+
 bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status,
   const char* why)
 {
@@ -1400,14 +1418,11 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   Eigen::VectorXd* values, double* medianSpacing)
 {
   vtkSmartPointer<vtkPointSet> input;
-  vtkMPIController* controller = Distributed(inputVector, input);
+  int status = -1;
+  vtkMPIController* controller = SupportedRun(self, what, inputVector, input, status);
   if (!controller)
   {
-    return -1;
-  }
-  if (!Supported(self, what))
-  {
-    return 0;
+    return status;
   }
   const vtkIdType owned = input ? input->GetNumberOfPoints() : 0;
   vtkIdType total = 0;
@@ -1499,12 +1514,13 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
   Eigen::MatrixXd& r)
 {
   vtkSmartPointer<vtkPointSet> input;
-  vtkMPIController* controller = Distributed(inputVector, input);
+  int status = -1;
+  vtkMPIController* controller = SupportedRun(self, what, inputVector, input, status);
   if (!controller)
   {
-    return -1;
+    return status;
   }
-  if (!Supported(self, what) || !CentredPoints(self, what, controller, input, g))
+  if (!CentredPoints(self, what, controller, input, g))
   {
     return 0;
   }
@@ -1588,14 +1604,11 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   const SourcePoints& sources, Eigen::VectorXd& distance, double& time)
 {
   vtkSmartPointer<vtkPointSet> input;
-  vtkMPIController* controller = Distributed(inputVector, input);
+  int status = -1;
+  vtkMPIController* controller = SupportedRun(self, what, inputVector, input, status);
   if (!controller)
   {
-    return -1;
-  }
-  if (!Supported(self, what))
-  {
-    return 0;
+    return status;
   }
   std::vector<vtkIdType> chosen;
   const std::string why = sources(chosen);
