@@ -154,9 +154,30 @@ KnnGraph BuildKnnGraph(const NeighborSearch& search, Index k, const ParallelFor&
   pfor(n, [&](Index begin, Index end) {
     std::vector<Index> ids;
     std::vector<double> d2;
+    std::vector<std::pair<double, Index>> order;
     for (Index i = begin; i < end; ++i)
     {
-      search.Nearest(points.col(i), graph.K + 1, ids, d2);
+      // One more than needed, to see a tie at the cut: equidistant points (a scan's grid) are
+      // then all taken and ordered by index, so that the neighbours do not depend on the tree's
+      // order of visit (a rank's piece, ordered as the whole cloud, gets the serial rows).
+      search.Nearest(points.col(i), graph.K + 2, ids, d2);
+      const std::size_t cut = static_cast<std::size_t>(graph.K);
+      if (ids.size() > cut + 1 && d2[cut] == d2[cut + 1])
+      {
+        search.WithinRadius2(points.col(i),
+          std::nextafter(d2[cut], std::numeric_limits<double>::infinity()), ids, d2);
+      }
+      order.resize(ids.size());
+      for (std::size_t j = 0; j < ids.size(); ++j)
+      {
+        order[j] = { d2[j], ids[j] };
+      }
+      std::sort(order.begin(), order.end());
+      for (std::size_t j = 0; j < ids.size(); ++j)
+      {
+        d2[j] = order[j].first;
+        ids[j] = order[j].second;
+      }
       // Drop the point itself; with duplicate points it need not come first.
       Index out = i * graph.K;
       bool skipped = false;

@@ -85,6 +85,46 @@ TEST(Neighbors, LargestKthDistanceEqualsGraph)
   EXPECT_EQ(search.CountCloser(p.col(99), 1e-30, 5), 5);
 }
 
+// On a square grid most points have several neighbours at the k-th distance. The rows must not
+// depend on the k-d tree's order of visit: the same grid with far points added (another tree, as
+// a rank's piece is another tree than the whole cloud's) gives the grid points the same rows.
+TEST(Neighbors, TiesAtTheCutDoNotDependOnTheTree)
+{
+  const Index side = 40;
+  Points grid(3, side * side);
+  for (Index i = 0; i < side * side; ++i)
+  {
+    // Integer coordinates: the distances are exact, so equal ones are equal.
+    grid.col(i) = Eigen::Vector3d(static_cast<double>(i % side), static_cast<double>(i / side), 0.0);
+  }
+  Points more(3, grid.cols() + 700);
+  more.leftCols(grid.cols()) = grid;
+  more.rightCols(700) = shapes::RandomSphere(700, 5).array() + 300.0;
+  NeighborSearch a(grid), b(more);
+  for (const Index k : { Index(6), Index(10), Index(16) }) // cuts inside the rings 4+4, 4, 8
+  {
+    const KnnGraph ga = BuildKnnGraph(a, k), gb = BuildKnnGraph(b, k);
+    Index ties = 0, differing = 0;
+    for (Index i = 0; i < grid.cols(); ++i)
+    {
+      std::vector<double> d2;
+      for (Index j = 0; j < grid.cols(); ++j)
+      {
+        d2.push_back((grid.col(j) - grid.col(i)).squaredNorm());
+      }
+      std::sort(d2.begin(), d2.end());
+      ties += d2[k] == d2[k + 1] ? 1 : 0; // d2[0] is the point itself
+      for (Index j = 0; j < k; ++j)
+      {
+        differing += ga.Row(i)[j] != gb.Row(i)[j] ? 1 : 0;
+        EXPECT_EQ(ga.Dist2[i * k + j], d2[j + 1]);
+      }
+    }
+    EXPECT_GT(ties, grid.cols() / 2) << "k = " << k; // the test has ties to break
+    EXPECT_EQ(differing, 0) << "k = " << k;
+  }
+}
+
 TEST(Neighbors, KClampedToPointCount)
 {
   const Points p = shapes::FibonacciSphere(6);
