@@ -1334,9 +1334,9 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   const std::string why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
   if (!why.empty())
   {
-    vtkErrorWithObjectMacro(self, << what << ": " << why
-                                  << (spectrum.Unconverged ? "; ask for fewer " : "")
-                                  << (spectrum.Unconverged ? countName : "") << ".");
+    const std::string advice =
+      spectrum.Unconverged ? std::string("; ask for fewer ") + countName : "";
+    vtkErrorWithObjectMacro(self, << what << ": " << why << advice << ".");
     return 0;
   }
   if (piece.Owned > 0)

@@ -173,23 +173,18 @@ KnnGraph BuildKnnGraph(const NeighborSearch& search, Index k, const ParallelFor&
         order[j] = { d2[j], ids[j] };
       }
       std::sort(order.begin(), order.end());
-      for (std::size_t j = 0; j < ids.size(); ++j)
-      {
-        d2[j] = order[j].first;
-        ids[j] = order[j].second;
-      }
       // Drop the point itself; with duplicate points it need not come first.
       Index out = i * graph.K;
       bool skipped = false;
-      for (std::size_t j = 0; j < ids.size() && out < (i + 1) * graph.K; ++j)
+      for (std::size_t j = 0; j < order.size() && out < (i + 1) * graph.K; ++j)
       {
-        if (!skipped && ids[j] == i)
+        if (!skipped && order[j].second == i)
         {
           skipped = true;
           continue;
         }
-        graph.Ids[out] = ids[j];
-        graph.Dist2[out] = d2[j];
+        graph.Ids[out] = order[j].second;
+        graph.Dist2[out] = order[j].first;
         ++out;
       }
     }

@@ -55,7 +55,8 @@ private:
   std::unique_ptr<Impl> Tree;
 };
 
-/// The K nearest neighbours of every point, itself excluded, by ascending distance.
+/// The K nearest neighbours of every point, itself excluded, by ascending distance (equal
+/// distances by index, also at the K-th: the rows do not depend on the tree).
 struct KnnGraph
 {
   Index K = 0;
