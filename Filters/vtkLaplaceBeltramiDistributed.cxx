@@ -127,6 +127,7 @@ bool Refuse(vtkAlgorithm*, const char*, vtkInformationVector**, int&, const char
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -160,11 +161,13 @@ struct Scope
     : Saved(GlobalMedianSpacing)
   {
     ++InPiece;
+    ++internals::QuietMerge;
     GlobalMedianSpacing = medianSpacing;
   }
   ~Scope()
   {
     --InPiece;
+    --internals::QuietMerge;
     GlobalMedianSpacing = this->Saved;
   }
   double Saved;
@@ -190,6 +193,7 @@ struct Piece
   vtkIdType Owned = 0;
   vtkIdType GlobalSize = 0;
   vtkIdType FirstRow = 0;     // the global row of the first owned point (rank offset)
+  std::vector<vtkIdType> RowFirst; // per rank its FirstRow, then GlobalSize
   std::vector<vtkIdType> Gid; // per owned point
   double Bounds[6] = { 1, -1, 1, -1, 1, -1 };
   double Diagonal = 0.0; // of the whole cloud's bounding box
@@ -204,6 +208,16 @@ struct Piece
   // and handed to the filter's run on the piece; empty when that run must build its own.
   internals::Geometry Cloud;
   int K = 20;
+
+  // The whole cloud's distinct points (lboMerge.h: coincident points merged, outliers detached),
+  // numbered over the ranks for the distributed solves (OperatorOnPiece): rank r's rows are the
+  // distinct points whose representative (the group's lowest global id) it owns, in the order of
+  // its owned points, from DistinctFirst[r]. With every point distinct and kept, these are the
+  // rows above.
+  std::vector<vtkIdType> DistinctFirst; // per rank, then the number of distinct points
+  std::vector<vtkIdType> DistinctOf;    // per owned point: the global row of its distinct point
+  std::vector<double> Share;            // per owned point: its share of its distinct point
+  std::vector<double> OwnedArea;        // per owned point: its area element (Share times A)
 
   double AllMax(double v) const
   {
@@ -235,10 +249,12 @@ void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input)
   std::vector<vtkIdType> counts(piece.Size, 0);
   controller->AllGather(&piece.Owned, counts.data(), 1);
   piece.FirstRow = 0;
+  piece.RowFirst.assign(1, 0);
   for (int r = 0; r < piece.Size; ++r)
   {
     piece.FirstRow += r < piece.Rank ? counts[r] : 0;
     piece.GlobalSize += counts[r];
+    piece.RowFirst.push_back(piece.GlobalSize);
   }
   // Global ids: the input's global-id attribute when it is one id per point, else the row.
   auto* ids = vtkIdTypeArray::SafeDownCast(input ? input->GetPointData()->GetGlobalIds() : nullptr);
@@ -668,32 +684,35 @@ Eigen::Vector3d GlobalCentroid(const Piece& piece, const internals::Geometry& g)
   return piece.Owned > 0 ? Eigen::Vector3d(center - g.Center) : center;
 }
 
-// The values of the piece's points (Extended x columns) from the owned points' values (Owned x
-// columns, every rank the same columns): the owned rows copied, each ghost's row sent by its
-// owner (one request and one reply per pair of ranks). Collective.
-Eigen::MatrixXd GhostValues(const Piece& piece, const Eigen::MatrixXd& owned)
+// Rows of a matrix distributed by rows over the ranks, rank r holding rows first[r] to
+// first[r + 1] - 1 of it in `mine`: row rows[j] (a global row) in row j of the result. Each
+// rank sends the rows it holds that another asks for (one request and one reply per pair of
+// ranks); every rank passes as many columns. Collective.
+Eigen::MatrixXd FetchRows(const Piece& piece, const std::vector<vtkIdType>& first,
+  const std::vector<vtkIdType>& rows, const Eigen::MatrixXd& mine)
 {
   MPI_Comm comm = *static_cast<vtkMPICommunicator*>(piece.Controller->GetCommunicator())
                      ->GetMPIComm()
                      ->GetHandle();
   const int size = piece.Size;
-  const Eigen::Index columns = owned.cols();
-  const vtkIdType m = static_cast<vtkIdType>(piece.ExtendedGid.size());
+  const Eigen::Index columns = mine.cols();
+  const vtkIdType m = static_cast<vtkIdType>(rows.size());
   Eigen::MatrixXd values = Eigen::MatrixXd::Zero(m, columns);
-  for (vtkIdType i = 0; i < piece.Owned; ++i)
-  {
-    values.row(piece.OwnedAt[i]) = owned.row(i);
-  }
-  // Requests: the global rows of the ghosts, grouped by owner.
+  // Requests: the rows held by other ranks, grouped by holder; this rank's own are copied.
   std::vector<std::vector<long long>> wanted(size);
   std::vector<std::vector<vtkIdType>> at(size);
-  for (vtkIdType e = 0; e < m; ++e)
+  for (vtkIdType j = 0; j < m; ++j)
   {
-    const int owner = piece.ExtendedOwner[e];
-    if (owner != piece.Rank)
+    const int holder =
+      static_cast<int>(std::upper_bound(first.begin(), first.end(), rows[j]) - first.begin()) - 1;
+    if (holder == piece.Rank)
     {
-      wanted[owner].push_back(static_cast<long long>(piece.ExtendedRow[e]));
-      at[owner].push_back(e);
+      values.row(j) = mine.row(rows[j] - first[piece.Rank]);
+    }
+    else if (holder >= 0 && holder < size)
+    {
+      wanted[holder].push_back(static_cast<long long>(rows[j]));
+      at[holder].push_back(j);
     }
   }
   std::vector<int> sendCounts(size), receiveCounts(size), sendOffsets(size), receiveOffsets(size);
@@ -715,14 +734,14 @@ Eigen::MatrixXd GhostValues(const Piece& piece, const Eigen::MatrixXd& owned)
   MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG, asked.data(),
     receiveCounts.data(), receiveOffsets.data(), MPI_LONG_LONG, comm);
   // Replies: the asked rows' values, `columns` per row.
+  const vtkIdType held = mine.rows();
   std::vector<double> reply(static_cast<std::size_t>(total) * columns);
   for (int k = 0; k < total; ++k)
   {
-    const vtkIdType i = static_cast<vtkIdType>(asked[k]) - piece.FirstRow;
+    const vtkIdType i = static_cast<vtkIdType>(asked[k]) - first[piece.Rank];
     for (Eigen::Index c = 0; c < columns; ++c)
     {
-      reply[static_cast<std::size_t>(k) * columns + c] =
-        i >= 0 && i < piece.Owned ? owned(i, c) : 0.0;
+      reply[static_cast<std::size_t>(k) * columns + c] = i >= 0 && i < held ? mine(i, c) : 0.0;
     }
   }
   std::vector<int> replyCounts(size), replyOffsets(size), answerCounts(size), answerOffsets(size);
@@ -747,6 +766,84 @@ Eigen::MatrixXd GhostValues(const Piece& piece, const Eigen::MatrixXd& owned)
     }
   }
   return values;
+}
+
+// The transpose of FetchRows: the rows `values` (one per entry of `rows`, global rows) added
+// into the rows this rank holds (first[rank] to first[rank + 1] - 1), each row's contributions
+// summed in the order of their rank, then of their place in `rows`. Collective.
+Eigen::MatrixXd AddToRows(const Piece& piece, const std::vector<vtkIdType>& first,
+  const std::vector<vtkIdType>& rows, const Eigen::MatrixXd& values)
+{
+  MPI_Comm comm = *static_cast<vtkMPICommunicator*>(piece.Controller->GetCommunicator())
+                     ->GetMPIComm()
+                     ->GetHandle();
+  const int size = piece.Size;
+  const Eigen::Index columns = values.cols();
+  std::vector<std::vector<long long>> to(size);
+  std::vector<std::vector<double>> parts(size);
+  for (std::size_t j = 0; j < rows.size(); ++j)
+  {
+    const int holder =
+      static_cast<int>(std::upper_bound(first.begin(), first.end(), rows[j]) - first.begin()) - 1;
+    if (holder >= 0 && holder < size)
+    {
+      to[holder].push_back(static_cast<long long>(rows[j]));
+      for (Eigen::Index c = 0; c < columns; ++c)
+      {
+        parts[holder].push_back(values(static_cast<Eigen::Index>(j), c));
+      }
+    }
+  }
+  std::vector<int> sendCounts(size), receiveCounts(size), sendOffsets(size), receiveOffsets(size);
+  std::vector<long long> send;
+  std::vector<double> sendValues;
+  for (int r = 0; r < size; ++r)
+  {
+    sendCounts[r] = static_cast<int>(to[r].size());
+    sendOffsets[r] = static_cast<int>(send.size());
+    send.insert(send.end(), to[r].begin(), to[r].end());
+    sendValues.insert(sendValues.end(), parts[r].begin(), parts[r].end());
+  }
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receiveCounts.data(), 1, MPI_INT, comm);
+  int total = 0;
+  for (int r = 0; r < size; ++r)
+  {
+    receiveOffsets[r] = total;
+    total += receiveCounts[r];
+  }
+  std::vector<long long> received(total);
+  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG,
+    received.data(), receiveCounts.data(), receiveOffsets.data(), MPI_LONG_LONG, comm);
+  std::vector<int> valueCounts(size), valueOffsets(size), inCounts(size), inOffsets(size);
+  for (int r = 0; r < size; ++r)
+  {
+    valueCounts[r] = sendCounts[r] * static_cast<int>(columns);
+    valueOffsets[r] = sendOffsets[r] * static_cast<int>(columns);
+    inCounts[r] = receiveCounts[r] * static_cast<int>(columns);
+    inOffsets[r] = receiveOffsets[r] * static_cast<int>(columns);
+  }
+  std::vector<double> in(static_cast<std::size_t>(total) * columns);
+  MPI_Alltoallv(sendValues.data(), valueCounts.data(), valueOffsets.data(), MPI_DOUBLE,
+    in.data(), inCounts.data(), inOffsets.data(), MPI_DOUBLE, comm);
+  const vtkIdType held = first[piece.Rank + 1] - first[piece.Rank];
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(held, columns);
+  for (int k = 0; k < total; ++k) // in rank order: the receive buffer is
+  {
+    const vtkIdType i = static_cast<vtkIdType>(received[k]) - first[piece.Rank];
+    for (Eigen::Index c = 0; c < columns && i >= 0 && i < held; ++c)
+    {
+      sum(i, c) += in[static_cast<std::size_t>(k) * columns + c];
+    }
+  }
+  return sum;
+}
+
+// The values of the piece's points (Extended x columns) from the owned points' values (Owned x
+// columns, every rank the same columns): the owned rows copied, each ghost's row sent by its
+// owner. Collective.
+Eigen::MatrixXd GhostValues(const Piece& piece, const Eigen::MatrixXd& owned)
+{
+  return FetchRows(piece, piece.RowFirst, piece.ExtendedRow, owned);
 }
 
 // The normals of the piece's points (3 x Extended) on the piece's cloud, made to agree across the
@@ -921,6 +1018,40 @@ int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, 
   return piece.AllMin(ok) ? 1 : Failed(self, what, ok);
 }
 
+// PrepareCloud's merge warnings, which the pieces leave out, for the whole cloud: the owned
+// points that join the group of a point of lower global id, and those left out of the
+// operator, counted over the ranks (rank 0 warns). Collective.
+void WarnMerged(vtkAlgorithm* self, const Piece& piece)
+{
+  long long mine[2] = { 0, 0 }, counts[2] = { 0, 0 };
+  long long lowest[2] = { LLONG_MAX, LLONG_MAX }, firsts[2] = { 0, 0 };
+  if (piece.Owned > 0 && piece.Cloud.Merged)
+  {
+    const lbo::PointMap& map = piece.Cloud.Map();
+    for (vtkIdType i = 0; i < piece.Owned; ++i)
+    {
+      const vtkIdType e = piece.OwnedAt[i];
+      const int kind = map.Share[e] == 0.0 ? 1 : map.Source[map.Target[e]] != e ? 0 : -1;
+      if (kind >= 0)
+      {
+        ++mine[kind];
+        lowest[kind] = std::min<long long>(lowest[kind], piece.Gid[i]);
+      }
+    }
+  }
+  piece.Controller->AllReduce(mine, counts, 2, vtkCommunicator::SUM_OP);
+  piece.Controller->AllReduce(lowest, firsts, 2, vtkCommunicator::MIN_OP);
+  if (piece.Rank == 0 && counts[0] > 0)
+  {
+    internals::WarnCoincident(self, counts[0], piece.GlobalSize, firsts[0]);
+  }
+  if (piece.Rank == 0 && counts[1] > 0)
+  {
+    internals::WarnDetached(self, counts[1], piece.GlobalSize,
+      "are isolated outliers or lie off the surface their neighbours sample", firsts[1]);
+  }
+}
+
 // The whole cloud's median spacing: the spacings of the owned distinct points of piece.Cloud
 // gathered, then the serial Median. Collective.
 double WholeMedianSpacing(const Piece& piece)
@@ -985,6 +1116,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   {
     return 0;
   }
+  WarnMerged(self, piece);
   lbo::Normals normals;
   if (!useInput)
   {
@@ -1190,15 +1322,19 @@ bool CentredPoints(vtkAlgorithm* self, const char* what, vtkMPIController* contr
 
 #if defined(LAPLACEBELTRAMI_HAVE_SLEPC)
 // The whole cloud's operator for a distributed solve: the piece with its ghosts (Prepare), the
-// operator on it, and the operator rows of the owned points in global numbering in `problem`
-// (its Pairs left 0), their A in problem.Mass; with `medianSpacing` also the global median
-// spacing. Every point must be distinct and kept (a row of a merged or detached point has no
-// single global row). Returns 0 after one error on every rank. Collective.
+// operator on it, and in `problem` (its Pairs left 0) the rows of the distinct points this rank
+// represents (Piece::DistinctFirst: as in serial, the operator is built on the distinct points,
+// a group of coincident points being one row of their lowest global id), in the global distinct
+// numbering, with their A in problem.Mass; piece.DistinctOf and OwnedArea say where each owned
+// point's values come from and what its share of the area is. With `medianSpacing` also the
+// global median spacing; with `pieceStiffness` the piece's operator, and `pieceRows` the global
+// row of each of the piece's distinct points. Returns 0 after one error on every rank.
+// Collective.
 int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkMPIController* controller, vtkPointSet* input, vtkPointSet* output, Piece& piece,
   std::set<std::string>& injected, internals::Geometry& g,
   vtkLaplaceBeltramiSlepc::Problem& problem, double* medianSpacing,
-  lbo::SparseMatrix* pieceStiffness = nullptr)
+  lbo::SparseMatrix* pieceStiffness = nullptr, std::vector<vtkIdType>* pieceRows = nullptr)
 {
   bool done = false;
   double median = 0.0;
@@ -1215,8 +1351,6 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   lbo::SparseMatrix stiffness;
   problem.Communicator =
     static_cast<vtkMPICommunicator*>(controller->GetCommunicator())->GetMPIComm()->GetHandle();
-  problem.FirstRow = piece.FirstRow;
-  problem.GlobalRows = piece.GlobalSize;
   problem.Offsets.assign(1, 0);
   int ok = 1;
   std::string why;
@@ -1233,39 +1367,6 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
       why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
       ok = why.empty() ? 1 : 0;
     }
-    const lbo::PointMap& map = g.Map();
-    for (vtkIdType i = 0; ok && i < piece.Owned; ++i)
-    {
-      const vtkIdType e = piece.OwnedAt[i];
-      const lbo::Index d = map.Target[e];
-      if (map.Source[d] != e || map.Share[e] != 1.0)
-      {
-        why = "the distributed solve needs every point distinct and kept, and point " +
-              std::to_string(piece.Gid[i]) +
-              " is coincident with another or detached as an outlier; remove such points first, "
-              "or run on one process";
-        ok = 0;
-        break;
-      }
-      for (lbo::SparseMatrix::InnerIterator it(stiffness, d); it; ++it)
-      {
-        const lbo::Index column = map.Source[it.index()];
-        if (map.Share[column] != 1.0)
-        {
-          why = "the distributed solve needs every point distinct and kept, and a "
-                "neighbour of point " +
-                std::to_string(piece.Gid[i]) +
-                " is coincident with another; remove such points first, or run on one process";
-          ok = 0;
-          break;
-        }
-        problem.Columns.push_back(piece.ExtendedRow[column]);
-        problem.Values.push_back(it.value());
-      }
-      problem.Offsets.push_back(static_cast<std::int64_t>(problem.Columns.size()));
-      problem.Mass.push_back(g.Area[d]);
-      problem.Order.push_back(piece.Gid[i]);
-    }
     if (!ok && !why.empty())
     {
       vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
@@ -1274,6 +1375,91 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   if (!piece.AllMin(ok))
   {
     return Failed(self, what, ok);
+  }
+  // The distinct points in global numbering: each rank numbers the representatives it owns,
+  // and the piece's points learn their rows from their owners (a point that represents no
+  // group, -1).
+  const lbo::PointMap* map = piece.Owned > 0 ? &g.Map() : nullptr;
+  std::vector<vtkIdType> representative; // per local row: the owned point
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    const vtkIdType e = piece.OwnedAt[i];
+    if (map->Source[map->Target[e]] == e)
+    {
+      representative.push_back(i);
+    }
+  }
+  const vtkIdType local = static_cast<vtkIdType>(representative.size());
+  std::vector<vtkIdType> counts(piece.Size, 0);
+  controller->AllGather(&local, counts.data(), 1);
+  piece.DistinctFirst.assign(1, 0);
+  for (int r = 0; r < piece.Size; ++r)
+  {
+    piece.DistinctFirst.push_back(piece.DistinctFirst.back() + counts[r]);
+  }
+  const vtkIdType first = piece.DistinctFirst[piece.Rank];
+  Eigen::MatrixXd ownRow = Eigen::MatrixXd::Constant(piece.Owned, 1, -1.0);
+  for (vtkIdType k = 0; k < local; ++k)
+  {
+    ownRow(representative[k], 0) = static_cast<double>(first + k);
+  }
+  const Eigen::MatrixXd pieceRow = GhostValues(piece, ownRow);
+  // The row of the piece's distinct point d: its representative's.
+  auto rowOf = [&](lbo::Index d) { return static_cast<vtkIdType>(pieceRow(map->Source[d], 0)); };
+  problem.FirstRow = first;
+  problem.GlobalRows = piece.DistinctFirst.back();
+  piece.DistinctOf.resize(piece.Owned);
+  piece.Share.resize(piece.Owned);
+  piece.OwnedArea.resize(piece.Owned);
+  vtkIdType unmatched = -1;
+  for (vtkIdType i = 0; i < piece.Owned && unmatched < 0; ++i)
+  {
+    const vtkIdType e = piece.OwnedAt[i];
+    const lbo::Index d = map->Target[e];
+    piece.DistinctOf[i] = rowOf(d);
+    piece.Share[i] = map->Share[e];
+    piece.OwnedArea[i] = g.Area[d] * map->Share[e];
+    unmatched = piece.DistinctOf[i] < 0 ? piece.Gid[i] : -1;
+  }
+  for (vtkIdType k = 0; k < local && unmatched < 0; ++k)
+  {
+    const vtkIdType i = representative[k];
+    const lbo::Index d = map->Target[piece.OwnedAt[i]];
+    for (lbo::SparseMatrix::InnerIterator it(stiffness, d); it; ++it)
+    {
+      const vtkIdType column = rowOf(it.index());
+      unmatched = column < 0 ? piece.Gid[i] : -1;
+      if (unmatched >= 0)
+      {
+        break;
+      }
+      problem.Columns.push_back(column);
+      problem.Values.push_back(it.value());
+    }
+    problem.Offsets.push_back(static_cast<std::int64_t>(problem.Columns.size()));
+    problem.Mass.push_back(g.Area[d]);
+    problem.Order.push_back(piece.Gid[i]);
+  }
+  if (unmatched >= 0)
+  {
+    // The merge of a point's neighbours differs between its piece and theirs: it cannot, with
+    // the derived ghost widths; said rather than solved wrongly.
+    vtkErrorWithObjectMacro(self, << what << ": the pieces disagree on which points coincide "
+                                  << "near point " << unmatched
+                                  << "; run on one process, or report this cloud.");
+  }
+  ok = unmatched < 0 ? 1 : 0;
+  if (!piece.AllMin(ok))
+  {
+    return Failed(self, what, ok);
+  }
+  if (pieceRows)
+  {
+    pieceRows->resize(piece.Owned > 0 ? g.Size() : 0);
+    for (std::size_t d = 0; d < pieceRows->size(); ++d)
+    {
+      (*pieceRows)[d] = rowOf(static_cast<lbo::Index>(d));
+    }
   }
   if (pieceStiffness)
   {
@@ -1313,12 +1499,14 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     return 0;
   }
-  problem.Pairs = static_cast<int>(std::min<vtkIdType>(pairs, piece.GlobalSize));
+  const vtkIdType distinct = piece.DistinctFirst.back();
+  problem.Pairs = static_cast<int>(std::min<vtkIdType>(pairs, distinct));
   if (problem.Pairs < pairs && piece.Rank == 0)
   {
-    vtkWarningWithObjectMacro(self, "Asked for " << pairs << " " << countName << " of "
-                                                 << piece.GlobalSize << " points; computing "
-                                                 << problem.Pairs << ".");
+    vtkWarningWithObjectMacro(self, "Asked for "
+        << pairs << " " << countName << " of " << distinct
+        << (distinct < piece.GlobalSize ? " distinct" : "") << " points; computing "
+        << problem.Pairs << ".");
   }
   if (piece.Owned > 0)
   {
@@ -1339,10 +1527,12 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     vtkErrorWithObjectMacro(self, << what << ": " << why << advice << ".");
     return 0;
   }
-  if (piece.Owned > 0)
+  if (distinct < piece.GlobalSize)
   {
-    area = std::move(problem.Mass);
+    // Every owned point takes its distinct point's rows (from the rank representing it).
+    spectrum.Vectors = FetchRows(piece, piece.DistinctFirst, piece.DistinctOf, spectrum.Vectors);
   }
+  area = std::move(piece.OwnedArea);
   return 1;
 }
 #endif
@@ -1568,8 +1758,22 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
     time = timeFactor * h * h;
   }
   // lbo::ImplicitHeatFlow on the whole cloud's operator: (A + (t / m) S) f_{j+1} = A f_j,
-  // factorized once.
-  r = f;
+  // factorized once, on the distinct points (as in serial: each the share-weighted mean of its
+  // input points, then back to all of them).
+  const bool merged = piece.DistinctFirst.back() < piece.GlobalSize;
+  if (merged)
+  {
+    Eigen::MatrixXd weighted = f;
+    for (vtkIdType i = 0; i < piece.Owned; ++i)
+    {
+      weighted.row(i) *= piece.Share[i];
+    }
+    r = AddToRows(piece, piece.DistinctFirst, piece.DistinctOf, weighted);
+  }
+  else
+  {
+    r = f;
+  }
   if (time > 0.0)
   {
     self->SetProgressText("distributed factorization");
@@ -1590,6 +1794,10 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
       vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
       return 0;
     }
+  }
+  if (merged)
+  {
+    r = FetchRows(piece, piece.DistinctFirst, piece.DistinctOf, r);
   }
   if (piece.Owned > 0)
   {
@@ -1640,9 +1848,10 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   internals::Geometry onPiece;
   vtkLaplaceBeltramiSlepc::Problem problem;
   lbo::SparseMatrix stiffness;
+  std::vector<vtkIdType> pieceRows; // per distinct point of the piece: its global row
   double h = 0.0;
   if (!OperatorOnPiece(self, what, controller, input, output, piece, injected, onPiece, problem,
-        &h, &stiffness))
+        &h, &stiffness, &pieceRows))
   {
     return 0;
   }
@@ -1652,7 +1861,19 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     vtkErrorWithObjectMacro(self, << what << ": " << message << ".");
     return 0;
   };
-  // 1. Heat: (A + t S) u = delta on the whole cloud.
+  const std::vector<vtkIdType>& first = piece.DistinctFirst;
+  // The piece's distinct points that are this rank's rows, in row order.
+  const lbo::PointMap* map = piece.Owned > 0 ? &onPiece.Map() : nullptr;
+  std::vector<lbo::Index> rows;
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    const lbo::Index d = map->Target[piece.OwnedAt[i]];
+    if (map->Source[d] == piece.OwnedAt[i])
+    {
+      rows.push_back(d);
+    }
+  }
+  // 1. Heat: (A + t S) u = delta on the whole cloud, delta 1 at the sources' distinct points.
   self->SetProgressText("distributed heat solve");
   self->UpdateProgress(0.6);
   // (One factorization alive at a time: two SuperLU_dist factorizations of PETSc 3.18 on one
@@ -1662,11 +1883,14 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     vtkLaplaceBeltramiSlepc::LinearSolver heat;
     failure = heat.Factor(problem, 1.0, time);
-    Eigen::MatrixXd delta = Eigen::MatrixXd::Zero(piece.Owned, 1);
+    std::vector<vtkIdType> at;
     for (const vtkIdType i : chosen)
     {
-      delta(i, 0) = 1.0;
+      at.push_back(piece.DistinctOf[i]);
     }
+    const Eigen::MatrixXd hits = AddToRows(
+      piece, first, at, Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(at.size()), 1));
+    const Eigen::MatrixXd delta = (hits.array() != 0.0).cast<double>().matrix();
     if (failure.empty())
     {
       failure = heat.Solve(delta, u);
@@ -1676,57 +1900,41 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     return fail(failure);
   }
-  // 2. The normalised gradient on the owned points: their columns of the piece's operator and u
-  // at their neighbours (ghosts: from their owners).
-  const lbo::PointMap* map = piece.Owned > 0 ? &onPiece.Map() : nullptr;
-  std::vector<lbo::Index> rows(piece.Owned);
+  // 2. The normalised gradient on this rank's rows: their columns of the piece's operator and u
+  // at their neighbours (from the ranks holding those rows).
   lbo::HeatFlux flux;
-  Eigen::VectorXd onDistinct;
-  const Eigen::MatrixXd uPiece = GhostValues(piece, u);
+  const Eigen::MatrixXd uPiece = FetchRows(piece, first, pieceRows, u);
   if (piece.Owned > 0)
   {
-    for (vtkIdType i = 0; i < piece.Owned; ++i)
-    {
-      rows[i] = map->Target[piece.OwnedAt[i]];
-    }
     internals::EnsureNormals(self, piece.Extended, onPiece);
     flux.Prepare(onPiece.Merged->GetPoints(), onPiece.Normals, stiffness, rows);
-    onDistinct.resize(onPiece.Size());
-    for (lbo::Index d = 0; d < onPiece.Size(); ++d)
-    {
-      onDistinct[d] = uPiece(map->Source[d], 0);
-    }
   }
-  const Eigen::Matrix3Xd x = piece.Owned > 0 ? flux.Field(onDistinct) : Eigen::Matrix3Xd();
-  // 3. -A div X on the owned points, with X at their neighbours (ghosts: from their owners).
-  Eigen::MatrixXd xOwned(piece.Owned, 3);
-  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  const Eigen::Matrix3Xd x =
+    piece.Owned > 0 ? flux.Field(uPiece.col(0)) : Eigen::Matrix3Xd();
+  // 3. -A div X on this rank's rows, with X at their neighbours (from the ranks holding them).
+  Eigen::MatrixXd xRows(static_cast<Eigen::Index>(rows.size()), 3);
+  for (std::size_t k = 0; k < rows.size(); ++k)
   {
-    xOwned.row(i) = x.col(rows[i]).transpose();
+    xRows.row(static_cast<Eigen::Index>(k)) = x.col(rows[k]).transpose();
   }
-  const Eigen::MatrixXd xPiece = GhostValues(piece, xOwned);
-  Eigen::MatrixXd b(piece.Owned, 1);
+  const Eigen::MatrixXd xPiece = FetchRows(piece, first, pieceRows, xRows);
+  Eigen::MatrixXd b(static_cast<Eigen::Index>(rows.size()), 1);
   double localScale = 0.0;
   if (piece.Owned > 0)
   {
-    Eigen::Matrix3Xd field(3, onPiece.Size());
-    for (lbo::Index d = 0; d < onPiece.Size(); ++d)
+    const Eigen::VectorXd divergence = flux.Divergence(xPiece.transpose());
+    for (std::size_t k = 0; k < rows.size(); ++k)
     {
-      field.col(d) = xPiece.row(map->Source[d]).transpose();
-    }
-    const Eigen::VectorXd divergence = flux.Divergence(field);
-    for (vtkIdType i = 0; i < piece.Owned; ++i)
-    {
-      b(i, 0) = divergence[rows[i]];
-      localScale += stiffness.coeff(rows[i], rows[i]) / onPiece.Area[rows[i]];
+      b(static_cast<Eigen::Index>(k), 0) = divergence[rows[k]];
+      localScale += stiffness.coeff(rows[k], rows[k]) / onPiece.Area[rows[k]];
     }
   }
   // 4. Poisson: (S + eps A) phi = -A div X, eps = 1e-10 times the mean S_pp / A_p of all
-  // points (the ranks' sums added in rank order), phi shifted to a smallest value of 0.
+  // distinct points (the ranks' sums added in rank order), phi shifted to a smallest value of 0.
   self->SetProgressText("distributed Poisson solve");
   self->UpdateProgress(0.8);
   Eigen::MatrixXd sum = SumOverRanks(Eigen::MatrixXd::Constant(1, 1, localScale));
-  const double scale = sum(0, 0) / static_cast<double>(piece.GlobalSize);
+  const double scale = sum(0, 0) / static_cast<double>(first.back());
   vtkLaplaceBeltramiSlepc::LinearSolver poisson;
   failure = poisson.Factor(problem, 1e-10 * scale, 1.0);
   Eigen::MatrixXd phi;
@@ -1743,8 +1951,12 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     return fail("the Poisson solve gave non-finite values");
   }
-  double lowest = piece.Owned > 0 ? phi.minCoeff() : VTK_DOUBLE_MAX, least = 0.0;
+  double lowest = phi.size() > 0 ? phi.minCoeff() : VTK_DOUBLE_MAX, least = 0.0;
   controller->AllReduce(&lowest, &least, 1, vtkCommunicator::MIN_OP);
+  if (first.back() < piece.GlobalSize)
+  {
+    phi = FetchRows(piece, first, piece.DistinctOf, phi); // every owned point: its distinct one's
+  }
   distance = phi.col(0).array() - least;
   if (piece.Owned > 0)
   {

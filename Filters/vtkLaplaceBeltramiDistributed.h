@@ -54,6 +54,15 @@
  * their owners to the piece's ghosts by global row (GhostValues), and each rank computes both
  * steps on its owned points.
  *
+ * Coincident points and detached outliers (lboMerge.h) are decided on each piece, where an owned
+ * point's decision is the whole cloud's (its neighbours are all there). The solves run on the
+ * whole cloud's distinct points, as in serial: a group of coincident points is one row, held by
+ * the rank owning its lowest global id, whether or not the group is split over the ranks. Each
+ * rank numbers the groups it holds, the piece's points learn their rows from their owners, and
+ * every owned point then takes its distinct point's values (FetchRows) and its share of the
+ * area; functions given per point are reduced to the distinct points as share-weighted means
+ * (AddToRows). The merge warnings count the whole cloud and come once, from rank 0.
+ *
  * Not distributed (an error saying so): Skeleton (its contraction and searches run over the
  * whole cloud), the heat-kernel operator (its default width is a global
  * median and its adaptive widths spread over many neighbour rings), and the operator's

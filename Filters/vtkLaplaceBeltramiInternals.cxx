@@ -605,6 +605,29 @@ bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors,
   return true;
 }
 
+thread_local int QuietMerge = 0;
+
+void WarnCoincident(vtkAlgorithm* self, long long count, long long n, long long first)
+{
+  vtkWarningWithObjectMacro(self, << count << " of the " << n
+                                  << " points coincide with another point (closer than "
+                                  << lbo::DuplicateTolerance
+                                  << " times their spacing; the first is point " << first
+                                  << "). Each group of coincident points is treated as one point "
+                                     "whose area element is shared equally among them and whose "
+                                     "values they all take.");
+}
+
+void WarnDetached(
+  vtkAlgorithm* self, long long count, long long n, const std::string& why, long long first)
+{
+  vtkWarningWithObjectMacro(self, << count << " of the " << n << " points " << why
+                                  << "; the first is point " << first
+                                  << ". They are left out of the operator: each gets area "
+                                     "element 0 and the values of the nearest other point. "
+                                     "Remove them first to silence this warning.");
+}
+
 std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g)
 {
   const vtkIdType n = input->GetNumberOfPoints();
@@ -667,35 +690,24 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
       " along it), and the operator needs points that sample a surface; give such a cloud";
   }
   const lbo::MergeSummary& merged = g.Merged->GetSummary();
-  if (merged.Coincident > 0)
+  if (merged.Coincident > 0 && QuietMerge == 0)
   {
-    vtkWarningWithObjectMacro(
-      self, << merged.Coincident << " of the " << n
-            << " points coincide with another point (closer than " << lbo::DuplicateTolerance
-            << " times their spacing; the first is point " << merged.FirstCoincident
-            << "). Each group of coincident points is treated as one point whose area element is "
-               "shared equally among them and whose values they all take.");
+    WarnCoincident(self, merged.Coincident, n, merged.FirstCoincident);
   }
-  if (merged.Outliers > 0)
+  if (merged.Outliers > 0 && QuietMerge == 0)
   {
-    vtkWarningWithObjectMacro(self,
-      << merged.Outliers << " of the " << n
-      << " points are isolated outliers (their neighbourhood is more than "
-      << lbo::OutlierFactor(g.Cloud->GetGraph().K)
-      << " times wider than their neighbours'; the first is point " << merged.FirstOutlier
-      << "). They are left out of the operator: each gets area element 0 and the values of the "
-         "nearest other point. Remove them first to silence this warning.");
+    std::ostringstream why;
+    why << "are isolated outliers (their neighbourhood is more than "
+        << lbo::OutlierFactor(g.Cloud->GetGraph().K) << " times wider than their neighbours')";
+    WarnDetached(self, merged.Outliers, n, why.str(), merged.FirstOutlier);
   }
-  if (merged.Background > 0)
+  if (merged.Background > 0 && QuietMerge == 0)
   {
-    vtkWarningWithObjectMacro(self,
-      << merged.Background << " of the " << n
-      << " points lie off the surface their neighbours sample (sparse background such as scanner "
-         "noise: farther from their neighbours' plane than 0.6 times the neighbours' reach, or in a "
-         "sparse three-dimensional scatter; the first is point "
-      << merged.FirstBackground
-      << "). They are left out of the operator: each gets area element 0 and the values of the "
-         "nearest other point. Remove them first to silence this warning.");
+    WarnDetached(self, merged.Background, n,
+      "lie off the surface their neighbours sample (sparse background such as scanner noise: farther "
+      "from their neighbours' plane than 0.6 times the neighbours' reach, or in a sparse "
+      "three-dimensional scatter)",
+      merged.FirstBackground);
   }
   WarnShapes(self, g);
   if (numberOfNeighbors > m - 1)

@@ -77,6 +77,18 @@ struct Geometry
 /// message.
 std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g);
 
+/// While positive (a distributed run preparing a rank's piece, vtkLaplaceBeltramiDistributed),
+/// PrepareCloud gives no merge warnings: they would count the piece's points, ghosts included,
+/// so the distributed run gives them once, for the whole cloud (WarnCoincident, WarnDetached).
+extern thread_local int QuietMerge;
+
+/// The warning that `count` of `n` points coincide with another, the first being point `first`.
+void WarnCoincident(vtkAlgorithm* self, long long count, long long n, long long first);
+/// The warning that `count` of `n` points are left out of the operator, the first being point
+/// `first`, for the reason `why` (a predicate: "are isolated outliers (...)").
+void WarnDetached(
+  vtkAlgorithm* self, long long count, long long n, const std::string& why, long long first);
+
 /// Every floating and integer setting of the filter (any LaplaceBeltrami class) is a finite number
 /// in its documented range: the clamp macros let NaN through. Returns the error naming the first
 /// bad setting, else an empty string.

@@ -184,6 +184,16 @@ int vtkLaplaceBeltramiOperator::RequestData(
       fd->AddArray(offsets);
       fd->AddArray(columns);
       fd->AddArray(internals::MakeScalarArray("StiffnessValues", stiffness.valuePtr(), stiffness.nonZeros()));
+      // The rows' points and masses: the distinct points (coincident input points are one row).
+      vtkNew<vtkIdTypeArray> points;
+      points->SetName("StiffnessPointIds");
+      points->SetNumberOfTuples(n);
+      for (lbo::Index i = 0; i < n; ++i)
+      {
+        points->SetValue(i, g.Map().Source[i]);
+      }
+      fd->AddArray(points);
+      fd->AddArray(internals::MakeScalarArray("StiffnessMass", g.Area.data(), n));
     }
     this->UpdateProgress(1.0);
     return 1;

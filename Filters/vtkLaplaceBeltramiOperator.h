@@ -82,9 +82,13 @@ public:
   ///@{
   /**
    * Also add the stiffness matrix S in compressed-row form as field data: `StiffnessRowOffsets`
-   * (N + 1 ids), `StiffnessColumns` (ids) and `StiffnessValues` (doubles). S is symmetric and
-   * -Delta = A^-1 S with A = diag(AreaElement), so for example in SciPy
-   * `scipy.sparse.csr_matrix((values, columns, offsets))` rebuilds it. Default off.
+   * (M + 1 ids), `StiffnessColumns` (ids) and `StiffnessValues` (doubles), and per row the input
+   * point it stands for, `StiffnessPointIds` (ids), and its mass, `StiffnessMass` (doubles). S is
+   * symmetric and -Delta = A^-1 S with A = diag(StiffnessMass), so for example in SciPy
+   * `scipy.sparse.csr_matrix((values, columns, offsets))` rebuilds it, acting on f at the points
+   * `f[StiffnessPointIds]`. The rows are the distinct points: M = N and StiffnessMass =
+   * AreaElement unless points coincide (a group of coincident points is one row, whose mass is
+   * the sum of their AreaElement) or outliers were detached (no row; AreaElement 0). Default off.
    */
   vtkSetMacro(ExportOperator, bool);
   vtkGetMacro(ExportOperator, bool);

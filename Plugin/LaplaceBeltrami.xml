@@ -321,7 +321,7 @@
                          number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Also add the stiffness matrix S (symmetric; -Delta = A^-1 S, A = diag(AreaElement)) in compressed-row form as field data StiffnessRowOffsets, StiffnessColumns, StiffnessValues, e.g. for scipy.sparse.csr_matrix. Default off.</Documentation>
+        <Documentation>Also add the stiffness matrix S (symmetric; -Delta = A^-1 S) in compressed-row form as field data StiffnessRowOffsets, StiffnessColumns, StiffnessValues, e.g. for scipy.sparse.csr_matrix, and per row the input point it stands for (StiffnessPointIds) and its mass (StiffnessMass: A = diag(StiffnessMass); the rows are the distinct points, so with coincident points fewer rows than points). Default off.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami" icon=":/LaplaceBeltrami/Icons/Operator.svg"/>

@@ -55,24 +55,49 @@ bool TestScale()
   return true;
 }
 
-// The exported matrix: symmetric CSR with zero row sums, and A^-1 S x reproduces -Delta x.
-bool TestExport()
+// The exported matrix: symmetric CSR with zero row sums, and A^-1 S x reproduces -Delta x, with
+// A = diag(StiffnessMass) on the rows' points StiffnessPointIds. With `copies` exact copies of
+// points appended, the rows are the 500 distinct points and a row's mass is the sum of its
+// copies' AreaElement.
+bool TestExport(int copies)
 {
+  vtkSmartPointer<vtkPolyData> cloud = MakeSphereCloud(500);
+  for (int c = 0; c < copies; ++c)
+  {
+    double x[3];
+    cloud->GetPoints()->GetPoint(7 + 40 * c, x);
+    cloud->GetPoints()->InsertNextPoint(x);
+    cloud->GetPointData()->GetArray("Tag")->InsertNextTuple1(-1.0);
+  }
   vtkNew<vtkLaplaceBeltramiOperator> filter;
   filter->ExportOperatorOn();
   filter->SmoothingOff();
-  filter->SetInputData(MakeSphereCloud(500));
+  filter->SetInputData(cloud);
+  vtkObject::GlobalWarningDisplayOff(); // the coincident points' warning
   filter->Update();
+  vtkObject::GlobalWarningDisplayOn();
   vtkPointSet* out = filter->GetOutput();
   vtkDataArray* offsets = out->GetFieldData()->GetArray("StiffnessRowOffsets");
   vtkDataArray* columns = out->GetFieldData()->GetArray("StiffnessColumns");
   vtkDataArray* values = out->GetFieldData()->GetArray("StiffnessValues");
+  vtkDataArray* ids = out->GetFieldData()->GetArray("StiffnessPointIds");
+  vtkDataArray* mass = out->GetFieldData()->GetArray("StiffnessMass");
   vtkDataArray* area = out->GetPointData()->GetArray("AreaElement");
   vtkDataArray* hn = out->GetPointData()->GetArray("MeanCurvatureNormal");
-  LB_CHECK(offsets && columns && values && area && hn);
-  LB_CHECK(offsets->GetNumberOfTuples() == 501);
+  LB_CHECK(offsets && columns && values && ids && mass && area && hn);
+  LB_CHECK(offsets->GetNumberOfTuples() == 501 && ids->GetNumberOfTuples() == 500 &&
+    mass->GetNumberOfTuples() == 500);
   for (vtkIdType i = 0; i < 500; ++i)
   {
+    // The copies come after the sphere: the rows are its points, in order.
+    LB_CHECK(ids->GetComponent(i, 0) == i);
+    double copiesArea = area->GetComponent(i, 0);
+    for (int c = 0; c < copies; ++c)
+    {
+      copiesArea += i == 7 + 40 * c ? area->GetComponent(500 + c, 0) : 0.0;
+    }
+    // Shares of 1 or 1/2 (a power of two) of the mass, added back: exact.
+    LB_CHECK(mass->GetComponent(i, 0) == copiesArea);
     double rowSum = 0.0, diagonal = 0.0, sx = 0.0;
     for (vtkIdType k = static_cast<vtkIdType>(offsets->GetComponent(i, 0));
          k < static_cast<vtkIdType>(offsets->GetComponent(i + 1, 0)); ++k)
@@ -80,11 +105,12 @@ bool TestExport()
       const vtkIdType j = static_cast<vtkIdType>(columns->GetComponent(k, 0));
       rowSum += values->GetComponent(k, 0);
       diagonal = j == i ? values->GetComponent(k, 0) : diagonal;
-      sx += values->GetComponent(k, 0) * out->GetPoint(j)[0];
+      sx += values->GetComponent(k, 0) *
+        out->GetPoint(static_cast<vtkIdType>(ids->GetComponent(j, 0)))[0];
     }
     LB_CHECK(std::abs(rowSum) < 1e-12 * diagonal);
     // MeanCurvatureNormal = -Delta x / 2 = A^-1 S x / 2 without smoothing.
-    LB_CHECK(std::abs(sx / area->GetComponent(i, 0) / 2.0 - hn->GetComponent(i, 0)) < 1e-9 * (1.0 + std::abs(hn->GetComponent(i, 0))));
+    LB_CHECK(std::abs(sx / mass->GetComponent(i, 0) / 2.0 - hn->GetComponent(i, 0)) < 1e-9 * (1.0 + std::abs(hn->GetComponent(i, 0))));
   }
   return true;
 }
@@ -105,6 +131,6 @@ bool TestNothingToDo()
 
 int TestLaplaceBeltramiOperator(int, char*[])
 {
-  const bool ok = TestSphereMeanCurvature() && TestScale() && TestExport() && TestNothingToDo();
+  const bool ok = TestSphereMeanCurvature() && TestScale() && TestExport(0) && TestExport(10) && TestNothingToDo();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -30,11 +30,16 @@
 
 #include "../Cxx/TestLaplaceBeltramiCloud.h"
 
+#include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkDummyController.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMPIController.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkTable.h"
 
 #include <algorithm>
@@ -42,6 +47,7 @@
 #include <limits>
 #include <cstdio>
 #include <map>
+#include <numeric>
 #include <random>
 #include <string>
 #include <tuple>
@@ -110,6 +116,74 @@ vtkSmartPointer<vtkPolyData> MakeNonUniform(vtkIdType n)
   auto cloud = vtkSmartPointer<vtkPolyData>::New();
   cloud->SetPoints(points);
   return cloud;
+}
+
+// The 2000-point sphere as a scan gives it: exact copies of 60 of its points (10 of them twice),
+// copies of 20 others 1e-9 away (within the 1e-6 spacings that make points coincide), all
+// appended after the sphere, so that a copy's global id is far from its original's; and 2
+// isolated points at three times the radius, detached as outliers.
+vtkSmartPointer<vtkPolyData> MakeScanLike()
+{
+  vtkSmartPointer<vtkPolyData> cloud = MakeSphereCloud(2000);
+  vtkPoints* points = cloud->GetPoints();
+  vtkDataArray* tag = cloud->GetPointData()->GetArray("Tag");
+  auto copy = [&](vtkIdType i, double offset)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    x[0] += offset;
+    points->InsertNextPoint(x);
+    tag->InsertNextTuple1(tag->GetTuple1(i));
+  };
+  for (vtkIdType i = 0; i < 60; ++i)
+  {
+    copy(7 + 33 * i, 0.0);
+  }
+  for (vtkIdType i = 0; i < 10; ++i)
+  {
+    copy(7 + 33 * i, 0.0);
+  }
+  for (vtkIdType i = 0; i < 20; ++i)
+  {
+    copy(20 + 97 * i, 1e-9);
+  }
+  points->InsertNextPoint(3.0, 0.0, 0.0);
+  points->InsertNextPoint(0.0, -3.0, 0.0);
+  tag->InsertNextTuple1(-1.0);
+  tag->InsertNextTuple1(-1.0);
+  return cloud;
+}
+
+// This rank's points of `cloud` with their arrays: the points i with i % ranks = rank, global
+// ids i. Such pieces interleave over the whole cloud, so that every group of coincident points
+// above is split over the ranks.
+vtkSmartPointer<vtkPolyData> Interleaved(vtkPolyData* cloud)
+{
+  const int rank = Controller->GetLocalProcessId();
+  const int ranks = Controller->GetNumberOfProcesses();
+  vtkNew<vtkIdList> mine;
+  for (vtkIdType i = rank; i < cloud->GetNumberOfPoints(); i += ranks)
+  {
+    mine->InsertNextId(i);
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  cloud->GetPoints()->GetPoints(mine, points);
+  auto piece = vtkSmartPointer<vtkPolyData>::New();
+  piece->SetPoints(points);
+  piece->GetPointData()->CopyAllocate(cloud->GetPointData(), mine->GetNumberOfIds());
+  vtkNew<vtkIdList> to;
+  to->SetNumberOfIds(mine->GetNumberOfIds());
+  std::iota(to->begin(), to->end(), vtkIdType(0));
+  piece->GetPointData()->CopyData(cloud->GetPointData(), mine, to);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("GlobalPointIds");
+  for (vtkIdType k = 0; k < mine->GetNumberOfIds(); ++k)
+  {
+    ids->InsertNextValue(mine->GetId(k));
+  }
+  piece->GetPointData()->SetGlobalIds(ids);
+  return piece;
 }
 
 // Adds "Source" = 1 at points 0 and n / 2, else 0, for the geodesic distance.
@@ -388,7 +462,8 @@ double AbsoluteDifference(vtkPointSet* serial, vtkPointSet* piece, const char* n
 // same in both runs) and X = range sqrt(sum A):
 // - the bases: r - c = P (f - c) with P the A-orthogonal projector on their span, so
 //   ||r_d - r_s||_A <= ||P_d - P_s||_A ||f - c||_A <= sine X, and one point's value is at most
-//   the A-norm over sqrt(A_i): sine X / sqrt(min A);
+//   the A-norm over sqrt(A_i): sine X / sqrt(min A) (the smallest positive A: a point without
+//   area takes another's values);
 // - round-off in each run: the coefficients are sums of N terms (error <= N u ||f - c||_A, the
 //   bases being A-normalised) and the values sums of m (error <= m u hmax |c_k|), so at most
 //   m hmax (N + m) u X per run (hmax the largest |h_k(i)|), twice;
@@ -402,7 +477,9 @@ double ReconstructionBound(vtkPointSet* serialEigen, int m, double sine, double 
   for (vtkIdType i = 0; area && i < n; ++i)
   {
     total += area->GetComponent(i, 0);
-    smallest = std::min(smallest, area->GetComponent(i, 0));
+    // Positive areas only: see Scales.
+    const double a = area->GetComponent(i, 0);
+    smallest = a > 0.0 ? std::min(smallest, a) : smallest;
   }
   for (int k = 0; k < m; ++k)
   {
@@ -483,7 +560,10 @@ BasisScales Scales(vtkPointSet* serialEigen, int m)
   for (vtkIdType i = 0; area && i < b.N; ++i)
   {
     b.TotalArea += area->GetComponent(i, 0);
-    b.MinArea = std::min(b.MinArea, area->GetComponent(i, 0));
+    // A detached outlier has no area and its distinct point's values, a coincident point its
+    // group's values and a share of its mass: the smallest positive area bounds every value.
+    const double a = area->GetComponent(i, 0);
+    b.MinArea = a > 0.0 ? std::min(b.MinArea, a) : b.MinArea;
   }
   for (int k = 0; k < m; ++k)
   {
@@ -826,8 +906,10 @@ double ImplicitBound(vtkPointSet* exported, int steps, double time, double areaD
     vtkIdTypeArray::SafeDownCast(exported->GetFieldData()->GetAbstractArray("StiffnessColumns"));
   auto* values =
     vtkDataArray::SafeDownCast(exported->GetFieldData()->GetAbstractArray("StiffnessValues"));
-  vtkDataArray* area = exported->GetPointData()->GetArray("AreaElement");
-  const vtkIdType n = exported->GetNumberOfPoints();
+  // The operator's rows are the distinct points (coincident points one row), with these masses.
+  vtkDataArray* area =
+    vtkDataArray::SafeDownCast(exported->GetFieldData()->GetAbstractArray("StiffnessMass"));
+  const vtkIdType n = area ? area->GetNumberOfTuples() : 0;
   if (!offsets || !columns || !values || !area || offsets->GetNumberOfTuples() != n + 1)
   {
     return 0.0; // fails the comparison
@@ -1023,7 +1105,52 @@ bool CheckReconstructionError(const char* shape, vtkPointSet* eigen)
   return points == 0.0;
 }
 
-bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs)
+// Collects the warnings of the filters it observes.
+class WarningCatcher : public vtkCommand
+{
+public:
+  static WarningCatcher* New() { return new WarningCatcher; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Text += data ? static_cast<const char*>(data) : "";
+    this->Text += "\n";
+  }
+  std::string Text;
+};
+
+// The merge warnings of a distributed run count the whole cloud of MakeScanLike, once (rank 0),
+// as the serial run does: 90 of its 2092 points coincide with another (the first of higher id is
+// 2000) and its 2 far points (2090, 2091) are left out.
+bool CheckMergeWarnings(const char* shape, vtkPolyData* piece)
+{
+  vtkNew<WarningCatcher> catcher;
+  vtkNew<vtkLaplaceBeltramiAreaElements> areas;
+  areas->AddObserver(vtkCommand::WarningEvent, catcher);
+  areas->SetInputData(piece);
+  areas->Update();
+  const std::string& text = catcher->Text;
+  const bool coincident =
+    text.find("90 of the 2092 points coincide with another point") != std::string::npos &&
+    text.find("the first is point 2000") != std::string::npos;
+  // (On one process the serial warning, which tells outliers from background.)
+  const bool detached =
+    text.find("2 of the 2092 points are isolated outliers") != std::string::npos &&
+    text.find("the first is point 2090") != std::string::npos;
+  const bool rank0 = Controller->GetLocalProcessId() == 0;
+  const bool ok = rank0 ? coincident && detached : text.empty();
+  if (rank0)
+  {
+    std::printf("%-12s ranks %d: merge warnings for the whole cloud on rank 0: %s\n", shape,
+      Controller->GetNumberOfProcesses(), coincident && detached ? "yes" : "NO");
+  }
+  return AllMax(ok ? 0.0 : 1.0) == 0.0;
+}
+
+// The distributed filters on `cloud` against serial; with `interleave` on the pieces of
+// Interleaved, else on those of vtkLaplaceBeltramiDistribute. A `merged` cloud is MakeScanLike's:
+// its expected merge warnings are checked once (CheckMergeWarnings) and kept out of the log.
+bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs,
+  bool interleave = false, bool merged = false)
 {
   const int rank = Controller->GetLocalProcessId();
   AddFunction(cloud);
@@ -1031,6 +1158,10 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   // Serial reference on every rank: the filters see a one-process controller.
   vtkNew<vtkDummyController> dummy;
   vtkMultiProcessController::SetGlobalController(dummy);
+  if (merged)
+  {
+    vtkObject::GlobalWarningDisplayOff();
+  }
   const Results serial = RunAll(cloud, pairs);
   vtkNew<vtkLaplaceBeltramiOperator> exporter; // S for the Implicit method's bound
   exporter->SetInputData(cloud);
@@ -1039,15 +1170,22 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   vtkPointSet* exported = vtkPointSet::SafeDownCast(exporter->GetOutputDataObject(0));
   vtkMultiProcessController::SetGlobalController(Controller);
 
-  // The cloud on rank 0 only (as a serial reader gives it), spread over the ranks.
+  // The cloud on rank 0 only (as a serial reader gives it), spread over the ranks; or
+  // interleaved pieces.
   vtkNew<vtkPolyData> empty;
   vtkNew<vtkLaplaceBeltramiDistribute> distribute;
   distribute->SetInputData(rank == 0 ? cloud.Get() : empty.Get());
-  distribute->Update();
-  vtkPolyData* piece = distribute->GetOutput();
+  vtkSmartPointer<vtkPolyData> piece = interleave ? Interleaved(cloud) : nullptr;
+  if (!interleave)
+  {
+    distribute->Update();
+    piece = distribute->GetOutput();
+  }
   const double total = AllSum(piece->GetNumberOfPoints());
   bool ok = total == cloud->GetNumberOfPoints();
   const Results distributed = RunAll(piece, pairs);
+  vtkObject::GlobalWarningDisplayOn();
+  ok = (!merged || CheckMergeWarnings(shape, piece)) && ok;
 
   bool missing = false;
   const double normals = ArrayDifference(serial.Normals, distributed.Normals, "Normals", missing);
@@ -1217,6 +1355,8 @@ int main(int argc, char* argv[])
   bool ok = CheckShape("sphere", MakeSphereCloud(2000), 16);
   ok = CheckShape("open surface", MakeOpenSurface(40), 12) && ok;
   ok = CheckShape("non-uniform", MakeNonUniform(2000), 12) && ok;
+  ok = CheckShape("scan-like", MakeScanLike(), 12, false, true) && ok;
+  ok = CheckShape("interleaved", MakeScanLike(), 12, true, true) && ok;
   int failed = ok ? 0 : 1, any = 0;
   controller->AllReduce(&failed, &any, 1, vtkCommunicator::MAX_OP);
   vtkMultiProcessController::SetGlobalController(nullptr);
