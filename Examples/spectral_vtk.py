@@ -72,10 +72,13 @@ operator.Update()
 fd = operator.GetOutput().GetFieldData()
 csr = [numpy_support.vtk_to_numpy(fd.GetArray(name)) for name in
        ("StiffnessValues", "StiffnessColumns", "StiffnessRowOffsets")]
+# Its rows are the distinct points (coincident points share one): their point ids and masses.
+rows = numpy_support.vtk_to_numpy(fd.GetArray("StiffnessPointIds"))
+mass = numpy_support.vtk_to_numpy(fd.GetArray("StiffnessMass"))
 try:
     from scipy.sparse import csr_matrix
-    S = csr_matrix(tuple(csr), shape=(len(area), len(area)))
-    residual = np.abs(S @ H - (area[:, None] * H) * values).max()  # S h = lambda A h
+    S = csr_matrix(tuple(csr), shape=(len(rows), len(rows)))
+    residual = np.abs(S @ H[rows] - (mass[:, None] * H[rows]) * values).max()  # S h = lambda A h
     print("S from field data: %d nonzeros, max |S h - lambda A h| = %.1e" % (S.nnz, residual))
 except ImportError:
     print("S from field data: %d nonzeros (install python3-scipy to use it as a matrix)" % len(csr[0]))
