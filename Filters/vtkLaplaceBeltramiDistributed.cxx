@@ -1876,8 +1876,9 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   // 1. Heat: (A + t S) u = delta on the whole cloud, delta 1 at the sources' distinct points.
   self->SetProgressText("distributed heat solve");
   self->UpdateProgress(0.6);
-  // (One factorization alive at a time: two SuperLU_dist factorizations of PETSc 3.18 on one
-  // communicator, destroyed one after the other, corrupted the heap on the open surface.)
+  // (One factorization alive at a time: with SuperLU_dist, which PETSC_OPTIONS may choose, two
+  // factorizations of PETSc 3.18 on one communicator, destroyed one after the other, corrupted
+  // the heap on the open surface.)
   std::string failure;
   Eigen::MatrixXd u;
   {

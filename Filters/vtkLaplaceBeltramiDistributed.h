@@ -45,7 +45,7 @@
  *
  * SpectralFilter's Implicit method (ImplicitHeatFlow) solves with the whole cloud's A + t S:
  * the same owned operator rows in global numbering go into a distributed factorization
- * (vtkLaplaceBeltramiSlepc.h LinearSolver: PETSc, SuperLU_dist's LU, assembled by the one
+ * (vtkLaplaceBeltramiSlepc.h LinearSolver: PETSc, MUMPS's Cholesky, assembled by the one
  * function that assembles the eigensolve's S), factorized once for all steps and components.
  *
  * GeodesicDistance (HeatGeodesics) factorizes A + t S and S + eps A the same way; its gradient and

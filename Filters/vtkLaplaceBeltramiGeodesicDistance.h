@@ -31,7 +31,7 @@
  *
  * On a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h HeatGeodesics): the
  * owned points' rows of the whole cloud's operator (as for the eigensolve) and two distributed
- * factorizations (PETSc, SuperLU_dist's LU: A + t S, then S + eps A, one alive at a time), t from
+ * factorizations (PETSc, MUMPS's Cholesky: A + t S, then S + eps A, one alive at a time), t from
  * the whole cloud's median spacing; the gradient and divergence per owned point on the rank's
  * piece, with u and then the field X sent from their owners to the ghosts (the operator's ghost
  * width suffices: both steps read only a point's neighbours in S); the shift by the smallest

@@ -99,18 +99,25 @@ PetscErrorCode Assemble(const Problem& p, MPI_Comm comm, double a, double b, Mat
   PetscCall(MatAssemblyBegin(*m, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(*m, MAT_FINAL_ASSEMBLY));
   PetscCall(MatSetOption(*m, MAT_SYMMETRIC, PETSC_TRUE));
+  if (a > 0.0 && b >= 0.0)
+  {
+    // a A + b S with A > 0 and S >= 0: positive definite (MUMPS's Cholesky then skips pivoting).
+    PetscCall(MatSetOption(*m, MAT_SPD, PETSC_TRUE));
+  }
   return 0;
 }
 
-// KSPPREONLY with a parallel direct factorization: SuperLU_dist's LU by default (3.3 times
-// faster than MUMPS's Cholesky on 2 ranks at 30 000 points, README, Running in parallel), the
-// PC's type and solver package as PETSC_OPTIONS leave them (on `ksp`'s prefix).
+// KSPPREONLY with a parallel direct factorization: MUMPS's Cholesky by default (on 2 ranks at 1M
+// points a rank's peak memory is 0.55 times the serial run's, against 1.44 times with
+// SuperLU_dist's LU, whose symbolic factorization holds the whole matrix on every rank; its
+// eigensolve is 1.7 times the serial one, SuperLU_dist's 1.2 times: README, Running in
+// parallel), the PC's type and solver package as PETSC_OPTIONS leave them (on `ksp`'s prefix).
 PetscErrorCode DirectSolver(KSP ksp, PC* pc)
 {
   PetscCall(KSPSetType(ksp, KSPPREONLY));
   PetscCall(KSPGetPC(ksp, pc));
-  PetscCall(PCSetType(*pc, PCLU));
-  PetscCall(PCFactorSetMatSolverType(*pc, MATSOLVERSUPERLU_DIST));
+  PetscCall(PCSetType(*pc, PCCHOLESKY));
+  PetscCall(PCFactorSetMatSolverType(*pc, MATSOLVERMUMPS));
   return 0;
 }
 

@@ -8,18 +8,20 @@
  * semi-definite) distributed by rows over the ranks of an MPI communicator and A diagonal, in
  * shift-and-invert mode below the spectrum as the serial solver (lboEigensolver.h): mass scaled
  * to mean 1, shift sigma = -1 / N, one parallel direct factorization of S + A / sum_i A_i
- * (SuperLU_dist's LU without row permutation by default: the matrix is symmetric positive
- * definite), tolerance 1e-10. The iteration is the serial path's block Krylov-Schur
+ * (MUMPS's Cholesky by default, the matrix being symmetric positive definite: half the serial
+ * run's memory per rank on 2 ranks, where SuperLU_dist's LU, without row permutation, needs 1.4
+ * times; SuperLU_dist's eigensolve is faster, 1.2 against 1.7 times the serial one at 1M points:
+ * README, Running in parallel), tolerance 1e-10. The iteration is the serial path's block Krylov-Schur
  * (lboBlockEigensolver.h, 8 right-hand sides per solve with PETSc's KSPMatSolve) on each rank's
  * rows, its inner products added over the ranks in rank order, so every rank takes the same
  * steps; the constant modes are not deflated (their components are not known across the ranks)
  * and come out of the iteration. SLEPc's Krylov-Schur (one right-hand side per solve, slower:
  * README, Running in parallel) runs instead with PETSC_OPTIONS="-lbo_eigensolver krylovschur",
  * and for problems too small for the block solver's basis (fewer points than the pairs and two
- * blocks). Measured against MUMPS's Cholesky (README; set OMP_NUM_THREADS=1 per rank on a
- * machine whose cores the ranks already fill). Any setting can be overridden through the
- * standard PETSC_OPTIONS variable: the block solver's KSP and PC have no prefix (e.g.
- * PETSC_OPTIONS="-pc_type cholesky -pc_factor_mat_solver_type mumps"), SLEPc's EPS, ST, KSP and
+ * blocks). (Set OMP_NUM_THREADS=1 per rank on a machine whose cores the ranks already fill.)
+ * Any setting can be overridden through the standard PETSC_OPTIONS variable: the block solver's
+ * KSP and PC have no prefix (e.g. PETSC_OPTIONS="-pc_type lu -pc_factor_mat_solver_type
+ * superlu_dist" for SuperLU_dist's faster, larger LU), SLEPc's EPS, ST, KSP and
  * PC have none either (its factorization under -st_, e.g. "-st_pc_factor_mat_solver_type
  * mumps"). Two options of ours: -lbo_block_size B (right-hand sides per solve, default 8; a
  * value that is not an integer from 1 to 2^20 is an error) and -lbo_eigensolver_view (rank 0
@@ -29,7 +31,7 @@
  * The linear solves (LinearSolver: SpectralFilter's Implicit method, GeodesicDistance's heat
  * method) factorize M = a A + b S once, assembled from the same rows by the same function as the
  * eigensolve's S (entry by entry as lbo::MassPlusStiffness computes it in serial), with the same
- * direct solver: KSPPREONLY and SuperLU_dist's LU, then solve for any number of right-hand
+ * direct solver: KSPPREONLY and MUMPS's Cholesky, then solve for any number of right-hand
  * sides. Their KSP and PC have no prefix either, so the options above set them too.
  *
  * PETSc is initialised on the first call, on the given communicator (ParaView's), with PETSc's

@@ -54,7 +54,7 @@
  * basis may differ, which changes nothing where the transfer is equal on the eigenspace). The
  * number of points of all ranks bounds NumberOfBases. Method Implicit: the owned points' rows of
  * the whole cloud's operator (as for the eigensolve) go into one distributed factorization of
- * A + (Time / steps) S (PETSc, SuperLU_dist's LU; vtkLaplaceBeltramiDistributed.h), used for every
+ * A + (Time / steps) S (PETSc, MUMPS's Cholesky; vtkLaplaceBeltramiDistributed.h), used for every
  * step and component, with the default Time from the whole cloud's median spacing; each rank's
  * output is its own points as in the serial output, to round-off (measured: 1e-14 relative).
  * Without PETSc/SLEPc in the build, an error says that it has no distributed linear solver.

@@ -883,9 +883,9 @@ bool CheckSpectral(const char* shape, const Results& serial, const Results& dist
 // The bound on |r_d(i) - r_s(i)| (each owned point, one column f of the functions) of the
 // Implicit method's `steps` backward-Euler steps y_{j+1} = M^-1 A y_j, M = A + tau S, from the
 // serial operator (S, A: `exported`):
-// - a solve with the symmetric factorization of M (CHOLMOD in serial; SuperLU_dist's LU in the
-//   distributed run, with static pivoting on this diagonally dominant M-matrix the same
-//   elimination as LDL^T) leaves a residual rho = A y_j - M y_{j+1} with |rho| <= gamma |R^T| |R|
+// - a solve with the symmetric factorization of M (CHOLMOD in serial; MUMPS's Cholesky in the
+//   distributed run, or SuperLU_dist's LU, whose static pivoting on this diagonally dominant
+//   M-matrix is the same elimination as LDL^T) leaves a residual rho = A y_j - M y_{j+1} with |rho| <= gamma |R^T| |R|
 //   |y| (Higham, Thm 10.4, gamma = gamma_{3n+1}), and (|R^T| |R|)_pq <= sqrt(M_pp M_qq) by
 //   Cauchy-Schwarz (R^T R = M), so |rho_p| <= gamma sqrt(M_pp) sum_q sqrt(M_qq) |y_q|, and
 //   |y_q| <= range: M^-1 A is non-negative with unit row sums (M 1 = A 1), a maximum principle;
