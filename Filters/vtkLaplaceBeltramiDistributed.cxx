@@ -11,17 +11,10 @@
 
 namespace vtkLaplaceBeltramiDistributed
 {
-namespace
-{
-// Set while a filter runs serially on a rank's piece: the nested RequestData must not distribute
-// again, and the Operator's smoothing takes the global median spacing.
-thread_local int InPiece = 0;
-thread_local double GlobalMedianSpacing = 0.0;
-}
-
 double MedianSpacing(const vtkLaplaceBeltramiInternals::Geometry& g)
 {
-  return GlobalMedianSpacing > 0.0 ? GlobalMedianSpacing : lbo::Median(g.Cloud->GetSpacing());
+  const double whole = vtkLaplaceBeltramiInternals::InPiece.MedianSpacing;
+  return whole > 0.0 ? whole : lbo::Median(g.Cloud->GetSpacing());
 }
 
 bool SelectedFunctions(vtkAlgorithm* self, const char* what, vtkPointSet* input, bool distributed,
@@ -129,7 +122,9 @@ bool Refuse(vtkAlgorithm*, const char*, vtkInformationVector**, int&, const char
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <limits>
 #include <set>
@@ -155,27 +150,24 @@ bool IsHelper(const char* name)
   return n == GidName || n == OwnerName || n == RowName || n == CoordinatesName;
 }
 
+// A filter's serial run on a rank's piece: with the whole cloud's median spacing (when known)
+// and centre (internals::PieceRun).
 struct Scope
 {
-  explicit Scope(double medianSpacing)
-    : Saved(GlobalMedianSpacing)
+  Scope(double medianSpacing, const Eigen::Vector3d& center)
+    : Saved(internals::InPiece)
   {
-    ++InPiece;
-    ++internals::QuietMerge;
-    GlobalMedianSpacing = medianSpacing;
+    ++internals::InPiece.Depth;
+    internals::InPiece.Center = center;
+    internals::InPiece.MedianSpacing = medianSpacing;
   }
-  ~Scope()
-  {
-    --InPiece;
-    --internals::QuietMerge;
-    GlobalMedianSpacing = this->Saved;
-  }
-  double Saved;
+  ~Scope() { internals::InPiece = this->Saved; }
+  internals::PieceRun Saved;
 };
 
 vtkMPIController* Controller()
 {
-  if (InPiece)
+  if (internals::InPiece.Depth > 0)
   {
     return nullptr;
   }
@@ -197,6 +189,7 @@ struct Piece
   std::vector<vtkIdType> Gid; // per owned point
   double Bounds[6] = { 1, -1, 1, -1, 1, -1 };
   double Diagonal = 0.0; // of the whole cloud's bounding box
+  Eigen::Vector3d Center = Eigen::Vector3d::Zero(); // the whole cloud's per-axis median
 
   // The piece with its ghosts, in ascending global id.
   vtkSmartPointer<vtkPolyData> Extended;
@@ -237,6 +230,53 @@ struct Piece
 void OwnedPoint(const Piece& piece, vtkIdType i, double x[3])
 {
   piece.Input->GetPoints()->GetData()->GetTuple(i, x);
+}
+
+// The median of the values of all ranks, the value the serial lbo::Median gives on the whole
+// cloud (the one of rank (n - 1) / 2 in ascending order), the same on every rank: found by
+// bisection on the values' order-preserving 64-bit keys, each step counting the values at or
+// below a key over the ranks (64 reductions of one count; no rank holds more than its own
+// values). Collective.
+double GlobalMedian(vtkMPIController* controller, const std::vector<double>& mine)
+{
+  constexpr std::uint64_t sign = std::uint64_t(1) << 63;
+  std::vector<std::uint64_t> keys(mine.size());
+  for (std::size_t i = 0; i < mine.size(); ++i)
+  {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &mine[i], sizeof(bits));
+    keys[i] = (bits & sign) ? ~bits : (bits | sign);
+  }
+  std::sort(keys.begin(), keys.end());
+  vtkIdType count = static_cast<vtkIdType>(keys.size()), total = 0;
+  controller->AllReduce(&count, &total, 1, vtkCommunicator::SUM_OP);
+  if (total == 0)
+  {
+    return 0.0;
+  }
+  // The smallest key with more than (total - 1) / 2 values at or below it.
+  const vtkIdType wanted = (total - 1) / 2 + 1;
+  std::uint64_t low = 0, high = ~std::uint64_t(0);
+  while (low < high)
+  {
+    const std::uint64_t middle = low + (high - low) / 2;
+    vtkIdType below =
+      static_cast<vtkIdType>(std::upper_bound(keys.begin(), keys.end(), middle) - keys.begin());
+    vtkIdType all = 0;
+    controller->AllReduce(&below, &all, 1, vtkCommunicator::SUM_OP);
+    if (all >= wanted)
+    {
+      high = middle;
+    }
+    else
+    {
+      low = middle + 1;
+    }
+  }
+  const std::uint64_t bits = (low & sign) ? (low & ~sign) : ~low;
+  double value = 0.0;
+  std::memcpy(&value, &bits, sizeof(value));
+  return value;
 }
 
 void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input)
@@ -282,6 +322,16 @@ void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input)
       piece.Bounds[2 * d] = low[d];
       piece.Bounds[2 * d + 1] = high[d];
     }
+  }
+  // The serial run's centre (internals::GetPoints), for the pieces' coordinates.
+  std::vector<double> axis(piece.Owned);
+  for (int d = 0; d < 3; ++d)
+  {
+    for (vtkIdType i = 0; i < piece.Owned; ++i)
+    {
+      axis[i] = input->GetPoints()->GetData()->GetComponent(i, d);
+    }
+    piece.Center[d] = GlobalMedian(controller, axis);
   }
   double all[6];
   double mine[6] = { -low[0], -low[1], -low[2], high[0], high[1], high[2] };
@@ -575,7 +625,7 @@ int RunOnPiece(Piece& piece, const SerialRequest& serial, vtkInformationVector* 
     info->Set(vtkDataObject::DATA_OBJECT(), object);
     out->Append(info);
   }
-  const Scope scope(medianSpacing);
+  const Scope scope(medianSpacing, piece.Center);
   const internals::PreparedCloud prepared(piece.Extended, piece.K, piece.Cloud);
   return serial(ports, out);
 }
@@ -633,24 +683,6 @@ int Failed(vtkAlgorithm* self, const char* what, int mine)
   return 0;
 }
 
-// The median of the values of all ranks (gathered, then the serial lbo::Median: the same
-// value as on the whole cloud, on every rank). Collective.
-double GlobalMedian(vtkMPIController* controller, const std::vector<double>& mine)
-{
-  const int size = controller->GetNumberOfProcesses();
-  std::vector<vtkIdType> counts(size), offsets(size, 0);
-  const vtkIdType count = static_cast<vtkIdType>(mine.size());
-  controller->AllGather(&count, counts.data(), 1);
-  vtkIdType total = 0;
-  for (int r = 0; r < size; ++r)
-  {
-    offsets[r] = total;
-    total += counts[r];
-  }
-  std::vector<double> all(total);
-  controller->AllGatherV(mine.data(), all.data(), count, counts.data(), offsets.data());
-  return lbo::Median(std::move(all));
-}
 
 // The stage of a distributed run, shown beside ParaView's progress bar (before the piece's own
 // stages, which start at 0.05).
@@ -873,7 +905,7 @@ void AgreedNormals(vtkAlgorithm* self, const Piece& piece, double rk, bool ghost
   normals = lbo::Normals::Zero(3, m);
   if (piece.Owned > 0)
   {
-    const Scope scope(0.0);
+    const Scope scope(0.0, piece.Center);
     normals = lbo::ExpandColumns(piece.Cloud.Cloud->ComputeNormals(options), piece.Cloud.Map());
   }
   const bool agree = orientation == vtkLaplaceBeltramiNormals::Consistent;
@@ -1012,10 +1044,18 @@ int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, 
   int ok = piece.Owned == 0 ? 1 : 0;
   if (piece.Owned > 0)
   {
-    const Scope scope(0.0);
+    const Scope scope(0.0, piece.Center);
     ok = internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status) ? 1 : 0;
   }
   return piece.AllMin(ok) ? 1 : Failed(self, what, ok);
+}
+
+// The agreed normals of the piece's points (3 x Extended) as the normals of its cloud, for the
+// filter's run on the piece: computed, as in the serial run, and used as they are.
+void TakeNormals(Piece& piece, const lbo::Normals& normals)
+{
+  piece.Cloud.Normals = lbo::GatherColumns(normals, piece.Cloud.Map());
+  piece.Cloud.NormalsComputed = true;
 }
 
 // PrepareCloud's merge warnings, which the pieces leave out, for the whole cloud: the owned
@@ -1162,10 +1202,36 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
     }
     Extend(piece, source, Exchange(piece, source, GhostWidth(self, reach, rk, median)));
     piece.Cloud = internals::Geometry();
+    if (!useInput)
+    {
+      // The filter's run takes the piece's cloud, prepared here, with the owners' normals as
+      // they are (read from the array, the run would normalise them again: round-off).
+      int ok = 1, status = 1;
+      if (piece.Owned > 0)
+      {
+        const Scope scope(median, piece.Center);
+        ok = internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status);
+      }
+      if (!piece.AllMin(ok))
+      {
+        return Failed(self, what, ok);
+      }
+      if (piece.Owned > 0)
+      {
+        vtkDataArray* sent = piece.Extended->GetPointData()->GetArray(internals::NormalsName);
+        lbo::Normals received(3, piece.Extended->GetNumberOfPoints());
+        for (vtkIdType e = 0; e < received.cols(); ++e)
+        {
+          sent->GetTuple(e, received.col(e).data());
+        }
+        TakeNormals(piece, received);
+      }
+    }
   }
   else if (!useInput && piece.Owned > 0)
   {
     internals::SetNormals(piece.Extended->GetPointData(), internals::MakeNormalsArray(normals));
+    TakeNormals(piece, normals);
   }
   return 1;
 }
@@ -1356,7 +1422,7 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   std::string why;
   if (piece.Owned > 0)
   {
-    const Scope scope(median);
+    const Scope scope(median, piece.Center);
     const internals::PreparedCloud prepared(piece.Extended, piece.K, piece.Cloud);
     int st = 1;
     ok =

@@ -35,7 +35,11 @@
  *    Smoothing also the Gaussian's radius 6 sqrt(SmoothingWidthFactor) h (h the median spacing,
  *    a global median over the owned points of all ranks).
  * Global ids order the points on every rank (the input's global-id attribute, else rank offset
- * plus local index), so that a piece sees its points in the serial order.
+ * plus local index), so that a piece sees its points in the serial order; a piece's coordinates
+ * are centred on the whole cloud's per-axis median (GlobalMedian, a bisection over the ranks), as
+ * the serial run's are, and neighbours equally far come by index (lboNeighbors.h), so that the
+ * per-point arrays on owned points are the serial run's bit for bit (measured; the tests allow
+ * round-off).
  *
  * The filters built on the eigenbasis (Reconstruction, SpectralFilter, Signatures) take the
  * owned points' rows of the distributed eigensolve (Eigenbasis); their only sums over the whole

@@ -473,7 +473,7 @@ std::string GetPoints(vtkPointSet* input, lbo::Points& points, Eigen::Vector3d& 
   // The per-axis median: the core then works on coordinates of the size of the cloud, so that a
   // large offset does not cost digits in sums (the differences of nearby points are exact either
   // way); unlike the middle of the bounding box, one stray far point does not move it.
-  center = MedianPoint(points);
+  center = InPiece.Depth > 0 ? InPiece.Center : MedianPoint(points);
   points.colwise() -= center;
   return {};
 }
@@ -605,7 +605,7 @@ bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors,
   return true;
 }
 
-thread_local int QuietMerge = 0;
+thread_local PieceRun InPiece;
 
 void WarnCoincident(vtkAlgorithm* self, long long count, long long n, long long first)
 {
@@ -690,18 +690,18 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
       " along it), and the operator needs points that sample a surface; give such a cloud";
   }
   const lbo::MergeSummary& merged = g.Merged->GetSummary();
-  if (merged.Coincident > 0 && QuietMerge == 0)
+  if (merged.Coincident > 0 && InPiece.Depth == 0)
   {
     WarnCoincident(self, merged.Coincident, n, merged.FirstCoincident);
   }
-  if (merged.Outliers > 0 && QuietMerge == 0)
+  if (merged.Outliers > 0 && InPiece.Depth == 0)
   {
     std::ostringstream why;
     why << "are isolated outliers (their neighbourhood is more than "
         << lbo::OutlierFactor(g.Cloud->GetGraph().K) << " times wider than their neighbours')";
     WarnDetached(self, merged.Outliers, n, why.str(), merged.FirstOutlier);
   }
-  if (merged.Background > 0 && QuietMerge == 0)
+  if (merged.Background > 0 && InPiece.Depth == 0)
   {
     WarnDetached(self, merged.Background, n,
       "lie off the surface their neighbours sample (sparse background such as scanner noise: farther "

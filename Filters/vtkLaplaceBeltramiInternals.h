@@ -77,10 +77,21 @@ struct Geometry
 /// message.
 std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g);
 
-/// While positive (a distributed run preparing a rank's piece, vtkLaplaceBeltramiDistributed),
-/// PrepareCloud gives no merge warnings: they would count the piece's points, ghosts included,
-/// so the distributed run gives them once, for the whole cloud (WarnCoincident, WarnDetached).
-extern thread_local int QuietMerge;
+/// Set while a distributed run prepares a rank's piece or runs a filter on it
+/// (vtkLaplaceBeltramiDistributed). With Depth > 0 the nested RequestData does not distribute
+/// again, the Operator's smoothing takes MedianSpacing (the whole cloud's, when positive),
+/// PrepareCloud gives no merge warnings (they would count the piece's points, ghosts
+/// included: the distributed run gives them once, for the whole cloud, by WarnCoincident and
+/// WarnDetached), and GetPoints centres the points on Center, the whole cloud's per-axis median
+/// (the serial run's centre) instead of the piece's own, so that a piece's coordinates are those
+/// of the serial run, bit for bit.
+struct PieceRun
+{
+  int Depth = 0;
+  Eigen::Vector3d Center = Eigen::Vector3d::Zero();
+  double MedianSpacing = 0.0;
+};
+extern thread_local PieceRun InPiece;
 
 /// The warning that `count` of `n` points coincide with another, the first being point `first`.
 void WarnCoincident(vtkAlgorithm* self, long long count, long long n, long long first);

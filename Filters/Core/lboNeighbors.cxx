@@ -84,8 +84,13 @@ void NeighborSearch::WithinRadius2(
 {
   std::vector<std::pair<std::size_t, double>> matches;
   nanoflann::SearchParams params;
-  params.sorted = true;
+  params.sorted = false;
   this->Tree->Kd.radiusSearch(q.data(), r2, matches, params);
+  // By distance, equal distances (a scan's grid) by index: the order, and so the sums over the
+  // result, do not depend on the tree's order of visit (a distributed run's piece has another).
+  std::sort(matches.begin(), matches.end(), [](const auto& a, const auto& b) {
+    return a.second < b.second || (a.second == b.second && a.first < b.first);
+  });
   ids.resize(matches.size());
   dist2.resize(matches.size());
   for (std::size_t j = 0; j < matches.size(); ++j)

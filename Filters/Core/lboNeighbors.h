@@ -41,7 +41,8 @@ public:
   /// The k points nearest to q (or all points if fewer), by ascending distance.
   void Nearest(const Eigen::Vector3d& q, Index k, std::vector<Index>& ids,
     std::vector<double>& dist2) const;
-  /// All points with squared distance to q at most r2, by ascending distance.
+  /// All points with squared distance to q at most r2, by ascending distance, equal distances by
+  /// ascending index.
   void WithinRadius2(const Eigen::Vector3d& q, double r2, std::vector<Index>& ids,
     std::vector<double>& dist2) const;
 

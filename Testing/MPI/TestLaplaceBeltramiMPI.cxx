@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The filters on a cloud distributed over the MPI ranks (run by mpiexec with 1, 2 and 3 ranks):
 // on every rank's owned points the distributed results must equal those of the serial run on
-// the whole cloud. Round-off is all that differs (the pieces centre their coordinates on their
-// own middle and sum in their own order), so the bounds are round-off bounds: 1e-12 relative for
+// the whole cloud. Round-off is all that may differ (the pieces take the serial coordinates and
+// order, and the per-point arrays come out equal bit for bit, but a sum over a piece's own order
+// would be allowed), so the bounds are round-off bounds: 1e-12 relative for
 // the point arrays (the target; the sums behind them have at most a few hundred terms of
 // the array's magnitude, each rounded at 1.1e-16) and 1e-9 for the eigenvalues (the eigensolvers'
 // residual tolerance 1e-10 bounds the Ritz values' error by its square times the spectrum's
