@@ -662,12 +662,6 @@ std::string Unsupported(vtkAlgorithm* self)
            "is a median over the whole cloud and its adaptive widths spread over many neighbour "
            "rings); use OperatorType FiniteVolume, or run on one process";
   }
-  auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
-  if (op && op->GetExportOperator())
-  {
-    return "ExportOperator is not available on a distributed cloud (each rank holds only its "
-           "rows); turn it off, or run on one process";
-  }
   return {};
 }
 
@@ -1050,6 +1044,109 @@ int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, 
   return piece.AllMin(ok) ? 1 : Failed(self, what, ok);
 }
 
+// ExportOperator on a distributed cloud, after Restrict: the piece's exported S (the rows of
+// its distinct points, in its own numbering) made this rank's rows of the whole cloud's S, the
+// rows of the groups whose representative it owns (the distributed solves' numbering), their
+// columns in that global numbering, `StiffnessPointIds` the global ids of the rows' points and
+// `StiffnessMass` their masses, with `StiffnessFirstRow` (this rank's first global row) and
+// `StiffnessGlobalRows`. Returns 0 after one error on every rank. Collective.
+int ExportRows(vtkAlgorithm* self, const char* what, const Piece& piece, vtkPointSet* output)
+{
+  auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
+  if (!op || !op->GetExportOperator())
+  {
+    return 1;
+  }
+  vtkFieldData* fd = piece.Owned > 0 ? output->GetFieldData() : nullptr;
+  auto ids = [&](const char* name)
+  { return fd ? vtkIdTypeArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr; };
+  vtkIdTypeArray* offsets = ids("StiffnessRowOffsets");
+  vtkIdTypeArray* columns = ids("StiffnessColumns");
+  vtkIdTypeArray* points = ids("StiffnessPointIds");
+  auto* values = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray("StiffnessValues")) : nullptr;
+  auto* mass = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray("StiffnessMass")) : nullptr;
+  int ok = piece.Owned == 0 || (offsets && columns && points && values && mass);
+  if (!piece.AllMin(ok))
+  {
+    return Failed(self, what, ok);
+  }
+  // The exported rows this rank holds (their point owned), numbered after the ranks before.
+  std::vector<vtkIdType> ownedIndex(piece.ExtendedGid.size(), -1), kept;
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    ownedIndex[piece.OwnedAt[i]] = i;
+  }
+  const vtkIdType rows = points ? points->GetNumberOfTuples() : 0;
+  for (vtkIdType r = 0; r < rows; ++r)
+  {
+    if (ownedIndex[points->GetValue(r)] >= 0)
+    {
+      kept.push_back(r);
+    }
+  }
+  const vtkIdType local = static_cast<vtkIdType>(kept.size());
+  std::vector<vtkIdType> counts(piece.Size, 0);
+  piece.Controller->AllGather(&local, counts.data(), 1);
+  vtkIdType first = 0, total = 0;
+  for (int r = 0; r < piece.Size; ++r)
+  {
+    first += r < piece.Rank ? counts[r] : 0;
+    total += counts[r];
+  }
+  Eigen::MatrixXd ownRow = Eigen::MatrixXd::Constant(piece.Owned, 1, -1.0);
+  for (vtkIdType k = 0; k < local; ++k)
+  {
+    ownRow(ownedIndex[points->GetValue(kept[k])], 0) = static_cast<double>(first + k);
+  }
+  const Eigen::MatrixXd pieceRow = GhostValues(piece, ownRow);
+  vtkNew<vtkIdTypeArray> newOffsets, newColumns, newPoints, firstRow, globalRows;
+  vtkNew<vtkDoubleArray> newValues, newMass;
+  newOffsets->SetName("StiffnessRowOffsets");
+  newColumns->SetName("StiffnessColumns");
+  newPoints->SetName("StiffnessPointIds");
+  newValues->SetName("StiffnessValues");
+  newMass->SetName("StiffnessMass");
+  firstRow->SetName("StiffnessFirstRow");
+  globalRows->SetName("StiffnessGlobalRows");
+  newOffsets->InsertNextValue(0);
+  for (vtkIdType k = 0; k < local && ok; ++k)
+  {
+    const vtkIdType r = kept[k];
+    for (vtkIdType e = offsets->GetValue(r); e < offsets->GetValue(r + 1); ++e)
+    {
+      const double column = pieceRow(points->GetValue(columns->GetValue(e)), 0);
+      ok = column >= 0.0 ? 1 : 0; // a neighbour the pieces merged differently: cannot be
+      newColumns->InsertNextValue(static_cast<vtkIdType>(column));
+      newValues->InsertNextValue(values->GetComponent(e, 0));
+    }
+    newOffsets->InsertNextValue(newColumns->GetNumberOfTuples());
+    newPoints->InsertNextValue(piece.ExtendedGid[points->GetValue(r)]);
+    newMass->InsertNextValue(mass->GetComponent(r, 0));
+  }
+  if (!ok)
+  {
+    vtkErrorWithObjectMacro(self, << what << ": the pieces disagree on which points coincide; "
+                                  << "run on one process, or report this cloud.");
+  }
+  if (!piece.AllMin(ok))
+  {
+    return Failed(self, what, ok);
+  }
+  firstRow->InsertNextValue(first);
+  globalRows->InsertNextValue(total);
+  for (vtkAbstractArray* a : { static_cast<vtkAbstractArray*>(newOffsets),
+         static_cast<vtkAbstractArray*>(newColumns), static_cast<vtkAbstractArray*>(newValues),
+         static_cast<vtkAbstractArray*>(newPoints), static_cast<vtkAbstractArray*>(newMass),
+         static_cast<vtkAbstractArray*>(firstRow), static_cast<vtkAbstractArray*>(globalRows) })
+  {
+    if (fd)
+    {
+      fd->AddArray(a);
+    }
+  }
+  return 1;
+}
+
 // The agreed normals of the piece's points (3 x Extended) as the normals of its cloud, for the
 // filter's run on the piece: computed, as in the serial run, and used as they are.
 void TakeNormals(Piece& piece, const lbo::Normals& normals)
@@ -1328,7 +1425,7 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
         Stage(self, "owned points", 0.95);
         Restrict(piece, result, injected, output);
       }
-      return 1;
+      return ExportRows(self, what, piece, output);
     });
   return true;
 }

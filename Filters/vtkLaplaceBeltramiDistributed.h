@@ -67,11 +67,13 @@
  * area; functions given per point are reduced to the distinct points as share-weighted means
  * (AddToRows). The merge warnings count the whole cloud and come once, from rank 0.
  *
+ * The Operator's ExportOperator gives each rank its rows of the whole cloud's S in that global
+ * numbering (ExportRows; no solver needed).
+ *
  * Not distributed (an error saying so): Skeleton (its contraction and searches run over the
- * whole cloud), the heat-kernel operator (its default width is a global
- * median and its adaptive widths spread over many neighbour rings), and the operator's
- * ExportOperator. The eigensolve and the linear solves need PETSc/SLEPc in the
- * build.
+ * whole cloud) and the heat-kernel operator (its default width is a global median and its
+ * adaptive widths spread over many neighbour rings). The eigensolve and the linear solves need
+ * PETSc/SLEPc in the build.
  */
 #ifndef vtkLaplaceBeltramiDistributed_h
 #define vtkLaplaceBeltramiDistributed_h

@@ -194,6 +194,15 @@ int vtkLaplaceBeltramiOperator::RequestData(
       }
       fd->AddArray(points);
       fd->AddArray(internals::MakeScalarArray("StiffnessMass", g.Area.data(), n));
+      // Where these rows sit in the whole cloud's S (on a distributed cloud each rank's own rows,
+      // vtkLaplaceBeltramiDistributed.h; here all of them).
+      vtkNew<vtkIdTypeArray> firstRow, globalRows;
+      firstRow->SetName("StiffnessFirstRow");
+      firstRow->InsertNextValue(0);
+      globalRows->SetName("StiffnessGlobalRows");
+      globalRows->InsertNextValue(n);
+      fd->AddArray(firstRow);
+      fd->AddArray(globalRows);
     }
     this->UpdateProgress(1.0);
     return 1;

@@ -88,7 +88,12 @@ public:
    * `scipy.sparse.csr_matrix((values, columns, offsets))` rebuilds it, acting on f at the points
    * `f[StiffnessPointIds]`. The rows are the distinct points: M = N and StiffnessMass =
    * AreaElement unless points coincide (a group of coincident points is one row, whose mass is
-   * the sum of their AreaElement) or outliers were detached (no row; AreaElement 0). Default off.
+   * the sum of their AreaElement) or outliers were detached (no row; AreaElement 0).
+   * `StiffnessFirstRow` and `StiffnessGlobalRows` (one id each) say where these rows sit in the
+   * whole cloud's S: 0 and M here; on a cloud distributed over MPI ranks each rank exports its
+   * own rows (the groups whose point of lowest global id it owns), their columns in the global
+   * numbering and StiffnessPointIds as global ids, so the ranks' rows together are the serial S
+   * (measured: entry by entry equal). Default off.
    */
   vtkSetMacro(ExportOperator, bool);
   vtkGetMacro(ExportOperator, bool);

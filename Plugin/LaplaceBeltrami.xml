@@ -321,7 +321,7 @@
                          number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Also add the stiffness matrix S (symmetric; -Delta = A^-1 S) in compressed-row form as field data StiffnessRowOffsets, StiffnessColumns, StiffnessValues, e.g. for scipy.sparse.csr_matrix, and per row the input point it stands for (StiffnessPointIds) and its mass (StiffnessMass: A = diag(StiffnessMass); the rows are the distinct points, so with coincident points fewer rows than points). Default off.</Documentation>
+        <Documentation>Also add the stiffness matrix S (symmetric; -Delta = A^-1 S) in compressed-row form as field data StiffnessRowOffsets, StiffnessColumns, StiffnessValues, e.g. for scipy.sparse.csr_matrix, and per row the input point it stands for (StiffnessPointIds) and its mass (StiffnessMass: A = diag(StiffnessMass); the rows are the distinct points, so with coincident points fewer rows than points; StiffnessFirstRow and StiffnessGlobalRows place them in the whole S: on a distributed cloud each rank exports its own rows, in global numbering). Default off.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami" icon=":/LaplaceBeltrami/Icons/Operator.svg"/>

@@ -1106,6 +1106,109 @@ bool CheckReconstructionError(const char* shape, vtkPointSet* eigen)
   return points == 0.0;
 }
 
+// ExportOperator on the pieces: each rank's rows of the whole cloud's S in global numbering
+// (StiffnessFirstRow, the rows' points as global ids) must be the serial export's rows of the
+// same points, entry by entry (1e-12 relative to the largest entry), with the same masses, and
+// the ranks' rows together exactly the serial rows.
+bool CheckExport(const char* shape, vtkPointSet* exported, vtkPolyData* piece)
+{
+  vtkNew<vtkLaplaceBeltramiOperator> op;
+  op->SetInputData(piece);
+  op->ExportOperatorOn();
+  op->Update();
+  auto* out = vtkPointSet::SafeDownCast(op->GetOutputDataObject(0));
+  auto ids = [](vtkPointSet* o, const char* name)
+  { return vtkIdTypeArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name)); };
+  auto doubles = [](vtkPointSet* o, const char* name)
+  { return vtkDataArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name)); };
+  vtkIdTypeArray* so = ids(exported, "StiffnessRowOffsets");
+  vtkIdTypeArray* sc = ids(exported, "StiffnessColumns");
+  vtkIdTypeArray* sp = ids(exported, "StiffnessPointIds");
+  vtkDataArray* sv = doubles(exported, "StiffnessValues");
+  vtkDataArray* sm = doubles(exported, "StiffnessMass");
+  const bool has = piece->GetNumberOfPoints() > 0;
+  vtkIdTypeArray* dofs = has ? ids(out, "StiffnessRowOffsets") : nullptr;
+  vtkIdTypeArray* dc = has ? ids(out, "StiffnessColumns") : nullptr;
+  vtkIdTypeArray* dp = has ? ids(out, "StiffnessPointIds") : nullptr;
+  vtkDataArray* dv = has ? doubles(out, "StiffnessValues") : nullptr;
+  vtkDataArray* dm = has ? doubles(out, "StiffnessMass") : nullptr;
+  vtkIdTypeArray* df = has ? ids(out, "StiffnessFirstRow") : nullptr;
+  bool ok = so && sc && sp && sv && sm && (!has || (dofs && dc && dp && dv && dm && df));
+  if (AllMax(ok ? 0.0 : 1.0) > 0.0)
+  {
+    if (Controller->GetLocalProcessId() == 0)
+    {
+      std::printf("%-12s ExportOperator on the pieces: arrays missing\n", shape);
+    }
+    return false;
+  }
+  // The global rows' points (every rank's StiffnessPointIds, in rank order).
+  const int ranks = Controller->GetNumberOfProcesses();
+  vtkIdType mine = dp ? dp->GetNumberOfTuples() : 0;
+  std::vector<vtkIdType> counts(ranks), offsets(ranks, 0);
+  Controller->AllGather(&mine, counts.data(), 1);
+  vtkIdType total = 0;
+  for (int r = 0; r < ranks; ++r)
+  {
+    offsets[r] = total;
+    total += counts[r];
+  }
+  std::vector<vtkIdType> local(dp ? dp->GetPointer(0) : nullptr, dp ? dp->GetPointer(0) + mine : nullptr);
+  std::vector<vtkIdType> rowPoint(total);
+  Controller->AllGatherV(local.data(), rowPoint.data(), mine, counts.data(), offsets.data());
+  std::map<vtkIdType, vtkIdType> serialRow;
+  double largest = 0.0;
+  for (vtkIdType r = 0; r < sp->GetNumberOfTuples(); ++r)
+  {
+    serialRow[sp->GetValue(r)] = r;
+  }
+  for (vtkIdType e = 0; e < sv->GetNumberOfTuples(); ++e)
+  {
+    largest = std::max(largest, std::abs(sv->GetComponent(e, 0)));
+  }
+  double worst = 0.0;
+  ok = total == sp->GetNumberOfTuples() &&
+    (!df || df->GetValue(0) == offsets[Controller->GetLocalProcessId()]);
+  for (vtkIdType k = 0; ok && k < mine; ++k)
+  {
+    const auto found = serialRow.find(dp->GetValue(k));
+    ok = found != serialRow.end();
+    if (!ok)
+    {
+      break;
+    }
+    const vtkIdType r = found->second;
+    std::map<vtkIdType, double> serialEntries, entries;
+    for (vtkIdType e = so->GetValue(r); e < so->GetValue(r + 1); ++e)
+    {
+      serialEntries[sp->GetValue(sc->GetValue(e))] = sv->GetComponent(e, 0);
+    }
+    for (vtkIdType e = dofs->GetValue(k); e < dofs->GetValue(k + 1); ++e)
+    {
+      const vtkIdType c = dc->GetValue(e);
+      ok = ok && c >= 0 && c < total;
+      entries[ok ? rowPoint[c] : -1] = dv->GetComponent(e, 0);
+    }
+    ok = ok && entries.size() == serialEntries.size() &&
+      dm->GetComponent(k, 0) == sm->GetComponent(r, 0);
+    for (const auto& [column, value] : serialEntries)
+    {
+      const auto other = entries.find(column);
+      ok = ok && other != entries.end();
+      worst = std::max(worst, ok ? std::abs(other->second - value) : 1e300);
+    }
+  }
+  worst = AllMax(ok ? worst / largest : 1e300);
+  if (Controller->GetLocalProcessId() == 0)
+  {
+    std::printf("%-12s ranks %d, ExportOperator on the pieces: %lld rows (serial %lld), largest "
+                "entry difference %.2e relative\n",
+      shape, ranks, static_cast<long long>(total), static_cast<long long>(sp->GetNumberOfTuples()),
+      worst);
+  }
+  return worst <= 1e-12;
+}
+
 // Collects the warnings of the filters it observes.
 class WarningCatcher : public vtkCommand
 {
@@ -1323,6 +1426,7 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   ok = CheckImplicit(shape, exported, serial, distributed, diagonal) && ok;
   ok = CheckGeodesic(shape, serial, distributed, diagonal) && ok;
   ok = CheckErrors(shape, piece, distributed.Eigen) && ok;
+  ok = CheckExport(shape, exported, piece) && ok;
   ok = CheckReconstructionError(shape, distributed.Eigen) && ok;
   if (rank == 0)
   {
