@@ -47,6 +47,7 @@
 #include <cmath>
 #include <limits>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <random>
@@ -155,17 +156,18 @@ vtkSmartPointer<vtkPolyData> MakeScanLike()
   return cloud;
 }
 
-// This rank's points of `cloud` with their arrays: the points i with i % ranks = rank, global
-// ids i. Such pieces interleave over the whole cloud, so that every group of coincident points
-// above is split over the ranks.
-vtkSmartPointer<vtkPolyData> Interleaved(vtkPolyData* cloud)
+// This rank's points of `cloud` with their arrays, global ids i: the points i with
+// rankOf(i) = rank.
+vtkSmartPointer<vtkPolyData> Pieces(vtkPolyData* cloud, const std::function<int(vtkIdType)>& rankOf)
 {
   const int rank = Controller->GetLocalProcessId();
-  const int ranks = Controller->GetNumberOfProcesses();
   vtkNew<vtkIdList> mine;
-  for (vtkIdType i = rank; i < cloud->GetNumberOfPoints(); i += ranks)
+  for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
   {
-    mine->InsertNextId(i);
+    if (rankOf(i) == rank)
+    {
+      mine->InsertNextId(i);
+    }
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -185,6 +187,25 @@ vtkSmartPointer<vtkPolyData> Interleaved(vtkPolyData* cloud)
   }
   piece->GetPointData()->SetGlobalIds(ids);
   return piece;
+}
+
+// Pieces that interleave over the whole cloud (point i on rank i % ranks), so that every group
+// of coincident points of MakeScanLike is split over the ranks.
+vtkSmartPointer<vtkPolyData> Interleaved(vtkPolyData* cloud)
+{
+  const int ranks = Controller->GetNumberOfProcesses();
+  return Pieces(cloud, [ranks](vtkIdType i) { return static_cast<int>(i % ranks); });
+}
+
+// With more than one rank, the last rank holds only the copies of MakeScanLike (its points from
+// 2000 on, the outliers included) and the others the sphere, interleaved: the last rank holds
+// no row of the distributed solves (its copies' groups are represented elsewhere, its outliers
+// detached).
+vtkSmartPointer<vtkPolyData> CopiesApart(vtkPolyData* cloud)
+{
+  const int ranks = Controller->GetNumberOfProcesses();
+  return Pieces(cloud, [ranks](vtkIdType i)
+    { return ranks == 1 ? 0 : i >= 2000 ? ranks - 1 : static_cast<int>(i % (ranks - 1)); });
 }
 
 // Adds "Source" = 1 at points 0 and n / 2, else 0, for the geodesic distance.
@@ -1250,11 +1271,12 @@ bool CheckMergeWarnings(const char* shape, vtkPolyData* piece)
   return AllMax(ok ? 0.0 : 1.0) == 0.0;
 }
 
-// The distributed filters on `cloud` against serial; with `interleave` on the pieces of
-// Interleaved, else on those of vtkLaplaceBeltramiDistribute. A `merged` cloud is MakeScanLike's:
+// The distributed filters on `cloud` against serial; with `pieces` on the pieces it makes
+// (Interleaved, CopiesApart), else on those of vtkLaplaceBeltramiDistribute. A `merged` cloud is
+// MakeScanLike's:
 // its expected merge warnings are checked once (CheckMergeWarnings) and kept out of the log.
 bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs,
-  bool interleave = false, bool merged = false)
+  vtkSmartPointer<vtkPolyData> (*pieces)(vtkPolyData*) = nullptr, bool merged = false)
 {
   const int rank = Controller->GetLocalProcessId();
   AddFunction(cloud);
@@ -1279,8 +1301,8 @@ bool CheckShape(const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs
   vtkNew<vtkPolyData> empty;
   vtkNew<vtkLaplaceBeltramiDistribute> distribute;
   distribute->SetInputData(rank == 0 ? cloud.Get() : empty.Get());
-  vtkSmartPointer<vtkPolyData> piece = interleave ? Interleaved(cloud) : nullptr;
-  if (!interleave)
+  vtkSmartPointer<vtkPolyData> piece = pieces ? pieces(cloud) : nullptr;
+  if (!pieces)
   {
     distribute->Update();
     piece = distribute->GetOutput();
@@ -1460,8 +1482,9 @@ int main(int argc, char* argv[])
   bool ok = CheckShape("sphere", MakeSphereCloud(2000), 16);
   ok = CheckShape("open surface", MakeOpenSurface(40), 12) && ok;
   ok = CheckShape("non-uniform", MakeNonUniform(2000), 12) && ok;
-  ok = CheckShape("scan-like", MakeScanLike(), 12, false, true) && ok;
-  ok = CheckShape("interleaved", MakeScanLike(), 12, true, true) && ok;
+  ok = CheckShape("scan-like", MakeScanLike(), 12, nullptr, true) && ok;
+  ok = CheckShape("interleaved", MakeScanLike(), 12, Interleaved, true) && ok;
+  ok = CheckShape("copies apart", MakeScanLike(), 12, CopiesApart, true) && ok;
   int failed = ok ? 0 : 1, any = 0;
   controller->AllReduce(&failed, &any, 1, vtkCommunicator::MAX_OP);
   vtkMultiProcessController::SetGlobalController(nullptr);
