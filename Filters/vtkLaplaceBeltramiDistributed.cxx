@@ -1208,6 +1208,36 @@ double WholeMedianSpacing(const Piece& piece)
   return GlobalMedian(piece.Controller, mine);
 }
 
+// A warning (rank 0) when the pieces' ghosts outnumber their owned points and the ghost width
+// comes from a few far points: the largest k-th neighbour distance r_k, which sets the width,
+// gives a spacing more than twice the outlier threshold (lboMerge.h OutlierFactor) times the
+// median spacing. Such points (isolated outliers, detached anyway) make every piece hold much
+// of the others, so the memory is not spread over the ranks. Collective.
+void WarnWideBand(vtkAlgorithm* self, const Piece& piece, double rk)
+{
+  vtkIdType mine[2] = { static_cast<vtkIdType>(piece.ExtendedGid.size()) - piece.Owned,
+    piece.Owned };
+  vtkIdType sums[2] = { 0, 0 };
+  piece.Controller->AllReduce(mine, sums, 2, vtkCommunicator::SUM_OP);
+  if (sums[0] <= sums[1] || sums[1] == 0)
+  {
+    return;
+  }
+  const double median = WholeMedianSpacing(piece);
+  const double widest = rk * std::sqrt(3.14159265358979323846 / (piece.K + 0.5));
+  if (piece.Rank == 0 && median > 0.0 && widest > 2.0 * lbo::OutlierFactor(piece.K) * median)
+  {
+    vtkWarningWithObjectMacro(self, "The pieces hold "
+        << static_cast<double>(sums[0]) / static_cast<double>(sums[1])
+        << " ghost points per owned point: the ghost width follows the largest k-th neighbour "
+           "distance of any point, "
+        << rk << ", a spacing " << widest / median
+        << " times the median, which a few far points (isolated outliers) set. Each process then "
+           "holds much of the whole cloud, and the memory is not spread over the processes; "
+           "remove such points first.");
+  }
+}
+
 // Both distributed runs up to the piece with its ghosts, its cloud (piece.Cloud, for the
 // filter's run on the piece) and agreed normals (and the global median spacing when the
 // operator's smoothing needs it or `wantMedian`). Returns 0 on failure (reported on every rank).
@@ -1254,6 +1284,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
     return 0;
   }
   WarnMerged(self, piece);
+  WarnWideBand(self, piece, rk);
   lbo::Normals normals;
   if (!useInput)
   {

@@ -67,6 +67,10 @@
  * area; functions given per point are reduced to the distinct points as share-weighted means
  * (AddToRows). The merge warnings count the whole cloud and come once, from rank 0.
  *
+ * The widths follow the largest r_k of any point: a few far points (isolated outliers) widen
+ * every piece's band, so that each rank holds much of the cloud (correct, but the memory is not
+ * spread); rank 0 warns then (WarnWideBand).
+ *
  * The Operator's ExportOperator gives each rank its rows of the whole cloud's S in that global
  * numbering (ExportRows; no solver needed).
  *

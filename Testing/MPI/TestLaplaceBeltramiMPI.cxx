@@ -1261,12 +1261,19 @@ bool CheckMergeWarnings(const char* shape, vtkPolyData* piece)
   const bool detached =
     text.find("2 of the 2092 points are isolated outliers") != std::string::npos &&
     text.find("the first is point 2090") != std::string::npos;
+  // The far points' r_k (at least 2, their distance to the sphere) spans the whole cloud, so
+  // every piece holds all the others' points as ghosts, more than the owned ones from 3 ranks
+  // on, and its spacing r_k sqrt(pi / 20.5) >= 0.78 is 9.9 times the median (0.079 on 2000
+  // points of the unit sphere), beyond twice the outlier factor 4.4: the wide band's warning.
+  const int ranks = Controller->GetNumberOfProcesses();
+  const bool wide = text.find("ghost points per owned point") != std::string::npos;
   const bool rank0 = Controller->GetLocalProcessId() == 0;
-  const bool ok = rank0 ? coincident && detached : text.empty();
+  const bool ok = rank0 ? coincident && detached && (ranks < 3 || wide) : text.empty();
   if (rank0)
   {
-    std::printf("%-12s ranks %d: merge warnings for the whole cloud on rank 0: %s\n", shape,
-      Controller->GetNumberOfProcesses(), coincident && detached ? "yes" : "NO");
+    std::printf("%-12s ranks %d: merge warnings for the whole cloud on rank 0: %s; wide ghost "
+                "band warned: %s\n",
+      shape, ranks, coincident && detached ? "yes" : "NO", wide ? "yes" : "no");
   }
   return AllMax(ok ? 0.0 : 1.0) == 0.0;
 }
