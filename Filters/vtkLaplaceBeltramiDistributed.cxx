@@ -710,6 +710,91 @@ Eigen::Vector3d GlobalCentroid(const Piece& piece, const internals::Geometry& g)
   return piece.Owned > 0 ? Eigen::Vector3d(center - g.Center) : center;
 }
 
+// The rank holding global row `row` of a numbering in which rank r holds rows first[r] to
+// first[r + 1] - 1: -1 or the number of ranks when none does.
+int Holder(const std::vector<vtkIdType>& first, vtkIdType row)
+{
+  return static_cast<int>(std::upper_bound(first.begin(), first.end(), row) - first.begin()) - 1;
+}
+
+// One exchange of global row numbers between every pair of ranks (`rows[r]` sent to rank r; what
+// the others sent arrives in Received, in rank order), then of `columns` doubles per row along
+// it: Forward sends a block per sent row and returns a block per received row, Back the
+// reverse. Collective, and so is each of Forward and Back.
+class RowExchange
+{
+public:
+  RowExchange(const Piece& piece, const std::vector<std::vector<long long>>& rows)
+    : Comm(*static_cast<vtkMPICommunicator*>(piece.Controller->GetCommunicator())
+               ->GetMPIComm()
+               ->GetHandle())
+    , SendCounts(piece.Size)
+    , SendOffsets(piece.Size)
+    , ReceiveCounts(piece.Size)
+    , ReceiveOffsets(piece.Size)
+  {
+    std::vector<long long> send;
+    for (int r = 0; r < piece.Size; ++r)
+    {
+      this->SendCounts[r] = static_cast<int>(rows[r].size());
+      this->SendOffsets[r] = static_cast<int>(send.size());
+      send.insert(send.end(), rows[r].begin(), rows[r].end());
+    }
+    MPI_Alltoall(
+      this->SendCounts.data(), 1, MPI_INT, this->ReceiveCounts.data(), 1, MPI_INT, this->Comm);
+    int total = 0;
+    for (int r = 0; r < piece.Size; ++r)
+    {
+      this->ReceiveOffsets[r] = total;
+      total += this->ReceiveCounts[r];
+    }
+    this->Received.resize(total);
+    MPI_Alltoallv(send.data(), this->SendCounts.data(), this->SendOffsets.data(), MPI_LONG_LONG,
+      this->Received.data(), this->ReceiveCounts.data(), this->ReceiveOffsets.data(),
+      MPI_LONG_LONG, this->Comm);
+  }
+
+  std::vector<long long> Received;
+
+  std::vector<double> Forward(const std::vector<double>& out, Eigen::Index columns) const
+  {
+    return this->Move(out, columns, this->SendCounts, this->SendOffsets, this->ReceiveCounts,
+      this->ReceiveOffsets);
+  }
+  std::vector<double> Back(const std::vector<double>& out, Eigen::Index columns) const
+  {
+    return this->Move(out, columns, this->ReceiveCounts, this->ReceiveOffsets, this->SendCounts,
+      this->SendOffsets);
+  }
+
+private:
+  std::vector<double> Move(const std::vector<double>& out, Eigen::Index columns,
+    const std::vector<int>& outCounts, const std::vector<int>& outOffsets,
+    const std::vector<int>& inCounts, const std::vector<int>& inOffsets) const
+  {
+    const int size = static_cast<int>(outCounts.size());
+    const int c = static_cast<int>(columns);
+    std::vector<int> sendCounts(size), sendOffsets(size), receiveCounts(size),
+      receiveOffsets(size);
+    std::size_t total = 0;
+    for (int r = 0; r < size; ++r)
+    {
+      sendCounts[r] = outCounts[r] * c;
+      sendOffsets[r] = outOffsets[r] * c;
+      receiveCounts[r] = inCounts[r] * c;
+      receiveOffsets[r] = inOffsets[r] * c;
+      total += static_cast<std::size_t>(receiveCounts[r]);
+    }
+    std::vector<double> in(total);
+    MPI_Alltoallv(out.data(), sendCounts.data(), sendOffsets.data(), MPI_DOUBLE, in.data(),
+      receiveCounts.data(), receiveOffsets.data(), MPI_DOUBLE, this->Comm);
+    return in;
+  }
+
+  MPI_Comm Comm;
+  std::vector<int> SendCounts, SendOffsets, ReceiveCounts, ReceiveOffsets;
+};
+
 // Rows of a matrix distributed by rows over the ranks, rank r holding rows first[r] to
 // first[r + 1] - 1 of it in `mine`: row rows[j] (a global row) in row j of the result. Each
 // rank sends the rows it holds that another asks for (one request and one reply per pair of
@@ -717,78 +802,47 @@ Eigen::Vector3d GlobalCentroid(const Piece& piece, const internals::Geometry& g)
 Eigen::MatrixXd FetchRows(const Piece& piece, const std::vector<vtkIdType>& first,
   const std::vector<vtkIdType>& rows, const Eigen::MatrixXd& mine)
 {
-  MPI_Comm comm = *static_cast<vtkMPICommunicator*>(piece.Controller->GetCommunicator())
-                     ->GetMPIComm()
-                     ->GetHandle();
-  const int size = piece.Size;
   const Eigen::Index columns = mine.cols();
-  const vtkIdType m = static_cast<vtkIdType>(rows.size());
-  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(m, columns);
+  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()), columns);
   // Requests: the rows held by other ranks, grouped by holder; this rank's own are copied.
-  std::vector<std::vector<long long>> wanted(size);
-  std::vector<std::vector<vtkIdType>> at(size);
-  for (vtkIdType j = 0; j < m; ++j)
+  std::vector<std::vector<long long>> wanted(piece.Size);
+  std::vector<std::vector<Eigen::Index>> at(piece.Size);
+  for (std::size_t j = 0; j < rows.size(); ++j)
   {
-    const int holder =
-      static_cast<int>(std::upper_bound(first.begin(), first.end(), rows[j]) - first.begin()) - 1;
+    const int holder = Holder(first, rows[j]);
     if (holder == piece.Rank)
     {
-      values.row(j) = mine.row(rows[j] - first[piece.Rank]);
+      values.row(static_cast<Eigen::Index>(j)) = mine.row(rows[j] - first[piece.Rank]);
     }
-    else if (holder >= 0 && holder < size)
+    else if (holder >= 0 && holder < piece.Size)
     {
       wanted[holder].push_back(static_cast<long long>(rows[j]));
-      at[holder].push_back(j);
+      at[holder].push_back(static_cast<Eigen::Index>(j));
     }
   }
-  std::vector<int> sendCounts(size), receiveCounts(size), sendOffsets(size), receiveOffsets(size);
-  std::vector<long long> send;
-  for (int r = 0; r < size; ++r)
-  {
-    sendCounts[r] = static_cast<int>(wanted[r].size());
-    sendOffsets[r] = static_cast<int>(send.size());
-    send.insert(send.end(), wanted[r].begin(), wanted[r].end());
-  }
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receiveCounts.data(), 1, MPI_INT, comm);
-  int total = 0;
-  for (int r = 0; r < size; ++r)
-  {
-    receiveOffsets[r] = total;
-    total += receiveCounts[r];
-  }
-  std::vector<long long> asked(total);
-  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG, asked.data(),
-    receiveCounts.data(), receiveOffsets.data(), MPI_LONG_LONG, comm);
+  const RowExchange exchange(piece, wanted);
   // Replies: the asked rows' values, `columns` per row.
   const vtkIdType held = mine.rows();
-  std::vector<double> reply(static_cast<std::size_t>(total) * columns);
-  for (int k = 0; k < total; ++k)
+  std::vector<double> reply(exchange.Received.size() * columns);
+  for (std::size_t k = 0; k < exchange.Received.size(); ++k)
   {
-    const vtkIdType i = static_cast<vtkIdType>(asked[k]) - first[piece.Rank];
+    const vtkIdType i = static_cast<vtkIdType>(exchange.Received[k]) - first[piece.Rank];
     for (Eigen::Index c = 0; c < columns; ++c)
     {
-      reply[static_cast<std::size_t>(k) * columns + c] = i >= 0 && i < held ? mine(i, c) : 0.0;
+      reply[k * columns + c] = i >= 0 && i < held ? mine(i, c) : 0.0;
     }
   }
-  std::vector<int> replyCounts(size), replyOffsets(size), answerCounts(size), answerOffsets(size);
-  for (int r = 0; r < size; ++r)
+  const std::vector<double> answer = exchange.Back(reply, columns);
+  std::size_t k = 0; // the answers come in the order of the requests
+  for (int r = 0; r < piece.Size; ++r)
   {
-    replyCounts[r] = receiveCounts[r] * static_cast<int>(columns);
-    replyOffsets[r] = receiveOffsets[r] * static_cast<int>(columns);
-    answerCounts[r] = sendCounts[r] * static_cast<int>(columns);
-    answerOffsets[r] = sendOffsets[r] * static_cast<int>(columns);
-  }
-  std::vector<double> answer(send.size() * columns);
-  MPI_Alltoallv(reply.data(), replyCounts.data(), replyOffsets.data(), MPI_DOUBLE, answer.data(),
-    answerCounts.data(), answerOffsets.data(), MPI_DOUBLE, comm);
-  for (int r = 0; r < size; ++r)
-  {
-    for (std::size_t k = 0; k < at[r].size(); ++k)
+    for (const Eigen::Index j : at[r])
     {
       for (Eigen::Index c = 0; c < columns; ++c)
       {
-        values(at[r][k], c) = answer[(sendOffsets[r] + k) * columns + c];
+        values(j, c) = answer[k * columns + c];
       }
+      ++k;
     }
   }
   return values;
@@ -796,22 +850,18 @@ Eigen::MatrixXd FetchRows(const Piece& piece, const std::vector<vtkIdType>& firs
 
 // The transpose of FetchRows: the rows `values` (one per entry of `rows`, global rows) added
 // into the rows this rank holds (first[rank] to first[rank + 1] - 1), each row's contributions
-// summed in the order of their rank, then of their place in `rows`. Collective.
+// summed in the order of their rank, then of their place in `rows` (this rank's own sent through
+// the exchange too, so that the order holds). Collective.
 Eigen::MatrixXd AddToRows(const Piece& piece, const std::vector<vtkIdType>& first,
   const std::vector<vtkIdType>& rows, const Eigen::MatrixXd& values)
 {
-  MPI_Comm comm = *static_cast<vtkMPICommunicator*>(piece.Controller->GetCommunicator())
-                     ->GetMPIComm()
-                     ->GetHandle();
-  const int size = piece.Size;
   const Eigen::Index columns = values.cols();
-  std::vector<std::vector<long long>> to(size);
-  std::vector<std::vector<double>> parts(size);
+  std::vector<std::vector<long long>> to(piece.Size);
+  std::vector<std::vector<double>> parts(piece.Size);
   for (std::size_t j = 0; j < rows.size(); ++j)
   {
-    const int holder =
-      static_cast<int>(std::upper_bound(first.begin(), first.end(), rows[j]) - first.begin()) - 1;
-    if (holder >= 0 && holder < size)
+    const int holder = Holder(first, rows[j]);
+    if (holder >= 0 && holder < piece.Size)
     {
       to[holder].push_back(static_cast<long long>(rows[j]));
       for (Eigen::Index c = 0; c < columns; ++c)
@@ -820,45 +870,21 @@ Eigen::MatrixXd AddToRows(const Piece& piece, const std::vector<vtkIdType>& firs
       }
     }
   }
-  std::vector<int> sendCounts(size), receiveCounts(size), sendOffsets(size), receiveOffsets(size);
-  std::vector<long long> send;
-  std::vector<double> sendValues;
-  for (int r = 0; r < size; ++r)
+  const RowExchange exchange(piece, to);
+  std::vector<double> out;
+  for (const std::vector<double>& part : parts)
   {
-    sendCounts[r] = static_cast<int>(to[r].size());
-    sendOffsets[r] = static_cast<int>(send.size());
-    send.insert(send.end(), to[r].begin(), to[r].end());
-    sendValues.insert(sendValues.end(), parts[r].begin(), parts[r].end());
+    out.insert(out.end(), part.begin(), part.end());
   }
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, receiveCounts.data(), 1, MPI_INT, comm);
-  int total = 0;
-  for (int r = 0; r < size; ++r)
-  {
-    receiveOffsets[r] = total;
-    total += receiveCounts[r];
-  }
-  std::vector<long long> received(total);
-  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG,
-    received.data(), receiveCounts.data(), receiveOffsets.data(), MPI_LONG_LONG, comm);
-  std::vector<int> valueCounts(size), valueOffsets(size), inCounts(size), inOffsets(size);
-  for (int r = 0; r < size; ++r)
-  {
-    valueCounts[r] = sendCounts[r] * static_cast<int>(columns);
-    valueOffsets[r] = sendOffsets[r] * static_cast<int>(columns);
-    inCounts[r] = receiveCounts[r] * static_cast<int>(columns);
-    inOffsets[r] = receiveOffsets[r] * static_cast<int>(columns);
-  }
-  std::vector<double> in(static_cast<std::size_t>(total) * columns);
-  MPI_Alltoallv(sendValues.data(), valueCounts.data(), valueOffsets.data(), MPI_DOUBLE,
-    in.data(), inCounts.data(), inOffsets.data(), MPI_DOUBLE, comm);
+  const std::vector<double> in = exchange.Forward(out, columns);
   const vtkIdType held = first[piece.Rank + 1] - first[piece.Rank];
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(held, columns);
-  for (int k = 0; k < total; ++k) // in rank order: the receive buffer is
+  for (std::size_t k = 0; k < exchange.Received.size(); ++k) // in rank order
   {
-    const vtkIdType i = static_cast<vtkIdType>(received[k]) - first[piece.Rank];
+    const vtkIdType i = static_cast<vtkIdType>(exchange.Received[k]) - first[piece.Rank];
     for (Eigen::Index c = 0; c < columns && i >= 0 && i < held; ++c)
     {
-      sum(i, c) += in[static_cast<std::size_t>(k) * columns + c];
+      sum(i, c) += in[k * columns + c];
     }
   }
   return sum;
