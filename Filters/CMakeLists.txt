@@ -4,6 +4,7 @@ set(classes
   vtkLaplaceBeltramiAlgorithm
   vtkLaplaceBeltramiAreaElements
   vtkLaplaceBeltramiEigenvectors
+  vtkLaplaceBeltramiFilter
   vtkLaplaceBeltramiGeodesicDistance
   vtkLaplaceBeltramiNormals
   vtkLaplaceBeltramiOperator
@@ -11,6 +12,7 @@ set(classes
   vtkLaplaceBeltramiReconstruction
   vtkLaplaceBeltramiSignatures
   vtkLaplaceBeltramiSkeleton
+  vtkLaplaceBeltramiSpectralAlgorithm
   vtkLaplaceBeltramiSpectralFilter)
 set(private_classes vtkLaplaceBeltramiDistributed vtkLaplaceBeltramiInternals)
 
@@ -42,7 +44,7 @@ set_property(GLOBAL PROPERTY LaplaceBeltrami_SLEPC "${LaplaceBeltrami_SLEPC}")
 vtk_module_add_module(LaplaceBeltrami::Filters
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes}
-  PRIVATE_HEADERS vtkLaplaceBeltramiSchedule.h)
+  PRIVATE_HEADERS vtkLaplaceBeltramiRequest.h vtkLaplaceBeltramiSchedule.h)
 vtk_module_link(LaplaceBeltrami::Filters PRIVATE LaplaceBeltramiCore)
 if (LaplaceBeltrami_MPI)
   vtk_module_definitions(LaplaceBeltrami::Filters PRIVATE LAPLACEBELTRAMI_HAVE_MPI=1)

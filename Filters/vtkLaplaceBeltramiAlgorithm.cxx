@@ -3,10 +3,13 @@
 
 #include "vtkLaplaceBeltramiInternals.h"
 
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkStringArray.h"
+
 void vtkLaplaceBeltramiAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
   os << indent << "AreaMethod: " << this->GetAreaMethodAsString() << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
@@ -27,13 +30,25 @@ const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
   }
 }
 
-int vtkLaplaceBeltramiAlgorithm::FillInputPortInformation(int, vtkInformation* info)
+std::string vtkLaplaceBeltramiAlgorithm::CheckSettings()
 {
-  return vtkLaplaceBeltramiInternals::FillInputPortInformation(info);
+  const std::string why = this->Superclass::CheckSettings();
+  return !why.empty() ? why
+                      : vtkLaplaceBeltramiInternals::FirstOutOfRange({
+                          vtkLaplaceBeltramiSetting(AreaMethod),
+                          vtkLaplaceBeltramiSetting(Radius),
+                          vtkLaplaceBeltramiSetting(RadiusFactor),
+                        });
 }
 
-int vtkLaplaceBeltramiAlgorithm::RequestDataObject(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkLaplaceBeltramiAlgorithm::RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth)
 {
-  return vtkLaplaceBeltramiInternals::MakeOutput(this, inputVector, outputVector);
+  this->Superclass::RecordSettings(fd, cells, kernelWidth);
+  if (cells)
+  {
+    vtkNew<vtkStringArray> method;
+    method->SetName("AreaMethod");
+    method->InsertNextValue(this->GetAreaMethodAsString());
+    fd->AddArray(method);
+  }
 }

@@ -43,14 +43,15 @@
  * the thread count, bit for bit.
  *
  * Hard input (shared by every LaplaceBeltrami filter, see Filters/Core/lboMerge.h):
- * - Nothing is lost: every input point, cell and point-data array is in the output unchanged;
+ * - Nothing is lost: every input point and point-data array is in the output unchanged, and the
+ *   input's cells as vtkLaplaceBeltramiFilter describes;
  *   the filters add arrays (an input array of the name they write, such as an unusable `Normals`,
  *   is replaced; active normals of another name stay, as a plain array, and `Normals` becomes the
  *   active normals). A filter that writes a family of arrays (`Eigenvector_000`, ...) replaces
  *   the whole family. An empty input gives an empty output and no message.
- * - Inputs: any point set, keeping its type; image data, rectilinear grids and other data sets
- *   are taken as their points (the output is a vtkPolyData of the points with their point and
- *   field data), also as blocks of a multiblock; a vtkTable gives an error saying so.
+ * - Inputs: any data set, the output a vtkPolyData (vtkLaplaceBeltramiFilter: a point set keeps
+ *   its surface cells, image data and rectilinear grids are taken as their points), also as
+ *   blocks of a multiblock; a vtkTable gives an error saying so.
  * - Settings: every floating setting is checked when the filter runs (the clamp macros let NaN
  *   through): NaN gives an error naming the setting. Radius, when set, must lie between a
  *   thousandth of the median spacing and the bounding-box diagonal of the cloud; an infinite
@@ -103,12 +104,12 @@
 #define vtkLaplaceBeltramiAlgorithm_h
 
 #include "LaplaceBeltramiFiltersModule.h"
-#include "vtkPointSetAlgorithm.h"
+#include "vtkLaplaceBeltramiFilter.h"
 
-class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiAlgorithm : public vtkPointSetAlgorithm
+class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiAlgorithm : public vtkLaplaceBeltramiFilter
 {
 public:
-  vtkTypeMacro(vtkLaplaceBeltramiAlgorithm, vtkPointSetAlgorithm);
+  vtkTypeMacro(vtkLaplaceBeltramiAlgorithm, vtkLaplaceBeltramiFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum AreaMethods
@@ -118,15 +119,6 @@ public:
     BSW = 2,
     Geodesic = 3
   };
-
-  ///@{
-  /**
-   * The number k of nearest neighbours for the normals, the local spacing and the minimum
-   * neighbourhood of a cell. Default 20, range 3-1000.
-   */
-  vtkSetClampMacro(NumberOfNeighbors, int, 3, 1000);
-  vtkGetMacro(NumberOfNeighbors, int);
-  ///@}
 
   ///@{
   /**
@@ -163,13 +155,9 @@ protected:
   vtkLaplaceBeltramiAlgorithm() = default;
   ~vtkLaplaceBeltramiAlgorithm() override = default;
 
-  /// Any vtkDataSet: point sets, and image data or rectilinear grids as their points (the
-  /// output is then a vtkPolyData of the points with their point data); a vtkTable or another
-  /// data object gives one error saying what is accepted.
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  std::string CheckSettings() override;
+  void RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth) override;
 
-  int NumberOfNeighbors = 20;
   int AreaMethod = AVD;
   double Radius = 0.0;
   double RadiusFactor = 3.0;

@@ -40,7 +40,9 @@ protected:
   vtkLaplaceBeltramiAreaElements() = default;
   ~vtkLaplaceBeltramiAreaElements() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int GetPieceReach() const override { return ReachCells; }
+  const char* GetFailurePrefix() const override { return "Cannot compute area elements"; }
+  int Execute(vtkLaplaceBeltramiRequest& request) override;
 
 private:
   vtkLaplaceBeltramiAreaElements(const vtkLaplaceBeltramiAreaElements&) = delete;

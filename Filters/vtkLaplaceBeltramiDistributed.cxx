@@ -639,15 +639,14 @@ struct Settings
 
   explicit Settings(vtkAlgorithm* self)
   {
+    if (auto* f = vtkLaplaceBeltramiFilter::SafeDownCast(self))
+    {
+      this->K = f->GetNumberOfNeighbors();
+    }
     if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
     {
-      this->K = a->GetNumberOfNeighbors();
       this->Radius = a->GetRadius();
       this->RadiusFactor = a->GetRadiusFactor();
-    }
-    else if (auto* n = vtkLaplaceBeltramiNormals::SafeDownCast(self))
-    {
-      this->K = n->GetNumberOfNeighbors();
     }
   }
 };

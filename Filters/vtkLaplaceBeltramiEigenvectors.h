@@ -43,14 +43,14 @@
 #define vtkLaplaceBeltramiEigenvectors_h
 
 #include "LaplaceBeltramiFiltersModule.h"
-#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 
 class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiEigenvectors
-  : public vtkLaplaceBeltramiOperatorAlgorithm
+  : public vtkLaplaceBeltramiSpectralAlgorithm
 {
 public:
   static vtkLaplaceBeltramiEigenvectors* New();
-  vtkTypeMacro(vtkLaplaceBeltramiEigenvectors, vtkLaplaceBeltramiOperatorAlgorithm);
+  vtkTypeMacro(vtkLaplaceBeltramiEigenvectors, vtkLaplaceBeltramiSpectralAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -87,8 +87,14 @@ protected:
   ~vtkLaplaceBeltramiEigenvectors() override = default;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  const char* GetFailurePrefix() const override { return "Cannot compute eigenvectors"; }
+  /// This filter computes the eigenpairs itself: on its whole input, or on a distributed cloud
+  /// by the distributed eigensolve (RunDistributed).
+  bool PreparesGeometry() const override { return true; }
+  bool ExecutesOnEmptyInput() const override { return false; }
+  bool RunDistributed(vtkInformation* request, vtkInformationVector** in,
+    vtkInformationVector* out, int& status) override;
+  int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   int NumberOfEigenpairs = 20;
   int Eigensolver = BLOCK;

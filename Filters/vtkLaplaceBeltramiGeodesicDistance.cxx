@@ -3,6 +3,7 @@
 
 #include "vtkLaplaceBeltramiDistributed.h"
 #include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiRequest.h"
 
 #include "lboGeodesic.h"
 
@@ -13,7 +14,7 @@
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPointSet.h"
+#include "vtkPolyData.h"
 #include "vtkPoints.h"
 
 #include <vector>
@@ -81,179 +82,148 @@ void vtkLaplaceBeltramiGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "NumberOfFactorizations: " << this->NumberOfFactorizations << "\n";
 }
 
-int vtkLaplaceBeltramiGeodesicDistance::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+std::string vtkLaplaceBeltramiGeodesicDistance::CheckSettings()
 {
+  const std::string why = this->Superclass::CheckSettings();
+  return !why.empty() ? why : internals::FirstOutOfRange({ vtkLaplaceBeltramiSetting(TimeFactor) });
+}
+
+namespace
+{
+// The input points where the selected array is nonzero, or why there are none.
+std::string Sources(vtkAlgorithm* self, vtkPointSet* input, std::vector<long long>& chosen)
+{
+  vtkDataArray* sources = nullptr;
+  const std::string unusable = internals::SelectedArray(self, input, sources);
+  if (!unusable.empty())
+  {
+    return unusable;
+  }
+  if (!sources)
+  {
+    return "no source array; select a point array (SourceArray) that is nonzero at the source "
+           "points";
+  }
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    for (int c = 0; c < sources->GetNumberOfComponents(); ++c)
+    {
+      if (sources->GetComponent(i, c) != 0.0)
+      {
+        chosen.push_back(i);
+        break;
+      }
+    }
+  }
+  return {};
+}
+}
+
+int vtkLaplaceBeltramiGeodesicDistance::Execute(vtkLaplaceBeltramiRequest& request)
+{
+  vtkPolyData* input = request.GetInput();
+  vtkPolyData* output = request.GetOutputPolyData();
+  const bool empty = request.Empty();
   // A cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h): the distributed heat
   // method, no factorization kept.
-  int distributed = -1;
-  const int status = internals::Guard(this, "Cannot compute geodesic distances", outputVector,
-    [&]() -> int
-    {
-      const vtkSmartPointer<vtkPointSet> input = internals::PointSetInput(inputVector);
-      vtkPointSet* output = vtkPointSet::GetData(outputVector);
-      Eigen::VectorXd distance;
-      double t = 0.0;
-      distributed = vtkLaplaceBeltramiDistributed::HeatGeodesics(this,
-        "Cannot compute geodesic distances", inputVector, output, this->TimeFactor,
-        [&](std::vector<long long>& chosen) -> std::string
-        {
-          if (!input || input->GetNumberOfPoints() == 0)
-          {
-            return {};
-          }
-          vtkDataArray* sources = nullptr;
-          const std::string unusable = internals::SelectedArray(this, input, sources);
-          if (!unusable.empty())
-          {
-            return unusable;
-          }
-          if (!sources)
-          {
-            return "no source array; select a point array (SourceArray) that is nonzero at the "
-                   "source points";
-          }
-          for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-          {
-            for (int c = 0; c < sources->GetNumberOfComponents(); ++c)
-            {
-              if (sources->GetComponent(i, c) != 0.0)
-              {
-                chosen.push_back(i);
-                break;
-              }
-            }
-          }
-          return {};
-        },
-        distance, t);
-      if (distributed <= 0 || !input || input->GetNumberOfPoints() == 0)
-      {
-        return distributed == 0 ? 0 : 1;
-      }
-      vtkPointData* pd = output->GetPointData();
-      pd->AddArray(
-        internals::MakeScalarArray("GeodesicDistance", distance.data(), distance.size()));
-      pd->SetActiveScalars("GeodesicDistance");
-      output->GetFieldData()->AddArray(internals::MakeScalarArray("HeatTime", &t, 1));
-      this->UpdateProgress(1.0);
-      return 1;
-    });
-  if (distributed >= 0 || !status)
+  Eigen::VectorXd distance;
+  double t = 0.0;
+  const int distributed = vtkLaplaceBeltramiDistributed::HeatGeodesics(this,
+    this->GetFailurePrefix(), request.InputVector, output, this->TimeFactor,
+    [&](std::vector<long long>& chosen) -> std::string
+    { return empty ? std::string() : Sources(this, input, chosen); },
+    distance, t);
+  if (distributed == 0)
   {
-    if (!status)
-    {
-      vtkPointSet::GetData(outputVector)->Initialize(); // empty, as in serial
-    }
-    return status;
+    return 0; // the error is printed on every rank
   }
-  return internals::Guard(this, "Cannot compute geodesic distances", outputVector, [&]() -> int {
-    const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
-    vtkPointSet* input = held;
-    vtkPointSet* output = vtkPointSet::GetData(outputVector);
-    if (!input || input->GetNumberOfPoints() == 0)
-    {
-      return 1;
-    }
-    vtkDataArray* sources = nullptr;
-    const std::string unusable = internals::SelectedArray(this, input, sources);
-    if (!unusable.empty())
-    {
-      vtkErrorMacro("Cannot compute geodesic distances: " << unusable << ".");
-      return 0;
-    }
-    if (!sources)
-    {
-      vtkErrorMacro("Cannot compute geodesic distances: no source array; select a point array "
-                    "(SourceArray) that is nonzero at the source points.");
-      return 0;
-    }
-    std::vector<vtkIdType> chosen;
-    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-    {
-      for (int c = 0; c < sources->GetNumberOfComponents(); ++c)
-      {
-        if (sources->GetComponent(i, c) != 0.0)
-        {
-          chosen.push_back(i);
-          break;
-        }
-      }
-    }
-    if (chosen.empty())
-    {
-      vtkErrorMacro("Cannot compute geodesic distances: the array '"
-        << (sources->GetName() ? sources->GetName() : "") << "' is zero at every point; set it "
-        << "nonzero at the source points.");
-      return 0;
-    }
+  request.Distributed = distributed > 0;
+  if (empty)
+  {
+    return 1;
+  }
+  if (request.Distributed)
+  {
+    vtkPointData* pd = output->GetPointData();
+    pd->AddArray(internals::MakeScalarArray("GeodesicDistance", distance.data(), distance.size()));
+    pd->SetActiveScalars("GeodesicDistance");
+    output->GetFieldData()->AddArray(internals::MakeScalarArray("HeatTime", &t, 1));
+    return 1;
+  }
 
-    const Key key = KeyOf(this, input);
-    if (!this->Prepared || !(this->Prepared->Of == key))
+  std::vector<long long> chosen;
+  const std::string unusable = Sources(this, input, chosen);
+  if (!unusable.empty())
+  {
+    return request.Fail(unusable);
+  }
+  if (chosen.empty())
+  {
+    vtkDataArray* sources = nullptr;
+    internals::SelectedArray(this, input, sources);
+    return request.Fail(std::string("the array '") +
+      (sources && sources->GetName() ? sources->GetName() : "") +
+      "' is zero at every point; set it nonzero at the source points");
+  }
+
+  const Key key = KeyOf(this, input);
+  if (!this->Prepared || !(this->Prepared->Of == key))
+  {
+    this->Prepared.reset();
+    if (!this->StartGeometry(request))
     {
-      this->Prepared.reset();
-      auto cache = std::make_unique<Cache>();
-      internals::Geometry& g = cache->Geometry;
-      int status = 1;
-      if (!internals::StartRequest(
-            this, input, this->NumberOfNeighbors, "Cannot compute geodesic distances", g, status))
-      {
-        return status;
-      }
-      lbo::SparseMatrix stiffness;
-      std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
-      if (this->CheckAbort())
-      {
-        return 1;
-      }
-      if (failure.empty())
-      {
-        internals::EnsureNormals(this, input, g);
-        this->UpdateProgress(0.6);
-        const double h = lbo::Median(g.Cloud->GetSpacing());
-        const lbo::Status prepared = cache->Method.Prepare(
-          g.Merged->GetPoints(), g.Normals, stiffness, g.Area, this->TimeFactor * h * h);
-        failure = prepared.Ok ? "" : prepared.Message;
-      }
-      if (!failure.empty())
-      {
-        vtkErrorMacro("Cannot compute geodesic distances: " << failure << ".");
-        return 0;
-      }
-      ++this->NumberOfFactorizations;
-      cache->Of = key;
-      this->Prepared = std::move(cache);
+      return request.Status;
     }
-    const internals::Geometry& g = this->Prepared->Geometry;
-    std::vector<lbo::Index> distinct;
-    for (const vtkIdType i : chosen)
-    {
-      distinct.push_back(g.Map().Target[static_cast<std::size_t>(i)]);
-    }
-    this->UpdateProgress(0.8);
+    auto cache = std::make_unique<Cache>();
+    internals::Geometry& g = cache->Geometry;
+    g = std::move(request.Geometry);
+    request.Geometry = internals::Geometry();
+    lbo::SparseMatrix stiffness;
+    std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
     if (this->CheckAbort())
     {
-      return 1; // cancelled (also when the factorizations were reused: no stage before this one)
+      return 1;
     }
-    Eigen::VectorXd distance;
-    const lbo::Status solved = this->Prepared->Method.Distance(distinct, distance);
-    if (!solved.Ok)
+    if (failure.empty())
     {
-      vtkErrorMacro("Cannot compute geodesic distances: " << solved.Message << ".");
-      return 0;
+      internals::EnsureNormals(this, input, g);
+      this->UpdateProgress(0.6);
+      const double h = lbo::Median(g.Cloud->GetSpacing());
+      const lbo::Status prepared = cache->Method.Prepare(
+        g.Merged->GetPoints(), g.Normals, stiffness, g.Area, this->TimeFactor * h * h);
+      failure = prepared.Ok ? "" : prepared.Message;
     }
-    const Eigen::MatrixXd perInput =
-      g.Map().IsIdentity() ? Eigen::MatrixXd(distance) : lbo::ExpandRows(distance, g.Map());
-
-    internals::PassInput(input, output);
-    vtkPointData* pd = output->GetPointData();
-    internals::AddComputedArrays(g, pd);
-    pd->AddArray(internals::MakeScalarArray("GeodesicDistance", perInput.data(), perInput.rows()));
-    pd->SetActiveScalars("GeodesicDistance");
-    const double t = this->Prepared->Method.Time();
-    internals::RecordSettings(this, g, input, output)
-      ->AddArray(internals::MakeScalarArray("HeatTime", &t, 1));
-    this->UpdateProgress(1.0);
-    return 1;
-  });
+    if (!failure.empty())
+    {
+      return request.Fail(failure);
+    }
+    ++this->NumberOfFactorizations;
+    cache->Of = key;
+    this->Prepared = std::move(cache);
+  }
+  const internals::Geometry& g = this->Prepared->Geometry;
+  request.Kept = &g;
+  std::vector<lbo::Index> distinct;
+  for (const long long i : chosen)
+  {
+    distinct.push_back(g.Map().Target[static_cast<std::size_t>(i)]);
+  }
+  this->UpdateProgress(0.8);
+  if (this->CheckAbort())
+  {
+    return 1; // cancelled (also when the factorizations were reused: no stage before this one)
+  }
+  const lbo::Status solved = this->Prepared->Method.Distance(distinct, distance);
+  if (!solved.Ok)
+  {
+    return request.Fail(solved.Message);
+  }
+  const Eigen::MatrixXd perInput =
+    g.Map().IsIdentity() ? Eigen::MatrixXd(distance) : lbo::ExpandRows(distance, g.Map());
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(internals::MakeScalarArray("GeodesicDistance", perInput.data(), perInput.rows()));
+  pd->SetActiveScalars("GeodesicDistance");
+  t = this->Prepared->Method.Time();
+  output->GetFieldData()->AddArray(internals::MakeScalarArray("HeatTime", &t, 1));
+  return 1;
 }

@@ -78,7 +78,13 @@ protected:
   vtkLaplaceBeltramiGeodesicDistance();
   ~vtkLaplaceBeltramiGeodesicDistance() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  const char* GetFailurePrefix() const override { return "Cannot compute geodesic distances"; }
+  std::string CheckSettings() override;
+  /// On a distributed cloud the heat method runs distributed in Execute, on every rank.
+  int GetPieceReach() const override { return InExecute; }
+  bool PreparesGeometry() const override { return false; }
+  bool ExecutesOnEmptyInput() const override { return true; }
+  int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   double TimeFactor = 1.0;
   int NumberOfFactorizations = 0;

@@ -16,13 +16,11 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkLaplaceBeltramiGeodesicDistance.h"
-#include "vtkLaplaceBeltramiNormals.h"
-#include "vtkLaplaceBeltramiOperator.h"
+#include "vtkGeometryFilter.h"
+#include "vtkIdList.h"
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
-#include "vtkLaplaceBeltramiSignatures.h"
-#include "vtkLaplaceBeltramiSkeleton.h"
-#include "vtkLaplaceBeltramiSpectralFilter.h"
+#include "vtkLaplaceBeltramiRequest.h"
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -200,80 +198,21 @@ void WarnShapes(vtkAlgorithm* self, const Geometry& g)
 
 std::string CheckSettings(vtkAlgorithm* self)
 {
-  std::string why;
-  const auto check = [&why](const char* name, double value, double lo, double hi)
+  auto* filter = vtkLaplaceBeltramiFilter::SafeDownCast(self);
+  return filter ? vtkLaplaceBeltramiAccess::CheckSettings(filter) : std::string();
+}
+
+std::string FirstOutOfRange(std::initializer_list<Setting> settings)
+{
+  for (const Setting& s : settings)
   {
-    if (why.empty())
+    std::string why = CheckRange(s.Name, s.Value, s.Min, s.Max);
+    if (!why.empty())
     {
-      why = CheckRange(name, value, lo, hi);
+      return why;
     }
-  };
-  if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
-  {
-    check("NumberOfNeighbors", a->GetNumberOfNeighbors(), 3, 1000);
-    check("AreaMethod", a->GetAreaMethod(), vtkLaplaceBeltramiAlgorithm::AVD,
-      vtkLaplaceBeltramiAlgorithm::Geodesic);
-    check("Radius", a->GetRadius(), 0.0, VTK_DOUBLE_MAX);
-    check("RadiusFactor", a->GetRadiusFactor(), 1.0, 20.0);
   }
-  if (auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self))
-  {
-    check("OperatorType", o->GetOperatorType(), vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel,
-      vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume);
-    check("KernelWidth", o->GetKernelWidth(), 0.0, VTK_DOUBLE_MAX);
-    check("KernelWidthFactor", o->GetKernelWidthFactor(), 0.1, 100.0);
-    check("KernelSupport", o->GetKernelSupport(), 1.0, 50.0);
-    check("PairsPerSlice", o->GetPairsPerSlice(), 0, 10000);
-  }
-  if (auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self))
-  {
-    check("SmoothingWidthFactor", op->GetSmoothingWidthFactor(), 0.1, 10.0);
-  }
-  if (auto* sf = vtkLaplaceBeltramiSpectralFilter::SafeDownCast(self))
-  {
-    check("Method", sf->GetMethod(), vtkLaplaceBeltramiSpectralFilter::Spectral,
-      vtkLaplaceBeltramiSpectralFilter::Implicit);
-    check("Transfer", sf->GetTransfer(), vtkLaplaceBeltramiSpectralFilter::LowPass,
-      vtkLaplaceBeltramiSpectralFilter::Heat);
-    check("NumberOfBases", sf->GetNumberOfBases(), 1, 10000);
-    check("Cutoff", sf->GetCutoff(), 0.0, VTK_DOUBLE_MAX);
-    check("TaperWidth", sf->GetTaperWidth(), 0.0, 0.95);
-    check("BandLow", sf->GetBandLow(), 0.0, VTK_DOUBLE_MAX);
-    check("BandHigh", sf->GetBandHigh(), 0.0, VTK_DOUBLE_MAX);
-    check("Gain", sf->GetGain(), 0.0, 100.0);
-    check("Time", sf->GetTime(), 0.0, VTK_DOUBLE_MAX);
-    check("ImplicitSteps", sf->GetImplicitSteps(), 1, 1000);
-  }
-  if (auto* sig = vtkLaplaceBeltramiSignatures::SafeDownCast(self))
-  {
-    check("NumberOfEigenpairs", sig->GetNumberOfEigenpairs(), 2, 10000);
-    check("NumberOfTimes", sig->GetNumberOfTimes(), 1, 1000);
-    check("MinimumTime", sig->GetMinimumTime(), 0.0, VTK_DOUBLE_MAX);
-    check("MaximumTime", sig->GetMaximumTime(), 0.0, VTK_DOUBLE_MAX);
-    check("NumberOfEnergies", sig->GetNumberOfEnergies(), 1, 1000);
-    check("NumberOfGPSComponents", sig->GetNumberOfGPSComponents(), 1, 10000);
-  }
-  if (auto* geo = vtkLaplaceBeltramiGeodesicDistance::SafeDownCast(self))
-  {
-    check("TimeFactor", geo->GetTimeFactor(), 0.1, 100.0);
-  }
-  if (auto* sk = vtkLaplaceBeltramiSkeleton::SafeDownCast(self))
-  {
-    check("ContractionWeight", sk->GetContractionWeight(), 0.001, 100.0);
-    check("ContractionGrowth", sk->GetContractionGrowth(), 1.1, 10.0);
-    check("AttractionWeight", sk->GetAttractionWeight(), 0.01, 100.0);
-    check("AreaRatio", sk->GetAreaRatio(), 1e-6, 0.5);
-    check("MaximumIterations", sk->GetMaximumIterations(), 1, 100);
-    check("SampleRadiusFactor", sk->GetSampleRadiusFactor(), 0.5, 100.0);
-    check("LoopLength", sk->GetLoopLength(), 0.0, 1000.0);
-  }
-  if (auto* normals = vtkLaplaceBeltramiNormals::SafeDownCast(self))
-  {
-    check("NumberOfNeighbors", normals->GetNumberOfNeighbors(), 3, 1000);
-    check("RobustIterations", normals->GetRobustIterations(), 0, 100);
-    check("RobustScale", normals->GetRobustScale(), 0.05, 10.0);
-  }
-  return why;
+  return {};
 }
 
 std::string CheckScaledSettings(vtkAlgorithm* self, const Geometry& g)
@@ -577,14 +516,14 @@ bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors,
   {
     return false; // cancelled before it started
   }
-  std::string why = CheckSettings(self);
-  if (why.empty() && Offered.Prepared && Offered.Input == input &&
+  std::string why;
+  if (Offered.Prepared && Offered.Input == input &&
     Offered.Neighbors == numberOfNeighbors && Offered.Prepared->Cloud)
   {
     g = std::move(*Offered.Prepared);
     Offered = Offer{};
   }
-  else if (why.empty())
+  else
   {
     why = PrepareCloud(self, input, numberOfNeighbors, g);
   }
@@ -901,7 +840,8 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
 }
 
 std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometry& g,
-  lbo::Index numberOfEigenpairs, const char* countName, lbo::Index outputPoints)
+  lbo::Index numberOfEigenpairs, const char* countName, lbo::Index outputPoints,
+  int pairsPerSlice)
 {
   const lbo::Index m = g.Size();
   double entries = lbo::FiniteVolumeEntriesPerRow;
@@ -913,7 +853,7 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
   }
   const lbo::MemoryEstimate need = numberOfEigenpairs > 0
     ? lbo::EstimateEigenMemory(m, numberOfEigenpairs, entries, outputPoints,
-        lbo::EigensolverType::Block, self->GetPairsPerSlice())
+        lbo::EigensolverType::Block, pairsPerSlice)
     : lbo::EstimateOperatorMemory(m, entries);
   std::string what;
   const double limit = MemoryLimit(what);
@@ -940,7 +880,7 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
   return msg.str();
 }
 
-std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
+std::string ComputeSpectrum(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointSet* input,
   Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum,
   lbo::EigensolverType solver, bool outputArrays)
 {
@@ -950,8 +890,9 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
   // they are not the distinct points.
   const lbo::Index outputPoints =
     outputArrays || !g.Map().IsIdentity() ? g.InputSize() : 0;
-  const std::string memory = CheckMemory(
-    self, g, std::min<lbo::Index>(numberOfEigenpairs, g.Size()), countName, outputPoints);
+  const std::string memory = CheckMemory(self, g,
+    std::min<lbo::Index>(numberOfEigenpairs, g.Size()), countName, outputPoints,
+    self->GetPairsPerSlice());
   if (!memory.empty())
   {
     return memory;
@@ -1045,33 +986,13 @@ void AddComputedArrays(const Geometry& g, vtkPointData* pd)
   }
 }
 
-vtkFieldData* RecordSettings(vtkLaplaceBeltramiAlgorithm* self, const Geometry& g, vtkPointSet* input, vtkPointSet* output)
+vtkFieldData* RecordSettings(vtkAlgorithm* self, const Geometry& g, vtkPointSet* input, vtkPointSet* output)
 {
   vtkNew<vtkFieldData> fd;
   fd->PassData(input->GetFieldData());
-  const auto addString = [&](const char* name, const char* value) {
-    vtkNew<vtkStringArray> array;
-    array->SetName(name);
-    array->InsertNextValue(value);
-    fd->AddArray(array);
-  };
-  if (!g.Boundary.empty())
+  if (auto* filter = vtkLaplaceBeltramiFilter::SafeDownCast(self))
   {
-    addString("AreaMethod", self->GetAreaMethodAsString());
-  }
-  if (auto* op = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self))
-  {
-    addString("OperatorType", op->GetOperatorTypeAsString());
-    if (op->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
-    {
-      fd->AddArray(MakeScalarArray("KernelWidth", &g.KernelWidth, 1));
-      const double flags[3] = { static_cast<double>(op->GetAdaptiveKernelWidth() != 0),
-        static_cast<double>(op->GetNormalizeKernel() != 0),
-        static_cast<double>(op->GetCreaseAwareDistance() != 0) };
-      fd->AddArray(MakeScalarArray("AdaptiveKernelWidth", flags, 1));
-      fd->AddArray(MakeScalarArray("NormalizeKernel", flags + 1, 1));
-      fd->AddArray(MakeScalarArray("CreaseAwareDistance", flags + 2, 1));
-    }
+    vtkLaplaceBeltramiAccess::RecordSettings(filter, fd, !g.Boundary.empty(), g.KernelWidth);
   }
   output->SetFieldData(fd);
   return fd;
@@ -1124,7 +1045,7 @@ bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vecto
 namespace
 {
 // Eigenbasis's work: an empty string on success (or when aborted), else what went wrong.
-std::string EigenbasisOrFailure(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
+std::string EigenbasisOrFailure(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointSet* input,
   Geometry& g, int count, const char* countName, Eigen::MatrixXd& basis,
   std::vector<double>& area, Eigen::VectorXd* values)
 {
@@ -1159,7 +1080,7 @@ std::string EigenbasisOrFailure(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPo
 }
 }
 
-bool Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what, vtkPointSet* input,
+bool Eigenbasis(vtkLaplaceBeltramiSpectralAlgorithm* self, const char* what, vtkPointSet* input,
   Geometry& g, int count, const char* countName, Eigen::MatrixXd& basis,
   std::vector<double>& area, Eigen::VectorXd* values, int& status)
 {
@@ -1279,60 +1200,108 @@ int FillInputPortInformation(vtkInformation* info)
   return 1;
 }
 
-int MakeOutput(vtkAlgorithm* self, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector, int port)
+bool AcceptInput(vtkAlgorithm* self, vtkInformationVector** inputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
-  if (!input)
-  {
-    return 0;
-  }
-  if (!vtkDataSet::SafeDownCast(input))
+  if (input && !vtkDataSet::SafeDownCast(input))
   {
     vtkErrorWithObjectMacro(self, "Cannot take a " << input->GetClassName()
                                   << " as input: the LaplaceBeltrami filters take point sets "
                                      "(vtkPolyData, vtkUnstructuredGrid, vtkStructuredGrid, ...), "
                                      "or image data and rectilinear grids, whose points they use; "
                                      "convert it first (Table To Points for a table).");
-    return 0;
+    return false;
   }
-  const char* type = vtkPointSet::SafeDownCast(input) ? input->GetClassName() : "vtkPolyData";
-  vtkDataObject* output = vtkDataObject::GetData(outputVector, port);
-  if (!output || !output->IsA(type))
+  return true;
+}
+
+namespace
+{
+// The surface cells of `input` (vtkGeometryFilter: 2-D cells, the boundary faces of 3-D cells,
+// lines and vertices, with their cell data) on `output`'s points, which are the input's own in
+// their order: vtkGeometryFilter leaves out unused points, so its cells are mapped back to the
+// input's point ids.
+void SurfaceCells(vtkPointSet* input, vtkPolyData* output)
+{
+  vtkSmartPointer<vtkPointSet> bare = vtk::TakeSmartPointer(input->NewInstance());
+  bare->ShallowCopy(input);
+  bare->GetPointData()->Initialize(); // the point data stay with the input's points
+  bare->GetFieldData()->Initialize();
+  vtkNew<vtkGeometryFilter> surface;
+  surface->SetInputData(bare);
+  surface->PassThroughPointIdsOn();
+  surface->Update();
+  vtkPolyData* made = surface->GetOutput();
+  auto* ids = vtkIdTypeArray::SafeDownCast(
+    made->GetPointData()->GetArray(surface->GetOriginalPointIdsName()));
+  if (!ids)
   {
-    vtkSmartPointer<vtkDataObject> made;
-    if (vtkPointSet::SafeDownCast(input))
-    {
-      made = vtk::TakeSmartPointer(input->NewInstance());
-    }
-    else
-    {
-      made = vtkSmartPointer<vtkPolyData>::New();
-    }
-    outputVector->GetInformationObject(port)->Set(vtkDataObject::DATA_OBJECT(), made);
+    return;
   }
-  return 1;
+  const auto mapped = [ids](vtkCellArray* cells)
+  {
+    vtkNew<vtkCellArray> result;
+    result->DeepCopy(cells);
+    vtkNew<vtkIdList> point;
+    for (vtkIdType c = 0; c < result->GetNumberOfCells(); ++c)
+    {
+      result->GetCellAtId(c, point);
+      for (vtkIdType j = 0; j < point->GetNumberOfIds(); ++j)
+      {
+        point->SetId(j, ids->GetValue(point->GetId(j)));
+      }
+      result->ReplaceCellAtId(c, point);
+    }
+    return result;
+  };
+  output->SetVerts(mapped(made->GetVerts()));
+  output->SetLines(mapped(made->GetLines()));
+  output->SetPolys(mapped(made->GetPolys()));
+  output->SetStrips(mapped(made->GetStrips()));
+  output->GetCellData()->ShallowCopy(made->GetCellData());
+}
+}
+
+vtkSmartPointer<vtkPolyData> PolyDataInput(vtkInformationVector* port)
+{
+  vtkDataSet* input = port ? vtkDataSet::GetData(port) : nullptr;
+  if (!input)
+  {
+    return nullptr;
+  }
+  if (auto* poly = vtkPolyData::SafeDownCast(input))
+  {
+    return poly;
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  auto* pointSet = vtkPointSet::SafeDownCast(input);
+  if (pointSet && pointSet->GetPoints())
+  {
+    poly->SetPoints(pointSet->GetPoints());
+  }
+  else
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(input->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+    {
+      points->SetPoint(i, input->GetPoint(i));
+    }
+    poly->SetPoints(points);
+  }
+  poly->GetPointData()->ShallowCopy(input->GetPointData());
+  poly->GetFieldData()->ShallowCopy(input->GetFieldData());
+  if (pointSet && pointSet->GetNumberOfCells() > 0 && pointSet->GetNumberOfPoints() > 0)
+  {
+    SurfaceCells(pointSet, poly);
+  }
+  return poly;
 }
 
 vtkSmartPointer<vtkPointSet> PointSetInput(vtkInformationVector** inputVector)
 {
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
-  if (!input || vtkPointSet::SafeDownCast(input))
-  {
-    return vtkPointSet::SafeDownCast(input);
-  }
-  auto poly = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(input->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    points->SetPoint(i, input->GetPoint(i));
-  }
-  poly->SetPoints(points);
-  poly->GetPointData()->ShallowCopy(input->GetPointData());
-  poly->GetFieldData()->ShallowCopy(input->GetFieldData());
-  return poly;
+  return PolyDataInput(inputVector[0]);
 }
 
 void PassInput(vtkPointSet* input, vtkPointSet* output)

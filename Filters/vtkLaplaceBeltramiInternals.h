@@ -15,6 +15,7 @@
 #include "vtkSmartPointer.h"
 
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,8 +28,10 @@ class vtkFieldData;
 class vtkInformation;
 class vtkLaplaceBeltramiAlgorithm;
 class vtkLaplaceBeltramiOperatorAlgorithm;
+class vtkLaplaceBeltramiSpectralAlgorithm;
 class vtkPointData;
 class vtkPointSet;
+class vtkPolyData;
 
 namespace vtkLaplaceBeltramiInternals
 {
@@ -100,10 +103,30 @@ void WarnCoincident(vtkAlgorithm* self, long long count, long long n, long long 
 void WarnDetached(
   vtkAlgorithm* self, long long count, long long n, const std::string& why, long long first);
 
-/// Every floating and integer setting of the filter (any LaplaceBeltrami class) is a finite number
-/// in its documented range: the clamp macros let NaN through. Returns the error naming the first
-/// bad setting, else an empty string.
+/// The filter's own settings check (vtkLaplaceBeltramiFilter::CheckSettings, each class
+/// checking its settings); empty for another algorithm.
 std::string CheckSettings(vtkAlgorithm* self);
+
+/// A setting and its range, for FirstOutOfRange.
+struct Setting
+{
+  const char* Name;
+  double Value;
+  double Min;
+  double Max;
+};
+
+/// Empty when every setting is a finite number in its range (the clamp macros let NaN through),
+/// else the error naming the first that is not.
+std::string FirstOutOfRange(std::initializer_list<Setting> settings);
+
+/// The setting `name` of `this` with the range of its vtkSetClampMacro, for FirstOutOfRange.
+#define vtkLaplaceBeltramiSetting(name)                                                          \
+  vtkLaplaceBeltramiInternals::Setting                                                           \
+  {                                                                                              \
+    #name, static_cast<double>(this->name), static_cast<double>(this->Get##name##MinValue()),    \
+      static_cast<double>(this->Get##name##MaxValue())                                           \
+  }
 
 /// The settings in coordinate units against the cloud (after PrepareCloud): Radius, when set,
 /// between a thousandth of the median spacing h and the bounding-box diagonal D; KernelWidth of a
@@ -135,7 +158,7 @@ void RemoveFamily(vtkPointData* pd, const char* prefix);
 /// array (an input array of another name is passed through).
 void SetNormals(vtkPointData* pd, vtkDataArray* normals);
 
-/// The start every filter's RequestData shares: CheckSettings, PrepareCloud and
+/// The start of a filter's work on a cloud (after its settings were checked): PrepareCloud and
 /// CheckScaledSettings, with the abort checks before and after them. Returns true to go on; otherwise `status` is what RequestData returns (1 when
 /// cancelled; 0 after one error "<what>: <why>.").
 bool StartRequest(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, const char* what,
@@ -183,7 +206,8 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
 /// once more for outputPoints points), would need more memory than the machine has (or
 /// LAPLACEBELTRAMI_MEMORY_LIMIT allows). Estimates by lboMemory.h; call after PrepareCloud.
 std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometry& g,
-  lbo::Index numberOfEigenpairs, const char* countName, lbo::Index outputPoints);
+  lbo::Index numberOfEigenpairs, const char* countName, lbo::Index outputPoints,
+  int pairsPerSlice = 0);
 
 /// The NumberOfEigenpairs smallest eigenpairs of the filter's operator on the distinct points
 /// (reduced to their number with a warning when larger). Returns an empty string on success,
@@ -192,7 +216,7 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
 /// slicing, the progress text names the slice). The filter's PairsPerSlice is passed to the
 /// core. outputArrays: the caller writes the eigenvectors as point arrays (for the memory check;
 /// otherwise only the basis itself, expanded to the input points when they differ, is counted).
-std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
+std::string ComputeSpectrum(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointSet* input,
   Geometry& g, int numberOfEigenpairs, const char* countName, lbo::EigenResult& spectrum,
   lbo::EigensolverType solver = lbo::EigensolverType::Block, bool outputArrays = false);
 
@@ -201,9 +225,8 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointS
 void AddComputedArrays(const Geometry& g, vtkPointData* pd);
 
 /// Gives `output` field data of its own (a shallow copy shares the input's) with the input's
-/// arrays and string arrays recording the settings used (AreaMethod; with an operator also
-/// OperatorType, and KernelWidth for the heat kernel).
-vtkFieldData* RecordSettings(vtkLaplaceBeltramiAlgorithm* self, const Geometry& g, vtkPointSet* input, vtkPointSet* output);
+/// arrays and the settings the filter records (vtkLaplaceBeltramiFilter::RecordSettings).
+vtkFieldData* RecordSettings(vtkAlgorithm* self, const Geometry& g, vtkPointSet* input, vtkPointSet* output);
 
 /// Copies the input points, minus the middle of their bounding box (returned in `center`), into
 /// `points`. Returns an empty string on success, otherwise why the points cannot be used
@@ -231,7 +254,7 @@ bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vecto
 /// given (and then also required from the input). Returns true to go on; false when the filter
 /// must stop, `status` then what its RequestData returns: 1 when cancelled, 0 after one error
 /// "<what>: <why>.".
-bool Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what, vtkPointSet* input,
+bool Eigenbasis(vtkLaplaceBeltramiSpectralAlgorithm* self, const char* what, vtkPointSet* input,
   Geometry& g, int count, const char* countName, Eigen::MatrixXd& basis,
   std::vector<double>& area, Eigen::VectorXd* values, int& status);
 
@@ -257,16 +280,20 @@ vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals);
 vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* values, lbo::Index n);
 
 /// The input port: any vtkDataSet (point sets; image data, rectilinear grids and other data sets
-/// are taken as their points) and vtkTable (refused by MakeOutput with a message).
+/// are taken as their points) and vtkTable (refused by AcceptInput with a message).
 int FillInputPortInformation(vtkInformation* info);
 
-/// REQUEST_DATA_OBJECT of port `port`: the input's type for a point set, vtkPolyData for another
-/// data set; for anything else one error saying what is accepted, and 0.
-int MakeOutput(vtkAlgorithm* self, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector, int port = 0);
+/// Whether the first input is a data set (or absent); else one error saying what is accepted.
+bool AcceptInput(vtkAlgorithm* self, vtkInformationVector** inputVector);
 
-/// The input as a point set: itself, or for another data set (image data, a rectilinear grid) a
-/// vtkPolyData of its points with its point and field data (shallow). Null without input.
+/// The data set of an input port as a vtkPolyData with every point in its order and all point
+/// and field data (shallow): a vtkPolyData itself; another point set with its surface cells
+/// (2-D cells as polygons, the boundary faces of 3-D cells, lines and vertices, with their cell
+/// data, by vtkGeometryFilter on the input's own points); image data and rectilinear grids as
+/// their points. Null without a data set.
+vtkSmartPointer<vtkPolyData> PolyDataInput(vtkInformationVector* port);
+
+/// PolyDataInput of the first input port, as a point set.
 vtkSmartPointer<vtkPointSet> PointSetInput(vtkInformationVector** inputVector);
 
 /// Output = input (points, cells, all data, shallow); a vtkPolyData without cells gets one vertex

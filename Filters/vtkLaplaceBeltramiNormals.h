@@ -25,9 +25,10 @@
  * With KeepInputNormals on, valid input `Normals` (3 components, finite, non-zero) are passed
  * through (normalised) instead.
  *
- * Input: any vtkPointSet; only the points are used. Output: the input, shallow-copied with all
- * its cells and point data, plus the point array `Normals` (3 components, unit, double), which
- * is also set as the active normals. A vtkPolyData without cells gets one vertex cell per point.
+ * Input: any data set; only the points are used. Output: the input as a vtkPolyData
+ * (vtkLaplaceBeltramiFilter) with all its point data, plus the point array `Normals`
+ * (3 components, unit, double), which is also set as the active normals.
+ * NumberOfNeighbors (k, default 20) is the neighbourhood of the PCA.
  * The other LaplaceBeltrami filters estimate missing normals the same way, with the defaults.
  *
  * Cost: one k-d tree and one k-NN query per point, a few 3 x 3 eigenproblems per point in
@@ -44,22 +45,14 @@
 #define vtkLaplaceBeltramiNormals_h
 
 #include "LaplaceBeltramiFiltersModule.h"
-#include "vtkPointSetAlgorithm.h"
+#include "vtkLaplaceBeltramiFilter.h"
 
-class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiNormals : public vtkPointSetAlgorithm
+class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiNormals : public vtkLaplaceBeltramiFilter
 {
 public:
   static vtkLaplaceBeltramiNormals* New();
-  vtkTypeMacro(vtkLaplaceBeltramiNormals, vtkPointSetAlgorithm);
+  vtkTypeMacro(vtkLaplaceBeltramiNormals, vtkLaplaceBeltramiFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The number k of nearest neighbours of each point used by the PCA. Default 20, range 3-1000.
-   */
-  vtkSetClampMacro(NumberOfNeighbors, int, 3, 1000);
-  vtkGetMacro(NumberOfNeighbors, int);
-  ///@}
 
   ///@{
   /**
@@ -112,12 +105,11 @@ protected:
   /// Any vtkDataSet: point sets, and image data or rectilinear grids as their points (the
   /// output is then a vtkPolyData of the points with their point data); a vtkTable or another
   /// data object gives one error saying what is accepted.
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int GetPieceReach() const override { return ReachNormals; }
+  const char* GetFailurePrefix() const override { return "Cannot estimate normals"; }
+  std::string CheckSettings() override;
+  int Execute(vtkLaplaceBeltramiRequest& request) override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  int NumberOfNeighbors = 20;
   int RobustIterations = 0;
   double RobustScale = 0.5;
   int Orientation = Consistent;

@@ -104,7 +104,11 @@ protected:
   vtkLaplaceBeltramiOperator();
   ~vtkLaplaceBeltramiOperator() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int GetPieceReach() const override { return ReachOperator; }
+  const char* GetFailurePrefix() const override { return "Cannot apply the operator"; }
+  std::string CheckSettings() override;
+  std::string CheckInput(vtkLaplaceBeltramiRequest& request) override;
+  int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   bool ComputeMeanCurvature = true;
   bool Smoothing = true;

@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
 
+#include "vtkLaplaceBeltramiInternals.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkStringArray.h"
+
 void vtkLaplaceBeltramiOperatorAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -11,10 +18,41 @@ void vtkLaplaceBeltramiOperatorAlgorithm::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "AdaptiveKernelWidth: " << this->AdaptiveKernelWidth << "\n";
   os << indent << "NormalizeKernel: " << this->NormalizeKernel << "\n";
   os << indent << "CreaseAwareDistance: " << this->CreaseAwareDistance << "\n";
-  os << indent << "PairsPerSlice: " << this->PairsPerSlice << "\n";
 }
 
 const char* vtkLaplaceBeltramiOperatorAlgorithm::GetOperatorTypeAsString() const
 {
   return this->OperatorType == HeatKernel ? "HeatKernel" : "FiniteVolume";
+}
+
+std::string vtkLaplaceBeltramiOperatorAlgorithm::CheckSettings()
+{
+  const std::string why = this->Superclass::CheckSettings();
+  return !why.empty() ? why
+                      : vtkLaplaceBeltramiInternals::FirstOutOfRange({
+                          vtkLaplaceBeltramiSetting(OperatorType),
+                          vtkLaplaceBeltramiSetting(KernelWidth),
+                          vtkLaplaceBeltramiSetting(KernelWidthFactor),
+                          vtkLaplaceBeltramiSetting(KernelSupport),
+                        });
+}
+
+void vtkLaplaceBeltramiOperatorAlgorithm::RecordSettings(
+  vtkFieldData* fd, bool cells, double kernelWidth)
+{
+  this->Superclass::RecordSettings(fd, cells, kernelWidth);
+  vtkNew<vtkStringArray> type;
+  type->SetName("OperatorType");
+  type->InsertNextValue(this->GetOperatorTypeAsString());
+  fd->AddArray(type);
+  if (this->OperatorType == HeatKernel)
+  {
+    fd->AddArray(vtkLaplaceBeltramiInternals::MakeScalarArray("KernelWidth", &kernelWidth, 1));
+    const double flags[3] = { static_cast<double>(this->AdaptiveKernelWidth != 0),
+      static_cast<double>(this->NormalizeKernel != 0),
+      static_cast<double>(this->CreaseAwareDistance != 0) };
+    fd->AddArray(vtkLaplaceBeltramiInternals::MakeScalarArray("AdaptiveKernelWidth", flags, 1));
+    fd->AddArray(vtkLaplaceBeltramiInternals::MakeScalarArray("NormalizeKernel", flags + 1, 1));
+    fd->AddArray(vtkLaplaceBeltramiInternals::MakeScalarArray("CreaseAwareDistance", flags + 2, 1));
+  }
 }

@@ -142,24 +142,12 @@ public:
   vtkBooleanMacro(CreaseAwareDistance, vtkTypeBool);
   ///@}
 
-  ///@{
-  /**
-   * Spectrum slicing of the filters that compute eigenpairs (Eigenvectors, Reconstruction,
-   * SpectralFilter with Method Spectral, Signatures; the others ignore it): the pairs computed
-   * around each shift of the block eigensolver (Filters/Core/lboEigensolver.h). 0 (the default)
-   * chooses automatically: one shift up to 500 pairs beyond the constant modes, slices of 250
-   * above. A positive value slices whenever more pairs than it are wanted. Range 0-10000. Each
-   * slice factorizes the shifted operator once and holds a basis of about 3 PairsPerSlice + 150
-   * vectors, so smaller slices need less memory and more factorizations; the eigenvalues do not
-   * depend on it beyond the convergence tolerance. Progress is reported per slice.
-   */
-  vtkSetClampMacro(PairsPerSlice, int, 0, 10000);
-  vtkGetMacro(PairsPerSlice, int);
-  ///@}
-
 protected:
   vtkLaplaceBeltramiOperatorAlgorithm() = default;
   ~vtkLaplaceBeltramiOperatorAlgorithm() override = default;
+
+  std::string CheckSettings() override;
+  void RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth) override;
 
   int OperatorType = FiniteVolume;
   double KernelWidth = 0.0;
@@ -168,7 +156,6 @@ protected:
   vtkTypeBool AdaptiveKernelWidth = 1;
   vtkTypeBool NormalizeKernel = 1;
   vtkTypeBool CreaseAwareDistance = 0;
-  int PairsPerSlice = 0;
 
 private:
   vtkLaplaceBeltramiOperatorAlgorithm(const vtkLaplaceBeltramiOperatorAlgorithm&) = delete;

@@ -3,6 +3,7 @@
 
 #include "vtkLaplaceBeltramiDistributed.h"
 #include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiRequest.h"
 
 #include "lboApply.h"
 
@@ -14,7 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPointSet.h"
+#include "vtkPolyData.h"
 
 namespace internals = vtkLaplaceBeltramiInternals;
 
@@ -26,96 +27,43 @@ void vtkLaplaceBeltramiReconstruction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfBases: " << this->NumberOfBases << "\n";
 }
 
-int vtkLaplaceBeltramiReconstruction::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkLaplaceBeltramiReconstruction::Execute(vtkLaplaceBeltramiRequest& request)
 {
-  const char* what = "Cannot reconstruct";
-  const int ok = internals::Guard(this, what, outputVector, [&]() -> int {
-    const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
-    vtkPointSet* input = held;
-    vtkPointSet* output = vtkPointSet::GetData(outputVector);
-    internals::Geometry g;
-    Eigen::MatrixXd basis;
-    std::vector<double> area;
-    // On a cloud distributed over MPI ranks: the owned points' rows of the basis, and the output
-    // already holding the passed input and the computed arrays (vtkLaplaceBeltramiDistributed.h).
-    const int distributed = vtkLaplaceBeltramiDistributed::Eigenbasis(
-      this, what, inputVector, output, this->NumberOfBases, "bases", g, basis, area);
-    if (distributed == 0)
-    {
-      return 0;
-    }
-    const bool empty = !input || input->GetNumberOfPoints() == 0;
-    if (distributed < 0)
-    {
-      if (empty)
-      {
-        return 1;
-      }
-      int status = 1;
-      if (!internals::StartRequest(this, input, this->NumberOfNeighbors, what, g, status))
-      {
-        return status;
-      }
-      // The reconstruction runs over the input points, with their area shares.
-      if (!internals::Eigenbasis(
-            this, what, input, g, this->NumberOfBases, "bases", basis, area, nullptr, status))
-      {
-        return status;
-      }
-    }
-    this->UpdateProgress(0.9);
-
-    // An array is reconstructed only when one was selected.
-    vtkDataArray* selected = nullptr;
-    Eigen::MatrixXd f(0, 3);
-    if (!vtkLaplaceBeltramiDistributed::SelectedFunctions(
-          this, what, input, distributed > 0, g, selected, f))
-    {
-      return 0;
-    }
-    // The coefficients sum over the points: over the ranks' owned points when distributed.
-    Eigen::MatrixXd coefficients = lbo::ProjectionCoefficients(basis, area, f);
-    if (distributed > 0)
-    {
-      coefficients = vtkLaplaceBeltramiDistributed::SumOverRanks(coefficients);
-    }
-    if (empty)
-    {
-      return 1;
-    }
-    const Eigen::MatrixXd r = basis * coefficients;
-
-    const lbo::Index n = g.InputSize();
-    if (distributed < 0)
-    {
-      internals::PassInput(input, output);
-    }
-    internals::SetPointFunctions(g, r, selected, "_Reconstruction", output);
-    vtkNew<vtkDoubleArray> error;
-    error->SetName("ReconstructionError");
-    error->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      error->SetValue(i, (r.row(i).head<3>() - f.row(i).head<3>()).norm());
-    }
-    vtkPointData* pd = output->GetPointData();
-    if (distributed < 0)
-    {
-      internals::AddComputedArrays(g, pd);
-    }
-    pd->AddArray(error);
-    if (distributed < 0)
-    {
-      internals::RecordSettings(this, g, input, output);
-    }
-    this->UpdateProgress(1.0);
-    return 1;
-  });
-  if (!ok)
+  // The reconstruction runs over the input points (or a distributed cloud's owned points), with
+  // their area shares.
+  if (!this->GetBasis(request, this->NumberOfBases, "bases", false, false))
   {
-    // An error after the distributed Eigenbasis had filled the output: empty, as in serial.
-    vtkPointSet::GetData(outputVector)->Initialize();
+    return request.Status;
   }
-  return ok;
+  this->UpdateProgress(0.9);
+  // An array is reconstructed only when one was selected.
+  vtkDataArray* selected = nullptr;
+  Eigen::MatrixXd f(0, 3);
+  vtkPolyData* input = request.GetInput();
+  if (!vtkLaplaceBeltramiDistributed::SelectedFunctions(this, this->GetFailurePrefix(), input,
+        request.Distributed, request.Geometry, selected, f))
+  {
+    return 0;
+  }
+  // The coefficients sum over the points: over the ranks' owned points when distributed.
+  const Eigen::MatrixXd coefficients =
+    request.SumOverPoints(lbo::ProjectionCoefficients(request.Basis, request.BasisArea, f));
+  if (request.Empty())
+  {
+    return 1;
+  }
+  const Eigen::MatrixXd r = request.Basis * coefficients;
+
+  vtkPolyData* output = request.GetOutputPolyData();
+  const lbo::Index n = request.Geometry.InputSize();
+  internals::SetPointFunctions(request.Geometry, r, selected, "_Reconstruction", output);
+  vtkNew<vtkDoubleArray> error;
+  error->SetName("ReconstructionError");
+  error->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    error->SetValue(i, (r.row(i).head<3>() - f.row(i).head<3>()).norm());
+  }
+  output->GetPointData()->AddArray(error);
+  return 1;
 }

@@ -37,14 +37,14 @@
 #define vtkLaplaceBeltramiReconstruction_h
 
 #include "LaplaceBeltramiFiltersModule.h"
-#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 
 class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiReconstruction
-  : public vtkLaplaceBeltramiOperatorAlgorithm
+  : public vtkLaplaceBeltramiSpectralAlgorithm
 {
 public:
   static vtkLaplaceBeltramiReconstruction* New();
-  vtkTypeMacro(vtkLaplaceBeltramiReconstruction, vtkLaplaceBeltramiOperatorAlgorithm);
+  vtkTypeMacro(vtkLaplaceBeltramiReconstruction, vtkLaplaceBeltramiSpectralAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -61,7 +61,8 @@ protected:
   vtkLaplaceBeltramiReconstruction() = default;
   ~vtkLaplaceBeltramiReconstruction() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  const char* GetFailurePrefix() const override { return "Cannot reconstruct"; }
+  int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   int NumberOfBases = 50;
 

@@ -52,14 +52,14 @@
 #define vtkLaplaceBeltramiSignatures_h
 
 #include "LaplaceBeltramiFiltersModule.h"
-#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 
 class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiSignatures
-  : public vtkLaplaceBeltramiOperatorAlgorithm
+  : public vtkLaplaceBeltramiSpectralAlgorithm
 {
 public:
   static vtkLaplaceBeltramiSignatures* New();
-  vtkTypeMacro(vtkLaplaceBeltramiSignatures, vtkLaplaceBeltramiOperatorAlgorithm);
+  vtkTypeMacro(vtkLaplaceBeltramiSignatures, vtkLaplaceBeltramiSpectralAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -119,7 +119,9 @@ protected:
   vtkLaplaceBeltramiSignatures() = default;
   ~vtkLaplaceBeltramiSignatures() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  const char* GetFailurePrefix() const override { return "Cannot compute signatures"; }
+  std::string CheckSettings() override;
+  int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   int NumberOfEigenpairs = 100;
   int NumberOfTimes = 16;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiSkeleton.h"
-#include "vtkLaplaceBeltramiDistributed.h"
 
 #include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiRequest.h"
 
 #include "lboSkeleton.h"
 
@@ -15,7 +15,6 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
@@ -50,21 +49,6 @@ int vtkLaplaceBeltramiSkeleton::FillOutputPortInformation(int port, vtkInformati
     return 1;
   }
   return this->Superclass::FillOutputPortInformation(port, info);
-}
-
-int vtkLaplaceBeltramiSkeleton::RequestDataObject(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  if (!internals::MakeOutput(this, inputVector, outputVector, 0))
-  {
-    return 0;
-  }
-  if (!vtkPolyData::GetData(outputVector, 1))
-  {
-    vtkNew<vtkPolyData> lines;
-    outputVector->GetInformationObject(1)->Set(vtkDataObject::DATA_OBJECT(), lines);
-  }
-  return 1;
 }
 
 namespace
@@ -123,100 +107,91 @@ void FillSkeleton(const lbo::CurveSkeleton& skeleton, const Eigen::Vector3d& cen
 }
 }
 
-int vtkLaplaceBeltramiSkeleton::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+std::string vtkLaplaceBeltramiSkeleton::CheckSettings()
 {
-  int status = 0;
-  if (vtkLaplaceBeltramiDistributed::Refuse(this, "Cannot extract the skeleton", inputVector, status))
+  const std::string why = this->Superclass::CheckSettings();
+  return !why.empty() ? why
+                      : internals::FirstOutOfRange({
+                          vtkLaplaceBeltramiSetting(ContractionWeight),
+                          vtkLaplaceBeltramiSetting(ContractionGrowth),
+                          vtkLaplaceBeltramiSetting(AttractionWeight),
+                          vtkLaplaceBeltramiSetting(AreaRatio),
+                          vtkLaplaceBeltramiSetting(MaximumIterations),
+                          vtkLaplaceBeltramiSetting(SampleRadiusFactor),
+                          vtkLaplaceBeltramiSetting(LoopLength),
+                        });
+}
+
+int vtkLaplaceBeltramiSkeleton::Execute(vtkLaplaceBeltramiRequest& request)
+{
+  vtkPolyData* input = request.GetInput();
+  vtkPolyData* output = request.GetOutputPolyData();
+  vtkPolyData* lines = request.GetOutputPolyData(1);
+  internals::Geometry& g = request.Geometry;
+  lbo::SparseMatrix stiffness;
+  std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
+  if (this->CheckAbort())
   {
-    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
-  }
-  return internals::Guard(this, "Cannot extract the skeleton", outputVector, [&]() -> int {
-    const vtkSmartPointer<vtkPointSet> held = internals::PointSetInput(inputVector);
-    vtkPointSet* input = held;
-    vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
-    vtkPolyData* lines = vtkPolyData::GetData(outputVector, 1);
-    if (!input || input->GetNumberOfPoints() == 0)
-    {
-      return 1;
-    }
-    internals::Geometry g;
-    int status = 1;
-    if (!internals::StartRequest(
-          this, input, this->NumberOfNeighbors, "Cannot extract the skeleton", g, status))
-    {
-      return status;
-    }
-    lbo::SparseMatrix stiffness;
-    std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
-    if (this->CheckAbort())
-    {
-      return 1;
-    }
-    if (!failure.empty())
-    {
-      vtkErrorMacro("Cannot extract the skeleton: " << failure << ".");
-      return 0;
-    }
-    this->SetProgressText("contraction");
-    this->UpdateProgress(0.5);
-    lbo::ContractionOptions options;
-    options.ContractionWeight = this->ContractionWeight;
-    options.ContractionGrowth = this->ContractionGrowth;
-    options.AttractionWeight = this->AttractionWeight;
-    options.AreaRatio = this->AreaRatio;
-    options.MaximumIterations = this->MaximumIterations;
-    lbo::ContractionResult contraction;
-    const lbo::Status contracted = lbo::Contract(g.Merged->GetPoints(), stiffness, g.Area,
-      options, contraction, [this](int step) {
-        this->UpdateProgress(0.5 + 0.4 * step / this->MaximumIterations);
-        return !this->CheckAbort();
-      });
-    if (this->GetAbortOutput())
-    {
-      return 1;
-    }
-    if (!contracted.Ok)
-    {
-      vtkErrorMacro("Cannot extract the skeleton: " << contracted.Message << ".");
-      return 0;
-    }
-    this->SetProgressText("skeleton");
-    this->UpdateProgress(0.9);
-    lbo::SkeletonOptions curve;
-    curve.SampleRadius = this->SampleRadiusFactor * lbo::Median(g.Cloud->GetSpacing());
-    curve.LoopLength = this->LoopLength;
-    const lbo::CurveSkeleton skeleton =
-      lbo::BuildCurveSkeleton(contraction.Contracted, stiffness, curve);
-
-    // One entry per input point: coincident and detached points take their distinct point's.
-    const lbo::PointMap& map = g.Map();
-    std::vector<lbo::Index> nodeOfInput(static_cast<std::size_t>(g.InputSize()));
-    for (lbo::Index i = 0; i < g.InputSize(); ++i)
-    {
-      nodeOfInput[static_cast<std::size_t>(i)] =
-        skeleton.NodeOfPoint[static_cast<std::size_t>(map.Target[static_cast<std::size_t>(i)])];
-    }
-    Eigen::MatrixXd moved = contraction.Contracted.transpose();
-    if (!map.IsIdentity())
-    {
-      moved = lbo::ExpandRows(moved, map);
-    }
-    moved.rowwise() += g.Center.transpose();
-
-    internals::PassInput(input, output);
-    vtkPointData* pd = output->GetPointData();
-    internals::AddComputedArrays(g, pd);
-    pd->AddArray(internals::MakeMatrixArray("ContractedPoints", moved));
-    pd->AddArray(MakeIdArray("SkeletonNode", nodeOfInput));
-    pd->SetActiveScalars("SkeletonNode");
-    const double iterations = contraction.Iterations;
-    const double ratio = contraction.AreaRatio.empty() ? 1.0 : contraction.AreaRatio.back();
-    vtkFieldData* fd = internals::RecordSettings(this, g, input, output);
-    fd->AddArray(internals::MakeScalarArray("ContractionIterations", &iterations, 1));
-    fd->AddArray(internals::MakeScalarArray("AreaRatio", &ratio, 1));
-    FillSkeleton(skeleton, g.Center, nodeOfInput, lines);
-    this->UpdateProgress(1.0);
     return 1;
-  });
+  }
+  if (!failure.empty())
+  {
+    return request.Fail(failure);
+  }
+  this->SetProgressText("contraction");
+  this->UpdateProgress(0.5);
+  lbo::ContractionOptions options;
+  options.ContractionWeight = this->ContractionWeight;
+  options.ContractionGrowth = this->ContractionGrowth;
+  options.AttractionWeight = this->AttractionWeight;
+  options.AreaRatio = this->AreaRatio;
+  options.MaximumIterations = this->MaximumIterations;
+  lbo::ContractionResult contraction;
+  const lbo::Status contracted = lbo::Contract(g.Merged->GetPoints(), stiffness, g.Area,
+    options, contraction, [this](int step) {
+      this->UpdateProgress(0.5 + 0.4 * step / this->MaximumIterations);
+      return !this->CheckAbort();
+    });
+  if (this->GetAbortOutput())
+  {
+    return 1;
+  }
+  if (!contracted.Ok)
+  {
+    return request.Fail(contracted.Message);
+  }
+  this->SetProgressText("skeleton");
+  this->UpdateProgress(0.9);
+  lbo::SkeletonOptions curve;
+  curve.SampleRadius = this->SampleRadiusFactor * lbo::Median(g.Cloud->GetSpacing());
+  curve.LoopLength = this->LoopLength;
+  const lbo::CurveSkeleton skeleton =
+    lbo::BuildCurveSkeleton(contraction.Contracted, stiffness, curve);
+
+  // One entry per input point: coincident and detached points take their distinct point's.
+  const lbo::PointMap& map = g.Map();
+  std::vector<lbo::Index> nodeOfInput(static_cast<std::size_t>(g.InputSize()));
+  for (lbo::Index i = 0; i < g.InputSize(); ++i)
+  {
+    nodeOfInput[static_cast<std::size_t>(i)] =
+      skeleton.NodeOfPoint[static_cast<std::size_t>(map.Target[static_cast<std::size_t>(i)])];
+  }
+  Eigen::MatrixXd moved = contraction.Contracted.transpose();
+  if (!map.IsIdentity())
+  {
+    moved = lbo::ExpandRows(moved, map);
+  }
+  moved.rowwise() += g.Center.transpose();
+
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(internals::MakeMatrixArray("ContractedPoints", moved));
+  pd->AddArray(MakeIdArray("SkeletonNode", nodeOfInput));
+  pd->SetActiveScalars("SkeletonNode");
+  const double iterations = contraction.Iterations;
+  const double ratio = contraction.AreaRatio.empty() ? 1.0 : contraction.AreaRatio.back();
+  vtkFieldData* fd = output->GetFieldData();
+  fd->AddArray(internals::MakeScalarArray("ContractionIterations", &iterations, 1));
+  fd->AddArray(internals::MakeScalarArray("AreaRatio", &ratio, 1));
+  FillSkeleton(skeleton, g.Center, nodeOfInput, lines);
+  return 1;
 }

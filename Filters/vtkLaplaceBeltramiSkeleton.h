@@ -135,8 +135,11 @@ protected:
   ~vtkLaplaceBeltramiSkeleton() override = default;
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  const char* GetFailurePrefix() const override { return "Cannot extract the skeleton"; }
+  /// The contraction and the skeleton's searches run over the whole cloud: not distributed.
+  int GetPieceReach() const override { return NotDistributed; }
+  std::string CheckSettings() override;
+  int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   double ContractionWeight = 0.2;
   double ContractionGrowth = 3.0;

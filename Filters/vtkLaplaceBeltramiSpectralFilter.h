@@ -65,14 +65,14 @@
 #define vtkLaplaceBeltramiSpectralFilter_h
 
 #include "LaplaceBeltramiFiltersModule.h"
-#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 
 class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiSpectralFilter
-  : public vtkLaplaceBeltramiOperatorAlgorithm
+  : public vtkLaplaceBeltramiSpectralAlgorithm
 {
 public:
   static vtkLaplaceBeltramiSpectralFilter* New();
-  vtkTypeMacro(vtkLaplaceBeltramiSpectralFilter, vtkLaplaceBeltramiOperatorAlgorithm);
+  vtkTypeMacro(vtkLaplaceBeltramiSpectralFilter, vtkLaplaceBeltramiSpectralAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Methods
@@ -188,7 +188,9 @@ protected:
   vtkLaplaceBeltramiSpectralFilter() = default;
   ~vtkLaplaceBeltramiSpectralFilter() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  const char* GetFailurePrefix() const override { return "Cannot filter"; }
+  std::string CheckSettings() override;
+  int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   int Method = Spectral;
   int Transfer = LowPass;
@@ -202,6 +204,9 @@ protected:
   int ImplicitSteps = 1;
 
 private:
+  int ExecuteSpectral(vtkLaplaceBeltramiRequest& request);
+  int ExecuteImplicit(vtkLaplaceBeltramiRequest& request);
+
   vtkLaplaceBeltramiSpectralFilter(const vtkLaplaceBeltramiSpectralFilter&) = delete;
   void operator=(const vtkLaplaceBeltramiSpectralFilter&) = delete;
 };

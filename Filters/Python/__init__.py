@@ -1,8 +1,9 @@
 """LaplaceBeltrami: the Laplace-Beltrami operator and spectrum of raw point clouds, as VTK filters.
 
-Every filter takes any vtkPointSet (a cloud, a mesh, a grid), passes its points, cells and point
-arrays through and adds arrays; later filters reuse Normals, AreaElement and Eigenvector_...
-when the input has them.
+Every filter takes any vtkDataSet whose points it can use (a cloud, a mesh, a grid) and gives a
+vtkPolyData with all its points and point arrays (a mesh's surface cells with their cell data;
+one vertex per point for a cloud) plus the arrays it adds; later filters reuse Normals,
+AreaElement and Eigenvector_... when the input has them.
 
 Classes:
   vtkLaplaceBeltramiNormals         unit normals by PCA (optional robust refinement), consistently
@@ -28,8 +29,10 @@ Classes:
   vtkLaplaceBeltramiDistribute      spreads a cloud over the MPI ranks (pvbatch, pvserver) ->
                                     'GlobalPointIds'; the filters then compute on the
                                     distributed cloud (README, Running in parallel)
-Base classes (settings the filters share): vtkLaplaceBeltramiAlgorithm (neighbourhood, cells),
-vtkLaplaceBeltramiOperatorAlgorithm (operator type and heat-kernel settings).
+Base classes (settings the filters share): vtkLaplaceBeltramiFilter (the request every filter
+runs through, NumberOfNeighbors), vtkLaplaceBeltramiAlgorithm (cells),
+vtkLaplaceBeltramiOperatorAlgorithm (operator type and heat-kernel settings),
+vtkLaplaceBeltramiSpectralAlgorithm (the eigensolver's spectrum slicing, the shared eigenbasis).
 
 Works in pvpython and in a plain python3 that can import ParaView's vtkmodules (Debian's
 /usr/bin/python3), with this package's folder on PYTHONPATH: build/lib/python3/dist-packages in

@@ -52,7 +52,8 @@ bool TestEmptyInput()
       RunObserved(filter, empty, observer);
       LB_CHECK(!observer->GetError() && !observer->GetWarning());
       vtkPointSet* out = vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));
-      LB_CHECK(out && out->IsA(empty->GetClassName()) && out->GetNumberOfPoints() == 0);
+      // Every filter gives a vtkPolyData (vtkLaplaceBeltramiFilter.h), empty here.
+      LB_CHECK(out && out->IsA("vtkPolyData") && out->GetNumberOfPoints() == 0);
     }
   }
   return true;

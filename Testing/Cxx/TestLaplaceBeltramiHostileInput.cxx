@@ -66,7 +66,7 @@ bool TestNaNSettings()
   struct Case
   {
     const char* Name;
-    std::function<vtkSmartPointer<vtkPointSetAlgorithm>()> Make;
+    std::function<vtkSmartPointer<vtkLaplaceBeltramiFilter>()> Make;
   };
   const auto cellSettings = [nan](vtkLaplaceBeltramiAlgorithm* f, const std::string& name)
   {
@@ -85,7 +85,7 @@ bool TestNaNSettings()
     if (name == "KernelSupport")
       f->SetKernelSupport(nan);
   };
-  std::vector<std::pair<std::string, vtkSmartPointer<vtkPointSetAlgorithm>>> cases;
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkLaplaceBeltramiFilter>>> cases;
   {
     auto normals = vtkSmartPointer<vtkLaplaceBeltramiNormals>::New();
     normals->SetRobustIterations(5);
@@ -708,8 +708,8 @@ bool TestRandomSettings()
     vtkNew<vtkLaplaceBeltramiReconstruction> rec;
     kernel(rec);
     rec->SetNumberOfBases(drawInt(5));
-    vtkPointSetAlgorithm* filters[] = { normals, area, eigen, op, rec };
-    for (vtkPointSetAlgorithm* filter : filters)
+    vtkLaplaceBeltramiFilter* filters[] = { normals, area, eigen, op, rec };
+    for (vtkLaplaceBeltramiFilter* filter : filters)
     {
       vtkNew<vtkTest::ErrorObserver> observer;
       RunObserved(filter, cloud, observer);

@@ -83,7 +83,7 @@ inline vtkSmartPointer<vtkPolyData> AppendCopies(vtkPolyData* cloud, vtkPolyData
 
 /// One of each filter, with default settings; the geodesic distance takes its sources from
 /// "Tag" (nonzero on every point but the first; without a source array it refuses to run).
-inline std::vector<vtkSmartPointer<vtkPointSetAlgorithm>> AllFilters()
+inline std::vector<vtkSmartPointer<vtkLaplaceBeltramiFilter>> AllFilters()
 {
   auto geodesic = vtkSmartPointer<vtkLaplaceBeltramiGeodesicDistance>::New();
   geodesic->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Tag");

@@ -6,7 +6,10 @@
 
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkCellData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkLaplaceBeltramiNormals.h"
 #include "vtkMathUtilities.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
@@ -20,7 +23,7 @@
 
 namespace
 {
-vtkSmartPointer<vtkPointSet> Run(vtkPointSetAlgorithm* filter, vtkPointSet* input)
+vtkSmartPointer<vtkPointSet> Run(vtkLaplaceBeltramiFilter* filter, vtkPointSet* input)
 {
   filter->SetInputData(input);
   filter->Update();
@@ -428,8 +431,10 @@ bool TestFloatPoints()
   return true;
 }
 
-// Meshes and other point sets: the output has the input's type, cells and point data (a
-// vtkSphereSource's own Normals are valid and used), with the arrays added.
+// Meshes and other point sets: the output is a vtkPolyData with the input's points, surface
+// cells and point data (a vtkSphereSource's own Normals are valid and used), with the arrays
+// added: the triangles of the sphere and of the same mesh as an unstructured grid, and the quads of
+// a structured sheet, are one polygon each.
 bool TestPointSetTypes()
 {
   vtkNew<vtkSphereSource> sphere;
@@ -476,8 +481,8 @@ bool TestPointSetTypes()
       RunObserved(filter, input, observer);
       LB_CHECK(!observer->GetError());
       vtkPointSet* out = vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));
-      LB_CHECK(out && std::string(out->GetClassName()) == input->GetClassName());
-      LB_CHECK(out->GetNumberOfCells() == input->GetNumberOfCells());
+      LB_CHECK(out && out->IsA("vtkPolyData"));
+      LB_CHECK(vtkPolyData::SafeDownCast(out)->GetNumberOfPolys() == input->GetNumberOfCells());
       // The normals filter's job is to replace "Normals"; the reconstruction's to move the points.
       const bool normals = filter->IsA("vtkLaplaceBeltramiNormals") != 0;
       LB_CHECK(PassesThrough(input, out, MovesPoints(filter),
@@ -485,6 +490,71 @@ bool TestPointSetTypes()
       LB_CHECK(AllFinite(out->GetPointData()->GetNormals()));
     }
   }
+  return true;
+}
+
+// An unstructured grid's surface on its own points: a hexahedron gives its 6 boundary faces, the
+// triangles of a sphere mesh stay, a vertex cell stays, a point used by no cell keeps its place
+// (all point data in order), and every output cell carries its input cell's data.
+bool TestVolumeCells()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(30);
+  sphere->SetPhiResolution(30);
+  sphere->Update();
+  vtkPolyData* mesh = sphere->GetOutput();
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(mesh->GetPoints());
+  const vtkIdType n = points->GetNumberOfPoints();
+  // A small cube far from the sphere, and one point that no cell uses, in the middle.
+  for (int c = 0; c < 8; ++c)
+  {
+    points->InsertNextPoint(5.0 + 0.1 * (c & 1), 0.1 * ((c >> 1) & 1), 0.1 * (c >> 2));
+  }
+  points->InsertNextPoint(0.0, 0.0, 0.0);
+  grid->SetPoints(points);
+  vtkNew<vtkIntArray> tag;
+  tag->SetName("CellTag");
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    grid->InsertNextCell(mesh->GetCellType(c), ids);
+    tag->InsertNextValue(1);
+  }
+  const vtkIdType hex[8] = { n, n + 1, n + 3, n + 2, n + 4, n + 5, n + 7, n + 6 };
+  grid->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
+  tag->InsertNextValue(2);
+  const vtkIdType vertex = n;
+  grid->InsertNextCell(VTK_VERTEX, 1, &vertex);
+  tag->InsertNextValue(3);
+  grid->GetCellData()->AddArray(tag);
+  vtkNew<vtkIdTypeArray> index;
+  index->SetName("Index");
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    index->InsertNextValue(i);
+  }
+  grid->GetPointData()->AddArray(index);
+  vtkNew<vtkLaplaceBeltramiNormals> normals;
+  vtkSmartPointer<vtkPointSet> out = Run(normals, grid);
+  auto* poly = vtkPolyData::SafeDownCast(out);
+  LB_CHECK(poly && PassesThrough(grid, poly, false, { "Normals" }));
+  LB_CHECK(poly->GetNumberOfPolys() == mesh->GetNumberOfCells() + 6);
+  LB_CHECK(poly->GetNumberOfVerts() == 1);
+  vtkDataArray* tags = poly->GetCellData()->GetArray("CellTag");
+  LB_CHECK(tags && tags->GetNumberOfTuples() == poly->GetNumberOfCells());
+  vtkNew<vtkIdList> cell;
+  vtkIdType faces = 0;
+  for (vtkIdType c = 0; c < poly->GetNumberOfCells(); ++c)
+  {
+    poly->GetCellPoints(c, cell);
+    const int expected = poly->GetCellType(c) == VTK_VERTEX ? 3 : cell->GetId(0) >= n ? 2 : 1;
+    LB_CHECK(tags->GetComponent(c, 0) == expected);
+    faces += expected == 2 ? 1 : 0;
+  }
+  LB_CHECK(faces == 6);
   return true;
 }
 
@@ -506,7 +576,7 @@ bool TestMemoryRefusal()
   vtkNew<vtkLaplaceBeltramiOperator> op;
   op->SetOperatorTypeToHeatKernel();
   op->SetKernelWidth(100.0);
-  const std::pair<vtkPointSetAlgorithm*, const char*> cases[] = {
+  const std::pair<vtkLaplaceBeltramiFilter*, const char*> cases[] = {
     { eigen, "1000 eigenpairs of 4000 points need about 119 MB" },
     { reconstruction, "1000 bases of 4000 points need about 87 MB" },
     { op, "choose a smaller KernelWidth" }
@@ -540,6 +610,6 @@ int TestLaplaceBeltramiRobustness(int, char*[])
 {
   const bool ok = TestDuplicates() && TestOutliers() && TestFilament() && TestComponents() &&
     TestNonManifold() && TestBoundaryAndHoles() && TestScaleAndOffset() && TestFloatPoints() &&
-    TestPointSetTypes() && TestMemoryRefusal();
+    TestPointSetTypes() && TestVolumeCells() && TestMemoryRefusal();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

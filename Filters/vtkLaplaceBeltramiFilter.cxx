@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiFilter.h"
+
+#include "vtkLaplaceBeltramiDistributed.h"
+#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiRequest.h"
+
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+namespace internals = vtkLaplaceBeltramiInternals;
+
+void vtkLaplaceBeltramiFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+}
+
+std::string vtkLaplaceBeltramiFilter::CheckSettings()
+{
+  return internals::FirstOutOfRange({ vtkLaplaceBeltramiSetting(NumberOfNeighbors) });
+}
+
+void vtkLaplaceBeltramiFilter::RecordSettings(vtkFieldData*, bool, double) {}
+
+int vtkLaplaceBeltramiFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  return internals::FillInputPortInformation(info);
+}
+
+bool vtkLaplaceBeltramiFilter::RunDistributed(vtkInformation* request,
+  vtkInformationVector** in, vtkInformationVector* out, int& status)
+{
+  using vtkLaplaceBeltramiDistributed::Reach;
+  const int reach = this->GetPieceReach();
+  if (reach == NotDistributed)
+  {
+    return vtkLaplaceBeltramiDistributed::Refuse(this, this->GetFailurePrefix(), in, status);
+  }
+  if (reach == InExecute)
+  {
+    return false;
+  }
+  const Reach piece = reach == ReachNormals ? Reach::Normals
+    : reach == ReachCells                   ? Reach::Cells
+                                            : Reach::Operator;
+  return vtkLaplaceBeltramiDistributed::Run(this, this->GetFailurePrefix(), piece, in, out,
+    [&](vtkInformationVector** pieceIn, vtkInformationVector* pieceOut)
+    { return this->RequestData(request, pieceIn, pieceOut); },
+    status);
+}
+
+bool vtkLaplaceBeltramiFilter::StartGeometry(vtkLaplaceBeltramiRequest& request)
+{
+  return internals::StartRequest(this, request.GetInput(), this->NumberOfNeighbors,
+    this->GetFailurePrefix(), request.Geometry, request.Status);
+}
+
+namespace
+{
+void EmptyOutputs(vtkInformationVector* outputVector)
+{
+  for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+  {
+    if (vtkDataObject* output =
+          outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
+    {
+      output->Initialize();
+    }
+  }
+}
+}
+
+int vtkLaplaceBeltramiFilter::RequestData(
+  vtkInformation* info, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!internals::AcceptInput(this, inputVector))
+  {
+    return 0;
+  }
+  int status = 1;
+  if (this->RunDistributed(info, inputVector, outputVector, status))
+  {
+    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
+  }
+  const char* what = this->GetFailurePrefix();
+  vtkLaplaceBeltramiRequest request(info, inputVector, outputVector);
+  status = internals::Guard(this, what, outputVector,
+    [&]() -> int
+    {
+      const bool empty = request.Empty();
+      if (empty && !this->ExecutesOnEmptyInput())
+      {
+        return 1;
+      }
+      const std::string bad = this->CheckSettings();
+      if (!bad.empty())
+      {
+        return request.Fail(bad);
+      }
+      const std::string unsuitable = empty ? std::string() : this->CheckInput(request);
+      if (!unsuitable.empty())
+      {
+        return request.Fail(unsuitable);
+      }
+      if (!empty && this->PreparesGeometry() && !this->StartGeometry(request))
+      {
+        return request.Status;
+      }
+      vtkPolyData* input = request.GetInput();
+      vtkPolyData* output = request.GetOutputPolyData();
+      if (!empty)
+      {
+        // The input passed through, with field data of its own for the filter's records.
+        internals::PassInput(input, output);
+        vtkNew<vtkFieldData> fd;
+        fd->PassData(input->GetFieldData());
+        output->SetFieldData(fd);
+      }
+      if (!this->Execute(request))
+      {
+        return 0;
+      }
+      if (this->GetAbortExecute())
+      {
+        EmptyOutputs(outputVector); // cancelled: nothing rather than a part
+        return 1;
+      }
+      const internals::Geometry* used =
+        request.Kept ? request.Kept : request.Prepared() ? &request.Geometry : nullptr;
+      if (used && !request.Distributed)
+      {
+        internals::AddComputedArrays(*used, output->GetPointData());
+        this->RecordSettings(output->GetFieldData(), !used->Boundary.empty(), used->KernelWidth);
+      }
+      this->UpdateProgress(1.0);
+      return 1;
+    });
+  if (!status)
+  {
+    if (!request.Error.empty())
+    {
+      vtkErrorMacro(<< what << ": " << request.Error << ".");
+    }
+    EmptyOutputs(outputVector);
+  }
+  return status;
+}
+
+Eigen::MatrixXd vtkLaplaceBeltramiRequest::SumOverPoints(const Eigen::MatrixXd& local) const
+{
+  return this->Distributed ? vtkLaplaceBeltramiDistributed::SumOverRanks(local) : local;
+}

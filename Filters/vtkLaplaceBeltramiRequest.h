@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkLaplaceBeltramiRequest.h
+ * @brief What one run of a LaplaceBeltrami filter works on (private, not wrapped): its input
+ * and output ports, the prepared geometry, and the outcome.
+ *
+ * vtkLaplaceBeltramiFilter::RequestData makes one per run and hands it to the filter's Execute.
+ */
+#ifndef vtkLaplaceBeltramiRequest_h
+#define vtkLaplaceBeltramiRequest_h
+
+#include "vtkLaplaceBeltramiFilter.h"
+#include "vtkLaplaceBeltramiInternals.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+class vtkLaplaceBeltramiRequest
+{
+public:
+  vtkLaplaceBeltramiRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector)
+    : Request(request)
+    , InputVector(inputVector)
+    , OutputVector(outputVector)
+  {
+  }
+
+  vtkInformation* Request;
+  vtkInformationVector** InputVector;
+  vtkInformationVector* OutputVector;
+
+  /// The input of port `port` as a vtkPolyData (vtkLaplaceBeltramiFilter.h: the conversion of
+  /// other data sets); null when the port has no data set.
+  vtkPolyData* GetInput(int port = 0)
+  {
+    if (port >= static_cast<int>(this->Inputs.size()))
+    {
+      this->Inputs.resize(port + 1);
+    }
+    if (!this->Inputs[port])
+    {
+      this->Inputs[port] = vtkLaplaceBeltramiInternals::PolyDataInput(this->InputVector[port]);
+    }
+    return this->Inputs[port];
+  }
+  /// Whether the input of port 0 has no points.
+  bool Empty() { return !this->GetInput() || this->GetInput()->GetNumberOfPoints() == 0; }
+
+  /// The output of port `port`.
+  vtkDataObject* GetOutput(int port = 0)
+  {
+    return this->OutputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT());
+  }
+  vtkPolyData* GetOutputPolyData(int port = 0)
+  {
+    return vtkPolyData::SafeDownCast(this->GetOutput(port));
+  }
+
+  /// The input array the filter selected (SetInputArrayToProcess) and its values, one row per
+  /// input point, when CheckInput read them.
+  vtkDataArray* Selected = nullptr;
+  Eigen::MatrixXd Given;
+
+  /// The prepared geometry of port 0's input (vtkLaplaceBeltramiFilter::StartGeometry).
+  vtkLaplaceBeltramiInternals::Geometry Geometry;
+  bool Prepared() const { return this->Geometry.Cloud != nullptr; }
+  /// The geometry the filter used, when it is not Geometry (a filter that keeps it between
+  /// runs); the base class adds its computed arrays and records to the output.
+  const vtkLaplaceBeltramiInternals::Geometry* Kept = nullptr;
+
+  /// Set when the input is a cloud distributed over MPI ranks and Execute took the distributed
+  /// path (then the output already holds the owned points with their computed arrays and the
+  /// recorded settings, and Geometry only the owned points).
+  bool Distributed = false;
+
+  /// The eigenbasis of the spectral filters (vtkLaplaceBeltramiSpectralAlgorithm::GetBasis),
+  /// one row per input point (or owned point), with the points' area elements and, when
+  /// asked for, the eigenvalues and the median spacing of the whole cloud.
+  Eigen::MatrixXd Basis;
+  std::vector<double> BasisArea;
+  Eigen::VectorXd Eigenvalues;
+  double MedianSpacing = 0.0;
+
+  /// The sum over the points of `local` (this request's points' terms, summed by the caller):
+  /// on a distributed cloud the ranks' partial sums added in rank order, the same bits on every
+  /// rank (collective then); else `local` itself.
+  Eigen::MatrixXd SumOverPoints(const Eigen::MatrixXd& local) const;
+
+  /// What RequestData returns when the filter stops early (1 cancelled, 0 error).
+  int Status = 1;
+
+  /// Records why the filter failed (printed once by the base class with the filter's prefix)
+  /// and returns 0, for `return request.Fail(why);`.
+  int Fail(const std::string& why)
+  {
+    this->Error = why;
+    this->Status = 0;
+    return 0;
+  }
+  std::string Error;
+
+private:
+  std::vector<vtkSmartPointer<vtkPolyData>> Inputs;
+};
+
+/// The shared code's way to a filter's own checks and records (vtkLaplaceBeltramiFilter's
+/// protected hooks), for the distributed runs that prepare a piece before the filter runs on it.
+struct vtkLaplaceBeltramiAccess
+{
+  static std::string CheckSettings(vtkLaplaceBeltramiFilter* filter)
+  {
+    return filter->CheckSettings();
+  }
+  static void RecordSettings(
+    vtkLaplaceBeltramiFilter* filter, vtkFieldData* fd, bool cells, double kernelWidth)
+  {
+    filter->RecordSettings(fd, cells, kernelWidth);
+  }
+};
+
+#endif

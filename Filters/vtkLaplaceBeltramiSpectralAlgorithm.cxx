@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
+
+#include "vtkLaplaceBeltramiDistributed.h"
+#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiRequest.h"
+
+namespace internals = vtkLaplaceBeltramiInternals;
+
+void vtkLaplaceBeltramiSpectralAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PairsPerSlice: " << this->PairsPerSlice << "\n";
+}
+
+std::string vtkLaplaceBeltramiSpectralAlgorithm::CheckSettings()
+{
+  const std::string why = this->Superclass::CheckSettings();
+  return !why.empty() ? why : internals::FirstOutOfRange({ vtkLaplaceBeltramiSetting(PairsPerSlice) });
+}
+
+bool vtkLaplaceBeltramiSpectralAlgorithm::GetBasis(vtkLaplaceBeltramiRequest& request, int count,
+  const char* countName, bool values, bool spacing)
+{
+  const char* what = this->GetFailurePrefix();
+  Eigen::VectorXd* eigenvalues = values ? &request.Eigenvalues : nullptr;
+  const int distributed = vtkLaplaceBeltramiDistributed::Eigenbasis(this, what,
+    request.InputVector, request.GetOutputPolyData(), count, countName, request.Geometry,
+    request.Basis, request.BasisArea, eigenvalues, spacing ? &request.MedianSpacing : nullptr);
+  if (distributed >= 0)
+  {
+    request.Distributed = distributed > 0;
+    request.Status = distributed > 0 ? 1 : 0;
+    return distributed > 0;
+  }
+  request.Status = 1;
+  if (request.Empty() || !this->StartGeometry(request))
+  {
+    return false;
+  }
+  if (!internals::Eigenbasis(this, what, request.GetInput(), request.Geometry, count, countName,
+        request.Basis, request.BasisArea, eigenvalues, request.Status))
+  {
+    return false;
+  }
+  if (spacing)
+  {
+    request.MedianSpacing = lbo::Median(request.Geometry.Cloud->GetSpacing());
+  }
+  return true;
+}

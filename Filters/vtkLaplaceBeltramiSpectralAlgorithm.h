@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkLaplaceBeltramiSpectralAlgorithm
+ * @brief Superclass of the LaplaceBeltrami filters that work on the eigenpairs of the operator:
+ * the eigensolver's settings and the eigenbasis they share.
+ *
+ * Eigenvectors computes the eigenpairs; Reconstruction, SpectralFilter and Signatures take the
+ * first ones from their input when it holds them (`Eigenvector_000` ..., `AreaElement` and the
+ * field data `Eigenvalues`, made with the same AreaMethod and OperatorType as recorded in the
+ * input's field data) and compute them otherwise, on a serial or a distributed cloud alike.
+ *
+ * @sa vtkLaplaceBeltramiEigenvectors vtkLaplaceBeltramiOperatorAlgorithm
+ */
+#ifndef vtkLaplaceBeltramiSpectralAlgorithm_h
+#define vtkLaplaceBeltramiSpectralAlgorithm_h
+
+#include "LaplaceBeltramiFiltersModule.h"
+#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+
+class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiSpectralAlgorithm
+  : public vtkLaplaceBeltramiOperatorAlgorithm
+{
+public:
+  vtkTypeMacro(vtkLaplaceBeltramiSpectralAlgorithm, vtkLaplaceBeltramiOperatorAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Spectrum slicing of the filters that compute eigenpairs (Eigenvectors, Reconstruction,
+   * SpectralFilter with Method Spectral, Signatures; the others ignore it): the pairs computed
+   * around each shift of the block eigensolver (Filters/Core/lboEigensolver.h). 0 (the default)
+   * chooses automatically: one shift up to 500 pairs beyond the constant modes, slices of 250
+   * above. A positive value slices whenever more pairs than it are wanted. Range 0-10000. Each
+   * slice factorizes the shifted operator once and holds a basis of about 3 PairsPerSlice + 150
+   * vectors, so smaller slices need less memory and more factorizations; the eigenvalues do not
+   * depend on it beyond the convergence tolerance. Progress is reported per slice.
+   */
+  vtkSetClampMacro(PairsPerSlice, int, 0, 10000);
+  vtkGetMacro(PairsPerSlice, int);
+  ///@}
+
+
+protected:
+  vtkLaplaceBeltramiSpectralAlgorithm() = default;
+  ~vtkLaplaceBeltramiSpectralAlgorithm() override = default;
+
+  std::string CheckSettings() override;
+
+  /// The filters on the eigenbasis run distributed in Execute (GetBasis), on every rank, also one
+  /// whose piece is empty, and prepare the geometry there when the cloud is not distributed.
+  int GetPieceReach() const override { return InExecute; }
+  bool PreparesGeometry() const override { return false; }
+  bool ExecutesOnEmptyInput() const override { return true; }
+
+  /// The first `count` eigenpairs of the operator into the request (Basis, one row per input
+  /// point, or per owned point of a distributed cloud; BasisArea; with `values` the Eigenvalues,
+  /// the same on every rank; with `spacing` the MedianSpacing of the whole cloud): from the
+  /// input when it holds them, else computed ("ask for fewer <countName>" when that fails).
+  /// On a cloud that is not distributed this prepares the geometry first. False when the filter
+  /// must stop with the request's Status: 1 for an empty input or a cancelled run, 0 after one
+  /// error (printed on every rank when distributed).
+  bool GetBasis(vtkLaplaceBeltramiRequest& request, int count, const char* countName,
+    bool values, bool spacing);
+
+  int PairsPerSlice = 0;
+
+private:
+  vtkLaplaceBeltramiSpectralAlgorithm(const vtkLaplaceBeltramiSpectralAlgorithm&) = delete;
+  void operator=(const vtkLaplaceBeltramiSpectralAlgorithm&) = delete;
+};
+
+#endif
