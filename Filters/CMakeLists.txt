@@ -14,7 +14,12 @@ set(classes
   vtkLaplaceBeltramiSkeleton
   vtkLaplaceBeltramiSpectralAlgorithm
   vtkLaplaceBeltramiSpectralFilter)
-set(private_classes vtkLaplaceBeltramiDistributed vtkLaplaceBeltramiInternals)
+set(private_classes
+  vtkLaplaceBeltramiArrays
+  vtkLaplaceBeltramiChecks
+  vtkLaplaceBeltramiDistributed
+  vtkLaplaceBeltramiGeometry
+  vtkLaplaceBeltramiStages)
 
 # Distributed runs (ParaView's MPI engine, Filters/vtkLaplaceBeltramiDistributed.h): with VTK's
 # MPI modules (optional dependencies in vtk.module) the filters exchange ghost points and the

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiAlgorithm.h"
 
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
 
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkStringArray.h"
+
+namespace internals = vtkLaplaceBeltramiInternals;
 
 void vtkLaplaceBeltramiAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -32,9 +35,7 @@ const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
 
 std::string vtkLaplaceBeltramiAlgorithm::CheckSettings()
 {
-  const std::string why = this->Superclass::CheckSettings();
-  return !why.empty() ? why
-                      : vtkLaplaceBeltramiInternals::FirstOutOfRange({
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
                           vtkLaplaceBeltramiSetting(AreaMethod),
                           vtkLaplaceBeltramiSetting(Radius),
                           vtkLaplaceBeltramiSetting(RadiusFactor),

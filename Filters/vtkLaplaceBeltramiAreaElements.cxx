@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiAreaElements.h"
 
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiGeometry.h"
+#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "vtkObjectFactory.h"

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiDistributed.h"
 
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiGeometry.h"
+#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
 #include "vtkPointSet.h"

@@ -2,7 +2,9 @@
 #include "vtkLaplaceBeltramiEigenvectors.h"
 
 #include "vtkLaplaceBeltramiDistributed.h"
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiGeometry.h"
+#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "vtkDataObject.h"

@@ -2,7 +2,9 @@
 #include "vtkLaplaceBeltramiFilter.h"
 
 #include "vtkLaplaceBeltramiDistributed.h"
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "vtkFieldData.h"
@@ -22,7 +24,7 @@ void vtkLaplaceBeltramiFilter::PrintSelf(ostream& os, vtkIndent indent)
 
 std::string vtkLaplaceBeltramiFilter::CheckSettings()
 {
-  return internals::FirstOutOfRange({ vtkLaplaceBeltramiSetting(NumberOfNeighbors) });
+  return internals::FirstOutOfRange({}, { vtkLaplaceBeltramiSetting(NumberOfNeighbors) });
 }
 
 void vtkLaplaceBeltramiFilter::RecordSettings(vtkFieldData*, bool, double) {}

@@ -2,7 +2,10 @@
 #include "vtkLaplaceBeltramiGeodesicDistance.h"
 
 #include "vtkLaplaceBeltramiDistributed.h"
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiGeometry.h"
+#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "lboGeodesic.h"
@@ -84,8 +87,7 @@ void vtkLaplaceBeltramiGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent
 
 std::string vtkLaplaceBeltramiGeodesicDistance::CheckSettings()
 {
-  const std::string why = this->Superclass::CheckSettings();
-  return !why.empty() ? why : internals::FirstOutOfRange({ vtkLaplaceBeltramiSetting(TimeFactor) });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), { vtkLaplaceBeltramiSetting(TimeFactor) });
 }
 
 namespace

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiNormals.h"
 
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "vtkDoubleArray.h"
@@ -24,9 +26,7 @@ void vtkLaplaceBeltramiNormals::PrintSelf(ostream& os, vtkIndent indent)
 
 std::string vtkLaplaceBeltramiNormals::CheckSettings()
 {
-  const std::string why = this->Superclass::CheckSettings();
-  return !why.empty() ? why
-                      : internals::FirstOutOfRange({ vtkLaplaceBeltramiSetting(RobustIterations),
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), { vtkLaplaceBeltramiSetting(RobustIterations),
                           vtkLaplaceBeltramiSetting(RobustScale) });
 }
 

@@ -3,7 +3,10 @@
 
 #include "vtkLaplaceBeltramiDistributed.h"
 #include "vtkLaplaceBeltramiRequest.h"
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiGeometry.h"
+#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
 #include "lboApply.h"
@@ -42,8 +45,7 @@ void vtkLaplaceBeltramiOperator::PrintSelf(ostream& os, vtkIndent indent)
 
 std::string vtkLaplaceBeltramiOperator::CheckSettings()
 {
-  const std::string why = this->Superclass::CheckSettings();
-  return !why.empty() ? why : internals::FirstOutOfRange({ vtkLaplaceBeltramiSetting(SmoothingWidthFactor) });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), { vtkLaplaceBeltramiSetting(SmoothingWidthFactor) });
 }
 
 std::string vtkLaplaceBeltramiOperator::CheckInput(vtkLaplaceBeltramiRequest& request)

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
 
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkStringArray.h"
+
+namespace internals = vtkLaplaceBeltramiInternals;
 
 void vtkLaplaceBeltramiOperatorAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -27,9 +30,7 @@ const char* vtkLaplaceBeltramiOperatorAlgorithm::GetOperatorTypeAsString() const
 
 std::string vtkLaplaceBeltramiOperatorAlgorithm::CheckSettings()
 {
-  const std::string why = this->Superclass::CheckSettings();
-  return !why.empty() ? why
-                      : vtkLaplaceBeltramiInternals::FirstOutOfRange({
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
                           vtkLaplaceBeltramiSetting(OperatorType),
                           vtkLaplaceBeltramiSetting(KernelWidth),
                           vtkLaplaceBeltramiSetting(KernelWidthFactor),

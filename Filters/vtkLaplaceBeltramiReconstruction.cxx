@@ -2,7 +2,8 @@
 #include "vtkLaplaceBeltramiReconstruction.h"
 
 #include "vtkLaplaceBeltramiDistributed.h"
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "lboApply.h"

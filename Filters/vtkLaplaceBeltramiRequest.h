@@ -10,7 +10,9 @@
 #define vtkLaplaceBeltramiRequest_h
 
 #include "vtkLaplaceBeltramiFilter.h"
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiGeometry.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiSignatures.h"
 
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "lboSignatures.h"
@@ -33,9 +34,7 @@ void vtkLaplaceBeltramiSignatures::PrintSelf(ostream& os, vtkIndent indent)
 
 std::string vtkLaplaceBeltramiSignatures::CheckSettings()
 {
-  const std::string why = this->Superclass::CheckSettings();
-  return !why.empty() ? why
-                      : internals::FirstOutOfRange({
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
                           vtkLaplaceBeltramiSetting(NumberOfEigenpairs),
                           vtkLaplaceBeltramiSetting(NumberOfTimes),
                           vtkLaplaceBeltramiSetting(MinimumTime),

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiSkeleton.h"
 
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiGeometry.h"
+#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "lboSkeleton.h"
@@ -109,9 +112,7 @@ void FillSkeleton(const lbo::CurveSkeleton& skeleton, const Eigen::Vector3d& cen
 
 std::string vtkLaplaceBeltramiSkeleton::CheckSettings()
 {
-  const std::string why = this->Superclass::CheckSettings();
-  return !why.empty() ? why
-                      : internals::FirstOutOfRange({
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
                           vtkLaplaceBeltramiSetting(ContractionWeight),
                           vtkLaplaceBeltramiSetting(ContractionGrowth),
                           vtkLaplaceBeltramiSetting(AttractionWeight),

@@ -2,7 +2,9 @@
 #include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 
 #include "vtkLaplaceBeltramiDistributed.h"
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiGeometry.h"
+#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 namespace internals = vtkLaplaceBeltramiInternals;
@@ -15,8 +17,7 @@ void vtkLaplaceBeltramiSpectralAlgorithm::PrintSelf(ostream& os, vtkIndent inden
 
 std::string vtkLaplaceBeltramiSpectralAlgorithm::CheckSettings()
 {
-  const std::string why = this->Superclass::CheckSettings();
-  return !why.empty() ? why : internals::FirstOutOfRange({ vtkLaplaceBeltramiSetting(PairsPerSlice) });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), { vtkLaplaceBeltramiSetting(PairsPerSlice) });
 }
 
 bool vtkLaplaceBeltramiSpectralAlgorithm::GetBasis(vtkLaplaceBeltramiRequest& request, int count,

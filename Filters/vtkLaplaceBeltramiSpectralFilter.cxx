@@ -2,7 +2,10 @@
 #include "vtkLaplaceBeltramiSpectralFilter.h"
 
 #include "vtkLaplaceBeltramiDistributed.h"
-#include "vtkLaplaceBeltramiInternals.h"
+#include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiGeometry.h"
+#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "lboApply.h"
@@ -50,9 +53,7 @@ const char* vtkLaplaceBeltramiSpectralFilter::GetTransferAsString() const
 
 std::string vtkLaplaceBeltramiSpectralFilter::CheckSettings()
 {
-  const std::string why = this->Superclass::CheckSettings();
-  return !why.empty() ? why
-                      : internals::FirstOutOfRange({
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
                           vtkLaplaceBeltramiSetting(Method),
                           vtkLaplaceBeltramiSetting(Transfer),
                           vtkLaplaceBeltramiSetting(NumberOfBases),

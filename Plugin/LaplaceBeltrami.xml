@@ -125,7 +125,7 @@
       </PropertyGroup>
     </SourceProxy>
 
-    <SourceProxy name="SpectrumSettings" class="vtkLaplaceBeltramiOperatorAlgorithm"
+    <SourceProxy name="SpectrumSettings" class="vtkLaplaceBeltramiSpectralAlgorithm"
                  base_proxygroup="laplacebeltrami_base" base_proxyname="OperatorSettings">
       <Documentation>
         Not a filter: OperatorSettings plus the settings of the eigensolve, inherited by the

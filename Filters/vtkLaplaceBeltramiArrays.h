@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkLaplaceBeltramiArrays.h
+ * @brief VTK arrays to and from the core's Eigen types (private, not wrapped): the input's points,
+ * normals, areas, eigenbasis and selected array; the arrays a filter writes; the input as a
+ * vtkPolyData and its pass-through to the output.
+ */
+#ifndef vtkLaplaceBeltramiArrays_h
+#define vtkLaplaceBeltramiArrays_h
+
+#include "vtkLaplaceBeltramiGeometry.h"
+#include "vtkSmartPointer.h"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkDataArray;
+class vtkDoubleArray;
+class vtkFieldData;
+class vtkInformation;
+class vtkInformationVector;
+class vtkPointData;
+class vtkPointSet;
+class vtkPolyData;
+
+namespace vtkLaplaceBeltramiInternals
+{
+/// The name of the normals array the filters write and read.
+constexpr const char* NormalsName = "Normals";
+/// The name of the area element array the filters write and read.
+constexpr const char* AreaElementName = "AreaElement";
+
+/// The point array selected with SetInputArrayToProcess(0, ...) (by name, or by attribute type
+/// such as the active scalars), or null when none is selected or the attribute is absent. Returns
+/// an error (and sets null) when a named array is missing, is cell data, is not numeric (a string
+/// array), or has not one tuple per point. The name "None" (ParaView's entry for no array) selects
+/// none unless the input has an array of that name.
+std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*& selected);
+
+/// Empty, or why the input's reusable arrays (AreaElement, eigenvectors) were made with other
+/// settings than the filter's: the AreaMethod (and with `withOperator` the OperatorType) recorded
+/// in its field data.
+std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOperator);
+
+/// Removes the arrays named `prefix` followed by three digits (a family such as Eigenvector_000,
+/// Eigenvector_001, ...), so that a filter writing the family replaces all of it.
+void RemoveFamily(vtkPointData* pd, const char* prefix);
+
+/// Adds `normals` and makes it the active normals without removing the previously active normals
+/// array (an input array of another name is passed through).
+void SetNormals(vtkPointData* pd, vtkDataArray* normals);
+
+/// Adds to `pd` the arrays the filter computed rather than took from its input: "Normals" (also
+/// the active normals), "AreaElement" and "BoundaryPoints", one value per input point.
+void AddComputedArrays(const Geometry& g, vtkPointData* pd);
+
+/// Gives `output` field data of its own (a shallow copy shares the input's) with the input's
+/// arrays and the settings the filter records (vtkLaplaceBeltramiFilter::RecordSettings).
+vtkFieldData* RecordSettings(vtkAlgorithm* self, const Geometry& g, vtkPointSet* input, vtkPointSet* output);
+
+/// Copies the input points, minus the middle of their bounding box (returned in `center`), into
+/// `points`. Returns an empty string on success, otherwise why the points cannot be used
+/// (non-finite coordinates).
+std::string GetPoints(vtkPointSet* input, lbo::Points& points, Eigen::Vector3d& center);
+
+/// The input's "Normals" array as unit vectors, if it is present and usable. `why` is set when
+/// an array of that name exists but cannot be used.
+bool GetNormals(vtkPointSet* input, lbo::Normals& normals, std::string& why);
+
+/// The input's "AreaElement" array (one value per input point), if it is present and every value
+/// is finite and not negative (zeros are allowed: detached points have no area). `why` is set when
+/// an array of that name exists but cannot be used.
+bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& why);
+
+/// The first m input eigenvectors `Eigenvector_000` ... as the columns of `basis` and the input's
+/// `AreaElement`, if the input has them all, one component each, finite; with `values` also the
+/// first m entries of the field data array `Eigenvalues` (which must then hold them).
+bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vector<double>& area,
+  Eigen::VectorXd* values = nullptr);
+
+/// A point array of the rows of `values` (N x c: c components).
+vtkSmartPointer<vtkDoubleArray> MakeMatrixArray(const char* name, const Eigen::MatrixXd& values);
+
+/// The functions a geometry filter works on, one row per input point: the centred coordinates
+/// and, when `selected` is given, its components after them (N x (3 + c)). Returns an empty string
+/// on success, else why the array cannot be used (non-finite values).
+std::string PointFunctions(const Geometry& g, vtkDataArray* selected, Eigen::MatrixXd& f);
+
+/// Replaces the points of `output` by the first three columns of `f` (centred, as from
+/// PointFunctions) and, when `selected` is given, adds the columns after them as the array
+/// `<name><suffix>`.
+void SetPointFunctions(const Geometry& g, const Eigen::MatrixXd& f, vtkDataArray* selected,
+  const char* suffix, vtkPointSet* output);
+
+vtkSmartPointer<vtkDoubleArray> MakeNormalsArray(const lbo::Normals& normals);
+vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* values, lbo::Index n);
+
+/// The input port: any vtkDataSet (point sets; image data, rectilinear grids and other data sets
+/// are taken as their points) and vtkTable (refused by AcceptInput with a message).
+int FillInputPortInformation(vtkInformation* info);
+
+/// Whether the first input is a data set (or absent); else one error saying what is accepted.
+bool AcceptInput(vtkAlgorithm* self, vtkInformationVector** inputVector);
+
+/// The data set of an input port as a vtkPolyData with every point in its order and all point
+/// and field data (shallow): a vtkPolyData itself; another point set with its surface cells
+/// (2-D cells as polygons, the boundary faces of 3-D cells, lines and vertices, with their cell
+/// data, by vtkGeometryFilter on the input's own points); image data and rectilinear grids as
+/// their points. Null without a data set.
+vtkSmartPointer<vtkPolyData> PolyDataInput(vtkInformationVector* port);
+
+/// PolyDataInput of the first input port, as a point set.
+vtkSmartPointer<vtkPointSet> PointSetInput(vtkInformationVector** inputVector);
+
+/// Output = input (points, cells, all data, shallow); a vtkPolyData without cells gets one vertex
+/// cell per point so that the cloud renders.
+void PassInput(vtkPointSet* input, vtkPointSet* output);
+}
+
+#endif
