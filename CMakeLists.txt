@@ -32,9 +32,35 @@ set(LaplaceBeltrami_PYTHON_DESTINATION "lib/python3/dist-packages")
 # from the folder holding its vtk.module, added as a subdirectory, and the source root cannot be
 # added as its own subdirectory. Filters/vtk.module is therefore a relative symlink to
 # ../vtk.module, and the scan is given that path.
+#
+# The parallel module (Filters/Parallel, LaplaceBeltrami::FiltersParallel): distributed runs under
+# ParaView's MPI engine, with VTK's MPI modules; its distributed eigensolve and linear solves with
+# PETSc/SLEPc (pkg-config SLEPc, Debian libslepc-real-dev) when found. Without it (the option off,
+# or no MPI in VTK) the serial module builds and runs every input serially.
+option(LaplaceBeltrami_ENABLE_MPI "Build the parallel module (MPI; PETSc/SLEPc when found)" ON)
+set(LaplaceBeltrami_MPI OFF)
+set(LaplaceBeltrami_PETSC OFF)
+set(laplacebeltrami_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module")
+set(laplacebeltrami_request LaplaceBeltrami::Filters)
+if (LaplaceBeltrami_ENABLE_MPI AND TARGET VTK::FiltersParallelMPI AND TARGET VTK::ParallelMPI
+    AND TARGET VTK::mpi)
+  set(LaplaceBeltrami_MPI ON)
+  list(APPEND laplacebeltrami_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Parallel/vtk.module")
+  list(APPEND laplacebeltrami_request LaplaceBeltrami::FiltersParallel)
+  find_package(PkgConfig QUIET)
+  if (PkgConfig_FOUND)
+    pkg_check_modules(SLEPC QUIET IMPORTED_TARGET SLEPc)
+  endif ()
+  if (SLEPC_FOUND)
+    set(LaplaceBeltrami_PETSC ON)
+  endif ()
+endif ()
+message(STATUS "LaplaceBeltrami: parallel module ${LaplaceBeltrami_MPI}, distributed solves (SLEPc ${SLEPC_VERSION}) ${LaplaceBeltrami_PETSC}")
+set_property(GLOBAL PROPERTY LaplaceBeltrami_MPI "${LaplaceBeltrami_MPI}")
+set_property(GLOBAL PROPERTY LaplaceBeltrami_SLEPC "${LaplaceBeltrami_PETSC}")
 vtk_module_scan(
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
-  REQUEST_MODULES LaplaceBeltrami::Filters
+  MODULE_FILES ${laplacebeltrami_module_files}
+  REQUEST_MODULES ${laplacebeltrami_request}
   PROVIDES_MODULES laplacebeltrami_modules
   ENABLE_TESTS "${BUILD_TESTING}")
 
@@ -46,6 +72,9 @@ vtk_module_scan(
 # (PV_PLUGIN_PATH or PV_PLUGIN_CONFIG_FILE; README "Install"). RPATHs are relative, so the
 # prefix can move.
 set(LaplaceBeltrami_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LaplaceBeltrami")
+# The module headers' autoinit block (the serial module is IMPLEMENTABLE, the parallel one
+# IMPLEMENTS it) needs VTK_MODULE_AUTOINIT from vtkAutoInit.h, which VTK's own build sets this way.
+set_property(GLOBAL PROPERTY _vtk_module_autoinit_include "\"vtkAutoInit.h\"")
 vtk_module_build(
   MODULES ${laplacebeltrami_modules}
   INSTALL_EXPORT LaplaceBeltramiTargets

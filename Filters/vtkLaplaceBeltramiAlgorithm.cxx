@@ -35,11 +35,9 @@ const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
 
 std::string vtkLaplaceBeltramiAlgorithm::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
-                          vtkLaplaceBeltramiSetting(AreaMethod),
-                          vtkLaplaceBeltramiSetting(Radius),
-                          vtkLaplaceBeltramiSetting(RadiusFactor),
-                        });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+    { vtkLaplaceBeltramiSetting(AreaMethod), vtkLaplaceBeltramiSetting(Radius),
+      vtkLaplaceBeltramiSetting(RadiusFactor) });
 }
 
 void vtkLaplaceBeltramiAlgorithm::RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth)

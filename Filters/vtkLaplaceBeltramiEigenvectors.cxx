@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiEigenvectors.h"
 
-#include "vtkLaplaceBeltramiDistributed.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiStages.h"
@@ -48,9 +47,10 @@ int vtkLaplaceBeltramiEigenvectors::FillOutputPortInformation(int port, vtkInfor
 }
 
 bool vtkLaplaceBeltramiEigenvectors::RunDistributed(
-  vtkInformation*, vtkInformationVector** in, vtkInformationVector* out, int& status)
+  vtkLaplaceBeltramiRequest& request, int& status)
 {
-  return vtkLaplaceBeltramiDistributed::RunEigenvectors(this, in, out, status);
+  return request.Distribution->RunEigenvectors(
+    this, this->NumberOfEigenpairs, request.InputVector, request.OutputVector, status);
 }
 
 int vtkLaplaceBeltramiEigenvectors::Execute(vtkLaplaceBeltramiRequest& request)

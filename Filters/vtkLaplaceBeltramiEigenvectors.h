@@ -92,8 +92,7 @@ protected:
   /// by the distributed eigensolve (RunDistributed).
   bool PreparesGeometry() const override { return true; }
   bool ExecutesOnEmptyInput() const override { return false; }
-  bool RunDistributed(vtkInformation* request, vtkInformationVector** in,
-    vtkInformationVector* out, int& status) override;
+  bool RunDistributed(vtkLaplaceBeltramiRequest& request, int& status) override;
   int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   int NumberOfEigenpairs = 20;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiFilter.h"
 
-#include "vtkLaplaceBeltramiDistributed.h"
+#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiGeometry.h"
@@ -34,14 +34,20 @@ int vtkLaplaceBeltramiFilter::FillInputPortInformation(int, vtkInformation* info
   return internals::FillInputPortInformation(info);
 }
 
-bool vtkLaplaceBeltramiFilter::RunDistributed(vtkInformation* request,
-  vtkInformationVector** in, vtkInformationVector* out, int& status)
+const char* vtkLaplaceBeltramiFilter::GetDistributionClassName()
 {
-  using vtkLaplaceBeltramiDistributed::Reach;
+  // Class names are string literals: the pointer outlives the object.
+  return vtk::TakeSmartPointer(vtkLaplaceBeltramiDistribution::New())->GetClassName();
+}
+
+bool vtkLaplaceBeltramiFilter::RunDistributed(vtkLaplaceBeltramiRequest& request, int& status)
+{
+  using Reach = vtkLaplaceBeltramiDistribution::Reach;
   const int reach = this->GetPieceReach();
   if (reach == NotDistributed)
   {
-    return vtkLaplaceBeltramiDistributed::Refuse(this, this->GetFailurePrefix(), in, status);
+    return request.Distribution->Refuse(
+      this, this->GetFailurePrefix(), request.InputVector, status, nullptr);
   }
   if (reach == InExecute)
   {
@@ -50,9 +56,11 @@ bool vtkLaplaceBeltramiFilter::RunDistributed(vtkInformation* request,
   const Reach piece = reach == ReachNormals ? Reach::Normals
     : reach == ReachCells                   ? Reach::Cells
                                             : Reach::Operator;
-  return vtkLaplaceBeltramiDistributed::Run(this, this->GetFailurePrefix(), piece, in, out,
-    [&](vtkInformationVector** pieceIn, vtkInformationVector* pieceOut)
-    { return this->RequestData(request, pieceIn, pieceOut); },
+  vtkInformation* info = request.Request;
+  return request.Distribution->Run(this, this->GetFailurePrefix(), piece, request.InputVector,
+    request.OutputVector,
+    [this, info](vtkInformationVector** pieceIn, vtkInformationVector* pieceOut)
+    { return this->RequestData(info, pieceIn, pieceOut); },
     status);
 }
 
@@ -84,13 +92,13 @@ int vtkLaplaceBeltramiFilter::RequestData(
   {
     return 0;
   }
+  vtkLaplaceBeltramiRequest request(info, inputVector, outputVector);
   int status = 1;
-  if (this->RunDistributed(info, inputVector, outputVector, status))
+  if (this->RunDistributed(request, status))
   {
-    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h)
+    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistribution.h)
   }
   const char* what = this->GetFailurePrefix();
-  vtkLaplaceBeltramiRequest request(info, inputVector, outputVector);
   status = internals::Guard(this, what, outputVector,
     [&]() -> int
     {
@@ -155,5 +163,5 @@ int vtkLaplaceBeltramiFilter::RequestData(
 
 Eigen::MatrixXd vtkLaplaceBeltramiRequest::SumOverPoints(const Eigen::MatrixXd& local) const
 {
-  return this->Distributed ? vtkLaplaceBeltramiDistributed::SumOverRanks(local) : local;
+  return this->Distributed ? this->Distribution->SumOverRanks(local) : local;
 }

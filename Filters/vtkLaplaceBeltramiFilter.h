@@ -64,12 +64,19 @@ public:
   vtkGetMacro(NumberOfNeighbors, int);
   ///@}
 
+  /**
+   * The class of the back-end that runs this filter on clouds distributed over MPI ranks:
+   * vtkLaplaceBeltramiMPIDistribution when the parallel module (LaplaceBeltrami::FiltersParallel)
+   * is loaded, else vtkLaplaceBeltramiDistribution, which runs every input serially.
+   */
+  const char* GetDistributionClassName();
+
 protected:
   vtkLaplaceBeltramiFilter() = default;
   ~vtkLaplaceBeltramiFilter() override = default;
 
   /// What a filter computes on its rank's piece of a distributed cloud, for the width of the
-  /// ghost layer (vtkLaplaceBeltramiDistributed.h); InExecute: Execute handles the distributed
+  /// ghost layer (Filters/Parallel/vtkLaplaceBeltramiMPI.h); InExecute: Execute handles the distributed
   /// cloud itself; NotDistributed: the filter refuses a distributed cloud with an error.
   enum PieceReaches
   {
@@ -116,10 +123,10 @@ protected:
   /// an error (request.Fail(why) gives the message; the base class prints it with the prefix).
   virtual int Execute(vtkLaplaceBeltramiRequest& request) = 0;
 
-  /// On a distributed cloud: runs the whole request and returns true with `status` set; returns
-  /// false at once, without communicating on one process, when the input is not distributed.
-  virtual bool RunDistributed(
-    vtkInformation* request, vtkInformationVector** in, vtkInformationVector* out, int& status);
+  /// On a distributed cloud: runs the whole request (by its Distribution) and returns true with
+  /// `status` set; returns false at once, without communicating on one process, when the input
+  /// is not distributed.
+  virtual bool RunDistributed(vtkLaplaceBeltramiRequest& request, int& status);
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) final;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiGeodesicDistance.h"
 
-#include "vtkLaplaceBeltramiDistributed.h"
+#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiGeometry.h"
@@ -87,7 +87,8 @@ void vtkLaplaceBeltramiGeodesicDistance::PrintSelf(ostream& os, vtkIndent indent
 
 std::string vtkLaplaceBeltramiGeodesicDistance::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), { vtkLaplaceBeltramiSetting(TimeFactor) });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+    { vtkLaplaceBeltramiSetting(TimeFactor) });
 }
 
 namespace
@@ -126,11 +127,11 @@ int vtkLaplaceBeltramiGeodesicDistance::Execute(vtkLaplaceBeltramiRequest& reque
   vtkPolyData* input = request.GetInput();
   vtkPolyData* output = request.GetOutputPolyData();
   const bool empty = request.Empty();
-  // A cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h): the distributed heat
+  // A cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h): the distributed heat
   // method, no factorization kept.
   Eigen::VectorXd distance;
   double t = 0.0;
-  const int distributed = vtkLaplaceBeltramiDistributed::HeatGeodesics(this,
+  const int distributed = request.Distribution->HeatGeodesics(this,
     this->GetFailurePrefix(), request.InputVector, output, this->TimeFactor,
     [&](std::vector<long long>& chosen) -> std::string
     { return empty ? std::string() : Sources(this, input, chosen); },

@@ -29,7 +29,7 @@
  *
  * Points of a connected component without a source get meaningless values there.
  *
- * On a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h HeatGeodesics): the
+ * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h HeatGeodesics): the
  * owned points' rows of the whole cloud's operator (as for the eigensolve) and two distributed
  * factorizations (PETSc, MUMPS's Cholesky: A + t S, then S + eps A, one alive at a time), t from
  * the whole cloud's median spacing; the gradient and divergence per owned point on the rank's

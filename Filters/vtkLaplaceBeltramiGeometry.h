@@ -59,7 +59,7 @@ struct Geometry
 std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g);
 
 /// Set while a distributed run prepares a rank's piece or runs a filter on it
-/// (vtkLaplaceBeltramiDistributed). With Depth > 0 the nested RequestData does not distribute
+/// (Filters/Parallel/vtkLaplaceBeltramiMPI.h). With Depth > 0 the nested RequestData does not distribute
 /// again, the Operator's smoothing takes MedianSpacing (the whole cloud's, when positive),
 /// PrepareCloud gives no merge warnings (they would count the piece's points, ghosts
 /// included: the distributed run gives them once, for the whole cloud, by WarnCoincident and
@@ -84,7 +84,7 @@ void WarnDetached(
 /// While it lives, the next StartRequest on `input` with `numberOfNeighbors` takes `prepared`
 /// (moved out, so it happens once) instead of running PrepareCloud again: a distributed run builds
 /// a piece's neighbour structures once, for the piece's normals and for the filter's own run on
-/// the same piece (vtkLaplaceBeltramiDistributed.cxx). `prepared` must come from PrepareCloud on
+/// the same piece (Filters/Parallel/vtkLaplaceBeltramiMPI.cxx). `prepared` must come from PrepareCloud on
 /// the same points.
 class PreparedCloud
 {

@@ -26,8 +26,8 @@ void vtkLaplaceBeltramiNormals::PrintSelf(ostream& os, vtkIndent indent)
 
 std::string vtkLaplaceBeltramiNormals::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), { vtkLaplaceBeltramiSetting(RobustIterations),
-                          vtkLaplaceBeltramiSetting(RobustScale) });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+    { vtkLaplaceBeltramiSetting(RobustIterations), vtkLaplaceBeltramiSetting(RobustScale) });
 }
 
 int vtkLaplaceBeltramiNormals::Execute(vtkLaplaceBeltramiRequest& request)

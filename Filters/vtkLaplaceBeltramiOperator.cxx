@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiOperator.h"
 
-#include "vtkLaplaceBeltramiDistributed.h"
+#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiRequest.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
@@ -45,7 +45,8 @@ void vtkLaplaceBeltramiOperator::PrintSelf(ostream& os, vtkIndent indent)
 
 std::string vtkLaplaceBeltramiOperator::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), { vtkLaplaceBeltramiSetting(SmoothingWidthFactor) });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+    { vtkLaplaceBeltramiSetting(SmoothingWidthFactor) });
 }
 
 std::string vtkLaplaceBeltramiOperator::CheckInput(vtkLaplaceBeltramiRequest& request)
@@ -126,7 +127,7 @@ int vtkLaplaceBeltramiOperator::Execute(vtkLaplaceBeltramiRequest& request)
   Eigen::MatrixXd laplacian = lbo::ApplyLaplacian(stiffness, g.Area, f);
   if (this->Smoothing && this->OperatorType == FiniteVolume)
   {
-    const double h = vtkLaplaceBeltramiDistributed::MedianSpacing(g); // global when distributed
+    const double h = vtkLaplaceBeltramiDistribution::MedianSpacing(g); // global when distributed
     laplacian = lbo::GaussianSmooth(g.Cloud->GetSearch(), g.Area,
       this->SmoothingWidthFactor * h * h, 9.0, laplacian, g.Cloud->GetSchedule());
   }
@@ -185,7 +186,7 @@ int vtkLaplaceBeltramiOperator::Execute(vtkLaplaceBeltramiRequest& request)
     fd->AddArray(points);
     fd->AddArray(internals::MakeScalarArray("StiffnessMass", g.Area.data(), n));
     // Where these rows sit in the whole cloud's S (on a distributed cloud each rank's own rows,
-    // vtkLaplaceBeltramiDistributed.h; here all of them).
+    // Filters/Parallel/vtkLaplaceBeltramiMPI.h; here all of them).
     vtkNew<vtkIdTypeArray> firstRow, globalRows;
     firstRow->SetName("StiffnessFirstRow");
     firstRow->InsertNextValue(0);

@@ -30,12 +30,9 @@ const char* vtkLaplaceBeltramiOperatorAlgorithm::GetOperatorTypeAsString() const
 
 std::string vtkLaplaceBeltramiOperatorAlgorithm::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
-                          vtkLaplaceBeltramiSetting(OperatorType),
-                          vtkLaplaceBeltramiSetting(KernelWidth),
-                          vtkLaplaceBeltramiSetting(KernelWidthFactor),
-                          vtkLaplaceBeltramiSetting(KernelSupport),
-                        });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+    { vtkLaplaceBeltramiSetting(OperatorType), vtkLaplaceBeltramiSetting(KernelWidth),
+      vtkLaplaceBeltramiSetting(KernelWidthFactor), vtkLaplaceBeltramiSetting(KernelSupport) });
 }
 
 void vtkLaplaceBeltramiOperatorAlgorithm::RecordSettings(

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiReconstruction.h"
 
-#include "vtkLaplaceBeltramiDistributed.h"
+#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiRequest.h"
@@ -41,7 +41,7 @@ int vtkLaplaceBeltramiReconstruction::Execute(vtkLaplaceBeltramiRequest& request
   vtkDataArray* selected = nullptr;
   Eigen::MatrixXd f(0, 3);
   vtkPolyData* input = request.GetInput();
-  if (!vtkLaplaceBeltramiDistributed::SelectedFunctions(this, this->GetFailurePrefix(), input,
+  if (!request.Distribution->SelectedFunctions(this, this->GetFailurePrefix(), input,
         request.Distributed, request.Geometry, selected, f))
   {
     return 0;

@@ -24,7 +24,7 @@
  * point to its input point). With an array selected by SetInputArrayToProcess(0, ...), that
  * array is reconstructed too and added as `<name>_Reconstruction`.
  *
- * On a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h) the bases are the
+ * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h) the bases are the
  * input's when every rank's piece holds them, else those of the distributed eigensolve (as in
  * vtkLaplaceBeltramiEigenvectors; needs PETSc/SLEPc in the build); each rank sums the
  * coefficients <f, h_k>_A over its own points, the ranks' sums are added in rank order (the same

@@ -9,6 +9,7 @@
 #ifndef vtkLaplaceBeltramiRequest_h
 #define vtkLaplaceBeltramiRequest_h
 
+#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiFilter.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
@@ -34,12 +35,16 @@ public:
     : Request(request)
     , InputVector(inputVector)
     , OutputVector(outputVector)
+    , Distribution(vtk::TakeSmartPointer(vtkLaplaceBeltramiDistribution::New()))
   {
   }
 
   vtkInformation* Request;
   vtkInformationVector** InputVector;
   vtkInformationVector* OutputVector;
+  /// How the request runs on a cloud distributed over MPI ranks: the serial back-end, or the
+  /// parallel module's when it is loaded (vtkLaplaceBeltramiDistribution.h).
+  vtkSmartPointer<vtkLaplaceBeltramiDistribution> Distribution;
 
   /// The input of port `port` as a vtkPolyData (vtkLaplaceBeltramiFilter.h: the conversion of
   /// other data sets); null when the port has no data set.

@@ -34,14 +34,11 @@ void vtkLaplaceBeltramiSignatures::PrintSelf(ostream& os, vtkIndent indent)
 
 std::string vtkLaplaceBeltramiSignatures::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
-                          vtkLaplaceBeltramiSetting(NumberOfEigenpairs),
-                          vtkLaplaceBeltramiSetting(NumberOfTimes),
-                          vtkLaplaceBeltramiSetting(MinimumTime),
-                          vtkLaplaceBeltramiSetting(MaximumTime),
-                          vtkLaplaceBeltramiSetting(NumberOfEnergies),
-                          vtkLaplaceBeltramiSetting(NumberOfGPSComponents),
-                        });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+    { vtkLaplaceBeltramiSetting(NumberOfEigenpairs), vtkLaplaceBeltramiSetting(NumberOfTimes),
+      vtkLaplaceBeltramiSetting(MinimumTime), vtkLaplaceBeltramiSetting(MaximumTime),
+      vtkLaplaceBeltramiSetting(NumberOfEnergies),
+      vtkLaplaceBeltramiSetting(NumberOfGPSComponents) });
 }
 
 int vtkLaplaceBeltramiSignatures::Execute(vtkLaplaceBeltramiRequest& request)

@@ -36,7 +36,7 @@
  *
  * Output: the input (points, cells, all point data) plus the three arrays.
  *
- * On a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h) the eigenpairs are the
+ * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h) the eigenpairs are the
  * input's when every rank's piece holds them, else those of the distributed eigensolve (as in
  * vtkLaplaceBeltramiEigenvectors; needs PETSc/SLEPc in the build); the eigenvalues (and so the
  * default times and energies) are the whole cloud's on every rank, and the signatures are per

@@ -112,15 +112,11 @@ void FillSkeleton(const lbo::CurveSkeleton& skeleton, const Eigen::Vector3d& cen
 
 std::string vtkLaplaceBeltramiSkeleton::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
-                          vtkLaplaceBeltramiSetting(ContractionWeight),
-                          vtkLaplaceBeltramiSetting(ContractionGrowth),
-                          vtkLaplaceBeltramiSetting(AttractionWeight),
-                          vtkLaplaceBeltramiSetting(AreaRatio),
-                          vtkLaplaceBeltramiSetting(MaximumIterations),
-                          vtkLaplaceBeltramiSetting(SampleRadiusFactor),
-                          vtkLaplaceBeltramiSetting(LoopLength),
-                        });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+    { vtkLaplaceBeltramiSetting(ContractionWeight), vtkLaplaceBeltramiSetting(ContractionGrowth),
+      vtkLaplaceBeltramiSetting(AttractionWeight), vtkLaplaceBeltramiSetting(AreaRatio),
+      vtkLaplaceBeltramiSetting(MaximumIterations),
+      vtkLaplaceBeltramiSetting(SampleRadiusFactor), vtkLaplaceBeltramiSetting(LoopLength) });
 }
 
 int vtkLaplaceBeltramiSkeleton::Execute(vtkLaplaceBeltramiRequest& request)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 
-#include "vtkLaplaceBeltramiDistributed.h"
+#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiStages.h"
@@ -17,7 +17,8 @@ void vtkLaplaceBeltramiSpectralAlgorithm::PrintSelf(ostream& os, vtkIndent inden
 
 std::string vtkLaplaceBeltramiSpectralAlgorithm::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), { vtkLaplaceBeltramiSetting(PairsPerSlice) });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+    { vtkLaplaceBeltramiSetting(PairsPerSlice) });
 }
 
 bool vtkLaplaceBeltramiSpectralAlgorithm::GetBasis(vtkLaplaceBeltramiRequest& request, int count,
@@ -25,7 +26,7 @@ bool vtkLaplaceBeltramiSpectralAlgorithm::GetBasis(vtkLaplaceBeltramiRequest& re
 {
   const char* what = this->GetFailurePrefix();
   Eigen::VectorXd* eigenvalues = values ? &request.Eigenvalues : nullptr;
-  const int distributed = vtkLaplaceBeltramiDistributed::Eigenbasis(this, what,
+  const int distributed = request.Distribution->Eigenbasis(this, what,
     request.InputVector, request.GetOutputPolyData(), count, countName, request.Geometry,
     request.Basis, request.BasisArea, eigenvalues, spacing ? &request.MedianSpacing : nullptr);
   if (distributed >= 0)

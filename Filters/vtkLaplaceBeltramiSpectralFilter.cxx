@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiSpectralFilter.h"
 
-#include "vtkLaplaceBeltramiDistributed.h"
+#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiGeometry.h"
@@ -53,18 +53,12 @@ const char* vtkLaplaceBeltramiSpectralFilter::GetTransferAsString() const
 
 std::string vtkLaplaceBeltramiSpectralFilter::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(), {
-                          vtkLaplaceBeltramiSetting(Method),
-                          vtkLaplaceBeltramiSetting(Transfer),
-                          vtkLaplaceBeltramiSetting(NumberOfBases),
-                          vtkLaplaceBeltramiSetting(Cutoff),
-                          vtkLaplaceBeltramiSetting(TaperWidth),
-                          vtkLaplaceBeltramiSetting(BandLow),
-                          vtkLaplaceBeltramiSetting(BandHigh),
-                          vtkLaplaceBeltramiSetting(Gain),
-                          vtkLaplaceBeltramiSetting(Time),
-                          vtkLaplaceBeltramiSetting(ImplicitSteps),
-                        });
+  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+    { vtkLaplaceBeltramiSetting(Method), vtkLaplaceBeltramiSetting(Transfer),
+      vtkLaplaceBeltramiSetting(NumberOfBases), vtkLaplaceBeltramiSetting(Cutoff),
+      vtkLaplaceBeltramiSetting(TaperWidth), vtkLaplaceBeltramiSetting(BandLow),
+      vtkLaplaceBeltramiSetting(BandHigh), vtkLaplaceBeltramiSetting(Gain),
+      vtkLaplaceBeltramiSetting(Time), vtkLaplaceBeltramiSetting(ImplicitSteps) });
 }
 
 int vtkLaplaceBeltramiSpectralFilter::Execute(vtkLaplaceBeltramiRequest& request)
@@ -109,7 +103,7 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteSpectral(vtkLaplaceBeltramiRequest&
   }
   vtkDataArray* selected = nullptr;
   Eigen::MatrixXd f(0, 3);
-  if (!vtkLaplaceBeltramiDistributed::SelectedFunctions(this, this->GetFailurePrefix(),
+  if (!request.Distribution->SelectedFunctions(this, this->GetFailurePrefix(),
         request.GetInput(), request.Distributed, request.Geometry, selected, f))
   {
     return 0;
@@ -185,7 +179,7 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteImplicit(vtkLaplaceBeltramiRequest&
   // On a cloud distributed over MPI ranks: the heat flow of the owned points' functions on the
   // whole cloud's operator, its time from the whole cloud's median spacing by default.
   double time = this->Time;
-  const int distributed = vtkLaplaceBeltramiDistributed::ImplicitHeatFlow(this, what,
+  const int distributed = request.Distribution->ImplicitHeatFlow(this, what,
     request.InputVector, request.GetOutputPolyData(), this->ImplicitSteps, 10.0, time,
     request.Geometry,
     [&](Eigen::MatrixXd& functions) -> std::string
@@ -222,7 +216,7 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteImplicit(vtkLaplaceBeltramiRequest&
       return request.Status;
     }
     internals::Geometry& g = request.Geometry;
-    if (!vtkLaplaceBeltramiDistributed::SelectedFunctions(this, what, input, false, g, selected, f))
+    if (!request.Distribution->SelectedFunctions(this, what, input, false, g, selected, f))
     {
       return 0;
     }

@@ -44,7 +44,7 @@
  * Cost: the eigenpairs (see vtkLaplaceBeltramiEigenvectors), then O(N m) per component; the
  * implicit method is one factorization and `steps` solves.
  *
- * On a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistributed.h), Method Spectral: the
+ * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h), Method Spectral: the
  * bases are the input's when every rank's piece holds them, else those of the distributed
  * eigensolve (as in vtkLaplaceBeltramiEigenvectors; needs PETSc/SLEPc in the build); each rank
  * sums the coefficients <f, h_k>_A over its own points and the ranks' sums are added in rank
@@ -54,7 +54,7 @@
  * basis may differ, which changes nothing where the transfer is equal on the eigenspace). The
  * number of points of all ranks bounds NumberOfBases. Method Implicit: the owned points' rows of
  * the whole cloud's operator (as for the eigensolve) go into one distributed factorization of
- * A + (Time / steps) S (PETSc, MUMPS's Cholesky; vtkLaplaceBeltramiDistributed.h), used for every
+ * A + (Time / steps) S (PETSc, MUMPS's Cholesky; Filters/Parallel/vtkLaplaceBeltramiMPI.h), used for every
  * step and component, with the default Time from the whole cloud's median spacing; each rank's
  * output is its own points as in the serial output, to round-off (measured: 1e-14 relative).
  * Without PETSc/SLEPc in the build, an error says that it has no distributed linear solver.

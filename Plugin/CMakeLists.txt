@@ -20,10 +20,18 @@ endif ()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/LaplaceBeltrami.xml" "${CMAKE_CURRENT_SOURCE_DIR}/FlattenProxies.py")
 
+# The parallel module and its partition filter's proxy, when the parallel module is built.
+set(plugin_modules LaplaceBeltrami::Filters)
+set(plugin_xml "${flat_xml}")
+if (TARGET LaplaceBeltrami::FiltersParallel)
+  list(APPEND plugin_modules LaplaceBeltrami::FiltersParallel)
+  list(APPEND plugin_xml "${CMAKE_CURRENT_SOURCE_DIR}/LaplaceBeltramiParallel.xml")
+endif ()
+
 paraview_add_plugin(LaplaceBeltrami
   VERSION "${PROJECT_VERSION}"
-  MODULES LaplaceBeltrami::Filters
-  SERVER_MANAGER_XML "${flat_xml}"
+  MODULES ${plugin_modules}
+  SERVER_MANAGER_XML ${plugin_xml}
   # Centred diverging colour maps for the eigenvector arrays (LaplaceBeltramiColorMaps.h), and how
   # outputs are first shown: clouds, colouring, camera, spectrum series (LaplaceBeltramiDisplay.h).
   SOURCES LaplaceBeltramiColorMaps.cxx LaplaceBeltramiColorMaps.h

@@ -51,3 +51,9 @@ if (LaplaceBeltrami_USE_BLAS AND LaplaceBeltrami_BLAS_LIBRARY)
   target_link_libraries(LaplaceBeltramiCore PRIVATE "${LaplaceBeltrami_BLAS_LIBRARY}")
   message(STATUS "LaplaceBeltrami: dense products with ${LaplaceBeltrami_BLAS_LIBRARY}")
 endif ()
+
+# The distributed solves on PETSc/SLEPc, for the parallel module (LaplaceBeltrami_PETSC, set by
+# the top-level CMakeLists.txt when the parallel module is built and pkg-config finds SLEPc).
+if (LaplaceBeltrami_PETSC)
+  add_subdirectory(PETSc)
+endif ()

@@ -41,3 +41,10 @@ settings, defaults and ranges.
 """
 # The wrapped module imports the VTK modules it depends on (vtkmodules.vtkCommonCore, ...).
 from .LaplaceBeltramiFilters import *  # noqa: F401,F403
+
+# The parallel module (vtkLaplaceBeltramiDistribute, and the back-end that runs the filters on a
+# cloud distributed over MPI ranks), in builds with MPI: importing it registers the back-end.
+try:
+    from .LaplaceBeltramiFiltersParallel import *  # noqa: F401,F403
+except ImportError:
+    pass

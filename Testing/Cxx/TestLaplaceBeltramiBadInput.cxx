@@ -252,11 +252,22 @@ bool TestNonFiniteArray()
   }
   return true;
 }
+
+// The VTK tests link the serial module only: every filter runs on the serial back-end, which
+// finds every input serial (the parallel module's object factory is not loaded).
+bool TestSerialBackEnd()
+{
+  for (const auto& filter : AllFilters())
+  {
+    LB_CHECK(std::string(filter->GetDistributionClassName()) == "vtkLaplaceBeltramiDistribution");
+  }
+  return true;
+}
 }
 
 int TestLaplaceBeltramiBadInput(int, char*[])
 {
-  const bool ok = TestEmptyInput() && TestTooFewPoints() && TestFewerPointsThanNeighbors() &&
+  const bool ok = TestSerialBackEnd() && TestEmptyInput() && TestTooFewPoints() && TestFewerPointsThanNeighbors() &&
     TestEigenpairCounts() && TestCollinear() && TestIdentical() && TestNonFiniteCoordinates() &&
     TestBadNormals() && TestBadAreaElement() && TestNonFiniteArray();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

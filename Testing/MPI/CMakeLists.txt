@@ -4,11 +4,13 @@
 # spinning; one OpenBLAS and one OpenMP thread (SuperLU_dist, MUMPS) per rank.
 find_program(LaplaceBeltrami_MPIEXEC NAMES mpiexec mpirun DOC "mpiexec for the MPI tests")
 add_executable(TestLaplaceBeltramiMPI TestLaplaceBeltramiMPI.cxx)
-target_link_libraries(TestLaplaceBeltramiMPI PRIVATE LaplaceBeltrami::Filters VTK::ParallelMPI
+target_link_libraries(TestLaplaceBeltramiMPI PRIVATE LaplaceBeltrami::Filters
+  LaplaceBeltrami::FiltersParallel VTK::ParallelMPI
   VTK::ParallelCore VTK::CommonDataModel VTK::mpi)
 # Strong scaling (prints figures, not a test): README, "Running in parallel".
 add_executable(BenchmarkLaplaceBeltramiMPI BenchmarkLaplaceBeltramiMPI.cxx)
 target_link_libraries(BenchmarkLaplaceBeltramiMPI PRIVATE LaplaceBeltrami::Filters
+  LaplaceBeltrami::FiltersParallel
   VTK::ParallelMPI VTK::ParallelCore VTK::CommonDataModel VTK::mpi)
 get_property(lb_slepc GLOBAL PROPERTY LaplaceBeltrami_SLEPC)
 if (lb_slepc)
@@ -34,8 +36,10 @@ if (LaplaceBeltrami_MPIEXEC AND LaplaceBeltrami_PVBATCH AND lb_slepc)
             "${LaplaceBeltrami_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPvbatchMPI.py"
             "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so"
             "${CMAKE_CURRENT_BINARY_DIR}/pvbatch")
+  # The package laplacebeltrami on the path: the script asks a filter for its back-end.
   set_tests_properties(MPI.Pvbatch.2 PROPERTIES
-    LABELS MPI TIMEOUT 300 ENVIRONMENT "${lb_mpi_environment}")
+    LABELS MPI TIMEOUT 300 ENVIRONMENT
+    "${lb_mpi_environment};PYTHONPATH=${CMAKE_BINARY_DIR}/${LaplaceBeltrami_PYTHON_DESTINATION}")
 endif ()
 
 # A pvserver on 2 ranks with a pvpython client: TestPvserverMPI.py starts the server on a free

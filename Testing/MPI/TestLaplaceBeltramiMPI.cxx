@@ -1486,7 +1486,15 @@ int main(int argc, char* argv[])
   controller->Initialize(&argc, &argv, 0);
   vtkMultiProcessController::SetGlobalController(controller);
   Controller = controller;
-  bool ok = CheckShape("sphere", MakeSphereCloud(2000), 16);
+  // Linked with the parallel module, whose object factory gives the filters its back-end.
+  vtkNew<vtkLaplaceBeltramiNormals> probe;
+  bool ok = std::string(probe->GetDistributionClassName()) == "vtkLaplaceBeltramiMPIDistribution";
+  if (!ok)
+  {
+    std::cerr << "the filters use " << probe->GetDistributionClassName()
+              << ", not the parallel back-end\n";
+  }
+  ok = CheckShape("sphere", MakeSphereCloud(2000), 16) && ok;
   ok = CheckShape("open surface", MakeOpenSurface(40), 12) && ok;
   ok = CheckShape("non-uniform", MakeNonUniform(2000), 12) && ok;
   ok = CheckShape("scan-like", MakeScanLike(), 12, nullptr, true) && ok;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "vtkLaplaceBeltramiDistributed.h"
+#include "vtkLaplaceBeltramiMPI.h"
 
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
@@ -12,94 +12,12 @@
 #include "lboGeodesic.h"
 #include "lboNeighbors.h"
 
-namespace vtkLaplaceBeltramiDistributed
-{
-double MedianSpacing(const vtkLaplaceBeltramiInternals::Geometry& g)
-{
-  const double whole = vtkLaplaceBeltramiInternals::InPiece.MedianSpacing;
-  return whole > 0.0 ? whole : lbo::Median(g.Cloud->GetSpacing());
-}
 
-bool SelectedFunctions(vtkAlgorithm* self, const char* what, vtkPointSet* input, bool distributed,
-  const vtkLaplaceBeltramiInternals::Geometry& g, vtkDataArray*& selected, Eigen::MatrixXd& f)
-{
-  std::string bad;
-  if (input && input->GetNumberOfPoints() > 0)
-  {
-    bad = vtkLaplaceBeltramiInternals::SelectedArray(self, input, selected);
-    if (bad.empty())
-    {
-      bad = vtkLaplaceBeltramiInternals::PointFunctions(g, selected, f);
-    }
-    if (!bad.empty())
-    {
-      vtkErrorWithObjectMacro(self, << what << ": " << bad << ".");
-    }
-  }
-  return distributed ? Agree(self, what, bad.empty()) : bad.empty();
-}
-}
-
-#if !defined(LAPLACEBELTRAMI_HAVE_MPI)
-
-namespace vtkLaplaceBeltramiDistributed
-{
-// Without VTK's MPI modules there is no MPI controller: every input is serial.
-bool Run(vtkAlgorithm*, const char*, Reach, vtkInformationVector**, vtkInformationVector*,
-  const SerialRequest&, int&)
-{
-  return false;
-}
-
-bool RunEigenvectors(
-  vtkLaplaceBeltramiEigenvectors*, vtkInformationVector**, vtkInformationVector*, int&)
-{
-  return false;
-}
-
-int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformationVector**,
-  vtkPointSet*, int, const char*, vtkLaplaceBeltramiInternals::Geometry&, Eigen::MatrixXd&,
-  std::vector<double>&, Eigen::VectorXd*, double*)
-{
-  return -1;
-}
-
-int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformationVector**,
-  vtkPointSet*, int, double, double&, vtkLaplaceBeltramiInternals::Geometry&,
-  const PointFunctions&, Eigen::MatrixXd&, Eigen::MatrixXd&)
-{
-  return -1;
-}
-
-int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm*, const char*, vtkInformationVector**,
-  vtkPointSet*, double, const SourcePoints&, Eigen::VectorXd&, double&)
-{
-  return -1;
-}
-
-bool Agree(vtkAlgorithm*, const char*, bool ok)
-{
-  return ok;
-}
-
-Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local)
-{
-  return local;
-}
-
-bool Refuse(vtkAlgorithm*, const char*, vtkInformationVector**, int&, const char*)
-{
-  return false;
-}
-}
-
-#else
-
-#include "vtkLaplaceBeltramiEigenvectors.h"
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 #include "vtkLaplaceBeltramiNormals.h"
 #include "vtkLaplaceBeltramiOperator.h"
 #if defined(LAPLACEBELTRAMI_HAVE_SLEPC)
-#include "vtkLaplaceBeltramiSlepc.h"
+#include "lboSlepc.h"
 #endif
 
 #include "vtkCommunicator.h"
@@ -135,7 +53,7 @@ bool Refuse(vtkAlgorithm*, const char*, vtkInformationVector**, int&, const char
 #include <unordered_map>
 #include <vector>
 
-namespace vtkLaplaceBeltramiDistributed
+namespace vtkLaplaceBeltramiMPI
 {
 namespace internals = vtkLaplaceBeltramiInternals;
 
@@ -1555,7 +1473,7 @@ bool CentredPoints(vtkAlgorithm* self, const char* what, vtkMPIController* contr
 int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkMPIController* controller, vtkPointSet* input, vtkPointSet* output, Piece& piece,
   std::set<std::string>& injected, internals::Geometry& g,
-  vtkLaplaceBeltramiSlepc::Problem& problem, double* medianSpacing,
+  lbo::slepc::Problem& problem, double* medianSpacing,
   lbo::SparseMatrix* pieceStiffness = nullptr, std::vector<vtkIdType>* pieceRows = nullptr)
 {
   bool done = false;
@@ -1704,18 +1622,18 @@ void OwnedOutput(vtkLaplaceBeltramiOperatorAlgorithm* self, const Piece& piece,
 }
 
 // The distributed eigensolve of the filter's operator (OperatorOnPiece) on PETSc
-// (vtkLaplaceBeltramiSlepc.h) for the `pairs` smallest pairs (at most the points of all ranks;
+// (lboSlepc.h) for the `pairs` smallest pairs (at most the points of all ranks;
 // a warning naming `countName` when fewer). On a rank with points, `output` as OwnedOutput
 // gives it, and `area` the owned points' A; with `medianSpacing` also the global median
 // spacing. Returns 0 after one error on every rank.
 int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkMPIController* controller, vtkPointSet* input, int pairs, const char* countName,
-  vtkPointSet* output, Piece& piece, vtkLaplaceBeltramiSlepc::Result& spectrum,
+  vtkPointSet* output, Piece& piece, lbo::slepc::Result& spectrum,
   std::vector<double>& area, double* medianSpacing = nullptr)
 {
   std::set<std::string> injected;
   internals::Geometry g;
-  vtkLaplaceBeltramiSlepc::Problem problem;
+  lbo::slepc::Problem problem;
   if (!OperatorOnPiece(
         self, what, controller, input, output, piece, injected, g, problem, medianSpacing))
   {
@@ -1741,7 +1659,7 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   self->SetProgressText("distributed eigensolve");
   self->UpdateProgress(0.6);
   problem.Progress = [self](double converged) { self->UpdateProgress(0.6 + 0.3 * converged); };
-  const std::string why = vtkLaplaceBeltramiSlepc::Solve(problem, spectrum);
+  const std::string why = lbo::slepc::Solve(problem, spectrum);
   if (!why.empty())
   {
     const std::string advice =
@@ -1760,8 +1678,8 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
 #endif
 }
 
-bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector, int& status)
+bool RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self, int pairs,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector, int& status)
 {
   vtkSmartPointer<vtkPointSet> input;
   vtkMPIController* controller = Distributed(inputVector, input);
@@ -1780,9 +1698,9 @@ bool RunEigenvectors(vtkLaplaceBeltramiEigenvectors* self, vtkInformationVector*
       vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
       vtkTable* table = vtkTable::GetData(outputVector, 1);
       Piece piece;
-      vtkLaplaceBeltramiSlepc::Result spectrum;
+      lbo::slepc::Result spectrum;
       std::vector<double> area;
-      if (!SolveOnPiece(self, what, controller, input, self->GetNumberOfEigenpairs(),
+      if (!SolveOnPiece(self, what, controller, input, pairs,
             "eigenpairs", output, piece, spectrum, area))
       {
         return 0;
@@ -1903,7 +1821,7 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   return NoSolver(self, what, controller);
 #else
   Piece piece;
-  vtkLaplaceBeltramiSlepc::Result spectrum;
+  lbo::slepc::Result spectrum;
   area.clear();
   if (!SolveOnPiece(self, what, controller, input, count, countName, output, piece, spectrum, area,
         medianSpacing))
@@ -1968,7 +1886,7 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
   Piece piece;
   std::set<std::string> injected;
   internals::Geometry onPiece; // the piece's own, with its ghosts (g keeps the owned points)
-  vtkLaplaceBeltramiSlepc::Problem problem;
+  lbo::slepc::Problem problem;
   double h = 0.0;
   if (!OperatorOnPiece(self, what, controller, input, output, piece, injected, onPiece, problem,
         time > 0.0 ? nullptr : &h))
@@ -2000,7 +1918,7 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
   {
     self->SetProgressText("distributed factorization");
     self->UpdateProgress(0.6);
-    vtkLaplaceBeltramiSlepc::LinearSolver solver;
+    lbo::slepc::LinearSolver solver;
     why = solver.Factor(problem, 1.0, time / static_cast<double>(steps));
     const Eigen::Map<const Eigen::VectorXd> a(
       problem.Mass.data(), static_cast<Eigen::Index>(problem.Mass.size()));
@@ -2068,7 +1986,7 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   Piece piece;
   std::set<std::string> injected;
   internals::Geometry onPiece;
-  vtkLaplaceBeltramiSlepc::Problem problem;
+  lbo::slepc::Problem problem;
   lbo::SparseMatrix stiffness;
   std::vector<vtkIdType> pieceRows; // per distinct point of the piece: its global row
   double h = 0.0;
@@ -2104,7 +2022,7 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   std::string failure;
   Eigen::MatrixXd u;
   {
-    vtkLaplaceBeltramiSlepc::LinearSolver heat;
+    lbo::slepc::LinearSolver heat;
     failure = heat.Factor(problem, 1.0, time);
     std::vector<vtkIdType> at;
     for (const vtkIdType i : chosen)
@@ -2158,7 +2076,7 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   self->UpdateProgress(0.8);
   Eigen::MatrixXd sum = SumOverRanks(Eigen::MatrixXd::Constant(1, 1, localScale));
   const double scale = sum(0, 0) / static_cast<double>(first.back());
-  vtkLaplaceBeltramiSlepc::LinearSolver poisson;
+  lbo::slepc::LinearSolver poisson;
   failure = poisson.Factor(problem, 1e-10 * scale, 1.0);
   Eigen::MatrixXd phi;
   if (failure.empty())
@@ -2237,4 +2155,4 @@ Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local)
 }
 }
 
-#endif
+

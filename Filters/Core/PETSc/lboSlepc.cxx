@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "vtkLaplaceBeltramiSlepc.h"
+#include "lboSlepc.h"
 
 #include "lboBlockEigensolver.h"
 
@@ -12,7 +12,7 @@
 #include <memory>
 #include <numeric>
 
-namespace vtkLaplaceBeltramiSlepc
+namespace lbo::slepc
 {
 namespace
 {
@@ -510,7 +510,7 @@ std::string Solve(const Problem& problem, Result& result)
 }
 }
 
-namespace vtkLaplaceBeltramiSlepc
+namespace lbo::slepc
 {
 struct LinearSolver::Implementation
 {

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file vtkLaplaceBeltramiSlepc.h
- * @brief The distributed eigensolve and linear solves of the LaplaceBeltrami filters on
- * PETSc/SLEPc (private, built only when pkg-config finds SLEPc).
+ * @file lboSlepc.h
+ * @brief The distributed eigensolve and linear solves on PETSc/SLEPc (no VTK; the library
+ * LaplaceBeltramiPETSc, built only when pkg-config finds SLEPc).
  *
  * Solves S h = lambda A h for the smallest eigenpairs, with S (symmetric, positive
  * semi-definite) distributed by rows over the ranks of an MPI communicator and A diagonal, in
@@ -37,8 +37,8 @@
  * PETSc is initialised on the first call, on the given communicator (ParaView's), with PETSc's
  * signal handler off, and never finalised here: ParaView or the application finalises MPI.
  */
-#ifndef vtkLaplaceBeltramiSlepc_h
-#define vtkLaplaceBeltramiSlepc_h
+#ifndef lboSlepc_h
+#define lboSlepc_h
 
 #include <Eigen/Dense>
 
@@ -48,7 +48,7 @@
 #include <string>
 #include <vector>
 
-namespace vtkLaplaceBeltramiSlepc
+namespace lbo::slepc
 {
 /// One rank's rows of the problem. Row r of this rank is global row FirstRow + r.
 struct Problem

@@ -9,7 +9,7 @@
  * ranks of the global controller, balanced for any rank count, with vtkDistributedPointCloudFilter
  * (recursive bisection of the bounding box), so that each rank holds a compact piece. The
  * LaplaceBeltrami filters downstream then compute on the distributed cloud with ghost points
- * (vtkLaplaceBeltramiDistributed.h) and give on each rank's points the values of the serial run.
+ * (Filters/Parallel/vtkLaplaceBeltramiMPI.h) and give on each rank's points the values of the serial run.
  *
  * Output: a vtkPolyData of the rank's points with one vertex cell each, every point-data array of
  * the input, the field data of the input, and the point array `GlobalPointIds` (the global-id
@@ -24,10 +24,10 @@
 #ifndef vtkLaplaceBeltramiDistribute_h
 #define vtkLaplaceBeltramiDistribute_h
 
-#include "LaplaceBeltramiFiltersModule.h"
+#include "LaplaceBeltramiFiltersParallelModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
-class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiDistribute : public vtkPolyDataAlgorithm
+class LAPLACEBELTRAMIFILTERSPARALLEL_EXPORT vtkLaplaceBeltramiDistribute : public vtkPolyDataAlgorithm
 {
 public:
   static vtkLaplaceBeltramiDistribute* New();

@@ -1,0 +1,23 @@
+# The parallel module: the partition filter vtkLaplaceBeltramiDistribute and the back-end that runs
+# every filter on a cloud distributed over MPI ranks (vtkLaplaceBeltramiMPIDistribution, which
+# replaces the serial vtkLaplaceBeltramiDistribution through VTK's object factory). The distributed
+# eigensolve and linear solves come from the PETSc/SLEPc library of the core
+# (Filters/Core/PETSc) when it was built; without it a distributed eigensolve is an error saying so.
+vtk_object_factory_declare(
+  BASE vtkLaplaceBeltramiDistribution
+  OVERRIDE vtkLaplaceBeltramiMPIDistribution)
+vtk_object_factory_configure(
+  SOURCE_FILE factory_source
+  HEADER_FILE factory_header
+  EXPORT_MACRO LAPLACEBELTRAMIFILTERSPARALLEL_EXPORT)
+
+vtk_module_add_module(LaplaceBeltrami::FiltersParallel
+  CLASSES vtkLaplaceBeltramiDistribute
+  PRIVATE_CLASSES vtkLaplaceBeltramiMPI vtkLaplaceBeltramiMPIDistribution
+  SOURCES "${factory_source}"
+  PRIVATE_HEADERS "${factory_header}")
+vtk_module_link(LaplaceBeltrami::FiltersParallel PRIVATE LaplaceBeltramiCore)
+if (TARGET LaplaceBeltramiPETSc)
+  vtk_module_definitions(LaplaceBeltrami::FiltersParallel PRIVATE LAPLACEBELTRAMI_HAVE_SLEPC=1)
+  vtk_module_link(LaplaceBeltrami::FiltersParallel PRIVATE LaplaceBeltramiPETSc)
+endif ()

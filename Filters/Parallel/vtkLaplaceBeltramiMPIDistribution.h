@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkLaplaceBeltramiMPIDistribution
+ * @brief The parallel back-end of the LaplaceBeltrami filters: a cloud spread over the ranks
+ * of the global MPI controller (ParaView's MPI engine) runs distributed (private, not wrapped).
+ *
+ * Replaces vtkLaplaceBeltramiDistribution through VTK's object factory whenever this module
+ * (LaplaceBeltrami::FiltersParallel) is loaded: the plugin and the Python package load it, and a
+ * C++ program links it. Each method runs the distributed counterpart in vtkLaplaceBeltramiMPI.h,
+ * which says how (ghost points, global rows, the distributed solves); on one process, or when
+ * at most one rank holds points, the filter runs serially as with the serial back-end.
+ */
+#ifndef vtkLaplaceBeltramiMPIDistribution_h
+#define vtkLaplaceBeltramiMPIDistribution_h
+
+#include "LaplaceBeltramiFiltersParallelModule.h"
+#include "vtkLaplaceBeltramiDistribution.h"
+
+class LAPLACEBELTRAMIFILTERSPARALLEL_EXPORT vtkLaplaceBeltramiMPIDistribution
+  : public vtkLaplaceBeltramiDistribution
+{
+public:
+  static vtkLaplaceBeltramiMPIDistribution* New();
+  vtkTypeMacro(vtkLaplaceBeltramiMPIDistribution, vtkLaplaceBeltramiDistribution);
+
+  bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector, const SerialRequest& serial, int& status) override;
+  bool RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self, int pairs,
+    vtkInformationVector** inputVector, vtkInformationVector* outputVector, int& status) override;
+  int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+    vtkInformationVector** inputVector, vtkPointSet* output, int count, const char* countName,
+    Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area, Eigen::VectorXd* values,
+    double* medianSpacing) override;
+  int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+    vtkInformationVector** inputVector, vtkPointSet* output, int steps, double timeFactor,
+    double& time, Geometry& g, const PointFunctions& functions, Eigen::MatrixXd& f,
+    Eigen::MatrixXd& r) override;
+  int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
+    vtkInformationVector** inputVector, vtkPointSet* output, double timeFactor,
+    const SourcePoints& sources, Eigen::VectorXd& distance, double& time) override;
+  bool Agree(vtkAlgorithm* self, const char* what, bool ok) override;
+  Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local) override;
+  bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector,
+    int& status, const char* why) override;
+
+protected:
+  vtkLaplaceBeltramiMPIDistribution() = default;
+  ~vtkLaplaceBeltramiMPIDistribution() override = default;
+
+private:
+  vtkLaplaceBeltramiMPIDistribution(const vtkLaplaceBeltramiMPIDistribution&) = delete;
+  void operator=(const vtkLaplaceBeltramiMPIDistribution&) = delete;
+};
+
+#endif
