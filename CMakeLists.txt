@@ -62,10 +62,13 @@ vtk_module_wrap_python(
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   INSTALL_HEADERS OFF
   BUILD_STATIC OFF)
-configure_file(Filters/Python/__init__.py
-  "${CMAKE_BINARY_DIR}/${LaplaceBeltrami_PYTHON_DESTINATION}/laplacebeltrami/__init__.py" COPYONLY)
-install(FILES Filters/Python/__init__.py
-  DESTINATION "${LaplaceBeltrami_PYTHON_DESTINATION}/laplacebeltrami" COMPONENT python)
+# The package's pure-Python files: __init__.py and the numpy/SciPy functions (numpy_api.py).
+foreach (python_file IN ITEMS __init__.py numpy_api.py)
+  configure_file("Filters/Python/${python_file}"
+    "${CMAKE_BINARY_DIR}/${LaplaceBeltrami_PYTHON_DESTINATION}/laplacebeltrami/${python_file}" COPYONLY)
+  install(FILES "Filters/Python/${python_file}"
+    DESTINATION "${LaplaceBeltrami_PYTHON_DESTINATION}/laplacebeltrami" COMPONENT python)
+endforeach ()
 
 # ParaView plugin `LaplaceBeltrami`: build/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so
 paraview_plugin_scan(

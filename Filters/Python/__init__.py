@@ -31,6 +31,21 @@ Classes:
 Base classes (settings the filters share): vtkLaplaceBeltramiAlgorithm (neighbourhood, cells),
 vtkLaplaceBeltramiOperatorAlgorithm (operator type and heat-kernel settings).
 
+numpy and SciPy (numpy_api.py; needs python3-numpy, and python3-scipy for laplacian): functions
+that run one filter on an (N, 3) array (or a vtkPointSet) and return numpy arrays, bit for bit the
+filter's results; settings as snake_case keywords (number_of_neighbors=30), filter errors as
+LaplaceBeltramiError (a ValueError), warnings as LaplaceBeltramiWarning:
+  normals(points)                   (N, 3) unit normals
+  area_elements(points)             (N,) area elements (the mass A)
+  laplacian(points)                 S, A: scipy.sparse csr stiffness (weak form, symmetric positive
+                                    semi-definite, S 1 = 0) and dia mass; S h = lambda A h
+  eigenpairs(points, k)             values (k,) ascending, vectors (N, k) with vectors.T A vectors = I
+  signatures(points)                heat kernel, wave kernel and global point signatures
+  geodesic_distance(points, sources)  heat-method distance from the source points
+  spectral_filter(points)           the points low-pass filtered (or band gain, heat diffusion)
+  default_settings(function)        a function's keywords and their defaults
+libigl's cotmatrix is L = -S (massmatrix A); robust-laplacian's (L, M) is (S, A).
+
 Works in pvpython and in a plain python3 that can import ParaView's vtkmodules (Debian's
 /usr/bin/python3), with this package's folder on PYTHONPATH: build/lib/python3/dist-packages in
 the build tree, <prefix>/lib/python3/dist-packages when installed. Each class's help() tells its
@@ -38,3 +53,13 @@ settings, defaults and ranges.
 """
 # The wrapped module imports the VTK modules it depends on (vtkmodules.vtkCommonCore, ...).
 from .LaplaceBeltramiFilters import *  # noqa: F401,F403
+try:
+    import numpy  # noqa: F401
+except ImportError:  # the VTK classes work without numpy; the functions below need it
+    pass
+else:
+    from .numpy_api import (  # noqa: F401
+        LaplaceBeltramiError, LaplaceBeltramiWarning, Rows, Signatures, area_elements,
+        default_settings, eigenpairs, geodesic_distance, laplacian, normals, signatures,
+        spectral_filter)
+    del numpy
