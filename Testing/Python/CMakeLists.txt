@@ -18,7 +18,18 @@ add_test(NAME Python.ParaViewPlugin
           "${CMAKE_BINARY_DIR}/Plugin/paraview_help")
 add_test(NAME Python.Shapes
   COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestShapes.py")
-set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin Python.Shapes PROPERTIES
+# The numpy/SciPy functions (Filters/Python/numpy_api.py) in both interpreters, each through
+# ParaViewMessages.py: the functions must turn every VTK message into a Python exception or
+# warning, so nothing may be printed.
+add_test(NAME Python.NumpyAPI
+  COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewMessages.py" --
+          "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpyAPI.py")
+add_test(NAME Python.NumpyAPIPvpython
+  COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewMessages.py" --
+          "${LaplaceBeltrami_PVPYTHON}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpyAPI.py")
+set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin Python.Shapes
+                     Python.NumpyAPI Python.NumpyAPIPvpython PROPERTIES
   ENVIRONMENT "PYTHONPATH=${python_path}"
   LABELS "Python"
   TIMEOUT 300)
