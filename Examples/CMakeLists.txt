@@ -8,7 +8,10 @@ add_test(NAME Example.CxxSphere
 add_test(NAME Example.SpectralVTK
   COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/spectral_vtk.py"
           --points 3000 --eigenpairs 30 --output "${CMAKE_CURRENT_BINARY_DIR}/eight_spectral.vtp")
-set_tests_properties(Example.SpectralVTK PROPERTIES
+# A Poisson solve and a heat diffusion with SciPy on laplacebeltrami.laplacian's S and A.
+add_test(NAME Example.NumpySciPy
+  COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/numpy_scipy.py" --points 3000)
+set_tests_properties(Example.SpectralVTK Example.NumpySciPy PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${LaplaceBeltrami_PYTHON_DESTINATION}"
   TIMEOUT 300)
 
