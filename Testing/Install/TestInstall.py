@@ -3,7 +3,8 @@ fresh temporary prefix, then
 
 1. Python: /usr/bin/python3 with PYTHONPATH=P/lib/python3/dist-packages imports laplacebeltrami
    from P (its __init__.py), whose docstring names every class it exports, and computes the area
-   elements of a sphere cloud (sum 4 pi within 1 %, the bound of the pvpython test);
+   elements of a sphere cloud (sum 4 pi within 1 %, the bound of the pvpython test), also with
+   its numpy function area_elements (numpy_api.py from P, the same values bit for bit);
 2. ParaView: pvpython with PV_PLUGIN_CONFIG_FILE=P/lib/paraview-plugins/LaplaceBeltrami.plugins.xml
    (Auto Load, no LoadPlugin), and again with PV_PLUGIN_PATH=P/lib/paraview-plugins/LaplaceBeltrami,
    offers the filters from the plugin in P and runs Eigenvectors on a sphere (l(l+1) within 5 %),
@@ -59,6 +60,7 @@ site = os.path.join(prefix, "lib", "python3", "dist-packages")
 plugins_xml = os.path.join(prefix, "lib", "paraview-plugins", "LaplaceBeltrami.plugins.xml")
 plugin_dir = os.path.join(prefix, "lib", "paraview-plugins", "LaplaceBeltrami")
 check(os.path.exists(os.path.join(site, "laplacebeltrami", "__init__.py")), "installed __init__.py")
+check(os.path.exists(os.path.join(site, "laplacebeltrami", "numpy_api.py")), "installed numpy_api.py")
 check(os.path.exists(plugins_xml), "installed LaplaceBeltrami.plugins.xml")
 
 # 1. Python.
@@ -84,11 +86,15 @@ areas.Update()
 total = numpy_support.vtk_to_numpy(areas.GetOutput().GetPointData().GetArray("AreaElement")).sum()
 print("total area / 4 pi - 1 = %%.5f" %% (total / (4 * math.pi) - 1))
 assert abs(total / (4 * math.pi) - 1) < 0.01
+# The numpy functions from the prefix: the same areas as the filter, bit for bit.
+assert lb.numpy_api.__file__.startswith(%r), lb.numpy_api.__file__
+assert np.array_equal(lb.area_elements(numpy_support.vtk_to_numpy(points.GetData())),
+                      numpy_support.vtk_to_numpy(areas.GetOutput().GetPointData().GetArray("AreaElement")))
 classes = sorted(c for c in dir(lb) if c.startswith("vtkLaplaceBeltrami"))
 print("classes:", classes)
 missing = [c for c in classes if c not in lb.__doc__]
 assert not missing, "the package docstring does not mention %%s" %% missing
-""" % prefix
+""" % (prefix, prefix)
 code, out = run(["/usr/bin/python3", "-c", script], env=clean_env(PYTHONPATH=site))
 check(code == 0, "python3 imports laplacebeltrami from the prefix, its docstring names every class, "
       "and it computes the sphere's area")
