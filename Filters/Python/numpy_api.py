@@ -321,10 +321,23 @@ def _rows_from_probe(output, point_ids):
     return order[position]
 
 
+def _matrices(output):
+    """S (csr) and A (dia) from the Operator's exported field arrays; S's values are the
+    filter's array (no copy), its indices int32 when they fit (SciPy's choice: one copy)."""
+    from scipy import sparse
+
+    m = output.GetFieldData().GetArray("StiffnessPointIds").GetNumberOfTuples()
+    S = sparse.csr_matrix((_field_array(output, "StiffnessValues"), _field_array(output, "StiffnessColumns"),
+                           _field_array(output, "StiffnessRowOffsets")), shape=(m, m), copy=False)
+    A = sparse.diags(_field_array(output, "StiffnessMass"), 0, shape=(m, m), format="dia")
+    return S, A
+
+
 def laplacian(points, normals=None, return_rows=False, **settings):
     """The Laplace-Beltrami operator of a point cloud as SciPy sparse matrices: S, A.
 
-    Runs vtkLaplaceBeltramiOperator with ExportOperator on (ComputeMeanCurvature off) and builds
+    Runs vtkLaplaceBeltramiOperator with ExportOperator on (ComputeMeanCurvature and Smoothing
+    off: they change only the filter's pointwise arrays) and builds
     S from its field arrays (StiffnessRowOffsets, StiffnessColumns, StiffnessValues) without
     copying the values.
 
@@ -347,7 +360,7 @@ def laplacian(points, normals=None, return_rows=False, **settings):
     points: (N, 3) array or vtkPointSet; normals: optional (N, 3) normals. Settings: those of
     vtkLaplaceBeltramiOperator, e.g. operator_type="HeatKernel", number_of_neighbors=30.
     """
-    from scipy import sparse
+    import scipy.sparse  # noqa: F401  (before the filter runs: a missing SciPy fails at once)
 
     data = _input(points, normals)
     n = data.GetNumberOfPoints()
@@ -358,11 +371,13 @@ def laplacian(points, normals=None, return_rows=False, **settings):
         operator = vtkLaplaceBeltramiOperator()
         operator.ExportOperatorOn()
         operator.ComputeMeanCurvatureOff()
+        # Smoothing changes only the pointwise Delta f, not S or A; on, the filter smooths even
+        # when there is nothing to smooth, a third of its time at 20k points.
+        operator.SmoothingOff()
         if seed is not None:
             run_on = data.NewInstance()
             run_on.ShallowCopy(data)
             _add_point_array(run_on, _PROBE, np.random.default_rng(seed).random(n))
-            operator.SmoothingOff()  # the probe's Laplacian is then one product with S
             operator.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, _PROBE)
         output = _run("laplacian", operator, run_on, settings)
         point_ids = _field_array(output, "StiffnessPointIds")
@@ -374,10 +389,7 @@ def laplacian(points, normals=None, return_rows=False, **settings):
             break
     else:
         raise LaplaceBeltramiError("could not tell the rows of %d input points apart" % n)
-    m = len(point_ids)
-    S = sparse.csr_matrix((_field_array(output, "StiffnessValues"), _field_array(output, "StiffnessColumns"),
-                           _field_array(output, "StiffnessRowOffsets")), shape=(m, m), copy=False)
-    A = sparse.diags(_field_array(output, "StiffnessMass"), 0, shape=(m, m), format="dia")
+    S, A = _matrices(output)
     if return_rows:
         return S, A, Rows(point_ids, index)
     return S, A

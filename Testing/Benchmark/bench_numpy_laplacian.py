@@ -1,7 +1,8 @@
 """The cost of laplacebeltrami.laplacian over the filter it runs: the time of laplacian(points) on
 N random unit-sphere points against vtkLaplaceBeltramiOperator alone (ExportOperator on,
-ComputeMeanCurvature off) on a vtkPolyData already holding those points; medians of R runs,
-interleaved so that a change of the machine's load hits both alike. Not a test.
+ComputeMeanCurvature off) on a vtkPolyData already holding those points, and against the filter
+with Smoothing off as well (as laplacian runs it: smoothing changes only pointwise arrays);
+medians of R runs, interleaved so that a change of the machine's load hits all alike. Not a test.
 
 usage: PYTHONPATH=build/lib/python3/dist-packages nice -n 10 /usr/bin/python3 \\
            Testing/Benchmark/bench_numpy_laplacian.py [--points 1000000] [--repeats 3] [--rows]
@@ -17,6 +18,7 @@ from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 import laplacebeltrami as lb
+from laplacebeltrami import numpy_api
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--points", type=int, default=1000000)
@@ -33,14 +35,20 @@ cloud = vtkPolyData()
 cloud.SetPoints(vtk_points)
 
 
-def time_filter():
+outputs = []
+
+
+def time_filter(smoothing=True):
     operator = lb.vtkLaplaceBeltramiOperator()
     operator.ExportOperatorOn()
     operator.ComputeMeanCurvatureOff()
+    operator.SetSmoothing(smoothing)
     operator.SetInputData(cloud)
     start = time.perf_counter()
     operator.Update()
-    return time.perf_counter() - start
+    elapsed = time.perf_counter() - start
+    outputs[:] = [operator.GetOutput()]
+    return elapsed
 
 
 def time_function(**options):
@@ -53,17 +61,31 @@ def time_function(**options):
 
 print("%d random unit-sphere points, %d runs each; load average before: %s"
       % (args.points, args.repeats, " ".join("%.2f" % x for x in os.getloadavg())))
-times = {"filter": [], "laplacian": [], "rows": []}
+times = {"filter": [], "unsmoothed": [], "laplacian": [], "rows": []}
 for _ in range(args.repeats):
     times["filter"].append(time_filter())
+    times["unsmoothed"].append(time_filter(smoothing=False))
     times["laplacian"].append(time_function())
     if args.rows:
         times["rows"].append(time_function(return_rows=True))
 base = statistics.median(times["filter"])
 print("%-44s %8s %8s   runs" % ("", "median s", "ratio"))
-for key, label in (("filter", "vtkLaplaceBeltramiOperator (ExportOperator)"), ("laplacian", "laplacian(points)"),
-                   ("rows", "laplacian(points, return_rows=True)")):
+for key, label in (("filter", "Operator filter (ExportOperator)"),
+                   ("unsmoothed", "Operator filter, Smoothing off too"),
+                   ("laplacian", "laplacian(points)"), ("rows", "laplacian(points, return_rows=True)")):
     if times[key]:
         median = statistics.median(times[key])
         print("%-44s %8.2f %8.3f   %s" % (label, median, median / base, " ".join("%.2f" % t for t in times[key])))
+# What laplacian adds to the filter, timed on its own (a figure the load barely moves): the
+# vtkPolyData on the numpy points and S, A from the exported arrays (medians of 5).
+steps = []
+for _ in range(5):
+    start = time.perf_counter()
+    numpy_api._input(points)
+    middle = time.perf_counter()
+    numpy_api._matrices(outputs[0])
+    steps.append((middle - start, time.perf_counter() - middle))
+wrap, matrices = (statistics.median(column) for column in zip(*steps))
+print("added by laplacian: points to VTK %.4f s, S and A to SciPy %.4f s: %.5f of the filter's median"
+      % (wrap, matrices, (wrap + matrices) / base))
 print("load average after: %s" % " ".join("%.2f" % x for x in os.getloadavg()))

@@ -104,6 +104,15 @@ reference_values, reference_vectors = eigen_filter(cloud, 36)
 check(same(values, reference_values) and same(vectors, reference_vectors),
       "eigenpairs = the Eigenvectors filter's Eigenvalues and Eigenvector_000..035")
 check(same(point_areas, areas), "eigenpairs' areas = area_elements'")
+# Spectrum slicing as in the filter: 40 pairs in slices of 16 (three shifts).
+sliced = lb.vtkLaplaceBeltramiEigenvectors()
+sliced.SetPairsPerSlice(16)
+sliced.SetNumberOfEigenpairs(40)
+out = run(sliced, lbo_shapes.to_polydata(small))
+sliced_values, sliced_vectors = lb.eigenpairs(small, 40, pairs_per_slice=16)
+check(same(sliced_values, field(out, "Eigenvalues"))
+      and same(sliced_vectors, np.column_stack([point(out, "Eigenvector_%03d" % j) for j in range(40)])),
+      "eigenpairs with pairs_per_slice = the filter's sliced eigenpairs")
 
 sig = lb.signatures(xyz, number_of_eigenpairs=30, number_of_times=8)
 signature_filter = lb.vtkLaplaceBeltramiSignatures()
