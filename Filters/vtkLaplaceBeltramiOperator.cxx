@@ -22,6 +22,8 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 namespace internals = vtkLaplaceBeltramiInternals;
 
@@ -41,6 +43,36 @@ void vtkLaplaceBeltramiOperator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Smoothing: " << this->Smoothing << "\n";
   os << indent << "SmoothingWidthFactor: " << this->SmoothingWidthFactor << "\n";
   os << indent << "ExportOperator: " << this->ExportOperator << "\n";
+}
+
+namespace
+{
+// [-m, m], m the 98th percentile of |H| over the points that carry area (H = n . (-Delta x) / 2):
+// a colour range that shows the structure of a scan, where a few extreme points (rims, noise)
+// would set the full range.
+vtkSmartPointer<vtkDoubleArray> MeanCurvatureColorRange(
+  const internals::Geometry& g, const Eigen::MatrixXd& laplacianOfX)
+{
+  std::vector<double> magnitude;
+  magnitude.reserve(static_cast<std::size_t>(g.Size()));
+  for (lbo::Index i = 0; i < g.Size(); ++i)
+  {
+    if (g.Area[static_cast<std::size_t>(i)] > 0.0)
+    {
+      magnitude.push_back(std::abs(0.5 * laplacianOfX.row(i).dot(g.Normals.col(i).transpose())));
+    }
+  }
+  double m = 0.0;
+  if (!magnitude.empty())
+  {
+    const auto at = magnitude.begin() +
+      static_cast<std::ptrdiff_t>(std::floor(0.98 * static_cast<double>(magnitude.size() - 1)));
+    std::nth_element(magnitude.begin(), at, magnitude.end());
+    m = *at;
+  }
+  const double range[2] = { -m, m };
+  return internals::MakeScalarArray("MeanCurvatureColorRange", range, 2);
+}
 }
 
 std::string vtkLaplaceBeltramiOperator::CheckSettings()
@@ -156,6 +188,10 @@ int vtkLaplaceBeltramiOperator::Execute(vtkLaplaceBeltramiRequest& request)
     pd->AddArray(internals::MakeMatrixArray("MeanCurvature", perInput(h)));
   }
   vtkFieldData* fd = output->GetFieldData();
+  if (this->ComputeMeanCurvature)
+  {
+    fd->AddArray(MeanCurvatureColorRange(g, laplacian.rightCols(3)));
+  }
   if (this->ExportOperator)
   {
     // Column-major storage of the symmetric S is its compressed-row form.

@@ -303,7 +303,7 @@
       <IntVectorProperty name="ComputeMeanCurvature" command="SetComputeMeanCurvature"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Also apply the operator to the coordinates and add MeanCurvature and MeanCurvatureNormal. Default on.</Documentation>
+        <Documentation>Also apply the operator to the coordinates and add MeanCurvature and MeanCurvatureNormal. Default on. The field data MeanCurvatureColorRange holds [-m, m], m the 98th percentile of |MeanCurvature| over the points with area: the output is first coloured on that range, so that a few extreme points of a scan (rims, noise) do not leave the rest white; Rescale to Data Range shows the full range.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Smoothing" command="SetSmoothing"
                          number_of_elements="1" default_values="1"

@@ -21,6 +21,8 @@
 #include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
+#include "vtkSMTransferFunctionManager.h"
+#include "vtkSMTransferFunctionProxy.h"
 #include "vtkSMProxyIterator.h"
 #include "vtkSMProxyManager.h"
 #include "vtkSMRenderViewProxy.h"
@@ -268,6 +270,20 @@ void ColourByResult(vtkSMProxy* repr, vtkSMSourceProxy* source, unsigned int por
         repr, name.c_str(), vtkDataObject::FIELD_ASSOCIATION_POINTS))
     {
       vtkSMPVRepresentationProxy::RescaleTransferFunctionToDataRange(repr, false, true);
+      // The mean curvature starts on the robust symmetric range the filter records (a few
+      // extreme points of a scan would set the full range and leave the rest white); it stays
+      // there until the user rescales.
+      vtkPVArrayInformation* robust = name == "MeanCurvature"
+        ? info->GetArrayInformation("MeanCurvatureColorRange", vtkDataObject::FIELD_ASSOCIATION_NONE)
+        : nullptr;
+      vtkSMProxy* lut = vtkSMPropertyHelper(repr, "LookupTable", true).GetAsProxy();
+      if (robust && lut && robust->GetComponentRange(0)[1] > robust->GetComponentRange(0)[0])
+      {
+        const double* range = robust->GetComponentRange(0);
+        vtkSMTransferFunctionProxy::RescaleTransferFunction(lut, range[0], range[1], false);
+        vtkSMPropertyHelper(lut, "AutomaticRescaleRangeMode").Set(vtkSMTransferFunctionManager::NEVER);
+        lut->UpdateVTKObjects();
+      }
       return;
     }
   }

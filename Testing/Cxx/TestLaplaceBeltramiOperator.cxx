@@ -12,7 +12,10 @@
 #include "vtkPolyData.h"
 #include "vtkTestErrorObserver.h"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <vector>
 
 namespace
 {
@@ -127,10 +130,50 @@ bool TestNothingToDo()
   LB_CHECK(observer->GetError());
   return true;
 }
+
+// MeanCurvatureColorRange is [-m, m], m the 98th percentile of |MeanCurvature| over the points
+// with area: on a unit sphere with a bump of 20 points pushed out by 0.05 (about one spacing: H there far from 1),
+// m stays near the sphere's H = 1 while the data range reaches out to the bump.
+bool TestColorRange()
+{
+  vtkSmartPointer<vtkPolyData> cloud = MakeSphereCloud(4000);
+  for (vtkIdType i = 0; i < 20; ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    cloud->GetPoints()->SetPoint(i, 1.05 * p[0], 1.05 * p[1], 1.05 * p[2]);
+  }
+  vtkNew<vtkLaplaceBeltramiOperator> filter;
+  filter->SetInputData(cloud);
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  vtkDataArray* range = out->GetFieldData()->GetArray("MeanCurvatureColorRange");
+  vtkDataArray* h = out->GetPointData()->GetArray("MeanCurvature");
+  vtkDataArray* area = out->GetPointData()->GetArray("AreaElement");
+  LB_CHECK(range && h && area && range->GetNumberOfTuples() == 2);
+  std::vector<double> magnitude;
+  double largest = 0.0;
+  for (vtkIdType i = 0; i < h->GetNumberOfTuples(); ++i)
+  {
+    largest = std::max(largest, std::abs(h->GetComponent(i, 0)));
+    if (area->GetComponent(i, 0) > 0.0)
+    {
+      magnitude.push_back(std::abs(h->GetComponent(i, 0)));
+    }
+  }
+  std::sort(magnitude.begin(), magnitude.end());
+  const double m = magnitude[static_cast<std::size_t>(0.98 * (magnitude.size() - 1))];
+  LB_CHECK(range->GetComponent(0, 0) == -m && range->GetComponent(1, 0) == m);
+  // The sphere's H = 1 within the operator's error at 4000 points (a few percent), and the
+  // bump's extreme values beyond it: the robust range leaves them out.
+  LB_CHECK(std::abs(m - 1.0) < 0.1 && largest > 1.5 * m);
+  return true;
+}
 }
 
 int TestLaplaceBeltramiOperator(int, char*[])
 {
-  const bool ok = TestSphereMeanCurvature() && TestScale() && TestExport(0) && TestExport(10) && TestNothingToDo();
+  const bool ok = TestSphereMeanCurvature() && TestScale() && TestExport(0) && TestExport(10) && TestNothingToDo() &&
+    TestColorRange();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -56,7 +56,9 @@ try:
                                    "camera_view_angle": camera.GetViewAngle(),
                                    "lut_range": [points[0], points[-4]] if points else None,
                                    "lut_ends": [points[1:4], points[-3:]] if points else None,
-                                   "data_range": list(source.PointData[name].GetRange()) if name else None}
+                                   "data_range": list(source.PointData[name].GetRange()) if name else None,
+                                   "recorded_range": list(source.FieldData["MeanCurvatureColorRange"].GetRange())
+                                   if "MeanCurvatureColorRange" in source.FieldData.keys() else None}
                 state["render"]["scalar_bar"] = rep.IsScalarBarVisible(view) if name else False
                 # The points alone: no scalar bar or orientation axes, whose colours would count too.
                 SetActiveView(view)

@@ -10,7 +10,8 @@ TestParaViewGUI.xml.in, state recorded by ParaViewGUIState.py). Then checks what
   both signs, covering its silhouette and not darkened on its far side;
 - the spectrum is a line chart of Eigenvalue against Index with axis titles, one series per block;
 - the points are coloured by an eigenvector on a Cool to Warm map centred on 0;
-- the Operator starts with no array selected and colours its output by MeanCurvature;
+- the Operator starts with no array selected and colours its output by MeanCurvature, on the
+  robust symmetric range it records;
 - on bad input (3 points) the filter's one error is printed and no empty chart opens.
 
 usage: /usr/bin/python3 TestParaViewGUI.py PLUGIN.so WORKDIR SCAN.ply [PARAVIEW]
@@ -244,8 +245,12 @@ render = operator.get("render", {})
 check(render.get("array") == "MeanCurvature", "Operator output coloured by MeanCurvature: %s" % render.get("array"))
 data = render.get("data_range") or [1, -1]
 lut = render.get("lut_range") or [0, 0]
-check(data[0] < data[1] and np.allclose(lut, data, rtol=1e-6, atol=1e-12 * abs(data[1])),
-      "MeanCurvature colour map spans its range %s: %s" % (data, lut))
+robust = render.get("recorded_range") or [0, 0]
+# The robust symmetric range the filter records ([-m, m], m the 98th percentile of |H|), no wider
+# than the data: a scan's few extreme points do not leave the rest white.
+check(data[0] < data[1] and 0 < robust[1] == -robust[0] <= max(abs(data[0]), abs(data[1])) and
+      np.allclose(lut, robust, rtol=1e-6, atol=1e-12 * abs(data[1])),
+      "MeanCurvature colour map on its recorded range %s (data %s): %s" % (robust, data, lut))
 
 # The multiblock spectrum: one visible Eigenvalue series per block, the Index columns hidden.
 multiblock = load("multiblock")

@@ -207,6 +207,16 @@ for proxy, array in ((LaplaceBeltramiOperator(Input=eigen), "MeanCurvature"),  #
           % (proxy.GetXMLName(), array, list(shown.ColorArrayName)))
     data = proxy.PointData[array].GetRange()
     lut = np.array(GetColorTransferFunction(array).RGBPoints).reshape(-1, 4)[[0, -1], 0]
-    check(np.allclose(lut, data, rtol=1e-6, atol=1e-12), "%s colour map on its range %s: %s" % (array, data, lut))
+    if array == "MeanCurvature":
+        # The robust symmetric range [-m, m] the filter records (m the 98th percentile of |H|),
+        # no wider than the data: a few extreme points do not set it.
+        fetched = servermanager.Fetch(proxy)
+        h = np.abs(numpy_support.vtk_to_numpy(fetched.GetPointData().GetArray("MeanCurvature")))
+        area = numpy_support.vtk_to_numpy(fetched.GetPointData().GetArray("AreaElement"))
+        m = np.sort(h[area > 0])[int(np.floor(0.98 * (np.count_nonzero(area > 0) - 1)))]
+        check(np.allclose(lut, [-m, m], rtol=1e-6) and 0 < m <= max(abs(data[0]), abs(data[1])),
+              "MeanCurvature colour map on [-m, m], m = 98th percentile of |H| = %g (data %s): %s" % (m, data, lut))
+    else:
+        check(np.allclose(lut, data, rtol=1e-6, atol=1e-12), "%s colour map on its range %s: %s" % (array, data, lut))
 
 sys.exit(check.report())
