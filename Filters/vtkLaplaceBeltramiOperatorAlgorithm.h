@@ -10,34 +10,39 @@
  *   (Delta f)(p) = (1 / A_p) sum_j (l_pj / d_pj)(f_j - f_p), with l_pj the length of the cell edge
  *   on the bisector of neighbour j and d_pj its placed distance, symmetrised by the mean
  *   w_pj = (l_pj / d_pj + l_jp / d_jp) / 2; about 7 entries per row. Edges on a cell's bound
- *   carry no flux (Neumann boundary). On the unit sphere (8000 points) its eigenvalues for
- *   l = 1..5 are within 0.3 % (Fibonacci) and 0.6 % (i.i.d. random) of l(l+1).
+ *   carry no flux (Neumann boundary). On the unit sphere its eigenvalues are the closest to
+ *   l(l+1) of the operators here, on uniform, random and non-uniform samplings (README,
+ *   Accuracy: the first table).
  * - OperatorType HeatKernel: the paper's operator (Qin et al., Eq. 5),
  *   w_ij = c A_i A_j exp(-|p_i - p_j|^2 / 4t), c = 1 / (4 pi t^2) corrected for the cut-off of
  *   the kernel at |p_i - p_j|^2 = 4 t KernelSupport; about 110 entries per row at the defaults.
  *   t defaults to KernelWidthFactor times the squared median spacing (factor 1): the kernel's
  *   smoothing lowers eigenvalues by about lambda t / 3, the quadrature error of irregular
- *   samplings grows as t shrinks, and 1 balances the two. Two refinements, both on by default,
- *   make it hold on irregular clouds (Filters/Core/lboHeatKernel.h has the derivations):
+ *   samplings grows as t shrinks, and 1 balances the two (README, Accuracy: the table of the
+ *   heat kernel's width). Two refinements make it hold on irregular clouds
+ *   (Filters/Core/lboHeatKernel.h has the derivations):
  *   AdaptiveKernelWidth gives every point its own t from its local spacing (smoothed over the
  *   kernel radius; pair width the harmonic mean), and NormalizeKernel takes c per point from the
- *   samples so that every row is exact on quadratics. Measured on 8000-point unit spheres,
- *   eigenvalues l = 1..5, mean error: Fibonacci 1.24 % -> 1.18 %, i.i.d. random 3.18 % -> 1.95 %,
- *   ten-to-one density 10.3 % -> 2.3 % (the paper's operator -> the defaults); Delta x, x^2, e^x
- *   unchanged (0.75 / 0.45 / 0.64 % relative L2). Both off give the paper's operator exactly.
+ *   samples so that every row is exact on quadratics. Both are on by default because they make
+ *   the spectrum markedly more accurate on random and non-uniform samplings and leave it and
+ *   Delta f as they were on uniform ones (README, Accuracy: the first table, the columns "the
+ *   paper's t and c" and "HeatKernel + AVD"). Both off give the paper's operator exactly.
  *   CreaseAwareDistance (off by default) measures pairs along a two-segment path through the
- *   surface near their midpoint instead of the straight line: on a square folded by 30 / 70 /
- *   120 degrees it cuts the Delta f error along the crease 9 / 5 / 2 times and the spectrum's drift
- *   from the flat square from 0.13 / 1.0 / 5.7 % to 0.06 / 0.31 / 3.4 %, but on smooth surfaces it
- *   is slightly worse (8k sphere eigenvalues 1.18 -> 1.27 %, with 5 % noise 1.31 -> 1.66 %:
- *   the nearest sample's normal jitters the path), so it is left to the user.
+ *   surface near their midpoint instead of the straight line: on folded squares it cuts the
+ *   Delta f error along the crease and the spectrum's drift from the flat square, but on smooth
+ *   and noisy surfaces it is slightly worse (the nearest sample's normal jitters the path), so it
+ *   is left to the user (README, Accuracy: the first table, the column "crease-aware").
  *
- * The finite-volume operator is the default because it is 5-10 times more accurate on every
- * measured cloud and 15 times sparser; the heat kernel stays available as the paper's method.
+ * The finite-volume operator is the default because its spectrum is several times more accurate
+ * than the heat kernel's on spheres, tori and real scans and as accurate on sharp folds, and it
+ * is far sparser (about 7 entries per row against 110); the heat kernel stays available as the
+ * paper's method, and is the more accurate pointwise next to sharp creases (README, Accuracy).
  *
  * Memory: before anything is assembled, the memory of the operator (and of the eigensolve, for
- * the eigenvector filters) is estimated (Filters/Core/lboMemory.h: eigenvectors N nev doubles,
- * Krylov basis N (3 nev + 148) for the block solver, the operator and its sparse factorization);
+ * the eigenvector filters) is estimated (Filters/Core/lboMemory.h: the eigenvectors twice,
+ * 2 N nev doubles, plus the output arrays; the block solver's Krylov basis and two blocks,
+ * N (max(2 nev, nev + 64) + 16) doubles, with spectrum slicing that of one slice; Spectra's
+ * N max(2 nev + 1, nev + 20); the operator and its sparse factorization);
  * a request that needs more than the machine's physical memory, or than the environment variable
  * LAPLACEBELTRAMI_MEMORY_LIMIT (bytes) allows, is refused with an error giving the amount. An
  * eigensolve that does not converge is reported with the number of pairs reached.
@@ -134,8 +139,9 @@ public:
    * HeatKernel only: the distance of a pair is the length of the path through the midpoint
    * projected on the tangent plane of the sample nearest to it, which follows the surface
    * across sharp creases where the straight line cuts them. Uses the normals (the input's
-   * "Normals" or estimated ones) and one extra neighbour query per pair. Default off (see the
-   * class description for the measurements).
+   * "Normals" or estimated ones) and one extra neighbour query per pair. Default off: it helps
+   * at sharp creases and costs a little accuracy on smooth and noisy surfaces (see the class
+   * description).
    */
   vtkSetMacro(CreaseAwareDistance, vtkTypeBool);
   vtkGetMacro(CreaseAwareDistance, vtkTypeBool);
