@@ -15,12 +15,12 @@
  * - AreaMethod Geodesic: the Voronoi cell of the neighbours placed along their projection at the
  *   chord |q - p|, which falls short of the geodesic by s^3 kappa^2 / 24 on a section of
  *   curvature kappa, a third of the deficit of the projections (the paper's O(epsilon^2 / rho^2)
- *   term); negligible on finely sampled smooth shapes, several percent of the area on real scans
- *   (lboCells.h has the measurements, also of the alternative arc-length estimate). Not the
- *   default: it is the more accurate on real scans (bunny scan: area -0.17 % against -3.8 %,
- *   eigenvalues 0.36 % against 4.0 % off the mesh's) and at creases with the finite-volume
+ *   term); negligible on finely sampled smooth shapes, several percent of the area on real scans.
+ *   Not the default: it is the more accurate on real scans and at creases with the finite-volume
  *   operator, but slightly less accurate on finely sampled spheres and clearly on noisy ones (the
- *   chord also measures the noise across the surface; README, Accuracy);
+ *   chord also measures the noise across the surface). README, Accuracy has the figures: the
+ *   total-area table, the real-scans table and the paragraph on Geodesic (also on the
+ *   alternative arc-length estimate);
  * - AreaMethod BSW: a third of the area of the triangles around p in the local Delaunay
  *   triangulation of the projected neighbours (Belkin, Sun, Wang 2009), read off the Voronoi cell
  *   (each cell vertex is dual to a Delaunay polygon, shared by its corners), which keeps it
@@ -31,8 +31,9 @@
  * wider than 150 degrees: rims, inner rims, holes; flagged in `BoundaryPoints`), by that hull and
  * the rim line across the gap. Neighbours across a thin part or a gap (their offset along the
  * normal too large for their tangential distance and normal) are not placed, so parallel sheets
- * do not couple and a large Radius does not let the far side of a surface cut cells. The neighbour search widens until it
- * holds every point that could bound the cell, so the cell is exact on any sampling.
+ * do not couple and a large Radius does not let the far side of a surface cut cells. The
+ * neighbour search widens until it holds every point that could bound the cell, so the cell is
+ * exact on any sampling.
  *
  * The local spacing of p is h_p = r_k sqrt(pi / (k + 1/2)), r_k the distance to its k-th nearest
  * neighbour (k = NumberOfNeighbors); unlike the 1-NN distance it is nearly the same on lattices
@@ -77,7 +78,8 @@
  *   the principal plane of their neighbours than 0.6 times the neighbours' k-th neighbour
  *   distance (and 5 times their spread across it), or in a sparse three-dimensional scatter, are
  *   detached like outliers (a warning says how many; lboDimension.h). Background points within
- *   about two neighbour radii of the surface stay (10 % background adds about 10 % area).
+ *   about two neighbour radii of the surface stay and add some area (README, Raw scans and bad
+ *   input: the row of the random background points).
  * - Not a surface: when a tenth or more of the points have neighbourhoods that look like a curve
  *   (spread across below a tenth of the spread along: circles, helices, a line with tiny noise)
  *   or a volume (spread in three directions: lattices, filled balls), a warning names the share;
@@ -91,7 +93,8 @@
  * - Several disconnected components give one zero eigenvalue each. A hole narrower than about
  *   two cell radii (2 delta) is partly covered by the cells of its rim: the rim is concave, so its
  *   points are not on the hull of their neighbours (lboCells.h).
- * - Coordinates are centred on their bounding box first: offsets cost no precision beyond the
+ * - Coordinates are centred on their per-axis median first (which, unlike the middle of the
+ *   bounding box, one stray far point does not move): offsets cost no precision beyond the
  *   input's own rounding; float32 and float64 points give the same results for the same values.
  * - Cancelling (SetAbortExecute, ParaView's Cancel) stops the parallel stages within one block
  *   of 1024 points and the eigensolve within one solve (it reports progress while it runs);
