@@ -4,23 +4,25 @@
  * @brief Unit normals of a raw point cloud: PCA, a robust refinement, consistent orientation.
  *
  * For every point p:
- * 1. PCA over p and its NumberOfNeighbors nearest neighbours [Pauly, Gross, Kobbelt 2002];
+ * 1. PCA over p and its NumberOfNeighbors nearest neighbours [Pauly, Gross, Kobbelt 2002], or
+ *    over its 8 nearest where the k hold two facing sheets (their planes more than 60 degrees
+ *    apart: Filters/Core/lboNormals.h);
  * 2. with RobustIterations > 0 (default 0), an iteratively reweighted plane fit, in the spirit
  *    of the mean-shift refinement the paper cites (section 3.5): neighbours far from p's current
  *    tangent plane (across a crease, outliers) get weights exp(-(r / sigma)^2) with
- *    sigma = RobustScale times the local spacing, until the normal stops moving. Measured on a
- *    41 x 41 square folded by 70 / 90 / 120 degrees, the worst normal error 1.5 spacings or more
- *    from the crease falls from 7 / 17 / 65 degrees (PCA) to 0.9 / 0.7 / 1.2 degrees. It does
- *    not help against plain noise: on a unit sphere of 8000 points with radial noise of 0.5 % /
- *    1 % of the radius the mean error is 1.58 / 3.88 degrees against 1.54 / 3.11 for PCA (set
- *    RobustScale to 0.75 for 1.55 / 3.31, at some cost at creases). It is off by default because
- *    at the crease itself it picks one face, where the PCA bisector is the better tangent plane
- *    for the cells: on a 101 x 101 square folded by 120 degrees, cells on refined normals lose
- *    1.3 % of the area and move the first ten eigenvalues by 5.0 %, against 0.5 % and 3.2 % on
- *    PCA normals. Turn it on for normals in their own right (shading, orientation-sensitive use);
+ *    sigma = RobustScale times the local spacing, until the normal stops moving. Near a crease
+ *    it removes most of PCA's error, since the neighbours across the crease lose their weight;
+ *    against plain noise it does not help and is slightly worse than PCA (a larger RobustScale
+ *    narrows the gap, at some cost at creases). It is off by default because at the crease
+ *    itself it picks one face, where the PCA bisector is the better tangent plane for the cells:
+ *    on a sharply folded square, cells on refined normals lose more of the area and move the
+ *    eigenvalues more than cells on PCA normals. README, Accuracy: the normals table has the
+ *    figures. Turn it on for normals in their own right (shading, orientation-sensitive use);
  * 3. Orientation: Consistent (default) propagates the sign along a minimum spanning tree of the
- *    k-NN graph (Hoppe et al. 1992) from the highest point of each connected component, turned to
- *    +z, so closed surfaces come out outward; Centroid points away from the cloud's centroid;
+ *    symmetrised 10-NN graph (Hoppe et al. 1992; k-NN when k < 10) from the highest point of each
+ *    connected component, turned to +z, so closed surfaces come out outward; each normal is
+ *    carried along the circle tangent to its plane and edges between sheets are left out, so the
+ *    sign follows the rim of thin parts; Centroid points away from the cloud's centroid;
  *    None keeps the eigensolver's sign.
  * With KeepInputNormals on, valid input `Normals` (3 components, finite, non-zero) are passed
  * through (normalised) instead.
