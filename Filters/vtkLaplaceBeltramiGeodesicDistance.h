@@ -18,10 +18,8 @@
  *    w_pq ((X_p + X_q) / 2) . (q - p), consistent with S (A div grad f = -S f by the midpoint
  *    rule) and antisymmetric, so the fluxes sum to zero;
  * 4. Poisson: S phi = -A div X, shifted so that the smallest distance is 0.
- * Measured error (mean over the points, relative to the largest distance): unit sphere 1.5 %,
- * 0.76 %, 0.38 % at 2000, 8000, 32000 points (first order in h); unit square 0.95 %, 0.49 %,
- * 0.24 % at 51^2, 101^2, 201^2 points, and the same on the square folded by 30 or 70 degrees
- * (an isometry).
+ * The error is first order in h, on the sphere, the square and the folded square (an isometry)
+ * alike (README, Applications: the geodesic-distance table).
  *
  * Reuse: the two factorizations (A + t S and S) are kept; when only the sources change (another
  * SourceArray, or new values in it with the same points, normals, areas and settings), the filter
@@ -29,16 +27,16 @@
  *
  * Points of a connected component without a source get meaningless values there.
  *
- * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h HeatGeodesics): the
- * owned points' rows of the whole cloud's operator (as for the eigensolve) and two distributed
+ * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h HeatGeodesics):
+ * the owned points' rows of the whole cloud's operator (as for the eigensolve) and two distributed
  * factorizations (PETSc, MUMPS's Cholesky: A + t S, then S + eps A, one alive at a time), t from
  * the whole cloud's median spacing; the gradient and divergence per owned point on the rank's
  * piece, with u and then the field X sent from their owners to the ghosts (the operator's ghost
  * width suffices: both steps read only a point's neighbours in S); the shift by the smallest
  * value of all ranks. Each rank's output is its own points as in the serial output, to
- * round-off (measured: 1e-14 to 4e-13 relative). Nothing is kept between runs there (each run
- * factorizes; NumberOfFactorizations counts serial rebuilds only). Without PETSc/SLEPc in the
- * build, an error says that it has no distributed linear solver.
+ * round-off (README, Running in parallel: the Geodesic Distance table). Nothing is kept between
+ * runs there (each run factorizes; NumberOfFactorizations counts serial rebuilds only). Without
+ * PETSc/SLEPc in the build, an error says that it has no distributed linear solver.
  *
  * @sa vtkLaplaceBeltramiOperator
  */
