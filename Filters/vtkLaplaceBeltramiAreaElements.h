@@ -16,8 +16,8 @@
  * `AreaElement` (double; an input array of that name is replaced) and `BoundaryPoints`
  * (unsigned char, 1 where the point lies on the convex hull of its neighbours), `Normals` when
  * they were computed, and the field data `AreaMethod` (a string). The sum of `AreaElement` is the
- * estimated surface area: on a uniform unit sphere of 8000 points within 0.05 % of 4 pi, on a
- * flat grid exact.
+ * estimated surface area (Eq. 17): exact on a flat grid, close on smooth sampled surfaces (README,
+ * Accuracy: the total-area table, one row per AreaMethod).
  *
  * Cost: O(N m) for about m = 30-40 neighbours per point; runs in parallel with vtkSMPTools.
  *

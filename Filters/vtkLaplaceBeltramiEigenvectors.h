@@ -72,9 +72,10 @@ public:
   /**
    * Which iterative eigensolver runs (small problems are solved densely either way). Default
    * BLOCK (0): block Krylov-Schur with multi-right-hand-side solves, locking and exact
-   * deflation of the constant mode of every connected component, about 0.3-0.5x Spectra's time
-   * at 36-100 pairs; SPECTRA (1): Spectra's Lanczos solver, the reference. Both give the same
-   * eigenvalues to the convergence tolerance.
+   * deflation of the constant mode of every connected component, the default because it takes
+   * about half Spectra's time or less (README, Speed: the table of the eigensolvers); SPECTRA (1):
+   * Spectra's Lanczos solver, the reference. Both give the same eigenvalues to the convergence
+   * tolerance.
    */
   vtkSetClampMacro(Eigensolver, int, BLOCK, SPECTRA);
   vtkGetMacro(Eigensolver, int);
