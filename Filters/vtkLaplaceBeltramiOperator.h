@@ -13,10 +13,10 @@
  * cloud is refined (it averages out, which is why its spectrum converges). With Smoothing on (the
  * default) the finite-volume result is averaged once with an area-weighted, row-normalised
  * Gaussian of width t_s = SmoothingWidthFactor * h^2 (h the median spacing), which makes it
- * convergent: on a random 8000-point unit sphere the relative L2 error of Delta x^2 falls from
- * 14 % to 1.5 % (heat kernel: 70 %), at the price of a smoothing bias of about lambda t_s
- * (0.3 % for Delta x on the unit sphere at 8000 points). Smoothing is not applied to the heat
- * kernel, which is smooth already.
+ * convergent: on random clouds it removes most of the pointwise error, at the price of a
+ * smoothing bias of about lambda t_s, small next to it; that is why it is on by default (README,
+ * Accuracy: the first table, the rows on Delta x, Delta x^2 and Smoothing). Smoothing is not
+ * applied to the heat kernel, which is smooth already.
  *
  * With ComputeMeanCurvature on (default) the operator is also applied to the coordinates:
  * Delta x = -2 H n, so the filter adds `MeanCurvatureNormal` (-Delta x / 2, 3 components) and
@@ -71,9 +71,9 @@ public:
   ///@{
   /**
    * The smoothing width t_s in multiples of the squared median spacing. Default 1, range 0.1-10:
-   * wider removes more of the cell-to-cell error on irregular clouds and adds more bias
-   * (measured on 8000-point unit spheres, relative L2 error of Delta x^2: random cloud 2.8 %,
-   * 1.5 %, 1.9 % and Fibonacci 0.5 %, 0.9 %, 1.8 % for 0.5, 1 and 2).
+   * wider removes more of the cell-to-cell error on irregular clouds and adds more bias; 1 is the
+   * best on random clouds and costs little on uniform ones (README, Accuracy: the first table,
+   * the row on SmoothingWidthFactor).
    */
   vtkSetClampMacro(SmoothingWidthFactor, double, 0.1, 10.0);
   vtkGetMacro(SmoothingWidthFactor, double);
@@ -93,7 +93,7 @@ public:
    * whole cloud's S: 0 and M here; on a cloud distributed over MPI ranks each rank exports its
    * own rows (the groups whose point of lowest global id it owns), their columns in the global
    * numbering and StiffnessPointIds as global ids, so the ranks' rows together are the serial S
-   * (measured: entry by entry equal). Default off.
+   * (the MPI test checks them entry by entry). Default off.
    */
   vtkSetMacro(ExportOperator, bool);
   vtkGetMacro(ExportOperator, bool);
