@@ -31,9 +31,12 @@ public:
    * around each shift of the block eigensolver (Filters/Core/lboEigensolver.h). 0 (the default)
    * chooses automatically: one shift up to 500 pairs beyond the constant modes, slices of 250
    * above. A positive value slices whenever more pairs than it are wanted. Range 0-10000. Each
-   * slice factorizes the shifted operator once and holds a basis of about 3 PairsPerSlice + 150
-   * vectors, so smaller slices need less memory and more factorizations; the eigenvalues do not
-   * depend on it beyond the convergence tolerance. Progress is reported per slice.
+   * slice factorizes the shifted operator once and holds a basis of max(2 PairsPerSlice,
+   * PairsPerSlice + 64) + 16 vectors and about 3 PairsPerSlice more for its locked pairs and Ritz
+   * vectors (Filters/Core/lboMemory.h), so smaller slices need less memory and more
+   * factorizations; the eigenvalues do not depend on it beyond the convergence tolerance. The
+   * automatic 250 needs the fewest solves and factorizations of the sizes tried (README, Speed:
+   * the table of the slice basis). Progress is reported per slice.
    */
   vtkSetClampMacro(PairsPerSlice, int, 0, 10000);
   vtkGetMacro(PairsPerSlice, int);
