@@ -44,19 +44,20 @@
  * Cost: the eigenpairs (see vtkLaplaceBeltramiEigenvectors), then O(N m) per component; the
  * implicit method is one factorization and `steps` solves.
  *
- * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h), Method Spectral: the
- * bases are the input's when every rank's piece holds them, else those of the distributed
- * eigensolve (as in vtkLaplaceBeltramiEigenvectors; needs PETSc/SLEPc in the build); each rank
- * sums the coefficients <f, h_k>_A over its own points and the ranks' sums are added in rank
- * order (the same on every rank); the eigenvalues and the median spacing behind the defaults of
- * Cutoff, BandLow, BandHigh and Time are the whole cloud's; so each rank's output is its own
+ * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h), Method
+ * Spectral: the bases are the input's when every rank's piece holds them, else those of the
+ * distributed eigensolve (as in vtkLaplaceBeltramiEigenvectors; needs PETSc/SLEPc in the build);
+ * each rank sums the coefficients <f, h_k>_A over its own points and the ranks' sums are added in
+ * rank order (the same on every rank); the eigenvalues and the median spacing behind the defaults
+ * of Cutoff, BandLow, BandHigh and Time are the whole cloud's; so each rank's output is its own
  * points as in the serial output, to round-off (within a degenerate eigenvalue the eigensolve's
  * basis may differ, which changes nothing where the transfer is equal on the eigenspace). The
  * number of points of all ranks bounds NumberOfBases. Method Implicit: the owned points' rows of
  * the whole cloud's operator (as for the eigensolve) go into one distributed factorization of
- * A + (Time / steps) S (PETSc, MUMPS's Cholesky; Filters/Parallel/vtkLaplaceBeltramiMPI.h), used for every
- * step and component, with the default Time from the whole cloud's median spacing; each rank's
- * output is its own points as in the serial output, to round-off (measured: 1e-14 relative).
+ * A + (Time / steps) S (PETSc, MUMPS's Cholesky; Filters/Parallel/vtkLaplaceBeltramiMPI.h), used
+ * for every step and component, with the default Time from the whole cloud's median spacing;
+ * each rank's output is its own points as in the serial output, to round-off (README, Running in
+ * parallel: the tables of the Spectral Filter and of its Implicit method).
  * Without PETSc/SLEPc in the build, an error says that it has no distributed linear solver.
  *
  * @sa vtkLaplaceBeltramiReconstruction vtkLaplaceBeltramiEigenvectors
