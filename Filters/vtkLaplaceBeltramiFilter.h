@@ -76,8 +76,9 @@ protected:
   ~vtkLaplaceBeltramiFilter() override = default;
 
   /// What a filter computes on its rank's piece of a distributed cloud, for the width of the
-  /// ghost layer (Filters/Parallel/vtkLaplaceBeltramiMPI.h); InExecute: Execute handles the distributed
-  /// cloud itself; NotDistributed: the filter refuses a distributed cloud with an error.
+  /// ghost layer (Filters/Parallel/vtkLaplaceBeltramiMPI.h); InExecute: Execute handles the
+  /// distributed cloud itself; NotDistributed: the filter refuses a distributed cloud with an
+  /// error.
   enum PieceReaches
   {
     ReachNormals = 0,

@@ -16,16 +16,17 @@
  * than this filter's. Computed bases are held once (the solver's result, projected in place; a
  * second copy only when coincident points make the input points differ from the distinct ones),
  * never as output arrays, so large NumberOfBases need no upstream vtkLaplaceBeltramiEigenvectors
- * (above 500 they come by spectrum slicing, PairsPerSlice). The selected array follows the rules of vtkLaplaceBeltramiOperator (a
- * numeric point array with one tuple per point, else an error naming the cause).
+ * (above 500 they come by spectrum slicing, PairsPerSlice). The selected array follows the rules
+ * of vtkLaplaceBeltramiOperator (a numeric point array with one tuple per point, else an error
+ * naming the cause).
  *
  * Output: the input's cells and all its point data, with the points replaced by the
  * reconstruction, plus the point array `ReconstructionError` (distance from each reconstructed
  * point to its input point). With an array selected by SetInputArrayToProcess(0, ...), that
  * array is reconstructed too and added as `<name>_Reconstruction`.
  *
- * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h) the bases are the
- * input's when every rank's piece holds them, else those of the distributed eigensolve (as in
+ * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h) the bases are
+ * the input's when every rank's piece holds them, else those of the distributed eigensolve (as in
  * vtkLaplaceBeltramiEigenvectors; needs PETSc/SLEPc in the build); each rank sums the
  * coefficients <f, h_k>_A over its own points, the ranks' sums are added in rank order (the same
  * on every rank), and each rank's output is its own points as in the serial output, to

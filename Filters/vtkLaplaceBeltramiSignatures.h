@@ -36,14 +36,14 @@
  *
  * Output: the input (points, cells, all point data) plus the three arrays.
  *
- * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h) the eigenpairs are the
- * input's when every rank's piece holds them, else those of the distributed eigensolve (as in
- * vtkLaplaceBeltramiEigenvectors; needs PETSc/SLEPc in the build); the eigenvalues (and so the
- * default times and energies) are the whole cloud's on every rank, and the signatures are per
- * point, so each rank's output is its own points as in the serial output, to round-off. Within a
- * degenerate eigenvalue the distributed eigensolve may pick another basis of the eigenspace,
- * which changes GPS components (as any eigensolver's choice does) but not HKS or WKS where their
- * weights are equal on the eigenspace. The number of points of all ranks bounds
+ * On a cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h) the eigenpairs
+ * are the input's when every rank's piece holds them, else those of the distributed eigensolve
+ * (as in vtkLaplaceBeltramiEigenvectors; needs PETSc/SLEPc in the build); the eigenvalues (and
+ * so the default times and energies) are the whole cloud's on every rank, and the signatures are
+ * per point, so each rank's output is its own points as in the serial output, to round-off.
+ * Within a degenerate eigenvalue the distributed eigensolve may pick another basis of the
+ * eigenspace, which changes GPS components (as any eigensolver's choice does) but not HKS or WKS
+ * where their weights are equal on the eigenspace. The number of points of all ranks bounds
  * NumberOfEigenpairs.
  *
  * @sa vtkLaplaceBeltramiEigenvectors
