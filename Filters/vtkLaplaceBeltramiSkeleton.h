@@ -40,12 +40,11 @@
  * Coincident input points share their distinct point's results; detached outliers take those
  * of the distinct point they were merged with.
  *
- * Measured (Testing/Core/lboTestSkeleton.cxx, defaults): torus of radii 1 and 0.3, 4000 i.i.d.
- * points: one loop, nodes at most 0.026 (0.09 of the tube radius) from the core circle; capsule
- * (radius 0.2, axis length 2, 3000 points): one branch, nodes within 0.018 of the axis, ends
- * within 0.015 of the axis ends; a Y of three capsules: three branches at one junction. Real
- * scans (Testing/Scans/lboTestScanSkeleton.cxx): the bunny keeps both ears as branches; the
- * nodes of the 23k-point dragon span 0.86 of its length (0.88 on the 100k-point one).
+ * At the defaults a torus gives one loop, a capsule one branch and a Y of three capsules three
+ * branches at one junction, with the nodes within a derived bound of the true curve
+ * (Testing/Core/lboTestSkeleton.cxx); on real scans the bunny keeps both ears as branches and
+ * the dragon's nodes span most of its length (Testing/Scans/lboTestScanSkeleton.cxx). README,
+ * Applications: the skeleton tables have the figures.
  *
  * Cost: per contraction step one sparse Cholesky factorization of S^T S (about 40 entries per row
  * for the finite-volume operator; the heat kernel's S^2 is much denser), typically 3-8 steps; the
