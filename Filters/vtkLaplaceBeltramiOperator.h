@@ -21,7 +21,10 @@
  * With ComputeMeanCurvature on (default) the operator is also applied to the coordinates:
  * Delta x = -2 H n, so the filter adds `MeanCurvatureNormal` (-Delta x / 2, 3 components) and
  * `MeanCurvature` (H = -Delta x . n / 2, signed by the normals: 1 on the unit sphere with outward
- * normals).
+ * normals), and the field data `MeanCurvatureColorRange`, [-m, m] with m the 98th percentile of
+ * |H| over the points with area: the plugin first colours the output on it, because on a scan a
+ * few extreme points (rims, noise) would set the full range and leave the rest white. On a
+ * distributed cloud each rank records its own piece's range.
  *
  * Normals and area elements come from the input `Normals` and `AreaElement` when present, else
  * they are computed and added, as in vtkLaplaceBeltramiEigenvectors. All input arrays pass
