@@ -4,6 +4,7 @@
 add_library(LaplaceBeltramiCore STATIC
   lboApply.cxx
   lboCells.cxx
+  lboCholmod.cxx
   lboCloud.cxx
   lboBlockEigensolver.cxx
   lboEigensolver.cxx
@@ -15,6 +16,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboMerge.cxx
   lboNeighbors.cxx
   lboNormals.cxx
+  lboOrdering.cxx
   lboSignatures.cxx
   lboSkeleton.cxx
   lboSolve.cxx

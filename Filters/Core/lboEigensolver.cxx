@@ -7,7 +7,7 @@
 #include <Eigen/SparseCholesky>
 #include <Spectra/SymEigsShiftSolver.h>
 #ifdef LBO_HAVE_CHOLMOD
-#include <Eigen/CholmodSupport>
+#include "lboCholmod.h"
 #endif
 
 #include <algorithm>
@@ -44,6 +44,44 @@ SparseMatrix Shifted(const SparseMatrix& m, double sigma)
   return shifted;
 }
 
+// The ordering of EigenOptions for CHOLMOD's factorizations (Eigen's keep their own AMD), and
+// what their last analysis reported.
+template <class Factorization>
+void SetOrdering(Factorization&, const EigenOptions&)
+{
+}
+
+template <class Factorization>
+FactorizationStatistics Analysis(const Factorization&)
+{
+  return {};
+}
+
+#ifdef LBO_HAVE_CHOLMOD
+template <class Base>
+void SetOrdering(CholmodFactor<Base>& f, const EigenOptions& options)
+{
+  f.Ordering = options.Ordering;
+  f.Coordinates = options.Coordinates;
+}
+
+template <class Base>
+FactorizationStatistics Analysis(const CholmodFactor<Base>& f)
+{
+  return f.Statistics;
+}
+#endif
+
+void Record(const FactorizationStatistics& analysis, EigenStatistics& stats)
+{
+  stats.AnalysisSeconds += analysis.AnalysisSeconds;
+  stats.Ordering = analysis.Ordering;
+  if (stats.FactorEntries == 0.0)
+  {
+    stats.FactorEntries = analysis.FactorEntries; // the Cholesky factor's (the first)
+  }
+}
+
 // y = (M - sigma I)^-1 x, the operation Spectra's shift-invert mode needs, with a sparse
 // Cholesky factorization of M - sigma I (positive definite for sigma below the spectrum).
 template <class Factorization>
@@ -52,11 +90,13 @@ class ShiftInvert
 public:
   using Scalar = double;
 
-  ShiftInvert(const SparseMatrix& m, const std::function<bool()>& abort)
+  ShiftInvert(const SparseMatrix& m, const EigenOptions& options)
     : Matrix(m)
-    , Abort(abort)
+    , Abort(options.Abort)
   {
+    SetOrdering(this->Solver, options);
   }
+  FactorizationStatistics AnalysisStatistics() const { return Analysis(this->Solver); }
   Index rows() const { return this->Matrix.rows(); }
   Index cols() const { return this->Matrix.cols(); }
   void set_shift(double sigma) { this->Solver.compute(Shifted(this->Matrix, sigma)); }
@@ -86,7 +126,7 @@ Status ShiftInvertLanczos(const SparseMatrix& m, double sigma, const EigenOption
   const Index n = m.rows();
   const Index nev = options.NumberOfEigenpairs;
   auto t0 = std::chrono::steady_clock::now();
-  ShiftInvert<Factorization> op(m, options.Abort);
+  ShiftInvert<Factorization> op(m, options);
   // 2 nev + 1 Lanczos vectors: fewer restart more often, more cost more orthogonalisation (at
   // 128k points and 36 pairs, 1.5 nev, 2 nev and 3 nev took 138, 132 and 157 solves).
   const Index ncv = std::min(n, std::max<Index>(2 * nev + 1, nev + 20));
@@ -118,6 +158,7 @@ Status ShiftInvertLanczos(const SparseMatrix& m, double sigma, const EigenOption
   values = solver.eigenvalues();
   vectors = solver.eigenvectors();
   stats.FactorizationSeconds = std::chrono::duration<double>(t1 - t0).count();
+  Record(op.AnalysisStatistics(), stats);
   stats.IterationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   stats.Operations = solver.num_operations();
   stats.Restarts = solver.num_iterations();
@@ -205,70 +246,6 @@ void SolveInto(Factorization& f, const Eigen::MatrixXd& in, Eigen::MatrixXd& out
 }
 
 #ifdef LBO_HAVE_CHOLMOD
-// A CHOLMOD factorization whose block solves keep their arrays: cholmod_solve2 reuses the
-// solution and its two work arrays from one call to the next, where Eigen's solve() allocates
-// three n x b arrays and frees them on every call. For the simplicial LDL^T (no pivoting; it factorizes indefinite matrices unless
-// a pivot is exactly zero) it also gives D: the first entry of each column of the factor.
-template <class Base>
-class CholmodFactor : public Base
-{
-public:
-  CholmodFactor() = default;
-  CholmodFactor(const CholmodFactor&) = delete;
-  CholmodFactor& operator=(const CholmodFactor&) = delete;
-  ~CholmodFactor()
-  {
-    cholmod_free_dense(&this->X, &this->cholmod());
-    cholmod_free_dense(&this->Y, &this->cholmod());
-    cholmod_free_dense(&this->E, &this->cholmod());
-  }
-
-  void SolveInto(const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
-  {
-    cholmod_dense b{};
-    b.nrow = static_cast<size_t>(in.rows());
-    b.ncol = static_cast<size_t>(in.cols());
-    b.nzmax = b.nrow * b.ncol;
-    b.d = b.nrow;
-    b.x = const_cast<double*>(in.data()); // read only
-    b.xtype = CHOLMOD_REAL;
-    b.dtype = CHOLMOD_DOUBLE;
-    if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &b, nullptr, &this->X, nullptr,
-          &this->Y, &this->E, &this->cholmod()))
-    {
-      throw std::bad_alloc(); // CHOLMOD fails a solve only when it cannot allocate
-    }
-    out = Eigen::Map<const Eigen::MatrixXd>(
-      static_cast<const double*>(this->X->x), in.rows(), in.cols());
-  }
-
-  /// The number of negative entries of D (simplicial LDL^T only; -1 for any other factor).
-  Index Negatives() const
-  {
-    const cholmod_factor* f = this->m_cholmodFactor;
-    if (!f || f->is_super || f->is_ll || f->xtype != CHOLMOD_REAL)
-    {
-      return -1;
-    }
-    const auto* p = static_cast<const SparseMatrix::StorageIndex*>(f->p);
-    const auto* x = static_cast<const double*>(f->x);
-    Index count = 0;
-    for (size_t j = 0; j < f->n; ++j)
-    {
-      count += x[p[j]] < 0.0 ? 1 : 0;
-    }
-    return count;
-  }
-
-private:
-  cholmod_dense* X = nullptr;
-  cholmod_dense* Y = nullptr;
-  cholmod_dense* E = nullptr;
-};
-
-using CholmodLLT = CholmodFactor<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>;
-using CholmodLDLT = CholmodFactor<Eigen::CholmodSimplicialLDLT<SparseMatrix, Eigen::Lower>>;
-
 template <class Base>
 void SolveInto(CholmodFactor<Base>& f, const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
 {
@@ -289,6 +266,7 @@ Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis
 {
   auto t0 = std::chrono::steady_clock::now();
   Factorization solver;
+  SetOrdering(solver, options);
   solver.compute(Shifted(m, sigma));
   if (solver.info() != Eigen::Success)
   {
@@ -316,6 +294,7 @@ Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis
   o.Progress = options.Progress;
   BlockKrylovResult r = BlockKrylovSchur(apply, m.rows(), z, o);
   stats.FactorizationSeconds = std::chrono::duration<double>(t1 - t0).count();
+  Record(Analysis(solver), stats);
   stats.IterationSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   stats.SolveSeconds = solveSeconds;
@@ -394,7 +373,13 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     lambda.assign(v.data(), v.data() + per);
   }
   LDLT ldlt;
-  ldlt.analyzePattern(m);
+  SetOrdering(ldlt, options);
+  {
+    const auto t0 = Clock::now();
+    ldlt.analyzePattern(m);
+    stats.FactorizationSeconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    Record(Analysis(ldlt), stats);
+  }
   double verified = sigma0; // nu(sigma0) = 0
   double retry = 0.0;
   bool retrying = false;
@@ -733,7 +718,7 @@ EigenResult Smallest(
 #ifdef LBO_HAVE_CHOLMOD
       if (cholmod)
       {
-        result.Outcome = ShiftInvertLanczos<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>(
+        result.Outcome = ShiftInvertLanczos<CholmodLLT>(
           m, sigma, options, values, y, result.Statistics);
       }
 #endif

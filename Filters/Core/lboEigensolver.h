@@ -7,6 +7,8 @@
  * h = D y; orthonormal y give A-orthonormal h (sum_i A_i h_j(i) h_l(i) = delta_jl).
  * Large problems are solved in shift-invert mode on M - sigma I, factorized once by CHOLMOD's
  * supernodal Cholesky (SuiteSparse) when the build has it, else by Eigen's SimplicialLDLT.
+ * CHOLMOD's factorizations are ordered by the nested dissection of the points
+ * (EigenOptions::Coordinates, lboOrdering.h) when they are given, else by CHOLMOD's own choice.
  * S is positive semi-definite (its null space holds the constant function of each connected
  * component), so the shift is taken below the spectrum, sigma = -1 / sum_i A_i (for the unit
  * sphere -0.08, against lambda_1 = 2): M - sigma I is then positive definite and the singular
@@ -54,6 +56,7 @@
 #define lboEigensolver_h
 
 #include "lboHeatKernel.h"
+#include "lboOrdering.h"
 
 namespace lbo
 {
@@ -80,6 +83,12 @@ struct EigenOptions
 {
   Index NumberOfEigenpairs = 20;
   FactorizationType Factorization = FactorizationType::Automatic;
+  /// The fill-reducing ordering of CHOLMOD's factorizations (lboOrdering.h): by default the
+  /// nested dissection of the points at large sizes, when Coordinates are given.
+  OrderingType Ordering = OrderingType::Automatic;
+  /// The point of every row of the stiffness matrix, for the ordering (not owned; nullptr, the
+  /// default: CHOLMOD's own ordering).
+  const Points* Coordinates = nullptr;
   double Tolerance = 1e-10;
   /// Limit on restarts (both solvers).
   Index MaxIterations = 1000;
@@ -112,7 +121,14 @@ struct EigenOptions
 /// Where an iterative solve spent its time (zero for the dense path).
 struct EigenStatistics
 {
+  /// Every factorization, with its ordering and symbolic analysis.
   double FactorizationSeconds = 0.0;
+  /// The part of FactorizationSeconds spent in the orderings and symbolic analyses.
+  double AnalysisSeconds = 0.0;
+  /// The nonzeros of the Cholesky factor of the first shift (CHOLMOD only, else 0).
+  double FactorEntries = 0.0;
+  /// The ordering the factorizations used (FactorizationStatistics::Ordering).
+  OrderingType Ordering = OrderingType::Cholmod;
   double IterationSeconds = 0.0;
   /// The part of IterationSeconds spent in solves with the factorizations (the rest is the
   /// orthogonalization and the projected problems of the block solver).

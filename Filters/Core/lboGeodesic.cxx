@@ -117,6 +117,8 @@ Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
   this->Size = n;
   this->HeatTime = t;
   this->Flux.Prepare(points, normals, stiffness);
+  this->Heat.Coordinates = &points;
+  this->Poisson.Coordinates = &points;
   Status status = this->Heat.Compute(MassPlusStiffness(stiffness, area, 1.0, t));
   if (!status.Ok)
   {

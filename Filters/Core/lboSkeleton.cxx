@@ -310,6 +310,7 @@ Status Contract(const Points& points, const SparseMatrix& stiffness,
   for (int iteration = 0; iteration < options.MaximumIterations; ++iteration)
   {
     SpdSolver solver;
+    solver.Coordinates = &points; // the graph stays, so the first positions order it
     const Status factored = solver.Compute(MassPlusStiffness(s2, attraction2, 1.0, wl * wl));
     if (!factored.Ok)
     {

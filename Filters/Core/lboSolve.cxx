@@ -3,19 +3,22 @@
 
 #include <Eigen/SparseCholesky>
 #ifdef LBO_HAVE_CHOLMOD
-#include <Eigen/CholmodSupport>
+#include "lboCholmod.h"
 #endif
+
+#include <chrono>
 
 namespace lbo
 {
 struct SpdSolver::Implementation
 {
 #ifdef LBO_HAVE_CHOLMOD
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> Factorization;
+  CholmodLLT Factorization;
 #else
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> Factorization;
 #endif
   bool Ok = false;
+  FactorizationStatistics Statistics;
 };
 
 SpdSolver::SpdSolver()
@@ -37,7 +40,21 @@ Status SpdSolver::Compute(const SparseMatrix& m)
   {
     return Status::Failure("the system matrix has non-finite entries");
   }
-  this->Impl->Factorization.compute(m);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto& f = this->Impl->Factorization;
+  FactorizationStatistics& stats = this->Impl->Statistics;
+#ifdef LBO_HAVE_CHOLMOD
+  f.Ordering = this->Ordering;
+  f.Coordinates = this->Coordinates;
+  f.compute(m);
+  stats = f.Statistics;
+#else
+  f.compute(m);
+  stats = FactorizationStatistics();
+#endif
+  stats.FactorizationSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+    stats.AnalysisSeconds;
   if (this->Impl->Factorization.info() != Eigen::Success)
   {
     return Status::Failure("the sparse Cholesky factorization failed (the matrix is not positive "
@@ -45,6 +62,11 @@ Status SpdSolver::Compute(const SparseMatrix& m)
   }
   this->Impl->Ok = true;
   return Status::Success();
+}
+
+const FactorizationStatistics& SpdSolver::Statistics() const
+{
+  return this->Impl->Statistics;
 }
 
 bool SpdSolver::Ok() const

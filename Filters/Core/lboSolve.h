@@ -5,12 +5,15 @@
  * (the implicit heat flow, the heat method's two solves).
  *
  * Factorizes with CHOLMOD's supernodal Cholesky (SuiteSparse) when the build has it, else with
- * Eigen's SimplicialLDLT: the same choice as the eigensolver (lboEigensolver.h). Only the lower
- * triangle of the matrix is read.
+ * Eigen's SimplicialLDLT: the same choice as the eigensolver (lboEigensolver.h). CHOLMOD's
+ * factorization is ordered by the nested dissection of the rows' points (lboOrdering.h) when
+ * Coordinates are set, else by CHOLMOD's own choice. Only the lower triangle of the matrix is
+ * read.
  */
 #ifndef lboSolve_h
 #define lboSolve_h
 
+#include "lboOrdering.h"
 #include "lboSparse.h"
 
 #include <memory>
@@ -25,9 +28,18 @@ public:
   SpdSolver(const SpdSolver&) = delete;
   SpdSolver& operator=(const SpdSolver&) = delete;
 
+  /// The ordering of the next Compute (default: the points' nested dissection at large sizes,
+  /// when the points are given).
+  OrderingType Ordering = OrderingType::Automatic;
+  /// The point of every row of the next Compute's matrix (not owned; it must outlive Compute;
+  /// nullptr, the default: CHOLMOD's own ordering).
+  const Points* Coordinates = nullptr;
+
   /// Factorizes m (symmetric positive definite). A failure (m not positive definite, or not
   /// finite) says so; Solve must not be called then.
   Status Compute(const SparseMatrix& m);
+  /// What the last Compute's analysis and factorization took and gave.
+  const FactorizationStatistics& Statistics() const;
   /// Whether Compute succeeded.
   bool Ok() const;
   /// x = m^-1 b, column by column.

@@ -73,7 +73,7 @@ Eigen::MatrixXd ApplyTransfer(const Eigen::MatrixXd& basis, const Eigen::VectorX
 }
 
 Status ImplicitHeatFlow(const SparseMatrix& stiffness, const std::vector<double>& area,
-  double time, int steps, Eigen::MatrixXd& f)
+  double time, int steps, Eigen::MatrixXd& f, const Points* coordinates)
 {
   if (steps < 1 || !(time >= 0.0))
   {
@@ -84,6 +84,7 @@ Status ImplicitHeatFlow(const SparseMatrix& stiffness, const std::vector<double>
     return Status::Success();
   }
   SpdSolver solver;
+  solver.Coordinates = coordinates;
   const Status factorized =
     solver.Compute(MassPlusStiffness(stiffness, area, 1.0, time / static_cast<double>(steps)));
   if (!factorized.Ok)

@@ -83,8 +83,9 @@ Eigen::MatrixXd ApplyTransfer(const Eigen::MatrixXd& basis, const Eigen::VectorX
 
 /// `steps` backward-Euler steps of the heat flow of total time `time` (file comment), in place.
 /// Fails with a message when the factorization fails (an area element that is not positive).
+/// `coordinates` (the point of every row, optional) order the factorization (SpdSolver).
 Status ImplicitHeatFlow(const SparseMatrix& stiffness, const std::vector<double>& area,
-  double time, int steps, Eigen::MatrixXd& f);
+  double time, int steps, Eigen::MatrixXd& f, const Points* coordinates = nullptr);
 }
 
 #endif
