@@ -56,30 +56,29 @@ class Dissector
 {
 public:
   Dissector(const Points& points, const Graph& graph, Index leafSize, Dissection& out)
-    : P(points)
-    , G(graph)
+    : G(graph)
     , Leaf(std::max<Index>(1, leafSize))
     , Out(out)
   {
     const Index n = points.cols();
-    // The longest edge of every row (a little more, against rounding): a row farther than it
-    // from a cutting plane has no edge across the plane.
-    this->Reach.assign(static_cast<size_t>(n), 0.0);
-    for (Index i = 0; i < n; ++i)
-    {
-      double longest = 0.0;
-      for (Index e = graph.Start[i]; e < graph.Start[i + 1]; ++e)
-      {
-        longest = std::max(longest, (points.col(graph.Adjacent[e]) - points.col(i)).norm());
-      }
-      this->Reach[i] = longest * (1.0 + 1e-9);
-    }
     this->Tag.assign(static_cast<size_t>(n), -1);
     this->Local.assign(static_cast<size_t>(n), -1);
     this->Work.resize(static_cast<size_t>(n));
     for (Index i = 0; i < n; ++i)
     {
-      this->Work[i] = static_cast<int>(i);
+      // The longest edge of every row (a little more, against rounding): a row farther than it
+      // from a cutting plane has no edge across the plane.
+      Item& item = this->Work[i];
+      item.X[0] = points(0, i);
+      item.X[1] = points(1, i);
+      item.X[2] = points(2, i);
+      double longest = 0.0;
+      for (Index e = graph.Start[i]; e < graph.Start[i + 1]; ++e)
+      {
+        longest = std::max(longest, (points.col(graph.Adjacent[e]) - points.col(i)).norm());
+      }
+      item.Reach = longest * (1.0 + 1e-9);
+      item.Row = static_cast<int>(i);
     }
     out.Part.assign(static_cast<size_t>(n), -1);
     out.Permutation.clear();
@@ -89,14 +88,20 @@ public:
   void Run() { this->Split(0, static_cast<Index>(this->Work.size())); }
 
 private:
-  const Points& P;
   const Graph& G;
   const Index Leaf;
   Dissection& Out;
-  std::vector<double> Reach;
   std::vector<int> Tag; // the side of a row in the current split
   int Stamp = 0;
-  std::vector<int> Work;
+  // The rows being split, with their coordinates and reach, so that the passes over a set read
+  // memory in order.
+  struct Item
+  {
+    double X[3];
+    double Reach;
+    int Row;
+  };
+  std::vector<Item> Work;
   std::vector<int> Local; // a boundary row's number among the boundary rows
 
   // The rows as one part, ascending.
@@ -123,7 +128,11 @@ private:
   void EmitRange(Index begin, Index end)
   {
     this->Out.LargestLeaf = std::max(this->Out.LargestLeaf, end - begin);
-    std::vector<int> rows(this->Work.begin() + begin, this->Work.begin() + end);
+    std::vector<int> rows(static_cast<size_t>(end - begin));
+    for (Index k = begin; k < end; ++k)
+    {
+      rows[k - begin] = this->Work[k].Row;
+    }
     this->Emit(rows, false);
   }
 
@@ -135,8 +144,9 @@ private:
     std::vector<int> rows;
     for (Index k = begin; k < end; ++k)
     {
-      const int v = this->Work[k];
-      if (ahead * (cut - this->P(axis, v)) > this->Reach[v])
+      const Item& item = this->Work[k];
+      const int v = item.Row;
+      if (ahead * (cut - item.X[axis]) > item.Reach)
       {
         continue;
       }
@@ -279,24 +289,24 @@ private:
     Eigen::Vector3d high = -low;
     for (Index k = begin; k < end; ++k)
     {
-      low = low.cwiseMin(this->P.col(this->Work[k]));
-      high = high.cwiseMax(this->P.col(this->Work[k]));
+      const Eigen::Map<const Eigen::Vector3d> x(this->Work[k].X);
+      low = low.cwiseMin(x);
+      high = high.cwiseMax(x);
     }
     int axis = 0;
     (high - low).maxCoeff(&axis);
-    const Points& p = this->P;
-    const auto before = [&p, axis](int a, int b)
-    { return p(axis, a) < p(axis, b) || (p(axis, a) == p(axis, b) && a < b); };
+    const auto before = [axis](const Item& a, const Item& b)
+    { return a.X[axis] < b.X[axis] || (a.X[axis] == b.X[axis] && a.Row < b.Row); };
     const Index mid = begin + size / 2;
     std::nth_element(
       this->Work.begin() + begin, this->Work.begin() + mid, this->Work.begin() + end, before);
-    const double cut = p(axis, this->Work[mid]); // every left row is at or below it, right above
+    const double cut = this->Work[mid].X[axis]; // every left row is at or below it, right above
     const int left = this->Stamp;
     const int right = this->Stamp + 1;
     this->Stamp += 2;
     for (Index k = begin; k < end; ++k)
     {
-      this->Tag[this->Work[k]] = k < mid ? left : right;
+      this->Tag[this->Work[k].Row] = k < mid ? left : right;
     }
     std::vector<int> leftEnds = this->Boundary(begin, mid, right, axis, cut, 1.0);
     std::vector<int> rightEnds = this->Boundary(mid, end, left, axis, cut, -1.0);
@@ -316,7 +326,7 @@ private:
       Index at = from;
       for (Index k = from; k < to; ++k)
       {
-        if (this->Tag[this->Work[k]] != -1)
+        if (this->Tag[this->Work[k].Row] != -1)
         {
           this->Work[at++] = this->Work[k];
         }
