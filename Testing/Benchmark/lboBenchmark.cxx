@@ -6,7 +6,7 @@
 // usage: lboBenchmark [--sizes 8000,32000,128000,1000000] [--clouds uniform,random,noisy]
 //                     [--threads 2] [--eigenpairs 36] [--operator fv|hk] [--factorization auto|ldlt]
 //                     [--eigensolver block,single,spectra] [--ply FILE] [--pairs-per-slice P]
-//                     [--pipeline 1]
+//                     [--pipeline 1] [--orderings auto,cholmod]
 //                     [--block-size B] [--max-basis M]
 // --ply runs on the vertices of an ASCII PLY file (x y z first on every vertex line) instead of
 // generated spheres (the sphere columns "area" and "max err" then mean nothing).
@@ -16,6 +16,10 @@
 // second line splits the eigensolve into factorizations, solves and the rest of the iteration.
 // With several eigensolvers, each configuration runs them in turn (each in its own process) and
 // the later rows print their eigensolve time as a ratio to the first one's.
+// --orderings sets EigenOptions::Ordering (auto: Automatic, coordinates, cholmod; the points are
+// always given); with several, every eigensolver runs with each in turn, as above. Every row is
+// followed by its factorization: the ordering used, the analysis (ordering and symbolic), the
+// numeric factorizations, the solve time per right-hand side and the entries in L.
 // --pipeline 1 also runs, after each configuration's core row and in a process of its own, the
 // chained VTK filters Normals -> AreaElements -> Eigenvectors (finite volume, the first solver)
 // on the same cloud, and prints every filter's time against the core stages it corresponds to.
@@ -64,6 +68,7 @@ struct Settings
   std::string Operator = "fv";
   std::string Factorization = "auto";
   std::vector<std::string> Eigensolvers{ "block" };
+  std::vector<std::string> Orderings{ "auto" };
   std::string Ply;
   long PairsPerSlice = 0;
   long BlockSize = 8;
@@ -169,7 +174,7 @@ double Seconds(std::chrono::steady_clock::time_point& t)
 
 // One configuration, in the child process: prints one table row.
 int Run(const Settings& s, const std::string& kind, long n, int threads, long nev,
-  const std::string& solver, int pipe)
+  const std::string& solver, const std::string& ordering, int pipe)
 {
   vtkSMPTools::Initialize(threads);
   const ParallelFor pfor = vtkLaplaceBeltramiInternals::MakeSchedule(nullptr);
@@ -212,6 +217,10 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     options.BlockSize = s.BlockSize;
     options.MaxBasis = s.MaxBasis;
     options.Schedule = pfor;
+    options.Coordinates = &p;
+    options.Ordering = ordering == "cholmod" ? OrderingType::Cholmod
+      : ordering == "coordinates"            ? OrderingType::Coordinates
+                                             : OrderingType::Automatic;
     r = SmallestEigenpairs(S, Eigen::Map<const Eigen::VectorXd>(cells.Area.data(), n), options);
     if (!r.Outcome.Ok)
     {
@@ -228,6 +237,16 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
     build > 0 ? "" : "", r.Statistics.FactorizationSeconds, r.Statistics.IterationSeconds,
     static_cast<long>(r.Statistics.Operations), static_cast<double>(S.nonZeros()) / n,
     100.0 * (total / (4.0 * M_PI) - 1.0), 100.0 * worst);
+  if (nev > 0)
+  {
+    const EigenStatistics& e = r.Statistics;
+    std::printf("%*s factorization, ordering %s (asked %s): analysis %.2f s, factorization %.2f s, "
+                "together %.2f s; solve %.2f ms per right-hand side (%ld); %.2fM entries in L\n",
+      8, "", e.Ordering == OrderingType::Coordinates ? "coordinates" : "cholmod", ordering.c_str(),
+      e.AnalysisSeconds, e.FactorizationSeconds - e.AnalysisSeconds, e.FactorizationSeconds,
+      e.Operations > 0 ? 1000.0 * e.SolveSeconds / static_cast<double>(e.Operations) : 0.0,
+      static_cast<long>(e.Operations), e.FactorEntries / 1e6);
+  }
   if (r.Statistics.Slices > 0 || s.BlockSize != 8 || s.MaxBasis != 0)
   {
     // Where the eigensolve went: factorizations, solves, and the rest of the iteration
@@ -420,6 +439,8 @@ int main(int argc, char* argv[])
       s.Factorization = argv[i + 1];
     else if (!std::strcmp(argv[i], "--eigensolver"))
       s.Eigensolvers = Split<std::string>(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--orderings"))
+      s.Orderings = Split<std::string>(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--pairs-per-slice"))
       s.PairsPerSlice = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--pipeline"))
@@ -464,7 +485,15 @@ int main(int argc, char* argv[])
         {
           double firstTime = 0.0;
           std::vector<double> firstValues;
-          for (size_t e = 0; e < s.Eigensolvers.size(); ++e)
+          std::vector<std::pair<std::string, std::string>> runs; // solver, ordering
+          for (const auto& solver : s.Eigensolvers)
+          {
+            for (const auto& ordering : s.Orderings)
+            {
+              runs.emplace_back(solver, ordering);
+            }
+          }
+          for (size_t e = 0; e < runs.size(); ++e)
           {
             std::fflush(stdout);
             int fds[2];
@@ -476,7 +505,7 @@ int main(int argc, char* argv[])
             if (child == 0)
             {
               close(fds[0]);
-              std::_Exit(Run(s, kind, n, threads, nev, s.Eigensolvers[e], fds[1]));
+              std::_Exit(Run(s, kind, n, threads, nev, runs[e].first, runs[e].second, fds[1]));
             }
             close(fds[1]);
             double head[CoreTimes] = {};
@@ -511,8 +540,8 @@ int main(int argc, char* argv[])
                 const double scale = std::abs(firstValues[k]) + (values.size() > 1 ? firstValues[1] : 1.0);
                 worst = std::max(worst, std::abs(values[k] - firstValues[k]) / scale);
               }
-              std::printf(" = %.2fx %s's; eigenvalues equal to %.1e", head[CoreEigen] / firstTime,
-                s.Eigensolvers[0].c_str(), worst);
+              std::printf(" = %.2fx %s/%s's; eigenvalues equal to %.1e",
+                head[CoreEigen] / firstTime, runs[0].first.c_str(), runs[0].second.c_str(), worst);
             }
             std::printf("\n");
             if (e == 0 && s.Pipeline && values.size() == static_cast<size_t>(nev))
