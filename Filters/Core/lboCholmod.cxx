@@ -46,6 +46,7 @@ cholmod_factor* AnalyzeOrdered(const SparseMatrix& m, OrderingType ordering,
     stats.Ordering = OrderingType::Cholmod;
   }
   stats.FactorEntries = f ? common.lnz : 0.0;
+  stats.FactorFlops = f ? common.fl : 0.0;
   stats.AnalysisSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return f;

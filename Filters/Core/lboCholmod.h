@@ -24,8 +24,8 @@
 namespace lbo
 {
 /// The symbolic factor of the lower triangle of m for `common`, ordered as the file comment
-/// says; nullptr when CHOLMOD fails (out of memory). Fills stats.Ordering, AnalysisSeconds and
-/// FactorEntries.
+/// says; nullptr when CHOLMOD fails (out of memory). Fills stats.Ordering, AnalysisSeconds,
+/// FactorEntries and FactorFlops.
 cholmod_factor* AnalyzeOrdered(const SparseMatrix& m, OrderingType ordering,
   const Points* coordinates, cholmod_common& common, FactorizationStatistics& stats);
 

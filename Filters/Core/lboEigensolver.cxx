@@ -79,6 +79,7 @@ void Record(const FactorizationStatistics& analysis, EigenStatistics& stats)
   if (stats.FactorEntries == 0.0)
   {
     stats.FactorEntries = analysis.FactorEntries; // the Cholesky factor's (the first)
+    stats.FactorFlops = analysis.FactorFlops;
   }
 }
 

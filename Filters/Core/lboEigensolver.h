@@ -125,9 +125,12 @@ struct EigenStatistics
   double FactorizationSeconds = 0.0;
   /// The part of FactorizationSeconds spent in the orderings and symbolic analyses.
   double AnalysisSeconds = 0.0;
-  /// The nonzeros of the Cholesky factor of the first shift (CHOLMOD only, else 0).
+  /// The nonzeros of the Cholesky factor of the first shift and its factorization's flops
+  /// (CHOLMOD only, else 0; FactorizationStatistics).
   double FactorEntries = 0.0;
-  /// The ordering the factorizations used (FactorizationStatistics::Ordering).
+  double FactorFlops = 0.0;
+  /// The ordering the factorizations used (FactorizationStatistics::Ordering; Cholmod also for
+  /// Eigen's SimplicialLDLT, which orders by its own AMD).
   OrderingType Ordering = OrderingType::Cholmod;
   double IterationSeconds = 0.0;
   /// The part of IterationSeconds spent in solves with the factorizations (the rest is the

@@ -56,6 +56,9 @@ struct FactorizationStatistics
   /// The nonzeros of the Cholesky factor L (CHOLMOD's count, without the zeros that supernodes
   /// store); 0 without CHOLMOD.
   double FactorEntries = 0.0;
+  /// The floating-point operations of the factorization (CHOLMOD's count for a simplicial LL^T;
+  /// a measure of its cost that does not depend on the machine's load); 0 without CHOLMOD.
+  double FactorFlops = 0.0;
 };
 
 /// The rows from which OrderingType::Automatic orders by the points: below, CHOLMOD's own

@@ -19,7 +19,8 @@
 // --orderings sets EigenOptions::Ordering (auto: Automatic, coordinates, cholmod; the points are
 // always given); with several, every eigensolver runs with each in turn, as above. Every row is
 // followed by its factorization: the ordering used, the analysis (ordering and symbolic), the
-// numeric factorizations, the solve time per right-hand side and the entries in L.
+// numeric factorizations, the solve time per right-hand side, the entries in L and the
+// factorization's flops (CHOLMOD's count: its cost whatever the machine's load).
 // --pipeline 1 also runs, after each configuration's core row and in a process of its own, the
 // chained VTK filters Normals -> AreaElements -> Eigenvectors (finite volume, the first solver)
 // on the same cloud, and prints every filter's time against the core stages it corresponds to.
@@ -241,11 +242,12 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
   {
     const EigenStatistics& e = r.Statistics;
     std::printf("%*s factorization, ordering %s (asked %s): analysis %.2f s, factorization %.2f s, "
-                "together %.2f s; solve %.2f ms per right-hand side (%ld); %.2fM entries in L\n",
+                "together %.2f s; solve %.2f ms per right-hand side (%ld); %.2fM entries in L, "
+                "%.1f Gflop\n",
       8, "", e.Ordering == OrderingType::Coordinates ? "coordinates" : "cholmod", ordering.c_str(),
       e.AnalysisSeconds, e.FactorizationSeconds - e.AnalysisSeconds, e.FactorizationSeconds,
       e.Operations > 0 ? 1000.0 * e.SolveSeconds / static_cast<double>(e.Operations) : 0.0,
-      static_cast<long>(e.Operations), e.FactorEntries / 1e6);
+      static_cast<long>(e.Operations), e.FactorEntries / 1e6, e.FactorFlops / 1e9);
   }
   if (r.Statistics.Slices > 0 || s.BlockSize != 8 || s.MaxBasis != 0)
   {

@@ -171,6 +171,7 @@ TEST(Ordering, FillNotAboveCholmods)
   ASSERT_TRUE(automatic.Compute(m).Ok);
   EXPECT_EQ(automatic.Statistics().Ordering, OrderingType::Cholmod);
   EXPECT_EQ(automatic.Statistics().FactorEntries, own.Statistics().FactorEntries);
+  EXPECT_GT(ordered.Statistics().FactorFlops, ordered.Statistics().FactorEntries);
   EXPECT_GE(ordered.Statistics().AnalysisSeconds, 0.0);
   EXPECT_GE(ordered.Statistics().FactorizationSeconds, 0.0);
 }
