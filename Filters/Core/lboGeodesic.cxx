@@ -117,9 +117,9 @@ Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
   this->Size = n;
   this->HeatTime = t;
   this->Flux.Prepare(points, normals, stiffness);
-  this->Heat.Coordinates = &points;
-  this->Poisson.Coordinates = &points;
+  this->Heat.Coordinates = &points; // the points order both factorizations (not kept)
   Status status = this->Heat.Compute(MassPlusStiffness(stiffness, area, 1.0, t));
+  this->Heat.Coordinates = nullptr;
   if (!status.Ok)
   {
     return status;
@@ -130,7 +130,9 @@ Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
     scale += stiffness.coeff(p, p) / area[static_cast<std::size_t>(p)];
   }
   scale /= static_cast<double>(n);
+  this->Poisson.Coordinates = &points;
   status = this->Poisson.Compute(MassPlusStiffness(stiffness, area, 1e-10 * scale, 1.0));
+  this->Poisson.Coordinates = nullptr;
   if (!status.Ok)
   {
     return status;
