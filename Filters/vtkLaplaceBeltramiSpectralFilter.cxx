@@ -234,7 +234,8 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteImplicit(vtkLaplaceBeltramiRequest&
       Eigen::MatrixXd distinct = g.Map().IsIdentity() ? f : lbo::ReduceRows(f, g.Map());
       this->UpdateProgress(0.6);
       const lbo::Status solved =
-        lbo::ImplicitHeatFlow(stiffness, g.Area, time, this->ImplicitSteps, distinct);
+        lbo::ImplicitHeatFlow(
+          stiffness, g.Area, time, this->ImplicitSteps, distinct, &g.Cloud->GetPoints());
       failure = solved.Ok ? "" : solved.Message;
       r = g.Map().IsIdentity() ? std::move(distinct) : lbo::ExpandRows(distinct, g.Map());
     }

@@ -275,6 +275,8 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointS
   lbo::EigenOptions options;
   options.NumberOfEigenpairs = numberOfEigenpairs;
   options.Eigensolver = solver;
+  // The fill-reducing ordering of the factorizations from the points (lboOrdering.h).
+  options.Coordinates = &g.Cloud->GetPoints();
   if (options.NumberOfEigenpairs > n)
   {
     vtkWarningWithObjectMacro(self,
