@@ -15,6 +15,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboMerge.cxx
   lboNeighbors.cxx
   lboNormals.cxx
+  lboPlacement.cxx
   lboSignatures.cxx
   lboSkeleton.cxx
   lboSolve.cxx

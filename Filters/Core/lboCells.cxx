@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboCells.h"
 
+#include "lboPlacement.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -321,13 +323,6 @@ struct Candidate
   bool Cut;
 };
 
-// An orthonormal basis (u, w) of the plane orthogonal to the unit vector n.
-void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& u, Eigen::Vector3d& w)
-{
-  const Eigen::Vector3d axis = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  u = n.cross(axis).normalized();
-  w = n.cross(u);
-}
 }
 
 double ClippedCellArea(const Eigen::Matrix2Xd& sites, double radius, std::vector<double>* edgeLengths)
@@ -357,6 +352,9 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
   // Couplings are gathered per point, then packed.
   std::vector<std::vector<std::pair<Index, double>>> edges(options.Couplings ? n : 0);
   const std::vector<double> sheetTolerance = SheetTolerance(points, graph, normals, spacing, pfor);
+  const PlacementNoise noise = options.Method == AreaMethod::Adaptive && graph.K > 0
+    ? AnalyzeNoise(points, graph, normals, sheetTolerance, spacing, pfor)
+    : PlacementNoise();
   pfor(n, [&](Index begin, Index end) {
     CellClipper clipper;
     SurfacePaths paths;
@@ -426,6 +424,11 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
             else if (options.Method == AreaMethod::Geodesic)
             {
               c.Placed = GeodesicEstimate(v);
+            }
+            else if (options.Method == AreaMethod::Adaptive)
+            {
+              c.Placed = noise.Variance.empty() ? GeodesicEstimate(v)
+                : AdaptiveDistance(noise, i, j, v, np, normals.col(j), Eigen::Vector2d(vp.dot(u), vp.dot(w)));
             }
             c.Site = (c.Placed / dp) * Eigen::Vector2d(vp.dot(u), vp.dot(w));
             candidates.push_back(c);

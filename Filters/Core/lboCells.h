@@ -26,7 +26,13 @@
  *      AVD stays the default: Geodesic is better on real scans and at creases with the
  *      finite-volume operator, slightly worse on fine smooth samplings and clearly on noisy
  *      ones, where the chord also measures the noise across the surface (README, Accuracy);
- *    - PBMH (Liu et al. 2012) and BSW (Belkin, Sun, Wang 2009): the plain projection.
+ *    - PBMH (Liu et al. 2012) and BSW (Belkin, Sun, Wang 2009): the plain projection;
+ *    - Adaptive: the chord where the offset of q across T_p is geometry, the projection (less the
+ *      part of the noise that p's fitted plane keeps) where it is noise across the surface, which
+ *      lengthens every chord; a per-point quadric fit at two neighbourhood sizes tells the two
+ *      apart (lboPlacement.h). It is not the paper's placement: the paper's AVD averages two
+ *      projections, which miss the curvature of a coarse sampling, and the chord alone measures
+ *      the noise; Adaptive keeps what each gets right.
  *    Only neighbours on p's sheet of the surface are placed (OnSameSheet, lboNeighbors.h): a
  *    sample across a thin part or a gap (its offset along n_p too large for its tangential
  *    distance and the angle between the normals), or on the far side of a closed surface when
@@ -92,7 +98,8 @@ enum class AreaMethod
   AVD,
   PBMH,
   BSW,
-  Geodesic
+  Geodesic,
+  Adaptive ///< the chord or the corrected projection, by the neighbourhood's noise (lboPlacement.h)
 };
 
 struct CellOptions

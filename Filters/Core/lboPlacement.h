@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file lboPlacement.h
+ * @brief The Adaptive placement of a cell's neighbours (AreaMethod::Adaptive, lboCells.h): the
+ * chord where the offsets across the surface are geometry, the projection where they are noise.
+ *
+ * A neighbour q of p, v = q - p, splits into its projection on p's tangent plane (length d_p)
+ * and its offset z = v . n_p across it. The chord sqrt(d_p^2 + z^2) is the better distance on
+ * clean samples, however coarse (it falls short of the geodesic by a third of what the
+ * projections miss, lboCells.h), but noise across the surface adds its variance to every z^2
+ * and inflates every cell: the chord has no way to tell a noisy offset from a curved one. The
+ * Adaptive placement keeps z only where the neighbourhood says that it is geometry:
+ *   d^2 = d_p^2 + w z^2 - (1 - w) sigma_p^2 L_pq,
+ * with a weight w in [0, 1] per pair: 1 (the chord) where the offsets are geometry, 0 (the
+ * projection, corrected for the plane's fit) where p's or q's neighbourhood looks like noise.
+ *
+ * Per point, over p and its same-sheet neighbours among the graph's nearest (OnSameSheet):
+ * - a quadric z = f(x, y) is fitted by least squares in p's tangent frame, over the nearest
+ *   NoiseFitNeighbors (20) and over the nearest NoiseSmallNeighbors (12). Its residual variance
+ *   RSS / (n - 6) is an unbiased estimate of the variance sigma^2 of the noise across the surface
+ *   wherever the quadric fits, whatever the curvature; where it does not fit (a coarse sampling of
+ *   a thin or strongly curved part), the misfit is geometry;
+ * - the two differ in how the residual changes with the neighbourhood's size: noise leaves it as
+ *   it is, a misfit grows with the cubic terms, as r^6 in the variance (the 20 nearest reach
+ *   about (21/13)^(1/2) times as far as the 12, so a misfit's ratio is about 0.24). The ratio
+ *   of the small fits' to the large fits' variances, each summed over p and its graph
+ *   neighbours (one fit alone has too few degrees of freedom), is near 1 on noise and falls
+ *   towards 0.24 on geometry. The pair is noise-like (w = 0) when either ratio exceeds
+ *   NoiseRatioHigh (0.75), geometry (w = 1) when both fall below NoiseRatioLow (0.6), with
+ *   a smooth step between (the pooled ratio of pure noise scatters about 1, rarely below 0.75);
+ * - two checks override a noise-like ratio. A residual of more than NoiseResolution (0.4 to
+ *   0.5) spacings, pooled as the ratio is, is the sheet test's slack: the neighbourhood does not
+ *   resolve the surface there (the tip of a thin part, where both fits miss alike), and the
+ *   offsets are geometry; so is a turn of the normals from p to q larger than 3 to 5 standard
+ *   deviations of what the noise does to PCA normals (sigma^2 tr(S^-1) at each end, S the
+ *   tangential second moments of the fit's points), a curvature the noise cannot fake.
+ *
+ * The projection on a noisy cloud is not unbiased either: p's PCA plane is fitted to q too, so
+ * it leans towards q's noise and the projection keeps part of it. For the least-squares plane
+ * the expected excess of d_p^2 is sigma^2 L_pq, with L_pq = x_q^T S^-1 x_q the leverage of q's
+ * tangential position x_q on the plane's slope; it is removed where w < 1. (Without it the
+ * projection overestimates areas by about sigma^2 / S, as PBMH and AVD do on noisy clouds.)
+ *
+ * The cell stays the anisotropic Voronoi cell of the paper; only the distance at which a
+ * neighbour is placed changes. Cost: two 6 x 6 least-squares fits per point, before the cells.
+ */
+#ifndef lboPlacement_h
+#define lboPlacement_h
+
+#include "lboNeighbors.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace lbo
+{
+constexpr Index NoiseFitNeighbors = 20;
+constexpr Index NoiseSmallNeighbors = 12;
+constexpr double NoiseRatioLow = 0.6;
+constexpr double NoiseRatioHigh = 0.75;
+constexpr double NoiseResolutionLow = 0.4;
+constexpr double NoiseResolutionHigh = 0.5;
+constexpr double NormalTurnLow = 3.0;
+constexpr double NormalTurnHigh = 5.0;
+
+/// An orthonormal basis (u, w) of the plane orthogonal to the unit vector n (the cells' frame).
+void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& u, Eigen::Vector3d& w);
+
+/// What the Adaptive placement knows of every point's neighbourhood (see the file comment).
+struct PlacementNoise
+{
+  std::vector<double> Variance;      ///< sigma_p^2, the residual variance of the large fit
+  std::vector<double> Ratio;         ///< pooled small-fit over large-fit residual variance
+  std::vector<double> Resolution;    ///< pooled sigma over the spacing
+  std::vector<Eigen::Matrix2d> SlopeInverse; ///< S^-1 in TangentBasis(n_p)
+};
+
+/// The per-point analysis, over the graph's nearest neighbours on p's sheet (tolerance from
+/// SheetTolerance).
+PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const Normals& normals,
+  const std::vector<double>& tolerance, const std::vector<double>& spacing,
+  const ParallelFor& pfor = SerialFor);
+
+/// The placed distance of q from p: v = q - p, `tangential` the projection of v on T_p in
+/// TangentBasis(n_p) coordinates (length d_p > 0).
+double AdaptiveDistance(const PlacementNoise& noise, Index p, Index q, const Eigen::Vector3d& v,
+  const Eigen::Vector3d& np, const Eigen::Vector3d& nq, const Eigen::Vector2d& tangential);
+}
+
+#endif
