@@ -15,6 +15,7 @@
 #include <cmath>
 #include <random>
 #include <utility>
+#include <vector>
 
 namespace lbo
 {
@@ -86,6 +87,35 @@ inline Points FoldedSquare(Index n, double angle, Normals* normals = nullptr)
     if (normals)
     {
       normals->col(i) = x > 0.0 ? Eigen::Vector3d(-std::sin(angle), 0.0, std::cos(angle)) : Eigen::Vector3d(0, 0, 1);
+    }
+  }
+  return p;
+}
+
+/// The grid of UnitSquareGrid(n) with every point moved by up to `jitter` spacings at random
+/// (uniform in each of x and y; points on an edge move only along it and the corners stay, so the
+/// samples still cover exactly the unit square), then folded as FoldedSquare: the same surface
+/// on an irregular sampling. Seeded.
+inline Points JitteredFoldedSquare(Index n, double angle, double jitter, unsigned seed)
+{
+  Points p = UnitSquareGrid(n);
+  const double h = 1.0 / static_cast<double>(n - 1);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter * h, jitter * h);
+  for (Index i = 0; i < p.cols(); ++i)
+  {
+    const double dx = u(rng), dy = u(rng);
+    const bool xEdge = i / n == 0 || i / n == n - 1, yEdge = i % n == 0 || i % n == n - 1;
+    p(0, i) += xEdge ? 0.0 : dx;
+    p(1, i) += yEdge ? 0.0 : dy;
+  }
+  for (Index i = 0; i < p.cols(); ++i)
+  {
+    const double x = p(0, i) - 0.5;
+    if (x > 0.0)
+    {
+      p(0, i) = 0.5 + x * std::cos(angle);
+      p(2, i) = x * std::sin(angle);
     }
   }
   return p;
@@ -240,6 +270,41 @@ inline Points NoisySphere(Index n, double fraction, unsigned seed)
     p.col(i) += Eigen::Vector3d(g(rng), g(rng), g(rng));
   }
   return p;
+}
+
+/// n i.i.d. uniform points on the unit sphere, each moved by isotropic Gaussian noise of standard
+/// deviation `sigma` (absolute, in every direction), seeded.
+inline Points NoisyRandomSphere(Index n, double sigma, unsigned seed)
+{
+  Points p = RandomSphere(n, seed);
+  std::mt19937_64 rng(seed + 1000u);
+  std::normal_distribution<double> g(0.0, sigma);
+  for (Index i = 0; i < n; ++i)
+  {
+    p.col(i) += Eigen::Vector3d(g(rng), g(rng), g(rng));
+  }
+  return p;
+}
+
+/// `count` of the columns of p drawn at random without repetition (in their original order),
+/// seeded: an irregular subsample of a scan's vertices.
+inline Points RandomColumns(const Points& p, Index count, unsigned seed)
+{
+  std::vector<Index> order(static_cast<std::size_t>(p.cols()));
+  for (Index i = 0; i < p.cols(); ++i)
+  {
+    order[i] = i;
+  }
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  order.resize(static_cast<std::size_t>(std::min(count, p.cols())));
+  std::sort(order.begin(), order.end());
+  Points q(3, static_cast<Index>(order.size()));
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    q.col(static_cast<Index>(k)) = p.col(order[k]);
+  }
+  return q;
 }
 
 /// A torus around the z axis (radii major and minor), i.i.d. uniform by area, seeded.

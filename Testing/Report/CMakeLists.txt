@@ -9,3 +9,10 @@ add_custom_target(report
   DEPENDS lboReport
   COMMENT "Writing the accuracy report to ${CMAKE_BINARY_DIR}/report"
   USES_TERMINAL)
+# The placements side by side (not a test): build/bin/lboPlacementReport prints every
+# AreaMethod on spheres, noisy spheres, folds, rim cones and the scans, and the cells' cost.
+add_executable(lboPlacementReport lboPlacementReport.cxx)
+target_include_directories(lboPlacementReport PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_compile_definitions(lboPlacementReport PRIVATE
+  LBO_SCAN_DIRECTORY="${PROJECT_SOURCE_DIR}/Testing/Data/scans")
+target_link_libraries(lboPlacementReport PRIVATE LaplaceBeltramiCore)
