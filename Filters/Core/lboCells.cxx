@@ -427,7 +427,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
             }
             else if (options.Method == AreaMethod::Adaptive)
             {
-              c.Placed = noise.Variance.empty() ? GeodesicEstimate(v)
+              c.Placed = noise.Empty() ? GeodesicEstimate(v)
                 : AdaptiveDistance(noise, i, j, v, np, normals.col(j), Eigen::Vector2d(vp.dot(u), vp.dot(w)));
             }
             c.Site = (c.Placed / dp) * Eigen::Vector2d(vp.dot(u), vp.dot(w));

@@ -6,7 +6,6 @@
 #include <Eigen/LU>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace lbo
@@ -22,63 +21,113 @@ namespace
 {
 using Row6 = Eigen::Matrix<double, 6, 1>;
 
-Row6 Monomials(double x, double y)
-{
-  Row6 a;
-  a << 1.0, x, y, x * x, x * y, y * y;
-  return a;
-}
 
-// The quadric fit over p and the first `count` of its same-sheet neighbours, in p's tangent frame
-// and in units of the spacing h: the residual variance RSS / (n - 6) (0 with fewer than 9 points,
-// which leave too few degrees of freedom), and optionally S^-1, the inverse of the tangential
-// second moments of the points about their centroid (in units 1 / h^2).
-double QuadricVariance(const std::array<Eigen::Vector3d, NoiseFitNeighbors + 1>& local, int count,
-  Eigen::Matrix2d* slopeInverse)
+// Least-squares quadric fits z = c . (1, x, y, x^2, xy, y^2) in p's tangent frame, in units of
+// the spacing h, over a growing set of points: Add() takes one point, Variance() gives the
+// residual variance RSS / (n - 6) of the points added so far (0 with fewer than 9, which leave
+// too few degrees of freedom). RSS = z.z - (A^T z)^T (A^T A)^-1 (A^T z) is the last pivot of the
+// Cholesky factorization of the bordered normal matrix [A^T A, A^T z; z^T A, z.z]. The points
+// enter only through the moments sum x^a y^b (a + b <= 4) and sum z x^a y^b (a + b <= 2),
+// which also give the tangential second moments S.
+class QuadricFit
 {
-  if (count < 9)
+public:
+  void Add(const Eigen::Vector3d& local)
   {
-    if (slopeInverse)
+    const double x = local.x(), y = local.y(), z = local.z();
+    const double xx = x * x, xy = x * y, yy = y * y;
+    const double m[15] = { 1.0, x, y, xx, xy, yy, xx * x, xx * y, x * yy, yy * y, xx * xx,
+      xx * xy, xx * yy, xy * yy, yy * yy };
+    for (int k = 0; k < 15; ++k)
     {
-      slopeInverse->setZero();
+      this->M[k] += m[k];
+    }
+    const double r[6] = { z, z * x, z * y, z * xx, z * xy, z * yy };
+    for (int k = 0; k < 6; ++k)
+    {
+      this->AtZ[k] += r[k];
+    }
+    this->ZtZ += z * z;
+    ++this->Count;
+  }
+
+  double Variance() const
+  {
+    if (this->Count < 9)
+    {
+      return 0.0;
+    }
+    // Moments by powers (a, b) of x and y: M index of x^a y^b.
+    const auto at = [this](int a, int b) {
+      const int degree = a + b;
+      return this->M[degree * (degree + 1) / 2 + b];
+    };
+    static constexpr int Powers[6][2] = { { 0, 0 }, { 1, 0 }, { 0, 1 }, { 2, 0 }, { 1, 1 }, { 0, 2 } };
+    // The bordered matrix's lower triangle, factorized in place (L[i][j], j <= i).
+    double l[7][7];
+    for (int i = 0; i < 6; ++i)
+    {
+      for (int j = 0; j <= i; ++j)
+      {
+        l[i][j] = at(Powers[i][0] + Powers[j][0], Powers[i][1] + Powers[j][1]);
+      }
+      l[6][i] = this->AtZ[i];
+    }
+    l[6][6] = this->ZtZ;
+    for (int j = 0; j < 7; ++j)
+    {
+      double pivot = l[j][j];
+      for (int k = 0; k < j; ++k)
+      {
+        pivot -= l[j][k] * l[j][k];
+      }
+      if (j == 6)
+      {
+        return std::max(0.0, pivot / static_cast<double>(this->Count - 6));
+      }
+      // A (near-)singular fit: the points do not determine a quadric (collinear, or on a conic).
+      if (!(pivot > 1e-12 * l[j][j]))
+      {
+        return 0.0;
+      }
+      const double root = std::sqrt(pivot);
+      l[j][j] = root;
+      for (int i = j + 1; i < 7; ++i)
+      {
+        double sum = l[i][j];
+        for (int k = 0; k < j; ++k)
+        {
+          sum -= l[i][k] * l[j][k];
+        }
+        l[i][j] = sum / root;
+      }
     }
     return 0.0;
   }
-  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
-  Row6 atz = Row6::Zero();
-  for (int k = 0; k < count; ++k)
+
+  /// S^-1, the inverse of the tangential second moments of the points about their centroid
+  /// (0 when they are collinear).
+  Eigen::Matrix2d SlopeInverse() const
   {
-    const Row6 a = Monomials(local[k].x(), local[k].y());
-    ata.noalias() += a * a.transpose();
-    atz += local[k].z() * a;
-  }
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(ata);
-  const Row6 c = ldlt.solve(atz);
-  double rss = 0.0;
-  for (int k = 0; k < count; ++k)
-  {
-    const double r = local[k].z() - Monomials(local[k].x(), local[k].y()).dot(c);
-    rss += r * r;
-  }
-  if (slopeInverse)
-  {
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (int k = 0; k < count; ++k)
+    if (this->Count < 3)
     {
-      mean += local[k].head<2>();
+      return Eigen::Matrix2d::Zero();
     }
-    mean /= static_cast<double>(count);
-    Eigen::Matrix2d s = Eigen::Matrix2d::Zero();
-    for (int k = 0; k < count; ++k)
-    {
-      const Eigen::Vector2d d = local[k].head<2>() - mean;
-      s += d * d.transpose();
-    }
-    const double det = s.determinant();
-    *slopeInverse = det > 1e-12 * s.squaredNorm() ? Eigen::Matrix2d(s.inverse()) : Eigen::Matrix2d::Zero();
+    const double count = this->M[0];
+    const Eigen::Vector2d mean(this->M[1] / count, this->M[2] / count);
+    Eigen::Matrix2d s;
+    s << this->M[3], this->M[4], this->M[4], this->M[5];
+    s -= count * (mean * mean.transpose());
+    return s.determinant() > 1e-12 * s.squaredNorm() ? Eigen::Matrix2d(s.inverse())
+                                                     : Eigen::Matrix2d::Zero();
   }
-  return ldlt.info() == Eigen::Success ? std::max(0.0, rss / static_cast<double>(count - 6)) : 0.0;
-}
+
+private:
+  double M[15] = {};
+  double AtZ[6] = {};
+  double ZtZ = 0.0;
+  int Count = 0;
+};
 
 // 0 below `low`, 1 above `high`, a smooth step between.
 double Step(double x, double low, double high)
@@ -93,14 +142,11 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
 {
   const Index n = points.cols();
   PlacementNoise noise;
-  noise.Variance.assign(static_cast<std::size_t>(n), 0.0);
-  noise.Ratio.assign(static_cast<std::size_t>(n), 0.0);
-  noise.Resolution.assign(static_cast<std::size_t>(n), 0.0);
-  noise.SlopeInverse.assign(static_cast<std::size_t>(n), Eigen::Matrix2d::Zero());
+  noise.Points.resize(static_cast<std::size_t>(n));
+  noise.Neighbors.resize(static_cast<std::size_t>(n));
   std::vector<double> small(static_cast<std::size_t>(n), 0.0);
   const Index k = std::min<Index>(graph.K, NoiseFitNeighbors);
   pfor(n, [&](Index begin, Index end) {
-    std::array<Eigen::Vector3d, NoiseFitNeighbors + 1> local;
     Eigen::Vector3d u, w;
     for (Index i = begin; i < end; ++i)
     {
@@ -112,45 +158,64 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
         continue;
       }
       TangentBasis(np, u, w);
-      // p first, then its same-sheet neighbours by distance; `inSmall` of them among the nearest
-      // NoiseSmallNeighbors.
-      int count = 0, inSmall = 0;
-      local[count++] = Eigen::Vector3d::Zero();
-      inSmall = 1;
+      const double inverse = 1.0 / h;
+      // p, then its same-sheet neighbours by distance: the small fit ends after the nearest
+      // NoiseSmallNeighbors, the large one goes on.
+      QuadricFit fit, smallFit;
+      fit.Add(Eigen::Vector3d::Zero());
       const Index* row = graph.Row(i);
       for (Index e = 0; e < k; ++e)
       {
-        const Eigen::Vector3d v = points.col(row[e]) - p;
-        if (!OnSameSheet(v, np, normals.col(row[e]), tolerance[i]))
+        if (e == NoiseSmallNeighbors)
         {
-          continue;
+          smallFit = fit;
         }
-        local[count++] = Eigen::Vector3d(v.dot(u), v.dot(w), v.dot(np)) / h;
-        if (e < NoiseSmallNeighbors)
+        const Eigen::Vector3d v = points.col(row[e]) - p;
+        const double offset = v.dot(np);
+        // An offset within the noise allowance passes OnSameSheet whatever the normals.
+        if (std::abs(offset) <= tolerance[i] || OnSameSheet(v, np, normals.col(row[e]), tolerance[i]))
         {
-          inSmall = count;
+          fit.Add(Eigen::Vector3d(v.dot(u), v.dot(w), offset) * inverse);
         }
       }
-      Eigen::Matrix2d slope;
-      noise.Variance[i] = QuadricVariance(local, count, &slope) * h * h;
-      noise.SlopeInverse[i] = slope / (h * h);
-      small[i] = QuadricVariance(local, inSmall, nullptr) * h * h;
+      if (k <= NoiseSmallNeighbors)
+      {
+        smallFit = fit;
+      }
+      const double large = fit.Variance();
+      // A residual below a thousandth of the spacing is no noise the cells could feel (the chord
+      // would gain 2e-6 of its length): the point counts as geometry, and its small fit is not
+      // needed.
+      small[i] = large > CleanResidual * CleanResidual ? smallFit.Variance() * h * h : 0.0;
+      PointNoise& mine = noise.Points[i];
+      mine.Variance = large * h * h;
+      const Eigen::Matrix2d slope = fit.SlopeInverse() / (h * h);
+      mine.Sxx = slope(0, 0);
+      mine.Sxy = slope(0, 1);
+      mine.Syy = slope(1, 1);
+      mine.Turn2 = mine.Variance * (mine.Sxx + mine.Syy);
     }
   });
   // Pooled over p and its graph neighbours: one fit has 3 to 15 degrees of freedom.
   pfor(n, [&](Index begin, Index end) {
     for (Index i = begin; i < end; ++i)
     {
-      double a = small[i], b = noise.Variance[i];
+      PointNoise& mine = noise.Points[i];
+      double a = small[i], b = mine.Variance;
       const Index* row = graph.Row(i);
       for (Index e = 0; e < graph.K; ++e)
       {
         a += small[row[e]];
-        b += noise.Variance[row[e]];
+        b += noise.Points[row[e]].Variance;
       }
-      noise.Ratio[i] = b > 0.0 ? a / b : 0.0;
-      noise.Resolution[i] =
+      mine.Ratio = b > 0.0 ? a / b : 0.0;
+      mine.Resolution =
         spacing[i] > 0.0 ? std::sqrt(b / static_cast<double>(graph.K + 1)) / spacing[i] : 0.0;
+      NeighborNoise& compact = noise.Neighbors[i];
+      compact.Geometry = static_cast<float>(1.0 - Step(mine.Ratio, NoiseRatioLow, NoiseRatioHigh));
+      compact.Unresolved =
+        static_cast<float>(Step(mine.Resolution, NoiseResolutionLow, NoiseResolutionHigh));
+      compact.Turn2 = static_cast<float>(mine.Turn2);
     }
   });
   return noise;
@@ -159,21 +224,33 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
 double AdaptiveDistance(const PlacementNoise& noise, Index p, Index q, const Eigen::Vector3d& v,
   const Eigen::Vector3d& np, const Eigen::Vector3d& nq, const Eigen::Vector2d& tangential)
 {
+  const NeighborNoise& mine = noise.Neighbors[p];
+  const NeighborNoise& theirs = noise.Neighbors[q];
+  // Geometry when both ends' residuals grow with the neighbourhood (low ratios), or when either
+  // end's neighbourhood does not resolve the surface: the chord.
+  double w = std::max({ std::min(mine.Geometry, theirs.Geometry), mine.Unresolved, theirs.Unresolved });
+  const double turn2 = static_cast<double>(mine.Turn2) + static_cast<double>(theirs.Turn2);
+  if (w >= 1.0 || !(turn2 > 0.0))
+  {
+    return v.norm();
+  }
+  // So is a turn of the normals (signs ignored) beyond what the noise does to them:
+  // min |n_q -+ n_p|^2 = 2 (1 - |n_p . n_q|), against NormalTurnLow..High standard deviations.
+  const double turn2Ratio = 2.0 * (1.0 - std::min(1.0, std::abs(np.dot(nq)))) / turn2;
+  if (turn2Ratio >= NormalTurnHigh * NormalTurnHigh)
+  {
+    return v.norm();
+  }
+  if (turn2Ratio > NormalTurnLow * NormalTurnLow)
+  {
+    w = std::max(w, Step(std::sqrt(turn2Ratio), NormalTurnLow, NormalTurnHigh));
+  }
   const double dp2 = tangential.squaredNorm();
   const double z = v.dot(np);
-  // Geometry when both ends' residuals grow with the neighbourhood (low ratios), ...
-  double w = 1.0 - std::max(Step(noise.Ratio[p], NoiseRatioLow, NoiseRatioHigh),
-                      Step(noise.Ratio[q], NoiseRatioLow, NoiseRatioHigh));
-  // ... when either end's neighbourhood does not resolve the surface, ...
-  w = std::max(w, Step(noise.Resolution[p], NoiseResolutionLow, NoiseResolutionHigh));
-  w = std::max(w, Step(noise.Resolution[q], NoiseResolutionLow, NoiseResolutionHigh));
-  // ... or when the normals turn by more than the noise can turn them (signs ignored).
-  const double tilt2 = noise.Variance[p] * noise.SlopeInverse[p].trace() +
-    noise.Variance[q] * noise.SlopeInverse[q].trace();
-  const double turn = std::min((nq - np).norm(), (nq + np).norm());
-  w = std::max(w, tilt2 > 0.0 ? Step(turn / std::sqrt(tilt2), NormalTurnLow, NormalTurnHigh) : 1.0);
-  const double leverage = tangential.dot(noise.SlopeInverse[p] * tangential);
-  const double d2 = dp2 + w * z * z - (1.0 - w) * noise.Variance[p] * leverage;
+  const double x = tangential.x(), y = tangential.y();
+  const PointNoise& a = noise.Points[p];
+  const double leverage = a.Sxx * x * x + 2.0 * a.Sxy * x * y + a.Syy * y * y;
+  const double d2 = dp2 + w * z * z - (1.0 - w) * a.Variance * leverage;
   // The leverage correction is small (sigma^2 L << d_p^2); the floor only guards degenerate fits.
   return std::sqrt(std::max(d2, 0.25 * dp2));
 }

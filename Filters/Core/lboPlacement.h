@@ -27,7 +27,9 @@
  *   neighbours (one fit alone has too few degrees of freedom), is near 1 on noise and falls
  *   towards 0.24 on geometry. The pair is noise-like (w = 0) when either ratio exceeds
  *   NoiseRatioHigh (0.75), geometry (w = 1) when both fall below NoiseRatioLow (0.6), with
- *   a smooth step between (the pooled ratio of pure noise scatters about 1, rarely below 0.75);
+ *   a smooth step between. The two bounds are set between the two regimes: the pooled ratio of
+ *   pure noise scatters about 1 and rarely falls below 0.75; a point whose residual is below
+ *   CleanResidual (a thousandth of a spacing, no noise a cell could feel) counts as geometry;
  * - two checks override a noise-like ratio. A residual of more than NoiseResolution (0.4 to
  *   0.5) spacings, pooled as the ratio is, is the sheet test's slack: the neighbourhood does not
  *   resolve the surface there (the tip of a thin part, where both fits miss alike), and the
@@ -41,8 +43,14 @@
  * tangential position x_q on the plane's slope; it is removed where w < 1. (Without it the
  * projection overestimates areas by about sigma^2 / S, as PBMH and AVD do on noisy clouds.)
  *
+ * Where noise meets strong curvature (the normals turn beyond the noise's reach) the chord is
+ * kept and so is the noise's share of it: the placement removes noise where the sampling
+ * resolves the surface, not everywhere.
+ *
  * The cell stays the anisotropic Voronoi cell of the paper; only the distance at which a
- * neighbour is placed changes. Cost: two 6 x 6 least-squares fits per point, before the cells.
+ * neighbour is placed changes. Cost: per point, one pass over its graph neighbours accumulating
+ * the fits' moments and two 7 x 7 Cholesky factorizations (the residual is the bordered normal
+ * matrix's last pivot), then the pooling; per pair a few comparisons, the chord mostly.
  */
 #ifndef lboPlacement_h
 #define lboPlacement_h
@@ -63,17 +71,35 @@ constexpr double NoiseResolutionLow = 0.4;
 constexpr double NoiseResolutionHigh = 0.5;
 constexpr double NormalTurnLow = 3.0;
 constexpr double NormalTurnHigh = 5.0;
+constexpr double CleanResidual = 1e-3;
 
 /// An orthonormal basis (u, w) of the plane orthogonal to the unit vector n (the cells' frame).
 void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& u, Eigen::Vector3d& w);
 
-/// What the Adaptive placement knows of every point's neighbourhood (see the file comment).
+/// What the Adaptive placement knows of one point's neighbourhood (see the file comment).
+struct PointNoise
+{
+  double Variance = 0.0;   ///< sigma_p^2, the residual variance of the large fit
+  double Ratio = 0.0;      ///< pooled small-fit over large-fit residual variance
+  double Resolution = 0.0; ///< pooled sigma over the spacing
+  double Turn2 = 0.0;      ///< sigma_p^2 tr(S^-1): the variance of the normal's noise
+  double Sxx = 0.0, Sxy = 0.0, Syy = 0.0; ///< S^-1 in TangentBasis(n_p)
+};
+
+/// What a cell reads of each of its neighbours q, compact (a neighbour's record is a cache
+/// miss on a cloud in random order): 1 - the ratio's step, the resolution's step, Turn2.
+struct NeighborNoise
+{
+  float Geometry = 1.0f;
+  float Unresolved = 0.0f;
+  float Turn2 = 0.0f;
+};
+
 struct PlacementNoise
 {
-  std::vector<double> Variance;      ///< sigma_p^2, the residual variance of the large fit
-  std::vector<double> Ratio;         ///< pooled small-fit over large-fit residual variance
-  std::vector<double> Resolution;    ///< pooled sigma over the spacing
-  std::vector<Eigen::Matrix2d> SlopeInverse; ///< S^-1 in TangentBasis(n_p)
+  std::vector<PointNoise> Points;
+  std::vector<NeighborNoise> Neighbors;
+  bool Empty() const { return this->Points.empty(); }
 };
 
 /// The per-point analysis, over the graph's nearest neighbours on p's sheet (tolerance from

@@ -11,7 +11,7 @@
 #include "lboTestScans.h"
 #include "lboTestShapes.h"
 
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -134,18 +134,12 @@ Case MeshCase(const std::string& name, const std::string& target, Points p, doub
           } };
 }
 
-// The cell build's time (couplings on, as the finite-volume operator needs), best of `repeat`.
-double CellSeconds(const Prepared& prepared, AreaMethod method, int repeat)
+// The cell build's processor time (couplings on, as the finite-volume operator needs): one run.
+double CellSeconds(const Prepared& prepared, AreaMethod method)
 {
-  double best = 1e300;
-  for (int r = 0; r < repeat; ++r)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    const Cells cells = prepared.Build(method, true);
-    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-    best = std::min(best, elapsed.count());
-  }
-  return best;
+  const std::clock_t start = std::clock();
+  const Cells cells = prepared.Build(method, true);
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
 }
 
 bool Wanted(const std::vector<std::string>& only, const std::string& key)
@@ -264,11 +258,16 @@ int main(int argc, char* argv[])
     const Prepared random(shapes::RandomSphere(timing, 3));
     for (const Prepared* p : { &sphere, &random })
     {
-      const double avd = CellSeconds(*p, AreaMethod::AVD, 3);
-      const double adaptive = CellSeconds(*p, AreaMethod::Adaptive, 3);
-      const double geodesic = CellSeconds(*p, AreaMethod::Geodesic, 3);
-      std::printf("\ncells of %ld %s points (couplings on, serial, best of 3): AVD %.3f s, Geodesic "
-                  "%.3f s, Adaptive %.3f s (%.3f of AVD)\n",
+      // Interleaved, best of 5 each: the machine is shared, and the least disturbed run is the cost.
+      double avd = 1e300, adaptive = 1e300, geodesic = 1e300;
+      for (int r = 0; r < 5; ++r)
+      {
+        avd = std::min(avd, CellSeconds(*p, AreaMethod::AVD));
+        adaptive = std::min(adaptive, CellSeconds(*p, AreaMethod::Adaptive));
+        geodesic = std::min(geodesic, CellSeconds(*p, AreaMethod::Geodesic));
+      }
+      std::printf("\ncells of %ld %s points (couplings on, serial, CPU time, best of 5): AVD %.3f s, "
+                  "Geodesic %.3f s, Adaptive %.3f s (%.3f of AVD)\n",
         static_cast<long>(timing), p == &sphere ? "Fibonacci" : "random", avd, geodesic, adaptive,
         adaptive / avd);
     }
