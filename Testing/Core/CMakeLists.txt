@@ -8,6 +8,7 @@ add_executable(lboCoreTests
   lboTestHeatKernel.cxx
   lboTestMerge.cxx
   lboTestNeighbors.cxx
+  lboTestPlacement.cxx
   lboTestProperties.cxx
   lboTestRobustness.cxx
   lboTestSignatures.cxx

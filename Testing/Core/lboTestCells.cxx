@@ -150,7 +150,8 @@ TEST(Cells, SquareGridBoundary)
   const Cloud cloud(p, 20);
   const Normals normals = cloud.ComputeNormals();
   for (const AreaMethod method :
-       { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW, AreaMethod::Geodesic })
+       { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW, AreaMethod::Geodesic,
+         AreaMethod::Adaptive })
   {
     CellOptions options;
     options.Method = method;
@@ -299,7 +300,8 @@ TEST(Cells, RimConeTotalArea)
   const Cloud cloud(p, 20);
   const Normals normals = cloud.ComputeNormals();
   for (const AreaMethod method :
-       { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW, AreaMethod::Geodesic })
+       { AreaMethod::AVD, AreaMethod::PBMH, AreaMethod::BSW, AreaMethod::Geodesic,
+         AreaMethod::Adaptive })
   {
     CellOptions options;
     options.Method = method;
@@ -335,7 +337,7 @@ TEST(Cells, AnnulusRims)
   const Points p = shapes::PolarAnnulus(60, &rims);
   const Cloud cloud(p, 20);
   const Normals normals = cloud.ComputeNormals();
-  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic })
+  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::Adaptive })
   {
     CellOptions options;
     options.Method = method;
@@ -400,7 +402,7 @@ TEST(Cells, LargeRadiusKeepsTheArea)
   const Points p = shapes::FibonacciSphere(2000);
   const Cloud cloud(p, 20);
   const Normals normals = cloud.ComputeNormals();
-  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic })
+  for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::Adaptive })
   {
     CellOptions options;
     options.Method = method;
