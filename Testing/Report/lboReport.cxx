@@ -55,14 +55,16 @@ const std::vector<Method> Methods = {
   { "FiniteVolume+AVD", true, AreaMethod::AVD },
   { "FiniteVolume+PBMH", true, AreaMethod::PBMH },
   { "FiniteVolume+Geodesic", true, AreaMethod::Geodesic },
+  { "FiniteVolume+Adaptive", true, AreaMethod::Adaptive },
 };
 
 const char* AreaName(AreaMethod m)
 {
-  return m == AreaMethod::AVD    ? "AVD"
-         : m == AreaMethod::PBMH ? "PBMH"
-         : m == AreaMethod::BSW  ? "BSW"
-                                 : "Geodesic";
+  return m == AreaMethod::AVD        ? "AVD"
+         : m == AreaMethod::PBMH     ? "PBMH"
+         : m == AreaMethod::BSW      ? "BSW"
+         : m == AreaMethod::Geodesic ? "Geodesic"
+                                     : "Adaptive";
 }
 
 struct Operator
@@ -217,8 +219,8 @@ int main(int argc, char* argv[])
     {
       folds.push_back(shapes::FoldedSquare(101, deg * M_PI / 180.0));
     }
-    for (const AreaMethod method :
-      { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH, AreaMethod::BSW })
+    for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH,
+           AreaMethod::BSW, AreaMethod::Adaptive })
     {
       CellOptions o;
       o.Method = method;
@@ -436,8 +438,8 @@ int main(int argc, char* argv[])
       names.push_back("dragon_437k.ply");
     }
     std::vector<std::string> columns = { "flipped normals" };
-    for (const AreaMethod method :
-      { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH, AreaMethod::BSW })
+    for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH,
+           AreaMethod::BSW, AreaMethod::Adaptive })
     {
       for (const char* op : { "FiniteVolume", "HeatKernel" })
       {
@@ -464,8 +466,8 @@ int main(int argc, char* argv[])
       const Normals normals = cloud.ComputeNormals();
       std::vector<std::string> row = { Percent(
         scans::FlippedFraction(normals, reference.VertexNormals)) };
-      for (const AreaMethod method :
-        { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH, AreaMethod::BSW })
+      for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH,
+             AreaMethod::BSW, AreaMethod::Adaptive })
       {
         for (const bool fv : { true, false })
         {
@@ -519,7 +521,8 @@ int main(int argc, char* argv[])
     const Points y = shapes::CapsuleUnion(yAxes, 0.2, 4000, 5);
     scans::Mesh bunny;
     const bool haveBunny = scans::ReadMesh(scans::Directory() + "/bunny_1k8.ply", bunny);
-    for (const AreaMethod method : { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH })
+    for (const AreaMethod method :
+      { AreaMethod::AVD, AreaMethod::Geodesic, AreaMethod::PBMH, AreaMethod::Adaptive })
     {
       std::vector<std::string> row;
       for (int shape = 0; shape < 3; ++shape)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Real scanned meshes (Testing/Data/scans, fetched by .ci/fetch-scans): their vertices are the
-// cloud, the mesh itself the reference. Checked with Geodesic cells, the finite-volume operator
+// cloud, the mesh itself the reference. Checked with Geodesic cells (and Adaptive on the bunny and
+// the 100k dragon), the finite-volume operator
 // and consistently oriented PCA normals (the rest at the defaults) against the mesh's area, the
 // spectrum of its cotan Laplacian with lumped mass (k = 1..10) and its vertex normals.
 //
@@ -50,13 +51,13 @@ bool Load(const std::string& name, scans::Mesh& mesh)
   return scans::ReadMesh(scans::Directory() + "/" + name, mesh);
 }
 
-Measured Measure(const scans::Mesh& mesh)
+Measured Measure(const scans::Mesh& mesh, AreaMethod method)
 {
   const scans::Reference reference = scans::MeshReference(mesh);
   const Cloud cloud(mesh.P, 20);
   const Normals normals = cloud.ComputeNormals();
   CellOptions options;
-  options.Method = AreaMethod::Geodesic;
+  options.Method = method;
   options.Couplings = true;
   const Cells cells = cloud.ComputeCells(normals, options);
   Measured m;
@@ -73,17 +74,18 @@ Measured Measure(const scans::Mesh& mesh)
   return m;
 }
 
-void Check(const std::string& name)
+void Check(const std::string& name, AreaMethod method = AreaMethod::Geodesic)
 {
   scans::Mesh mesh;
   if (!Load(name, mesh))
   {
     GTEST_SKIP() << name << " is not in " << scans::Directory() << " (run .ci/fetch-scans)";
   }
-  const Measured m = Measure(mesh);
-  std::printf("%s (%ld points): area %+.3f %%, eigenvalues 1..10 mean %.3f %% max %.3f %%, "
+  const Measured m = Measure(mesh, method);
+  std::printf("%s (%ld points, %s): area %+.3f %%, eigenvalues 1..10 mean %.3f %% max %.3f %%, "
               "flipped normals %.3f %%\n",
-    name.c_str(), static_cast<long>(mesh.P.cols()), 100.0 * m.AreaError,
+    name.c_str(), static_cast<long>(mesh.P.cols()),
+    method == AreaMethod::Adaptive ? "Adaptive" : "Geodesic", 100.0 * m.AreaError,
     100.0 * m.EigenvalueMeanError, 100.0 * m.EigenvalueMaxError, 100.0 * m.Flipped);
   EXPECT_LE(std::abs(m.AreaError), 0.005);
   EXPECT_LE(m.EigenvalueMeanError, 0.01);
@@ -102,6 +104,18 @@ TEST(RealScans, Bunny)
 TEST(RealScans, Dragon100k)
 {
   Check("dragon_100k.ply");
+}
+
+// The same scans with the Adaptive placement (lboPlacement.h): on these clean vertices it is
+// the chord wherever the quadric fits or the normals turn, so the same bounds hold.
+TEST(RealScans, BunnyAdaptive)
+{
+  Check("bunny_1k8.ply", AreaMethod::Adaptive);
+}
+
+TEST(RealScans, Dragon100kAdaptive)
+{
+  Check("dragon_100k.ply", AreaMethod::Adaptive);
 }
 
 // The Stanford dragon as scanned (437 645 vertices; its largest component).
