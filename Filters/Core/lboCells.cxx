@@ -395,6 +395,14 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           search.WithinRadius2(p, reach2, ids, d2);
           paths.Reset();
           searched2 = reach2;
+          if (!noise.Empty())
+          {
+            // Each neighbour's record is read once below; fetched together, the misses overlap.
+            for (const Index j : ids)
+            {
+              PrefetchNoise(noise, j);
+            }
+          }
           // Every neighbour's site and sheet test, for all the rounds on this neighbourhood.
           candidates.clear();
           for (std::size_t k = 0; k < ids.size(); ++k)

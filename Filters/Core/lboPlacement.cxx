@@ -221,19 +221,10 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
   return noise;
 }
 
-double AdaptiveDistance(const PlacementNoise& noise, Index p, Index q, const Eigen::Vector3d& v,
-  const Eigen::Vector3d& np, const Eigen::Vector3d& nq, const Eigen::Vector2d& tangential)
+double AdaptiveDistanceSlow(const PlacementNoise& noise, Index p, const Eigen::Vector3d& v,
+  const Eigen::Vector3d& np, const Eigen::Vector3d& nq, const Eigen::Vector2d& tangential,
+  double w, double turn2)
 {
-  const NeighborNoise& mine = noise.Neighbors[p];
-  const NeighborNoise& theirs = noise.Neighbors[q];
-  // Geometry when both ends' residuals grow with the neighbourhood (low ratios), or when either
-  // end's neighbourhood does not resolve the surface: the chord.
-  double w = std::max({ std::min(mine.Geometry, theirs.Geometry), mine.Unresolved, theirs.Unresolved });
-  const double turn2 = static_cast<double>(mine.Turn2) + static_cast<double>(theirs.Turn2);
-  if (w >= 1.0 || !(turn2 > 0.0))
-  {
-    return v.norm();
-  }
   // So is a turn of the normals (signs ignored) beyond what the noise does to them:
   // min |n_q -+ n_p|^2 = 2 (1 - |n_p . n_q|), against NormalTurnLow..High standard deviations.
   const double turn2Ratio = 2.0 * (1.0 - std::min(1.0, std::abs(np.dot(nq)))) / turn2;

@@ -59,6 +59,8 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+
 #include <vector>
 
 namespace lbo
@@ -102,16 +104,47 @@ struct PlacementNoise
   bool Empty() const { return this->Points.empty(); }
 };
 
+/// Asks the processor for q's record ahead of AdaptiveDistance (no effect on the result).
+inline void PrefetchNoise(const PlacementNoise& noise, Index q)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(noise.Neighbors.data() + q);
+#else
+  (void)noise;
+  (void)q;
+#endif
+}
+
 /// The per-point analysis, over the graph's nearest neighbours on p's sheet (tolerance from
 /// SheetTolerance).
 PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const Normals& normals,
   const std::vector<double>& tolerance, const std::vector<double>& spacing,
   const ParallelFor& pfor = SerialFor);
 
+/// The rest of AdaptiveDistance, where the pair may be noise: w so far and the normals' noise.
+double AdaptiveDistanceSlow(const PlacementNoise& noise, Index p, const Eigen::Vector3d& v,
+  const Eigen::Vector3d& np, const Eigen::Vector3d& nq, const Eigen::Vector2d& tangential,
+  double w, double turn2);
+
 /// The placed distance of q from p: v = q - p, `tangential` the projection of v on T_p in
-/// TangentBasis(n_p) coordinates (length d_p > 0).
-double AdaptiveDistance(const PlacementNoise& noise, Index p, Index q, const Eigen::Vector3d& v,
-  const Eigen::Vector3d& np, const Eigen::Vector3d& nq, const Eigen::Vector2d& tangential);
+/// TangentBasis(n_p) coordinates (length d_p > 0). Inline for the common case, the chord.
+inline double AdaptiveDistance(const PlacementNoise& noise, Index p, Index q,
+  const Eigen::Vector3d& v, const Eigen::Vector3d& np, const Eigen::Vector3d& nq,
+  const Eigen::Vector2d& tangential)
+{
+  const NeighborNoise& mine = noise.Neighbors[p];
+  const NeighborNoise& theirs = noise.Neighbors[q];
+  // Geometry when both ends' residuals grow with the neighbourhood (low ratios), or when either
+  // end's neighbourhood does not resolve the surface: the chord.
+  const double w = std::max(std::max(std::min(mine.Geometry, theirs.Geometry), mine.Unresolved),
+    theirs.Unresolved);
+  const double turn2 = static_cast<double>(mine.Turn2) + static_cast<double>(theirs.Turn2);
+  if (w >= 1.0 || !(turn2 > 0.0))
+  {
+    return v.norm();
+  }
+  return AdaptiveDistanceSlow(noise, p, v, np, nq, tangential, w, turn2);
+}
 }
 
 #endif
