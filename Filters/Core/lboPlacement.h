@@ -60,7 +60,6 @@
 #include <Eigen/Core>
 
 #include <algorithm>
-
 #include <vector>
 
 namespace lbo
