@@ -28,6 +28,8 @@ const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
       return "BSW";
     case Geodesic:
       return "Geodesic";
+    case Adaptive:
+      return "Adaptive";
     default:
       return "AVD";
   }

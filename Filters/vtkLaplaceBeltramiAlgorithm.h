@@ -21,6 +21,12 @@
  *   chord also measures the noise across the surface). README, Accuracy has the figures: the
  *   total-area table, the real-scans table and the paragraph on Geodesic (also on the
  *   alternative arc-length estimate);
+ * - AreaMethod Adaptive: Geodesic's chord where a neighbour's offset across the surface is
+ *   geometry (coarse sampling of a curved or thin part) and the projection, less the noise that
+ *   p's fitted plane keeps, where it is noise: a quadric fitted at 12 and at 20 neighbours tells
+ *   the two apart, since noise keeps the residual and a misfit grows with the neighbourhood
+ *   (Filters/Core/lboPlacement.h). It is Geodesic on clean data and does not inflate noisy
+ *   clouds as the chord does; not yet the default (README, Accuracy compares them);
  * - AreaMethod BSW: a third of the area of the triangles around p in the local Delaunay
  *   triangulation of the projected neighbours (Belkin, Sun, Wang 2009), read off the Voronoi cell
  *   (each cell vertex is dual to a Delaunay polygon, shared by its corners), which keeps it
@@ -120,20 +126,22 @@ public:
     AVD = 0,
     PBMH = 1,
     BSW = 2,
-    Geodesic = 3
+    Geodesic = 3,
+    Adaptive = 4
   };
 
   ///@{
   /**
-   * The area element: AVD (0, default), PBMH (1), BSW (2) or Geodesic (3); see the class
-   * description.
+   * The area element: AVD (0, default), PBMH (1), BSW (2), Geodesic (3) or Adaptive (4); see
+   * the class description.
    */
-  vtkSetClampMacro(AreaMethod, int, AVD, Geodesic);
+  vtkSetClampMacro(AreaMethod, int, AVD, Adaptive);
   vtkGetMacro(AreaMethod, int);
   void SetAreaMethodToAVD() { this->SetAreaMethod(AVD); }
   void SetAreaMethodToPBMH() { this->SetAreaMethod(PBMH); }
   void SetAreaMethodToBSW() { this->SetAreaMethod(BSW); }
   void SetAreaMethodToGeodesic() { this->SetAreaMethod(Geodesic); }
+  void SetAreaMethodToAdaptive() { this->SetAreaMethod(Adaptive); }
   const char* GetAreaMethodAsString() const;
   ///@}
 

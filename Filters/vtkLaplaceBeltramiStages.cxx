@@ -69,6 +69,7 @@ lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self)
   options.Method = method == vtkLaplaceBeltramiAlgorithm::PBMH ? lbo::AreaMethod::PBMH
     : method == vtkLaplaceBeltramiAlgorithm::BSW               ? lbo::AreaMethod::BSW
     : method == vtkLaplaceBeltramiAlgorithm::Geodesic          ? lbo::AreaMethod::Geodesic
+    : method == vtkLaplaceBeltramiAlgorithm::Adaptive          ? lbo::AreaMethod::Adaptive
                                                                : lbo::AreaMethod::AVD;
   options.Radius = self->GetRadius();
   options.RadiusFactor = self->GetRadiusFactor();

@@ -31,8 +31,9 @@
           <Entry value="1" text="PBMH"/>
           <Entry value="2" text="BSW"/>
           <Entry value="3" text="Geodesic"/>
+          <Entry value="4" text="Adaptive"/>
         </EnumerationDomain>
-        <Documentation>The area element. AVD (default, Qin et al.): Voronoi cell of the neighbours placed at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along their projection. PBMH (Liu et al. 2012): Voronoi cell of the plain orthogonal projections. BSW (Belkin et al. 2009): a third of the local Delaunay star of the projections. Geodesic: neighbours placed along their projection at the chord |q-p|, which falls short of the geodesic three times less than the projections on curved surfaces (most accurate on real scans and creases; see README).</Documentation>
+        <Documentation>The area element. AVD (default, Qin et al.): Voronoi cell of the neighbours placed at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along their projection. PBMH (Liu et al. 2012): Voronoi cell of the plain orthogonal projections. BSW (Belkin et al. 2009): a third of the local Delaunay star of the projections. Geodesic: neighbours placed along their projection at the chord |q-p|, which falls short of the geodesic three times less than the projections on curved surfaces (most accurate on real scans and creases; see README). Adaptive: the chord where a neighbour's offset across the surface is geometry, and the projection corrected for the noise the fitted plane keeps where it is noise (quadric fits at 12 and 20 neighbours tell the two apart), so that noisy scans are not inflated as by the chord.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius"
                             number_of_elements="1" default_values="0"

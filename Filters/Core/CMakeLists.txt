@@ -17,6 +17,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboNeighbors.cxx
   lboNormals.cxx
   lboOrdering.cxx
+  lboPlacement.cxx
   lboSignatures.cxx
   lboSkeleton.cxx
   lboSolve.cxx

@@ -15,6 +15,7 @@
 #include "vtkSphereSource.h"
 #include "vtkTestErrorObserver.h"
 
+#include <cmath>
 #include <iostream>
 
 namespace
@@ -75,6 +76,30 @@ bool TestGeodesic()
     Total(out->GetPointData()->GetArray("AreaElement")), 4.0 * M_PI, 1e-4 * 4.0 * M_PI));
   LB_CHECK(
     out->GetFieldData()->GetAbstractArray("AreaMethod")->GetVariantValue(0).ToString() == "Geodesic");
+  return true;
+}
+
+// Adaptive through the filter: on the clean sphere it is Geodesic's chord (Core.Placement.
+// CleanSphereIsTheChord: the same cells to 1e-12), so the same areas to that bound, and recorded.
+bool TestAdaptive()
+{
+  vtkNew<vtkLaplaceBeltramiAreaElements> geodesic, adaptive;
+  geodesic->SetAreaMethodToGeodesic();
+  adaptive->SetAreaMethodToAdaptive();
+  vtkSmartPointer<vtkPolyData> cloud = MakeSphereCloud(8000);
+  geodesic->SetInputData(cloud);
+  adaptive->SetInputData(cloud);
+  geodesic->Update();
+  adaptive->Update();
+  vtkDataArray* g = geodesic->GetOutput()->GetPointData()->GetArray("AreaElement");
+  vtkDataArray* a = adaptive->GetOutput()->GetPointData()->GetArray("AreaElement");
+  LB_CHECK(g && a && a->GetNumberOfTuples() == g->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    LB_CHECK(std::abs(a->GetComponent(i, 0) - g->GetComponent(i, 0)) <= 1e-12 * g->GetComponent(i, 0));
+  }
+  LB_CHECK(adaptive->GetOutput()->GetFieldData()->GetAbstractArray("AreaMethod")->GetVariantValue(0).ToString() ==
+    "Adaptive");
   return true;
 }
 
@@ -146,7 +171,7 @@ bool TestNonFinitePoint()
 
 int TestLaplaceBeltramiAreaElements(int, char*[])
 {
-  const bool ok = TestSphereArea() && TestPbmh() && TestGeodesic() && TestScale() && TestUsesInputNormals() && TestMeshInput() &&
+  const bool ok = TestSphereArea() && TestPbmh() && TestGeodesic() && TestAdaptive() && TestScale() && TestUsesInputNormals() && TestMeshInput() &&
     TestNonFinitePoint();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
