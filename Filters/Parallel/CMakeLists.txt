@@ -11,10 +11,22 @@ vtk_object_factory_configure(
   HEADER_FILE factory_header
   EXPORT_MACRO LAPLACEBELTRAMIFILTERSPARALLEL_EXPORT)
 
+# The distributed runs, by job: vtkLaplaceBeltramiPiece (a rank's piece with its ghosts, the
+# ghost-width policy, and the private header the files below share), the row exchange, the agreed
+# normals, vtkLaplaceBeltramiMPI (the runs' entry points and their common start), and the runs on
+# the pieces' operator (the eigensolve; the heat method and the implicit heat flow).
 vtk_module_add_module(LaplaceBeltrami::FiltersParallel
   CLASSES vtkLaplaceBeltramiDistribute
-  PRIVATE_CLASSES vtkLaplaceBeltramiMPI vtkLaplaceBeltramiMPIDistribution
-  SOURCES "${factory_source}"
+  PRIVATE_CLASSES
+    vtkLaplaceBeltramiMPI
+    vtkLaplaceBeltramiMPIDistribution
+    vtkLaplaceBeltramiPiece
+  SOURCES
+    vtkLaplaceBeltramiAgreedNormals.cxx
+    vtkLaplaceBeltramiMPIEigensolve.cxx
+    vtkLaplaceBeltramiMPIHeat.cxx
+    vtkLaplaceBeltramiRowExchange.cxx
+    "${factory_source}"
   PRIVATE_HEADERS "${factory_header}")
 vtk_module_link(LaplaceBeltrami::FiltersParallel PRIVATE LaplaceBeltramiCore)
 if (TARGET LaplaceBeltramiPETSc)
