@@ -3,7 +3,10 @@
 # --oversubscribe runs 3 ranks on 2 cores, and mpi_yield_when_idle keeps waiting ranks from
 # spinning; one OpenBLAS and one OpenMP thread (SuperLU_dist, MUMPS) per rank.
 find_program(LaplaceBeltrami_MPIEXEC NAMES mpiexec mpirun DOC "mpiexec for the MPI tests")
-add_executable(TestLaplaceBeltramiMPI TestLaplaceBeltramiMPI.cxx)
+# The checks and main in TestLaplaceBeltramiMPI.cxx; the clouds and the filters' runs, and the
+# differences and bounds, in the two others (declared in TestLaplaceBeltramiMPI.h).
+add_executable(TestLaplaceBeltramiMPI TestLaplaceBeltramiMPI.cxx TestLaplaceBeltramiMPIClouds.cxx
+  TestLaplaceBeltramiMPICompare.cxx TestLaplaceBeltramiMPI.h)
 target_link_libraries(TestLaplaceBeltramiMPI PRIVATE LaplaceBeltrami::Filters
   LaplaceBeltrami::FiltersParallel VTK::ParallelMPI
   VTK::ParallelCore VTK::CommonDataModel VTK::mpi)
