@@ -2,6 +2,7 @@
 #include "vtkLaplaceBeltramiAlgorithm.h"
 
 #include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiChecks.h"
 
 #include "vtkFieldData.h"
@@ -40,6 +41,13 @@ std::string vtkLaplaceBeltramiAlgorithm::CheckSettings()
   return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
     { vtkLaplaceBeltramiSetting(AreaMethod), vtkLaplaceBeltramiSetting(Radius),
       vtkLaplaceBeltramiSetting(RadiusFactor) });
+}
+
+void vtkLaplaceBeltramiAlgorithm::DescribePiece(vtkLaplaceBeltramiPieceSettings& settings)
+{
+  this->Superclass::DescribePiece(settings);
+  settings.Radius = this->Radius;
+  settings.RadiusFactor = this->RadiusFactor;
 }
 
 void vtkLaplaceBeltramiAlgorithm::RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth)

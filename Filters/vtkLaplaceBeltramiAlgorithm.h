@@ -168,6 +168,7 @@ protected:
 
   std::string CheckSettings() override;
   void RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth) override;
+  void DescribePiece(vtkLaplaceBeltramiPieceSettings& settings) override;
 
   int AreaMethod = AVD;
   double Radius = 0.0;

@@ -17,6 +17,8 @@
 
 #include "vtkObject.h"
 
+#include "lboNormals.h"
+
 #include <Eigen/Core>
 
 #include <functional>
@@ -34,6 +36,21 @@ namespace vtkLaplaceBeltramiInternals
 {
 struct Geometry;
 }
+
+/// What a distributed run needs of a filter's own settings to grow its piece and agree its
+/// normals; each filter class fills its part (vtkLaplaceBeltramiFilter::DescribePiece), so that
+/// the parallel back-end reads no concrete filter.
+struct vtkLaplaceBeltramiPieceSettings
+{
+  int NumberOfNeighbors = 20;
+  double Radius = 0.0;       ///< the cell radius setting (0: RadiusFactor spacings)
+  double RadiusFactor = 0.0; ///< 0 for a filter without cells
+  lbo::NormalOptions Normals; ///< how the filter estimates the normals it computes
+  bool KeepInputNormals = true; ///< whether usable input Normals are taken
+  bool Smoothing = false;       ///< the Operator's Gaussian smoothing, and its width factor
+  double SmoothingWidthFactor = 0.0;
+  bool ExportOperator = false; ///< the Operator exports S (rows in the global numbering)
+};
 
 class vtkLaplaceBeltramiDistribution : public vtkObject
 {

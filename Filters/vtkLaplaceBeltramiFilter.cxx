@@ -29,6 +29,11 @@ std::string vtkLaplaceBeltramiFilter::CheckSettings()
 
 void vtkLaplaceBeltramiFilter::RecordSettings(vtkFieldData*, bool, double) {}
 
+void vtkLaplaceBeltramiFilter::DescribePiece(vtkLaplaceBeltramiPieceSettings& settings)
+{
+  settings.NumberOfNeighbors = this->NumberOfNeighbors;
+}
+
 int vtkLaplaceBeltramiFilter::FillInputPortInformation(int, vtkInformation* info)
 {
   return internals::FillInputPortInformation(info);

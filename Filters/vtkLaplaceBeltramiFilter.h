@@ -48,6 +48,7 @@
 
 class vtkFieldData;
 class vtkLaplaceBeltramiRequest;
+struct vtkLaplaceBeltramiPieceSettings;
 
 class LAPLACEBELTRAMIFILTERS_EXPORT vtkLaplaceBeltramiFilter : public vtkPolyDataAlgorithm
 {
@@ -123,6 +124,10 @@ protected:
   /// The filter's own work on a prepared request. Returns 1 on success (or when cancelled), 0 on
   /// an error (request.Fail(why) gives the message; the base class prints it with the prefix).
   virtual int Execute(vtkLaplaceBeltramiRequest& request) = 0;
+
+  /// Fills in what a distributed run needs of this filter's settings (its neighbours, cells,
+  /// normals, smoothing, export). Chain to the superclass first.
+  virtual void DescribePiece(vtkLaplaceBeltramiPieceSettings& settings);
 
   /// On a distributed cloud: runs the whole request (by its Distribution) and returns true with
   /// `status` set; returns false at once, without communicating on one process, when the input

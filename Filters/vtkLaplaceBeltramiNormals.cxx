@@ -2,6 +2,7 @@
 #include "vtkLaplaceBeltramiNormals.h"
 
 #include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiRequest.h"
@@ -30,6 +31,30 @@ std::string vtkLaplaceBeltramiNormals::CheckSettings()
     { vtkLaplaceBeltramiSetting(RobustIterations), vtkLaplaceBeltramiSetting(RobustScale) });
 }
 
+namespace
+{
+// The core's options for the filter's settings.
+lbo::NormalOptions OptionsOf(vtkLaplaceBeltramiNormals* self)
+{
+  lbo::NormalOptions options;
+  options.RobustIterations = self->GetRobustIterations();
+  options.RobustScale = self->GetRobustScale();
+  const int orientation = self->GetOrientation();
+  options.Orientation = orientation == vtkLaplaceBeltramiNormals::Centroid
+    ? lbo::NormalOrientation::Centroid
+    : orientation == vtkLaplaceBeltramiNormals::NoOrientation ? lbo::NormalOrientation::None
+                                                              : lbo::NormalOrientation::Consistent;
+  return options;
+}
+}
+
+void vtkLaplaceBeltramiNormals::DescribePiece(vtkLaplaceBeltramiPieceSettings& settings)
+{
+  this->Superclass::DescribePiece(settings);
+  settings.Normals = OptionsOf(this);
+  settings.KeepInputNormals = this->KeepInputNormals;
+}
+
 int vtkLaplaceBeltramiNormals::Execute(vtkLaplaceBeltramiRequest& request)
 {
   const internals::Geometry& g = request.Geometry;
@@ -45,13 +70,7 @@ int vtkLaplaceBeltramiNormals::Execute(vtkLaplaceBeltramiRequest& request)
         << (unusable.empty() ? std::string("the input has no 'Normals' array") : unusable)
         << ".");
     }
-    lbo::NormalOptions options;
-    options.RobustIterations = this->RobustIterations;
-    options.RobustScale = this->RobustScale;
-    options.Orientation = this->Orientation == Centroid ? lbo::NormalOrientation::Centroid
-      : this->Orientation == NoOrientation             ? lbo::NormalOrientation::None
-                                                       : lbo::NormalOrientation::Consistent;
-    normals = g.Cloud->ComputeNormals(options);
+    normals = g.Cloud->ComputeNormals(OptionsOf(this));
   }
   if (this->CheckAbort())
   {

@@ -110,6 +110,7 @@ protected:
   int GetPieceReach() const override { return ReachNormals; }
   const char* GetFailurePrefix() const override { return "Cannot estimate normals"; }
   std::string CheckSettings() override;
+  void DescribePiece(vtkLaplaceBeltramiPieceSettings& settings) override;
   int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   int RobustIterations = 0;

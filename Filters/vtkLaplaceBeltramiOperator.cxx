@@ -75,6 +75,14 @@ vtkSmartPointer<vtkDoubleArray> MeanCurvatureColorRange(
 }
 }
 
+void vtkLaplaceBeltramiOperator::DescribePiece(vtkLaplaceBeltramiPieceSettings& settings)
+{
+  this->Superclass::DescribePiece(settings);
+  settings.Smoothing = this->Smoothing;
+  settings.SmoothingWidthFactor = this->SmoothingWidthFactor;
+  settings.ExportOperator = this->ExportOperator;
+}
+
 std::string vtkLaplaceBeltramiOperator::CheckSettings()
 {
   return internals::FirstOutOfRange(this->Superclass::CheckSettings(),

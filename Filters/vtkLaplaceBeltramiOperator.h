@@ -110,6 +110,7 @@ protected:
   int GetPieceReach() const override { return ReachOperator; }
   const char* GetFailurePrefix() const override { return "Cannot apply the operator"; }
   std::string CheckSettings() override;
+  void DescribePiece(vtkLaplaceBeltramiPieceSettings& settings) override;
   std::string CheckInput(vtkLaplaceBeltramiRequest& request) override;
   int Execute(vtkLaplaceBeltramiRequest& request) override;
 

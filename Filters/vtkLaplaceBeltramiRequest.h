@@ -128,6 +128,12 @@ struct vtkLaplaceBeltramiAccess
   {
     return filter->CheckSettings();
   }
+  static vtkLaplaceBeltramiPieceSettings DescribePiece(vtkLaplaceBeltramiFilter* filter)
+  {
+    vtkLaplaceBeltramiPieceSettings settings;
+    filter->DescribePiece(settings);
+    return settings;
+  }
   static void RecordSettings(
     vtkLaplaceBeltramiFilter* filter, vtkFieldData* fd, bool cells, double kernelWidth)
   {

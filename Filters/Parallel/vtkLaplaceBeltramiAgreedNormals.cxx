@@ -6,7 +6,6 @@
 // hand-over to the filter's run on the piece (TakeNormals).
 #include "vtkLaplaceBeltramiPiece.h"
 
-#include "vtkLaplaceBeltramiNormals.h"
 
 #include <algorithm>
 #include <deque>
@@ -45,19 +44,9 @@ Eigen::Vector3d GlobalCentroid(const Piece& piece, const internals::Geometry& g)
 void AgreedNormals(vtkAlgorithm* self, const Piece& piece, double rk, bool ghosts,
   lbo::Normals& normals)
 {
-  auto* normalsFilter = vtkLaplaceBeltramiNormals::SafeDownCast(self);
-  const int orientation =
-    normalsFilter ? normalsFilter->GetOrientation() : vtkLaplaceBeltramiNormals::Consistent;
-  lbo::NormalOptions options;
-  if (normalsFilter)
-  {
-    options.RobustIterations = normalsFilter->GetRobustIterations();
-    options.RobustScale = normalsFilter->GetRobustScale();
-    options.Orientation = orientation == vtkLaplaceBeltramiNormals::NoOrientation
-      ? lbo::NormalOrientation::None
-      : orientation == vtkLaplaceBeltramiNormals::Centroid ? lbo::NormalOrientation::Centroid
-                                                           : lbo::NormalOrientation::Consistent;
-  }
+  // The filter's normal settings (the defaults, consistent orientation, but for the Normals
+  // filter's own).
+  lbo::NormalOptions options = Settings(self).Normals;
   if (options.Orientation == lbo::NormalOrientation::Centroid)
   {
     options.Center = GlobalCentroid(piece, piece.Cloud);
@@ -69,7 +58,7 @@ void AgreedNormals(vtkAlgorithm* self, const Piece& piece, double rk, bool ghost
     const Scope scope(0.0, piece.Center);
     normals = lbo::ExpandColumns(piece.Cloud.Cloud->ComputeNormals(options), piece.Cloud.Map());
   }
-  const bool agree = orientation == vtkLaplaceBeltramiNormals::Consistent;
+  const bool agree = options.Orientation == lbo::NormalOrientation::Consistent;
   if (!agree && !ghosts)
   {
     return; // each normal's sign is its own (None) or set by the global centroid

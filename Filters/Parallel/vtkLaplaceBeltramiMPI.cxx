@@ -10,9 +10,10 @@
 
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
-#include "vtkLaplaceBeltramiNormals.h"
-#include "vtkLaplaceBeltramiOperator.h"
+#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
 #include "vtkLaplaceBeltramiPiece.h"
+
+#include "vtkAlgorithm.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -72,8 +73,7 @@ bool Supported(vtkAlgorithm* self, const char* what)
 // `StiffnessGlobalRows`. Returns 0 after one error on every rank. Collective.
 int ExportRows(vtkAlgorithm* self, const char* what, const Piece& piece, vtkPointSet* output)
 {
-  auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
-  if (!op || !op->GetExportOperator())
+  if (!Settings(self).ExportOperator)
   {
     return 1;
   }
@@ -214,17 +214,16 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   }
   Stage(self, "reach", 0.01);
   Begin(piece, controller, input);
-  piece.K = Settings(self).K;
+  piece.K = Settings(self).NumberOfNeighbors;
   const double rk = LargestReach(self, piece, piece.K);
-  auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
+  const vtkLaplaceBeltramiPieceSettings settings = Settings(self);
   // The operator's smoothing reaches further, by a width from the median spacing of the cloud.
-  const bool smoothing = reach == Reach::Operator && op && op->GetSmoothing();
+  const bool smoothing = reach == Reach::Operator && settings.Smoothing;
   const bool needMedian = wantMedian || smoothing;
-  auto* normalsFilter = vtkLaplaceBeltramiNormals::SafeDownCast(self);
   lbo::Normals given;
   std::string why;
-  int useInput = piece.Owned == 0 || ((!normalsFilter || normalsFilter->GetKeepInputNormals()) &&
-                                       internals::GetNormals(piece.Input, given, why));
+  int useInput = piece.Owned == 0 ||
+    (settings.KeepInputNormals && internals::GetNormals(piece.Input, given, why));
   useInput = piece.AllMin(useInput);
   if (reach == Reach::Normals && useInput)
   {

@@ -346,7 +346,7 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
       // The spacings need the neighbours: the piece with ghosts of the normals' width.
       Piece piece;
       Begin(piece, controller, input);
-      piece.K = Settings(self).K;
+      piece.K = Settings(self).NumberOfNeighbors;
       if (!GrowPiece(self, what, piece, 3.0 * LargestReach(self, piece, piece.K), false))
       {
         return 0;

@@ -7,9 +7,9 @@
 // when a few far points make it wide (WarnWideBand). vtkLaplaceBeltramiMPI.h explains the widths.
 #include "vtkLaplaceBeltramiPiece.h"
 
-#include "vtkLaplaceBeltramiAlgorithm.h"
+#include "vtkLaplaceBeltramiRequest.h"
+
 #include "vtkLaplaceBeltramiArrays.h"
-#include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
 #include "lboNeighbors.h"
@@ -445,17 +445,10 @@ int RunOnPiece(Piece& piece, const SerialRequest& serial, vtkInformationVector* 
   return serial(ports, out);
 }
 
-Settings::Settings(vtkAlgorithm* self)
+vtkLaplaceBeltramiPieceSettings Settings(vtkAlgorithm* self)
 {
-  if (auto* f = vtkLaplaceBeltramiFilter::SafeDownCast(self))
-  {
-    this->K = f->GetNumberOfNeighbors();
-  }
-  if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
-  {
-    this->Radius = a->GetRadius();
-    this->RadiusFactor = a->GetRadiusFactor();
-  }
+  auto* filter = vtkLaplaceBeltramiFilter::SafeDownCast(self);
+  return filter ? vtkLaplaceBeltramiAccess::DescribePiece(filter) : vtkLaplaceBeltramiPieceSettings();
 }
 
 int Failed(vtkAlgorithm* self, const char* what, int mine)
@@ -477,15 +470,14 @@ void Stage(vtkAlgorithm* self, const char* text, double progress)
 
 double GhostWidth(vtkAlgorithm* self, Reach reach, double rk, double median)
 {
-  const Settings settings(self);
+  const vtkLaplaceBeltramiPieceSettings settings = Settings(self);
   // The largest local spacing h = r_k sqrt(pi / (k + 1/2)), and the largest cell radius.
-  const double h = rk * std::sqrt(3.14159265358979323846 / (settings.K + 0.5));
+  const double h = rk * std::sqrt(3.14159265358979323846 / (settings.NumberOfNeighbors + 0.5));
   const double delta = settings.Radius > 0.0 ? settings.Radius : settings.RadiusFactor * h;
   double width = 3.0 * rk + (reach == Reach::Operator ? 4.0 : 2.0) * delta;
-  auto* op = vtkLaplaceBeltramiOperator::SafeDownCast(self);
-  if (reach == Reach::Operator && op && op->GetSmoothing())
+  if (reach == Reach::Operator && settings.Smoothing)
   {
-    width += 6.0 * std::sqrt(op->GetSmoothingWidthFactor()) * median;
+    width += 6.0 * std::sqrt(settings.SmoothingWidthFactor) * median;
   }
   return width;
 }

@@ -162,15 +162,9 @@ void Stage(vtkAlgorithm* self, const char* text, double progress);
 
 // The ghost-width policy (vtkLaplaceBeltramiPiece.cxx).
 
-// The neighbourhood and cell settings of the filter, for the ghost widths.
-struct Settings
-{
-  int K = 20;
-  double Radius = 0.0;
-  double RadiusFactor = 0.0;
-
-  explicit Settings(vtkAlgorithm* self);
-};
+// What the filter says of its settings for its piece (vtkLaplaceBeltramiFilter::DescribePiece):
+// neighbours, cells, normals, smoothing, export; the defaults for another algorithm.
+vtkLaplaceBeltramiPieceSettings Settings(vtkAlgorithm* self);
 
 // The largest k-th neighbour distance r_k of the owned points among themselves (at least the
 // distance among all points, so an upper bound), maximised over the ranks; the whole cloud's
