@@ -15,6 +15,7 @@
 #include "vtkGeometryFilter.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
@@ -24,6 +25,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -364,6 +366,41 @@ bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vecto
     }
   }
   return basis.allFinite();
+}
+
+void AddSpectrum(const double* values, lbo::Index count, const Eigen::MatrixXd& vectors,
+  lbo::Index rows, vtkPointSet* output, vtkTable* table)
+{
+  if (output)
+  {
+    vtkPointData* pd = output->GetPointData();
+    // The whole family is replaced: an input's Eigenvector_008... of an earlier, larger request
+    // would otherwise stay next to fewer Eigenvalues.
+    RemoveFamily(pd, "Eigenvector_");
+    for (lbo::Index j = 0; j < count; ++j)
+    {
+      char name[32];
+      std::snprintf(name, sizeof(name), "Eigenvector_%03d", static_cast<int>(j));
+      pd->AddArray(MakeScalarArray(name, vectors.col(j).data(), rows));
+    }
+    if (count > 0)
+    {
+      pd->SetActiveScalars(count > 1 ? "Eigenvector_001" : "Eigenvector_000");
+    }
+    output->GetFieldData()->AddArray(MakeScalarArray("Eigenvalues", values, count));
+  }
+  if (table)
+  {
+    vtkNew<vtkIntArray> index;
+    index->SetName("Index");
+    index->SetNumberOfTuples(count);
+    for (lbo::Index j = 0; j < count; ++j)
+    {
+      index->SetValue(j, static_cast<int>(j));
+    }
+    table->AddColumn(index);
+    table->AddColumn(MakeScalarArray("Eigenvalue", values, count));
+  }
 }
 
 vtkSmartPointer<vtkDoubleArray> MakeMatrixArray(const char* name, const Eigen::MatrixXd& values)

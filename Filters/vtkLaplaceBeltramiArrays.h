@@ -24,6 +24,7 @@ class vtkInformationVector;
 class vtkPointData;
 class vtkPointSet;
 class vtkPolyData;
+class vtkTable;
 
 namespace vtkLaplaceBeltramiInternals
 {
@@ -79,6 +80,13 @@ bool GetAreaElement(vtkPointSet* input, std::vector<double>& area, std::string& 
 /// first m entries of the field data array `Eigenvalues` (which must then hold them).
 bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vector<double>& area,
   Eigen::VectorXd* values = nullptr);
+
+/// The eigenpairs as the filters write them: in `output` (when given) the family
+/// Eigenvector_000... replaced by the first `rows` rows of the columns of `vectors` (one per
+/// point), Eigenvector_001 as the active scalars, and the field data Eigenvalues; in `table`
+/// the spectrum's columns Index and Eigenvalue.
+void AddSpectrum(const double* values, lbo::Index count, const Eigen::MatrixXd& vectors,
+  lbo::Index rows, vtkPointSet* output, vtkTable* table);
 
 /// A point array of the rows of `values` (N x c: c components).
 vtkSmartPointer<vtkDoubleArray> MakeMatrixArray(const char* name, const Eigen::MatrixXd& values);

@@ -72,40 +72,13 @@ int vtkLaplaceBeltramiEigenvectors::Execute(vtkLaplaceBeltramiRequest& request)
   }
   this->UpdateProgress(0.9);
 
-  vtkPolyData* output = request.GetOutputPolyData();
-  vtkPointData* pd = output->GetPointData();
-  // The whole family is replaced: an input's Eigenvector_008... of an earlier, larger request
-  // would otherwise stay next to fewer Eigenvalues.
-  internals::RemoveFamily(pd, "Eigenvector_");
   // One entry per input point: coincident and detached points take their distinct point's.
   if (!g.Map().IsIdentity())
   {
     spectrum.Vectors = lbo::ExpandRows(spectrum.Vectors, g.Map());
   }
-  const lbo::Index n = g.InputSize();
-  const lbo::Index count = spectrum.Values.size();
-  for (lbo::Index j = 0; j < count; ++j)
-  {
-    char name[32];
-    std::snprintf(name, sizeof(name), "Eigenvector_%03d", static_cast<int>(j));
-    pd->AddArray(internals::MakeScalarArray(name, spectrum.Vectors.col(j).data(), n));
-  }
-  if (count > 0)
-  {
-    pd->SetActiveScalars(count > 1 ? "Eigenvector_001" : "Eigenvector_000");
-  }
-  output->GetFieldData()->AddArray(
-    internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
-
-  vtkNew<vtkIntArray> index;
-  index->SetName("Index");
-  index->SetNumberOfTuples(count);
-  for (lbo::Index j = 0; j < count; ++j)
-  {
-    index->SetValue(j, static_cast<int>(j));
-  }
-  vtkTable* table = vtkTable::SafeDownCast(request.GetOutput(1));
-  table->AddColumn(index);
-  table->AddColumn(internals::MakeScalarArray("Eigenvalue", spectrum.Values.data(), count));
+  internals::AddSpectrum(spectrum.Values.data(), spectrum.Values.size(), spectrum.Vectors,
+    g.InputSize(), request.GetOutputPolyData(),
+    vtkTable::SafeDownCast(request.GetOutput(1)));
   return 1;
 }

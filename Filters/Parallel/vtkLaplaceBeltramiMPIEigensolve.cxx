@@ -267,35 +267,10 @@ bool RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self, int pairs,
         return 0;
       }
       self->UpdateProgress(0.9);
-      const int count = static_cast<int>(spectrum.Values.size());
-      if (piece.Owned > 0)
-      {
-        vtkPointData* pd = output->GetPointData();
-        // The whole family is replaced, as in serial.
-        internals::RemoveFamily(pd, "Eigenvector_");
-        for (int j = 0; j < count; ++j)
-        {
-          char name[32];
-          std::snprintf(name, sizeof(name), "Eigenvector_%03d", j);
-          pd->AddArray(
-            internals::MakeScalarArray(name, spectrum.Vectors.col(j).data(), piece.Owned));
-        }
-        if (count > 0)
-        {
-          pd->SetActiveScalars(count > 1 ? "Eigenvector_001" : "Eigenvector_000");
-        }
-        output->GetFieldData()->AddArray(
-          internals::MakeScalarArray("Eigenvalues", spectrum.Values.data(), count));
-      }
-      vtkNew<vtkIntArray> index;
-      index->SetName("Index");
-      index->SetNumberOfTuples(count);
-      for (int j = 0; j < count; ++j)
-      {
-        index->SetValue(j, j);
-      }
-      table->AddColumn(index);
-      table->AddColumn(internals::MakeScalarArray("Eigenvalue", spectrum.Values.data(), count));
+      // A rank without points fills the spectrum table only.
+      internals::AddSpectrum(spectrum.Values.data(),
+        static_cast<lbo::Index>(spectrum.Values.size()), spectrum.Vectors, piece.Owned,
+        piece.Owned > 0 ? output : nullptr, table);
       self->UpdateProgress(1.0);
       return 1;
     });
