@@ -15,14 +15,17 @@ void vtkLaplaceBeltramiAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "AreaMethod: " << this->GetAreaMethodAsString() << "\n";
+  os << indent << "AreaMethodInUse: " << this->GetAreaMethodInUseAsString() << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
 }
 
-const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
+const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodName(int method)
 {
-  switch (this->AreaMethod)
+  switch (method)
   {
+    case FromInput:
+      return "FromInput";
     case PBMH:
       return "PBMH";
     case BSW:
@@ -33,6 +36,24 @@ const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodAsString() const
       return "Adaptive";
     default:
       return "AVD";
+  }
+}
+
+void vtkLaplaceBeltramiAlgorithm::ResolveSettings(vtkFieldData* recorded)
+{
+  this->Superclass::ResolveSettings(recorded);
+  this->AreaMethodInUse = this->AreaMethod;
+  if (this->AreaMethod == FromInput)
+  {
+    const std::string name = internals::RecordedSetting(recorded, "AreaMethod");
+    this->AreaMethodInUse = Adaptive; // the default when the input records no method
+    for (int method = AVD; method <= Adaptive; ++method)
+    {
+      if (name == GetAreaMethodName(method))
+      {
+        this->AreaMethodInUse = method;
+      }
+    }
   }
 }
 
@@ -57,7 +78,7 @@ void vtkLaplaceBeltramiAlgorithm::RecordSettings(vtkFieldData* fd, bool cells, d
   {
     vtkNew<vtkStringArray> method;
     method->SetName("AreaMethod");
-    method->InsertNextValue(this->GetAreaMethodAsString());
+    method->InsertNextValue(this->GetAreaMethodInUseAsString());
     fd->AddArray(method);
   }
 }

@@ -7,7 +7,8 @@
  * Every such filter estimates, when its input lacks them, the unit `Normals` (PCA over the
  * NumberOfNeighbors nearest neighbours) and the local cell of every point in its tangent plane,
  * whose area is the point's `AreaElement`:
- * - AreaMethod AVD (default): the anisotropic Voronoi cell of Qin et al. (Eqs. 9-12): each
+ * - AreaMethod AVD: the anisotropic Voronoi cell of Qin et al. (Eqs. 9-12), exactly as the paper
+ *   defines it: each
  *   neighbour q is placed in the tangent plane T_p along its projection, at the symmetric distance
  *   (|proj_Tp(q - p)| + |proj_Tq(q - p)|) / 2;
  * - AreaMethod PBMH: the Voronoi cell among the plain orthogonal projections of the neighbours on
@@ -26,7 +27,10 @@
  *   p's fitted plane keeps, where it is noise: a quadric fitted at 12 and at 20 neighbours tells
  *   the two apart, since noise keeps the residual and a misfit grows with the neighbourhood
  *   (Filters/Core/lboPlacement.h). It is Geodesic on clean data and does not inflate noisy
- *   clouds as the chord does; not yet the default (README, Accuracy compares them);
+ *   clouds as the chord does. The default (through FromInput, when the input records no
+ *   method): it differs from the paper's placement only in the distance at which a neighbour is
+ *   placed, and is the one right on real scans, noisy, thin and creased clouds alike (README,
+ *   Accuracy compares them all);
  * - AreaMethod BSW: a third of the area of the triangles around p in the local Delaunay
  *   triangulation of the projected neighbours (Belkin, Sun, Wang 2009), read off the Voronoi cell
  *   (each cell vertex is dual to a Delaunay polygon, shared by its corners), which keeps it
@@ -123,6 +127,7 @@ public:
 
   enum AreaMethods
   {
+    FromInput = -1,
     AVD = 0,
     PBMH = 1,
     BSW = 2,
@@ -132,17 +137,28 @@ public:
 
   ///@{
   /**
-   * The area element: AVD (0, default), PBMH (1), BSW (2), Geodesic (3) or Adaptive (4); see
-   * the class description.
+   * The area element: FromInput (-1, default), AVD (0), PBMH (1), BSW (2), Geodesic (3) or
+   * Adaptive (4); see the class description. FromInput takes the method the input's area
+   * elements were recorded with (field data `AreaMethod`), so that a method chosen upstream
+   * flows down a chain, and Adaptive when the input records none: Adaptive is the placement that
+   * is right on clean, noisy, thin and creased clouds alike (README, Accuracy).
+   * GetAreaMethodInUse() gives the method of the last request.
    */
-  vtkSetClampMacro(AreaMethod, int, AVD, Adaptive);
+  vtkSetClampMacro(AreaMethod, int, FromInput, Adaptive);
   vtkGetMacro(AreaMethod, int);
+  void SetAreaMethodToFromInput() { this->SetAreaMethod(FromInput); }
   void SetAreaMethodToAVD() { this->SetAreaMethod(AVD); }
   void SetAreaMethodToPBMH() { this->SetAreaMethod(PBMH); }
   void SetAreaMethodToBSW() { this->SetAreaMethod(BSW); }
   void SetAreaMethodToGeodesic() { this->SetAreaMethod(Geodesic); }
   void SetAreaMethodToAdaptive() { this->SetAreaMethod(Adaptive); }
-  const char* GetAreaMethodAsString() const;
+  const char* GetAreaMethodAsString() const { return GetAreaMethodName(this->AreaMethod); }
+  int GetAreaMethodInUse() const { return this->AreaMethodInUse; }
+  const char* GetAreaMethodInUseAsString() const
+  {
+    return GetAreaMethodName(this->AreaMethodInUse);
+  }
+  static const char* GetAreaMethodName(int method);
   ///@}
 
   ///@{
@@ -166,11 +182,13 @@ protected:
   vtkLaplaceBeltramiAlgorithm() = default;
   ~vtkLaplaceBeltramiAlgorithm() override = default;
 
+  void ResolveSettings(vtkFieldData* recorded) override;
   std::string CheckSettings() override;
   void RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth) override;
   void DescribePiece(vtkLaplaceBeltramiPieceSettings& settings) override;
 
-  int AreaMethod = AVD;
+  int AreaMethod = FromInput;
+  int AreaMethodInUse = Adaptive;
   double Radius = 0.0;
   double RadiusFactor = 3.0;
 

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class vtkLaplaceBeltramiAreaElements
- * @brief Area element of every point of a raw point cloud from its local Voronoi cell in the
- * tangent plane (anisotropic Voronoi diagram, AVD, by default).
+ * @brief Area element of every point of a raw point cloud from its local anisotropic Voronoi cell
+ * in the tangent plane.
  *
  * This is the area element of Qin et al., "Laplace-Beltrami Operator on Point Clouds Based on
- * Anisotropic Voronoi Diagram" (section 3, Eqs. 9-12), or with AreaMethod PBMH that of Liu et al.
- * 2012; see vtkLaplaceBeltramiAlgorithm for the cell construction and its defaults.
+ * Anisotropic Voronoi Diagram" (section 3, Eqs. 9-12), with the neighbours placed by default at
+ * the Adaptive distance (the paper's own with AreaMethod AVD), or with AreaMethod PBMH that of Liu
+ * et al. 2012; see vtkLaplaceBeltramiAlgorithm for the cell construction and its defaults.
  *
  * The tangent planes come from the input point array `Normals` when it is present and valid
  * (3 components, finite, non-zero); otherwise normals are estimated as vtkLaplaceBeltramiNormals

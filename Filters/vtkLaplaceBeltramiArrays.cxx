@@ -142,27 +142,33 @@ std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*&
   return {};
 }
 
+std::string RecordedSetting(vtkFieldData* fd, const char* name)
+{
+  auto* recorded = vtkStringArray::SafeDownCast(fd ? fd->GetAbstractArray(name) : nullptr);
+  return recorded && recorded->GetNumberOfValues() > 0 ? recorded->GetValue(0) : std::string();
+}
+
 std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOperator)
 {
   vtkFieldData* fd = input->GetFieldData();
   std::string why;
   const auto compare = [&](const char* name, const char* mine)
   {
-    auto* recorded = vtkStringArray::SafeDownCast(fd ? fd->GetAbstractArray(name) : nullptr);
-    if (why.empty() && recorded && recorded->GetNumberOfValues() > 0 && recorded->GetValue(0) != mine)
+    const std::string recorded = RecordedSetting(fd, name);
+    if (why.empty() && !recorded.empty() && recorded != mine)
     {
-      why = std::string("they were made with ") + name + " " + recorded->GetValue(0) +
+      why = std::string("they were made with ") + name + " " + recorded +
         " (the input's field data) and this filter's " + name + " is " + mine;
     }
   };
   if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
   {
-    compare("AreaMethod", a->GetAreaMethodAsString());
+    compare("AreaMethod", a->GetAreaMethodInUseAsString());
   }
   auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self);
   if (o && withOperator)
   {
-    compare("OperatorType", o->GetOperatorTypeAsString());
+    compare("OperatorType", o->GetOperatorTypeInUseAsString());
   }
   return why;
 }

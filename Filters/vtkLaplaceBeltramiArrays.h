@@ -40,6 +40,10 @@ constexpr const char* AreaElementName = "AreaElement";
 /// none unless the input has an array of that name.
 std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*& selected);
 
+/// The first value of the string array `name` of the field data `fd` (a setting recorded by a
+/// filter upstream, e.g. "AreaMethod"), or an empty string when `fd` has none.
+std::string RecordedSetting(vtkFieldData* fd, const char* name);
+
 /// Empty, or why the input's reusable arrays (AreaElement, eigenvectors) were made with other
 /// settings than the filter's: the AreaMethod (and with `withOperator` the OperatorType) recorded
 /// in its field data.

@@ -108,9 +108,9 @@ std::string CheckScaledSettings(vtkAlgorithm* self, const Geometry& g)
     return msg.str();
   }
   auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self);
-  const double t = o && o->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel
-    ? o->GetKernelWidth()
-    : 0.0;
+  const bool heat =
+    o && o->GetOperatorTypeInUse() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel;
+  const double t = heat ? o->GetKernelWidth() : 0.0;
   if (t > 0.0 && (t < 0.01 * h * h || t > 100.0 * size * size))
   {
     msg << "the setting KernelWidth is " << t << ", "

@@ -29,6 +29,8 @@ std::string vtkLaplaceBeltramiFilter::CheckSettings()
 
 void vtkLaplaceBeltramiFilter::RecordSettings(vtkFieldData*, bool, double) {}
 
+void vtkLaplaceBeltramiFilter::ResolveSettings(vtkFieldData*) {}
+
 void vtkLaplaceBeltramiFilter::DescribePiece(vtkLaplaceBeltramiPieceSettings& settings)
 {
   settings.NumberOfNeighbors = this->NumberOfNeighbors;
@@ -96,6 +98,17 @@ int vtkLaplaceBeltramiFilter::RequestData(
   if (!internals::AcceptInput(this, inputVector))
   {
     return 0;
+  }
+  // The settings in use are chosen once, on the whole input (not again on a distributed piece).
+  struct Depth
+  {
+    int& Count;
+    ~Depth() { --this->Count; }
+  } depth{ ++this->RequestDepth };
+  if (depth.Count == 1)
+  {
+    vtkDataObject* given = vtkDataObject::GetData(inputVector[0], 0);
+    this->ResolveSettings(given ? given->GetFieldData() : nullptr);
   }
   vtkLaplaceBeltramiRequest request(info, inputVector, outputVector);
   int status = 1;

@@ -93,6 +93,12 @@ protected:
   /// The start of the filter's error messages, e.g. "Cannot compute area elements".
   virtual const char* GetFailurePrefix() const = 0;
 
+  /// Chooses the value in use of each setting whose value is FromInput: what the input's arrays
+  /// were recorded with (`recorded`, the input's field data, may be null), else the project's
+  /// default. Called once per request, before everything else, so that a setting chosen upstream
+  /// flows down a chain. Chain to the superclass first.
+  virtual void ResolveSettings(vtkFieldData* recorded);
+
   /// Empty when every setting is a finite number in its range (the clamp macros let NaN
   /// through), else the error naming the first bad setting. Chain to the superclass first.
   virtual std::string CheckSettings();
@@ -141,6 +147,7 @@ protected:
 
 private:
   friend struct vtkLaplaceBeltramiAccess;
+  int RequestDepth = 0; // a distributed run re-enters RequestData on its piece
   vtkLaplaceBeltramiFilter(const vtkLaplaceBeltramiFilter&) = delete;
   void operator=(const vtkLaplaceBeltramiFilter&) = delete;
 };

@@ -58,8 +58,8 @@ Key KeyOf(vtkLaplaceBeltramiGeodesicDistance* self, vtkPointSet* input)
   key.Area = input->GetPointData()->GetArray(internals::AreaElementName);
   key.AreaTime = key.Area ? key.Area->GetMTime() : 0;
   key.Settings = { static_cast<double>(self->GetNumberOfNeighbors()),
-    static_cast<double>(self->GetAreaMethod()), self->GetRadius(), self->GetRadiusFactor(),
-    static_cast<double>(self->GetOperatorType()), self->GetKernelWidth(),
+    static_cast<double>(self->GetAreaMethodInUse()), self->GetRadius(), self->GetRadiusFactor(),
+    static_cast<double>(self->GetOperatorTypeInUse()), self->GetKernelWidth(),
     self->GetKernelWidthFactor(), self->GetKernelSupport(),
     static_cast<double>(self->GetAdaptiveKernelWidth()),
     static_cast<double>(self->GetNormalizeKernel()),

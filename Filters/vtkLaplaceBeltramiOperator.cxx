@@ -165,7 +165,7 @@ int vtkLaplaceBeltramiOperator::Execute(vtkLaplaceBeltramiRequest& request)
     f.rightCols(3) = g.Merged->GetPoints().transpose();
   }
   Eigen::MatrixXd laplacian = lbo::ApplyLaplacian(stiffness, g.Area, f);
-  if (this->Smoothing && this->OperatorType == FiniteVolume)
+  if (this->Smoothing && this->OperatorTypeInUse == FiniteVolume)
   {
     const double h = vtkLaplaceBeltramiDistribution::MedianSpacing(g); // global when distributed
     laplacian = lbo::GaussianSmooth(g.Cloud->GetSearch(), g.Area,

@@ -15,6 +15,7 @@ void vtkLaplaceBeltramiOperatorAlgorithm::PrintSelf(ostream& os, vtkIndent inden
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OperatorType: " << this->GetOperatorTypeAsString() << "\n";
+  os << indent << "OperatorTypeInUse: " << this->GetOperatorTypeInUseAsString() << "\n";
   os << indent << "KernelWidth: " << this->KernelWidth << "\n";
   os << indent << "KernelWidthFactor: " << this->KernelWidthFactor << "\n";
   os << indent << "KernelSupport: " << this->KernelSupport << "\n";
@@ -23,9 +24,23 @@ void vtkLaplaceBeltramiOperatorAlgorithm::PrintSelf(ostream& os, vtkIndent inden
   os << indent << "CreaseAwareDistance: " << this->CreaseAwareDistance << "\n";
 }
 
-const char* vtkLaplaceBeltramiOperatorAlgorithm::GetOperatorTypeAsString() const
+const char* vtkLaplaceBeltramiOperatorAlgorithm::GetOperatorTypeName(int type)
 {
-  return this->OperatorType == HeatKernel ? "HeatKernel" : "FiniteVolume";
+  return type == FromInput ? "FromInput" : type == HeatKernel ? "HeatKernel" : "FiniteVolume";
+}
+
+void vtkLaplaceBeltramiOperatorAlgorithm::ResolveSettings(vtkFieldData* recorded)
+{
+  this->Superclass::ResolveSettings(recorded);
+  this->OperatorTypeInUse = this->OperatorType;
+  if (this->OperatorType == FromInput)
+  {
+    // FiniteVolume when the input records none.
+    this->OperatorTypeInUse =
+      internals::RecordedSetting(recorded, "OperatorType") == GetOperatorTypeName(HeatKernel)
+      ? HeatKernel
+      : FiniteVolume;
+  }
 }
 
 std::string vtkLaplaceBeltramiOperatorAlgorithm::CheckSettings()
@@ -41,9 +56,9 @@ void vtkLaplaceBeltramiOperatorAlgorithm::RecordSettings(
   this->Superclass::RecordSettings(fd, cells, kernelWidth);
   vtkNew<vtkStringArray> type;
   type->SetName("OperatorType");
-  type->InsertNextValue(this->GetOperatorTypeAsString());
+  type->InsertNextValue(this->GetOperatorTypeInUseAsString());
   fd->AddArray(type);
-  if (this->OperatorType == HeatKernel)
+  if (this->OperatorTypeInUse == HeatKernel)
   {
     fd->AddArray(vtkLaplaceBeltramiInternals::MakeScalarArray("KernelWidth", &kernelWidth, 1));
     const double flags[3] = { static_cast<double>(this->AdaptiveKernelWidth != 0),

@@ -6,8 +6,8 @@
  *
  * Both operators are assembled in symmetric form S h = lambda A h, -Delta = A^-1 S, with
  * A = diag(AreaElement) and S a graph Laplacian (S 1 = 0, S symmetric positive semi-definite):
- * - OperatorType FiniteVolume (default): on the local cells (see vtkLaplaceBeltramiAlgorithm),
- *   (Delta f)(p) = (1 / A_p) sum_j (l_pj / d_pj)(f_j - f_p), with l_pj the length of the cell edge
+ * - OperatorType FiniteVolume (the default, through FromInput): on the local cells (see
+ *   vtkLaplaceBeltramiAlgorithm), (Delta f)(p) = (1 / A_p) sum_j (l_pj / d_pj)(f_j - f_p), with l_pj the length of the cell edge
  *   on the bisector of neighbour j and d_pj its placed distance, symmetrised by the mean
  *   w_pj = (l_pj / d_pj + l_jp / d_jp) / 2; about 7 entries per row. Edges on a cell's bound
  *   carry no flux (Neumann boundary). On the unit sphere its eigenvalues are the closest to
@@ -64,19 +64,31 @@ public:
 
   enum OperatorTypes
   {
+    FromInput = -1,
     HeatKernel = 0,
     FiniteVolume = 1
   };
 
   ///@{
   /**
-   * The discretisation: HeatKernel (0, the paper's Eq. 5) or FiniteVolume (1, default).
+   * The discretisation: FromInput (-1, default), HeatKernel (0, the paper's Eq. 5) or
+   * FiniteVolume (1). FromInput takes the type the input's arrays were recorded with (field data
+   * `OperatorType`), so that a choice made upstream flows down a chain, and FiniteVolume when the
+   * input records none: it is the more accurate of the two on every cloud README measures.
+   * GetOperatorTypeInUse() gives the type of the last request.
    */
-  vtkSetClampMacro(OperatorType, int, HeatKernel, FiniteVolume);
+  vtkSetClampMacro(OperatorType, int, FromInput, FiniteVolume);
   vtkGetMacro(OperatorType, int);
+  void SetOperatorTypeToFromInput() { this->SetOperatorType(FromInput); }
   void SetOperatorTypeToHeatKernel() { this->SetOperatorType(HeatKernel); }
   void SetOperatorTypeToFiniteVolume() { this->SetOperatorType(FiniteVolume); }
-  const char* GetOperatorTypeAsString() const;
+  const char* GetOperatorTypeAsString() const { return GetOperatorTypeName(this->OperatorType); }
+  int GetOperatorTypeInUse() const { return this->OperatorTypeInUse; }
+  const char* GetOperatorTypeInUseAsString() const
+  {
+    return GetOperatorTypeName(this->OperatorTypeInUse);
+  }
+  static const char* GetOperatorTypeName(int type);
   ///@}
 
   ///@{
@@ -153,9 +165,11 @@ protected:
   ~vtkLaplaceBeltramiOperatorAlgorithm() override = default;
 
   std::string CheckSettings() override;
+  void ResolveSettings(vtkFieldData* recorded) override;
   void RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth) override;
 
-  int OperatorType = FiniteVolume;
+  int OperatorType = FromInput;
+  int OperatorTypeInUse = FiniteVolume;
   double KernelWidth = 0.0;
   double KernelWidthFactor = 1.0;
   double KernelSupport = 9.0;

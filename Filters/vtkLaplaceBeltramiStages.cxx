@@ -65,7 +65,7 @@ lbo::HeatKernelOptions HeatKernelOptionsOf(vtkLaplaceBeltramiOperatorAlgorithm* 
 lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self)
 {
   lbo::CellOptions options;
-  const int method = self->GetAreaMethod();
+  const int method = self->GetAreaMethodInUse();
   options.Method = method == vtkLaplaceBeltramiAlgorithm::PBMH ? lbo::AreaMethod::PBMH
     : method == vtkLaplaceBeltramiAlgorithm::BSW               ? lbo::AreaMethod::BSW
     : method == vtkLaplaceBeltramiAlgorithm::Geodesic          ? lbo::AreaMethod::Geodesic
@@ -140,7 +140,7 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
   bool haveArea = GetAreaElement(input, given, why);
   bool haveCells = false;
   lbo::Cells cells;
-  if (self->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume)
+  if (self->GetOperatorTypeInUse() == vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume)
   {
     const std::string failure = ComputeCells(self, input, g, true, cells);
     if (!failure.empty() || self->GetAbortExecute())
@@ -190,7 +190,7 @@ std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet
   }
   self->SetProgressText("operator");
   self->UpdateProgress(0.5);
-  if (self->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume)
+  if (self->GetOperatorTypeInUse() == vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume)
   {
     stiffness = g.Cloud->FiniteVolumeStiffness(cells);
   }
@@ -214,7 +214,7 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
 {
   const lbo::Index m = g.Size();
   double entries = lbo::FiniteVolumeEntriesPerRow;
-  if (self->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
+  if (self->GetOperatorTypeInUse() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
   {
     const lbo::HeatKernelOptions options = HeatKernelOptionsOf(self);
     entries = lbo::HeatKernelEntriesPerRow(

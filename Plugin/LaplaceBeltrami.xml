@@ -25,15 +25,16 @@
         <Documentation>Number k of nearest neighbours for the normals, the local point spacing and the minimum neighbourhood of a cell. Default 20, range 3-1000.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AreaMethod" command="SetAreaMethod"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="-1">
         <EnumerationDomain name="enum">
+          <Entry value="-1" text="FromInput"/>
           <Entry value="0" text="AVD"/>
           <Entry value="1" text="PBMH"/>
           <Entry value="2" text="BSW"/>
           <Entry value="3" text="Geodesic"/>
           <Entry value="4" text="Adaptive"/>
         </EnumerationDomain>
-        <Documentation>The area element. AVD (default, Qin et al.): Voronoi cell of the neighbours placed at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along their projection. PBMH (Liu et al. 2012): Voronoi cell of the plain orthogonal projections. BSW (Belkin et al. 2009): a third of the local Delaunay star of the projections. Geodesic: neighbours placed along their projection at the chord |q-p|, which falls short of the geodesic three times less than the projections on curved surfaces (most accurate on real scans and creases; see README). Adaptive: the chord where a neighbour's offset across the surface is geometry, and the projection corrected for the noise the fitted plane keeps where it is noise (quadric fits at 12 and 20 neighbours tell the two apart), so that noisy scans are not inflated as by the chord.</Documentation>
+        <Documentation>The area element. FromInput (default): the method the input's area elements were recorded with (field data AreaMethod), so that a method chosen upstream flows down the pipeline, and Adaptive when the input records none. AVD (Qin et al.): Voronoi cell of the neighbours placed at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along their projection. PBMH (Liu et al. 2012): Voronoi cell of the plain orthogonal projections. BSW (Belkin et al. 2009): a third of the local Delaunay star of the projections. Geodesic: neighbours placed along their projection at the chord |q-p|, which falls short of the geodesic three times less than the projections on curved surfaces (most accurate on real scans and creases; see README). Adaptive: the chord where a neighbour's offset across the surface is geometry, and the projection corrected for the noise the fitted plane keeps where it is noise (quadric fits at 12 and 20 neighbours tell the two apart), so that noisy scans are not inflated as by the chord; right on clean, noisy, thin and creased clouds alike, hence the default.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius"
                             number_of_elements="1" default_values="0"
@@ -65,12 +66,13 @@
         (vtkLaplaceBeltramiOperatorAlgorithm), inherited by the filters that assemble the operator.
       </Documentation>
       <IntVectorProperty name="OperatorType" command="SetOperatorType"
-                         number_of_elements="1" default_values="1">
+                         number_of_elements="1" default_values="-1">
         <EnumerationDomain name="enum">
+          <Entry value="-1" text="FromInput"/>
           <Entry value="0" text="HeatKernel"/>
           <Entry value="1" text="FiniteVolume"/>
         </EnumerationDomain>
-        <Documentation>The discretisation. FiniteVolume (default): fluxes through the edges of the local cells, about 7 entries per row and the most accurate. HeatKernel: the paper's Gaussian-kernel operator (Eq. 5), about 110 entries per row.</Documentation>
+        <Documentation>The discretisation. FromInput (default): the type the input's arrays were recorded with (field data OperatorType), and FiniteVolume when the input records none. FiniteVolume: fluxes through the edges of the local cells, about 7 entries per row and the most accurate. HeatKernel: the paper's Gaussian-kernel operator (Eq. 5), about 110 entries per row.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="KernelWidth" command="SetKernelWidth"
                             number_of_elements="1" default_values="0"
@@ -213,13 +215,14 @@
                  label="Laplace-Beltrami Area Elements"
                  base_proxygroup="laplacebeltrami_base" base_proxyname="CellSettings">
       <Documentation
-        long_help="Area element of every point from its Voronoi cell in the tangent plane (anisotropic Voronoi diagram, AVD, by default)."
-        short_help="AVD area elements of a point cloud.">
+        long_help="Area element of every point from its anisotropic Voronoi cell in the tangent plane."
+        short_help="Area elements of a point cloud.">
         Computes the area element of every point as in Qin et al. (anisotropic Voronoi diagram):
-        the neighbours of p are placed in the tangent plane of p at the symmetric distance
-        (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2, and the area of the Voronoi cell of p among them,
-        bounded by the delta-disk and at boundary points by the hull of the neighbours, is the
-        area element (AreaMethod PBMH uses the plain projections). Uses the input Normals when
+        the neighbours of p are placed in the tangent plane of p (by default at the Adaptive
+        distance, the chord where the offset across the surface is geometry; with AreaMethod AVD
+        at the paper's symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2), and the area of
+        the Voronoi cell of p among them, bounded by the delta-disk and at boundary points by the
+        hull of the neighbours, is the area element (AreaMethod PBMH uses the plain projections). Uses the input Normals when
         present, else estimates them (PCA) and adds them. Adds the point arrays AreaElement (its
         sum is the surface area) and BoundaryPoints (1 on the boundary), and the field data
         AreaMethod.
@@ -238,7 +241,7 @@
       <Documentation
         long_help="The smallest eigenpairs of the Laplace-Beltrami operator of a point cloud."
         short_help="Laplace-Beltrami eigenvectors of a point cloud.">
-        Assembles the Laplace-Beltrami operator (finite volume on the local AVD cells by default,
+        Assembles the Laplace-Beltrami operator (finite volume on the local anisotropic Voronoi cells by default,
         or the paper's heat kernel) in the symmetric form S h = lambda A h and computes its
         NumberOfEigenpairs smallest eigenpairs (shift-invert Lanczos). Adds the point arrays
         Eigenvector_000, Eigenvector_001, ... (A-orthonormal, ascending eigenvalue, 000 is the

@@ -77,7 +77,7 @@ ShapeCount CountShapes(const std::vector<Neighborhood>& neighborhoods)
 }
 
 std::vector<Index> BackgroundOutliers(const KnnGraph& graph,
-  const std::vector<Neighborhood>& neighborhoods, const ParallelFor& pfor)
+  const std::vector<Neighborhood>& neighborhoods, const ParallelFor& pfor, double offPlaneFactor)
 {
   const Index n = graph.Size();
   std::vector<Index> outliers;
@@ -109,7 +109,7 @@ std::vector<Index> BackgroundOutliers(const KnnGraph& graph,
         // own noise.
         const double noise2 = 25.0 * neighborhoods[i].Variances[2];
         const bool offPlane =
-          offset * offset > std::max(OffPlaneFactor * OffPlaneFactor * local2, noise2);
+          offset * offset > std::max(offPlaneFactor * offPlaneFactor * local2, noise2);
         // Twice as sparse as the median point (its reach) and not on a surface of its own: a
         // volume-like scatter, or off the plane of its neighbours by more than half its own
         // reach. (With sqrt 2 instead of 2 more of the background is caught, but a surface with

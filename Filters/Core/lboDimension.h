@@ -33,9 +33,11 @@
  * with a k-th neighbour distance above twice the median point's whose neighbours scatter in three
  * directions (l3 > ScatterRatio l2) or that lies
  * farther than half its own reach from its neighbours' plane. Background points within about
- * 2 r of the surface, whose neighbours mix surface and background, stay (measured: 10 % random
- * background points in the bounding box of a 4000-point sphere add 10.6 % to its area, against
- * 41 % before this test). With fewer than
+ * 2 r of the surface, whose neighbours mix surface and background, are not found on the whole
+ * cloud; the merge (lboMerge.h, BackgroundRounds) looks again on what remains once the farther
+ * background is gone, where their neighbours are the surface's, with half the off-plane factor
+ * (the noise bound still protects creases and noisy surfaces). README, Raw scans and bad input,
+ * has the figures. With fewer than
  * MinimumBackgroundNeighbors neighbours the plane and the spread are too uncertain, and nothing
  * is flagged.
  */
@@ -105,7 +107,8 @@ ShapeCount CountShapes(const std::vector<Neighborhood>& neighborhoods);
 /// The off-surface points of a sparse background, ascending (see the file comment). The same for
 /// any schedule.
 std::vector<Index> BackgroundOutliers(const KnnGraph& graph,
-  const std::vector<Neighborhood>& neighborhoods, const ParallelFor& pfor = SerialFor);
+  const std::vector<Neighborhood>& neighborhoods, const ParallelFor& pfor = SerialFor,
+  double offPlaneFactor = OffPlaneFactor);
 }
 
 #endif

@@ -385,11 +385,35 @@ MergedCloud::MergedCloud(const Points& points, Index numberOfNeighbors, Parallel
       {
         this->Summary.Background = static_cast<Index>(only.size());
         this->Summary.Outliers = before + static_cast<Index>(isolated.size());
+        if (!only.empty())
+        {
+          this->DetachNearBackground();
+        }
       }
       else
       {
         this->Summary.FirstBackground = this->Summary.FirstOutlier = -1;
       }
+    }
+  }
+}
+
+void MergedCloud::DetachNearBackground()
+{
+  // Background points within about two reaches of the surface have neighbours that mix surface
+  // and background, whose plane tilts towards them. Once the farther background is gone, their
+  // neighbours are the surface's and the same test finds them; again while a round finds some.
+  // A cloud whose first round found no background (clean or noisy surfaces) never gets here.
+  for (int round = 1; round < BackgroundRounds && !this->Cancelled(); ++round)
+  {
+    const std::vector<Index> more =
+      BackgroundOutliers(this->Distinct->GetGraph(), this->GetNeighborhoods(), this->Schedule,
+        NearBackgroundOffPlaneFactor);
+    const Index detached = this->Summary.Outliers + this->Summary.Background;
+    if (more.empty() || 2 * (detached + static_cast<Index>(more.size())) > this->Map.InputSize() ||
+      !this->Detach(more, this->Summary.Background, this->Summary.FirstBackground))
+    {
+      return;
     }
   }
 }

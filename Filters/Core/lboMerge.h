@@ -137,6 +137,13 @@ struct MergeSummary
 /// The distinct points of a cloud with their neighbour structures (a Cloud), and the map from
 /// the input points. Coincident points are merged and isolated outliers detached on
 /// construction; degenerate points are detached on request, after the cells show them.
+/// The rounds of the background test (lboDimension.h BackgroundOutliers): the first on the whole
+/// cloud, each next one, while the previous found background, on what remains, where the
+/// background points near the surface no longer have background neighbours.
+constexpr int BackgroundRounds = 3;
+/// The off-plane factor of the rounds after the first (lboDimension.h OffPlaneFactor)
+constexpr double NearBackgroundOffPlaneFactor = 0.3;
+
 class MergedCloud
 {
 public:
@@ -166,6 +173,7 @@ public:
 
 private:
   bool Detach(const std::vector<Index>& points, Index& count, Index& first);
+  void DetachNearBackground();
   bool Cancelled() const;
   void Rebuild(Points points);
 

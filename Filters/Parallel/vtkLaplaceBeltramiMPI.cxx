@@ -40,7 +40,7 @@ namespace
 std::string Unsupported(vtkAlgorithm* self)
 {
   auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self);
-  if (o && o->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
+  if (o && o->GetOperatorTypeInUse() == vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel)
   {
     return "the heat-kernel operator is not available on a distributed cloud (its default width "
            "is a median over the whole cloud and its adaptive widths spread over many neighbour "

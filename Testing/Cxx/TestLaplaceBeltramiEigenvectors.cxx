@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiEigenvectors.h"
+#include "vtkLaplaceBeltramiAreaElements.h"
 
 #include "TestLaplaceBeltramiCloud.h"
 
@@ -32,7 +33,8 @@ bool TestSphereSpectrum(int operatorType, bool creaseAware = false)
 {
   vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
   LB_CHECK(filter->GetNumberOfEigenpairs() == 20);
-  LB_CHECK(filter->GetOperatorType() == vtkLaplaceBeltramiEigenvectors::FiniteVolume);
+  LB_CHECK(filter->GetOperatorType() == vtkLaplaceBeltramiEigenvectors::FromInput);
+  LB_CHECK(filter->GetAreaMethod() == vtkLaplaceBeltramiEigenvectors::FromInput);
   filter->SetOperatorType(operatorType);
   filter->SetCreaseAwareDistance(creaseAware);
   filter->SetNumberOfEigenpairs(16);
@@ -44,6 +46,8 @@ bool TestSphereSpectrum(int operatorType, bool creaseAware = false)
   LB_CHECK(pd->GetArray("BoundaryPoints"));
   vtkAbstractArray* type = out->GetFieldData()->GetAbstractArray("OperatorType");
   LB_CHECK(type && type->GetVariantValue(0).ToString() == filter->GetOperatorTypeAsString());
+  vtkAbstractArray* method = out->GetFieldData()->GetAbstractArray("AreaMethod");
+  LB_CHECK(method && method->GetVariantValue(0).ToString() == "Adaptive"); // FromInput's default
   LB_CHECK((out->GetFieldData()->GetArray("KernelWidth") != nullptr) ==
     (operatorType == vtkLaplaceBeltramiEigenvectors::HeatKernel));
   if (operatorType == vtkLaplaceBeltramiEigenvectors::HeatKernel)
@@ -224,6 +228,50 @@ bool TestPairsPerSlice()
   return true;
 }
 
+// Settings that flow down a chain: AreaMethod and OperatorType at their default FromInput take
+// what the areas upstream were recorded with, without the mismatch warning and with the same
+// eigenvalues (to the solver's 1e-9) as a filter given that method directly; a named method still
+// recomputes with the warning (TestLaplaceBeltramiHostileInput, TestRecordedSettings).
+bool TestSettingsFromInput()
+{
+  auto cloud = MakeSphereCloud(1500);
+  vtkNew<vtkLaplaceBeltramiAreaElements> areas;
+  areas->SetAreaMethodToGeodesic();
+  areas->SetInputData(cloud);
+  vtkNew<vtkLaplaceBeltramiEigenvectors> chained, direct;
+  chained->SetNumberOfEigenpairs(6);
+  chained->SetInputConnection(areas->GetOutputPort());
+  vtkNew<vtkTest::ErrorObserver> observer;
+  chained->AddObserver(vtkCommand::WarningEvent, observer);
+  chained->Update();
+  LB_CHECK(!observer->GetWarning());
+  LB_CHECK(chained->GetAreaMethod() == vtkLaplaceBeltramiEigenvectors::FromInput);
+  LB_CHECK(chained->GetAreaMethodInUse() == vtkLaplaceBeltramiEigenvectors::Geodesic);
+  vtkFieldData* fd = chained->GetOutput()->GetFieldData();
+  LB_CHECK(fd->GetAbstractArray("AreaMethod")->GetVariantValue(0).ToString() == "Geodesic");
+  direct->SetAreaMethodToGeodesic();
+  direct->SetNumberOfEigenpairs(6);
+  direct->SetInputData(cloud);
+  direct->Update();
+  vtkDataArray* a = chained->GetOutput()->GetFieldData()->GetArray("Eigenvalues");
+  vtkDataArray* b = direct->GetOutput()->GetFieldData()->GetArray("Eigenvalues");
+  for (vtkIdType k = 1; k < 6; ++k)
+  {
+    LB_CHECK(vtkMathUtilities::FuzzyCompare(a->GetComponent(k, 0), b->GetComponent(k, 0), 1e-9));
+  }
+  // The heat kernel chosen on an upstream eigenbasis is what the next filter uses.
+  vtkNew<vtkLaplaceBeltramiEigenvectors> heat, next;
+  heat->SetOperatorTypeToHeatKernel();
+  heat->SetNumberOfEigenpairs(6);
+  heat->SetInputData(cloud);
+  next->SetNumberOfEigenpairs(6);
+  next->SetInputConnection(heat->GetOutputPort());
+  next->Update();
+  LB_CHECK(next->GetOperatorTypeInUse() == vtkLaplaceBeltramiEigenvectors::HeatKernel);
+  LB_CHECK(next->GetOutput()->GetFieldData()->GetArray("KernelWidth") != nullptr);
+  return true;
+}
+
 bool TestEmptyInput()
 {
   vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
@@ -241,6 +289,6 @@ int TestLaplaceBeltramiEigenvectors(int, char*[])
   const bool ok = TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::FiniteVolume) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel, true) && TestTooManyEigenpairs() &&
-    TestEigensolverSetting() && TestPairsPerSlice() && TestEmptyInput();
+    TestEigensolverSetting() && TestPairsPerSlice() && TestSettingsFromInput() && TestEmptyInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

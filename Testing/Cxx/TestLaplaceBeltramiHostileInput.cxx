@@ -566,6 +566,7 @@ bool TestRecordedSettings()
 {
   auto cloud = MakeRandomSphereCloud(1500, 2);
   vtkNew<vtkLaplaceBeltramiAreaElements> avd;
+  avd->SetAreaMethodToAVD();
   avd->SetInputData(cloud);
   vtkNew<vtkLaplaceBeltramiEigenvectors> pbmh, direct;
   pbmh->SetAreaMethodToPBMH();
@@ -590,9 +591,10 @@ bool TestRecordedSettings()
 
 // 10 % uniformly random background points in the bounding box of a unit sphere: most are
 // detached (a warning counts them). Those within about two k-th neighbour distances of the
-// surface stay and add area: measured +10.6 % of 4 pi (it was +41 % in the report of issue 14).
-// The bound, 15 %, is a guard against that regression, not a derived accuracy: the remaining
-// excess is a known limit (lboDimension.h).
+// surface stay and add area: measured +10.2 % of 4 pi at the defaults (it was +41 % in the report
+// of issue 14, and +19 % with the Adaptive placement before the merge looked for the near
+// background again). The bound, 15 %, is a guard against that regression, not a derived
+// accuracy: the remaining excess is a known limit (lboDimension.h).
 bool TestSparseBackground()
 {
   auto sphere = MakeRandomSphereCloud(4000, 9);

@@ -301,7 +301,7 @@ check({"number_of_neighbors", "area_method", "radius", "radius_factor", "operato
        "kernel_width_factor", "kernel_support", "adaptive_kernel_width", "normalize_kernel",
        "crease_aware_distance", "pairs_per_slice", "eigensolver"} <= set(keywords)
       and "number_of_eigenpairs" not in keywords and keywords["number_of_neighbors"] == 20
-      and keywords["operator_type"] == "FiniteVolume", "eigenpairs' keywords and defaults: %s" % keywords)
+      and keywords["operator_type"] == "FromInput" and keywords["area_method"] == "FromInput", "eigenpairs' keywords and defaults: %s" % keywords)
 check("export_operator" not in lb.default_settings("laplacian") and "pairs_per_slice" not in lb.default_settings("laplacian"),
       "laplacian takes no setting that cannot change S or A")
 

@@ -141,7 +141,7 @@ normals = LaplaceBeltramiNormals(Input=reader)  # noqa: F821
 areas = LaplaceBeltramiAreaElements(Input=normals)  # noqa: F821
 eigen = LaplaceBeltramiEigenvectors(Input=areas, NumberOfEigenpairs=9)  # noqa: F821
 check(eigen.NumberOfNeighbors == 20 and areas.Radius == 0.0, "proxy defaults")
-check(eigen.OperatorType == "FiniteVolume" and areas.AreaMethod == "AVD", "enumeration defaults")
+check(eigen.OperatorType == "FromInput" and areas.AreaMethod == "FromInput", "enumeration defaults")
 check("Geodesic" in areas.GetProperty("AreaMethod").Available, "the Geodesic area method is offered")
 check("Adaptive" in areas.GetProperty("AreaMethod").Available, "the Adaptive area method is offered")
 # The stages are named beside ParaView's progress bar (vtkAlgorithm's ProgressText).
@@ -176,6 +176,9 @@ check(np.all(np.diff(values) >= 0), "eigenvalues ascending")
 exact = np.array([2.0] * 3 + [6.0] * 5)
 check(np.all(np.abs(values[1:] / exact - 1) < 0.05), "l(l+1) within 5 %%: %s" % values)
 field = numpy_support.vtk_to_numpy(out.GetFieldData().GetArray("Eigenvalues"))
+# FromInput on a chain that sets nothing: the project's defaults, recorded for the next filter.
+recorded = [out.GetFieldData().GetAbstractArray(name).GetValue(0) for name in ("AreaMethod", "OperatorType")]
+check(recorded == ["Adaptive", "FiniteVolume"], "the defaults in use are recorded: %s" % recorded)
 check(np.array_equal(field, values), "field data Eigenvalues equals the table")
 
 # Shown as the GUI shows them on Apply: the spectrum in a line chart of Eigenvalue against the
