@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboGeodesic.h"
 
+#include "lboNeighbors.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -20,6 +22,7 @@ void HeatFlux::Prepare(const Points& points, const Normals& normals,
   this->Positions = points;
   this->Rows = rows;
   this->Weights.assign(static_cast<std::size_t>(stiffness.nonZeros()), Eigen::Vector3d::Zero());
+  this->Asymmetry.assign(static_cast<std::size_t>(stiffness.cols()), 0.0);
   for (Index r = 0; r < this->Count(); ++r)
   {
     const Index p = this->Row(r);
@@ -34,6 +37,18 @@ void HeatFlux::Prepare(const Points& points, const Normals& normals,
         moments += -it.value() * e * e.transpose();
       }
     }
+    Eigen::Vector3d odd = Eigen::Vector3d::Zero();
+    double cubes = 0.0;
+    for (SparseMatrix::InnerIterator it(stiffness, p); it; ++it)
+    {
+      if (it.row() != p)
+      {
+        const Eigen::Vector3d e = projection * (points.col(it.row()) - points.col(p));
+        odd += -it.value() * e.squaredNorm() * e;
+        cubes += -it.value() * std::pow(e.norm(), 3);
+      }
+    }
+    this->Asymmetry[static_cast<std::size_t>(p)] = cubes > 0.0 ? odd.norm() / cubes : 0.0;
     const Eigen::Matrix3d inverse = moments.inverse();
     if (!inverse.allFinite())
     {
@@ -51,34 +66,57 @@ void HeatFlux::Prepare(const Points& points, const Normals& normals,
   }
 }
 
-Eigen::Matrix3Xd HeatFlux::Gradient(const Eigen::VectorXd& u) const
+Eigen::Vector3d HeatFlux::GradientAt(Index p, const Eigen::VectorXd& u) const
 {
   const SparseMatrix& s = this->Stiffness;
-  Eigen::Matrix3Xd g = Eigen::Matrix3Xd::Zero(3, s.cols());
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  for (SparseMatrix::InnerIterator it(s, p); it; ++it)
+  {
+    if (it.row() != p)
+    {
+      const std::size_t k = static_cast<std::size_t>(&it.valueRef() - s.valuePtr());
+      g += this->Weights[k] * (u[it.row()] - u[p]);
+    }
+  }
+  return g;
+}
+
+Eigen::Matrix3Xd HeatFlux::Gradient(const Eigen::VectorXd& u) const
+{
+  Eigen::Matrix3Xd g = Eigen::Matrix3Xd::Zero(3, this->Stiffness.cols());
   for (Index r = 0; r < this->Count(); ++r)
   {
     const Index p = this->Row(r);
-    for (SparseMatrix::InnerIterator it(s, p); it; ++it)
-    {
-      if (it.row() != p)
-      {
-        const std::size_t k = static_cast<std::size_t>(&it.valueRef() - s.valuePtr());
-        g.col(p) += this->Weights[k] * (u[it.row()] - u[p]);
-      }
-    }
+    g.col(p) = this->GradientAt(p, u);
   }
   return g;
 }
 
 Eigen::Matrix3Xd HeatFlux::Field(const Eigen::VectorXd& u) const
 {
-  Eigen::Matrix3Xd x = this->Gradient(u);
+  // The directions of the fits of log u and of u, mixed by the stencil's asymmetry (step 2);
+  // where u underflowed to 0 in the stencil, log u is -inf there and the fit of u is taken.
+  const Eigen::VectorXd v = u.array().log();
+  Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, this->Stiffness.cols());
   for (Index r = 0; r < this->Count(); ++r)
   {
     const Index p = this->Row(r);
-    const double length = x.col(p).norm();
-    x.col(p) = length > 0.0 && std::isfinite(length) ? Eigen::Vector3d(-x.col(p) / length)
-                                                     : Eigen::Vector3d::Zero();
+    Eigen::Vector3d g = this->GradientAt(p, v);
+    const Eigen::Vector3d gu = this->GradientAt(p, u);
+    const double alpha = std::min(1.0, this->Asymmetry[static_cast<std::size_t>(p)] / AsymmetricStencil);
+    if (!g.allFinite())
+    {
+      g = gu;
+    }
+    else if (gu.norm() > 0.0 && g.norm() > 0.0)
+    {
+      g = alpha * g.normalized() + (1.0 - alpha) * gu.normalized();
+    }
+    const double length = g.norm();
+    if (length > 0.0 && std::isfinite(length))
+    {
+      x.col(p) = -g / length;
+    }
   }
   return x;
 }
@@ -101,6 +139,36 @@ Eigen::VectorXd HeatFlux::Divergence(const Eigen::Matrix3Xd& x) const
     }
   }
   return b;
+}
+
+SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi,
+  const Points& sources, double inner, double outer, double below, const std::vector<Index>& rows)
+{
+  SourceRing ring;
+  if (sources.cols() == 0)
+  {
+    return ring;
+  }
+  const NeighborSearch search(sources);
+  std::vector<Index> ids;
+  std::vector<double> dist2;
+  const Index count = rows.empty() ? points.cols() : static_cast<Index>(rows.size());
+  for (Index r = 0; r < count; ++r)
+  {
+    const Index q = rows.empty() ? r : rows[static_cast<std::size_t>(r)];
+    if (!(phi[q] <= below))
+    {
+      continue;
+    }
+    search.Nearest(points.col(q), 1, ids, dist2);
+    const double d = std::sqrt(dist2[0]);
+    if (d >= inner && d <= outer)
+    {
+      ring.Sum += phi[q] - d;
+      ring.Count += 1.0;
+    }
+  }
+  return ring;
 }
 
 Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
@@ -174,7 +242,16 @@ Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorX
   {
     return Status::Failure("the Poisson solve gave non-finite values");
   }
-  distance.array() -= distance.minCoeff();
+  Points at(3, static_cast<Index>(sources.size()));
+  for (std::size_t k = 0; k < sources.size(); ++k)
+  {
+    at.col(static_cast<Index>(k)) = this->Flux.GetPoints().col(sources[k]);
+  }
+  const double lowest = distance.minCoeff();
+  const double root = std::sqrt(this->HeatTime);
+  const SourceRing ring = RingDeviation(this->Flux.GetPoints(), distance, at, RingInner * root,
+    RingOuter * root, lowest + 2.0 * RingOuter * root, {});
+  distance = (distance.array() - ring.Shift(lowest)).cwiseMax(0.0);
   return Status::Success();
 }
 }

@@ -14,7 +14,19 @@
  * 2. Gradient: at every point p, the weighted least-squares gradient in the tangent plane T_p,
  *    g_p = argmin_{g in T_p} sum_q w_pq (u_q - u_p - g . P_p (q - p))^2 over the neighbours q of p
  *    in S (P_p the projection on T_p): exact for functions linear in the tangent plane. The field
- *    X = -g / |g| (0 where g vanishes).
+ *    X = -g / |g| (0 where g vanishes). On an irregular stencil g is the fit of log u rather
+ *    than of u (the same direction): u decays like exp(-d / sqrt(t)) away from the sources, so
+ *    log u is nearly linear in the distance d, whereas the fit of u is biased by its second
+ *    derivatives (|u''| / |u'| ~ 1 / sqrt(t) = 1 / h) through the stencil's odd moments. On i.i.d.
+ *    random clouds that bias turned X by several degrees at every point, and since only the
+ *    component of a unit X along the true gradient counts, the distance came out short by about
+ *    1 % everywhere, not falling with h. On a point-symmetric stencil (a lattice) the odd moments
+ *    vanish and the fit of u is the better one: its differences follow the lattice's own heat
+ *    kernel, whose decay depends on the direction, where log u's do not (with log u alone the
+ *    error on a grid stops falling with h). So the unit directions of the two fits are mixed per point
+ *    by the asymmetry a_p = |sum_q w_pq |e|^2 e| / sum_q w_pq |e|^3 (e = P_p (q - p); 0 for a
+ *    symmetric stencil, 1 for a one-sided one): log u's with weight min(1, a_p /
+ *    AsymmetricStencil). Where u underflowed to 0 near p, the fit of u is used.
  * 3. Divergence, paired with the same couplings: the flux of X out of the cell of p through its
  *    edge with q is approximated by w_pq ((X_p + X_q) / 2) . (q - p), so
  *    A_p (div X)_p = sum_q w_pq ((X_p + X_q) / 2) . (q - p). For a gradient field X = grad f the
@@ -22,14 +34,22 @@
  *    consistent with the operator itself, A div grad f = -S f; it is antisymmetric in p and q,
  *    so the fluxes sum to zero exactly, as the singular Poisson problem needs.
  * 4. Poisson: S phi = -A div X (solved as (S + eps A) phi, eps = 1e-10 times the mean S_pp / A_p,
- *    which fixes only the free constant), then phi shifted so that its smallest value is 0.
+ *    which fixes only the free constant).
+ * 5. Shift: the heat step rounds the distance's cone at a source over a few sqrt(t), and the
+ *    Poisson solution keeps that rounding as a constant offset of about 0.6 h beyond it (so
+ *    shifting the smallest value to 0 left every distance short by 0.6 h). Near a source the chord
+ *    is the geodesic distance, so phi is shifted by its mean deviation from the chord to the
+ *    nearest source on the ring RingInner sqrt(t) <= |q - s| <= RingOuter sqrt(t), and clamped at
+ *    0 (values within the ring's inner radius stay within about 0.3 h of the chord). On a cloud too
+ *    small for the ring (no point in it) the smallest value is shifted to 0 as before.
  * Both matrices are factorized once in Prepare; Distance then costs two solves per call, so new
  * sources reuse the factorizations.
  *
- * Accuracy: the heat step smooths the distance near the sources over about sqrt(t) = h, and the
- * normalised gradient is first-order accurate, so the error is O(h) (measured against refinement
- * in the tests). Points of a component without a source get the value of the constant solve
- * there (meaningless); the caller should give every component a source.
+ * Accuracy: away from the sources the error falls at least as h on regular samples and about as
+ * h^(2/3) on i.i.d. random ones (checked by refinement in the tests; README's geodesic-distance
+ * table and Testing/Benchmark/lboGeodesicAccuracy). Points of a component without a source get
+ * the value of the constant solve there (meaningless); the caller should give every component a
+ * source.
  */
 #ifndef lboGeodesic_h
 #define lboGeodesic_h
@@ -55,10 +75,12 @@ public:
 
   /// The tangent-plane least-squares gradient of u at the rows (3 x N, 0 at other points).
   Eigen::Matrix3Xd Gradient(const Eigen::VectorXd& u) const;
-  /// X = -grad u / |grad u| at the rows (0 at other points and where the gradient vanishes).
+  /// X = -grad u / |grad u| at the rows (0 at other points and where the gradient vanishes), its
+  /// direction from the fit of log u (step 2 of the file comment).
   Eigen::Matrix3Xd Field(const Eigen::VectorXd& u) const;
   /// -A div X at the rows, by the antisymmetric fluxes of the file comment (0 at other points).
   Eigen::VectorXd Divergence(const Eigen::Matrix3Xd& x) const;
+  const Points& GetPoints() const { return this->Positions; }
 
 private:
   SparseMatrix Stiffness;
@@ -67,10 +89,39 @@ private:
   /// Per stored entry of Stiffness (column p, row q != p): the vector G_pq with
   /// g_p = sum_q G_pq (u_q - u_p).
   std::vector<Eigen::Vector3d> Weights;
+  std::vector<double> Asymmetry; ///< a_p of step 2 per column
 
   Index Count() const;
+  Eigen::Vector3d GradientAt(Index p, const Eigen::VectorXd& u) const;
   Index Row(Index r) const { return this->Rows.empty() ? r : this->Rows[r]; }
 };
+
+/// The asymmetry from which step 2 takes the fit of log u alone: between the regular stencils' and
+/// the random ones' (the 99th percentile of a_p is 0.06 on an 8k Fibonacci sphere, the 10th is
+/// 0.18 on an 8k i.i.d. random one; 0 on a grid's interior).
+constexpr double AsymmetricStencil = 0.1;
+
+/// The ring of step 5 of the file comment, in multiples of sqrt(t): beyond 3 sqrt(t) the heat
+/// step's rounding of the distance at the source has settled to a constant (within 0.05 h on the
+/// sphere at t = h^2), and up to 6 sqrt(t) the chord is the geodesic distance to O(r^3 K) (K the
+/// Gauss curvature), far below h.
+constexpr double RingInner = 3.0;
+constexpr double RingOuter = 6.0;
+
+/// Sums over a set of points of phi_q - |q - s(q)|, s(q) the source nearest q (step 5).
+struct SourceRing
+{
+  double Sum = 0.0;
+  double Count = 0.0;
+  /// The mean deviation, or `fallback` (the smallest phi) when the ring holds no point.
+  double Shift(double fallback) const { return this->Count > 0.0 ? this->Sum / this->Count : fallback; }
+};
+
+/// The sums of SourceRing over the `rows` (every point when empty) q with phi_q <= below (a
+/// cheap bound that skips far points) and inner <= |q - s(q)| <= outer. Sums of disjoint sets
+/// of rows (a rank's owned points) add up to those of their union.
+SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi, const Points& sources,
+  double inner, double outer, double below, const std::vector<Index>& rows);
 
 class HeatGeodesics
 {

@@ -13,6 +13,7 @@
 #include "lboGeodesic.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace vtkLaplaceBeltramiMPI
 {
@@ -251,7 +252,7 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     }
   }
   // 4. Poisson: (S + eps A) phi = -A div X, eps = 1e-10 times the mean S_pp / A_p of all
-  // distinct points (the ranks' sums added in rank order), phi shifted to a smallest value of 0.
+  // distinct points (the ranks' sums added in rank order).
   self->SetProgressText("distributed Poisson solve");
   self->UpdateProgress(0.8);
   Eigen::MatrixXd sum = SumOverRanks(Eigen::MatrixXd::Constant(1, 1, localScale));
@@ -274,11 +275,48 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   }
   double lowest = phi.size() > 0 ? phi.minCoeff() : VTK_DOUBLE_MAX, least = 0.0;
   controller->AllReduce(&lowest, &least, 1, vtkCommunicator::MIN_OP);
+  // 5. The shift of lbo::HeatGeodesics: every rank's sources (the pieces share the centre), the
+  // ring's sums over the owned rows, added in rank order.
+  const vtkIdType mineCoordinates = 3 * static_cast<vtkIdType>(chosen.size());
+  std::vector<vtkIdType> lengths(static_cast<std::size_t>(piece.Size), 0), offsets(lengths);
+  controller->AllGather(&mineCoordinates, lengths.data(), 1);
+  vtkIdType totalCoordinates = 0;
+  for (int r = 0; r < piece.Size; ++r)
+  {
+    offsets[r] = totalCoordinates;
+    totalCoordinates += lengths[r];
+  }
+  std::vector<double> sent, gathered(static_cast<std::size_t>(totalCoordinates));
+  for (const vtkIdType i : chosen)
+  {
+    const Eigen::Vector3d at = onPiece.Merged->GetPoints().col(map->Target[piece.OwnedAt[i]]);
+    sent.insert(sent.end(), at.data(), at.data() + 3);
+  }
+  controller->AllGatherV(
+    sent.data(), gathered.data(), mineCoordinates, lengths.data(), offsets.data());
+  const lbo::Points sourcesAt =
+    Eigen::Map<const lbo::Points>(gathered.data(), 3, totalCoordinates / 3);
+  lbo::SourceRing ring;
+  if (piece.Owned > 0)
+  {
+    Eigen::VectorXd phiPiece =
+      Eigen::VectorXd::Constant(onPiece.Merged->GetPoints().cols(), VTK_DOUBLE_MAX);
+    for (std::size_t k = 0; k < rows.size(); ++k)
+    {
+      phiPiece[rows[k]] = phi(static_cast<Eigen::Index>(k), 0);
+    }
+    const double root = std::sqrt(time);
+    ring = lbo::RingDeviation(onPiece.Merged->GetPoints(), phiPiece, sourcesAt,
+      lbo::RingInner * root, lbo::RingOuter * root, least + 2.0 * lbo::RingOuter * root, rows);
+  }
+  const Eigen::MatrixXd sums = SumOverRanks(Eigen::RowVector2d(ring.Sum, ring.Count));
+  ring.Sum = sums(0, 0);
+  ring.Count = sums(0, 1);
   if (first.back() < piece.GlobalSize)
   {
     phi = FetchRows(piece, first, piece.DistinctOf, phi); // every owned point: its distinct one's
   }
-  distance = phi.col(0).array() - least;
+  distance = (phi.col(0).array() - ring.Shift(least)).cwiseMax(0.0);
   if (piece.Owned > 0)
   {
     OwnedOutput(self, piece, onPiece, injected, output);

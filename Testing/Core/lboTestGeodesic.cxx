@@ -3,6 +3,7 @@
 // sphere's great circles, the flat and the folded square, under refinement.
 #include "lboCloud.h"
 #include "lboGeodesic.h"
+#include "lboTestGeodesicCases.h"
 #include "lboTestShapes.h"
 #include "lboTestSpectra.h"
 
@@ -96,6 +97,74 @@ TEST(Geodesic, SphereGreatCircleDistanceConverges)
     previous = e;
     previousH = s->Spacing;
   }
+}
+
+// Issue 25's target at the filter's defaults: a mean relative error of at most 1 % over the
+// points more than 0.3 rad from the highest point, on both 8k unit spheres (Fibonacci and i.i.d.
+// random), and on the random ones an error that falls under refinement. Before the fit of log u
+// and the ring shift (lboGeodesic.h, steps 2 and 5) they gave 1.9 % and 2.6 %, and the random
+// error fell only by 0.80 from 8k to 32k points. The heat method's error is first order in h at
+// best on an irregular cloud; the bound asks for at least half of that order: the error must fall
+// by 2^(-1/2) per quadrupling of the points (h halves), which the stalled 0.80 does not.
+TEST(Geodesic, IrregularSpheresWithinTarget)
+{
+  double previous = 0.0;
+  for (const Index n : { 2000, 8000, 32000 })
+  {
+    const shapes::GeodesicCase c = shapes::SphereCase(n, true);
+    const double e = shapes::FarRelativeError(shapes::HeatDistance(c, 1.0), c.Exact);
+    std::printf("random sphere %6td points: mean relative error %.3f %%\n", n, 100.0 * e);
+    if (n == 8000)
+    {
+      EXPECT_LE(e, 0.01);
+    }
+    if (previous > 0.0)
+    {
+      EXPECT_LT(e, previous / std::sqrt(2.0)) << n;
+    }
+    previous = e;
+  }
+  const shapes::GeodesicCase c = shapes::SphereCase(8000, false);
+  const double e = shapes::FarRelativeError(shapes::HeatDistance(c, 1.0), c.Exact);
+  std::printf("Fibonacci sphere 8000 points: mean relative error %.3f %%\n", 100.0 * e);
+  EXPECT_LE(e, 0.01);
+}
+
+// The same target on other shapes, so that nothing is tuned to the sphere: i.i.d. random points
+// on the flat unit square and on an open cylinder (flat but curved in space, distances of the
+// unrolled cylinder), both with a boundary, 8k points: at most 1 %.
+TEST(Geodesic, IrregularFlatShapesWithinTarget)
+{
+  for (const bool cylinder : { false, true })
+  {
+    const shapes::GeodesicCase c = shapes::FlatCase(8000, cylinder);
+    const double e = shapes::FarRelativeError(shapes::HeatDistance(c, 1.0), c.Exact);
+    std::printf("%s 8000 points: mean relative error %.3f %%\n", c.Name.c_str(), 100.0 * e);
+    EXPECT_LE(e, 0.01) << c.Name;
+  }
+}
+
+// The ring's sums over disjoint sets of rows add up to those of all rows (what a distributed run
+// relies on), only points on the ring count, and a ring without points falls back to the given
+// value.
+TEST(Geodesic, SourceRingSums)
+{
+  Points p(3, 5);
+  p << 0.0, 1.0, 2.0, 3.0, 10.0, //
+    0.0, 0.0, 0.0, 0.0, 0.0,      //
+    0.0, 0.0, 0.0, 0.0, 0.0;
+  const Eigen::VectorXd phi = (Eigen::VectorXd(5) << 0.5, 1.5, 2.25, 3.5, 9.0).finished();
+  Points source(3, 1);
+  source << 0.0, 0.0, 0.0;
+  const SourceRing all = RingDeviation(p, phi, source, 0.5, 3.0, 100.0, {});
+  EXPECT_DOUBLE_EQ(all.Count, 3.0); // points 1, 2, 3
+  EXPECT_DOUBLE_EQ(all.Shift(-1.0), (0.5 + 0.25 + 0.5) / 3.0);
+  const SourceRing a = RingDeviation(p, phi, source, 0.5, 3.0, 100.0, { 0, 1 });
+  const SourceRing b = RingDeviation(p, phi, source, 0.5, 3.0, 100.0, { 2, 3, 4 });
+  EXPECT_DOUBLE_EQ(a.Sum + b.Sum, all.Sum);
+  EXPECT_DOUBLE_EQ(a.Count + b.Count, all.Count);
+  EXPECT_DOUBLE_EQ(RingDeviation(p, phi, source, 0.5, 3.0, 2.0, {}).Count, 1.0); // phi <= 2
+  EXPECT_DOUBLE_EQ(RingDeviation(p, phi, source, 4.0, 5.0, 100.0, {}).Shift(-1.0), -1.0);
 }
 
 // New sources reuse the factorizations: the same as a freshly prepared solver.
