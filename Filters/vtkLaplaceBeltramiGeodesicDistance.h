@@ -13,13 +13,18 @@
  * S (FiniteVolume by default: the edges of the local Voronoi cells, about 6 neighbours):
  * 1. heat: (A + t S) u = indicator of the sources, t = TimeFactor h^2 (h the median spacing);
  * 2. gradient: per point, the least-squares gradient in its tangent plane over its neighbours
- *    in S, weighted by w_pq (exact for linear functions);
+ *    in S, weighted by w_pq (exact for linear functions), of log u where the neighbours are
+ *    placed asymmetrically (the fit of u is biased there by its steep decay) and of u on
+ *    point-symmetric stencils (a lattice);
  * 3. divergence of X = -grad u / |grad u|: the flux through the cell edge of p and q is
  *    w_pq ((X_p + X_q) / 2) . (q - p), consistent with S (A div grad f = -S f by the midpoint
  *    rule) and antisymmetric, so the fluxes sum to zero;
- * 4. Poisson: S phi = -A div X, shifted so that the smallest distance is 0.
- * The error is first order in h, on the sphere, the square and the folded square (an isometry)
- * alike (README, Applications: the geodesic-distance table).
+ * 4. Poisson: S phi = -A div X, shifted by its mean deviation from the chord to the nearest
+ *    source on a ring of 3 to 6 sqrt(t) around the sources (where the chord is the geodesic
+ *    distance and the heat step's rounding at the sources has settled), clamped at 0.
+ * The error falls as h on regular samples and about as h^(2/3) on i.i.d. random ones, on the
+ * sphere, the square, the folded square (an isometry) and the cylinder alike (README,
+ * Applications: the geodesic-distance tables).
  *
  * Reuse: the two factorizations (A + t S and S) are kept; when only the sources change (another
  * SourceArray, or new values in it with the same points, normals, areas and settings), the filter
@@ -32,8 +37,8 @@
  * factorizations (PETSc, MUMPS's Cholesky: A + t S, then S + eps A, one alive at a time), t from
  * the whole cloud's median spacing; the gradient and divergence per owned point on the rank's
  * piece, with u and then the field X sent from their owners to the ghosts (the operator's ghost
- * width suffices: both steps read only a point's neighbours in S); the shift by the smallest
- * value of all ranks. Each rank's output is its own points as in the serial output, to
+ * width suffices: both steps read only a point's neighbours in S); the ring's sums of
+ * all ranks for the shift. Each rank's output is its own points as in the serial output, to
  * round-off (README, Running in parallel: the Geodesic Distance table). Nothing is kept between
  * runs there (each run factorizes; NumberOfFactorizations counts serial rebuilds only). Without
  * PETSc/SLEPc in the build, an error says that it has no distributed linear solver.

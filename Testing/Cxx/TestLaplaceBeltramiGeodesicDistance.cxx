@@ -14,6 +14,7 @@
 #include "vtkPolyData.h"
 #include "vtkTestErrorObserver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -81,6 +82,51 @@ bool TestSphereAndReuse()
   return true;
 }
 
+// Issue 25's target through the filter at its defaults: 8000 i.i.d. random points on the unit
+// sphere from the highest one, mean |phi - d| / d over the points more than 0.3 rad away at most
+// 1 % (Core.Geodesic.IrregularSpheresWithinTarget checks the same on the core's operator).
+bool TestRandomSphereTarget()
+{
+  const vtkIdType n = 8000;
+  auto cloud = MakeRandomSphereCloud(n, 7);
+  vtkIdType top = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    top = cloud->GetPoint(i)[2] > cloud->GetPoint(top)[2] ? i : top;
+  }
+  vtkNew<vtkDoubleArray> source;
+  source->SetName("Source");
+  source->SetNumberOfTuples(n);
+  source->Fill(0.0);
+  source->SetValue(top, 1.0);
+  cloud->GetPointData()->AddArray(source);
+  vtkNew<vtkLaplaceBeltramiGeodesicDistance> filter;
+  filter->SetInputData(cloud);
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Source");
+  filter->Update();
+  vtkDataArray* phi = filter->GetOutput()->GetPointData()->GetArray("GeodesicDistance");
+  LB_CHECK(phi && phi->GetNumberOfTuples() == n);
+  double q[3], sum = 0.0;
+  cloud->GetPoint(top, q);
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    const double d =
+      std::acos(std::max(-1.0, std::min(1.0, p[0] * q[0] + p[1] * q[1] + p[2] * q[2])));
+    if (d > 0.3)
+    {
+      sum += std::abs(phi->GetComponent(i, 0) - d) / d;
+      ++count;
+    }
+  }
+  const double error = sum / static_cast<double>(count);
+  std::cout << "random sphere 8000: mean relative error " << 100.0 * error << " %\n";
+  LB_CHECK(error <= 0.01);
+  return true;
+}
+
 bool TestBadSources()
 {
   vtkNew<vtkTest::ErrorObserver> observer;
@@ -108,6 +154,6 @@ bool TestBadSources()
 
 int TestLaplaceBeltramiGeodesicDistance(int, char*[])
 {
-  const bool ok = TestSphereAndReuse() && TestBadSources();
+  const bool ok = TestSphereAndReuse() && TestRandomSphereTarget() && TestBadSources();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
