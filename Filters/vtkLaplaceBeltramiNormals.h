@@ -23,9 +23,19 @@
  *    connected component, turned to +z, so closed surfaces come out outward; each normal is
  *    carried along the circle tangent to its plane and edges between sheets are left out, so the
  *    sign follows the rim of thin parts; Centroid points away from the cloud's centroid;
- *    None keeps the eigensolver's sign.
+ *    None keeps the eigensolver's sign; Viewpoint turns each normal towards the sensor that saw
+ *    the point, the Viewpoint position, or per point the 3-component array selected with
+ *    SetInputArrayToProcess(0, ...) (proxy property SensorArray: scanner positions, which scan
+ *    data carries), by a vote of the point's neighbours weighted by how face-on they are seen,
+ *    so that points seen at grazing angles follow them (Filters/Core/lboOrientation.h).
+ *    Consistent stays the default because most clouds carry no sensor position.
  * With KeepInputNormals on, valid input `Normals` (3 components, finite, non-zero) are passed
- * through (normalised) instead.
+ * through (normalised) instead. With it off and Consistent orientation, valid input Normals
+ * still give the sign, point by point, to the normals estimated here (instead of the
+ * propagation: the input's sign is what the data's producer meant, and one wrong edge of the
+ * spanning tree cannot flip a region); Centroid and Viewpoint are explicit choices and keep their
+ * rule. In a distributed (MPI) run Viewpoint and the input's signs are not available yet: the
+ * pieces orient Consistent, with a warning.
  *
  * Input: any data set; only the points are used. Output: the input as a vtkPolyData
  * (vtkLaplaceBeltramiFilter) with all its point data, plus the point array `Normals`
@@ -77,18 +87,30 @@ public:
   {
     Consistent = 0,
     Centroid = 1,
-    NoOrientation = 2
+    NoOrientation = 2,
+    TowardsViewpoint = 3
   };
 
   ///@{
   /**
-   * How the sign of the normals is chosen: Consistent (0, default), Centroid (1) or None (2).
+   * How the sign of the normals is chosen: Consistent (0, default), Centroid (1), None (2) or
+   * Viewpoint (3).
    */
-  vtkSetClampMacro(Orientation, int, Consistent, NoOrientation);
+  vtkSetClampMacro(Orientation, int, Consistent, TowardsViewpoint);
   vtkGetMacro(Orientation, int);
   void SetOrientationToConsistent() { this->SetOrientation(Consistent); }
   void SetOrientationToCentroid() { this->SetOrientation(Centroid); }
   void SetOrientationToNone() { this->SetOrientation(NoOrientation); }
+  void SetOrientationToViewpoint() { this->SetOrientation(TowardsViewpoint); }
+  ///@}
+
+  ///@{
+  /**
+   * The sensor position of the Viewpoint orientation, in the input's coordinates, used when no
+   * sensor array is selected. Default (0, 0, 0).
+   */
+  vtkSetVector3Macro(Viewpoint, double);
+  vtkGetVector3Macro(Viewpoint, double);
   ///@}
 
   ///@{
@@ -116,6 +138,7 @@ protected:
   int RobustIterations = 0;
   double RobustScale = 0.5;
   int Orientation = Consistent;
+  double Viewpoint[3] = { 0.0, 0.0, 0.0 };
   bool KeepInputNormals = false;
 
 private:

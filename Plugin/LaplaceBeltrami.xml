@@ -169,7 +169,8 @@
           <DataType value="vtkImageData"/>
           <DataType value="vtkRectilinearGrid"/>
         </DataTypeDomain>
-        <Documentation>Any point set: a point cloud, a mesh or a grid; only its points are used (and its Normals with KeepInputNormals).</Documentation>
+        <InputArrayDomain name="sensor_array" attribute_type="point" number_of_components="3" optional="1"/>
+        <Documentation>Any point set: a point cloud, a mesh or a grid; only its points are used (its Normals for the sign or with KeepInputNormals, and the SensorArray for the Viewpoint orientation).</Documentation>
       </InputProperty>
       <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
                          number_of_elements="1" default_values="20">
@@ -182,9 +183,24 @@
           <Entry value="0" text="Consistent"/>
           <Entry value="1" text="Centroid"/>
           <Entry value="2" text="None"/>
+          <Entry value="3" text="Viewpoint"/>
         </EnumerationDomain>
-        <Documentation>How the sign is chosen. Consistent (default): neighbours agree, propagated along a spanning tree of the neighbour graph from the highest point (outwards on closed surfaces). Centroid: away from the cloud's centroid. None: as the eigensolver gives.</Documentation>
+        <Documentation>How the sign is chosen. Consistent (default): neighbours agree, propagated along a spanning tree of the neighbour graph from the highest point (outwards on closed surfaces); when the input has valid Normals and KeepInputNormals is off, each estimated normal takes the sign of the input's instead. Centroid: away from the cloud's centroid. None: as the eigensolver gives. Viewpoint: towards the sensor that saw each point (the SensorArray per point, or the Viewpoint position), by a vote of the point's neighbours weighted by how face-on they are seen, so that points seen at grazing angles follow them. Viewpoint is not distributed yet: in an MPI run the pieces orient Consistent, with a warning.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="Viewpoint" command="SetViewpoint"
+                            number_of_elements="3" default_values="0 0 0">
+        <Documentation>The sensor position (input coordinates) of the Viewpoint orientation, used when no SensorArray is selected. Default (0, 0, 0).</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="SensorArray" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 0 None">
+        <ArrayListDomain name="array_list" input_domain_name="sensor_array" none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>For the Viewpoint orientation: a 3-component point array with the position of the sensor that saw each point (scanner data carries it). None (default): the Viewpoint position for every point.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="KeepInputNormals" command="SetKeepInputNormals"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>

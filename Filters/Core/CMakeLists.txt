@@ -16,6 +16,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboMerge.cxx
   lboNeighbors.cxx
   lboNormals.cxx
+  lboOrientation.cxx
   lboOrdering.cxx
   lboPlacement.cxx
   lboSignatures.cxx

@@ -276,7 +276,10 @@ def normals(points, normals=None, **settings):
     neighbours, consistently oriented (outward on closed surfaces).
 
     points: (N, 3) float32/float64 array (C or Fortran order) or a vtkPointSet.
-    normals: optional (N, 3) input normals, used with keep_input_normals=True.
+    normals: optional (N, 3) input normals: passed through with keep_input_normals=True;
+    otherwise, with the default orientation (consistent), each estimated normal takes the sign
+    of the given one at its point. orientation="viewpoint" with viewpoint=(x, y, z) turns them
+    towards that sensor position.
     Returns an (N, 3) float64 array of unit vectors.
     """
     data = _input(points, normals)

@@ -9,6 +9,7 @@ add_executable(lboCoreTests
   lboTestMerge.cxx
   lboTestNeighbors.cxx
   lboTestOrdering.cxx
+  lboTestOrientation.cxx
   lboTestPlacement.cxx
   lboTestProperties.cxx
   lboTestRobustness.cxx

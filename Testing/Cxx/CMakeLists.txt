@@ -18,5 +18,6 @@ vtk_test_cxx_executable(LaplaceBeltramiFiltersCxxTests tests)
 # The determinism test runs the filters' SMP schedule (Filters/vtkLaplaceBeltramiSchedule.h, a
 # private header on the core's types) directly, to check the thread counts it compares.
 target_include_directories(LaplaceBeltramiFiltersCxxTests PRIVATE
-  "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Filters/Core")
+  "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Filters/Core"
+  "${PROJECT_SOURCE_DIR}/Testing/Core")
 target_link_libraries(LaplaceBeltramiFiltersCxxTests PRIVATE Eigen3::Eigen)
