@@ -21,7 +21,8 @@
  *    rule) and antisymmetric, so the fluxes sum to zero;
  * 4. Poisson: S phi = -A div X, shifted by its mean deviation from the chord to the nearest
  *    source on a ring of 3 to 6 sqrt(t) around the sources (where the chord is the geodesic
- *    distance and the heat step's rounding at the sources has settled), clamped at 0.
+ *    distance and the heat step's rounding at the sources has settled; points of another sheet,
+ *    whose phi exceeds the chord, are left out), clamped at 0.
  * The error falls as h on regular samples and about as h^(2/3) on i.i.d. random ones, on the
  * sphere, the square, the folded square (an isometry) and the cylinder alike (README,
  * Applications: the geodesic-distance tables).

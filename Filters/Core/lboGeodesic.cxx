@@ -141,8 +141,8 @@ Eigen::VectorXd HeatFlux::Divergence(const Eigen::Matrix3Xd& x) const
   return b;
 }
 
-SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi,
-  const Points& sources, double inner, double outer, double below, const std::vector<Index>& rows)
+SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi, const Points& sources,
+  double inner, double outer, double lowest, double slack, const std::vector<Index>& rows)
 {
   SourceRing ring;
   if (sources.cols() == 0)
@@ -156,13 +156,13 @@ SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi,
   for (Index r = 0; r < count; ++r)
   {
     const Index q = rows.empty() ? r : rows[static_cast<std::size_t>(r)];
-    if (!(phi[q] <= below))
+    if (!(phi[q] <= lowest + outer + slack))
     {
-      continue;
+      continue; // farther than the ring
     }
     search.Nearest(points.col(q), 1, ids, dist2);
     const double d = std::sqrt(dist2[0]);
-    if (d >= inner && d <= outer)
+    if (d >= inner && d <= outer && phi[q] <= lowest + d + slack)
     {
       ring.Sum += phi[q] - d;
       ring.Count += 1.0;
@@ -249,8 +249,8 @@ Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorX
   }
   const double lowest = distance.minCoeff();
   const double root = std::sqrt(this->HeatTime);
-  const SourceRing ring = RingDeviation(this->Flux.GetPoints(), distance, at, RingInner * root,
-    RingOuter * root, lowest + 2.0 * RingOuter * root, {});
+  const SourceRing ring = RingDeviation(
+    this->Flux.GetPoints(), distance, at, RingInner * root, RingOuter * root, lowest, root, {});
   distance = (distance.array() - ring.Shift(lowest)).cwiseMax(0.0);
   return Status::Success();
 }

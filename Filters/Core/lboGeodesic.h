@@ -39,7 +39,8 @@
  *    Poisson solution keeps that rounding as a constant offset of about 0.6 h beyond it (so
  *    shifting the smallest value to 0 left every distance short by 0.6 h). Near a source the chord
  *    is the geodesic distance, so phi is shifted by its mean deviation from the chord to the
- *    nearest source on the ring RingInner sqrt(t) <= |q - s| <= RingOuter sqrt(t), and clamped at
+ *    nearest source on the ring RingInner sqrt(t) <= |q - s| <= RingOuter sqrt(t) (leaving out
+ *    points whose phi exceeds the chord by more than sqrt(t): not on the source's sheet), clamped at
  *    0 (values within the ring's inner radius stay within about 0.3 h of the chord). On a cloud too
  *    small for the ring (no point in it) the smallest value is shifted to 0 as before.
  * Both matrices are factorized once in Prepare; Distance then costs two solves per call, so new
@@ -117,11 +118,13 @@ struct SourceRing
   double Shift(double fallback) const { return this->Count > 0.0 ? this->Sum / this->Count : fallback; }
 };
 
-/// The sums of SourceRing over the `rows` (every point when empty) q with phi_q <= below (a
-/// cheap bound that skips far points) and inner <= |q - s(q)| <= outer. Sums of disjoint sets
-/// of rows (a rank's owned points) add up to those of their union.
+/// The sums of SourceRing over the `rows` (every point when empty) q with inner <= |q - s(q)| <=
+/// outer and phi_q <= lowest + |q - s(q)| + slack (`lowest` the smallest phi): a point whose
+/// distance exceeds the chord by more than the slack is not on the source's own sheet (the other
+/// face of a thin part, across a gap), where the chord is no geodesic. Sums of disjoint sets of
+/// rows (a rank's owned points) add up to those of their union.
 SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi, const Points& sources,
-  double inner, double outer, double below, const std::vector<Index>& rows);
+  double inner, double outer, double lowest, double slack, const std::vector<Index>& rows);
 
 class HeatGeodesics
 {

@@ -307,7 +307,7 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     }
     const double root = std::sqrt(time);
     ring = lbo::RingDeviation(onPiece.Merged->GetPoints(), phiPiece, sourcesAt,
-      lbo::RingInner * root, lbo::RingOuter * root, least + 2.0 * lbo::RingOuter * root, rows);
+      lbo::RingInner * root, lbo::RingOuter * root, least, root, rows);
   }
   const Eigen::MatrixXd sums = SumOverRanks(Eigen::RowVector2d(ring.Sum, ring.Count));
   ring.Sum = sums(0, 0);

@@ -145,26 +145,33 @@ TEST(Geodesic, IrregularFlatShapesWithinTarget)
 }
 
 // The ring's sums over disjoint sets of rows add up to those of all rows (what a distributed run
-// relies on), only points on the ring count, and a ring without points falls back to the given
-// value.
+// relies on), only points on the ring count, and not those whose phi exceeds the chord by more
+// than the slack (another sheet), and a ring without points falls back to the given value.
 TEST(Geodesic, SourceRingSums)
 {
-  Points p(3, 5);
-  p << 0.0, 1.0, 2.0, 3.0, 10.0, //
-    0.0, 0.0, 0.0, 0.0, 0.0,      //
-    0.0, 0.0, 0.0, 0.0, 0.0;
-  const Eigen::VectorXd phi = (Eigen::VectorXd(5) << 0.5, 1.5, 2.25, 3.5, 9.0).finished();
+  Points p(3, 6);
+  p << 0.0, 1.0, 2.0, 3.0, 10.0, 0.0, //
+    0.0, 0.0, 0.0, 0.0, 0.0, 0.0,      //
+    0.0, 0.0, 0.0, 0.0, 0.0, 2.0;
+  // Point 5 is 2 from the source as the chord goes but 6 along its sheet (phi - lowest = 5.5).
+  const Eigen::VectorXd phi = (Eigen::VectorXd(6) << 0.5, 1.5, 2.25, 3.6, 9.0, 6.0).finished();
   Points source(3, 1);
   source << 0.0, 0.0, 0.0;
-  const SourceRing all = RingDeviation(p, phi, source, 0.5, 3.0, 100.0, {});
+  const double lowest = 0.5, slack = 1.0;
+  const SourceRing all = RingDeviation(p, phi, source, 0.5, 3.0, lowest, slack, {});
   EXPECT_DOUBLE_EQ(all.Count, 3.0); // points 1, 2, 3
-  EXPECT_DOUBLE_EQ(all.Shift(-1.0), (0.5 + 0.25 + 0.5) / 3.0);
-  const SourceRing a = RingDeviation(p, phi, source, 0.5, 3.0, 100.0, { 0, 1 });
-  const SourceRing b = RingDeviation(p, phi, source, 0.5, 3.0, 100.0, { 2, 3, 4 });
+  EXPECT_DOUBLE_EQ(all.Shift(-1.0), (0.5 + 0.25 + 0.6) / 3.0);
+  const SourceRing a = RingDeviation(p, phi, source, 0.5, 3.0, lowest, slack, { 0, 1 });
+  const SourceRing b = RingDeviation(p, phi, source, 0.5, 3.0, lowest, slack, { 2, 3, 4, 5 });
   EXPECT_DOUBLE_EQ(a.Sum + b.Sum, all.Sum);
   EXPECT_DOUBLE_EQ(a.Count + b.Count, all.Count);
-  EXPECT_DOUBLE_EQ(RingDeviation(p, phi, source, 0.5, 3.0, 2.0, {}).Count, 1.0); // phi <= 2
-  EXPECT_DOUBLE_EQ(RingDeviation(p, phi, source, 4.0, 5.0, 100.0, {}).Shift(-1.0), -1.0);
+  // A slack of 0 keeps only the points whose phi - lowest is at most their chord: 1 and 2.
+  EXPECT_DOUBLE_EQ(RingDeviation(p, phi, source, 0.5, 3.0, lowest, 0.0, {}).Count, 2.0);
+  // Point 5 (phi - lowest = 5.5 against a chord of 2) stays out with a slack of 3, counts with 4.
+  EXPECT_DOUBLE_EQ(RingDeviation(p, phi, source, 0.5, 3.0, lowest, 3.0, {}).Count, 3.0);
+  EXPECT_DOUBLE_EQ(RingDeviation(p, phi, source, 0.5, 3.0, lowest, 4.0, {}).Count, 4.0);
+  EXPECT_DOUBLE_EQ(
+    RingDeviation(p, phi, source, 4.0, 5.0, lowest, slack, {}).Shift(-1.0), -1.0);
 }
 
 // New sources reuse the factorizations: the same as a freshly prepared solver.
