@@ -34,8 +34,8 @@
  * still give the sign, point by point, to the normals estimated here (instead of the
  * propagation: the input's sign is what the data's producer meant, and one wrong edge of the
  * spanning tree cannot flip a region); Centroid and Viewpoint are explicit choices and keep their
- * rule. In a distributed (MPI) run Viewpoint and the input's signs are not available yet: the
- * pieces orient Consistent, with a warning.
+ * rule. Neither is distributed yet: in an MPI run, Viewpoint gives a warning and the pieces
+ * orient Consistent, and Consistent propagates without the input's signs.
  *
  * Input: any data set; only the points are used. Output: the input as a vtkPolyData
  * (vtkLaplaceBeltramiFilter) with all its point data, plus the point array `Normals`
