@@ -3,6 +3,7 @@
 # by the core tests.
 add_library(LaplaceBeltramiCore STATIC
   lboApply.cxx
+  lboBoundary.cxx
   lboCells.cxx
   lboCholmod.cxx
   lboCloud.cxx

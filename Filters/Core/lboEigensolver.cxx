@@ -2,6 +2,7 @@
 #include "lboEigensolver.h"
 
 #include "lboBlockEigensolver.h"
+#include "lboBoundary.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
@@ -173,32 +174,8 @@ Status ShiftInvertLanczos(const SparseMatrix& m, double sigma, const EigenOption
 DisjointBasis ConstantModes(const SparseMatrix& s, const Eigen::VectorXd& sqrtMass)
 {
   const Index n = s.rows();
-  std::vector<Index> component(n, -1);
-  std::vector<Index> stack;
   Index count = 0;
-  for (Index seed = 0; seed < n; ++seed)
-  {
-    if (component[seed] >= 0)
-    {
-      continue;
-    }
-    component[seed] = count;
-    stack.assign(1, seed);
-    while (!stack.empty())
-    {
-      const Index k = stack.back();
-      stack.pop_back();
-      for (SparseMatrix::InnerIterator it(s, k); it; ++it)
-      {
-        if (it.value() != 0.0 && component[it.row()] < 0)
-        {
-          component[it.row()] = count;
-          stack.push_back(it.row());
-        }
-      }
-    }
-    ++count;
-  }
+  const std::vector<Index> component = ConnectedComponents(s, count);
   const Eigen::VectorXd rowSums = s * Eigen::VectorXd::Ones(n);
   double largest = 0.0;
   for (Index k = 0; k < s.outerSize(); ++k)
@@ -740,6 +717,54 @@ EigenResult Smallest(
   FixSigns(result.Vectors);
   return result;
 }
+
+// Smallest on the rows options.Dirichlet leaves (lboBoundary.h), the eigenvectors expanded
+// with 0 on the flagged rows; Smallest itself without flags or when none is set.
+EigenResult SmallestFree(
+  const SparseMatrix& stiffness, const Eigen::VectorXd& mass, const EigenOptions& options)
+{
+  const Index n = stiffness.rows();
+  const std::vector<Index> free =
+    options.Dirichlet ? FreeRows(*options.Dirichlet) : std::vector<Index>();
+  const Index m = static_cast<Index>(free.size());
+  EigenOptions reduced = options;
+  reduced.Dirichlet = nullptr;
+  EigenResult result;
+  if (!options.Dirichlet || (m == n && static_cast<Index>(options.Dirichlet->size()) == n))
+  {
+    return Smallest(stiffness, mass, reduced);
+  }
+  if (static_cast<Index>(options.Dirichlet->size()) != n || options.NumberOfEigenpairs > m)
+  {
+    result.Outcome = Status::Failure(static_cast<Index>(options.Dirichlet->size()) != n
+        ? "the Dirichlet flags must have one entry per row"
+        : "with the Dirichlet boundary condition the number of eigenpairs must not exceed the " +
+          std::to_string(m) + " points off the boundary");
+    return result;
+  }
+  Eigen::VectorXd freeMass(m);
+  Points coordinates(3, options.Coordinates ? m : 0);
+  for (Index k = 0; k < m; ++k)
+  {
+    freeMass[k] = mass[free[k]];
+    if (options.Coordinates)
+    {
+      coordinates.col(k) = options.Coordinates->col(free[k]);
+    }
+  }
+  reduced.Coordinates = options.Coordinates ? &coordinates : nullptr;
+  result = Smallest(RestrictSymmetric(stiffness, free), freeMass, reduced);
+  if (result.Outcome.Ok)
+  {
+    Eigen::MatrixXd vectors = Eigen::MatrixXd::Zero(n, result.Vectors.cols());
+    for (Index k = 0; k < m; ++k)
+    {
+      vectors.row(free[k]) = result.Vectors.row(k);
+    }
+    result.Vectors.swap(vectors);
+  }
+  return result;
+}
 }
 
 EigenResult SmallestEigenpairs(
@@ -749,7 +774,7 @@ EigenResult SmallestEigenpairs(
   // become a failed outcome.
   try
   {
-    return Smallest(stiffness, mass, options);
+    return SmallestFree(stiffness, mass, options);
   }
   catch (const std::bad_alloc&)
   {

@@ -58,6 +58,8 @@
 #include "lboHeatKernel.h"
 #include "lboOrdering.h"
 
+#include <vector>
+
 namespace lbo
 {
 enum class FactorizationType
@@ -113,6 +115,11 @@ struct EigenOptions
   /// Called by the block solver after every block iteration at which it checked convergence,
   /// with the fraction of the wanted pairs that have converged (0 to 1).
   std::function<void(double)> Progress;
+  /// Dirichlet boundary condition (lboBoundary.h): one flag per row, 1 where h = 0 (the
+  /// boundary points). Those rows and columns are removed before the solve (every solver and
+  /// spectrum slicing then run on the reduced pencil) and get 0 in every eigenvector;
+  /// NumberOfEigenpairs must not exceed the rows left. Not owned; nullptr (default): Neumann.
+  const std::vector<unsigned char>* Dirichlet = nullptr;
   /// Spectrum slicing only: called when a slice starts, with its number (0 is the slice below the
   /// spectrum) and the pairs accepted so far (beyond the zero modes), for a progress message.
   std::function<void(Index slice, Index accepted)> SliceStarted;
@@ -151,7 +158,7 @@ struct EigenResult
   Eigen::MatrixXd Vectors; ///< N x NumberOfEigenpairs, A-orthonormal columns
 };
 
-/// Requires 1 <= NumberOfEigenpairs <= N, S symmetric and every mass entry finite and > 0 (the
+/// Requires 1 <= NumberOfEigenpairs <= N (with Dirichlet, the rows not flagged), S symmetric and every mass entry finite and > 0 (the
 /// counts and the mass are checked: a violation gives a failed outcome, not a crash). Never
 /// throws: an exception inside (out of memory, Spectra's own errors) gives a failed outcome.
 EigenResult SmallestEigenpairs(const SparseMatrix& stiffness, const Eigen::VectorXd& mass,

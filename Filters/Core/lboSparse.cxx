@@ -62,4 +62,36 @@ void LaplacianRow(Index i, const SparseRow& weights, SparseRow& row)
     }
   }
 }
+
+std::vector<Index> ConnectedComponents(const SparseMatrix& s, Index& count)
+{
+  const Index n = s.rows();
+  std::vector<Index> component(n, -1);
+  std::vector<Index> stack;
+  count = 0;
+  for (Index seed = 0; seed < n; ++seed)
+  {
+    if (component[seed] >= 0)
+    {
+      continue;
+    }
+    component[seed] = count;
+    stack.assign(1, seed);
+    while (!stack.empty())
+    {
+      const Index k = stack.back();
+      stack.pop_back();
+      for (SparseMatrix::InnerIterator it(s, k); it; ++it)
+      {
+        if (it.value() != 0.0 && component[it.row()] < 0)
+        {
+          component[it.row()] = count;
+          stack.push_back(it.row());
+        }
+      }
+    }
+    ++count;
+  }
+  return component;
+}
 }

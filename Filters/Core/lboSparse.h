@@ -26,6 +26,10 @@ SparseMatrix PackSymmetricRows(std::vector<SparseRow>& rows);
 /// Builds the row of a graph Laplacian S = D - W from the off-diagonal weights w_ij > 0 of row
 /// i, given sorted by column: S_ij = -w_ij, S_ii = sum_j w_ij.
 void LaplacianRow(Index i, const SparseRow& weights, SparseRow& row);
+
+/// The connected components of the graph of a symmetric matrix (i ~ j when S_ij != 0): the
+/// component of every row, numbered 0 .. count - 1 by their first row; `count` gets their number.
+std::vector<Index> ConnectedComponents(const SparseMatrix& s, Index& count);
 }
 
 #endif

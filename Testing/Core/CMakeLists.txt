@@ -1,6 +1,7 @@
 # GoogleTest tests of the VTK-free core, with analytic ground truth.
 add_executable(lboCoreTests
   lboTestApply.cxx
+  lboTestBoundary.cxx
   lboTestCells.cxx
   lboTestEigensolver.cxx
   lboTestFiniteVolume.cxx

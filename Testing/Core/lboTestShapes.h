@@ -325,6 +325,44 @@ inline Points RandomTorus(Index n, double major, double minor, unsigned seed)
   return p;
 }
 
+/// n i.i.d. uniform points in the open unit disk (z = 0) or on the open upper unit hemisphere
+/// (z > 0), followed by a rim of points evenly spaced on the unit circle z = 0 at the interior's
+/// mean spacing sqrt(area / n) (area pi or 2 pi), so that the sampled boundary is where the
+/// analytic problem puts it. `rim` (optional) gets the number of rim points (the last ones).
+inline Points RandomCapWithRim(Index n, bool hemisphere, unsigned seed, Index* rim = nullptr)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g;
+  const double area = hemisphere ? 2.0 * M_PI : M_PI;
+  const Index m = static_cast<Index>(std::lround(2.0 * M_PI / std::sqrt(area / static_cast<double>(n))));
+  Points p(3, n + m);
+  for (Index i = 0; i < n; ++i)
+  {
+    if (hemisphere)
+    {
+      Eigen::Vector3d v(g(rng), g(rng), g(rng));
+      v.z() = std::abs(v.z());
+      p.col(i) = v.normalized();
+    }
+    else
+    {
+      const double r = std::sqrt(u(rng)), phi = 2.0 * M_PI * u(rng);
+      p.col(i) = Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), 0.0);
+    }
+  }
+  for (Index j = 0; j < m; ++j)
+  {
+    const double phi = 2.0 * M_PI * static_cast<double>(j) / static_cast<double>(m);
+    p.col(n + j) = Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.0);
+  }
+  if (rim)
+  {
+    *rim = m;
+  }
+  return p;
+}
+
 /// The graph Laplacian of a path of n nodes: eigenvalues 2 - 2 cos(pi k / n), k = 0..n-1.
 inline SparseMatrix PathLaplacian(Index n)
 {
