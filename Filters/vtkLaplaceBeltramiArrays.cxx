@@ -19,6 +19,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -146,13 +147,18 @@ std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOp
 {
   vtkFieldData* fd = input->GetFieldData();
   std::string why;
-  const auto compare = [&](const char* name, const char* mine)
+  // `unrecorded`: what a missing record means (nullptr: anything).
+  const auto compare = [&](const char* name, const char* mine, const char* unrecorded = nullptr)
   {
     auto* recorded = vtkStringArray::SafeDownCast(fd ? fd->GetAbstractArray(name) : nullptr);
-    if (why.empty() && recorded && recorded->GetNumberOfValues() > 0 && recorded->GetValue(0) != mine)
+    const bool has = recorded && recorded->GetNumberOfValues() > 0;
+    const std::string value =
+      has ? std::string(recorded->GetValue(0)) : std::string(unrecorded ? unrecorded : mine);
+    if (why.empty() && value != mine)
     {
-      why = std::string("they were made with ") + name + " " + recorded->GetValue(0) +
-        " (the input's field data) and this filter's " + name + " is " + mine;
+      why = std::string("they were made with ") + name + " " + value +
+        (has ? " (the input's field data)" : " (none is recorded in the input's field data)") +
+        " and this filter's " + name + " is " + mine;
     }
   };
   if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
@@ -163,6 +169,12 @@ std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOp
   if (o && withOperator)
   {
     compare("OperatorType", o->GetOperatorTypeAsString());
+  }
+  // An eigenbasis without a recorded boundary condition is Neumann's (made before the setting).
+  auto* spectral = vtkLaplaceBeltramiSpectralAlgorithm::SafeDownCast(self);
+  if (spectral && withOperator)
+  {
+    compare("BoundaryCondition", spectral->GetBoundaryConditionAsString(), "Neumann");
   }
   return why;
 }

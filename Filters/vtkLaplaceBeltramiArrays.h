@@ -41,8 +41,9 @@ constexpr const char* AreaElementName = "AreaElement";
 std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*& selected);
 
 /// Empty, or why the input's reusable arrays (AreaElement, eigenvectors) were made with other
-/// settings than the filter's: the AreaMethod (and with `withOperator` the OperatorType) recorded
-/// in its field data.
+/// settings than the filter's: the AreaMethod (and with `withOperator` the OperatorType and, for
+/// a spectral filter, the BoundaryCondition, Neumann when none is recorded) recorded in its field
+/// data.
 std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOperator);
 
 /// Removes the arrays named `prefix` followed by three digits (a family such as Eigenvector_000,

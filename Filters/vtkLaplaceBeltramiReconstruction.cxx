@@ -3,6 +3,7 @@
 
 #include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiArrays.h"
+#include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
@@ -26,6 +27,19 @@ void vtkLaplaceBeltramiReconstruction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfBases: " << this->NumberOfBases << "\n";
+}
+
+std::string vtkLaplaceBeltramiReconstruction::CheckSettings()
+{
+  const std::string previous = internals::FirstOutOfRange(
+    this->Superclass::CheckSettings(), { vtkLaplaceBeltramiSetting(NumberOfBases) });
+  if (!previous.empty() || this->BoundaryCondition != Dirichlet)
+  {
+    return previous;
+  }
+  return "BoundaryCondition is Dirichlet, whose eigenvectors are all 0 on the boundary points, so "
+         "they cannot rebuild the positions there (the boundary would collapse to the origin); "
+         "set BoundaryCondition to Neumann";
 }
 
 int vtkLaplaceBeltramiReconstruction::Execute(vtkLaplaceBeltramiRequest& request)

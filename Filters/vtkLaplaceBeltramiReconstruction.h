@@ -32,6 +32,9 @@
  * on every rank), and each rank's output is its own points as in the serial output, to
  * round-off. The number of points of all ranks then bounds NumberOfBases.
  *
+ * BoundaryCondition must be Neumann (the default): a Dirichlet basis is 0 on the boundary
+ * points, so it cannot rebuild their positions; the filter refuses it with an error.
+ *
  * @sa vtkLaplaceBeltramiEigenvectors
  */
 #ifndef vtkLaplaceBeltramiReconstruction_h
@@ -63,6 +66,7 @@ protected:
   ~vtkLaplaceBeltramiReconstruction() override = default;
 
   const char* GetFailurePrefix() const override { return "Cannot reconstruct"; }
+  std::string CheckSettings() override;
   int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   int NumberOfBases = 50;

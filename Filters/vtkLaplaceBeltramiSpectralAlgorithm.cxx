@@ -7,18 +7,38 @@
 #include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkStringArray.h"
+
 namespace internals = vtkLaplaceBeltramiInternals;
 
 void vtkLaplaceBeltramiSpectralAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PairsPerSlice: " << this->PairsPerSlice << "\n";
+  os << indent << "BoundaryCondition: " << this->GetBoundaryConditionAsString() << "\n";
+}
+
+const char* vtkLaplaceBeltramiSpectralAlgorithm::GetBoundaryConditionAsString() const
+{
+  return this->BoundaryCondition == Dirichlet ? "Dirichlet" : "Neumann";
 }
 
 std::string vtkLaplaceBeltramiSpectralAlgorithm::CheckSettings()
 {
   return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
-    { vtkLaplaceBeltramiSetting(PairsPerSlice) });
+    { vtkLaplaceBeltramiSetting(PairsPerSlice), vtkLaplaceBeltramiSetting(BoundaryCondition) });
+}
+
+void vtkLaplaceBeltramiSpectralAlgorithm::RecordSettings(
+  vtkFieldData* fd, bool cells, double kernelWidth)
+{
+  this->Superclass::RecordSettings(fd, cells, kernelWidth);
+  vtkNew<vtkStringArray> condition;
+  condition->SetName("BoundaryCondition");
+  condition->InsertNextValue(this->GetBoundaryConditionAsString());
+  fd->AddArray(condition);
 }
 
 bool vtkLaplaceBeltramiSpectralAlgorithm::GetBasis(vtkLaplaceBeltramiRequest& request, int count,

@@ -6,8 +6,9 @@
  *
  * Eigenvectors computes the eigenpairs; Reconstruction, SpectralFilter and Signatures take the
  * first ones from their input when it holds them (`Eigenvector_000` ..., `AreaElement` and the
- * field data `Eigenvalues`, made with the same AreaMethod and OperatorType as recorded in the
- * input's field data) and compute them otherwise, on a serial or a distributed cloud alike.
+ * field data `Eigenvalues`, made with the same AreaMethod, OperatorType and BoundaryCondition as
+ * recorded in the input's field data; a basis without a recorded BoundaryCondition is Neumann)
+ * and compute them otherwise, on a serial or a distributed cloud alike.
  *
  * @sa vtkLaplaceBeltramiEigenvectors vtkLaplaceBeltramiOperatorAlgorithm
  */
@@ -42,12 +43,40 @@ public:
   vtkGetMacro(PairsPerSlice, int);
   ///@}
 
+  enum BoundaryConditions
+  {
+    Neumann = 0,
+    Dirichlet = 1
+  };
+
+  ///@{
+  /**
+   * The boundary condition of the eigenproblem on an open surface (Filters/Core/lboBoundary.h),
+   * for both operators: Neumann (0, the default: no flux across the boundary, the operators as
+   * assembled; the constant mode is the zero eigenvalue of every connected component) or
+   * Dirichlet (1: h = 0 on the `BoundaryPoints`, whose rows and columns are removed before the
+   * eigensolve; they carry 0 in every eigenvector, and a component with boundary points has no
+   * zero eigenvalue; a closed component keeps its zero, with a warning). Neumann is the default
+   * because it is what the operators are and what a shape descriptor wants (every point free);
+   * Dirichlet gives the vibration modes of a clamped membrane. Recorded in the output's field
+   * data (BoundaryCondition). Reconstruction, which rebuilds the positions, refuses Dirichlet;
+   * so does the distributed eigensolve (an error). The heat geodesics keep their own boundary
+   * condition (vtkLaplaceBeltramiGeodesicDistance).
+   */
+  vtkSetClampMacro(BoundaryCondition, int, Neumann, Dirichlet);
+  vtkGetMacro(BoundaryCondition, int);
+  void SetBoundaryConditionToNeumann() { this->SetBoundaryCondition(Neumann); }
+  void SetBoundaryConditionToDirichlet() { this->SetBoundaryCondition(Dirichlet); }
+  const char* GetBoundaryConditionAsString() const;
+  ///@}
+
 
 protected:
   vtkLaplaceBeltramiSpectralAlgorithm() = default;
   ~vtkLaplaceBeltramiSpectralAlgorithm() override = default;
 
   std::string CheckSettings() override;
+  void RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth) override;
 
   /// The filters on the eigenbasis run distributed in Execute (GetBasis), on every rank, also one
   /// whose piece is empty, and prepare the geometry there when the cloud is not distributed.
@@ -66,6 +95,7 @@ protected:
     bool values, bool spacing);
 
   int PairsPerSlice = 0;
+  int BoundaryCondition = Neumann;
 
 private:
   vtkLaplaceBeltramiSpectralAlgorithm(const vtkLaplaceBeltramiSpectralAlgorithm&) = delete;

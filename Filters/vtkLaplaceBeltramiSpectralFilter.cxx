@@ -53,12 +53,19 @@ const char* vtkLaplaceBeltramiSpectralFilter::GetTransferAsString() const
 
 std::string vtkLaplaceBeltramiSpectralFilter::CheckSettings()
 {
-  return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
+  const std::string previous = internals::FirstOutOfRange(this->Superclass::CheckSettings(),
     { vtkLaplaceBeltramiSetting(Method), vtkLaplaceBeltramiSetting(Transfer),
       vtkLaplaceBeltramiSetting(NumberOfBases), vtkLaplaceBeltramiSetting(Cutoff),
       vtkLaplaceBeltramiSetting(TaperWidth), vtkLaplaceBeltramiSetting(BandLow),
       vtkLaplaceBeltramiSetting(BandHigh), vtkLaplaceBeltramiSetting(Gain),
       vtkLaplaceBeltramiSetting(Time), vtkLaplaceBeltramiSetting(ImplicitSteps) });
+  if (!previous.empty() || this->Method != Implicit || this->BoundaryCondition != Dirichlet)
+  {
+    return previous;
+  }
+  return "Method Implicit runs the heat flow of the whole operator, which is Neumann's, so it "
+         "cannot honour BoundaryCondition Dirichlet; use Method Spectral (the eigenbasis of the "
+         "Dirichlet problem) or BoundaryCondition Neumann";
 }
 
 int vtkLaplaceBeltramiSpectralFilter::Execute(vtkLaplaceBeltramiRequest& request)

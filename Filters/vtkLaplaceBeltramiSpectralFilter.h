@@ -31,7 +31,11 @@
  * ImplicitSteps backward-Euler steps (A + (Time / steps) S) f_{j+1} = A f_j with one sparse
  * Cholesky factorization; its transfer is (1 + Time lambda / steps)^-steps, within
  * exp(-x) (exp(x^2 / (2 steps)) - 1) of exp(-x), x = Time lambda. Other transfers with the
- * Implicit method are an error.
+ * Implicit method are an error, and so is BoundaryCondition Dirichlet (the implicit flow is that
+ * of the Neumann operator); Method Spectral honours it through the Dirichlet eigenbasis. Then
+ * LowPass and Heat give 0 on the boundary points (the Dirichlet problem's heat flow: meant for
+ * functions; filtering the positions would pull the boundary to the origin), while BandGain,
+ * which keeps what the basis does not hold, leaves the boundary as it was.
  *
  * Output: the input's cells and all its point data, the points replaced by the filtered ones,
  * the point array `Displacement` (filtered minus input point, 3 components), for a selected

@@ -6,6 +6,7 @@
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
+#include "lboBoundary.h"
 #include "lboMemory.h"
 
 #include "vtkAlgorithm.h"
@@ -133,16 +134,18 @@ std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, 
 }
 
 std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
-  Geometry& g, lbo::SparseMatrix& stiffness)
+  Geometry& g, lbo::SparseMatrix& stiffness, bool boundary)
 {
   std::string why;
   std::vector<double> given;
   bool haveArea = GetAreaElement(input, given, why);
   bool haveCells = false;
   lbo::Cells cells;
-  if (self->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume)
+  const bool finiteVolume =
+    self->GetOperatorType() == vtkLaplaceBeltramiOperatorAlgorithm::FiniteVolume;
+  if (finiteVolume || boundary)
   {
-    const std::string failure = ComputeCells(self, input, g, true, cells);
+    const std::string failure = ComputeCells(self, input, g, finiteVolume, cells);
     if (!failure.empty() || self->GetAbortExecute())
     {
       return failure;
@@ -267,12 +270,32 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointS
     return memory;
   }
   lbo::SparseMatrix stiffness;
-  const std::string failure = BuildOperator(self, input, g, stiffness);
+  const bool dirichlet =
+    self->GetBoundaryCondition() == vtkLaplaceBeltramiSpectralAlgorithm::Dirichlet;
+  const std::string failure = BuildOperator(self, input, g, stiffness, dirichlet);
   if (!failure.empty() || self->GetAbortExecute())
   {
     return failure;
   }
-  const lbo::Index n = g.Size();
+  // Dirichlet: the eigenpairs live on the points off the boundary (the rest are 0).
+  const lbo::Index n = dirichlet ? static_cast<lbo::Index>(lbo::FreeRows(g.Boundary).size())
+                                 : g.Size();
+  if (n == 0)
+  {
+    return "every point is a boundary point (BoundaryPoints), so the Dirichlet boundary "
+           "condition leaves nothing to solve for; use BoundaryCondition Neumann";
+  }
+  if (dirichlet)
+  {
+    const lbo::Index closed = lbo::ComponentsWithoutBoundary(stiffness, g.Boundary);
+    if (closed > 0)
+    {
+      vtkWarningWithObjectMacro(self,
+        << closed << (closed == 1 ? " connected component has" : " connected components have")
+        << " no boundary points, so the Dirichlet boundary condition does not hold it anywhere: "
+           "each keeps a zero eigenvalue (its constant mode), as with Neumann.");
+    }
+  }
   lbo::EigenOptions options;
   options.NumberOfEigenpairs = numberOfEigenpairs;
   options.Eigensolver = solver;
@@ -282,7 +305,8 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointS
   {
     vtkWarningWithObjectMacro(self,
       "Asked for " << numberOfEigenpairs << " " << countName << " of " << n
-                   << (n < g.InputSize() ? " distinct" : "") << " points; computing " << n << ".");
+                   << (dirichlet ? " points off the boundary" : n < g.InputSize() ? " distinct points" : " points")
+                   << "; computing " << n << ".");
     options.NumberOfEigenpairs = n;
   }
   self->SetProgressText("factorization");
@@ -309,6 +333,7 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointS
   };
   options.Progress = [self](double fraction) { self->UpdateProgress(0.6 + 0.3 * fraction); };
   options.PairsPerSlice = self->GetPairsPerSlice();
+  options.Dirichlet = dirichlet ? &g.Boundary : nullptr;
   options.Schedule = MakeSchedule(self);
   // Spectrum slicing: the slice and the pairs found so far beside the progress bar.
   options.SliceStarted = [self, &options](lbo::Index slice, lbo::Index accepted)
@@ -317,7 +342,7 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointS
       " pairs): slice " + std::to_string(slice + 1) + ", " + std::to_string(accepted) + " found";
     self->SetProgressText(text.c_str());
   };
-  spectrum = lbo::SmallestEigenpairs(stiffness, Eigen::Map<const Eigen::VectorXd>(g.Area.data(), n), options);
+  spectrum = lbo::SmallestEigenpairs(stiffness, Eigen::Map<const Eigen::VectorXd>(g.Area.data(), g.Size()), options);
   if (!spectrum.Outcome.Ok)
   {
     return spectrum.Outcome.Message + "; ask for fewer " + countName;

@@ -40,9 +40,11 @@ std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, 
 
 /// Assembles the stiffness matrix S of the filter's OperatorType. The mass A goes into g.Area:
 /// the input's "AreaElement" when it is usable (a warning when it is present but unusable),
-/// else the computed cells' areas. Returns an empty string on success, else what went wrong.
+/// else the computed cells' areas. With `boundary` the cells are computed in any case, for the
+/// boundary flags (g.Boundary) of a Dirichlet eigenproblem. Returns an empty string on success,
+/// else what went wrong.
 std::string BuildOperator(vtkLaplaceBeltramiOperatorAlgorithm* self, vtkPointSet* input,
-  Geometry& g, lbo::SparseMatrix& stiffness);
+  Geometry& g, lbo::SparseMatrix& stiffness, bool boundary = false);
 
 /// Refuses (returns why and what to do) when the operator of the filter, and with
 /// numberOfEigenpairs > 0 the eigensolve (with the filter's PairsPerSlice, its eigenvectors held
@@ -53,7 +55,9 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
   int pairsPerSlice = 0);
 
 /// The NumberOfEigenpairs smallest eigenpairs of the filter's operator on the distinct points
-/// (reduced to their number with a warning when larger). Returns an empty string on success,
+/// (reduced to their number with a warning when larger), under the filter's BoundaryCondition
+/// (Dirichlet: 0 on the boundary points, the count reduced to the points off the boundary; a
+/// warning for every connected component without boundary points). Returns an empty string on success,
 /// else what went wrong and what to do ("ask for fewer <countName>"), for the caller's error
 /// message. Progress runs from 0.6 to 0.9 during the solve (per block iteration; with spectrum
 /// slicing, the progress text names the slice). The filter's PairsPerSlice is passed to the

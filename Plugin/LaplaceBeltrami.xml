@@ -133,12 +133,23 @@
         filters that compute eigenpairs (Eigenvectors, Reconstruction, SpectralFilter,
         Signatures).
       </Documentation>
+      <IntVectorProperty name="BoundaryCondition" command="SetBoundaryCondition"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Neumann"/>
+          <Entry value="1" text="Dirichlet"/>
+        </EnumerationDomain>
+        <Documentation>The boundary condition of the eigenproblem on an open surface, for both operators. Neumann (default): no flux across the boundary, the operator as assembled; every connected component has a zero eigenvalue (its constant mode). Dirichlet: the eigenvectors are 0 on the BoundaryPoints (their rows and columns are removed before the eigensolve), and a component with boundary points has no zero eigenvalue; a closed component keeps its zero, with a warning. Recorded in the output's field data: an input eigenbasis of the other condition is not reused. Reconstruction refuses Dirichlet (it cannot rebuild the boundary's positions), as does the distributed (MPI) eigensolve.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PairsPerSlice" command="SetPairsPerSlice"
                          number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>Spectrum slicing of the block eigensolver: the eigenpairs computed around each shift. 0 (default) chooses automatically: one shift up to 500 pairs beyond the constant modes, slices of 250 above. A positive value slices whenever more pairs than it are wanted. Each slice factorizes the shifted operator once (its inertia proves that no pair is missed or doubled at a slice edge) and holds a basis of about 3 PairsPerSlice + 150 vectors: smaller slices need less memory and more factorizations. The eigenvalues do not depend on it beyond the convergence tolerance. Range 0-10000.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Operator">
+        <Property name="BoundaryCondition"/>
+      </PropertyGroup>
       <PropertyGroup label="Eigensolver">
         <Property name="PairsPerSlice"/>
       </PropertyGroup>

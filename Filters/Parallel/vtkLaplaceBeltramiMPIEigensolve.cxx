@@ -192,6 +192,15 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkPointSet* output, Piece& piece, lbo::slepc::Result& spectrum,
   std::vector<double>& area, double* medianSpacing = nullptr)
 {
+  // The distributed solve has no Dirichlet reduction: refused rather than solved as Neumann.
+  auto* spectral = vtkLaplaceBeltramiSpectralAlgorithm::SafeDownCast(self);
+  if (spectral && spectral->GetBoundaryCondition() == vtkLaplaceBeltramiSpectralAlgorithm::Dirichlet)
+  {
+    vtkErrorWithObjectMacro(self, << what << ": the distributed eigensolve supports only "
+      "BoundaryCondition Neumann, not Dirichlet; set BoundaryCondition to Neumann, or run the "
+      "filter on the whole cloud in one process (e.g. after a merge of the pieces).");
+    return 0;
+  }
   std::set<std::string> injected;
   internals::Geometry g;
   lbo::slepc::Problem problem;

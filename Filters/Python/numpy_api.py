@@ -16,11 +16,19 @@ output window; the filter's warnings become LaplaceBeltramiWarning (Python's `wa
 Conventions (every function):
 - S h = lambda A h: S is the stiffness matrix in weak form (not divided by the area), symmetric
   positive semi-definite, S 1 = 0, off-diagonal entries <= 0 (finite volume); A = diag(areas).
-- The eigenvalues are those of -Delta, ascending, >= 0, one zero per connected component; the
-  eigenvectors are A-orthonormal: vectors.T @ A @ vectors = I.
+- The eigenvalues are those of -Delta, ascending, >= 0, one zero per connected component
+  (Neumann); the eigenvectors are A-orthonormal: vectors.T @ A @ vectors = I.
 - Strong form: -Delta f = A^-1 S f (`S @ f / A.diagonal()`); Delta f = -A^-1 S f.
 - libigl: cotmatrix L = -S (negative semi-definite), massmatrix M = A; its -L h = lambda M h is
   S h = lambda A h. robust-laplacian: (L, M) = (S, A), the same sign and scaling.
+- Boundary conditions: Neumann by default (the operators as assembled, no flux across the
+  boundary). `boundary_condition="dirichlet"` (eigenpairs, signatures, spectral_filter: the
+  filters' BoundaryCondition) holds the eigenvectors at 0 on the boundary points
+  (`area_elements(..., return_boundary=True)`, the filters' BoundaryPoints): their rows and
+  columns of S and A are removed before the eigensolve, every eigenvector is 0 there, and a
+  connected component with boundary points has no zero eigenvalue (a closed one keeps its zero,
+  with a LaplaceBeltramiWarning). `laplacian(..., boundary_condition="dirichlet")` returns those
+  reduced S and A.
 - Rows: S and A have one row per distinct point. When points coincide (closer than 1e-6 of the
   spacing) a group is one row with the group's area; detached outliers have no row. Then S is
   M x M with M < N; `laplacian(..., return_rows=True)` also gives `point_ids` (the input point
@@ -333,7 +341,37 @@ def _matrices(output):
     return S, A
 
 
-def laplacian(points, normals=None, return_rows=False, **settings):
+def _is_dirichlet(boundary_condition):
+    """True for Dirichlet, False for Neumann (by name, any case, or by the filters' number)."""
+    names = {"neumann": False, "dirichlet": True, 0: False, 1: True}
+    key = boundary_condition.lower() if isinstance(boundary_condition, str) else boundary_condition
+    if isinstance(key, (bool, np.bool_)) or key not in names:
+        raise LaplaceBeltramiError("boundary_condition=%r is not a boundary condition; they are: "
+                                   "Neumann (0), Dirichlet (1)" % (boundary_condition,))
+    return names[key]
+
+
+def _dirichlet_rows(output, S, A, rows):
+    """S and A without the rows and columns of the boundary points (BoundaryPoints), and the
+    Rows of what is left (index -1 for the input points on the boundary)."""
+    from scipy import sparse
+
+    if output.GetPointData().GetArray("BoundaryPoints") is None:
+        raise LaplaceBeltramiError("boundary_condition='dirichlet' needs the boundary points, and "
+                                   "this operator was built without cells (a HeatKernel on the "
+                                   "input's AreaElement); drop the input's AreaElement")
+    point_ids = _field_array(output, "StiffnessPointIds")
+    free = np.flatnonzero(_point_array(output, "BoundaryPoints")[point_ids] == 0)
+    S = S[free][:, free].tocsr()
+    A = sparse.diags(A.diagonal()[free], 0, format="dia")
+    if rows is None:
+        return S, A, None
+    reduced = np.full(len(point_ids), -1, dtype=np.int64)
+    reduced[free] = np.arange(len(free))
+    return S, A, Rows(point_ids[free], reduced[rows.index])
+
+
+def laplacian(points, normals=None, return_rows=False, boundary_condition="neumann", **settings):
     """The Laplace-Beltrami operator of a point cloud as SciPy sparse matrices: S, A.
 
     Runs vtkLaplaceBeltramiOperator with ExportOperator on (ComputeMeanCurvature and Smoothing
@@ -357,10 +395,22 @@ def laplacian(points, normals=None, return_rows=False, **settings):
     restricts f to the rows, u[rows.index] expands a solution to every input point (as the
     filters' per-point arrays do; index costs one sparse product in the filter).
 
+    boundary_condition: "neumann" (default: the operator as assembled) or "dirichlet": S and A
+    come reduced, without the rows and columns of the boundary points (the filter's
+    BoundaryPoints), so that eigsh(S, k, M=A, sigma=...) solves the Dirichlet problem (u = 0 on
+    the boundary) and S is positive definite on every component with boundary points. Then
+    M is the number of rows off the boundary; rows.point_ids are their input points and
+    rows.index is -1 for the input points on the boundary: a solution u on the rows is
+    np.where(rows.index >= 0, u[rows.index], 0) on the input points. These are the matrices the
+    eigenpairs(..., boundary_condition="dirichlet") solve, entry for entry (the same rows and
+    columns removed from the same S).
+
     points: (N, 3) array or vtkPointSet; normals: optional (N, 3) normals. Settings: those of
     vtkLaplaceBeltramiOperator, e.g. operator_type="HeatKernel", number_of_neighbors=30.
     """
     import scipy.sparse  # noqa: F401  (before the filter runs: a missing SciPy fails at once)
+
+    dirichlet = _is_dirichlet(boundary_condition)
 
     data = _input(points, normals)
     n = data.GetNumberOfPoints()
@@ -390,8 +440,11 @@ def laplacian(points, normals=None, return_rows=False, **settings):
     else:
         raise LaplaceBeltramiError("could not tell the rows of %d input points apart" % n)
     S, A = _matrices(output)
+    rows = Rows(point_ids, index) if return_rows else None
+    if dirichlet:
+        S, A, rows = _dirichlet_rows(output, S, A, rows)
     if return_rows:
-        return S, A, Rows(point_ids, index)
+        return S, A, rows
     return S, A
 
 
@@ -417,6 +470,9 @@ def eigenpairs(points, k, normals=None, return_areas=False, **settings):
     elements (return_areas=True gives them as a third value). They solve S h = lambda A h for
     laplacian()'s S and A on the rows: vectors[rows.point_ids]. k above 500 is sliced as in the
     filter (pairs_per_slice). k larger than the points is reduced to them, with a warning.
+    boundary_condition="dirichlet": vectors are 0 on the boundary points and solve the reduced
+    laplacian(..., boundary_condition="dirichlet") on its rows; no zero eigenvalue on a
+    component with a boundary (module docstring, Boundary conditions).
 
     points: (N, 3) array or vtkPointSet; normals: optional (N, 3) normals. Settings: those of
     vtkLaplaceBeltramiEigenvectors, e.g. eigensolver="Spectra", operator_type="HeatKernel".

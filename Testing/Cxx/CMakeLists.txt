@@ -2,6 +2,7 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestLaplaceBeltramiAreaElements.cxx
   TestLaplaceBeltramiBadInput.cxx
+  TestLaplaceBeltramiBoundaryCondition.cxx
   TestLaplaceBeltramiCancel.cxx
   TestLaplaceBeltramiDeterminism.cxx
   TestLaplaceBeltramiEigenvectors.cxx

@@ -28,8 +28,11 @@ add_test(NAME Python.NumpyAPIPvpython
   COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewMessages.py" --
           "${LaplaceBeltrami_PVPYTHON}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpyAPI.py")
+add_test(NAME Python.NumpyBoundary
+  COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewMessages.py" --
+          "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpyBoundary.py")
 set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin Python.Shapes
-                     Python.NumpyAPI Python.NumpyAPIPvpython PROPERTIES
+                     Python.NumpyAPI Python.NumpyAPIPvpython Python.NumpyBoundary PROPERTIES
   ENVIRONMENT "PYTHONPATH=${python_path}"
   LABELS "Python"
   TIMEOUT 300)

@@ -19,28 +19,9 @@ from laplacebeltrami import numpy_api  # noqa: E402
 from vtkmodules.util import numpy_support  # noqa: E402
 from vtkmodules.vtkCommonCore import vtkOutputWindow  # noqa: E402
 
+from lbo_shapes import field, point, run, same  # noqa: E402
+
 check = lbo_shapes.Checks("TestNumpyAPI")
-
-
-def run(algorithm, cloud):
-    """The filter run directly on the cloud (a vtkPolyData); returns its output."""
-    algorithm.SetInputData(cloud)
-    algorithm.Update()
-    return algorithm.GetOutput()
-
-
-def point(output, name):
-    return numpy_support.vtk_to_numpy(output.GetPointData().GetArray(name))
-
-
-def field(output, name):
-    return numpy_support.vtk_to_numpy(output.GetFieldData().GetArray(name))
-
-
-def same(a, b):
-    """Bit for bit: the functions run the same filters on the same values."""
-    a, b = np.asarray(a), np.asarray(b)
-    return a.shape == b.shape and a.dtype == b.dtype and np.array_equal(a, b)
 
 
 def same_matrices(first, second):

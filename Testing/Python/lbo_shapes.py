@@ -1,4 +1,5 @@
-"""Generated point clouds and a small check collector for the Python tests and examples."""
+"""Generated point clouds, a small check collector and the helpers the numpy tests share, for the
+Python tests and examples."""
 import math
 
 import numpy as np
@@ -27,6 +28,17 @@ def fibonacci_sphere(n, radius=1.0):
     r = np.sqrt(1.0 - z * z)
     phi = math.pi * (3.0 - math.sqrt(5.0)) * i
     return radius * np.column_stack((r * np.cos(phi), r * np.sin(phi), z))
+
+
+def random_disk_with_rim(n, seed=0):
+    """n i.i.d. points uniform in the unit disk (z = 0), then a rim of points evenly spaced on the
+    unit circle at their mean spacing sqrt(pi / n), as an (n + rim, 3) array."""
+    rng = np.random.default_rng(seed)
+    r, phi = np.sqrt(rng.uniform(0.0, 1.0, n)), rng.uniform(0.0, 2.0 * math.pi, n)
+    rim = int(round(2.0 * math.pi / math.sqrt(math.pi / n)))
+    t = 2.0 * math.pi * np.arange(rim) / rim
+    return np.vstack([np.column_stack((r * np.cos(phi), r * np.sin(phi), np.zeros(n))),
+                      np.column_stack((np.cos(t), np.sin(t), np.zeros(rim)))])
 
 
 def random_torus(n, major=1.0, minor=0.4, seed=0):
@@ -104,6 +116,29 @@ def eight(n, density_ratio=2.0, seed=0):
         keep &= rng.uniform(0.0, density_ratio, len(candidates)) < density
         points = np.vstack((points, candidates[keep]))
     return points[rng.permutation(len(points))[:n]]
+
+
+def run(algorithm, cloud):
+    """The filter run directly on the cloud (a vtkPolyData); returns its output."""
+    algorithm.SetInputData(cloud)
+    algorithm.Update()
+    return algorithm.GetOutput()
+
+
+def point(output, name):
+    """A point array of a filter's output as numpy."""
+    return numpy_support.vtk_to_numpy(output.GetPointData().GetArray(name))
+
+
+def field(output, name):
+    """A field array of a filter's output as numpy."""
+    return numpy_support.vtk_to_numpy(output.GetFieldData().GetArray(name))
+
+
+def same(a, b):
+    """Bit for bit: the numpy functions run the same filters on the same values."""
+    a, b = np.asarray(a), np.asarray(b)
+    return a.shape == b.shape and a.dtype == b.dtype and np.array_equal(a, b)
 
 
 class Checks:
