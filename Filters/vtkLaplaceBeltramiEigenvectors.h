@@ -15,9 +15,11 @@
  * their edge lengths, but uses an input `AreaElement` as its mass.
  *
  * Output port 0: the input (points, cells, all point data passed through) plus point arrays
- * `Eigenvector_000`, `Eigenvector_001`, ... (ascending eigenvalue; 000 is the constant mode),
- * A-orthonormal (sum_i A_i h_j(i) h_l(i) = delta_jl), and field data `Eigenvalues` (the
- * eigenvalues of -Delta, ascending), `OperatorType`, `AreaMethod` and, for the heat kernel,
+ * `Eigenvector_000`, `Eigenvector_001`, ... (ascending eigenvalue; 000 is the constant mode
+ * under the default BoundaryCondition Neumann; under Dirichlet every eigenvector is 0 on the
+ * `BoundaryPoints`, see vtkLaplaceBeltramiSpectralAlgorithm), A-orthonormal
+ * (sum_i A_i h_j(i) h_l(i) = delta_jl), and field data `Eigenvalues` (the eigenvalues of -Delta,
+ * ascending), `OperatorType`, `AreaMethod`, `BoundaryCondition` and, for the heat kernel,
  * `KernelWidth`. Output port 1: a vtkTable with columns `Index` and `Eigenvalue`, for plotting
  * the spectrum. Eigenvalues follow the scale: a cloud scaled by s gives eigenvalues times 1/s^2.
  * Input arrays `Eigenvector_NNN` (of an earlier run) are dropped from the output, so that the

@@ -253,7 +253,8 @@
         or the paper's heat kernel) in the symmetric form S h = lambda A h and computes its
         NumberOfEigenpairs smallest eigenpairs (shift-invert Lanczos). Adds the point arrays
         Eigenvector_000, Eigenvector_001, ... (A-orthonormal, ascending eigenvalue, 000 is the
-        constant mode) and the field data Eigenvalues; the second output is a table of Index and
+        constant mode under BoundaryCondition Neumann; under Dirichlet all are 0 on the
+        BoundaryPoints) and the field data Eigenvalues; the second output is a table of Index and
         Eigenvalue for plotting the spectrum. Uses the input AreaElement and Normals when
         present, else computes and adds them.
       </Documentation>
