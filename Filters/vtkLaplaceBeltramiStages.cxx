@@ -305,7 +305,9 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointS
   {
     vtkWarningWithObjectMacro(self,
       "Asked for " << numberOfEigenpairs << " " << countName << " of " << n
-                   << (dirichlet ? " points off the boundary" : n < g.InputSize() ? " distinct points" : " points")
+                   << (dirichlet                ? " points off the boundary"
+                          : n < g.InputSize() ? " distinct points"
+                                              : " points")
                    << "; computing " << n << ".");
     options.NumberOfEigenpairs = n;
   }
@@ -342,7 +344,8 @@ std::string ComputeSpectrum(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkPointS
       " pairs): slice " + std::to_string(slice + 1) + ", " + std::to_string(accepted) + " found";
     self->SetProgressText(text.c_str());
   };
-  spectrum = lbo::SmallestEigenpairs(stiffness, Eigen::Map<const Eigen::VectorXd>(g.Area.data(), g.Size()), options);
+  spectrum = lbo::SmallestEigenpairs(
+    stiffness, Eigen::Map<const Eigen::VectorXd>(g.Area.data(), g.Size()), options);
   if (!spectrum.Outcome.Ok)
   {
     return spectrum.Outcome.Message + "; ask for fewer " + countName;

@@ -57,8 +57,8 @@ std::string CheckMemory(vtkLaplaceBeltramiOperatorAlgorithm* self, const Geometr
 /// The NumberOfEigenpairs smallest eigenpairs of the filter's operator on the distinct points
 /// (reduced to their number with a warning when larger), under the filter's BoundaryCondition
 /// (Dirichlet: 0 on the boundary points, the count reduced to the points off the boundary; a
-/// warning for every connected component without boundary points). Returns an empty string on success,
-/// else what went wrong and what to do ("ask for fewer <countName>"), for the caller's error
+/// warning for every connected component without boundary points). Returns an empty string on
+/// success, else what went wrong and what to do ("ask for fewer <countName>"), for the caller's error
 /// message. Progress runs from 0.6 to 0.9 during the solve (per block iteration; with spectrum
 /// slicing, the progress text names the slice). The filter's PairsPerSlice is passed to the
 /// core. outputArrays: the caller writes the eigenvectors as point arrays (for the memory check;

@@ -158,7 +158,8 @@ struct EigenResult
   Eigen::MatrixXd Vectors; ///< N x NumberOfEigenpairs, A-orthonormal columns
 };
 
-/// Requires 1 <= NumberOfEigenpairs <= N (with Dirichlet, the rows not flagged), S symmetric and every mass entry finite and > 0 (the
+/// Requires 1 <= NumberOfEigenpairs <= N (with Dirichlet, the rows not flagged), S symmetric and
+/// every mass entry finite and > 0 (the
 /// counts and the mass are checked: a violation gives a failed outcome, not a crash). Never
 /// throws: an exception inside (out of memory, Spectra's own errors) gives a failed outcome.
 EigenResult SmallestEigenpairs(const SparseMatrix& stiffness, const Eigen::VectorXd& mass,

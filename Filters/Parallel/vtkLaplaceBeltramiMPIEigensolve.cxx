@@ -194,7 +194,8 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
 {
   // The distributed solve has no Dirichlet reduction: refused rather than solved as Neumann.
   auto* spectral = vtkLaplaceBeltramiSpectralAlgorithm::SafeDownCast(self);
-  if (spectral && spectral->GetBoundaryCondition() == vtkLaplaceBeltramiSpectralAlgorithm::Dirichlet)
+  if (spectral &&
+    spectral->GetBoundaryCondition() == vtkLaplaceBeltramiSpectralAlgorithm::Dirichlet)
   {
     vtkErrorWithObjectMacro(self, << what << ": the distributed eigensolve supports only "
       "BoundaryCondition Neumann, not Dirichlet; set BoundaryCondition to Neumann, or run the "

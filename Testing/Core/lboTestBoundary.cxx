@@ -5,6 +5,7 @@
 #include "lboCloud.h"
 #include "lboEigensolver.h"
 #include "lboTestShapes.h"
+#include "lboTestSpectra.h"
 
 #include <gtest/gtest.h>
 
@@ -32,68 +33,6 @@ SparseMatrix TwoPaths(Index n)
   SparseMatrix s(2 * n, 2 * n);
   s.setFromTriplets(t.begin(), t.end());
   return s;
-}
-
-struct CapSpectrum
-{
-  EigenResult Pairs;
-  std::vector<unsigned char> Boundary;
-  Index Rim = 0;
-  Index Flagged = 0; ///< boundary points off the rim
-};
-
-// The finite-volume (or heat-kernel) spectrum of RandomCapWithRim(n) under the condition.
-CapSpectrum CapEigenpairs(Index n, bool hemisphere, bool dirichlet, Index pairs,
-  bool heatKernel = false, Index pairsPerSlice = 0)
-{
-  CapSpectrum c;
-  const Points p = shapes::RandomCapWithRim(n, hemisphere, 7, &c.Rim);
-  const Cloud cloud(p, 20);
-  CellOptions cells;
-  cells.Couplings = !heatKernel;
-  const Normals normals = cloud.ComputeNormals();
-  const Cells cell = cloud.ComputeCells(normals, cells);
-  const SparseMatrix s = heatKernel ? cloud.HeatKernelStiffness(cell.Area, {}, &normals)
-                                    : cloud.FiniteVolumeStiffness(cell);
-  c.Boundary = cell.Boundary;
-  for (Index i = 0; i < n; ++i)
-  {
-    c.Flagged += c.Boundary[i] ? 1 : 0;
-  }
-  EigenOptions options;
-  options.NumberOfEigenpairs = pairs;
-  options.Coordinates = &p;
-  options.PairsPerSlice = pairsPerSlice;
-  options.Dirichlet = dirichlet ? &c.Boundary : nullptr;
-  c.Pairs =
-    SmallestEigenpairs(s, Eigen::Map<const Eigen::VectorXd>(cell.Area.data(), p.cols()), options);
-  return c;
-}
-
-// The unit disk's eigenvalues (squared zeros of J_m, of J_m' for Neumann), each in its
-// multiplicity, and the hemisphere's l (l + 1), l + m odd (Dirichlet: multiplicity l) or even
-// (Neumann: l + 1), the first ten (Neumann: the first ten beyond the zero).
-const double DiskDirichlet[10] = { 5.783186, 14.681971, 14.681971, 26.374616, 26.374616,
-  30.471262, 40.706466, 40.706466, 49.218456, 49.218456 };
-const double DiskNeumann[10] = { 3.389957, 3.389957, 9.328363, 9.328363, 14.681971, 17.649720,
-  17.649720, 28.276371, 28.276371, 28.424221 };
-const double HemisphereDirichlet[10] = { 2, 6, 6, 12, 12, 12, 20, 20, 20, 20 };
-const double HemisphereNeumann[10] = { 2, 2, 6, 6, 6, 12, 12, 12, 12, 20 };
-
-// The largest relative error of values[first ..] against the ten exact values, printed.
-double LargestError(const char* name, const Eigen::VectorXd& values, Index first,
-  const double (&exact)[10])
-{
-  double largest = 0.0;
-  std::printf("%s:", name);
-  for (Index k = 0; k < 10; ++k)
-  {
-    const double e = values[first + k] / exact[k] - 1.0;
-    std::printf(" %.3f (%+.2f%%)", values[first + k], 100.0 * e);
-    largest = std::max(largest, std::abs(e));
-  }
-  std::printf("  largest %.2f%%\n", 100.0 * largest);
-  return largest;
 }
 
 // The target: every one of the first ten within 1 % of the analytic value.
@@ -152,7 +91,8 @@ TEST(Boundary, DirichletPathsAreExact)
       std::vector<double> exact;
       for (Index k = 0; k < 12; ++k)
       {
-        exact.push_back(2.0 - 2.0 * std::cos(M_PI * static_cast<double>(k) / static_cast<double>(n)));
+        exact.push_back(
+          2.0 - 2.0 * std::cos(M_PI * static_cast<double>(k) / static_cast<double>(n)));
         exact.push_back(
           2.0 - 2.0 * std::cos(M_PI * static_cast<double>(k + 1) / static_cast<double>(n - 1)));
       }
@@ -191,7 +131,7 @@ TEST(Boundary, TooManyPairsForTheFreeRows)
 // first ten non-zero Neumann ones, sorted, against the analytic ones in order.
 TEST(Boundary, UnitDiskSpectra)
 {
-  const CapSpectrum d = CapEigenpairs(8000, false, true, 10);
+  const shapes::CapSpectrum d = shapes::CapEigenpairs(8000, false, true, 10);
   ASSERT_TRUE(d.Pairs.Outcome.Ok) << d.Pairs.Outcome.Message;
   for (Index i = 8000; i < 8000 + d.Rim; ++i)
   {
@@ -199,7 +139,8 @@ TEST(Boundary, UnitDiskSpectra)
   }
   std::printf("disk: %td rim points, %td interior points flagged as boundary\n", d.Rim, d.Flagged);
   EXPECT_GT(d.Pairs.Values[0], 1.0); // no zero eigenvalue with a boundary
-  EXPECT_LT(LargestError("disk Dirichlet", d.Pairs.Values, 0, DiskDirichlet), Target);
+  EXPECT_LT(
+    shapes::LargestCapError("disk Dirichlet", d.Pairs.Values, 0, shapes::DiskDirichlet), Target);
   for (Index i = 0; i < d.Pairs.Vectors.rows(); ++i)
   {
     if (d.Boundary[i])
@@ -207,23 +148,28 @@ TEST(Boundary, UnitDiskSpectra)
       ASSERT_EQ(d.Pairs.Vectors.row(i).cwiseAbs().maxCoeff(), 0.0);
     }
   }
-  const CapSpectrum n = CapEigenpairs(8000, false, false, 11);
+  const shapes::CapSpectrum n = shapes::CapEigenpairs(8000, false, false, 11);
   ASSERT_TRUE(n.Pairs.Outcome.Ok) << n.Pairs.Outcome.Message;
   EXPECT_EQ(n.Pairs.Values[0], 0.0); // the exact deflated constant mode
-  EXPECT_LT(LargestError("disk Neumann", n.Pairs.Values, 1, DiskNeumann), Target);
+  EXPECT_LT(
+    shapes::LargestCapError("disk Neumann", n.Pairs.Values, 1, shapes::DiskNeumann), Target);
 }
 
 TEST(Boundary, UnitHemisphereSpectra)
 {
-  const CapSpectrum d = CapEigenpairs(8000, true, true, 10);
+  const shapes::CapSpectrum d = shapes::CapEigenpairs(8000, true, true, 10);
   ASSERT_TRUE(d.Pairs.Outcome.Ok) << d.Pairs.Outcome.Message;
   std::printf("hemisphere: %td rim points, %td others flagged as boundary\n", d.Rim, d.Flagged);
   EXPECT_GT(d.Pairs.Values[0], 1.0);
-  EXPECT_LT(LargestError("hemisphere Dirichlet", d.Pairs.Values, 0, HemisphereDirichlet), Target);
-  const CapSpectrum n = CapEigenpairs(8000, true, false, 11);
+  EXPECT_LT(shapes::LargestCapError(
+              "hemisphere Dirichlet", d.Pairs.Values, 0, shapes::HemisphereDirichlet),
+    Target);
+  const shapes::CapSpectrum n = shapes::CapEigenpairs(8000, true, false, 11);
   ASSERT_TRUE(n.Pairs.Outcome.Ok) << n.Pairs.Outcome.Message;
   EXPECT_EQ(n.Pairs.Values[0], 0.0);
-  EXPECT_LT(LargestError("hemisphere Neumann", n.Pairs.Values, 1, HemisphereNeumann), Target);
+  EXPECT_LT(shapes::LargestCapError(
+              "hemisphere Neumann", n.Pairs.Values, 1, shapes::HemisphereNeumann),
+    Target);
 }
 
 // The heat kernel under Dirichlet: the same reduction; the boundary points are 0 and there is no
@@ -234,12 +180,14 @@ TEST(Boundary, UnitHemisphereSpectra)
 // below 0.7 of the error at 2000 points (0.5 expected; the margin is the random sampling's).
 TEST(Boundary, UnitDiskHeatKernelDirichletConverges)
 {
-  const CapSpectrum coarse = CapEigenpairs(2000, false, true, 10, true);
-  const CapSpectrum d = CapEigenpairs(8000, false, true, 10, true);
+  const shapes::CapSpectrum coarse = shapes::CapEigenpairs(2000, false, true, 10, true);
+  const shapes::CapSpectrum d = shapes::CapEigenpairs(8000, false, true, 10, true);
   ASSERT_TRUE(coarse.Pairs.Outcome.Ok && d.Pairs.Outcome.Ok) << d.Pairs.Outcome.Message;
   EXPECT_GT(d.Pairs.Values[0], 1.0);
-  const double e2000 = LargestError("disk Dirichlet, heat kernel, 2000", coarse.Pairs.Values, 0, DiskDirichlet);
-  const double e8000 = LargestError("disk Dirichlet, heat kernel, 8000", d.Pairs.Values, 0, DiskDirichlet);
+  const double e2000 = shapes::LargestCapError(
+    "disk Dirichlet, heat kernel, 2000", coarse.Pairs.Values, 0, shapes::DiskDirichlet);
+  const double e8000 = shapes::LargestCapError(
+    "disk Dirichlet, heat kernel, 8000", d.Pairs.Values, 0, shapes::DiskDirichlet);
   EXPECT_LT(e8000, 0.7 * e2000);
   for (Index i = 0; i < d.Pairs.Vectors.rows(); ++i)
   {
@@ -253,8 +201,8 @@ TEST(Boundary, UnitDiskHeatKernelDirichletConverges)
 // Spectrum slicing runs on the reduced pencil as the single shift does: the same pairs.
 TEST(Boundary, DirichletSlicingMatchesOneShift)
 {
-  const CapSpectrum one = CapEigenpairs(2000, false, true, 24);
-  const CapSpectrum sliced = CapEigenpairs(2000, false, true, 24, false, 6);
+  const shapes::CapSpectrum one = shapes::CapEigenpairs(2000, false, true, 24);
+  const shapes::CapSpectrum sliced = shapes::CapEigenpairs(2000, false, true, 24, false, 6);
   ASSERT_TRUE(one.Pairs.Outcome.Ok && sliced.Pairs.Outcome.Ok) << sliced.Pairs.Outcome.Message;
   // Both converged to Tolerance 1e-10 relative (residual of the shift-inverted operator); the
   // eigenvalues agree to far better than 1e-8.

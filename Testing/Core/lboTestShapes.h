@@ -335,7 +335,8 @@ inline Points RandomCapWithRim(Index n, bool hemisphere, unsigned seed, Index* r
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> g;
   const double area = hemisphere ? 2.0 * M_PI : M_PI;
-  const Index m = static_cast<Index>(std::lround(2.0 * M_PI / std::sqrt(area / static_cast<double>(n))));
+  const Index m =
+    static_cast<Index>(std::lround(2.0 * M_PI / std::sqrt(area / static_cast<double>(n))));
   Points p(3, n + m);
   for (Index i = 0; i < n; ++i)
   {

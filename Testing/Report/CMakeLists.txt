@@ -16,3 +16,8 @@ target_include_directories(lboPlacementReport PRIVATE "${PROJECT_SOURCE_DIR}/Tes
 target_compile_definitions(lboPlacementReport PRIVATE
   LBO_SCAN_DIRECTORY="${PROJECT_SOURCE_DIR}/Testing/Data/scans")
 target_link_libraries(lboPlacementReport PRIVATE LaplaceBeltramiCore)
+# The boundary conditions' accuracy (not a test): build/bin/lboBoundaryReport [n ...] prints the
+# first ten Dirichlet and Neumann eigenvalues of the unit disk and hemisphere, both operators.
+add_executable(lboBoundaryReport lboBoundaryReport.cxx)
+target_include_directories(lboBoundaryReport PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_link_libraries(lboBoundaryReport PRIVATE LaplaceBeltramiCore)
