@@ -3,7 +3,8 @@
 // non-zero Neumann eigenvalues of the unit disk and the unit hemisphere (RandomCapWithRim: n
 // i.i.d. points plus a rim at their spacing) against the analytic ones, for both operators at
 // their defaults, with the largest relative error of each (README, The filters: Boundary
-// conditions). Usage: lboBoundaryReport [n ...] (default 2000 8000 32000).
+// conditions), and how many points besides the rim the cells flag as boundary.
+// Usage: lboBoundaryReport [n ...] (default 2000 8000 32000).
 #include "lboTestSpectra.h"
 
 #include <cstdio>
@@ -34,9 +35,9 @@ int main(int argc, char* argv[])
           const shapes::CapSpectrum c =
             shapes::CapEigenpairs(n, hemisphere, dirichlet, dirichlet ? 10 : 11, heatKernel);
           char name[128];
-          std::snprintf(name, sizeof(name), "n %td %s %s %s", n,
-            heatKernel ? "HeatKernel" : "FiniteVolume", hemisphere ? "hemisphere" : "disk",
-            dirichlet ? "Dirichlet" : "Neumann");
+          std::snprintf(name, sizeof(name), "n %td (+%td rim, %td others flagged) %s %s %s", n,
+            c.Rim, c.Flagged, heatKernel ? "HeatKernel" : "FiniteVolume",
+            hemisphere ? "hemisphere" : "disk", dirichlet ? "Dirichlet" : "Neumann");
           if (!c.Pairs.Outcome.Ok)
           {
             std::printf("%s: %s\n", name, c.Pairs.Outcome.Message.c_str());
