@@ -3,6 +3,7 @@
 // eigenvectors are 0 on the BoundaryPoints, no eigenvalue is zero on a surface with a boundary,
 // a closed surface keeps its zero with a warning, the setting is recorded and decides whether an
 // input eigenbasis is reused, and Reconstruction and the implicit heat flow refuse it.
+#include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
 #include "vtkLaplaceBeltramiReconstruction.h"
 #include "vtkLaplaceBeltramiSignatures.h"
@@ -105,6 +106,37 @@ bool TestDirichletDisk(int operatorType)
   return true;
 }
 
+// The heat kernel on the input's AreaElement needs no cells for its operator; under Dirichlet
+// the cells are built for the boundary flags all the same, and the input's areas stay the mass.
+bool TestHeatKernelOnGivenAreas()
+{
+  vtkNew<vtkLaplaceBeltramiAreaElements> areas;
+  areas->SetInputData(MakeDiskCloud(1500));
+  areas->Update();
+  vtkNew<vtkPolyData> withAreas;
+  withAreas->ShallowCopy(areas->GetOutput());
+  withAreas->GetPointData()->RemoveArray("BoundaryPoints");
+  vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
+  filter->SetOperatorTypeToHeatKernel();
+  filter->SetBoundaryConditionToDirichlet();
+  filter->SetNumberOfEigenpairs(4);
+  filter->SetInputData(withAreas);
+  filter->Update();
+  vtkPointSet* out = filter->GetOutput();
+  vtkDataArray* boundary = out->GetPointData()->GetArray("BoundaryPoints");
+  vtkDataArray* h = out->GetPointData()->GetArray("Eigenvector_003");
+  vtkDataArray* values = out->GetFieldData()->GetArray("Eigenvalues");
+  LB_CHECK(boundary && h && values && values->GetComponent(0, 0) > 1.0);
+  vtkDataArray* given = withAreas->GetPointData()->GetArray("AreaElement");
+  vtkDataArray* used = out->GetPointData()->GetArray("AreaElement");
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    LB_CHECK(boundary->GetComponent(i, 0) == 0.0 || h->GetComponent(i, 0) == 0.0);
+    LB_CHECK(used->GetComponent(i, 0) == given->GetComponent(i, 0));
+  }
+  return true;
+}
+
 // A closed sphere has no boundary point: its zero stays, with a warning saying so.
 bool TestClosedSurfaceWarns()
 {
@@ -183,7 +215,8 @@ int TestLaplaceBeltramiBoundaryCondition(int, char*[])
 {
   const bool ok = TestDefaultsAndClamp() &&
     TestDirichletDisk(vtkLaplaceBeltramiEigenvectors::FiniteVolume) &&
-    TestDirichletDisk(vtkLaplaceBeltramiEigenvectors::HeatKernel) && TestClosedSurfaceWarns() &&
+    TestDirichletDisk(vtkLaplaceBeltramiEigenvectors::HeatKernel) && TestHeatKernelOnGivenAreas() &&
+    TestClosedSurfaceWarns() &&
     TestReuse() && TestRefusals();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

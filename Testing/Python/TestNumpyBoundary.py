@@ -107,5 +107,13 @@ try:
 except lb.LaplaceBeltramiError as e:
     check("Neumann" in str(e) and "Dirichlet" in str(e), "boundary_condition='robin' raises: %s" % e)
 check(lb.default_settings("eigenpairs")["boundary_condition"] == "Neumann", "the default is Neumann")
+# The Operator filter builds no cells for a heat kernel on given areas, so it has no boundary flags.
+with_areas = run(lb.vtkLaplaceBeltramiAreaElements(), cloud)
+with_areas.GetPointData().RemoveArray("BoundaryPoints")
+try:
+    lb.laplacian(with_areas, operator_type="HeatKernel", boundary_condition="dirichlet")
+    check(False, "laplacian(Dirichlet) of a heat kernel on given areas raises")
+except lb.LaplaceBeltramiError as e:
+    check("boundary points" in str(e), "laplacian(Dirichlet) of a heat kernel on given areas raises: %s" % e)
 
 sys.exit(check.report())
