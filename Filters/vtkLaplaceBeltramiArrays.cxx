@@ -19,6 +19,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -152,13 +153,17 @@ std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOp
 {
   vtkFieldData* fd = input->GetFieldData();
   std::string why;
-  const auto compare = [&](const char* name, const char* mine)
+  // `unrecorded`: what a missing record means (nullptr: anything).
+  const auto compare = [&](const char* name, const char* mine, const char* unrecorded = nullptr)
   {
     const std::string recorded = RecordedSetting(fd, name);
-    if (why.empty() && !recorded.empty() && recorded != mine)
+    const bool has = !recorded.empty();
+    const std::string value = has ? recorded : std::string(unrecorded ? unrecorded : mine);
+    if (why.empty() && value != mine)
     {
-      why = std::string("they were made with ") + name + " " + recorded +
-        " (the input's field data) and this filter's " + name + " is " + mine;
+      why = std::string("they were made with ") + name + " " + value +
+        (has ? " (the input's field data)" : " (none is recorded in the input's field data)") +
+        " and this filter's " + name + " is " + mine;
     }
   };
   if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
@@ -169,6 +174,12 @@ std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOp
   if (o && withOperator)
   {
     compare("OperatorType", o->GetOperatorTypeInUseAsString());
+  }
+  // An eigenbasis without a recorded boundary condition is Neumann's (made before the setting).
+  auto* spectral = vtkLaplaceBeltramiSpectralAlgorithm::SafeDownCast(self);
+  if (spectral && withOperator)
+  {
+    compare("BoundaryCondition", spectral->GetBoundaryConditionAsString(), "Neumann");
   }
   return why;
 }

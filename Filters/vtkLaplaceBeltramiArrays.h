@@ -45,8 +45,9 @@ std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*&
 std::string RecordedSetting(vtkFieldData* fd, const char* name);
 
 /// Empty, or why the input's reusable arrays (AreaElement, eigenvectors) were made with other
-/// settings than the filter's: the AreaMethod (and with `withOperator` the OperatorType) recorded
-/// in its field data.
+/// settings than the filter's: the AreaMethod (and with `withOperator` the OperatorType and, for
+/// a spectral filter, the BoundaryCondition, Neumann when none is recorded) recorded in its field
+/// data.
 std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOperator);
 
 /// Removes the arrays named `prefix` followed by three digits (a family such as Eigenvector_000,
