@@ -6,6 +6,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboCells.cxx
   lboCholmod.cxx
   lboCloud.cxx
+  lboCorrespondence.cxx
   lboBlockEigensolver.cxx
   lboEigensolver.cxx
   lboFiniteVolume.cxx

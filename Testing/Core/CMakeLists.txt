@@ -2,6 +2,7 @@
 add_executable(lboCoreTests
   lboTestApply.cxx
   lboTestCells.cxx
+  lboTestCorrespondence.cxx
   lboTestEigensolver.cxx
   lboTestFiniteVolume.cxx
   lboTestGeodesic.cxx

@@ -1,8 +1,10 @@
 # Real scanned meshes (Testing/Data/scans, fetched by .ci/fetch-scans, not tracked by git): the
 # cloud operator against each mesh's area, cotan spectrum and vertex normals, and the curve
-# skeleton at its defaults on the bunny and the 23k dragon. Label RealScans;
+# skeleton at its defaults on the bunny and the 23k dragon, the correspondence of two samplings of
+# the 100k dragon. Label RealScans;
 # each test is skipped, with a message, when its scan is absent.
-add_executable(lboRealScanTests lboTestRealScans.cxx lboTestScanSkeleton.cxx)
+add_executable(lboRealScanTests lboTestRealScans.cxx lboTestScanSkeleton.cxx
+  lboTestScanCorrespondence.cxx)
 target_include_directories(lboRealScanTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
 target_compile_definitions(lboRealScanTests PRIVATE
   LBO_SCAN_DIRECTORY="${PROJECT_SOURCE_DIR}/Testing/Data/scans")
