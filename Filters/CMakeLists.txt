@@ -3,6 +3,7 @@ add_subdirectory(Core)
 set(classes
   vtkLaplaceBeltramiAlgorithm
   vtkLaplaceBeltramiAreaElements
+  vtkLaplaceBeltramiCorrespondence
   vtkLaplaceBeltramiEigenvectors
   vtkLaplaceBeltramiFilter
   vtkLaplaceBeltramiGeodesicDistance

@@ -498,9 +498,13 @@ int FillInputPortInformation(vtkInformation* info)
 
 bool AcceptInput(vtkAlgorithm* self, vtkInformationVector** inputVector)
 {
-  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
-  if (input && !vtkDataSet::SafeDownCast(input))
+  for (int port = 0; port < self->GetNumberOfInputPorts(); ++port)
   {
+    vtkDataObject* input = vtkDataObject::GetData(inputVector[port]);
+    if (!input || vtkDataSet::SafeDownCast(input))
+    {
+      continue;
+    }
     vtkErrorWithObjectMacro(self, "Cannot take a " << input->GetClassName()
                                   << " as input: the LaplaceBeltrami filters take point sets "
                                      "(vtkPolyData, vtkUnstructuredGrid, vtkStructuredGrid, ...), "

@@ -109,7 +109,7 @@ vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* 
 /// are taken as their points) and vtkTable (refused by AcceptInput with a message).
 int FillInputPortInformation(vtkInformation* info);
 
-/// Whether the first input is a data set (or absent); else one error saying what is accepted.
+/// Whether every input is a data set (or absent); else one error saying what is accepted.
 bool AcceptInput(vtkAlgorithm* self, vtkInformationVector** inputVector);
 
 /// The data set of an input port as a vtkPolyData with every point in its order and all point

@@ -60,6 +60,14 @@ public:
     }
     return this->Inputs[port];
   }
+  /// A request on input port `port` of the same run, as its port 0, with the same outputs and
+  /// its own geometry and basis: for a filter with a second input whose eigenbasis or geometry
+  /// it needs as well (GetBasis and StartGeometry read port 0 of the request they are given).
+  vtkLaplaceBeltramiRequest ForInput(int port) const
+  {
+    return vtkLaplaceBeltramiRequest(this->Request, this->InputVector + port, this->OutputVector);
+  }
+
   /// Whether the input of port 0 has no points.
   bool Empty() { return !this->GetInput() || this->GetInput()->GetNumberOfPoints() == 0; }
 
