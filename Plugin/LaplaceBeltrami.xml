@@ -576,6 +576,96 @@
       </Hints>
     </SourceProxy>
     <!-- ================================================================== -->
+    <SourceProxy name="LaplaceBeltramiCorrespondence"
+                 class="vtkLaplaceBeltramiCorrespondence"
+                 label="Laplace-Beltrami Correspondence"
+                 base_proxygroup="laplacebeltrami_base" base_proxyname="SpectrumSettings">
+      <Documentation
+        long_help="Which target point corresponds to each source point, through a functional map between the Laplace-Beltrami eigenbases of two point sets."
+        short_help="Point-to-point correspondence between two point clouds.">
+        Input (port 0) is the source, Target (port 1) the target: two scans of one object (poses,
+        sessions, resolutions, units) or two specimens of one kind. Each one's eigenbasis is taken
+        from its Eigenvector_..., AreaElement and Eigenvalues when present, else computed. Both
+        are normalised to unit area; a functional map of NumberOfBasesStart bases is fitted to the
+        wave kernel signatures (with commutativity and orthogonality), refined by ZoomOut up to
+        NumberOfBasesEnd on farthest-point subsamples, and every source point is mapped to the
+        target point nearest in the spectral embedding. Adds CorrespondingPointId,
+        CorrespondencePosition, the transferred arrays (name_Transferred) and the field data
+        FunctionalMap. On a symmetric shape it warns that landmarks are needed.
+      </Documentation>
+      <InputProperty name="Target" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+          <DataType value="vtkImageData"/>
+          <DataType value="vtkRectilinearGrid"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="target_array" attribute_type="point" optional="1"/>
+        <Documentation>The target point set, whose points the source's points are mapped to and whose selected arrays are carried over.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfBasesStart" command="SetNumberOfBasesStart"
+                         number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="2" max="1000"/>
+        <Documentation>The size of the first functional map, fitted to the descriptors. Default 20 (the low modes of a scan are stable and well separated), range 2-1000.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfBasesEnd" command="SetNumberOfBasesEnd"
+                         number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="2" max="1000"/>
+        <Documentation>The size of the final map after ZoomOut, and the eigenpairs each input needs. Default 100, range 2-1000; at least NumberOfBasesStart. More bases resolve finer detail and cost more time.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ZoomOutStep" command="SetZoomOutStep"
+                         number_of_elements="1" default_values="5"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>The bases added per ZoomOut step. Default 5, range 1-1000.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SubsampleSize" command="SetSubsampleSize"
+                         number_of_elements="1" default_values="3000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000000"/>
+        <Documentation>The points of each cloud's farthest-point subsample on which ZoomOut runs (the final map covers every point). Default 3000; 0 uses all points. Range 0-10000000.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Descriptors" command="SetDescriptors"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Wave"/>
+          <Entry value="1" text="Heat"/>
+          <Entry value="2" text="WaveAndHeat"/>
+        </EnumerationDomain>
+        <Documentation>The descriptors of the first map: Wave (wave kernel signature, default: it weighs the scales of the spectrum evenly), Heat (heat kernel signature) or both.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfDescriptors" command="SetNumberOfDescriptors"
+                         number_of_elements="1" default_values="100"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>The number of wave kernel energies (and heat kernel times). Default 100 (Aubry et al.), range 1-1000.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="TransferArrays" command="AddTransferArray"
+                            clean_command="RemoveAllTransferArrays"
+                            repeat_command="1" number_of_elements_per_command="1"
+                            number_of_elements="0">
+        <ArrayListDomain name="array_list" input_domain_name="target_array">
+          <RequiredProperties>
+            <Property name="Target" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Target point arrays carried to the source as name_Transferred (the value at the corresponding target point). None by default.</Documentation>
+      </StringVectorProperty>
+      <IdTypeVectorProperty name="LandmarkPairs" command="AddLandmarkPair"
+                            clean_command="RemoveAllLandmarkPairs"
+                            repeat_command="1" number_of_elements_per_command="2"
+                            number_of_elements="0" default_values="">
+        <Documentation>Optional pairs (source point id, target point id) known to correspond. Give three or more, away from the symmetry planes, when the filter warns that the shapes are symmetric.</Documentation>
+      </IdTypeVectorProperty>
+      <Hints>
+        <ShowInMenu category="Laplace-Beltrami"/>
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
     <SourceProxy name="LaplaceBeltramiGeodesicDistance"
                  class="vtkLaplaceBeltramiGeodesicDistance"
                  label="Laplace-Beltrami Geodesic Distance"

@@ -22,6 +22,10 @@ Classes:
   vtkLaplaceBeltramiSignatures      heat kernel, wave kernel and global point signatures ->
                                     'HeatKernelSignature', 'WaveKernelSignature',
                                     'GlobalPointSignature' (multi-component point arrays)
+  vtkLaplaceBeltramiCorrespondence  the target point of each source point (port 1 the target),
+                                    by a functional map refined by ZoomOut ->
+                                    'CorrespondingPointId', 'CorrespondencePosition',
+                                    '<name>_Transferred'; field data 'FunctionalMap'
   vtkLaplaceBeltramiGeodesicDistance  heat-method distance from the points where the selected
                                     array is nonzero -> 'GeodesicDistance'
   vtkLaplaceBeltramiSkeleton        curve skeleton by Laplacian contraction -> 'ContractedPoints',
@@ -46,6 +50,7 @@ LaplaceBeltramiError (a ValueError), warnings as LaplaceBeltramiWarning:
   signatures(points)                heat kernel, wave kernel and global point signatures
   geodesic_distance(points, sources)  heat-method distance from the source points
   spectral_filter(points)           the points low-pass filtered (or band gain, heat diffusion)
+  correspondence(source, target)    the target point of each source point, arrays carried over
   default_settings(function)        a function's keywords and their defaults
 libigl's cotmatrix is L = -S (massmatrix A); robust-laplacian's (L, M) is (S, A).
 
@@ -70,7 +75,7 @@ except ImportError:  # the VTK classes work without numpy; the functions below n
     pass
 else:
     from .numpy_api import (  # noqa: F401
-        LaplaceBeltramiError, LaplaceBeltramiWarning, Rows, Signatures, area_elements,
-        default_settings, eigenpairs, geodesic_distance, laplacian, normals, signatures,
-        spectral_filter)
+        Correspondence, LaplaceBeltramiError, LaplaceBeltramiWarning, Rows, Signatures, area_elements,
+        correspondence, default_settings, eigenpairs, geodesic_distance, laplacian, normals,
+        signatures, spectral_filter)
     del numpy

@@ -42,6 +42,7 @@ from vtkmodules.vtkCommonExecutionModel import vtkPolyDataAlgorithm
 
 from .LaplaceBeltramiFilters import (
     vtkLaplaceBeltramiAreaElements,
+    vtkLaplaceBeltramiCorrespondence,
     vtkLaplaceBeltramiEigenvectors,
     vtkLaplaceBeltramiGeodesicDistance,
     vtkLaplaceBeltramiNormals,
@@ -52,7 +53,7 @@ from .LaplaceBeltramiFilters import (
 
 __all__ = ["LaplaceBeltramiError", "LaplaceBeltramiWarning", "Rows", "Signatures", "normals",
            "area_elements", "laplacian", "eigenpairs", "signatures", "geodesic_distance",
-           "spectral_filter", "default_settings"]
+           "spectral_filter", "Correspondence", "correspondence", "default_settings"]
 
 
 class LaplaceBeltramiError(ValueError):
@@ -74,6 +75,12 @@ index: (N,) the row each input point takes its values from (coincident points th
 Signatures = collections.namedtuple("Signatures", ["hks", "wks", "gps", "times", "energies", "sigma"])
 Signatures.__doc__ = """Point signatures (see signatures): hks (N, times), wks (N, energies),
 gps (N, components), the heat kernel times, the wave kernel energies and its sigma."""
+
+Correspondence = collections.namedtuple("Correspondence",
+                                        ["point_ids", "positions", "functional_map", "transferred"])
+Correspondence.__doc__ = """A map from the source's points to the target's (see correspondence):
+point_ids (N_s,) the target point of each source point, positions (N_s, 3) its coordinates,
+functional_map (k, k) the final C, transferred {name: the target array at point_ids}."""
 
 # Methods of the filters that are not settings: everything vtkPolyDataAlgorithm already has.
 _BASE_METHODS = frozenset(dir(vtkPolyDataAlgorithm))
@@ -109,6 +116,7 @@ _FUNCTIONS = {
     "signatures": (vtkLaplaceBeltramiSignatures, ()),
     "geodesic_distance": (vtkLaplaceBeltramiGeodesicDistance, _EIGEN_FREE),
     "spectral_filter": (vtkLaplaceBeltramiSpectralFilter, ()),
+    "correspondence": (vtkLaplaceBeltramiCorrespondence, ()),
 }
 _SETTINGS = {name: _settings_of(cls, excluded) for name, (cls, excluded) in _FUNCTIONS.items()}
 
@@ -515,6 +523,45 @@ def spectral_filter(points, normals=None, array=None, **settings):
     if array is not None:
         return filtered, _point_array(output, "Values_Filtered")
     return filtered
+
+
+def correspondence(source_points, target_points, target_arrays=None, landmarks=None, **settings):
+    """The target point corresponding to each source point (vtkLaplaceBeltramiCorrespondence):
+    a functional map between the two eigenbases, refined by ZoomOut.
+
+    source_points, target_points: (N, 3) arrays or vtkPointSets (a point set's Eigenvector_...,
+    AreaElement and Eigenvalues are reused when present). target_arrays: {name: (N_t,) or
+    (N_t, c) values} to carry to the source, or names of arrays of a target vtkPointSet.
+    landmarks: optional (source id, target id) pairs, for symmetric shapes.
+    Returns Correspondence(point_ids, positions, functional_map, transferred).
+    Settings: those of vtkLaplaceBeltramiCorrespondence, e.g. number_of_bases_end=100.
+    """
+    corr = vtkLaplaceBeltramiCorrespondence()
+    target = _input(target_points)
+    names = []
+    if isinstance(target_arrays, dict):
+        if target is target_points:  # the caller's point set: a copy with point data of its own
+            target = target_points.NewInstance()
+            target.ShallowCopy(target_points)
+        for name, values in target_arrays.items():
+            values = np.ascontiguousarray(values)
+            if values.ndim not in (1, 2) or values.shape[0] != target.GetNumberOfPoints():
+                raise LaplaceBeltramiError("target array %r must have one row per target point (%d), "
+                                           "not shape %s" % (name, target.GetNumberOfPoints(), values.shape))
+            _add_point_array(target, name, values)
+            names.append(name)
+    elif target_arrays is not None:
+        names = list(target_arrays)
+    for name in names:
+        corr.AddTransferArray(name)
+    for pair in landmarks if landmarks is not None else ():
+        source_id, target_id = (int(v) for v in pair)
+        corr.AddLandmarkPair(source_id, target_id)
+    corr.SetTargetData(target)
+    output = _run("correspondence", corr, _input(source_points), settings)
+    return Correspondence(_point_array(output, "CorrespondingPointId"), _point_array(output, "CorrespondencePosition"),
+                          _field_array(output, "FunctionalMap"),
+                          {name: _point_array(output, name + "_Transferred") for name in names})
 
 
 def _document_settings():

@@ -5,3 +5,12 @@ target_include_directories(lboBenchmark PRIVATE
   "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Testing/Core")
 target_link_libraries(lboBenchmark PRIVATE LaplaceBeltramiCore LaplaceBeltrami::Filters
   VTK::CommonCore VTK::CommonDataModel)
+
+# The correspondence of two 30k samplings of the 100k dragon, both eigenbases included
+# (issue 28's time target): build/bin/lboCorrespondenceBenchmark.
+add_executable(lboCorrespondenceBenchmark lboCorrespondenceBenchmark.cxx)
+target_include_directories(lboCorrespondenceBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_compile_definitions(lboCorrespondenceBenchmark PRIVATE
+  LBO_SCAN_DIRECTORY="${PROJECT_SOURCE_DIR}/Testing/Data/scans")
+target_link_libraries(lboCorrespondenceBenchmark PRIVATE LaplaceBeltramiCore LaplaceBeltrami::Filters
+  VTK::CommonCore VTK::CommonDataModel)

@@ -247,6 +247,38 @@ messy_scipy = np.sort(scipy.sparse.linalg.eigsh(S2, 10, M=A2, sigma=-0.01, retur
 check(np.all(np.abs(messy_scipy[1:] / messy_values[1:] - 1) < 1e-8), "eigsh works on the returned rows")
 check(same_matrices((S2, A2), lb.laplacian(messy)), "return_rows changes nothing in S and A")
 
+# Correspondence: a flat region without symmetry and the same region rolled onto a cylinder,
+# sampled independently (Testing/Cxx/TestLaplaceBeltramiCorrespondence.cxx has the same case).
+def planar_region(count, seed, kappa):
+    """count i.i.d. points of x in [0, 2], 0 <= y <= 0.7 + 0.25 x + 0.12 sin 2.5x, minus a disk
+    of radius 0.18 at (1.35, 0.45), rolled onto a cylinder of curvature kappa; and their x."""
+    generator = np.random.default_rng(seed)
+    xy = generator.uniform((0.0, 0.0), (2.0, 1.5), size=(4 * count, 2))
+    x, y = xy[:, 0], xy[:, 1]
+    keep = (y <= 0.7 + 0.25 * x + 0.12 * np.sin(2.5 * x)) & ((x - 1.35) ** 2 + (y - 0.45) ** 2 >= 0.18 ** 2)
+    x, y = x[keep][:count], y[keep][:count]
+    return np.column_stack([np.sin(kappa * x) / kappa, (1.0 - np.cos(kappa * x)) / kappa, y]), x
+
+
+flat, flat_x = planar_region(2000, 1, 1e-9)
+rolled, rolled_x = planar_region(2000, 2, 1.5)
+mapped = lb.correspondence(flat, rolled, target_arrays={"FlatX": rolled_x}, number_of_bases_start=10,
+                           number_of_bases_end=30)
+corr = lb.vtkLaplaceBeltramiCorrespondence()
+corr.SetNumberOfBasesStart(10)
+corr.SetNumberOfBasesEnd(30)
+corr.SetTargetData(lbo_shapes.to_polydata(rolled))
+out = run(corr, lbo_shapes.to_polydata(flat))
+check(same(mapped.point_ids, point(out, "CorrespondingPointId"))
+      and same(mapped.functional_map, field(out, "FunctionalMap"))
+      and same(mapped.positions, point(out, "CorrespondencePosition")),
+      "correspondence = the Correspondence filter's arrays and field data")
+check(mapped.functional_map.shape == (30, 30) and mapped.positions.shape == (2000, 3), "correspondence shapes")
+check(np.array_equal(mapped.transferred["FlatX"], rolled_x[mapped.point_ids]), "the transferred array")
+# A mirrored or shuffled map is off by about a third of the width (2); a correct one by about the
+# spacing (0.03).
+check(np.mean(np.abs(mapped.transferred["FlatX"] - flat_x)) < 0.1, "the map follows the flat parametrisation")
+
 warnings.simplefilter("default", lb.LaplaceBeltramiWarning)
 
 # --- 7. Errors: the filter's message as LaplaceBeltramiError, nothing on stderr ----------------
@@ -282,6 +314,9 @@ try:
         ("no points", raises(lb.LaplaceBeltramiError, lambda: lb.normals(np.zeros((0, 3))), "no points")),
         ("k = 0", raises(lb.LaplaceBeltramiError, lambda: lb.eigenpairs(small, 0), "k must")),
         ("source out of range", raises(lb.LaplaceBeltramiError, lambda: lb.geodesic_distance(small, [2000]), "[0, 2000)")),
+        ("landmark out of range", raises(lb.LaplaceBeltramiError,
+                                         lambda: lb.correspondence(small, small, landmarks=[(0, 5000)]),
+                                         "landmark pair (0, 5000)")),
         ("normals of the wrong shape", raises(lb.LaplaceBeltramiError, lambda: lb.normals(small, normals=xyz), "normals")),
     ]
 finally:
