@@ -54,7 +54,15 @@ if (LaplaceBeltrami_XVFB_RUN AND LaplaceBeltrami_PVBATCH)
             --scan "${PROJECT_SOURCE_DIR}/Testing/Data/scans/dragon_23k.ply"
             --bases 100,300 --pairs-per-slice 100
             --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so")
-  set_tests_properties(Example.Demo Example.PipelinePvbatch Example.Gallery Example.Applications PROPERTIES
+  # Two samplings of the 23k dragon put in correspondence, a field carried across (the gallery
+  # picture is of two 30k samplings of the 100k scan).
+  add_test(NAME Example.Correspondence
+    COMMAND "${PROJECT_SOURCE_DIR}/Testing/xvfb-run-retry" 161 "${LaplaceBeltrami_PVBATCH}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/correspondence.py" "${CMAKE_CURRENT_BINARY_DIR}/correspondence"
+            --scan "${PROJECT_SOURCE_DIR}/Testing/Data/scans/dragon_23k.ply" --points 5000
+            --plugin "${CMAKE_BINARY_DIR}/lib/paraview-plugins/LaplaceBeltrami/LaplaceBeltrami.so")
+  set_tests_properties(Example.Demo Example.PipelinePvbatch Example.Gallery Example.Applications
+    Example.Correspondence PROPERTIES
     LABELS "GUI" TIMEOUT 300)
   set_tests_properties(Example.Fig13Small PROPERTIES LABELS "GUI;Fig13Small" TIMEOUT 600)
 else ()

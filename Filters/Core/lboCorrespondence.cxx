@@ -215,9 +215,12 @@ Status Check(const SpectralShape& s, const char* which, Index end)
         << end << " bases the map ends with";
     return Status::Failure(why.str());
   }
-  if (!(*std::min_element(s.Area.begin(), s.Area.end()) > 0.0))
+  // Zero is allowed: the filters give the points they leave out of the operator (outliers) area
+  // 0 and the eigenvector values of their nearest point.
+  if (!(*std::min_element(s.Area.begin(), s.Area.end()) >= 0.0) ||
+    !(std::accumulate(s.Area.begin(), s.Area.end(), 0.0) > 0.0))
   {
-    why << "the " << which << " has area elements that are not positive";
+    why << "the " << which << " has negative area elements, or no area";
     return Status::Failure(why.str());
   }
   return Status::Success();
@@ -249,7 +252,8 @@ void Diagnose(const Eigen::MatrixXd& ds, const Eigen::MatrixXd& dt, const Eigen:
     {
       result.AmbiguousModes.push_back(i);
     }
-    if (i + 1 < k && ls[i + 1] - ls[i] < options.RepeatedGap * ls[i + 1])
+    if (i + 1 < k && ls[i + 1] - ls[i] < options.RepeatedGap * ls[i + 1] &&
+      !(marked(i) && marked(i + 1)))
     {
       ++result.RepeatedEigenvalues;
     }

@@ -39,7 +39,9 @@
  * |D_i| is below AmbiguityThreshold times the largest on both shapes, and the near-repeated
  * eigenvalues (relative gap below RepeatedGap), and says that landmarks are needed. Landmark
  * descriptors are not symmetric and lift the ambiguity: a flagged mode counts as resolved when
- * it is at least 0.1 (its RMS is 1 at unit area) at one of the source's landmarks.
+ * it is at least 0.1 (its RMS is 1 at unit area) at one of the source's landmarks, and a
+ * near-repeated pair when both of its modes are (the landmarks' values fix the rotation within
+ * the eigenspace).
  *
  * Cost: the final search is 2 N_s N_t k flops; each ZoomOut step 2 n^2 k on the subsample.
  */
@@ -58,7 +60,7 @@ struct SpectralShape
 {
   const Eigen::MatrixXd& Basis;    ///< N x m, A-orthonormal, column 0 the constant mode
   const Eigen::VectorXd& Values;   ///< m, ascending
-  const std::vector<double>& Area; ///< N, positive
+  const std::vector<double>& Area; ///< N, >= 0 (0: a point left out), positive sum
   const Points& Coordinates;       ///< 3 x N, for the farthest-point subsample only
 };
 

@@ -138,6 +138,13 @@ TEST(Correspondence, BadInputFails)
   options.Landmarks = { { 0, 500 } };
   EXPECT_FALSE(ComputeCorrespondence(shape, shape, options).Outcome.Ok);
   options.Landmarks.clear();
+  // A point the filters leave out of the operator has area 0: accepted; a negative area is not.
+  std::vector<double> area = s.Area;
+  area[0] = 0.0;
+  const SpectralShape outlier{ s.Basis, s.Values, area, a.P };
+  EXPECT_TRUE(ComputeCorrespondence(outlier, shape, options).Outcome.Ok);
+  area[0] = -1e-3;
+  EXPECT_FALSE(ComputeCorrespondence(outlier, shape, options).Outcome.Ok);
   options.Abort = [] { return true; };
   const CorrespondenceResult r = ComputeCorrespondence(shape, shape, options);
   EXPECT_FALSE(r.Outcome.Ok);
