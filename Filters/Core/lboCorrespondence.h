@@ -26,8 +26,9 @@
  *    matrix nearest C (its polar factor), updated OrthogonalityIterations times (a map between
  *    isometric shapes is orthogonal).
  * 3. ZoomOut: the point map of the current C (below) on a farthest-point subsample of each
- *    shape, then C of size k + ZoomOutStep as the area-weighted least squares Phi_s C = Pi Phi_t
- *    on that subsample, until k = NumberOfBasesEnd.
+ *    shape, then C of size k + ZoomOutStep as the least squares solution of Phi_s C = Pi Phi_t
+ *    on that subsample (its points are spread about evenly, each standing for about the same
+ *    area, so the rows are not weighted), until k = NumberOfBasesEnd.
  * 4. The map of every source point: the target point whose embedding Phi_t(y) (k coordinates)
  *    is nearest to Phi_s(x) C, by an exact search (blocked brute force, results independent of
  *    the schedule).
