@@ -4,7 +4,8 @@
 // Core.Correspondence.IsometricBend and RealScans.DragonCorrespondence). Output arrays, the
 // transfer, the source's arrays passed through, upstream eigenpairs reused, and bad input: no
 // target, an empty target, a missing transfer array, a bad landmark, bad settings, each one error
-// and an empty output; an empty source gives an empty output and no message.
+// and an empty output; an empty source gives an empty output and no message. The symmetry
+// warning on an ellipsoid, and landmarks lifting it.
 #include "vtkLaplaceBeltramiCorrespondence.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
 
@@ -168,6 +169,38 @@ bool Fails(vtkLaplaceBeltramiCorrespondence* filter, const std::string& expected
   return true;
 }
 
+// An ellipsoid (semi-axes 1, 0.8, 0.6: three mirror symmetries) onto itself: one warning that
+// landmarks are needed, kept in the field data; three landmark pairs off the symmetry planes
+// lift it.
+bool TestSymmetryWarning()
+{
+  auto ellipsoid = MakeSphereCloud(2000);
+  for (vtkIdType i = 0; i < ellipsoid->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    ellipsoid->GetPoint(i, p);
+    ellipsoid->GetPoints()->SetPoint(i, p[0], 0.8 * p[1], 0.6 * p[2]);
+  }
+  auto filter = Filter(ellipsoid, ellipsoid);
+  filter->RemoveAllTransferArrays();
+  vtkNew<vtkTest::ErrorObserver> observer;
+  filter->AddObserver(vtkCommand::WarningEvent, observer);
+  filter->Update();
+  LB_CHECK(observer->GetWarning() &&
+    observer->GetWarningMessage().find("landmark") != std::string::npos);
+  LB_CHECK(filter->GetOutput()->GetFieldData()->GetAbstractArray("CorrespondenceWarning"));
+  for (const vtkIdType i : { 10, 1000, 1900 })
+  {
+    filter->AddLandmarkPair(i, i);
+  }
+  vtkNew<vtkTest::ErrorObserver> quiet;
+  filter->AddObserver(vtkCommand::WarningEvent, quiet);
+  filter->Update();
+  LB_CHECK(!quiet->GetWarning());
+  LB_CHECK(!filter->GetOutput()->GetFieldData()->GetAbstractArray("CorrespondenceWarning"));
+  return true;
+}
+
 bool TestBadInput(vtkPolyData* source, vtkPolyData* target)
 {
   LB_CHECK(Fails(Filter(source, nullptr), "no target point set"));
@@ -200,6 +233,7 @@ int TestLaplaceBeltramiCorrespondence(int, char*[])
   const auto target = Region(2000, 2, 1.5);
   bool ok = TestOutputs(source, target);
   ok = TestReuse(source, target) && ok;
+  ok = TestSymmetryWarning() && ok;
   ok = TestBadInput(source, target) && ok;
   return ok ? 0 : 1;
 }
