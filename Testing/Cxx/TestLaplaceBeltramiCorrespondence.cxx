@@ -5,7 +5,7 @@
 // transfer, the source's arrays passed through, upstream eigenpairs reused, and bad input: no
 // target, an empty target, a missing transfer array, a bad landmark, bad settings, each one error
 // and an empty output; an empty source gives an empty output and no message. The symmetry
-// warning on an ellipsoid, and landmarks lifting it.
+// warning on an ellipsoid, and landmarks lifting it. Cancelling at each stage.
 #include "vtkLaplaceBeltramiCorrespondence.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
 
@@ -201,6 +201,46 @@ bool TestSymmetryWarning()
   return true;
 }
 
+// Cancelled (SetAbortExecute from a progress observer, as ParaView's Cancel) at each stage: the
+// target's eigenbasis (progress 0.3 .. 0.6), the descriptors and ZoomOut (0.6 .. 1): no error, an
+// empty output, and a normal run afterwards.
+class Canceller : public vtkCommand
+{
+public:
+  static Canceller* New() { return new Canceller; }
+  void Execute(vtkObject* caller, unsigned long, void* data) override
+  {
+    if (!this->Fired && *static_cast<double*>(data) >= this->At)
+    {
+      vtkAlgorithm::SafeDownCast(caller)->SetAbortExecute(1);
+      this->Fired = true;
+    }
+  }
+  double At = 2.0;
+  bool Fired = false;
+};
+
+bool TestCancel(vtkPolyData* source, vtkPolyData* target)
+{
+  for (const double at : { 0.3, 0.65, 0.8 })
+  {
+    auto filter = Filter(source, target);
+    vtkNew<Canceller> cancel;
+    cancel->At = at;
+    filter->AddObserver(vtkCommand::ProgressEvent, cancel);
+    vtkNew<vtkTest::ErrorObserver> observer;
+    filter->AddObserver(vtkCommand::ErrorEvent, observer);
+    filter->Update();
+    LB_CHECK(cancel->Fired && !observer->GetError());
+    LB_CHECK(filter->GetOutput()->GetNumberOfPoints() == 0);
+    filter->SetAbortExecute(0);
+    filter->Modified();
+    filter->Update();
+    LB_CHECK(filter->GetOutput()->GetNumberOfPoints() == source->GetNumberOfPoints());
+  }
+  return true;
+}
+
 bool TestBadInput(vtkPolyData* source, vtkPolyData* target)
 {
   LB_CHECK(Fails(Filter(source, nullptr), "no target point set"));
@@ -234,6 +274,7 @@ int TestLaplaceBeltramiCorrespondence(int, char*[])
   bool ok = TestOutputs(source, target);
   ok = TestReuse(source, target) && ok;
   ok = TestSymmetryWarning() && ok;
+  ok = TestCancel(source, target) && ok;
   ok = TestBadInput(source, target) && ok;
   return ok ? 0 : 1;
 }
