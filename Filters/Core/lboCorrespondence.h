@@ -37,7 +37,7 @@
  * symmetric, and its projection on an eigenfunction that is odd under the symmetry vanishes: the
  * descriptors then cannot tell the map from its composition with the symmetry, nor the sign of
  * that eigenfunction. The result flags the low modes (1 .. k - 1) whose descriptor projection
- * |D_i| is below AmbiguityThreshold times the largest on both shapes, and the near-repeated
+ * |D_i| is below AmbiguityThreshold times the largest on either shape, and the near-repeated
  * eigenvalues (relative gap below RepeatedGap), and says that landmarks are needed. Landmark
  * descriptors are not symmetric and lift the ambiguity: a flagged mode counts as resolved when
  * it is at least 0.1 (its RMS is 1 at unit area) at one of the source's landmarks, and a
@@ -84,14 +84,21 @@ struct CorrespondenceOptions
   /// Points of each shape's farthest-point subsample for ZoomOut (0 or more than N: all).
   Index SubsampleSize = 3000;
   DescriptorType Descriptors = DescriptorType::Wave;
+  /// Energies (WKS) and times (HKS): 100, Aubry et al.'s count.
   Index NumberOfDescriptors = 100;
+  /// alpha and beta of the file comment. The descriptor term is of order 1 per descriptor (unit
+  /// A-norm columns) and the eigenvalues are scaled to 1 at the k-th, so 0.1 lets the descriptors
+  /// lead and breaks their ties by the spectrum; ZoomOut then corrects the first map, so the
+  /// result depends little on them.
   double CommutativityWeight = 1e-1;
   double OrthogonalityWeight = 1e-1;
   Index OrthogonalityIterations = 5;
   /// (source point, target point) pairs known to correspond.
   std::vector<std::pair<Index, Index>> Landmarks;
   Index LandmarkTimes = 5;
-  /// Symmetry detection (file comment).
+  /// Symmetry detection (file comment). An odd mode's projection vanishes up to the sampling's
+  /// asymmetry; 2 % flags 14 of the 19 low modes of the tests' random ellipsoid and none of the
+  /// dragon scan or the bent region (Core.Correspondence.*, RealScans.DragonCorrespondence).
   double AmbiguityThreshold = 0.02;
   double RepeatedGap = 1e-3;
   ParallelFor Schedule = SerialFor;
