@@ -35,8 +35,8 @@
  * id). The warning is also kept in the field data string array `CorrespondenceWarning`.
  *
  * Defaults: 20 to 100 bases in steps of 5 on 3000-point subsamples: with them two 30k samplings
- * of the dragon scan, one moved, scaled and noisy, meet the accuracy and time targets of issue 28
- * (README, Correspondence, has the figures).
+ * of the dragon scan, one moved, scaled and noisy, meet the accuracy and time targets of issue 28,
+ * and more bases no longer lower the error (README, Correspondence, has the figures).
  * Not on clouds distributed over MPI ranks (an error says so).
  * @sa vtkLaplaceBeltramiEigenvectors vtkLaplaceBeltramiSignatures
  */
