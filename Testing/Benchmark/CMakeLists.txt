@@ -10,3 +10,12 @@ target_link_libraries(lboBenchmark PRIVATE LaplaceBeltramiCore LaplaceBeltrami::
 add_executable(lboGeodesicAccuracy lboGeodesicAccuracy.cxx)
 target_include_directories(lboGeodesicAccuracy PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
 target_link_libraries(lboGeodesicAccuracy PRIVATE LaplaceBeltramiCore)
+
+# The correspondence of two 30k samplings of the 100k dragon, both eigenbases included
+# (issue 28's time target): build/bin/lboCorrespondenceBenchmark.
+add_executable(lboCorrespondenceBenchmark lboCorrespondenceBenchmark.cxx)
+target_include_directories(lboCorrespondenceBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_compile_definitions(lboCorrespondenceBenchmark PRIVATE
+  LBO_SCAN_DIRECTORY="${PROJECT_SOURCE_DIR}/Testing/Data/scans")
+target_link_libraries(lboCorrespondenceBenchmark PRIVATE LaplaceBeltramiCore LaplaceBeltrami::Filters
+  VTK::CommonCore VTK::CommonDataModel)

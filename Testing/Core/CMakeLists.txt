@@ -3,6 +3,7 @@ add_executable(lboCoreTests
   lboTestApply.cxx
   lboTestBoundary.cxx
   lboTestCells.cxx
+  lboTestCorrespondence.cxx
   lboTestEigensolver.cxx
   lboTestFiniteVolume.cxx
   lboTestGeodesic.cxx

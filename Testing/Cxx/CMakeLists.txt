@@ -4,6 +4,7 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   TestLaplaceBeltramiBadInput.cxx
   TestLaplaceBeltramiBoundaryCondition.cxx
   TestLaplaceBeltramiCancel.cxx
+  TestLaplaceBeltramiCorrespondence.cxx
   TestLaplaceBeltramiDeterminism.cxx
   TestLaplaceBeltramiEigenvectors.cxx
   TestLaplaceBeltramiHostileInput.cxx
