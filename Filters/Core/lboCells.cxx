@@ -355,6 +355,8 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
   const PlacementNoise noise = options.Method == AreaMethod::Adaptive && graph.K > 0
     ? AnalyzeNoise(points, graph, normals, sheetTolerance, spacing, pfor)
     : PlacementNoise();
+  const double cosPathAngle =
+    options.Method == AreaMethod::Adaptive ? AdaptiveCosPathAngle : CosSurfacePathAngle;
   pfor(n, [&](Index begin, Index end) {
     CellClipper clipper;
     SurfacePaths paths;
@@ -479,7 +481,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           {
             clipper.ForEachSiteEdge([&](int label, double length) {
               const Index j = placedIds[label];
-              if (length > tiny && std::abs(np.dot(normals.col(j))) < CosSurfacePathAngle &&
+              if (length > tiny && std::abs(np.dot(normals.col(j))) < cosPathAngle &&
                 std::find(nearest, nearest + direct, j) == nearest + direct &&
                 !candidates[placedCandidate[label]].Cut &&
                 !paths.Reaches(points, graph, i, ids, candidates[placedCandidate[label]].Position))

@@ -51,8 +51,14 @@ public:
     ++this->Count;
   }
 
-  double Variance() const
+  /// The residual variance; `coefficients`, when given, receives c (0 where Variance is 0 for
+  /// a singular fit or too few points).
+  double Variance(Row6* coefficients = nullptr) const
   {
+    if (coefficients)
+    {
+      coefficients->setZero();
+    }
     if (this->Count < 9)
     {
       return 0.0;
@@ -83,6 +89,19 @@ public:
       }
       if (j == 6)
       {
+        if (coefficients)
+        {
+          // L^T c = the border row (the forward-solved A^T z).
+          for (int i = 5; i >= 0; --i)
+          {
+            double sum = l[6][i];
+            for (int r = i + 1; r < 6; ++r)
+            {
+              sum -= l[r][i] * (*coefficients)[r];
+            }
+            (*coefficients)[i] = sum / l[i][i];
+          }
+        }
         return std::max(0.0, pivot / static_cast<double>(this->Count - 6));
       }
       // A (near-)singular fit: the points do not determine a quadric (collinear, or on a conic).
@@ -182,7 +201,8 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
       {
         smallFit = fit;
       }
-      const double large = fit.Variance();
+      Row6 c;
+      const double large = fit.Variance(&c);
       // A residual below a thousandth of the spacing is no noise the cells could feel (the chord
       // would gain 2e-6 of its length): the point counts as geometry, and its small fit is not
       // needed.
@@ -194,6 +214,8 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
       mine.Sxy = slope(0, 1);
       mine.Syy = slope(1, 1);
       mine.Turn2 = mine.Variance * (mine.Sxx + mine.Syy);
+      // z = c3 x^2 + c4 x y + c5 y^2 in units of h: the second fundamental form over h.
+      mine.Form = Eigen::Vector3d(c[3], c[4], c[5]) * inverse;
     }
   });
   // Pooled over p and its graph neighbours: one fit has 3 to 15 degrees of freedom.

@@ -47,6 +47,24 @@
  * kept and so is the noise's share of it: the placement removes noise where the sampling
  * resolves the surface, not everywhere.
  *
+ * Where the offsets are geometry the chord is lengthened by what it misses on a curved surface.
+ * A neighbour at arc length s in a direction of normal curvature kappa_t lies at the chord
+ * c = s (1 - kappa_t^2 s^2 / 24); a disk of chords then has the area pi s^2 (1 - <kappa_t^2> s^2 /
+ * 12), the mean taken over the directions, against the geodesic disk's pi s^2 (1 - K s^2 / 12),
+ * K the Gaussian curvature. The two agree on a sphere (kappa_t^2 = K: the chord's cap is exact)
+ * and nowhere else: <kappa_t^2> - K = 3 (kappa_1 - kappa_2)^2 / 8, so cells on cylinders and
+ * saddles, the thin parts of real scans sampled coarsely, lose a relative s^2 (kappa_1 -
+ * kappa_2)^2 / 32 (at 20k random vertices of the dragon the chord loses 1.7 %). The placed
+ * distance is c (1 + (kappa_t^2 - K) c^2 / 24), with kappa_t and K from p's large quadric fit
+ * (the same fit, so a sphere gets exactly 0), the relative change capped at CurvatureCap (5 %):
+ * past it the quadric of a coarse or creased neighbourhood is no reliable curvature (a cap of
+ * 10 % overshot the 120 degree fold's area by 0.23 % and the bunny's mesh by 0.48 %).
+ * Adaptive also asks a surface path of cell-bounding neighbours whose normal turns more than
+ * 15 degrees (AdaptiveCosPathAngle), not 30: on coarse random subsets of the dragon neighbours
+ * across its thin parts at 15 to 30 degrees clipped cells (0.3 % of the area at 40k vertices),
+ * while on 8k random spheres no bounding neighbour turns that far (at every angle, the path test
+ * cut the voids of random spheres, +0.7 %).
+ *
  * The cell stays the anisotropic Voronoi cell of the paper; only the distance at which a
  * neighbour is placed changes. Cost: per point, one pass over its graph neighbours accumulating
  * the fits' moments and two 7 x 7 Cholesky factorizations (the residual is the bordered normal
@@ -60,6 +78,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace lbo
@@ -73,6 +92,10 @@ constexpr double NoiseResolutionHigh = 0.5;
 constexpr double NormalTurnLow = 3.0;
 constexpr double NormalTurnHigh = 5.0;
 constexpr double CleanResidual = 1e-3;
+constexpr double CurvatureCap = 0.05;
+/// Adaptive asks a surface path (SurfacePaths) of a cell-bounding neighbour whose normal turns
+/// more than 15 degrees from p's (the other placements: CosSurfacePathAngle, 30 degrees).
+constexpr double AdaptiveCosPathAngle = 0.96592582628906829;
 
 /// An orthonormal basis (u, w) of the plane orthogonal to the unit vector n (the cells' frame).
 void TangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& u, Eigen::Vector3d& w);
@@ -85,6 +108,8 @@ struct PointNoise
   double Resolution = 0.0; ///< pooled sigma over the spacing
   double Turn2 = 0.0;      ///< sigma_p^2 tr(S^-1): the variance of the normal's noise
   double Sxx = 0.0, Sxy = 0.0, Syy = 0.0; ///< S^-1 in TangentBasis(n_p)
+  /// The large fit's quadratic part z = a x^2 + b x y + c y^2 in TangentBasis(n_p): (a, b, c).
+  Eigen::Vector3d Form = Eigen::Vector3d::Zero();
 };
 
 /// What a cell reads of each of its neighbours q, compact (a neighbour's record is a cache
@@ -120,6 +145,22 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
   const std::vector<double>& tolerance, const std::vector<double>& spacing,
   const ParallelFor& pfor = SerialFor);
 
+/// The chord lengthened by what it misses of the geodesic beyond the exact cap (see the file
+/// comment): c (1 + (kappa_t^2 - K) c^2 / 24), kappa_t and K from p's quadric, the relative
+/// change capped at CurvatureCap.
+inline double CurvedChord(const PointNoise& mine, const Eigen::Vector3d& v, const Eigen::Vector2d& t)
+{
+  const double c2 = v.squaredNorm();
+  const double dp2 = t.squaredNorm();
+  const Eigen::Vector3d& f = mine.Form;
+  // The normal curvature along t (the second fundamental form of z = a x^2 + b x y + c y^2 is
+  // twice it) and the Gaussian curvature 4 a c - b^2.
+  const double normal = 2.0 * (f[0] * t.x() * t.x() + f[1] * t.x() * t.y() + f[2] * t.y() * t.y()) / dp2;
+  const double gauss = 4.0 * f[0] * f[2] - f[1] * f[1];
+  const double change = (normal * normal - gauss) * c2 / 24.0;
+  return std::sqrt(c2) * (1.0 + std::min(CurvatureCap, std::max(-CurvatureCap, change)));
+}
+
 /// The rest of AdaptiveDistance, where the pair may be noise: w so far and the normals' noise.
 double AdaptiveDistanceSlow(const PlacementNoise& noise, Index p, const Eigen::Vector3d& v,
   const Eigen::Vector3d& np, const Eigen::Vector3d& nq, const Eigen::Vector2d& tangential,
@@ -140,7 +181,7 @@ inline double AdaptiveDistance(const PlacementNoise& noise, Index p, Index q,
   const double turn2 = static_cast<double>(mine.Turn2) + static_cast<double>(theirs.Turn2);
   if (w >= 1.0 || !(turn2 > 0.0))
   {
-    return v.norm();
+    return CurvedChord(noise.Points[p], v, tangential);
   }
   return AdaptiveDistanceSlow(noise, p, v, np, nq, tangential, w, turn2);
 }
