@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 using namespace lbo;
@@ -55,8 +56,10 @@ double OnePercent(Index n)
 }
 
 // On a clean sampling of a smooth surface the quadric fits to the quartic terms, the residual is
-// round-off against the curvature, and every neighbour is placed at the chord: the cells are
-// Geodesic's, to round-off.
+// round-off against the curvature, and every neighbour is placed at the chord, lengthened by
+// (kappa_t^2 - K) c^2 / 24, which vanishes on a sphere up to the fit's own error: the quartic
+// terms it misses move its curvatures by a relative O(h^2) (h = 0.056 here), so the change is
+// of order (h kappa)^4 / 24 = 4e-7 of a distance, 1e-6 of an area. The cells are Geodesic's to that.
 TEST(Placement, CleanSphereIsTheChord)
 {
   const Points p = shapes::FibonacciSphere(4000);
@@ -66,8 +69,42 @@ TEST(Placement, CleanSphereIsTheChord)
   const std::vector<double> adaptive = Areas(cloud, normals, AreaMethod::Adaptive);
   for (Index i = 0; i < p.cols(); ++i)
   {
-    EXPECT_NEAR(adaptive[i] / chord[i], 1.0, 1e-12) << i;
+    EXPECT_NEAR(adaptive[i] / chord[i], 1.0, 1e-6) << i;
   }
+}
+
+// The chord's curvature correction on exact quadrics (lboPlacement.h). Along a cylinder's curved
+// direction (z = kappa x^2 / 2, K = 0) the chord c = (2 / kappa) sin(kappa s / 2) falls short of
+// the arc s by (kappa s)^2 / 24; c (1 + kappa^2 c^2 / 24) leaves -29 / 1920 (kappa s)^4 of it, so
+// within 0.016 (kappa s)^4 for kappa s <= 0.5 (where the correction, 1 %, stays below the cap).
+// Along the straight direction, and in every direction of a sphere (kappa_t^2 = K, where the
+// chord's cap is exact), the chord is kept as it is.
+TEST(Placement, CurvedChord)
+{
+  const double kappa = 2.0;
+  PointNoise cylinder;
+  cylinder.Form = Eigen::Vector3d(0.5 * kappa, 0.0, 0.0);
+  PointNoise sphere;
+  sphere.Form = Eigen::Vector3d(0.5 * kappa, 0.0, 0.5 * kappa);
+  for (const double ks : { 0.05, 0.1, 0.2, 0.3, 0.5 })
+  {
+    const double s = ks / kappa;
+    const Eigen::Vector3d v(std::sin(ks) / kappa, 0.0, (1.0 - std::cos(ks)) / kappa);
+    const Eigen::Vector2d t(v.x(), 0.0);
+    EXPECT_LE(std::abs(CurvedChord(cylinder, v, t) / s - 1.0), 0.016 * std::pow(ks, 4)) << ks;
+    EXPECT_GT(s - v.norm(), 0.9 * ks * ks / 24.0 * s) << ks; // what the plain chord misses
+    const Eigen::Vector3d straight(0.0, s, 0.0);
+    EXPECT_DOUBLE_EQ(CurvedChord(cylinder, straight, Eigen::Vector2d(0.0, s)), s) << ks;
+    for (const double angle : { 0.0, 0.7, 2.0 })
+    {
+      const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+      const Eigen::Vector3d w(direction.x() * v.x(), direction.y() * v.x(), v.z());
+      EXPECT_NEAR(CurvedChord(sphere, w, direction * v.x()) / w.norm(), 1.0, 1e-14) << ks << " " << angle;
+    }
+  }
+  // Past the cap the quadric is no reliable curvature: at most 5 % longer than the chord.
+  const Eigen::Vector3d far(std::sin(2.0) / kappa, 0.0, (1.0 - std::cos(2.0)) / kappa);
+  EXPECT_NEAR(CurvedChord(cylinder, far, Eigen::Vector2d(far.x(), 0.0)) / far.norm(), 1.0 + CurvatureCap, 1e-14);
 }
 
 // The unit sphere. The chord falls short of the geodesic s by s^3 / 24, so a cell loses a

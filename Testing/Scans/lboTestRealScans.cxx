@@ -22,7 +22,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
+#include <random>
 
 using namespace lbo;
 
@@ -51,10 +53,28 @@ bool Load(const std::string& name, scans::Mesh& mesh)
   return scans::ReadMesh(scans::Directory() + "/" + name, mesh);
 }
 
-Measured Measure(const scans::Mesh& mesh, AreaMethod method)
+// The mesh's vertices, or `count` of them drawn at random (seeded), as the cloud; the whole mesh
+// is the reference either way.
+Measured Measure(const scans::Mesh& mesh, AreaMethod method, Index count = 0, unsigned seed = 0)
 {
   const scans::Reference reference = scans::MeshReference(mesh);
-  const Cloud cloud(mesh.P, 20);
+  std::vector<Index> kept(static_cast<std::size_t>(mesh.P.cols()));
+  std::iota(kept.begin(), kept.end(), Index(0));
+  if (count > 0 && count < mesh.P.cols())
+  {
+    std::mt19937_64 rng(seed);
+    std::shuffle(kept.begin(), kept.end(), rng);
+    kept.resize(static_cast<std::size_t>(count));
+    std::sort(kept.begin(), kept.end());
+  }
+  Points points(3, static_cast<Index>(kept.size()));
+  Normals vertexNormals(3, points.cols());
+  for (std::size_t k = 0; k < kept.size(); ++k)
+  {
+    points.col(static_cast<Index>(k)) = mesh.P.col(kept[k]);
+    vertexNormals.col(static_cast<Index>(k)) = reference.VertexNormals.col(kept[k]);
+  }
+  const Cloud cloud(points, 20);
   const Normals normals = cloud.ComputeNormals();
   CellOptions options;
   options.Method = method;
@@ -70,21 +90,22 @@ Measured Measure(const scans::Mesh& mesh, AreaMethod method)
     m.EigenvalueMeanError += e / 10.0;
     m.EigenvalueMaxError = std::max(m.EigenvalueMaxError, e);
   }
-  m.Flipped = scans::FlippedFraction(normals, reference.VertexNormals);
+  m.Flipped = scans::FlippedFraction(normals, vertexNormals);
   return m;
 }
 
-void Check(const std::string& name, AreaMethod method = AreaMethod::Geodesic)
+void Check(const std::string& name, AreaMethod method = AreaMethod::Geodesic, Index count = 0,
+  unsigned seed = 0)
 {
   scans::Mesh mesh;
   if (!Load(name, mesh))
   {
     GTEST_SKIP() << name << " is not in " << scans::Directory() << " (run .ci/fetch-scans)";
   }
-  const Measured m = Measure(mesh, method);
+  const Measured m = Measure(mesh, method, count, seed);
   std::printf("%s (%ld points, %s): area %+.3f %%, eigenvalues 1..10 mean %.3f %% max %.3f %%, "
               "flipped normals %.3f %%\n",
-    name.c_str(), static_cast<long>(mesh.P.cols()),
+    name.c_str(), static_cast<long>(count > 0 ? count : mesh.P.cols()),
     method == AreaMethod::Adaptive ? "Adaptive" : "Geodesic", 100.0 * m.AreaError,
     100.0 * m.EigenvalueMeanError, 100.0 * m.EigenvalueMaxError, 100.0 * m.Flipped);
   EXPECT_LE(std::abs(m.AreaError), 0.005);
@@ -116,6 +137,15 @@ TEST(RealScans, BunnyAdaptive)
 TEST(RealScans, Dragon100kAdaptive)
 {
   Check("dragon_100k.ply", AreaMethod::Adaptive);
+}
+
+// Irregular sampling of a real surface (issue 25): 40 000 of the 100k dragon's vertices drawn at
+// random, against the whole mesh, which is finer than the cloud (so a placement that only
+// matches a mesh of its own vertices, the chord, falls short by its curvature deficit: -0.9 %).
+// The same bounds as on the scans' own vertices.
+TEST(RealScans, Dragon100kRandomSubsetAdaptive)
+{
+  Check("dragon_100k.ply", AreaMethod::Adaptive, 40000, 13);
 }
 
 // The Stanford dragon as scanned (437 645 vertices; its largest component).
