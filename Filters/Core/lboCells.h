@@ -30,14 +30,16 @@
  *    - Adaptive: the chord where the offset of q across T_p is geometry, the projection (less the
  *      part of the noise that p's fitted plane keeps) where it is noise across the surface, which
  *      lengthens every chord; a per-point quadric fit at two neighbourhood sizes tells the two
- *      apart (lboPlacement.h). It is not the paper's placement: the paper's AVD averages two
+ *      apart, and the same fit's curvatures lengthen the chord by what it misses off a sphere
+ *      (lboPlacement.h). It is not the paper's placement: the paper's AVD averages two
  *      projections, which miss the curvature of a coarse sampling, and the chord alone measures
  *      the noise; Adaptive keeps what each gets right.
  *    Only neighbours on p's sheet of the surface are placed (OnSameSheet, lboNeighbors.h): a
  *    sample across a thin part or a gap (its offset along n_p too large for its tangential
  *    distance and the angle between the normals), or on the far side of a closed surface when
  *    Radius is large, neither cuts p's cell nor is coupled to p. A neighbour that bounds the cell
- *    at more than 30 degrees to n_p, where that test must allow a large offset, must also be
+ *    at more than 30 degrees to n_p (15 with Adaptive, lboPlacement.h), where that test must
+ *    allow a large offset, must also be
  *    reached over the surface (SurfacePaths, lboNeighbors.h); if it is not, it is left out and
  *    the cell is made again.
  *
