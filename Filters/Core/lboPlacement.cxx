@@ -163,6 +163,7 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
   PlacementNoise noise;
   noise.Points.resize(static_cast<std::size_t>(n));
   noise.Neighbors.resize(static_cast<std::size_t>(n));
+  noise.Forms.assign(static_cast<std::size_t>(n), Eigen::Vector3d::Zero());
   std::vector<double> small(static_cast<std::size_t>(n), 0.0);
   const Index k = std::min<Index>(graph.K, NoiseFitNeighbors);
   pfor(n, [&](Index begin, Index end) {
@@ -215,7 +216,7 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
       mine.Syy = slope(1, 1);
       mine.Turn2 = mine.Variance * (mine.Sxx + mine.Syy);
       // z = c3 x^2 + c4 x y + c5 y^2 in units of h: the second fundamental form over h.
-      mine.Form = Eigen::Vector3d(c[3], c[4], c[5]) * inverse;
+      noise.Forms[i] = Eigen::Vector3d(c[3], c[4], c[5]) * inverse;
     }
   });
   // Pooled over p and its graph neighbours: one fit has 3 to 15 degrees of freedom.

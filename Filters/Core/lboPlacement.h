@@ -108,8 +108,6 @@ struct PointNoise
   double Resolution = 0.0; ///< pooled sigma over the spacing
   double Turn2 = 0.0;      ///< sigma_p^2 tr(S^-1): the variance of the normal's noise
   double Sxx = 0.0, Sxy = 0.0, Syy = 0.0; ///< S^-1 in TangentBasis(n_p)
-  /// The large fit's quadratic part z = a x^2 + b x y + c y^2 in TangentBasis(n_p): (a, b, c).
-  Eigen::Vector3d Form = Eigen::Vector3d::Zero();
 };
 
 /// What a cell reads of each of its neighbours q, compact (a neighbour's record is a cache
@@ -125,6 +123,9 @@ struct PlacementNoise
 {
   std::vector<PointNoise> Points;
   std::vector<NeighborNoise> Neighbors;
+  /// The large fit's quadratic part z = a x^2 + b x y + c y^2 in TangentBasis(n_p), (a, b, c):
+  /// apart from Points, which the pooling reads at every neighbour (one cache line each).
+  std::vector<Eigen::Vector3d> Forms;
   bool Empty() const { return this->Points.empty(); }
 };
 
@@ -148,11 +149,10 @@ PlacementNoise AnalyzeNoise(const Points& points, const KnnGraph& graph, const N
 /// The chord lengthened by what it misses of the geodesic beyond the exact cap (see the file
 /// comment): c (1 + (kappa_t^2 - K) c^2 / 24), kappa_t and K from p's quadric, the relative
 /// change capped at CurvatureCap.
-inline double CurvedChord(const PointNoise& mine, const Eigen::Vector3d& v, const Eigen::Vector2d& t)
+inline double CurvedChord(const Eigen::Vector3d& f, const Eigen::Vector3d& v, const Eigen::Vector2d& t)
 {
   const double c2 = v.squaredNorm();
   const double dp2 = t.squaredNorm();
-  const Eigen::Vector3d& f = mine.Form;
   // The normal curvature along t (the second fundamental form of z = a x^2 + b x y + c y^2 is
   // twice it) and the Gaussian curvature 4 a c - b^2.
   const double normal = 2.0 * (f[0] * t.x() * t.x() + f[1] * t.x() * t.y() + f[2] * t.y() * t.y()) / dp2;
@@ -181,7 +181,7 @@ inline double AdaptiveDistance(const PlacementNoise& noise, Index p, Index q,
   const double turn2 = static_cast<double>(mine.Turn2) + static_cast<double>(theirs.Turn2);
   if (w >= 1.0 || !(turn2 > 0.0))
   {
-    return CurvedChord(noise.Points[p], v, tangential);
+    return CurvedChord(noise.Forms[p], v, tangential);
   }
   return AdaptiveDistanceSlow(noise, p, v, np, nq, tangential, w, turn2);
 }

@@ -82,10 +82,8 @@ TEST(Placement, CleanSphereIsTheChord)
 TEST(Placement, CurvedChord)
 {
   const double kappa = 2.0;
-  PointNoise cylinder;
-  cylinder.Form = Eigen::Vector3d(0.5 * kappa, 0.0, 0.0);
-  PointNoise sphere;
-  sphere.Form = Eigen::Vector3d(0.5 * kappa, 0.0, 0.5 * kappa);
+  const Eigen::Vector3d cylinder(0.5 * kappa, 0.0, 0.0);
+  const Eigen::Vector3d sphere(0.5 * kappa, 0.0, 0.5 * kappa);
   for (const double ks : { 0.05, 0.1, 0.2, 0.3, 0.5 })
   {
     const double s = ks / kappa;
