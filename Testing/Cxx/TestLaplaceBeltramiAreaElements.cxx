@@ -79,8 +79,9 @@ bool TestGeodesic()
   return true;
 }
 
-// Adaptive through the filter: on the clean sphere it is Geodesic's chord (Core.Placement.
-// CleanSphereIsTheChord: the same cells to 1e-12), so the same areas to that bound, and recorded.
+// Adaptive through the filter: on the clean sphere it is Geodesic's chord up to the curvature
+// correction, which vanishes on a sphere but for the quadric fit's own error (Core.Placement.
+// CleanSphereIsTheChord: the same cells to 1e-6), so the same areas to that bound, and recorded.
 bool TestAdaptive()
 {
   vtkNew<vtkLaplaceBeltramiAreaElements> geodesic, adaptive;
@@ -96,7 +97,7 @@ bool TestAdaptive()
   LB_CHECK(g && a && a->GetNumberOfTuples() == g->GetNumberOfTuples());
   for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
   {
-    LB_CHECK(std::abs(a->GetComponent(i, 0) - g->GetComponent(i, 0)) <= 1e-12 * g->GetComponent(i, 0));
+    LB_CHECK(std::abs(a->GetComponent(i, 0) - g->GetComponent(i, 0)) <= 1e-6 * g->GetComponent(i, 0));
   }
   LB_CHECK(adaptive->GetOutput()->GetFieldData()->GetAbstractArray("AreaMethod")->GetVariantValue(0).ToString() ==
     "Adaptive");
