@@ -7,7 +7,7 @@
 //                     [--threads 2] [--eigenpairs 36] [--operator fv|hk] [--factorization auto|ldlt]
 //                     [--eigensolver block,single,spectra] [--ply FILE] [--pairs-per-slice P]
 //                     [--pipeline 1] [--orderings auto,cholmod]
-//                     [--block-size B] [--max-basis M]
+//                     [--block-size B] [--max-basis M] [--area avd|adaptive|geodesic]
 // --ply runs on the vertices of an ASCII PLY file (x y z first on every vertex line) instead of
 // generated spheres (the sphere columns "area" and "max err" then mean nothing).
 // --pairs-per-slice sets EigenOptions::PairsPerSlice for "block" (0: automatic); "single" is the
@@ -21,6 +21,8 @@
 // followed by its factorization: the ordering used, the analysis (ordering and symbolic), the
 // numeric factorizations, the solve time per right-hand side, the entries in L and the
 // factorization's flops (CHOLMOD's count: its cost whatever the machine's load).
+// --area sets the cells' AreaMethod (default avd, the filters' default), in the core rows and
+// the pipeline: the cost of a placement is its "cells" column against avd's, run after run.
 // --pipeline 1 also runs, after each configuration's core row and in a process of its own, the
 // chained VTK filters Normals -> AreaElements -> Eigenvectors (finite volume, the first solver)
 // on the same cloud, and prints every filter's time against the core stages it corresponds to.
@@ -75,7 +77,15 @@ struct Settings
   long BlockSize = 8;
   long MaxBasis = 0;
   bool Pipeline = false;
+  std::string Area = "avd";
 };
+
+AreaMethod MethodOf(const Settings& s)
+{
+  return s.Area == "adaptive" ? AreaMethod::Adaptive
+    : s.Area == "geodesic"    ? AreaMethod::Geodesic
+                              : AreaMethod::AVD;
+}
 
 // What a core run reports to the parent, in seconds: the stages of the benchmark's row and, with
 // --pipeline, the cells without couplings (the area elements alone).
@@ -189,10 +199,13 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
   if (s.Pipeline)
   {
     // The area elements alone, as vtkLaplaceBeltramiAreaElements computes them.
-    const Cells areas = cloud.ComputeCells(normals, CellOptions());
+    CellOptions areaOptions;
+    areaOptions.Method = MethodOf(s);
+    const Cells areas = cloud.ComputeCells(normals, areaOptions);
     tAreaCells = Seconds(t);
   }
   CellOptions cellOptions;
+  cellOptions.Method = MethodOf(s);
   cellOptions.Couplings = s.Operator == "fv";
   const Cells cells = cloud.ComputeCells(normals, cellOptions);
   const double tCells = Seconds(t);
@@ -319,6 +332,8 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   vtkNew<vtkLaplaceBeltramiEigenvectors> eigen;
   eigen->SetInputConnection(areas->GetOutputPort());
   eigen->SetNumberOfEigenpairs(static_cast<int>(nev));
+  areas->SetAreaMethod(static_cast<int>(MethodOf(s)));
+  eigen->SetAreaMethod(static_cast<int>(MethodOf(s)));
   if (s.Eigensolvers[0] == "spectra")
   {
     eigen->SetEigensolverToSpectra();
@@ -451,6 +466,8 @@ int main(int argc, char* argv[])
       s.BlockSize = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--max-basis"))
       s.MaxBasis = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--area"))
+      s.Area = argv[i + 1];
     else if (!std::strcmp(argv[i], "--ply"))
       s.Ply = argv[i + 1];
     else
