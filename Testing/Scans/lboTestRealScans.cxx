@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Real scanned meshes (Testing/Data/scans, fetched by .ci/fetch-scans): their vertices are the
-// cloud, the mesh itself the reference. Checked with Geodesic cells (and Adaptive on the bunny and
-// the 100k dragon), the finite-volume operator
+// cloud, the mesh itself the reference. Checked with Geodesic cells (and Adaptive on the bunny,
+// the 100k dragon and 40k of its vertices drawn at random), the finite-volume operator
 // and consistently oriented PCA normals (the rest at the defaults) against the mesh's area, the
 // spectrum of its cotan Laplacian with lumped mass (k = 1..10) and its vertex normals.
 //
