@@ -153,7 +153,7 @@ public:
     const Geometry& g, vtkDataArray*& selected, Eigen::MatrixXd& f);
 
   /// During a distributed run (after Eigenbasis returned 1): whether `ok` holds on every rank;
-  /// the ranks where it held report that another process failed. Collective.
+  /// when not, rank 0 prints the one error, the failing rank's own. Collective.
   virtual bool Agree(vtkAlgorithm* self, const char* what, bool ok);
 
   /// During a distributed run (after Eigenbasis returned 1): the sum over the ranks of each
@@ -167,6 +167,13 @@ public:
   /// Collective.
   virtual bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status,
     const char* why = nullptr);
+
+  /// Whether a failure of this distributed request ended it on every rank together (the ranks
+  /// decided so with one reduction of their status before a collective, and rank 0 printed the
+  /// one error, naming the rank it came from): RequestData then returns 1 with empty outputs on
+  /// every rank, so that VTK's executive adds no "returned failure" line on each rank. False in
+  /// the serial back-end.
+  virtual bool EndedTogether() const { return false; }
 
   /// The median spacing of the whole cloud: the global median over all ranks during a
   /// distributed run, else the median of g's spacings.

@@ -101,7 +101,12 @@ int vtkLaplaceBeltramiFilter::RequestData(
   int status = 1;
   if (this->RunDistributed(request, status))
   {
-    return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistribution.h)
+    // A cloud distributed over MPI ranks (vtkLaplaceBeltramiDistribution.h).
+    if (!status)
+    {
+      EmptyOutputs(outputVector);
+    }
+    return status || request.Distribution->EndedTogether() ? 1 : 0;
   }
   const char* what = this->GetFailurePrefix();
   status = internals::Guard(this, what, outputVector,
@@ -157,11 +162,13 @@ int vtkLaplaceBeltramiFilter::RequestData(
     });
   if (!status)
   {
-    if (!request.Error.empty())
+    const bool together = request.Distribution->EndedTogether(); // reported by rank 0
+    if (!request.Error.empty() && !together)
     {
       vtkErrorMacro(<< what << ": " << request.Error << ".");
     }
     EmptyOutputs(outputVector);
+    status = together ? 1 : 0;
   }
   return status;
 }

@@ -11,7 +11,8 @@ vtk_object_factory_configure(
   HEADER_FILE factory_header
   EXPORT_MACRO LAPLACEBELTRAMIFILTERSPARALLEL_EXPORT)
 
-# The distributed runs, by job: vtkLaplaceBeltramiPiece (a rank's piece with its ghosts, the
+# The distributed runs, by job: vtkLaplaceBeltramiCommunicator (the ranks deciding together,
+# before each collective, whether all can go on), vtkLaplaceBeltramiPiece (a rank's piece with its ghosts, the
 # ghost-width policy, and the private header the files below share), the row exchange, the agreed
 # normals, vtkLaplaceBeltramiMPI (the runs' entry points and their common start), and the runs on
 # the pieces' operator (the eigensolve; the heat method and the implicit heat flow).
@@ -23,11 +24,12 @@ vtk_module_add_module(LaplaceBeltrami::FiltersParallel
     vtkLaplaceBeltramiPiece
   SOURCES
     vtkLaplaceBeltramiAgreedNormals.cxx
+    vtkLaplaceBeltramiCommunicator.cxx
     vtkLaplaceBeltramiMPIEigensolve.cxx
     vtkLaplaceBeltramiMPIHeat.cxx
     vtkLaplaceBeltramiRowExchange.cxx
     "${factory_source}"
-  PRIVATE_HEADERS "${factory_header}")
+  PRIVATE_HEADERS "${factory_header}" vtkLaplaceBeltramiCommunicator.h)
 vtk_module_link(LaplaceBeltrami::FiltersParallel PRIVATE LaplaceBeltramiCore)
 if (TARGET LaplaceBeltramiPETSc)
   vtk_module_definitions(LaplaceBeltrami::FiltersParallel PRIVATE LAPLACEBELTRAMI_HAVE_SLEPC=1)

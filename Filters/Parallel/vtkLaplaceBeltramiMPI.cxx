@@ -10,10 +10,13 @@
 
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
+#include "vtkLaplaceBeltramiCommunicator.h"
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
 #include "vtkLaplaceBeltramiPiece.h"
+#include "vtkLaplaceBeltramiRequest.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkVariant.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -25,6 +28,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -49,20 +53,87 @@ std::string Unsupported(vtkAlgorithm* self)
   return {};
 }
 
-// Whether the filter's settings are valid and available distributed; else one error.
-bool Supported(vtkAlgorithm* self, const char* what)
+// What the ranks must agree on of the filter's settings: what it says of them for its piece
+// (DescribePiece) and what it records of them (RecordSettings), as text.
+std::string SettingsText(vtkAlgorithm* self)
+{
+  auto* filter = vtkLaplaceBeltramiFilter::SafeDownCast(self);
+  if (!filter)
+  {
+    return {};
+  }
+  const vtkLaplaceBeltramiPieceSettings p = vtkLaplaceBeltramiAccess::DescribePiece(filter);
+  std::ostringstream text;
+  text.precision(17);
+  text << "NumberOfNeighbors " << p.NumberOfNeighbors << ", Radius " << p.Radius
+       << ", RadiusFactor " << p.RadiusFactor << ", KeepInputNormals " << p.KeepInputNormals
+       << ", Smoothing " << p.Smoothing << " " << p.SmoothingWidthFactor << ", ExportOperator "
+       << p.ExportOperator;
+  vtkNew<vtkFieldData> recorded;
+  vtkLaplaceBeltramiAccess::RecordSettings(filter, recorded, true, 0.0);
+  for (int a = 0; a < recorded->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = recorded->GetAbstractArray(a);
+    text << ", " << (array->GetName() ? array->GetName() : "?");
+    for (vtkIdType v = 0; v < array->GetNumberOfValues(); ++v)
+    {
+      text << " " << array->GetVariantValue(v).ToString();
+    }
+  }
+  return text.str();
+}
+
+// What the ranks must agree on of their pieces' point arrays: each one's name, type and
+// component count, in the order of their names (the order of the arrays may differ).
+std::string ArraysText(vtkPointSet* input)
+{
+  std::vector<std::string> arrays;
+  vtkPointData* pd = input ? input->GetPointData() : nullptr;
+  for (int a = 0; pd && a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = pd->GetAbstractArray(a);
+    arrays.push_back(std::string(array->GetName() ? array->GetName() : "(unnamed)") + " " +
+      array->GetDataTypeAsString() + " x" + std::to_string(array->GetNumberOfComponents()));
+  }
+  std::sort(arrays.begin(), arrays.end());
+  std::string text;
+  for (const std::string& a : arrays)
+  {
+    text += (text.empty() ? "" : ", ") + a;
+  }
+  return text;
+}
+
+// The checks every distributed run starts with, each stage decided by all ranks together: the
+// filter's settings valid, available distributed and the same on every rank ("settings"); the
+// point arrays of the pieces with points alike ("arrays"); this rank's coordinates usable
+// ("piece"). False on every rank after one error (rank 0's). Collective.
+bool Supported(vtkAlgorithm* self, const char* what, vtkPointSet* input)
 {
   std::string why = internals::CheckSettings(self);
   if (why.empty())
   {
     why = Unsupported(self);
   }
-  if (!why.empty())
+  Communicator* ranks = Communicator::Current();
+  if (!ranks)
   {
-    vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
+    return Proceed(self, what, "settings", why.empty(), why);
+  }
+  if (!ranks->Proceed(what, "settings", why.empty(), why) ||
+    !ranks->Same(what, "settings", "settings", SettingsText(self), true))
+  {
     return false;
   }
-  return true;
+  const bool holds = input && input->GetNumberOfPoints() > 0;
+  if (!ranks->Same(what, "arrays", "point arrays", ArraysText(input), holds))
+  {
+    return false;
+  }
+  lbo::Points points;
+  Eigen::Vector3d center;
+  why = holds ? internals::GetPoints(input, points, center) : std::string();
+  return ranks->Proceed(what, "piece", why.empty(), why);
 }
 
 // ExportOperator on a distributed cloud, after Restrict: the piece's exported S (the rows of
@@ -86,9 +157,9 @@ int ExportRows(vtkAlgorithm* self, const char* what, const Piece& piece, vtkPoin
   auto* values = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray("StiffnessValues")) : nullptr;
   auto* mass = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray("StiffnessMass")) : nullptr;
   int ok = piece.Owned == 0 || (offsets && columns && points && values && mass);
-  if (!piece.AllMin(ok))
+  if (!Proceed(self, what, "export", ok, "the piece's operator was not exported"))
   {
-    return Failed(self, what, ok);
+    return 0;
   }
   // The exported rows this rank holds (their point owned), numbered after the ranks before.
   std::vector<vtkIdType> ownedIndex(piece.ExtendedGid.size(), -1), kept;
@@ -143,14 +214,11 @@ int ExportRows(vtkAlgorithm* self, const char* what, const Piece& piece, vtkPoin
     newPoints->InsertNextValue(piece.ExtendedGid[points->GetValue(r)]);
     newMass->InsertNextValue(mass->GetComponent(r, 0));
   }
-  if (!ok)
+  if (!Proceed(self, what, "export", ok,
+        "the pieces disagree on which points coincide; run on one process, or report this "
+        "cloud"))
   {
-    vtkErrorWithObjectMacro(self, << what << ": the pieces disagree on which points coincide; "
-                                  << "run on one process, or report this cloud.");
-  }
-  if (!piece.AllMin(ok))
-  {
-    return Failed(self, what, ok);
+    return 0;
   }
   firstRow->InsertNextValue(first);
   globalRows->InsertNextValue(total);
@@ -208,7 +276,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
 {
   done = false;
   median = 0.0;
-  if (!Supported(self, what))
+  if (!Supported(self, what, input))
   {
     return 0;
   }
@@ -300,9 +368,9 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
         const Scope scope(median, piece.Center);
         ok = internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status);
       }
-      if (!piece.AllMin(ok))
+      if (!Proceed(self, what, "piece", ok))
       {
-        return Failed(self, what, ok);
+        return 0;
       }
       if (piece.Owned > 0)
       {
@@ -325,7 +393,7 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
 }
 
 vtkMPIController* Distributed(
-  vtkInformationVector** inputVector, vtkSmartPointer<vtkPointSet>& input)
+  vtkAlgorithm* self, vtkInformationVector** inputVector, vtkSmartPointer<vtkPointSet>& input)
 {
   vtkMPIController* controller = Controller();
   if (!controller)
@@ -335,14 +403,19 @@ vtkMPIController* Distributed(
   input = internals::PointSetInput(inputVector);
   int mine = input && input->GetNumberOfPoints() > 0 ? 1 : 0, holding = 0;
   controller->AllReduce(&mine, &holding, 1, vtkCommunicator::SUM_OP);
-  return holding > 1 ? controller : nullptr;
+  if (holding <= 1)
+  {
+    return nullptr;
+  }
+  Communicator::Open(self, controller); // the request's decisions from here on
+  return controller;
 }
 
 vtkMPIController* SupportedRun(vtkAlgorithm* self, const char* what,
   vtkInformationVector** inputVector, vtkSmartPointer<vtkPointSet>& input, int& status)
 {
-  vtkMPIController* controller = Distributed(inputVector, input);
-  if (controller && !Supported(self, what))
+  vtkMPIController* controller = Distributed(self, inputVector, input);
+  if (controller && !Supported(self, what, input))
   {
     status = 0;
     return nullptr;
@@ -353,11 +426,13 @@ vtkMPIController* SupportedRun(vtkAlgorithm* self, const char* what,
 int NoSolver(vtkAlgorithm* self, const char* what, vtkMPIController* controller,
   const char* solver)
 {
-  vtkErrorWithObjectMacro(self, << what << ": the cloud is distributed over "
-                                << controller->GetNumberOfProcesses()
-                                << " processes and this build has no distributed " << solver
-                                << " (PETSc/SLEPc were not found when it was built: install "
-                                   "libslepc-real-dev and rebuild), or run on one process.");
+  // The same on every rank: said by rank 0.
+  const bool first = controller->GetLocalProcessId() == 0;
+  Proceed(self, what, "solver", !first,
+    "the cloud is distributed over " + std::to_string(controller->GetNumberOfProcesses()) +
+      " processes and this build has no distributed " + solver +
+      " (PETSc/SLEPc were not found when it was built: install libslepc-real-dev and rebuild), "
+      "or run on one process");
   return 0;
 }
 
@@ -365,17 +440,9 @@ bool CentredPoints(vtkAlgorithm* self, const char* what, vtkMPIController* contr
   vtkPointSet* input, internals::Geometry& g)
 {
   const vtkIdType owned = input ? input->GetNumberOfPoints() : 0;
-  int ok = 1;
-  if (owned > 0)
-  {
-    const std::string why = internals::GetPoints(input, g.InputPoints, g.Center);
-    ok = why.empty() ? 1 : 0;
-    if (!ok)
-    {
-      vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
-    }
-  }
-  if (!Agree(self, what, ok))
+  const std::string why =
+    owned > 0 ? internals::GetPoints(input, g.InputPoints, g.Center) : std::string();
+  if (!Proceed(self, what, "piece", why.empty(), why))
   {
     return false;
   }
@@ -401,17 +468,17 @@ bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVe
   const char* why)
 {
   vtkSmartPointer<vtkPointSet> input;
-  vtkMPIController* controller = Distributed(inputVector, input);
+  vtkMPIController* controller = Distributed(self, inputVector, input);
   if (!controller)
   {
     return false;
   }
-  vtkErrorWithObjectMacro(self, << what << ": the cloud is distributed over "
-                                << controller->GetNumberOfProcesses() << " processes, and "
-                                << (why ? why : "this filter's sums over the whole cloud do not "
-                                                "run distributed yet")
-                                << "; gather the cloud onto one rank first, or run on one "
-                                   "process.");
+  // The same on every rank: said by rank 0.
+  Proceed(self, what, "settings", controller->GetLocalProcessId() != 0,
+    "the cloud is distributed over " + std::to_string(controller->GetNumberOfProcesses()) +
+      " processes, and " +
+      (why ? why : "this filter's sums over the whole cloud do not run distributed yet") +
+      "; gather the cloud onto one rank first, or run on one process");
   status = 0;
   return true;
 }
@@ -420,7 +487,7 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
   vtkInformationVector* outputVector, const SerialRequest& serial, int& status)
 {
   vtkSmartPointer<vtkPointSet> input;
-  vtkMPIController* controller = Distributed(inputVector, input);
+  vtkMPIController* controller = Distributed(self, inputVector, input);
   if (!controller)
   {
     return false;
@@ -443,9 +510,9 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
       }
       vtkSmartPointer<vtkPolyData> result;
       const int ok = piece.Owned > 0 ? RunOnPiece(piece, serial, outputVector, median, result) : 1;
-      if (!piece.AllMin(ok))
+      if (!Proceed(self, what, "run", ok))
       {
-        return Failed(self, what, ok);
+        return 0;
       }
       if (piece.Owned > 0 && !self->GetAbortExecute())
       {
@@ -459,18 +526,7 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
 
 bool Agree(vtkAlgorithm* self, const char* what, bool ok)
 {
-  vtkMPIController* controller = Controller();
-  if (!controller)
-  {
-    return ok;
-  }
-  int mine = ok ? 1 : 0, all = 0;
-  controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
-  if (!all)
-  {
-    Failed(self, what, mine);
-  }
-  return all != 0;
+  return Proceed(self, what, "check", ok);
 }
 
 Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local)

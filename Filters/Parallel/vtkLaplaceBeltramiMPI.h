@@ -71,6 +71,14 @@
  * every piece's band, so that each rank holds much of the cloud (correct, but the memory is not
  * spread); rank 0 warns then (WarnWideBand).
  *
+ * Every rank ends together: before each collective the ranks decide, with one reduction of
+ * their status (vtkLaplaceBeltramiCommunicator.h), whether all can go on. A run starts with the
+ * checks that one rank alone can fail: the settings valid and the same on every rank, the
+ * pieces' point arrays alike (name, type, components), the piece's coordinates finite; then the
+ * piece's preparation, its memory check, the factorization and the eigensolve each end with a
+ * decision. Any failure on any rank ends the request on every rank with empty outputs, and rank 0
+ * prints the one error, naming the rank it came from.
+ *
  * The Operator's ExportOperator gives each rank its rows of the whole cloud's S in that global
  * numbering (ExportRows; no solver needed).
  *

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiMPIDistribution.h"
 
+#include "vtkLaplaceBeltramiCommunicator.h"
 #include "vtkLaplaceBeltramiMPI.h"
 
 #include "vtkObjectFactory.h"
@@ -8,17 +9,29 @@
 vtkStandardNewMacro(vtkLaplaceBeltramiMPIDistribution);
 
 namespace mpi = vtkLaplaceBeltramiMPI;
+using Ranks = vtkLaplaceBeltramiMPI::detail::Communicator;
+
+vtkLaplaceBeltramiMPIDistribution::vtkLaplaceBeltramiMPIDistribution() = default;
+
+vtkLaplaceBeltramiMPIDistribution::~vtkLaplaceBeltramiMPIDistribution() = default;
+
+bool vtkLaplaceBeltramiMPIDistribution::EndedTogether() const
+{
+  return this->Ranks && this->Ranks->Ended();
+}
 
 bool vtkLaplaceBeltramiMPIDistribution::Run(vtkAlgorithm* self, const char* what, Reach reach,
   vtkInformationVector** inputVector, vtkInformationVector* outputVector,
   const SerialRequest& serial, int& status)
 {
+  const Ranks::Scope scope(this->Ranks);
   return mpi::Run(self, what, reach, inputVector, outputVector, serial, status);
 }
 
 bool vtkLaplaceBeltramiMPIDistribution::RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self,
   int pairs, vtkInformationVector** inputVector, vtkInformationVector* outputVector, int& status)
 {
+  const Ranks::Scope scope(this->Ranks);
   return mpi::RunEigenvectors(self, pairs, inputVector, outputVector, status);
 }
 
@@ -27,6 +40,7 @@ int vtkLaplaceBeltramiMPIDistribution::Eigenbasis(vtkLaplaceBeltramiOperatorAlgo
   const char* countName, Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area,
   Eigen::VectorXd* values, double* medianSpacing)
 {
+  const Ranks::Scope scope(this->Ranks);
   return mpi::Eigenbasis(
     self, what, inputVector, output, count, countName, g, basis, area, values, medianSpacing);
 }
@@ -36,6 +50,7 @@ int vtkLaplaceBeltramiMPIDistribution::ImplicitHeatFlow(vtkLaplaceBeltramiOperat
   double timeFactor, double& time, Geometry& g, const PointFunctions& functions,
   Eigen::MatrixXd& f, Eigen::MatrixXd& r)
 {
+  const Ranks::Scope scope(this->Ranks);
   return mpi::ImplicitHeatFlow(
     self, what, inputVector, output, steps, timeFactor, time, g, functions, f, r);
 }
@@ -44,22 +59,26 @@ int vtkLaplaceBeltramiMPIDistribution::HeatGeodesics(vtkLaplaceBeltramiOperatorA
   const char* what, vtkInformationVector** inputVector, vtkPointSet* output, double timeFactor,
   const SourcePoints& sources, Eigen::VectorXd& distance, double& time)
 {
+  const Ranks::Scope scope(this->Ranks);
   return mpi::HeatGeodesics(self, what, inputVector, output, timeFactor, sources, distance, time);
 }
 
 bool vtkLaplaceBeltramiMPIDistribution::Agree(vtkAlgorithm* self, const char* what, bool ok)
 {
+  const Ranks::Scope scope(this->Ranks);
   return mpi::Agree(self, what, ok);
 }
 
 Eigen::MatrixXd vtkLaplaceBeltramiMPIDistribution::SumOverRanks(const Eigen::MatrixXd& local)
 {
+  const Ranks::Scope scope(this->Ranks);
   return mpi::SumOverRanks(local);
 }
 
 bool vtkLaplaceBeltramiMPIDistribution::Refuse(vtkAlgorithm* self, const char* what,
   vtkInformationVector** inputVector, int& status, const char* why)
 {
+  const Ranks::Scope scope(this->Ranks);
   return mpi::Refuse(self, what, inputVector, status, why);
 }
 

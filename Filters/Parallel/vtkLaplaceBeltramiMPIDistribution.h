@@ -16,6 +16,16 @@
 #include "LaplaceBeltramiFiltersParallelModule.h"
 #include "vtkLaplaceBeltramiDistribution.h"
 
+#include <memory>
+
+namespace vtkLaplaceBeltramiMPI
+{
+namespace detail
+{
+class Communicator;
+}
+}
+
 class LAPLACEBELTRAMIFILTERSPARALLEL_EXPORT vtkLaplaceBeltramiMPIDistribution
   : public vtkLaplaceBeltramiDistribution
 {
@@ -42,14 +52,19 @@ public:
   Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local) override;
   bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector,
     int& status, const char* why) override;
+  bool EndedTogether() const override;
 
 protected:
-  vtkLaplaceBeltramiMPIDistribution() = default;
-  ~vtkLaplaceBeltramiMPIDistribution() override = default;
+  vtkLaplaceBeltramiMPIDistribution();
+  ~vtkLaplaceBeltramiMPIDistribution() override;
 
 private:
   vtkLaplaceBeltramiMPIDistribution(const vtkLaplaceBeltramiMPIDistribution&) = delete;
   void operator=(const vtkLaplaceBeltramiMPIDistribution&) = delete;
+  /// The request's communicator (vtkLaplaceBeltramiCommunicator.h), made by the first run that
+  /// finds the input distributed; it ends, and with it the holding of the filter's errors, with
+  /// the request.
+  std::unique_ptr<vtkLaplaceBeltramiMPI::detail::Communicator> Ranks;
 };
 
 #endif

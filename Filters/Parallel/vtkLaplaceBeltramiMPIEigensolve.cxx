@@ -68,14 +68,11 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
       why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
       ok = why.empty() ? 1 : 0;
     }
-    if (!ok && !why.empty())
-    {
-      vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
-    }
   }
-  if (!piece.AllMin(ok))
+  // The operator on the piece within the memory limit (StartRequest's own error held, else why).
+  if (!Proceed(self, what, "memory", ok, why))
   {
-    return Failed(self, what, ok);
+    return 0;
   }
   // The distinct points in global numbering: each rank numbers the representatives it owns,
   // and the piece's points learn their rows from their owners (a point that represents no
@@ -141,18 +138,13 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     problem.Mass.push_back(g.Area[d]);
     problem.Order.push_back(piece.Gid[i]);
   }
-  if (unmatched >= 0)
+  // The merge of a point's neighbours differs between its piece and theirs: it cannot, with
+  // the derived ghost widths; said rather than solved wrongly.
+  if (!Proceed(self, what, "rows", unmatched < 0,
+        "the pieces disagree on which points coincide near point " + std::to_string(unmatched) +
+          "; run on one process, or report this cloud"))
   {
-    // The merge of a point's neighbours differs between its piece and theirs: it cannot, with
-    // the derived ghost widths; said rather than solved wrongly.
-    vtkErrorWithObjectMacro(self, << what << ": the pieces disagree on which points coincide "
-                                  << "near point " << unmatched
-                                  << "; run on one process, or report this cloud.");
-  }
-  ok = unmatched < 0 ? 1 : 0;
-  if (!piece.AllMin(ok))
-  {
-    return Failed(self, what, ok);
+    return 0;
   }
   if (pieceRows)
   {
@@ -220,12 +212,16 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   self->SetProgressText("distributed eigensolve");
   self->UpdateProgress(0.6);
   problem.Progress = [self](double converged) { self->UpdateProgress(0.6 + 0.3 * converged); };
-  const std::string why = lbo::slepc::Solve(problem, spectrum);
-  if (!why.empty())
+  // Every rank enters the factorization and eigensolve (collective in PETSc) or none does.
+  if (!Proceed(self, what, "factorization", true))
   {
-    const std::string advice =
-      spectrum.Unconverged ? std::string("; ask for fewer ") + countName : "";
-    vtkErrorWithObjectMacro(self, << what << ": " << why << advice << ".");
+    return 0;
+  }
+  const std::string why = lbo::slepc::Solve(problem, spectrum);
+  const std::string advice =
+    spectrum.Unconverged ? std::string("; ask for fewer ") + countName : "";
+  if (!Proceed(self, what, "eigensolve", why.empty(), why + advice))
+  {
     return 0;
   }
   if (distinct < piece.GlobalSize)
@@ -243,7 +239,7 @@ bool RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self, int pairs,
   vtkInformationVector** inputVector, vtkInformationVector* outputVector, int& status)
 {
   vtkSmartPointer<vtkPointSet> input;
-  vtkMPIController* controller = Distributed(inputVector, input);
+  vtkMPIController* controller = Distributed(self, inputVector, input);
   if (!controller)
   {
     return false;

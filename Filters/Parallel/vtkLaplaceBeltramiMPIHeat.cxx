@@ -37,11 +37,7 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
   // The functions on the owned points (every rank: the filter's own checks), as many columns
   // on every rank (a rank without points has none of the array).
   std::string why = functions(f);
-  if (!why.empty())
-  {
-    vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
-  }
-  if (!Agree(self, what, why.empty()))
+  if (!Proceed(self, what, "arrays", why.empty(), why))
   {
     return 0;
   }
@@ -51,9 +47,10 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
   {
     f.resize(0, widest);
   }
-  if (steps < 1)
+  // The same on every rank: said by rank 0.
+  if (!Proceed(self, what, "settings", steps >= 1 || controller->GetLocalProcessId() != 0,
+        "the heat flow needs at least one step"))
   {
-    vtkErrorWithObjectMacro(self, << what << ": the heat flow needs at least one step.");
     return 0;
   }
 #if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
@@ -100,6 +97,10 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
     self->UpdateProgress(0.6);
     lbo::slepc::LinearSolver solver;
     why = solver.Factor(problem, 1.0, time / static_cast<double>(steps));
+    if (!Proceed(self, what, "factorization", why.empty(), why))
+    {
+      return 0;
+    }
     const Eigen::Map<const Eigen::VectorXd> a(
       problem.Mass.data(), static_cast<Eigen::Index>(problem.Mass.size()));
     self->SetProgressText("distributed solves");
@@ -109,9 +110,8 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
       why = solver.Solve(rhs, r);
       self->UpdateProgress(0.6 + 0.3 * (s + 1) / steps);
     }
-    if (!why.empty())
+    if (!Proceed(self, what, "solve", why.empty(), why))
     {
-      vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
       return 0;
     }
   }
@@ -140,20 +140,17 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   }
   std::vector<vtkIdType> chosen;
   const std::string why = sources(chosen);
-  if (!why.empty())
-  {
-    vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
-  }
-  if (!Agree(self, what, why.empty()))
+  if (!Proceed(self, what, "arrays", why.empty(), why))
   {
     return 0;
   }
   vtkIdType mine = static_cast<vtkIdType>(chosen.size()), all = 0;
   controller->AllReduce(&mine, &all, 1, vtkCommunicator::SUM_OP);
-  if (all == 0)
+  // The same on every rank: said by rank 0.
+  if (!Proceed(self, what, "arrays", all != 0 || controller->GetLocalProcessId() != 0,
+        "the source array is zero at every point of every process; set it nonzero at the source "
+        "points"))
   {
-    vtkErrorWithObjectMacro(self, << what << ": the source array is zero at every point of every "
-                                     "process; set it nonzero at the source points.");
     return 0;
   }
 #if !defined(LAPLACEBELTRAMI_HAVE_SLEPC)
@@ -176,11 +173,6 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     return 0;
   }
   time = timeFactor * h * h;
-  auto fail = [&](const std::string& message)
-  {
-    vtkErrorWithObjectMacro(self, << what << ": " << message << ".");
-    return 0;
-  };
   const std::vector<vtkIdType>& first = piece.DistinctFirst;
   // The piece's distinct points that are this rank's rows, in row order.
   const lbo::PointMap* map = piece.Owned > 0 ? &onPiece.Map() : nullptr;
@@ -204,6 +196,10 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   {
     lbo::slepc::LinearSolver heat;
     failure = heat.Factor(problem, 1.0, time);
+    if (!Proceed(self, what, "factorization", failure.empty(), failure))
+    {
+      return 0;
+    }
     std::vector<vtkIdType> at;
     for (const vtkIdType i : chosen)
     {
@@ -212,14 +208,11 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     const Eigen::MatrixXd hits = AddToRows(
       piece, first, at, Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(at.size()), 1));
     const Eigen::MatrixXd delta = (hits.array() != 0.0).cast<double>().matrix();
-    if (failure.empty())
-    {
-      failure = heat.Solve(delta, u);
-    }
+    failure = heat.Solve(delta, u);
   }
-  if (!failure.empty())
+  if (!Proceed(self, what, "solve", failure.empty(), failure))
   {
-    return fail(failure);
+    return 0;
   }
   // 2. The normalised gradient on this rank's rows: their columns of the piece's operator and u
   // at their neighbours (from the ranks holding those rows).
@@ -258,19 +251,19 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   const double scale = sum(0, 0) / static_cast<double>(first.back());
   lbo::slepc::LinearSolver poisson;
   failure = poisson.Factor(problem, 1e-10 * scale, 1.0);
+  if (!Proceed(self, what, "factorization", failure.empty(), failure))
+  {
+    return 0;
+  }
   Eigen::MatrixXd phi;
-  if (failure.empty())
+  failure = poisson.Solve(b, phi);
+  if (failure.empty() && !phi.allFinite())
   {
-    failure = poisson.Solve(b, phi);
+    failure = "the Poisson solve gave non-finite values";
   }
-  if (!failure.empty())
+  if (!Proceed(self, what, "solve", failure.empty(), failure))
   {
-    return fail(failure);
-  }
-  int finite = phi.allFinite() ? 1 : 0;
-  if (!piece.AllMin(finite))
-  {
-    return fail("the Poisson solve gave non-finite values");
+    return 0;
   }
   double lowest = phi.size() > 0 ? phi.minCoeff() : VTK_DOUBLE_MAX, least = 0.0;
   controller->AllReduce(&lowest, &least, 1, vtkCommunicator::MIN_OP);

@@ -451,17 +451,6 @@ vtkLaplaceBeltramiPieceSettings Settings(vtkAlgorithm* self)
   return filter ? vtkLaplaceBeltramiAccess::DescribePiece(filter) : vtkLaplaceBeltramiPieceSettings();
 }
 
-int Failed(vtkAlgorithm* self, const char* what, int mine)
-{
-  if (mine)
-  {
-    vtkErrorWithObjectMacro(self, << what
-                                  << ": another process of the distributed run failed "
-                                     "(see its message).");
-  }
-  return 0;
-}
-
 void Stage(vtkAlgorithm* self, const char* text, double progress)
 {
   self->SetProgressText(text);
@@ -494,7 +483,7 @@ int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, 
     const Scope scope(0.0, piece.Center);
     ok = internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status) ? 1 : 0;
   }
-  return piece.AllMin(ok) ? 1 : Failed(self, what, ok);
+  return Proceed(self, what, "piece", ok) ? 1 : 0;
 }
 
 double WholeMedianSpacing(const Piece& piece)

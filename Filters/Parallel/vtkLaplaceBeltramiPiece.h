@@ -14,6 +14,7 @@
 #ifndef vtkLaplaceBeltramiPiece_h
 #define vtkLaplaceBeltramiPiece_h
 
+#include "vtkLaplaceBeltramiCommunicator.h"
 #include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiMPI.h"
 
@@ -150,11 +151,8 @@ int RunOnPiece(Piece& piece, const SerialRequest& serial, vtkInformationVector* 
 
 // piece.Extended: the owned points and every other rank's points within `width` of their box,
 // with the input's arrays when `inputArrays`; and its cloud in piece.Cloud (PrepareCloud with
-// piece.K neighbours). Returns 0 on failure (reported on every rank).
+// piece.K neighbours). Returns 0 on every rank after a failure on any (Proceed).
 int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, bool inputArrays);
-
-// One error on every rank: this rank's own message, or that another rank failed.
-int Failed(vtkAlgorithm* self, const char* what, int mine);
 
 // The stage of a distributed run, shown beside ParaView's progress bar (before the piece's own
 // stages, which start at 0.05).
@@ -222,14 +220,15 @@ void TakeNormals(Piece& piece, const lbo::Normals& normals);
 
 // Both distributed runs up to the piece with its ghosts, its cloud (piece.Cloud, for the
 // filter's run on the piece) and agreed normals (and the global median spacing when the
-// operator's smoothing needs it or `wantMedian`). Returns 0 on failure (reported on every rank).
+// operator's smoothing needs it or `wantMedian`). Returns 0 on every rank after a failure on any (Proceed).
 int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController* controller,
   vtkPointSet* input, Piece& piece, std::set<std::string>& injected, bool& done,
   vtkPointSet* output, double& median, bool wantMedian = false);
 
-// The MPI controller when the input is distributed (more than one rank holds points), else null.
+// The MPI controller when the input is distributed (more than one rank holds points), else null;
+// from then on the request's decisions go through its communicator (Communicator::Open).
 vtkMPIController* Distributed(
-  vtkInformationVector** inputVector, vtkSmartPointer<vtkPointSet>& input);
+  vtkAlgorithm* self, vtkInformationVector** inputVector, vtkSmartPointer<vtkPointSet>& input);
 
 // The MPI controller of a distributed run (Distributed) with settings that run distributed
 // (Supported); null otherwise, with `status` 0 after the error, or left as it is when the input is
@@ -243,8 +242,8 @@ int NoSolver(vtkAlgorithm* self, const char* what, vtkMPIController* controller,
   const char* solver = "eigensolver");
 
 // g.InputPoints: the owned points, centred on the per-axis median of all points (g.Center,
-// the same on every rank), as in serial (GetPoints). Returns false after one error on every
-// rank. Collective.
+// the same on every rank), as in serial (GetPoints). Returns false on every rank after one
+// error (Proceed). Collective.
 bool CentredPoints(vtkAlgorithm* self, const char* what, vtkMPIController* controller,
   vtkPointSet* input, internals::Geometry& g);
 
@@ -258,7 +257,7 @@ bool CentredPoints(vtkAlgorithm* self, const char* what, vtkMPIController* contr
 // numbering, with their A in problem.Mass; piece.DistinctOf and OwnedArea say where each owned
 // point's values come from and what its share of the area is. With `medianSpacing` also the
 // global median spacing; with `pieceStiffness` the piece's operator, and `pieceRows` the global
-// row of each of the piece's distinct points. Returns 0 after one error on every rank.
+// row of each of the piece's distinct points. Returns 0 on every rank after one error (Proceed).
 // Collective.
 int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkMPIController* controller, vtkPointSet* input, vtkPointSet* output, Piece& piece,

@@ -31,6 +31,23 @@ if (LaplaceBeltrami_MPIEXEC)
   endforeach ()
 endif ()
 
+# Every rank ends together (TestLaplaceBeltramiMPIFaults.cxx): a fault on one rank, injected at
+# each stage through the parallel module's test-only hook or real, ends the request on every rank
+# with one error from rank 0. The TIMEOUT is what catches a hang.
+add_executable(TestLaplaceBeltramiMPIFaults TestLaplaceBeltramiMPIFaults.cxx)
+target_link_libraries(TestLaplaceBeltramiMPIFaults PRIVATE LaplaceBeltrami::Filters
+  LaplaceBeltrami::FiltersParallel VTK::ParallelMPI VTK::ParallelCore VTK::CommonDataModel
+  VTK::CommonSystem VTK::mpi)
+if (LaplaceBeltrami_MPIEXEC AND lb_slepc)
+  foreach (ranks IN ITEMS 2 3)
+    add_test(NAME MPI.Faults.${ranks}
+      COMMAND "${LaplaceBeltrami_MPIEXEC}" --oversubscribe --mca mpi_yield_when_idle 1
+              -n ${ranks} "$<TARGET_FILE:TestLaplaceBeltramiMPIFaults>")
+    set_tests_properties(MPI.Faults.${ranks} PROPERTIES
+      LABELS MPI TIMEOUT 300 ENVIRONMENT "${lb_mpi_environment}")
+  endforeach ()
+endif ()
+
 # pvbatch under mpiexec with the plugin loaded on every rank (TestPvbatchMPI.py).
 find_program(LaplaceBeltrami_PVBATCH NAMES pvbatch DOC "ParaView's pvbatch")
 if (LaplaceBeltrami_MPIEXEC AND LaplaceBeltrami_PVBATCH AND lb_slepc)
