@@ -72,8 +72,32 @@ std::string CheckSettings(vtkAlgorithm* self)
   return filter ? vtkLaplaceBeltramiAccess::CheckSettings(filter) : std::string();
 }
 
+namespace
+{
+// While DescribeSettings runs: the text FirstOutOfRange adds every setting it sees to.
+thread_local std::string* Described = nullptr;
+}
+
+std::string DescribeSettings(vtkAlgorithm* self)
+{
+  std::string text;
+  Described = &text;
+  CheckSettings(self);
+  Described = nullptr;
+  return text;
+}
+
 std::string FirstOutOfRange(const std::string& previous, std::initializer_list<Setting> settings)
 {
+  for (const Setting& s : settings)
+  {
+    if (Described)
+    {
+      char value[32];
+      std::snprintf(value, sizeof(value), "%.17g", s.Value);
+      *Described += std::string(Described->empty() ? "" : ", ") + s.Name + " " + value;
+    }
+  }
   if (!previous.empty())
   {
     return previous;

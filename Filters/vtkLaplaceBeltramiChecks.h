@@ -29,6 +29,11 @@ constexpr const char* MemoryLimitVariable = "LAPLACEBELTRAMI_MEMORY_LIMIT";
 /// checking its settings); empty for another algorithm.
 std::string CheckSettings(vtkAlgorithm* self);
 
+/// Every setting the filter's CheckSettings visits (each class's ranged settings), as
+/// "Name value" pairs in the order of the chain, at full precision: what the ranks of a
+/// distributed run compare, so that settings that differ between ranks are found.
+std::string DescribeSettings(vtkAlgorithm* self);
+
 /// A setting and its range, for FirstOutOfRange.
 struct Setting
 {

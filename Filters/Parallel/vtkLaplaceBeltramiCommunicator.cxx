@@ -4,18 +4,22 @@
 // comparison of a description across the ranks and the test-only fault hook.
 #include "vtkLaplaceBeltramiCommunicator.h"
 
+#include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiPiece.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkCommunicator.h"
+#include "vtkInformationVector.h"
 #include "vtkMPIController.h"
+#include "vtkNew.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 #include <vector>
 
 namespace vtkLaplaceBeltramiMPI
@@ -197,6 +201,21 @@ Communicator* Communicator::Open(vtkAlgorithm* self, vtkMPIController* controlle
     *CurrentSlot = std::make_unique<Communicator>(self, controller);
   }
   return CurrentSlot->get();
+}
+
+int Local(vtkAlgorithm* self, const char* what, const std::function<int()>& step)
+{
+  vtkNew<vtkInformationVector> noOutputs; // the request's outputs are emptied at its end
+  const Communicator* ranks = Communicator::Current();
+  return vtkLaplaceBeltramiInternals::Guard(self, what, noOutputs,
+    [&]() -> int
+    {
+      if (ranks && ranks->Fault("exception"))
+      {
+        throw std::bad_alloc(); // the test-only hook's stage "exception": the machine's memory
+      }
+      return step();
+    });
 }
 
 bool Proceed(vtkAlgorithm* self, const char* what, const char* stage, bool ok,

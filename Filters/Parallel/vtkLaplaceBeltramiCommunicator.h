@@ -23,9 +23,13 @@
  * participating rank's.
  *
  * Test-only fault hook: the environment variable LAPLACEBELTRAMI_TEST_FAULT=<rank>:<stage>
- * (stage: settings, arrays, piece, memory, factorization, eigensolve, run, ...; the names
- * passed to Proceed) makes Proceed fail on that rank at that stage, as a real failure there
- * would. It exists only for the MPI fault tests (Testing/MPI/TestLaplaceBeltramiMPIFaults.cxx);
+ * makes Proceed fail on that rank at that stage, as a real failure there would. The stages are
+ * the names passed to Proceed: settings, arrays, piece (its coordinates, its ghosts and cloud),
+ * run (the serial run on the piece), memory (the operator on the piece within the memory limit),
+ * rows (the global rows of the distinct points), factorization (entering the distributed
+ * factorization, or after it for the linear solves), eigensolve, solve (the linear solves),
+ * check (the filters' own checks, Agree), export and solver; and "exception", which throws
+ * std::bad_alloc in the rank's first own step between two decisions (Local). It exists only for the MPI fault tests (Testing/MPI/TestLaplaceBeltramiMPIFaults.cxx);
  * nothing sets it otherwise.
  */
 #ifndef vtkLaplaceBeltramiCommunicator_h
@@ -33,6 +37,7 @@
 
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -102,6 +107,11 @@ private:
   std::string Held; // the last error held on this rank and not reported yet
   bool EndedFlag = false;
 };
+
+/// Runs a rank's own step between two decisions (`step` returns 1 on success): an exception
+/// thrown in it (out of memory, a library's) becomes a failure with its message (held), so that
+/// the rank still reaches the next decision instead of leaving the others waiting in it.
+int Local(vtkAlgorithm* self, const char* what, const std::function<int()>& step);
 
 /// The current communicator's Proceed (vtkLaplaceBeltramiMPI::detail::Controller() when no
 /// request made one: a temporary communicator). Collective.

@@ -53,8 +53,9 @@ std::string Unsupported(vtkAlgorithm* self)
   return {};
 }
 
-// What the ranks must agree on of the filter's settings: what it says of them for its piece
-// (DescribePiece) and what it records of them (RecordSettings), as text.
+// What the ranks must agree on of the filter's settings: every ranged setting (what its
+// CheckSettings visits), what it says of them for its piece (DescribePiece) and what it records
+// of them (RecordSettings), as text.
 std::string SettingsText(vtkAlgorithm* self)
 {
   auto* filter = vtkLaplaceBeltramiFilter::SafeDownCast(self);
@@ -65,7 +66,7 @@ std::string SettingsText(vtkAlgorithm* self)
   const vtkLaplaceBeltramiPieceSettings p = vtkLaplaceBeltramiAccess::DescribePiece(filter);
   std::ostringstream text;
   text.precision(17);
-  text << "NumberOfNeighbors " << p.NumberOfNeighbors << ", Radius " << p.Radius
+  text << internals::DescribeSettings(self) << "; Radius " << p.Radius
        << ", RadiusFactor " << p.RadiusFactor << ", KeepInputNormals " << p.KeepInputNormals
        << ", Smoothing " << p.Smoothing << " " << p.SmoothingWidthFactor << ", ExportOperator "
        << p.ExportOperator;
@@ -362,12 +363,13 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
     {
       // The filter's run takes the piece's cloud, prepared here, with the owners' normals as
       // they are (read from the array, the run would normalise them again: round-off).
-      int ok = 1, status = 1;
-      if (piece.Owned > 0)
+      int status = 1;
+      auto cloud = [&]() -> int
       {
         const Scope scope(median, piece.Center);
-        ok = internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status);
-      }
+        return internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status);
+      };
+      const int ok = piece.Owned == 0 || Local(self, what, cloud);
       if (!Proceed(self, what, "piece", ok))
       {
         return 0;
@@ -509,7 +511,8 @@ bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector
         return 1;
       }
       vtkSmartPointer<vtkPolyData> result;
-      const int ok = piece.Owned > 0 ? RunOnPiece(piece, serial, outputVector, median, result) : 1;
+      const int ok = piece.Owned == 0 ||
+        Local(self, what, [&] { return RunOnPiece(piece, serial, outputVector, median, result); });
       if (!Proceed(self, what, "run", ok))
       {
         return 0;

@@ -53,22 +53,20 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   problem.Communicator =
     static_cast<vtkMPICommunicator*>(controller->GetCommunicator())->GetMPIComm()->GetHandle();
   problem.Offsets.assign(1, 0);
-  int ok = 1;
   std::string why;
-  if (piece.Owned > 0)
+  auto build = [&]() -> int
   {
     const Scope scope(median, piece.Center);
     const internals::PreparedCloud prepared(piece.Extended, piece.K, piece.Cloud);
     int st = 1;
-    ok =
-      internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st) ? 1
-                                                                                               : 0;
-    if (ok)
+    if (!internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st))
     {
-      why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
-      ok = why.empty() ? 1 : 0;
+      return 0;
     }
-  }
+    why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
+    return why.empty() ? 1 : 0;
+  };
+  const int ok = piece.Owned == 0 || Local(self, what, build);
   // The operator on the piece within the memory limit (StartRequest's own error held, else why).
   if (!Proceed(self, what, "memory", ok, why))
   {
@@ -184,6 +182,14 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkPointSet* output, Piece& piece, lbo::slepc::Result& spectrum,
   std::vector<double>& area, double* medianSpacing = nullptr)
 {
+  // The number of pairs asked for enters the collective eigensolve: the same on every rank.
+  Communicator* ranks = Communicator::Current();
+  if (ranks &&
+    !ranks->Same(
+      what, "settings", "settings", std::string(countName) + " " + std::to_string(pairs), true))
+  {
+    return 0;
+  }
   std::set<std::string> injected;
   internals::Geometry g;
   lbo::slepc::Problem problem;

@@ -477,12 +477,12 @@ int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, 
   vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr, inputArrays);
   Extend(piece, source, Exchange(piece, source, width));
   int status = 1;
-  int ok = piece.Owned == 0 ? 1 : 0;
-  if (piece.Owned > 0)
+  auto cloud = [&]() -> int
   {
     const Scope scope(0.0, piece.Center);
-    ok = internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status) ? 1 : 0;
-  }
+    return internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status);
+  };
+  const int ok = piece.Owned == 0 || Local(self, what, cloud);
   return Proceed(self, what, "piece", ok) ? 1 : 0;
 }
 

@@ -8,10 +8,10 @@
 // - injected through the parallel module's test-only hook LAPLACEBELTRAMI_TEST_FAULT=<rank>:<stage>
 //   (vtkLaplaceBeltramiCommunicator.h) at each stage the ranks decide at: settings, arrays,
 //   piece, memory, rows, factorization, eigensolve (the Eigenvectors filter) and run (the serial
-//   run on the piece, AreaElements);
+//   run on the piece, AreaElements), and an exception (std::bad_alloc) in a rank's own step;
 // - real: NaN coordinates in one piece, a point array that one rank's piece has and the others'
-//   not, a NumberOfNeighbors that differs on one rank, a memory limit (LAPLACEBELTRAMI_MEMORY_LIMIT)
-//   that only one rank's piece exceeds.
+//   not, a NumberOfNeighbors or a NumberOfEigenpairs that differs on one rank, a memory limit
+//   (LAPLACEBELTRAMI_MEMORY_LIMIT) that only one rank's piece exceeds.
 // Every error any rank prints goes through a counting output window (VTK's generic "returned
 // failure" lines included). The test prints, per case, the errors per rank, the time from the
 // fault's message (printed by rank 0 at the decision) until the last rank ended, and the whole
@@ -249,6 +249,7 @@ int main(int argc, char* argv[])
     { "factorization", false, "factorization", -1, nullptr, "injected at stage 'factorization'" },
     { "eigensolve", false, "eigensolve", -1, nullptr, "injected at stage 'eigensolve'" },
     { "run (AreaElements)", true, "run", -1, nullptr, "injected at stage 'run'" },
+    { "out of memory", false, "exception", -1, nullptr, "ran out of memory" },
     { "NaN coordinates", false, nullptr, -1,
       [](vtkPolyData* p, F*) { p->GetPoints()->SetPoint(0, std::nan(""), 0.0, 0.0); },
       "non-finite coordinate" },
@@ -264,6 +265,10 @@ int main(int argc, char* argv[])
       "differ from those of process 0" },
     { "other neighbours", false, nullptr, -1, [](vtkPolyData*, F* f) { f->SetNumberOfNeighbors(12); },
       "differ from those of process 0" },
+    { "other eigenpairs", false, nullptr, -1,
+      [](vtkPolyData*, F* f)
+      { vtkLaplaceBeltramiEigenvectors::SafeDownCast(f)->SetNumberOfEigenpairs(8); },
+      "eigenpairs 8" },
     { "memory limit here", false, nullptr, -1,
       [](vtkPolyData*, F*) { setenv("LAPLACEBELTRAMI_MEMORY_LIMIT", "100000", 1); },
       "LAPLACEBELTRAMI_MEMORY_LIMIT" },
