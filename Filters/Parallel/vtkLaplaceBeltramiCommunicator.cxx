@@ -131,8 +131,12 @@ bool Communicator::Proceed(const char* what, const char* stage, bool ok, const s
     message = std::string("a test fault injected at stage '") + stage +
       "' (LAPLACEBELTRAMI_TEST_FAULT)";
   }
-  int mine = ok ? this->Size : this->Rank, first = this->Size;
-  this->Controller->AllReduce(&mine, &first, 1, vtkCommunicator::MIN_OP);
+  // The lowest failed rank, and whether every rank failed (the same decision made by all, e.g.
+  // settings that no rank can run with): one reduction.
+  const int mine[2] = { ok ? this->Size : this->Rank, ok ? 0 : 1 };
+  int reduced[2] = { this->Size, 0 };
+  this->Controller->AllReduce(mine, reduced, 2, vtkCommunicator::MIN_OP);
+  const int first = reduced[0];
   if (first >= this->Size)
   {
     return true;
@@ -150,8 +154,11 @@ bool Communicator::Proceed(const char* what, const char* stage, bool ok, const s
   this->EndedFlag = true;
   if (this->Rank == 0)
   {
-    this->Print(std::string(what) + ": process " + std::to_string(first) + " of " +
-      std::to_string(this->Size) + " failed (" + stage + "): " + text + ".");
+    const std::string ranks = std::to_string(this->Size);
+    const std::string who = reduced[1]
+      ? " on all " + ranks + " processes ("
+      : ": process " + std::to_string(first) + " of " + ranks + " failed (";
+    this->Print(what + who + stage + "): " + text + ".");
   }
   return false;
 }

@@ -61,8 +61,9 @@ public:
 
   /// Whether every rank can go on past `stage`: `ok` is this rank's status, `why` its message
   /// (else the last error held on this rank). False on every rank when any rank failed, after
-  /// rank 0 printed "<what>: process r of n failed (<stage>): <its message>." One reduction, and
-  /// one broadcast on failure. Collective.
+  /// rank 0 printed "<what>: process r of n failed (<stage>): <its message>." (r the lowest
+  /// failed rank), or "<what> on all n processes (<stage>): <message>." when every rank failed
+  /// (a decision all ranks make alike). One reduction, and one broadcast on failure. Collective.
   bool Proceed(const char* what, const char* stage, bool ok, const std::string& why = {});
 
   /// Proceed with the status "this rank's `description` is the one of the first rank where

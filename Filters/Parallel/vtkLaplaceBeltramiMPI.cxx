@@ -428,9 +428,7 @@ vtkMPIController* SupportedRun(vtkAlgorithm* self, const char* what,
 int NoSolver(vtkAlgorithm* self, const char* what, vtkMPIController* controller,
   const char* solver)
 {
-  // The same on every rank: said by rank 0.
-  const bool first = controller->GetLocalProcessId() == 0;
-  Proceed(self, what, "solver", !first,
+  Proceed(self, what, "solver", false,
     "the cloud is distributed over " + std::to_string(controller->GetNumberOfProcesses()) +
       " processes and this build has no distributed " + solver +
       " (PETSc/SLEPc were not found when it was built: install libslepc-real-dev and rebuild), "
@@ -475,8 +473,7 @@ bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVe
   {
     return false;
   }
-  // The same on every rank: said by rank 0.
-  Proceed(self, what, "settings", controller->GetLocalProcessId() != 0,
+  Proceed(self, what, "settings", false,
     "the cloud is distributed over " + std::to_string(controller->GetNumberOfProcesses()) +
       " processes, and " +
       (why ? why : "this filter's sums over the whole cloud do not run distributed yet") +

@@ -47,8 +47,7 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
   {
     f.resize(0, widest);
   }
-  // The same on every rank: said by rank 0.
-  if (!Proceed(self, what, "settings", steps >= 1 || controller->GetLocalProcessId() != 0,
+  if (!Proceed(self, what, "settings", steps >= 1,
         "the heat flow needs at least one step"))
   {
     return 0;
@@ -146,8 +145,7 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   }
   vtkIdType mine = static_cast<vtkIdType>(chosen.size()), all = 0;
   controller->AllReduce(&mine, &all, 1, vtkCommunicator::SUM_OP);
-  // The same on every rank: said by rank 0.
-  if (!Proceed(self, what, "arrays", all != 0 || controller->GetLocalProcessId() != 0,
+  if (!Proceed(self, what, "arrays", all != 0,
         "the source array is zero at every point of every process; set it nonzero at the source "
         "points"))
   {

@@ -11,7 +11,8 @@
 //   run on the piece, AreaElements), and an exception (std::bad_alloc) in a rank's own step;
 // - real: NaN coordinates in one piece, a point array that one rank's piece has and the others'
 //   not, a NumberOfNeighbors or a NumberOfEigenpairs that differs on one rank, a memory limit
-//   (LAPLACEBELTRAMI_MEMORY_LIMIT) that only one rank's piece exceeds.
+//   (LAPLACEBELTRAMI_MEMORY_LIMIT) that only one rank's piece exceeds; and a setting that no rank
+//   can run distributed (the heat-kernel operator), one error saying so for all ranks.
 // Every error any rank prints goes through a counting output window (VTK's generic "returned
 // failure" lines included). The test prints, per case, the errors per rank, the time from the
 // fault's message (printed by rank 0 at the decision) until the last rank ended, and the whole
@@ -20,6 +21,7 @@
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiDistribute.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
+#include "vtkLaplaceBeltramiOperatorAlgorithm.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
@@ -106,7 +108,7 @@ struct Case
   const char* Name;
   bool Areas;        // AreaElements (else Eigenvectors)
   const char* Stage; // the injected fault's stage, or null for a real fault
-  int Faulty;        // the faulty rank (-1: the last)
+  int Faulty;        // the faulty rank (-1: the last; -2: every rank, the same fault)
   // A real fault, made on the faulty rank (piece, filter), before the run; undone after.
   std::function<void(vtkPolyData*, vtkLaplaceBeltramiFilter*)> Make;
   const char* Expected; // a text rank 0's message must hold
@@ -125,12 +127,13 @@ void SetVariable(const char* name, const std::string& value)
 }
 
 // Runs one case; true when every rank ended with empty outputs and rank 0 alone printed one
-// error naming the faulty rank (and holding the case's expected text).
+// error naming the faulty rank, or saying that all failed (and holding the case's expected text).
 bool RunCase(const Case& c, CountingWindow* window)
 {
   const int rank = Controller->GetLocalProcessId();
   const int ranks = Controller->GetNumberOfProcesses();
-  const int faulty = c.Faulty < 0 ? ranks - 1 : c.Faulty;
+  const bool everyRank = c.Faulty == -2;
+  const int faulty = everyRank ? rank : c.Faulty < 0 ? ranks - 1 : c.Faulty;
   vtkSmartPointer<vtkPolyData> piece = MakePiece(3000);
   vtkSmartPointer<vtkLaplaceBeltramiFilter> filter;
   if (c.Areas)
@@ -184,7 +187,9 @@ bool RunCase(const Case& c, CountingWindow* window)
     last = std::max(last, all[3 * r + 2]);
     errors += (r ? "/" : "") + std::to_string(static_cast<int>(all[3 * r + 1]));
   }
-  const std::string named = "process " + std::to_string(faulty) + " of " + std::to_string(ranks);
+  const std::string named = everyRank
+    ? "on all " + std::to_string(ranks) + " processes"
+    : "process " + std::to_string(faulty) + " of " + std::to_string(ranks);
   const bool names = window->First.find(named) != std::string::npos &&
     window->First.find(c.Expected) != std::string::npos;
   ok = ok && names;
@@ -193,9 +198,10 @@ bool RunCase(const Case& c, CountingWindow* window)
   {
     kept += all[3 * r];
   }
-  std::printf("fault %-20s ranks %d, on rank %d: errors per rank %s, outputs left %g, "
+  std::printf("fault %-22s ranks %d, on rank %s: errors per rank %s, outputs left %g, "
               "fault to end %.2f s, request %.2f s%s\n",
-    c.Name, ranks, faulty, errors.c_str(), kept, window->Errors > 0 ? last - message : -1.0,
+    c.Name, ranks, everyRank ? "all" : std::to_string(faulty).c_str(), errors.c_str(), kept,
+    window->Errors > 0 ? last - message : -1.0,
     last - starts, ok ? "" : "  FAILED");
   if (!names)
   {
@@ -269,6 +275,13 @@ int main(int argc, char* argv[])
       [](vtkPolyData*, F* f)
       { vtkLaplaceBeltramiEigenvectors::SafeDownCast(f)->SetNumberOfEigenpairs(8); },
       "eigenpairs 8" },
+    { "heat kernel everywhere", false, nullptr, -2,
+      [](vtkPolyData*, F* f)
+      {
+        vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(f)->SetOperatorType(
+          vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel);
+      },
+      "heat-kernel operator is not available" },
     { "memory limit here", false, nullptr, -1,
       [](vtkPolyData*, F*) { setenv("LAPLACEBELTRAMI_MEMORY_LIMIT", "100000", 1); },
       "LAPLACEBELTRAMI_MEMORY_LIMIT" },
