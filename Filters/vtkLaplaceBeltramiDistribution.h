@@ -100,7 +100,8 @@ public:
   /// owned points of all ranks, each spacing computed on the piece with its ghosts: the serial
   /// lbo::Median of the cloud's spacings), on every rank. Returns -1 at once when the input is
   /// not distributed (no communication on one process; nothing set), 1 on success (a rank
-  /// without points gets empty matrices and output), and 0 after one error on every rank.
+  /// without points gets empty matrices and output), and 0 on every rank after one
+  /// error, printed by rank 0 (EndedTogether).
   /// Collective.
   virtual int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     vtkInformationVector** inputVector, vtkPointSet* output, int count, const char* countName,
@@ -119,7 +120,7 @@ public:
   /// one without points) fills `f`; `r` gets the flowed functions. A `time` that is not positive
   /// becomes timeFactor h^2, h the whole cloud's median spacing. `output` as for Eigenbasis.
   /// Returns -1 at once when the input is not distributed (no communication on one process), 1 on
-  /// success, 0 after one error on every rank (a build without SLEPc: that it has no distributed
+  /// success, 0 on every rank after one error (a build without SLEPc: that it has no distributed
   /// linear solver). Collective.
   virtual int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     vtkInformationVector** inputVector, vtkPointSet* output, int steps, double timeFactor,

@@ -29,8 +29,9 @@
  * rows (the global rows of the distinct points), factorization (entering the distributed
  * factorization, or after it for the linear solves), eigensolve, solve (the linear solves),
  * check (the filters' own checks, Agree), export and solver; and "exception", which throws
- * std::bad_alloc in the rank's first own step between two decisions (Local). It exists only for the MPI fault tests (Testing/MPI/TestLaplaceBeltramiMPIFaults.cxx);
- * nothing sets it otherwise.
+ * std::bad_alloc in the rank's first own step between two decisions (Local). The hook exists
+ * only for the MPI fault tests (Testing/MPI/TestLaplaceBeltramiMPIFaults.cxx); nothing sets it
+ * otherwise.
  */
 #ifndef vtkLaplaceBeltramiCommunicator_h
 #define vtkLaplaceBeltramiCommunicator_h

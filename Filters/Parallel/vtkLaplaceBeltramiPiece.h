@@ -220,7 +220,8 @@ void TakeNormals(Piece& piece, const lbo::Normals& normals);
 
 // Both distributed runs up to the piece with its ghosts, its cloud (piece.Cloud, for the
 // filter's run on the piece) and agreed normals (and the global median spacing when the
-// operator's smoothing needs it or `wantMedian`). Returns 0 on every rank after a failure on any (Proceed).
+// operator's smoothing needs it or `wantMedian`). Returns 0 on every rank after a failure on any
+// (Proceed).
 int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController* controller,
   vtkPointSet* input, Piece& piece, std::set<std::string>& injected, bool& done,
   vtkPointSet* output, double& median, bool wantMedian = false);

@@ -230,7 +230,8 @@ bool CleanRun(CountingWindow* window)
   Controller->AllReduce(&good, &all, 1, vtkCommunicator::MIN_OP);
   if (Controller->GetLocalProcessId() == 0)
   {
-    std::printf("clean run after the faults: %s\n", all ? "every rank has its eigenvectors" : "FAILED");
+    std::printf(
+      "clean run after the faults: %s\n", all ? "every rank has its eigenvectors" : "FAILED");
   }
   return all != 0;
 }
@@ -269,7 +270,8 @@ int main(int argc, char* argv[])
         p->GetPointData()->AddArray(extra);
       },
       "differ from those of process 0" },
-    { "other neighbours", false, nullptr, -1, [](vtkPolyData*, F* f) { f->SetNumberOfNeighbors(12); },
+    { "other neighbours", false, nullptr, -1,
+      [](vtkPolyData*, F* f) { f->SetNumberOfNeighbors(12); },
       "differ from those of process 0" },
     { "other eigenpairs", false, nullptr, -1,
       [](vtkPolyData*, F* f)
