@@ -100,7 +100,8 @@ public:
   /// owned points of all ranks, each spacing computed on the piece with its ghosts: the serial
   /// lbo::Median of the cloud's spacings), on every rank. Returns -1 at once when the input is
   /// not distributed (no communication on one process; nothing set), 1 on success (a rank
-  /// without points gets empty matrices and output), and 0 after one error on every rank.
+  /// without points gets empty matrices and output), and 0 on every rank after one
+  /// error, printed by rank 0 (EndedTogether).
   /// Collective.
   virtual int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     vtkInformationVector** inputVector, vtkPointSet* output, int count, const char* countName,
@@ -119,7 +120,7 @@ public:
   /// one without points) fills `f`; `r` gets the flowed functions. A `time` that is not positive
   /// becomes timeFactor h^2, h the whole cloud's median spacing. `output` as for Eigenbasis.
   /// Returns -1 at once when the input is not distributed (no communication on one process), 1 on
-  /// success, 0 after one error on every rank (a build without SLEPc: that it has no distributed
+  /// success, 0 on every rank after one error (a build without SLEPc: that it has no distributed
   /// linear solver). Collective.
   virtual int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     vtkInformationVector** inputVector, vtkPointSet* output, int steps, double timeFactor,
@@ -153,7 +154,7 @@ public:
     const Geometry& g, vtkDataArray*& selected, Eigen::MatrixXd& f);
 
   /// During a distributed run (after Eigenbasis returned 1): whether `ok` holds on every rank;
-  /// the ranks where it held report that another process failed. Collective.
+  /// when not, rank 0 prints the one error, the failing rank's own. Collective.
   virtual bool Agree(vtkAlgorithm* self, const char* what, bool ok);
 
   /// During a distributed run (after Eigenbasis returned 1): the sum over the ranks of each
@@ -167,6 +168,13 @@ public:
   /// Collective.
   virtual bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector, int& status,
     const char* why = nullptr);
+
+  /// Whether a failure of this distributed request ended it on every rank together (the ranks
+  /// decided so with one reduction of their status before a collective, and rank 0 printed the
+  /// one error, naming the rank it came from): RequestData then returns 1 with empty outputs on
+  /// every rank, so that VTK's executive adds no "returned failure" line on each rank. False in
+  /// the serial back-end.
+  virtual bool EndedTogether() const { return false; }
 
   /// The median spacing of the whole cloud: the global median over all ranks during a
   /// distributed run, else the median of g's spacings.

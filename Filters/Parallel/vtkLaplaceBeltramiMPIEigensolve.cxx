@@ -53,29 +53,24 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   problem.Communicator =
     static_cast<vtkMPICommunicator*>(controller->GetCommunicator())->GetMPIComm()->GetHandle();
   problem.Offsets.assign(1, 0);
-  int ok = 1;
   std::string why;
-  if (piece.Owned > 0)
+  auto build = [&]() -> int
   {
     const Scope scope(median, piece.Center);
     const internals::PreparedCloud prepared(piece.Extended, piece.K, piece.Cloud);
     int st = 1;
-    ok =
-      internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st) ? 1
-                                                                                               : 0;
-    if (ok)
+    if (!internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighbors(), what, g, st))
     {
-      why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
-      ok = why.empty() ? 1 : 0;
+      return 0;
     }
-    if (!ok && !why.empty())
-    {
-      vtkErrorWithObjectMacro(self, << what << ": " << why << ".");
-    }
-  }
-  if (!piece.AllMin(ok))
+    why = internals::BuildOperatorWithinMemory(self, piece.Extended, g, stiffness);
+    return why.empty() ? 1 : 0;
+  };
+  const int ok = piece.Owned == 0 || Local(self, what, build);
+  // The operator on the piece within the memory limit (StartRequest's own error held, else why).
+  if (!Proceed(self, what, "memory", ok, why))
   {
-    return Failed(self, what, ok);
+    return 0;
   }
   // The distinct points in global numbering: each rank numbers the representatives it owns,
   // and the piece's points learn their rows from their owners (a point that represents no
@@ -141,18 +136,13 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     problem.Mass.push_back(g.Area[d]);
     problem.Order.push_back(piece.Gid[i]);
   }
-  if (unmatched >= 0)
+  // The merge of a point's neighbours differs between its piece and theirs: it cannot, with
+  // the derived ghost widths; said rather than solved wrongly.
+  if (!Proceed(self, what, "rows", unmatched < 0,
+        "the pieces disagree on which points coincide near point " + std::to_string(unmatched) +
+          "; run on one process, or report this cloud"))
   {
-    // The merge of a point's neighbours differs between its piece and theirs: it cannot, with
-    // the derived ghost widths; said rather than solved wrongly.
-    vtkErrorWithObjectMacro(self, << what << ": the pieces disagree on which points coincide "
-                                  << "near point " << unmatched
-                                  << "; run on one process, or report this cloud.");
-  }
-  ok = unmatched < 0 ? 1 : 0;
-  if (!piece.AllMin(ok))
-  {
-    return Failed(self, what, ok);
+    return 0;
   }
   if (pieceRows)
   {
@@ -192,14 +182,24 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkPointSet* output, Piece& piece, lbo::slepc::Result& spectrum,
   std::vector<double>& area, double* medianSpacing = nullptr)
 {
-  // The distributed solve has no Dirichlet reduction: refused rather than solved as Neumann.
+  // The distributed solve has no Dirichlet reduction: refused on every rank alike rather than
+  // solved as Neumann.
   auto* spectral = vtkLaplaceBeltramiSpectralAlgorithm::SafeDownCast(self);
-  if (spectral &&
-    spectral->GetBoundaryCondition() == vtkLaplaceBeltramiSpectralAlgorithm::Dirichlet)
+  const bool dirichlet = spectral &&
+    spectral->GetBoundaryCondition() == vtkLaplaceBeltramiSpectralAlgorithm::Dirichlet;
+  if (!Proceed(self, what, "settings", !dirichlet,
+        "the distributed eigensolve supports only BoundaryCondition Neumann, not Dirichlet; set "
+        "BoundaryCondition to Neumann, or run the filter on the whole cloud in one process "
+        "(e.g. after a merge of the pieces)"))
   {
-    vtkErrorWithObjectMacro(self, << what << ": the distributed eigensolve supports only "
-      "BoundaryCondition Neumann, not Dirichlet; set BoundaryCondition to Neumann, or run the "
-      "filter on the whole cloud in one process (e.g. after a merge of the pieces).");
+    return 0;
+  }
+  // The number of pairs asked for enters the collective eigensolve: the same on every rank.
+  Communicator* ranks = Communicator::Current();
+  if (ranks &&
+    !ranks->Same(
+      what, "settings", "settings", std::string(countName) + " " + std::to_string(pairs), true))
+  {
     return 0;
   }
   std::set<std::string> injected;
@@ -230,12 +230,16 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   self->SetProgressText("distributed eigensolve");
   self->UpdateProgress(0.6);
   problem.Progress = [self](double converged) { self->UpdateProgress(0.6 + 0.3 * converged); };
-  const std::string why = lbo::slepc::Solve(problem, spectrum);
-  if (!why.empty())
+  // Every rank enters the factorization and eigensolve (collective in PETSc) or none does.
+  if (!Proceed(self, what, "factorization", true))
   {
-    const std::string advice =
-      spectrum.Unconverged ? std::string("; ask for fewer ") + countName : "";
-    vtkErrorWithObjectMacro(self, << what << ": " << why << advice << ".");
+    return 0;
+  }
+  const std::string why = lbo::slepc::Solve(problem, spectrum);
+  const std::string advice =
+    spectrum.Unconverged ? std::string("; ask for fewer ") + countName : "";
+  if (!Proceed(self, what, "eigensolve", why.empty(), why + advice))
+  {
     return 0;
   }
   if (distinct < piece.GlobalSize)
@@ -253,7 +257,7 @@ bool RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self, int pairs,
   vtkInformationVector** inputVector, vtkInformationVector* outputVector, int& status)
 {
   vtkSmartPointer<vtkPointSet> input;
-  vtkMPIController* controller = Distributed(inputVector, input);
+  vtkMPIController* controller = Distributed(self, inputVector, input);
   if (!controller)
   {
     return false;

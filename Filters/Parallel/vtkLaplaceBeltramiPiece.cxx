@@ -451,17 +451,6 @@ vtkLaplaceBeltramiPieceSettings Settings(vtkAlgorithm* self)
   return filter ? vtkLaplaceBeltramiAccess::DescribePiece(filter) : vtkLaplaceBeltramiPieceSettings();
 }
 
-int Failed(vtkAlgorithm* self, const char* what, int mine)
-{
-  if (mine)
-  {
-    vtkErrorWithObjectMacro(self, << what
-                                  << ": another process of the distributed run failed "
-                                     "(see its message).");
-  }
-  return 0;
-}
-
 void Stage(vtkAlgorithm* self, const char* text, double progress)
 {
   self->SetProgressText(text);
@@ -488,13 +477,13 @@ int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, 
   vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr, inputArrays);
   Extend(piece, source, Exchange(piece, source, width));
   int status = 1;
-  int ok = piece.Owned == 0 ? 1 : 0;
-  if (piece.Owned > 0)
+  auto cloud = [&]() -> int
   {
     const Scope scope(0.0, piece.Center);
-    ok = internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status) ? 1 : 0;
-  }
-  return piece.AllMin(ok) ? 1 : Failed(self, what, ok);
+    return internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status);
+  };
+  const int ok = piece.Owned == 0 || Local(self, what, cloud);
+  return Proceed(self, what, "piece", ok) ? 1 : 0;
 }
 
 double WholeMedianSpacing(const Piece& piece)
