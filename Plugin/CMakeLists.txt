@@ -22,7 +22,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 # The parallel module and its partition filter's proxy, when the parallel module is built.
 set(plugin_modules LaplaceBeltrami::Filters)
-set(plugin_xml "${flat_xml}")
+set(plugin_xml "${flat_xml}" "${CMAKE_CURRENT_SOURCE_DIR}/LaplaceBeltramiRepresentations.xml")
 if (TARGET LaplaceBeltrami::FiltersParallel)
   list(APPEND plugin_modules LaplaceBeltrami::FiltersParallel)
   list(APPEND plugin_xml "${CMAKE_CURRENT_SOURCE_DIR}/LaplaceBeltramiParallel.xml")

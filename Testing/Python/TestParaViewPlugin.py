@@ -35,6 +35,8 @@ for name in ("LaplaceBeltramiNormals", "LaplaceBeltramiAreaElements", "LaplaceBe
 # Every XML property (own or inherited from a base proxy): its default equals the C++ default,
 # it is documented, and the C++ setter clamps to the XML range.
 root = ET.parse(xml_path).getroot()
+# The display proxies live beside it (they derive from ParaView's own, not from the base proxies).
+shown = ET.parse(os.path.join(os.path.dirname(xml_path), "LaplaceBeltramiRepresentations.xml")).getroot()
 definitions = {(group.get("name"), proxy.get("name")): proxy
                for group in root.iter("ProxyGroup") for proxy in group.iter("SourceProxy")}
 
@@ -48,7 +50,7 @@ def properties(proxy):
 
 # Every proxy (filters, their base proxies, the spectrum representation) and every property of each
 # is documented.
-for group in root.iter("ProxyGroup"):
+for group in list(root.iter("ProxyGroup")) + list(shown.iter("ProxyGroup")):
     for proxy in group:
         if proxy.tag.endswith("Proxy"):
             check(proxy.find("Documentation") is not None, "proxy %s documented" % proxy.get("name"))
@@ -102,9 +104,13 @@ for proxy in filters:
     check(proxy.find("Documentation") is not None, label + " documented")
     for prop in properties(proxy):
         name = prop.get("name")
-        default = float(prop.get("default_values"))
-        check(getattr(cxx, "Get" + name)() == default, "%s.%s default %g" % (label, name, default))
         check(prop.find("Documentation") is not None, "%s.%s documented" % (label, name))
+        defaults = [float(v) for v in prop.get("default_values").split()]
+        if len(defaults) > 1:  # a vector (e.g. Normals' Viewpoint): its default, no range
+            check(list(getattr(cxx, "Get" + name)()) == defaults, "%s.%s default %s" % (label, name, defaults))
+            continue
+        default = defaults[0]
+        check(getattr(cxx, "Get" + name)() == default, "%s.%s default %g" % (label, name, default))
         domain = prop.find("IntRangeDomain")
         if domain is None:
             domain = prop.find("DoubleRangeDomain")
