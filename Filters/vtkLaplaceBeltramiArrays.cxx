@@ -496,19 +496,39 @@ int FillInputPortInformation(vtkInformation* info)
   return 1;
 }
 
-bool AcceptInput(vtkAlgorithm* self, vtkInformationVector** inputVector)
+bool AcceptInput(vtkAlgorithm* self, vtkInformationVector** inputVector, int& status)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
-  if (input && !vtkDataSet::SafeDownCast(input))
+  if (!input || vtkDataSet::SafeDownCast(input))
   {
-    vtkErrorWithObjectMacro(self, "Cannot take a " << input->GetClassName()
-                                  << " as input: the LaplaceBeltrami filters take point sets "
-                                     "(vtkPolyData, vtkUnstructuredGrid, vtkStructuredGrid, ...), "
-                                     "or image data and rectilinear grids, whose points they use; "
-                                     "convert it first (Table To Points for a table).");
+    return true;
+  }
+  const char* accepted = "the LaplaceBeltrami filters take point sets (vtkPolyData, "
+                         "vtkUnstructuredGrid, vtkStructuredGrid, ...), or image data and "
+                         "rectilinear grids, whose points they use; convert it first (Table To "
+                         "Points for a table)";
+  // vtkCompositeDataPipeline runs a filter once per leaf of a composite input, the leaf in place
+  // of the input, and scales the progress of leaf i of n to [i/n, (i+1)/n]: the only record of
+  // which block this is. A composite of one leaf reads as an input of its own.
+  const double scale = self->GetProgressScale();
+  if (scale > 0.0 && scale < 1.0)
+  {
+    const long blocks = std::lround(1.0 / scale);
+    const long block = std::lround(self->GetProgressShift() / scale);
+    vtkErrorWithObjectMacro(self, "Block " << block << " (of " << blocks
+                                  << " non-empty blocks, counted from 0 in order) of the "
+                                     "composite input is a "
+                                  << input->GetClassName()
+                                  << ", which has no points: its output block is left empty, the "
+                                     "other blocks are processed; "
+                                  << accepted << ".");
+    status = 1;
     return false;
   }
-  return true;
+  vtkErrorWithObjectMacro(
+    self, "Cannot take a " << input->GetClassName() << " as input: " << accepted << ".");
+  status = 0;
+  return false;
 }
 
 namespace

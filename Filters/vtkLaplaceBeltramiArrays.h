@@ -109,8 +109,11 @@ vtkSmartPointer<vtkDoubleArray> MakeScalarArray(const char* name, const double* 
 /// are taken as their points) and vtkTable (refused by AcceptInput with a message).
 int FillInputPortInformation(vtkInformation* info);
 
-/// Whether the first input is a data set (or absent); else one error saying what is accepted.
-bool AcceptInput(vtkAlgorithm* self, vtkInformationVector** inputVector);
+/// Whether the first input is a data set (or absent). Else one error saying what is accepted and
+/// `status` is what RequestData returns: 0 for an input of its own, 1 for a block of a composite
+/// input (a table in a multiblock): the message names the block, its output is left empty and
+/// the pipeline goes on with the other blocks without a failure of its own.
+bool AcceptInput(vtkAlgorithm* self, vtkInformationVector** inputVector, int& status);
 
 /// The data set of an input port as a vtkPolyData with every point in its order and all point
 /// and field data (shallow): a vtkPolyData itself; another point set with its surface cells

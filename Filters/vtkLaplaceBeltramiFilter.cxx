@@ -93,12 +93,12 @@ void EmptyOutputs(vtkInformationVector* outputVector)
 int vtkLaplaceBeltramiFilter::RequestData(
   vtkInformation* info, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (!internals::AcceptInput(this, inputVector))
+  int status = 1;
+  if (!internals::AcceptInput(this, inputVector, status))
   {
-    return 0;
+    return status;
   }
   vtkLaplaceBeltramiRequest request(info, inputVector, outputVector);
-  int status = 1;
   if (this->RunDistributed(request, status))
   {
     return status; // a cloud distributed over MPI ranks (vtkLaplaceBeltramiDistribution.h)

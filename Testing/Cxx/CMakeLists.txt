@@ -3,6 +3,7 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   TestLaplaceBeltramiAreaElements.cxx
   TestLaplaceBeltramiBadInput.cxx
   TestLaplaceBeltramiCancel.cxx
+  TestLaplaceBeltramiCompositeInput.cxx
   TestLaplaceBeltramiDeterminism.cxx
   TestLaplaceBeltramiEigenvectors.cxx
   TestLaplaceBeltramiHostileInput.cxx
