@@ -71,6 +71,20 @@ vtk_module_scan(
 # P/lib/paraview-plugins/LaplaceBeltrami with P/lib/paraview-plugins/LaplaceBeltrami.plugins.xml
 # (PV_PLUGIN_PATH or PV_PLUGIN_CONFIG_FILE; README "Install"). RPATHs are relative, so the
 # prefix can move.
+# The filter-level fuzz target (Testing/Fuzz/lboFuzzFilters.cxx, libFuzzer): with this option the
+# module and its core are compiled with AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's
+# coverage instrumentation, and linked against ParaView's uninstrumented VTK libraries. It needs
+# clang (libFuzzer) and is meant for a build of its own, without MPI (.ci/run, build-fuzz-filters).
+option(LaplaceBeltrami_ENABLE_FUZZING "Build the filter-level libFuzzer target (clang, ASan+UBSan)" OFF)
+if (LaplaceBeltrami_ENABLE_FUZZING)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LaplaceBeltrami_ENABLE_FUZZING needs clang (libFuzzer); configure with "
+      "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif ()
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 set(LaplaceBeltrami_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/LaplaceBeltrami")
 # The module headers' autoinit block (the serial module is IMPLEMENTABLE, the parallel one
 # IMPLEMENTS it) needs VTK_MODULE_AUTOINIT from vtkAutoInit.h, which VTK's own build sets this way.
@@ -132,4 +146,12 @@ install(FILES
 
 if (BUILD_TESTING)
   add_subdirectory(Examples)
+endif ()
+
+if (LaplaceBeltrami_ENABLE_FUZZING)
+  add_executable(lboFuzzFilters Testing/Fuzz/lboFuzzFilters.cxx)
+  target_link_libraries(lboFuzzFilters PRIVATE LaplaceBeltrami::Filters VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel)
+  target_link_options(lboFuzzFilters PRIVATE -fsanitize=fuzzer)
+  vtk_module_autoinit(TARGETS lboFuzzFilters MODULES LaplaceBeltrami::Filters)
 endif ()
