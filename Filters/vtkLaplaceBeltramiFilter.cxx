@@ -95,9 +95,10 @@ void EmptyOutputs(vtkInformationVector* outputVector)
 int vtkLaplaceBeltramiFilter::RequestData(
   vtkInformation* info, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (!internals::AcceptInput(this, inputVector))
+  int status = 1;
+  if (!internals::AcceptInput(this, inputVector, status))
   {
-    return 0;
+    return status;
   }
   // The settings in use are chosen once, on the whole input (not again on a distributed piece).
   struct Depth
@@ -111,7 +112,6 @@ int vtkLaplaceBeltramiFilter::RequestData(
     this->ResolveSettings(given ? given->GetFieldData() : nullptr);
   }
   vtkLaplaceBeltramiRequest request(info, inputVector, outputVector);
-  int status = 1;
   if (this->RunDistributed(request, status))
   {
     // A cloud distributed over MPI ranks (vtkLaplaceBeltramiDistribution.h).
