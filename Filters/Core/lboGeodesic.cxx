@@ -252,6 +252,10 @@ Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorX
   const SourceRing ring = RingDeviation(
     this->Flux.GetPoints(), distance, at, RingInner * root, RingOuter * root, lowest, root, {});
   distance = (distance.array() - ring.Shift(lowest)).cwiseMax(0.0);
+  for (const Index source : sources)
+  {
+    distance[source] = 0.0; // the ring's shift leaves the sources near, not at, zero
+  }
   return Status::Success();
 }
 }

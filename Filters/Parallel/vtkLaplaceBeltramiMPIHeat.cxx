@@ -308,6 +308,10 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     phi = FetchRows(piece, first, piece.DistinctOf, phi); // every owned point: its distinct one's
   }
   distance = (phi.col(0).array() - ring.Shift(least)).cwiseMax(0.0);
+  for (const vtkIdType i : chosen)
+  {
+    distance[i] = 0.0; // as lbo::HeatGeodesics: the sources at zero
+  }
   if (piece.Owned > 0)
   {
     OwnedOutput(self, piece, onPiece, injected, output);
