@@ -6,29 +6,14 @@ on a 300-point sphere with two point arrays; the sphere as triangles, as an unst
 float points; an image; a multiblock of a cloud, an image, a table, an empty slot and a nested
 multiblock; a cancelled chain; and the slow cell path of the core target (60 tiny flat patches, 34
 neighbours, geodesic area elements: every cell is cut a neighbour at a time for many rounds)."""
-import math
 import os
-import random
-import struct
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from make_seeds import flat_patches, points_bytes, sphere  # noqa: E402 (the core target's seeds)
 
 HEADER = 96
 SETTINGS = {0: 7, 1: 6, 2: 21, 3: 18, 4: 29, 5: 37, 6: 19, 7: 17, 8: 29}  # bytes before k, selection
-
-
-def points_bytes(points):
-    return b"".join(struct.pack("<hhh", *(max(-32768, min(32767, round(c * 256))) for c in p))
-                    for p in points)
-
-
-def sphere(n, radius=40.0):
-    golden = math.pi * (3 - math.sqrt(5))
-    out = []
-    for i in range(n):
-        z = 1 - (2 * i + 1) / n
-        r = math.sqrt(1 - z * z)
-        out.append((radius * r * math.cos(golden * i), radius * r * math.sin(golden * i), radius * z))
-    return out
 
 
 def arrays(specs):
@@ -73,24 +58,10 @@ def main():
     multiblock = [13, 0, 0, 0] + TWO_ARRAYS + [4, 0, 0, 0x3b, 0, 0] + [7, 1, 0, 0, 0]
     write(out, "multiblock", [0x50 | 3, 0] + multiblock + filters([0, 2, 3]), cloud)
     write(out, "cancelled", [0x70 | 5, 128 | 3, 0] + block + filters([0, 1, 2, 5], 128), cloud)
-    # The slow cell path: AreaMethod Geodesic (selector 132 picks v % 16 = 3), 34 neighbours.
-    rng = random.Random(7)
-    patches = []
-    for _ in range(60):
-        centre = [rng.uniform(-60, 60) for _ in range(3)]
-        n = [rng.gauss(0, 1) for _ in range(3)]
-        length = math.sqrt(sum(x * x for x in n))
-        n = [x / length for x in n]
-        a = (1, 0, 0) if abs(n[0]) < 0.9 else (0, 1, 0)
-        u = [n[1] * a[2] - n[2] * a[1], n[2] * a[0] - n[0] * a[2], n[0] * a[1] - n[1] * a[0]]
-        length = math.sqrt(sum(x * x for x in u))
-        u = [x / length for x in u]
-        w = [n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]]
-        for _ in range(11):
-            s, t = rng.uniform(-8, 8), rng.uniform(-8, 8)
-            patches.append([centre[d] + s * u[d] + t * w[d] for d in range(3)])
+    # The slow cell path: AreaMethod Geodesic (selector 132 picks v % 16 = 3), 34 neighbours,
+    # on the core target's 60 flat patches.
     write(out, "slowcells", [1, 0, 0, 0, 0, 0] + filters([1], 0, 128 | 34, {1: [132, 3, 0, 0, 0, 0]}),
-          points_bytes(patches))
+          points_bytes(flat_patches()))
 
 
 if __name__ == "__main__":
