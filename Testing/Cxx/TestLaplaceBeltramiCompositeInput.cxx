@@ -16,16 +16,6 @@
 
 namespace
 {
-bool Contains(const std::string& text, const char* part)
-{
-  if (text.find(part) == std::string::npos)
-  {
-    std::cerr << "expected '" << part << "' in: '" << text << "'\n";
-    return false;
-  }
-  return true;
-}
-
 /// A 20 x 20 image of spacing 1/19 (the unit square, 400 points) with the point array "Tag".
 vtkSmartPointer<vtkImageData> MakeImage()
 {

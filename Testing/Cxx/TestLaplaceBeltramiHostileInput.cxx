@@ -33,16 +33,6 @@
 
 namespace
 {
-bool Contains(const std::string& text, const char* part)
-{
-  if (text.find(part) == std::string::npos)
-  {
-    std::cerr << "expected '" << part << "' in: '" << text << "'\n";
-    return false;
-  }
-  return true;
-}
-
 vtkIdType OutputPoints(vtkAlgorithm* filter)
 {
   auto* out = vtkPointSet::SafeDownCast(filter->GetOutputDataObject(0));

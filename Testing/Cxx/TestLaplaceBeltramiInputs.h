@@ -33,6 +33,17 @@
 #include <string>
 #include <vector>
 
+/// Whether `text` (a message) holds `part`; prints both when it does not.
+inline bool Contains(const std::string& text, const char* part)
+{
+  if (text.find(part) == std::string::npos)
+  {
+    std::cerr << "expected '" << part << "' in: '" << text << "'\n";
+    return false;
+  }
+  return true;
+}
+
 /// n i.i.d. uniform points on the sphere of the given radius and centre (seeded), with "Tag".
 inline vtkSmartPointer<vtkPolyData> MakeRandomSphereCloud(vtkIdType n, unsigned seed,
   double radius = 1.0, const std::array<double, 3>& centre = { 0.0, 0.0, 0.0 })
