@@ -21,14 +21,18 @@ if (lb_slepc)
 endif ()
 set(lb_mpi_environment
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1)
-if (LaplaceBeltrami_MPIEXEC)
-  foreach (ranks IN ITEMS 1 2 3)
-    add_test(NAME MPI.Filters.${ranks}
+# MPI.<name>.<ranks>: the executable `target` under mpiexec on each number of ranks given.
+function (lb_add_mpi_tests name target)
+  foreach (ranks IN LISTS ARGN)
+    add_test(NAME MPI.${name}.${ranks}
       COMMAND "${LaplaceBeltrami_MPIEXEC}" --oversubscribe --mca mpi_yield_when_idle 1
-              -n ${ranks} "$<TARGET_FILE:TestLaplaceBeltramiMPI>")
-    set_tests_properties(MPI.Filters.${ranks} PROPERTIES
+              -n ${ranks} "$<TARGET_FILE:${target}>")
+    set_tests_properties(MPI.${name}.${ranks} PROPERTIES
       LABELS MPI TIMEOUT 300 ENVIRONMENT "${lb_mpi_environment}")
   endforeach ()
+endfunction ()
+if (LaplaceBeltrami_MPIEXEC)
+  lb_add_mpi_tests(Filters TestLaplaceBeltramiMPI 1 2 3)
 endif ()
 
 # Every rank ends together (TestLaplaceBeltramiMPIFaults.cxx): a fault on one rank, injected at
@@ -39,13 +43,7 @@ target_link_libraries(TestLaplaceBeltramiMPIFaults PRIVATE LaplaceBeltrami::Filt
   LaplaceBeltrami::FiltersParallel VTK::ParallelMPI VTK::ParallelCore VTK::CommonDataModel
   VTK::CommonSystem VTK::mpi)
 if (LaplaceBeltrami_MPIEXEC AND lb_slepc)
-  foreach (ranks IN ITEMS 2 3)
-    add_test(NAME MPI.Faults.${ranks}
-      COMMAND "${LaplaceBeltrami_MPIEXEC}" --oversubscribe --mca mpi_yield_when_idle 1
-              -n ${ranks} "$<TARGET_FILE:TestLaplaceBeltramiMPIFaults>")
-    set_tests_properties(MPI.Faults.${ranks} PROPERTIES
-      LABELS MPI TIMEOUT 300 ENVIRONMENT "${lb_mpi_environment}")
-  endforeach ()
+  lb_add_mpi_tests(Faults TestLaplaceBeltramiMPIFaults 2 3)
 endif ()
 
 # pvbatch under mpiexec with the plugin loaded on every rank (TestPvbatchMPI.py).
