@@ -1,4 +1,11 @@
 <ServerManagerConfiguration>
+  <!-- Array selections (SetInputArrayToProcess: index, port, connection, association, name) start
+       at None in pvpython and in the GUI, whatever arrays the input (or the active source) has:
+       their five default values are split by default_values_delimiter (without one, ParaView keeps
+       the whole string as the index and leaves the association and the name empty, which pvpython
+       fills with the input's active array whenever Input is set), and the NoDefault hint keeps
+       the proxy's initialisation from replacing None by the input's active array (or, for a list
+       such as TransferArrays, by all its arrays). -->
   <!-- Properties shared by several filters, inherited through base_proxygroup/base_proxyname. -->
   <ProxyGroup name="laplacebeltrami_base">
     <SourceProxy name="CellSettings" class="vtkLaplaceBeltramiAlgorithm">
@@ -206,13 +213,16 @@
       </DoubleVectorProperty>
       <StringVectorProperty name="SensorArray" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 None">
+                            default_values_delimiter=";" default_values="0;0;0;0;None">
         <ArrayListDomain name="array_list" input_domain_name="sensor_array" none_string="None">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>For the Viewpoint orientation: a 3-component point array with the position of the sensor that saw each point (scanner data carries it). None (default): the Viewpoint position for every point.</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="KeepInputNormals" command="SetKeepInputNormals"
                          number_of_elements="1" default_values="0">
@@ -319,7 +329,7 @@
       </Documentation>
       <StringVectorProperty name="SelectInputArray" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 None">
+                            default_values_delimiter=";" default_values="0;0;0;0;None">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array"
                          none_string="None">
           <RequiredProperties>
@@ -328,7 +338,6 @@
         </ArrayListDomain>
         <Documentation>The point array to apply the operator to (any number of components), or None (default) for the mean curvature alone.</Documentation>
         <Hints>
-          <!-- Start at None, not at the input's active array (often an eigenvector). -->
           <NoDefault/>
         </Hints>
       </StringVectorProperty>
@@ -383,7 +392,7 @@
       </IntVectorProperty>
       <StringVectorProperty name="SelectInputArray" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 None">
+                            default_values_delimiter=";" default_values="0;0;0;0;None">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array"
                          none_string="None">
           <RequiredProperties>
@@ -480,13 +489,16 @@
       </IntVectorProperty>
       <StringVectorProperty name="SelectInputArray" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 None">
+                            default_values_delimiter=";" default_values="0;0;0;0;None">
         <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="None">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>A point array to filter as well (any number of components), or None.</Documentation>
+        <Documentation>A point array to filter as well (any number of components), or None (default).</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami"/>
@@ -619,7 +631,10 @@
             <Property name="Target" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Target point arrays carried to the source as name_Transferred (the value at the corresponding target point). None by default.</Documentation>
+        <Documentation>Target point arrays carried to the source as name_Transferred (the value at the corresponding target point). None by default, whatever arrays the target has.</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <IdTypeVectorProperty name="LandmarkPairs" command="AddLandmarkPair"
                             clean_command="RemoveAllLandmarkPairs"
@@ -648,13 +663,16 @@
       </Documentation>
       <StringVectorProperty name="SourceArray" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 None">
+                            default_values_delimiter=";" default_values="0;0;0;0;None">
         <ArrayListDomain name="array_list" input_domain_name="input_array" none_string="None">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>The point array that is nonzero at the source points (any component).</Documentation>
+        <Documentation>The point array that is nonzero at the source points (any component). It starts at None, whatever arrays the input has: choose it before applying.</Documentation>
+        <Hints>
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="TimeFactor" command="SetTimeFactor"
                             number_of_elements="1" default_values="1">

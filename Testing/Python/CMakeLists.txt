@@ -16,6 +16,13 @@ add_test(NAME Python.ParaViewPlugin
           "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewPlugin.py"
           "${plugin_path}" "${PROJECT_SOURCE_DIR}/Plugin/LaplaceBeltrami.xml" "${work_dir}"
           "${CMAKE_BINARY_DIR}/Plugin/paraview_help")
+# The array selections of every proxy start at None, whatever filters and arrays exist (issue 29),
+# and a chosen one survives a state file and a Python trace.
+add_test(NAME Python.ParaViewSelections
+  COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewMessages.py" --
+          "${LaplaceBeltrami_PVPYTHON}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestParaViewSelections.py"
+          "${plugin_path}" "${PROJECT_SOURCE_DIR}/Plugin/LaplaceBeltrami.xml" "${work_dir}/selections")
 add_test(NAME Python.Shapes
   COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestShapes.py")
 # The numpy/SciPy functions (Filters/Python/numpy_api.py) in both interpreters, each through
@@ -31,7 +38,7 @@ add_test(NAME Python.NumpyAPIPvpython
 add_test(NAME Python.NumpyBoundary
   COMMAND "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewMessages.py" --
           "${LaplaceBeltrami_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestNumpyBoundary.py")
-set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin Python.Shapes
+set_tests_properties(Python.VTKPipeline Python.ParaViewPlugin Python.ParaViewSelections Python.Shapes
                      Python.NumpyAPI Python.NumpyAPIPvpython Python.NumpyBoundary PROPERTIES
   ENVIRONMENT "PYTHONPATH=${python_path}"
   LABELS "Python"
