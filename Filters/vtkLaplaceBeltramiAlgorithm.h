@@ -163,11 +163,18 @@ public:
 
   ///@{
   /**
-   * The bound delta of a cell, in coordinate units; 0 (the default) selects RadiusFactor times
-   * the local spacing at each point. Range 0 and above.
+   * The bound delta of a cell, in coordinate units: FromInput (-1, the default), 0 for
+   * RadiusFactor times the local spacing at each point, or a positive value (a negative value
+   * other than -1 is clamped to 0). FromInput takes the Radius recorded in the input's field data
+   * (Radius, recorded with the cells) and 0 when none is recorded. GetRadiusInUse() gives the
+   * Radius of the last request.
    */
-  vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
+  void SetRadius(double radius);
   vtkGetMacro(Radius, double);
+  void SetRadiusToFromInput() { this->SetRadius(FromInput); }
+  double GetRadiusMinValue() const { return 0.0; }
+  double GetRadiusMaxValue() const { return VTK_DOUBLE_MAX; }
+  double GetRadiusInUse() const { return this->RadiusInUse; }
   ///@}
 
   ///@{
@@ -189,7 +196,8 @@ protected:
 
   int AreaMethod = FromInput;
   int AreaMethodInUse = Adaptive;
-  double Radius = 0.0;
+  double Radius = FromInput;
+  double RadiusInUse = 0.0; // the Radius when the input records none
   double RadiusFactor = 3.0;
 
 private:

@@ -16,9 +16,10 @@
  * Output: the input (points, cells and all point data passed through) plus the point arrays
  * `AreaElement` (double; an input array of that name is replaced) and `BoundaryPoints`
  * (unsigned char, 1 where the point lies on the convex hull of its neighbours), `Normals` when
- * they were computed, and the field data `AreaMethod` (a string). The sum of `AreaElement` is the
- * estimated surface area (Eq. 17): exact on a flat grid, close on smooth sampled surfaces (README,
- * Accuracy: the total-area table, one row per AreaMethod).
+ * they were computed, and the field data `AreaMethod` (a string), `Radius` and
+ * `NumberOfNeighbors` (the settings in use, which downstream filters take by default). The sum
+ * of `AreaElement` is the estimated surface area (Eq. 17): exact on a flat grid, close on smooth
+ * sampled surfaces (README, Accuracy: the total-area table, one row per AreaMethod).
  *
  * Cost: O(N m) for about m = 30-40 neighbours per point; runs in parallel with vtkSMPTools.
  *

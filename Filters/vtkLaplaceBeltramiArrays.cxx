@@ -36,6 +36,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <new>
 #include <sstream>
 
@@ -149,10 +150,33 @@ std::string RecordedSetting(vtkFieldData* fd, const char* name)
   return recorded && recorded->GetNumberOfValues() > 0 ? recorded->GetValue(0) : std::string();
 }
 
+double RecordedNumber(vtkFieldData* fd, const char* name)
+{
+  vtkDataArray* recorded = fd ? fd->GetArray(name) : nullptr;
+  return recorded && recorded->GetNumberOfValues() > 0 ? recorded->GetComponent(0, 0)
+                                                         : std::numeric_limits<double>::quiet_NaN();
+}
+
 std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOperator)
 {
   vtkFieldData* fd = input->GetFieldData();
   std::string why;
+  // A recorded number is a copy of the setting that made the arrays, so only equality matches.
+  const auto compareNumber = [&](const char* name, double mine)
+  {
+    const double recorded = RecordedNumber(fd, name);
+    if (why.empty() && !std::isnan(recorded) && recorded != mine)
+    {
+      std::ostringstream text;
+      text << "they were made with " << name << " " << recorded
+           << " (the input's field data) and this filter's " << name << " is " << mine;
+      why = text.str();
+    }
+  };
+  if (auto* f = vtkLaplaceBeltramiFilter::SafeDownCast(self))
+  {
+    compareNumber("NumberOfNeighbors", f->GetNumberOfNeighborsInUse());
+  }
   // `unrecorded`: what a missing record means (nullptr: anything).
   const auto compare = [&](const char* name, const char* mine, const char* unrecorded = nullptr)
   {
@@ -168,6 +192,7 @@ std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOp
   };
   if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
   {
+    compareNumber("Radius", a->GetRadiusInUse());
     compare("AreaMethod", a->GetAreaMethodInUseAsString());
   }
   auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self);

@@ -44,10 +44,14 @@ std::string SelectedArray(vtkAlgorithm* self, vtkPointSet* input, vtkDataArray*&
 /// filter upstream, e.g. "AreaMethod"), or an empty string when `fd` has none.
 std::string RecordedSetting(vtkFieldData* fd, const char* name);
 
+/// The first value of the numeric array `name` of the field data `fd` (a number recorded by a
+/// filter upstream, e.g. "NumberOfNeighbors"), or NaN when `fd` has none.
+double RecordedNumber(vtkFieldData* fd, const char* name);
+
 /// Empty, or why the input's reusable arrays (AreaElement, eigenvectors) were made with other
-/// settings than the filter's: the AreaMethod (and with `withOperator` the OperatorType and, for
-/// a spectral filter, the BoundaryCondition, Neumann when none is recorded) recorded in its field
-/// data.
+/// settings than the filter's: the NumberOfNeighbors, Radius and AreaMethod (and with
+/// `withOperator` the OperatorType and, for a spectral filter, the BoundaryCondition, Neumann when
+/// none is recorded) recorded in its field data. An unrecorded number matches any value.
 std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOperator);
 
 /// Removes the arrays named `prefix` followed by three digits (a family such as Eigenvector_000,

@@ -120,7 +120,7 @@ std::string CheckScaledSettings(vtkAlgorithm* self, const Geometry& g)
   const double size = (points.rowwise().maxCoeff() - points.rowwise().minCoeff()).norm();
   std::ostringstream msg;
   auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self);
-  const double radius = a ? a->GetRadius() : 0.0;
+  const double radius = a ? a->GetRadiusInUse() : 0.0;
   if (radius > 0.0 && (radius < 1e-3 * h || radius > size))
   {
     msg << "the setting Radius is " << radius << ", "

@@ -7,6 +7,7 @@
 #include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -14,26 +15,60 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace internals = vtkLaplaceBeltramiInternals;
 
 void vtkLaplaceBeltramiFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "NumberOfNeighborsInUse: " << this->NumberOfNeighborsInUse << "\n";
+}
+
+void vtkLaplaceBeltramiFilter::SetNumberOfNeighbors(int k)
+{
+  const int value = k == FromInput ? FromInput
+                                   : std::min(std::max(k, this->GetNumberOfNeighborsMinValue()),
+                                       this->GetNumberOfNeighborsMaxValue());
+  if (value != this->NumberOfNeighbors)
+  {
+    this->NumberOfNeighbors = value;
+    this->Modified();
+  }
 }
 
 std::string vtkLaplaceBeltramiFilter::CheckSettings()
 {
-  return internals::FirstOutOfRange({}, { vtkLaplaceBeltramiSetting(NumberOfNeighbors) });
+  return internals::FirstOutOfRange({},
+    { { "NumberOfNeighbors", static_cast<double>(this->NumberOfNeighborsInUse),
+      static_cast<double>(this->GetNumberOfNeighborsMinValue()),
+      static_cast<double>(this->GetNumberOfNeighborsMaxValue()) } });
 }
 
-void vtkLaplaceBeltramiFilter::RecordSettings(vtkFieldData*, bool, double) {}
+void vtkLaplaceBeltramiFilter::RecordSettings(vtkFieldData* fd, bool, double)
+{
+  const double k = this->NumberOfNeighborsInUse;
+  fd->AddArray(internals::MakeScalarArray("NumberOfNeighbors", &k, 1));
+}
 
-void vtkLaplaceBeltramiFilter::ResolveSettings(vtkFieldData*) {}
+void vtkLaplaceBeltramiFilter::ResolveSettings(vtkFieldData* recorded)
+{
+  this->NumberOfNeighborsInUse = this->NumberOfNeighbors;
+  if (this->NumberOfNeighbors == FromInput)
+  {
+    // 20 when the input records no k, or one no filter could have used.
+    const double k = internals::RecordedNumber(recorded, "NumberOfNeighbors");
+    const bool usable = k >= this->GetNumberOfNeighborsMinValue() &&
+      k <= this->GetNumberOfNeighborsMaxValue() && k == std::floor(k);
+    this->NumberOfNeighborsInUse = usable ? static_cast<int>(k) : 20;
+  }
+}
 
 void vtkLaplaceBeltramiFilter::DescribePiece(vtkLaplaceBeltramiPieceSettings& settings)
 {
-  settings.NumberOfNeighbors = this->NumberOfNeighbors;
+  settings.NumberOfNeighbors = this->NumberOfNeighborsInUse;
 }
 
 int vtkLaplaceBeltramiFilter::FillInputPortInformation(int, vtkInformation* info)
@@ -73,7 +108,7 @@ bool vtkLaplaceBeltramiFilter::RunDistributed(vtkLaplaceBeltramiRequest& request
 
 bool vtkLaplaceBeltramiFilter::StartGeometry(vtkLaplaceBeltramiRequest& request)
 {
-  return internals::StartRequest(this, request.GetInput(), this->NumberOfNeighbors,
+  return internals::StartRequest(this, request.GetInput(), this->NumberOfNeighborsInUse,
     this->GetFailurePrefix(), request.Geometry, request.Status);
 }
 

@@ -34,7 +34,10 @@
  * A vtkTable or another data object gives an error saying what is accepted.
  *
  * The number of neighbours is shared by every filter: k = 20 is enough for a stable tangent
- * plane (PCA) and a closed cell on irregular scans, and small enough for thin parts.
+ * plane (PCA) and a closed cell on irregular scans, and small enough for thin parts. Its default
+ * FromInput takes the k the input's arrays were made with (field data NumberOfNeighbors, which
+ * every filter records), so that a k chosen upstream flows down a chain, and 20 when the input
+ * records none.
  *
  * @sa vtkLaplaceBeltramiAlgorithm vtkLaplaceBeltramiNormals
  */
@@ -56,13 +59,26 @@ public:
   vtkTypeMacro(vtkLaplaceBeltramiFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The value of a setting that takes what the input's arrays were recorded with (ResolveSettings).
+  enum SettingsFromInput
+  {
+    FromInput = -1
+  };
+
   ///@{
   /**
    * The number k of nearest neighbours for the normals, the local spacing and the minimum
-   * neighbourhood of a cell. Default 20, range 3-1000.
+   * neighbourhood of a cell: FromInput (-1, the default) or 3-1000 (other values are clamped
+   * to that range). FromInput takes the k recorded in the input's field data
+   * (NumberOfNeighbors) and 20 when none is recorded. GetNumberOfNeighborsInUse() gives the k of
+   * the last request.
    */
-  vtkSetClampMacro(NumberOfNeighbors, int, 3, 1000);
+  void SetNumberOfNeighbors(int k);
   vtkGetMacro(NumberOfNeighbors, int);
+  void SetNumberOfNeighborsToFromInput() { this->SetNumberOfNeighbors(FromInput); }
+  int GetNumberOfNeighborsMinValue() const { return 3; }
+  int GetNumberOfNeighborsMaxValue() const { return 1000; }
+  int GetNumberOfNeighborsInUse() const { return this->NumberOfNeighborsInUse; }
   ///@}
 
   /**
@@ -143,7 +159,8 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) final;
 
-  int NumberOfNeighbors = 20;
+  int NumberOfNeighbors = FromInput;
+  int NumberOfNeighborsInUse = 20; // the k when the input records none
 
 private:
   friend struct vtkLaplaceBeltramiAccess;

@@ -57,8 +57,8 @@ Key KeyOf(vtkLaplaceBeltramiGeodesicDistance* self, vtkPointSet* input)
   key.NormalsTime = key.Normals ? key.Normals->GetMTime() : 0;
   key.Area = input->GetPointData()->GetArray(internals::AreaElementName);
   key.AreaTime = key.Area ? key.Area->GetMTime() : 0;
-  key.Settings = { static_cast<double>(self->GetNumberOfNeighbors()),
-    static_cast<double>(self->GetAreaMethodInUse()), self->GetRadius(), self->GetRadiusFactor(),
+  key.Settings = { static_cast<double>(self->GetNumberOfNeighborsInUse()),
+    static_cast<double>(self->GetAreaMethodInUse()), self->GetRadiusInUse(), self->GetRadiusFactor(),
     static_cast<double>(self->GetOperatorTypeInUse()), self->GetKernelWidth(),
     self->GetKernelWidthFactor(), self->GetKernelSupport(),
     static_cast<double>(self->GetAdaptiveKernelWidth()),

@@ -40,7 +40,8 @@
  * Input: any data set; only the points are used. Output: the input as a vtkPolyData
  * (vtkLaplaceBeltramiFilter) with all its point data, plus the point array `Normals`
  * (3 components, unit, double), which is also set as the active normals.
- * NumberOfNeighbors (k, default 20) is the neighbourhood of the PCA.
+ * NumberOfNeighbors (k; default FromInput: the k recorded upstream, else 20) is the neighbourhood
+ * of the PCA.
  * The other LaplaceBeltrami filters estimate missing normals the same way, with the defaults.
  *
  * Cost: one k-d tree and one k-NN query per point, a few 3 x 3 eigenproblems per point in

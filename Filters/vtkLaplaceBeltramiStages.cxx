@@ -72,7 +72,7 @@ lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self)
     : method == vtkLaplaceBeltramiAlgorithm::Geodesic          ? lbo::AreaMethod::Geodesic
     : method == vtkLaplaceBeltramiAlgorithm::Adaptive          ? lbo::AreaMethod::Adaptive
                                                                : lbo::AreaMethod::AVD;
-  options.Radius = self->GetRadius();
+  options.Radius = self->GetRadiusInUse();
   options.RadiusFactor = self->GetRadiusFactor();
   return options;
 }

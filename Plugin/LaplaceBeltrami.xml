@@ -27,9 +27,9 @@
         <Documentation>Any point set: a point cloud, a mesh or a grid. Its points are used, and its Normals and AreaElement arrays when present.</Documentation>
       </InputProperty>
       <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
-                         number_of_elements="1" default_values="20">
+                         number_of_elements="1" default_values="-1">
         <IntRangeDomain name="range" min="3" max="1000"/>
-        <Documentation>Number k of nearest neighbours for the normals, the local point spacing and the minimum neighbourhood of a cell. Default 20, range 3-1000.</Documentation>
+        <Documentation>Number k of nearest neighbours for the normals, the local point spacing and the minimum neighbourhood of a cell, 3-1000. -1 (default, FromInput): the k the input's arrays were made with (field data NumberOfNeighbors), so that a k chosen upstream flows down the pipeline, and 20 when the input records none. A k other than the recorded one recomputes the input's AreaElement and eigenvectors, with a warning.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AreaMethod" command="SetAreaMethod"
                          number_of_elements="1" default_values="-1">
@@ -44,10 +44,10 @@
         <Documentation>The area element. FromInput (default): the method the input's area elements were recorded with (field data AreaMethod), so that a method chosen upstream flows down the pipeline, and Adaptive when the input records none. AVD (Qin et al.): Voronoi cell of the neighbours placed at the symmetric distance (|proj_Tp(q-p)| + |proj_Tq(q-p)|)/2 along their projection. PBMH (Liu et al. 2012): Voronoi cell of the plain orthogonal projections. BSW (Belkin et al. 2009): a third of the local Delaunay star of the projections. Geodesic: neighbours placed along their projection at the chord |q-p|, which falls short of the geodesic three times less than the projections on curved surfaces (most accurate on real scans and creases; see README). Adaptive: the chord where a neighbour's offset across the surface is geometry, and the projection corrected for the noise the fitted plane keeps where it is noise (quadric fits at 12 and 20 neighbours tell the two apart), so that noisy scans are not inflated as by the chord; right on clean, noisy, thin and creased clouds alike, hence the default.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius"
-                            number_of_elements="1" default_values="0"
+                            number_of_elements="1" default_values="-1"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Bound delta of a cell, in coordinate units. 0 (default) selects RadiusFactor times the local point spacing.</Documentation>
+        <Documentation>Bound delta of a cell, in coordinate units. 0 selects RadiusFactor times the local point spacing. -1 (default, FromInput): the Radius the input's area elements were made with (field data Radius), and 0 when the input records none. A Radius other than the recorded one recomputes the input's AreaElement and eigenvectors, with a warning.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RadiusFactor" command="SetRadiusFactor"
                             number_of_elements="1" default_values="3"
@@ -193,9 +193,9 @@
         <Documentation>Any point set: a point cloud, a mesh or a grid; only its points are used (its Normals for the sign or with KeepInputNormals, and the SensorArray for the Viewpoint orientation).</Documentation>
       </InputProperty>
       <IntVectorProperty name="NumberOfNeighbors" command="SetNumberOfNeighbors"
-                         number_of_elements="1" default_values="20">
+                         number_of_elements="1" default_values="-1">
         <IntRangeDomain name="range" min="3" max="1000"/>
-        <Documentation>Number k of nearest neighbours of each fit. Default 20, range 3-1000.</Documentation>
+        <Documentation>Number k of nearest neighbours of each fit, 3-1000. -1 (default, FromInput): the k recorded in the input's field data (NumberOfNeighbors) by a filter upstream, and 20 when none is recorded.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Orientation" command="SetOrientation"
                          number_of_elements="1" default_values="0">

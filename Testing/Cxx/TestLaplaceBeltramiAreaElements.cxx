@@ -34,10 +34,13 @@ double Total(vtkDataArray* a)
 bool TestSphereArea()
 {
   vtkNew<vtkLaplaceBeltramiAreaElements> filter;
-  LB_CHECK(filter->GetNumberOfNeighbors() == 20 && filter->GetRadius() == 0.0);
+  LB_CHECK(filter->GetNumberOfNeighbors() == vtkLaplaceBeltramiAreaElements::FromInput &&
+    filter->GetRadius() == vtkLaplaceBeltramiAreaElements::FromInput);
   LB_CHECK(filter->GetRadiusFactor() == 3.0);
   filter->SetInputData(MakeSphereCloud(8000));
   filter->Update();
+  // Nothing recorded on the input: k = 20 and Radius 0 (RadiusFactor times the spacing).
+  LB_CHECK(filter->GetNumberOfNeighborsInUse() == 20 && filter->GetRadiusInUse() == 0.0);
   vtkPointSet* out = filter->GetOutput();
   vtkDataArray* area = out->GetPointData()->GetArray("AreaElement");
   LB_CHECK(area && area->GetNumberOfTuples() == 8000);

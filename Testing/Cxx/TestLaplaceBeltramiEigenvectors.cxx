@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiEigenvectors.h"
 #include "vtkLaplaceBeltramiAreaElements.h"
+#include "vtkLaplaceBeltramiNormals.h"
 
 #include "TestLaplaceBeltramiCloud.h"
+#include "TestLaplaceBeltramiInputs.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkCallbackCommand.h"
@@ -272,6 +274,111 @@ bool TestSettingsFromInput()
   return true;
 }
 
+// FromInput for the neighbourhood settings: NumberOfNeighbors and Radius default to what the
+// input's arrays were recorded with (field data of those names), so Eigenvectors after Area
+// Elements with k = 30 and Radius 0.25 use them without a warning and give the eigenvalues (to
+// the solver's 1e-9) of a filter given them directly (the same normals, areas and operator); a
+// named value other than the record recomputes with the warning; with nothing recorded the
+// defaults are k = 20 and Radius 0, the same computation as those values named.
+bool TestNeighbourhoodFromInput()
+{
+  auto cloud = MakeSphereCloud(1500);
+  const auto eigenvalues = [](vtkLaplaceBeltramiEigenvectors* f)
+  { return f->GetOutput()->GetFieldData()->GetArray("Eigenvalues"); };
+  const auto same = [&](vtkLaplaceBeltramiEigenvectors* a, vtkLaplaceBeltramiEigenvectors* b)
+  {
+    vtkDataArray* x = eigenvalues(a);
+    vtkDataArray* y = eigenvalues(b);
+    bool equal = x && y && x->GetNumberOfTuples() == 6 && y->GetNumberOfTuples() == 6;
+    for (vtkIdType k = 1; equal && k < 6; ++k)
+    {
+      equal = vtkMathUtilities::FuzzyCompare(x->GetComponent(k, 0), y->GetComponent(k, 0), 1e-9);
+    }
+    return equal;
+  };
+  const auto recorded = [](vtkAlgorithm* f, const char* name)
+  {
+    vtkDataArray* a = vtkPolyData::SafeDownCast(f->GetOutputDataObject(0))->GetFieldData()->GetArray(name);
+    return a ? a->GetComponent(0, 0) : -2.0;
+  };
+  vtkNew<vtkLaplaceBeltramiAreaElements> areas;
+  areas->SetNumberOfNeighbors(30);
+  areas->SetRadius(0.25); // about 2.7 spacings of 1500 points on the unit sphere
+  areas->SetInputData(cloud);
+  vtkNew<vtkLaplaceBeltramiEigenvectors> chained, direct;
+  LB_CHECK(chained->GetNumberOfNeighbors() == vtkLaplaceBeltramiEigenvectors::FromInput);
+  LB_CHECK(chained->GetRadius() == vtkLaplaceBeltramiEigenvectors::FromInput);
+  chained->SetNumberOfEigenpairs(6);
+  chained->SetInputConnection(areas->GetOutputPort());
+  vtkNew<vtkTest::ErrorObserver> quiet;
+  chained->AddObserver(vtkCommand::WarningEvent, quiet);
+  chained->Update();
+  LB_CHECK(!quiet->GetWarning());
+  LB_CHECK(chained->GetNumberOfNeighborsInUse() == 30);
+  LB_CHECK(chained->GetRadiusInUse() == 0.25);
+  LB_CHECK(recorded(chained, "NumberOfNeighbors") == 30.0 && recorded(chained, "Radius") == 0.25);
+  direct->SetNumberOfNeighbors(30);
+  direct->SetRadius(0.25);
+  direct->SetNumberOfEigenpairs(6);
+  direct->SetInputData(cloud);
+  direct->Update();
+  LB_CHECK(same(chained, direct));
+
+  // A named k or Radius other than the record: the areas are recomputed, with the warning.
+  vtkNew<vtkLaplaceBeltramiEigenvectors> namedK, namedRadius;
+  namedK->SetNumberOfNeighbors(20);
+  namedK->SetNumberOfEigenpairs(6);
+  namedK->SetInputConnection(areas->GetOutputPort());
+  vtkNew<vtkTest::ErrorObserver> kWarning;
+  namedK->AddObserver(vtkCommand::WarningEvent, kWarning);
+  namedK->Update();
+  LB_CHECK(Contains(kWarning->GetWarningMessage(),
+    "made with NumberOfNeighbors 30 (the input's field data) and this filter's NumberOfNeighbors "
+    "is 20"));
+  LB_CHECK(namedK->GetNumberOfNeighborsInUse() == 20 && recorded(namedK, "NumberOfNeighbors") == 20.0);
+  namedRadius->SetRadius(0.0);
+  namedRadius->SetNumberOfEigenpairs(6);
+  namedRadius->SetInputConnection(areas->GetOutputPort());
+  vtkNew<vtkTest::ErrorObserver> radiusWarning;
+  namedRadius->AddObserver(vtkCommand::WarningEvent, radiusWarning);
+  namedRadius->Update();
+  LB_CHECK(Contains(radiusWarning->GetWarningMessage(),
+    "made with Radius 0.25 (the input's field data) and this filter's Radius is 0"));
+  LB_CHECK(namedRadius->GetNumberOfNeighborsInUse() == 30 && recorded(namedRadius, "Radius") == 0.0);
+
+  // Nothing recorded: today's defaults, k = 20 and Radius 0.
+  vtkNew<vtkLaplaceBeltramiEigenvectors> unrecorded, named;
+  unrecorded->SetNumberOfEigenpairs(6);
+  unrecorded->SetInputData(cloud);
+  unrecorded->Update();
+  LB_CHECK(unrecorded->GetNumberOfNeighborsInUse() == 20 && unrecorded->GetRadiusInUse() == 0.0);
+  named->SetNumberOfNeighbors(20);
+  named->SetRadius(0.0);
+  named->SetNumberOfEigenpairs(6);
+  named->SetInputData(cloud);
+  named->Update();
+  LB_CHECK(same(unrecorded, named));
+
+  // The k of the Normals flows on too, to a filter that records no cells of its own upstream.
+  vtkNew<vtkLaplaceBeltramiNormals> normals;
+  normals->SetNumberOfNeighbors(12);
+  normals->SetInputData(cloud);
+  vtkNew<vtkLaplaceBeltramiAreaElements> after;
+  after->SetInputConnection(normals->GetOutputPort());
+  after->Update();
+  LB_CHECK(after->GetNumberOfNeighborsInUse() == 12 && recorded(after, "NumberOfNeighbors") == 12.0);
+  // The setters: FromInput, or a value clamped to its range (-2 is not FromInput).
+  vtkNew<vtkLaplaceBeltramiAreaElements> clamp;
+  clamp->SetNumberOfNeighbors(-2);
+  LB_CHECK(clamp->GetNumberOfNeighbors() == 3);
+  clamp->SetRadius(-0.5);
+  LB_CHECK(clamp->GetRadius() == 0.0);
+  clamp->SetRadiusToFromInput();
+  clamp->SetNumberOfNeighborsToFromInput();
+  LB_CHECK(clamp->GetRadius() == -1.0 && clamp->GetNumberOfNeighbors() == -1);
+  return true;
+}
+
 bool TestEmptyInput()
 {
   vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
@@ -289,6 +396,6 @@ int TestLaplaceBeltramiEigenvectors(int, char*[])
   const bool ok = TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::FiniteVolume) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel, true) && TestTooManyEigenpairs() &&
-    TestEigensolverSetting() && TestPairsPerSlice() && TestSettingsFromInput() && TestEmptyInput();
+    TestEigensolverSetting() && TestPairsPerSlice() && TestSettingsFromInput() && TestNeighbourhoodFromInput() && TestEmptyInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -21,9 +21,10 @@ namespace
 bool TestSphere()
 {
   vtkNew<vtkLaplaceBeltramiNormals> filter;
-  LB_CHECK(filter->GetNumberOfNeighbors() == 20);
+  LB_CHECK(filter->GetNumberOfNeighbors() == vtkLaplaceBeltramiNormals::FromInput);
   filter->SetInputData(MakeSphereCloud(2000, 3.0));
   filter->Update();
+  LB_CHECK(filter->GetNumberOfNeighborsInUse() == 20); // nothing recorded on the input
   vtkPolyData* out = vtkPolyData::SafeDownCast(filter->GetOutput());
   LB_CHECK(out && out->GetNumberOfPoints() == 2000);
   LB_CHECK(out->GetNumberOfVerts() == 2000);

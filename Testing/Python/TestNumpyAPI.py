@@ -316,8 +316,13 @@ keywords = lb.default_settings("eigenpairs")
 check({"number_of_neighbors", "area_method", "radius", "radius_factor", "operator_type", "kernel_width",
        "kernel_width_factor", "kernel_support", "adaptive_kernel_width", "normalize_kernel",
        "crease_aware_distance", "pairs_per_slice", "eigensolver"} <= set(keywords)
-      and "number_of_eigenpairs" not in keywords and keywords["number_of_neighbors"] == 20
+      and "number_of_eigenpairs" not in keywords and keywords["number_of_neighbors"] == -1 and keywords["radius"] == -1
       and keywords["operator_type"] == "FromInput" and keywords["area_method"] == "FromInput", "eigenpairs' keywords and defaults: %s" % keywords)
+# FromInput by name (the settings' mode), on points that record nothing: k = 20 and Radius 0, the
+# same computation (so equal to rounding; 1e-12 allows for nothing but that).
+check(np.allclose(lb.area_elements(small, number_of_neighbors="FromInput", radius="FromInput"),
+                  lb.area_elements(small, number_of_neighbors=20, radius=0.0), rtol=1e-12, atol=0.0),
+      "number_of_neighbors and radius FromInput give k = 20 and Radius 0 when nothing is recorded")
 check("export_operator" not in lb.default_settings("laplacian") and "pairs_per_slice" not in lb.default_settings("laplacian"),
       "laplacian takes no setting that cannot change S or A")
 

@@ -117,7 +117,8 @@ for proxy in filters:
         kind = int if prop.tag == "IntVectorProperty" else float
         if domain is not None and domain.get("min") is not None:
             low = kind(domain.get("min"))
-            getattr(cxx, "Set" + name)(low - 1)
+            # Below the range, but not the FromInput value (-1) a default outside it stands for.
+            getattr(cxx, "Set" + name)(low - 1 if low - 1 != default else low - 0.5)
             check(getattr(cxx, "Get" + name)() == low, "%s.%s clamps to min %g" % (label, name, low))
         if domain is not None and domain.get("max") is not None:
             high = kind(domain.get("max"))
@@ -146,7 +147,7 @@ reader = XMLPolyDataReader(FileName=[path])
 normals = LaplaceBeltramiNormals(Input=reader)  # noqa: F821
 areas = LaplaceBeltramiAreaElements(Input=normals)  # noqa: F821
 eigen = LaplaceBeltramiEigenvectors(Input=areas, NumberOfEigenpairs=9)  # noqa: F821
-check(eigen.NumberOfNeighbors == 20 and areas.Radius == 0.0, "proxy defaults")
+check(eigen.NumberOfNeighbors == -1 and areas.Radius == -1.0, "proxy defaults (FromInput)")
 check(eigen.OperatorType == "FromInput" and areas.AreaMethod == "FromInput", "enumeration defaults")
 check("Geodesic" in areas.GetProperty("AreaMethod").Available, "the Geodesic area method is offered")
 check("Adaptive" in areas.GetProperty("AreaMethod").Available, "the Adaptive area method is offered")
