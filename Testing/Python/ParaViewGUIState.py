@@ -25,8 +25,9 @@ try:
     source = FindSource(SOURCE)  # noqa: F821
     state["source"] = SOURCE  # noqa: F821
     state["views"] = sorted(view.GetXMLName() for view in GetViews())
-    if source.GetProperty("SelectInputArray") is not None:
-        state["SelectInputArray"] = list(source.SelectInputArray)
+    for name in ("SelectInputArray", "SourceArray", "SensorArray"):  # the array selections
+        if source.GetProperty(name) is not None:
+            state[name] = list(source.GetProperty(name))
     info = source.GetDataInformation()
     state["bounds"] = list(info.GetBounds())
     state["points"] = info.GetNumberOfPoints()

@@ -11,7 +11,7 @@ TestParaViewGUI.xml.in, state recorded by ParaViewGUIState.py). Then checks what
 - the spectrum is a line chart of Eigenvalue against Index with axis titles, one series per block;
 - the points are coloured by an eigenvector on a Cool to Warm map centred on 0;
 - the Operator starts with no array selected and colours its output by MeanCurvature, on the
-  robust symmetric range it records;
+  robust symmetric range it records; Geodesic Distance made on it starts with no source array;
 - on bad input (3 points) the filter's one error is printed and no empty chart opens.
 
 usage: /usr/bin/python3 TestParaViewGUI.py PLUGIN.so WORKDIR SCAN.ply [PARAVIEW]
@@ -239,8 +239,13 @@ check_render("recoloured", "Eigenvector_003")   # chosen in the toolbar
 # The Operator: no array selected by default (not the active Eigenvector_003), coloured by the
 # mean curvature it computed, on the range of its data.
 operator = load("operator")
-check((operator.get("SelectInputArray") or ["?"])[-1] in ("", "None"),
+check((operator.get("SelectInputArray") or ["?"])[-1] == "None",
       "Operator starts with no array: %s" % operator.get("SelectInputArray"))
+# Geodesic Distance made in the GUI on the Operator's output (the input is the active source,
+# whose active scalars are an eigenvector): its SourceArray starts at None too.
+geodesic = load("geodesic")
+check((geodesic.get("SourceArray") or ["?"])[-1] == "None",
+      "Geodesic Distance starts with no source array: %s" % geodesic.get("SourceArray"))
 render = operator.get("render", {})
 check(render.get("array") == "MeanCurvature", "Operator output coloured by MeanCurvature: %s" % render.get("array"))
 data = render.get("data_range") or [1, -1]
