@@ -29,6 +29,12 @@ try:
         if source.GetProperty(name) is not None:
             state[name] = list(source.GetProperty(name))
     info = source.GetDataInformation()
+    if source.GetProperty("NumberOfNeighbors") is not None:  # the setting, and the k recorded
+        state["NumberOfNeighbors"] = source.NumberOfNeighbors
+        # From the data information, which (unlike source.FieldData) does not run the filter.
+        recorded = info.DataInformation.GetFieldDataInformation().GetArrayInformation("NumberOfNeighbors")
+        if recorded is not None:
+            state["recorded_neighbors"] = list(recorded.GetComponentRange(0))
     state["bounds"] = list(info.GetBounds())
     state["points"] = info.GetNumberOfPoints()
     for view in GetViews():

@@ -233,6 +233,11 @@ check(rgb is not None and len(np.unique(rgb, axis=0)) > 10, "chart screenshot is
 check(chart.get("BottomAxisTitle") == "Index" and chart.get("LeftAxisTitle") == "Eigenvalue",
       "chart axis titles: %s, %s" % (chart.get("BottomAxisTitle"), chart.get("LeftAxisTitle")))
 check_cloud("applied", applied, [xyz])
+# The panel keeps NumberOfNeighbors at FromInput (-1, outside the slider's 3-1000), and the filter
+# used (and recorded) k = 20 on the scan, which records none.
+check(applied.get("NumberOfNeighbors") == -1 and applied.get("recorded_neighbors") == [20.0, 20.0],
+      "Eigenvectors: NumberOfNeighbors FromInput, k = 20 used: %s, %s"
+      % (applied.get("NumberOfNeighbors"), applied.get("recorded_neighbors")))
 check_render("applied", "Eigenvector_001")      # the filter's active scalars
 check_render("recoloured", "Eigenvector_003")   # chosen in the toolbar
 
