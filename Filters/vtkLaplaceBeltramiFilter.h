@@ -59,7 +59,8 @@ public:
   vtkTypeMacro(vtkLaplaceBeltramiFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The value of a setting that takes what the input's arrays were recorded with (ResolveSettings).
+  /// The value of a setting that takes what the input's arrays were recorded with
+  /// (ResolveSettings).
   enum SettingsFromInput
   {
     FromInput = -1

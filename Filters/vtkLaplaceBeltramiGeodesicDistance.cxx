@@ -58,7 +58,8 @@ Key KeyOf(vtkLaplaceBeltramiGeodesicDistance* self, vtkPointSet* input)
   key.Area = input->GetPointData()->GetArray(internals::AreaElementName);
   key.AreaTime = key.Area ? key.Area->GetMTime() : 0;
   key.Settings = { static_cast<double>(self->GetNumberOfNeighborsInUse()),
-    static_cast<double>(self->GetAreaMethodInUse()), self->GetRadiusInUse(), self->GetRadiusFactor(),
+    static_cast<double>(self->GetAreaMethodInUse()), self->GetRadiusInUse(),
+    self->GetRadiusFactor(),
     static_cast<double>(self->GetOperatorTypeInUse()), self->GetKernelWidth(),
     self->GetKernelWidthFactor(), self->GetKernelSupport(),
     static_cast<double>(self->GetAdaptiveKernelWidth()),

@@ -59,7 +59,8 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     const Scope scope(median, piece.Center);
     const internals::PreparedCloud prepared(piece.Extended, piece.K, piece.Cloud);
     int st = 1;
-    if (!internals::StartRequest(self, piece.Extended, self->GetNumberOfNeighborsInUse(), what, g, st))
+    if (!internals::StartRequest(
+          self, piece.Extended, self->GetNumberOfNeighborsInUse(), what, g, st))
     {
       return 0;
     }

@@ -298,7 +298,8 @@ bool TestNeighbourhoodFromInput()
   };
   const auto recorded = [](vtkAlgorithm* f, const char* name)
   {
-    vtkDataArray* a = vtkPolyData::SafeDownCast(f->GetOutputDataObject(0))->GetFieldData()->GetArray(name);
+    vtkDataArray* a =
+      vtkPolyData::SafeDownCast(f->GetOutputDataObject(0))->GetFieldData()->GetArray(name);
     return a ? a->GetComponent(0, 0) : -2.0;
   };
   vtkNew<vtkLaplaceBeltramiAreaElements> areas;
@@ -335,7 +336,8 @@ bool TestNeighbourhoodFromInput()
   LB_CHECK(Contains(kWarning->GetWarningMessage(),
     "made with NumberOfNeighbors 30 (the input's field data) and this filter's NumberOfNeighbors "
     "is 20"));
-  LB_CHECK(namedK->GetNumberOfNeighborsInUse() == 20 && recorded(namedK, "NumberOfNeighbors") == 20.0);
+  LB_CHECK(namedK->GetNumberOfNeighborsInUse() == 20);
+  LB_CHECK(recorded(namedK, "NumberOfNeighbors") == 20.0);
   namedRadius->SetRadius(0.0);
   namedRadius->SetNumberOfEigenpairs(6);
   namedRadius->SetInputConnection(areas->GetOutputPort());
@@ -344,7 +346,8 @@ bool TestNeighbourhoodFromInput()
   namedRadius->Update();
   LB_CHECK(Contains(radiusWarning->GetWarningMessage(),
     "made with Radius 0.25 (the input's field data) and this filter's Radius is 0"));
-  LB_CHECK(namedRadius->GetNumberOfNeighborsInUse() == 30 && recorded(namedRadius, "Radius") == 0.0);
+  LB_CHECK(namedRadius->GetNumberOfNeighborsInUse() == 30);
+  LB_CHECK(recorded(namedRadius, "Radius") == 0.0);
 
   // Nothing recorded: today's defaults, k = 20 and Radius 0.
   vtkNew<vtkLaplaceBeltramiEigenvectors> unrecorded, named;
@@ -366,7 +369,8 @@ bool TestNeighbourhoodFromInput()
   vtkNew<vtkLaplaceBeltramiAreaElements> after;
   after->SetInputConnection(normals->GetOutputPort());
   after->Update();
-  LB_CHECK(after->GetNumberOfNeighborsInUse() == 12 && recorded(after, "NumberOfNeighbors") == 12.0);
+  LB_CHECK(after->GetNumberOfNeighborsInUse() == 12);
+  LB_CHECK(recorded(after, "NumberOfNeighbors") == 12.0);
   // The setters: FromInput, or a value clamped to its range (-2 is not FromInput).
   vtkNew<vtkLaplaceBeltramiAreaElements> clamp;
   clamp->SetNumberOfNeighbors(-2);
@@ -396,6 +400,7 @@ int TestLaplaceBeltramiEigenvectors(int, char*[])
   const bool ok = TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::FiniteVolume) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel, true) && TestTooManyEigenpairs() &&
-    TestEigensolverSetting() && TestPairsPerSlice() && TestSettingsFromInput() && TestNeighbourhoodFromInput() && TestEmptyInput();
+    TestEigensolverSetting() && TestPairsPerSlice() && TestSettingsFromInput() &&
+    TestNeighbourhoodFromInput() && TestEmptyInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
