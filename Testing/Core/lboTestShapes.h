@@ -228,6 +228,31 @@ inline Points PolarAnnulus(Index n, std::vector<int>* rims = nullptr)
   return p;
 }
 
+/// n points of a sunflower (Fibonacci) spiral filling the flat annulus inner <= r <= 1 (z = 0)
+/// with uniform density: r^2 = inner^2 + (1 - inner^2) (i + 1/2) / n, angle i times the golden
+/// angle. inner = 0 gives the disk. The first and the last points lie within (1 - inner^2) / (4 n)
+/// of the rims, the others in between; no rim is sampled as a row.
+inline Points SunflowerAnnulus(Index n, double inner)
+{
+  Points p(3, n);
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (Index i = 0; i < n; ++i)
+  {
+    const double r = std::sqrt(
+      inner * inner + (1.0 - inner * inner) * (static_cast<double>(i) + 0.5) / static_cast<double>(n));
+    const double phi = golden * static_cast<double>(i);
+    p.col(i) = Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), 0.0);
+  }
+  return p;
+}
+
+/// The first seven non-zero Neumann eigenvalues of the annulus 1/2 <= r <= 1: k^2 for the roots
+/// k of J_m'(k / 2) Y_m'(k) - J_m'(k) Y_m'(k / 2) = 0, m = 1, 1, 2, 2, 3, 3, 4 (each m > 0 twice,
+/// cos and sin; the first radial mode, m = 0, is 40.87). Computed with scipy.special (jvp, yvp)
+/// and brentq to 1e-6.
+constexpr double HalfAnnulusNeumann[7] = { 1.835136, 1.835136, 7.188856, 7.188856, 15.663818,
+  15.663818, 26.782982 };
+
 /// Two parallel n x n grids of the unit square, at z = 0 and z = gap.
 inline Points ParallelSquares(Index n, double gap)
 {

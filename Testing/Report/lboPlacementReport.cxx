@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The placements side by side (issue 25): every AreaMethod on the cases that tell them apart,
 // clean and noisy spheres, folds (regular and jittered grids), cones with rim samples, the bunny
-// scan and random subsets of the 100k dragon, against analytic values or the mesh. k = 20,
+// scan and random subsets of the 100k dragon and the 437k scan, sunflower-sampled annulus and
+// disk (Neumann eigenvalues), against analytic values or the mesh. k = 20,
 // consistently oriented PCA normals, finite-volume operator for the eigenvalues; every other
 // setting at its default. Prints one Markdown table, and the cost of the cell build.
 //
 // usage: lboPlacementReport [--dragon] [--timing N] [--only case,case]
+// (cases: spheres, noisy, folds, cones, rims, bunny; --dragon adds the dragon scans)
 #include "lboCloud.h"
 #include "lboEigensolver.h"
 #include "lboTestScans.h"
 #include "lboTestShapes.h"
+#include "lboTestSpectra.h"
 
 #include <ctime>
 #include <cstdio>
@@ -134,6 +137,25 @@ Case MeshCase(const std::string& name, const std::string& target, Points p, doub
           } };
 }
 
+// A flat cloud with free rims: its area error and the largest relative error of its first seven
+// non-zero Neumann eigenvalues (finite volume) against `exact`.
+Case RimCase(const std::string& name, const std::string& target, Points p, double area,
+  const double (&exact)[7])
+{
+  auto prepared = std::make_shared<Prepared>(std::move(p));
+  return { name, target, [prepared, area, &exact](AreaMethod m) {
+            const Cells cells = prepared->Build(m, true);
+            const Eigen::VectorXd values =
+              Smallest(prepared->C.FiniteVolumeStiffness(cells), cells.Area, 8);
+            double largest = 0.0;
+            for (Index k = 1; k <= 7; ++k)
+            {
+              largest = std::max(largest, std::abs(values[k] / exact[k - 1] - 1.0));
+            }
+            return Percent(Sum(cells.Area) / area - 1.0) + "; " + Percent(largest);
+          } };
+}
+
 // The cell build's processor time (couplings on, as the finite-volume operator needs): one run.
 double CellSeconds(const Prepared& prepared, AreaMethod method)
 {
@@ -210,6 +232,16 @@ int main(int argc, char* argv[])
     cases.push_back(AreaCase("cone 8k, golden angle to the rim: area", "0.35 %",
       shapes::FibonacciCone(n), M_PI * std::sqrt(2.0)));
   }
+  if (Wanted(only, "rims"))
+  {
+    static const double disk[7] = { shapes::DiskNeumann[0], shapes::DiskNeumann[1],
+      shapes::DiskNeumann[2], shapes::DiskNeumann[3], shapes::DiskNeumann[4],
+      shapes::DiskNeumann[5], shapes::DiskNeumann[6] };
+    cases.push_back(RimCase("annulus ½ ≤ r ≤ 1, sunflower 9k: area; Neumann eigenvalues 1..7, largest",
+      "–; 0.6 %", shapes::SunflowerAnnulus(9000, 0.5), 0.75 * M_PI, shapes::HalfAnnulusNeumann));
+    cases.push_back(RimCase("disk, sunflower 9k: area; Neumann eigenvalues 1..7, largest", "",
+      shapes::SunflowerAnnulus(9000, 0.0), M_PI, disk));
+  }
   scans::Mesh bunny;
   if (Wanted(only, "bunny") && scans::ReadMesh(scans::Directory() + "/bunny_1k8.ply", bunny))
   {
@@ -229,6 +261,24 @@ int main(int argc, char* argv[])
       cases.push_back(MeshCase("dragon, " + std::to_string(count / 1000) +
           "k random vertices vs the 100k mesh: area; eigenvalues",
         "0.5 %; 1 %", shapes::RandomColumns(whole.P, count, 13), r.Area, exact));
+    }
+    for (const unsigned seed : { 13u, 14u })
+    {
+      cases.push_back(MeshCase("dragon, 20k random vertices (seed " + std::to_string(seed) +
+          ") vs the 100k mesh: area; eigenvalues",
+        "0.5 %; 1 %", shapes::RandomColumns(whole.P, 20000, seed), r.Area, exact));
+    }
+  }
+  scans::Mesh scan;
+  if (dragon && scans::ReadMesh(scans::Directory() + "/dragon_437k.ply", scan))
+  {
+    const scans::Reference r = scans::MeshReference(scan);
+    const Eigen::VectorXd exact = Smallest(r.Stiffness, r.Mass, 11);
+    for (const unsigned seed : { 13u, 14u })
+    {
+      cases.push_back(MeshCase("dragon scan, 20k random vertices (seed " + std::to_string(seed) +
+          ") vs the 437k mesh: area; eigenvalues",
+        "0.5 %; 1 %", shapes::RandomColumns(scan.P, 20000, seed), r.Area, exact));
     }
   }
   std::printf("| case | target |");
