@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lbo
 {
@@ -171,6 +172,92 @@ SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi, const
   return ring;
 }
 
+double PoissonShift(const Collective& c, const HeatFlux& flux, const std::vector<double>& area)
+{
+  const SparseMatrix& stiffness = flux.GetStiffness();
+  const std::vector<Index>& rows = flux.GetRows();
+  const Index count = rows.empty() ? stiffness.cols() : static_cast<Index>(rows.size());
+  double scale = 0.0;
+  for (Index r = 0; r < count; ++r)
+  {
+    const Index p = rows.empty() ? r : rows[static_cast<std::size_t>(r)];
+    scale += stiffness.coeff(p, p) / area[static_cast<std::size_t>(p)];
+  }
+  const Eigen::MatrixXd sums = c.Sum(Eigen::RowVector2d(scale, static_cast<double>(count)));
+  return 1e-10 * (sums(0, 0) / sums(0, 1));
+}
+
+Status HeatDistance(const Collective& c, const HeatFlux& flux, const std::vector<double>& area,
+  double t, const Eigen::VectorXd& delta, const Points& sources, ShiftedSolver& heat,
+  ShiftedSolver& poisson, Eigen::VectorXd& distance)
+{
+  const std::vector<Index>& rows = flux.GetRows();
+  const Index pieceSize = flux.GetStiffness().cols();
+  const Index count = rows.empty() ? pieceSize : static_cast<Index>(rows.size());
+  auto row = [&](Index r) { return rows.empty() ? r : rows[static_cast<std::size_t>(r)]; };
+  // 1. Heat: (A + t S) u = delta.
+  Status status = c.Agree("factorization", heat.Factor(1.0, t));
+  if (!status.Ok)
+  {
+    return status;
+  }
+  Eigen::MatrixXd u;
+  status = c.Agree("solve", heat.Solve(delta, u));
+  heat.Release();
+  if (!status.Ok)
+  {
+    return status;
+  }
+  // 2-3. The normalised gradient at the rows, from u at their neighbours, and -A div X there,
+  // from X at their neighbours.
+  const Eigen::Matrix3Xd x = flux.Field(c.RowsToPiece(u).col(0));
+  Eigen::MatrixXd xRows(count, 3);
+  for (Index r = 0; r < count; ++r)
+  {
+    xRows.row(r) = x.col(row(r)).transpose();
+  }
+  const Eigen::VectorXd divergence = flux.Divergence(c.RowsToPiece(xRows).transpose());
+  Eigen::VectorXd b(count);
+  for (Index r = 0; r < count; ++r)
+  {
+    b[r] = divergence[row(r)];
+  }
+  // 4. Poisson: (S + eps A) phi = -A div X.
+  status = c.Agree("factorization", poisson.Factor(PoissonShift(c, flux, area), 1.0));
+  if (!status.Ok)
+  {
+    return status;
+  }
+  Eigen::MatrixXd phi;
+  status = poisson.Solve(b, phi);
+  poisson.Release();
+  if (status.Ok && !phi.allFinite())
+  {
+    status = Status::Failure("the Poisson solve gave non-finite values");
+  }
+  status = c.Agree("solve", status);
+  if (!status.Ok)
+  {
+    return status;
+  }
+  // 5. The shift by the ring around every process's sources, its sums over every process's rows.
+  const double lowest =
+    c.Min(phi.size() > 0 ? phi.minCoeff() : std::numeric_limits<double>::max());
+  Eigen::VectorXd phiPiece = Eigen::VectorXd::Constant(pieceSize, std::numeric_limits<double>::max());
+  for (Index r = 0; r < count; ++r)
+  {
+    phiPiece[row(r)] = phi(r, 0);
+  }
+  const double root = std::sqrt(t);
+  SourceRing ring = RingDeviation(flux.GetPoints(), phiPiece, c.Gather(sources),
+    RingInner * root, RingOuter * root, lowest, root, rows);
+  const Eigen::MatrixXd sums = c.Sum(Eigen::RowVector2d(ring.Sum, ring.Count));
+  ring.Sum = sums(0, 0);
+  ring.Count = sums(0, 1);
+  distance = (phi.col(0).array() - ring.Shift(lowest)).cwiseMax(0.0);
+  return Status::Success();
+}
+
 Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
   const SparseMatrix& stiffness, const std::vector<double>& area, double t)
 {
@@ -185,22 +272,17 @@ Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
   this->Size = n;
   this->HeatTime = t;
   this->Flux.Prepare(points, normals, stiffness);
-  this->Heat.Coordinates = &points; // the points order both factorizations (not kept)
-  Status status = this->Heat.Compute(MassPlusStiffness(stiffness, area, 1.0, t));
-  this->Heat.Coordinates = nullptr;
+  this->Area = area;
+  // The points order both factorizations; both are kept for every Distance (same shifts).
+  const SparseMatrix& s = this->Flux.GetStiffness();
+  this->Heat.reset(new ShiftedSpdSolver(s, this->Area, &this->Flux.GetPoints()));
+  this->Poisson.reset(new ShiftedSpdSolver(s, this->Area, &this->Flux.GetPoints()));
+  Status status = this->Heat->Factor(1.0, t);
   if (!status.Ok)
   {
     return status;
   }
-  double scale = 0.0;
-  for (Index p = 0; p < n; ++p)
-  {
-    scale += stiffness.coeff(p, p) / area[static_cast<std::size_t>(p)];
-  }
-  scale /= static_cast<double>(n);
-  this->Poisson.Coordinates = &points;
-  status = this->Poisson.Compute(MassPlusStiffness(stiffness, area, 1e-10 * scale, 1.0));
-  this->Poisson.Coordinates = nullptr;
+  status = this->Poisson->Factor(PoissonShift(Collective(), this->Flux, this->Area), 1.0);
   if (!status.Ok)
   {
     return status;
@@ -212,6 +294,27 @@ Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
 Eigen::Matrix3Xd HeatGeodesics::Gradient(const Eigen::VectorXd& u) const
 {
   return this->Flux.Gradient(u);
+}
+
+namespace
+{
+// Serially the factorizations of Prepare are kept for the next call (no Release).
+class Kept : public ShiftedSolver
+{
+public:
+  explicit Kept(ShiftedSolver& solver)
+    : Solver(solver)
+  {
+  }
+  Status Factor(double a, double b) override { return this->Solver.Factor(a, b); }
+  Status Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) override
+  {
+    return this->Solver.Solve(rhs, x);
+  }
+
+private:
+  ShiftedSolver& Solver;
+};
 }
 
 Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorXd& distance) const
@@ -226,32 +329,24 @@ Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorX
     return Status::Failure("there is no source point");
   }
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
-  for (const Index s : sources)
+  Points at(3, static_cast<Index>(sources.size()));
+  for (std::size_t k = 0; k < sources.size(); ++k)
   {
+    const Index s = sources[k];
     if (s < 0 || s >= n)
     {
       return Status::Failure("a source index is out of range");
     }
     delta[s] = 1.0;
+    at.col(static_cast<Index>(k)) = this->Flux.GetPoints().col(s);
   }
-  const Eigen::VectorXd u = this->Heat.Solve(delta);
-  // -A div X of the normalised field X = -grad u / |grad u|.
-  const Eigen::VectorXd b = this->Flux.Divergence(this->Flux.Field(u));
-  distance = this->Poisson.Solve(b);
-  if (!distance.allFinite())
+  Kept heat(*this->Heat), poisson(*this->Poisson);
+  const Status status = HeatDistance(
+    Collective(), this->Flux, this->Area, this->HeatTime, delta, at, heat, poisson, distance);
+  if (!status.Ok)
   {
-    return Status::Failure("the Poisson solve gave non-finite values");
+    return status;
   }
-  Points at(3, static_cast<Index>(sources.size()));
-  for (std::size_t k = 0; k < sources.size(); ++k)
-  {
-    at.col(static_cast<Index>(k)) = this->Flux.GetPoints().col(sources[k]);
-  }
-  const double lowest = distance.minCoeff();
-  const double root = std::sqrt(this->HeatTime);
-  const SourceRing ring = RingDeviation(
-    this->Flux.GetPoints(), distance, at, RingInner * root, RingOuter * root, lowest, root, {});
-  distance = (distance.array() - ring.Shift(lowest)).cwiseMax(0.0);
   for (const Index source : sources)
   {
     distance[source] = 0.0; // the ring's shift leaves the sources near, not at, zero

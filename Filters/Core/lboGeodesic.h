@@ -44,7 +44,9 @@
  *    0 (values within the ring's inner radius stay within about 0.3 h of the chord). On a cloud too
  *    small for the ring (no point in it) the smallest value is shifted to 0 as before.
  * Both matrices are factorized once in Prepare; Distance then costs two solves per call, so new
- * sources reuse the factorizations.
+ * sources reuse the factorizations. Steps 1-5 are written once (HeatDistance), on one process's
+ * rows (lboCollective.h): serially every point, or a rank's rows of a distributed cloud, whose
+ * parallel module supplies the sums, the row exchange and the solvers.
  *
  * Accuracy: away from the sources the error falls at least as h on regular samples and about as
  * h^(2/3) on i.i.d. random ones (checked by refinement in the tests; README's geodesic-distance
@@ -55,7 +57,10 @@
 #ifndef lboGeodesic_h
 #define lboGeodesic_h
 
+#include "lboCollective.h"
 #include "lboSolve.h"
+
+#include <memory>
 
 #include <vector>
 
@@ -82,6 +87,9 @@ public:
   /// -A div X at the rows, by the antisymmetric fluxes of the file comment (0 at other points).
   Eigen::VectorXd Divergence(const Eigen::Matrix3Xd& x) const;
   const Points& GetPoints() const { return this->Positions; }
+  const SparseMatrix& GetStiffness() const { return this->Stiffness; }
+  /// The rows of Prepare (every column when empty).
+  const std::vector<Index>& GetRows() const { return this->Rows; }
 
 private:
   SparseMatrix Stiffness;
@@ -126,6 +134,21 @@ struct SourceRing
 SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi, const Points& sources,
   double inner, double outer, double lowest, double slack, const std::vector<Index>& rows);
 
+/// The eps of step 4 over the rows of `c`'s processes (`flux`'s rows, with `area` per point of
+/// its stiffness): 1e-10 times the mean S_pp / A_p. Collective.
+double PoissonShift(const Collective& c, const HeatFlux& flux, const std::vector<double>& area);
+
+/// Steps 1-5 of the file comment on one process's rows (lboCollective.h): `flux` prepared with
+/// the rows on the process's piece, `area` per piece point, `delta` the sources' indicator at
+/// the rows, `sources` this process's source points (every process's count), `heat` and
+/// `poisson` the solvers of A + t S and S + PoissonShift A on the rows (each factorized here,
+/// then released: a distributed back-end may hold one at a time). `distance` at the rows, not
+/// yet 0 at the sources. Every failure is agreed by all processes before the next collective
+/// step. Collective: every process calls it, with or without rows.
+Status HeatDistance(const Collective& c, const HeatFlux& flux, const std::vector<double>& area,
+  double t, const Eigen::VectorXd& delta, const Points& sources, ShiftedSolver& heat,
+  ShiftedSolver& poisson, Eigen::VectorXd& distance);
+
 class HeatGeodesics
 {
 public:
@@ -146,8 +169,10 @@ public:
 private:
   Index Size = 0;
   HeatFlux Flux;
-  SpdSolver Heat;
-  SpdSolver Poisson;
+  std::vector<double> Area;
+  // Factorized in Prepare; HeatDistance's Factor of the same shifts keeps them (lboSolve.h).
+  std::unique_ptr<ShiftedSpdSolver> Heat;
+  std::unique_ptr<ShiftedSpdSolver> Poisson;
   double HeatTime = 0.0;
   bool Prepared = false;
 };

@@ -94,4 +94,46 @@ SparseMatrix MassPlusStiffness(
   }
   return m;
 }
+
+ShiftedSpdSolver::ShiftedSpdSolver(
+  const SparseMatrix& stiffness, const std::vector<double>& area, const Points* coordinates)
+  : Stiffness(&stiffness)
+  , Area(&area)
+  , Coordinates(coordinates)
+{
+}
+
+Status ShiftedSpdSolver::Factor(double a, double b)
+{
+  if (this->Factored && a == this->A && b == this->B)
+  {
+    return Status::Success();
+  }
+  this->Factored = false;
+  this->Solver.reset(new SpdSolver);
+  this->Solver->Coordinates = this->Coordinates; // the points order the factorization (not kept)
+  const Status status =
+    this->Solver->Compute(MassPlusStiffness(*this->Stiffness, *this->Area, a, b));
+  this->Solver->Coordinates = nullptr;
+  this->Factored = status.Ok;
+  this->A = a;
+  this->B = b;
+  return status;
+}
+
+Status ShiftedSpdSolver::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x)
+{
+  if (!this->Factored)
+  {
+    return Status::Failure("the system was not factorized");
+  }
+  x = this->Solver->Solve(rhs);
+  return Status::Success();
+}
+
+void ShiftedSpdSolver::Release()
+{
+  this->Solver.reset();
+  this->Factored = false;
+}
 }

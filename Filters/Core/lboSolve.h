@@ -13,6 +13,7 @@
 #ifndef lboSolve_h
 #define lboSolve_h
 
+#include "lboCollective.h"
 #include "lboOrdering.h"
 #include "lboSparse.h"
 
@@ -53,6 +54,32 @@ private:
 /// m = a A + b S with A = diag(area) (the matrix of an implicit step).
 SparseMatrix MassPlusStiffness(
   const SparseMatrix& stiffness, const std::vector<double>& area, double a, double b);
+
+/// The ShiftedSolver of a process that holds every row (lboCollective.h): an SpdSolver of
+/// MassPlusStiffness. A Factor with the shift already factorized keeps the factorization, so a
+/// caller may factorize once ahead and solve for many right-hand sides later.
+class ShiftedSpdSolver : public ShiftedSolver
+{
+public:
+  /// `stiffness`, `area` and `coordinates` (optional, as SpdSolver's) are not owned: they must
+  /// outlive the Factor calls.
+  ShiftedSpdSolver(const SparseMatrix& stiffness, const std::vector<double>& area,
+    const Points* coordinates = nullptr);
+  Status Factor(double a, double b) override;
+  Status Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) override;
+  void Release() override;
+  /// Whether a factorization is held.
+  bool Ok() const { return this->Factored; }
+
+private:
+  const SparseMatrix* Stiffness;
+  const std::vector<double>* Area;
+  const Points* Coordinates;
+  std::unique_ptr<SpdSolver> Solver;
+  bool Factored = false;
+  double A = 0.0;
+  double B = 0.0;
+};
 }
 
 #endif

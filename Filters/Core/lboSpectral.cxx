@@ -83,19 +83,29 @@ Status ImplicitHeatFlow(const SparseMatrix& stiffness, const std::vector<double>
   {
     return Status::Success();
   }
-  SpdSolver solver;
-  solver.Coordinates = coordinates;
-  const Status factorized =
-    solver.Compute(MassPlusStiffness(stiffness, area, 1.0, time / static_cast<double>(steps)));
-  if (!factorized.Ok)
-  {
-    return factorized;
-  }
+  ShiftedSpdSolver solver(stiffness, area, coordinates);
   const Eigen::Map<const Eigen::VectorXd> a(area.data(), static_cast<Index>(area.size()));
-  for (int s = 0; s < steps; ++s)
+  return ImplicitHeatFlow(Collective(), solver, a, time, steps, f);
+}
+
+Status ImplicitHeatFlow(const Collective& c, ShiftedSolver& solver, const Eigen::VectorXd& area,
+  double time, int steps, Eigen::MatrixXd& f, const std::function<void(double)>& progress)
+{
+  Status status = c.Agree("factorization", solver.Factor(1.0, time / static_cast<double>(steps)));
+  if (!status.Ok)
   {
-    f = solver.Solve(a.asDiagonal() * f);
+    return status;
   }
-  return Status::Success();
+  for (int s = 0; status.Ok && s < steps; ++s)
+  {
+    const Eigen::MatrixXd rhs = area.asDiagonal() * f;
+    status = solver.Solve(rhs, f);
+    if (progress)
+    {
+      progress(static_cast<double>(s + 1) / steps);
+    }
+  }
+  solver.Release();
+  return c.Agree("solve", status);
 }
 }

@@ -32,8 +32,10 @@
 #ifndef lboSpectral_h
 #define lboSpectral_h
 
+#include "lboCollective.h"
 #include "lboSparse.h"
 
+#include <functional>
 #include <vector>
 
 namespace lbo
@@ -86,6 +88,15 @@ Eigen::MatrixXd ApplyTransfer(const Eigen::MatrixXd& basis, const Eigen::VectorX
 /// `coordinates` (the point of every row, optional) order the factorization (SpdSolver).
 Status ImplicitHeatFlow(const SparseMatrix& stiffness, const std::vector<double>& area,
   double time, int steps, Eigen::MatrixXd& f, const Points* coordinates = nullptr);
+
+/// The same steps on one process's rows (lboCollective.h; the overload above runs it with every
+/// row): `solver` of the whole cloud's operator, `area` and `f` at the rows, time > 0. The
+/// factorization is made once, then released; its failure and the solves' are agreed by every
+/// process before the next collective step. `progress`, when given, gets the fraction of the
+/// steps done after each. Collective.
+Status ImplicitHeatFlow(const Collective& c, ShiftedSolver& solver, const Eigen::VectorXd& area,
+  double time, int steps, Eigen::MatrixXd& f,
+  const std::function<void(double)>& progress = nullptr);
 }
 
 #endif

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The distributed linear solves on the pieces' operator (OperatorOnPiece): SpectralFilter's
-// Implicit method, backward-Euler steps of the heat flow with one factorization of the whole
-// cloud's A + (t / m) S (ImplicitHeatFlow), and GeodesicDistance's heat method, the heat solve,
-// the normalised gradient and its divergence on the owned rows with their neighbours' values
-// sent by global row, and the Poisson solve (HeatGeodesics).
+// Implicit method (ImplicitHeatFlow) and GeodesicDistance's heat method (HeatGeodesics). Both
+// algorithms are the core's own (lbo::ImplicitHeatFlow, lbo::HeatDistance), run on this rank's
+// rows through the core's two interfaces (lboCollective.h): PieceCollective below (sums in rank
+// order, the row exchange, one agreed status before each collective) and lbo::slepc's
+// ProblemSolver (the factorization of the whole cloud's a A + b S).
 #include "vtkLaplaceBeltramiMPI.h"
 
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
@@ -11,6 +12,7 @@
 #include "vtkLaplaceBeltramiStages.h"
 
 #include "lboGeodesic.h"
+#include "lboSpectral.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +20,68 @@
 namespace vtkLaplaceBeltramiMPI
 {
 using namespace detail;
+
+#if defined(LAPLACEBELTRAMI_HAVE_SLEPC)
+namespace
+{
+// The core's Collective on this rank's rows (the piece's distinct points that are its global
+// rows): every decision through Proceed, so a failure on any rank ends the request on all.
+class PieceCollective : public lbo::Collective
+{
+public:
+  PieceCollective(vtkAlgorithm* self, const char* what, vtkMPIController* controller,
+    const Piece& piece, const std::vector<vtkIdType>* pieceRows = nullptr)
+    : Self(self)
+    , What(what)
+    , Controller(controller)
+    , Part(piece)
+    , PieceRows(pieceRows)
+  {
+  }
+  lbo::Status Agree(const char* stage, const lbo::Status& local) const override
+  {
+    return Proceed(this->Self, this->What, stage, local.Ok, local.Message)
+      ? lbo::Status::Success()
+      : lbo::Status::Failure(local.Message); // printed once, by rank 0
+  }
+  Eigen::MatrixXd Sum(const Eigen::MatrixXd& local) const override { return SumOverRanks(local); }
+  double Min(double local) const override
+  {
+    double least = local;
+    this->Controller->AllReduce(&local, &least, 1, vtkCommunicator::MIN_OP);
+    return least;
+  }
+  lbo::Points Gather(const lbo::Points& local) const override
+  {
+    const vtkIdType mine = 3 * static_cast<vtkIdType>(local.cols());
+    std::vector<vtkIdType> lengths(static_cast<std::size_t>(this->Part.Size), 0), offsets(lengths);
+    this->Controller->AllGather(&mine, lengths.data(), 1);
+    vtkIdType total = 0;
+    for (int r = 0; r < this->Part.Size; ++r)
+    {
+      offsets[r] = total;
+      total += lengths[r];
+    }
+    std::vector<double> gathered(static_cast<std::size_t>(total));
+    this->Controller->AllGatherV(
+      local.data(), gathered.data(), mine, lengths.data(), offsets.data());
+    return Eigen::Map<const lbo::Points>(gathered.data(), 3, total / 3);
+  }
+  // (Only with the piece's rows given.)
+  Eigen::MatrixXd RowsToPiece(const Eigen::MatrixXd& rows) const override
+  {
+    return FetchRows(this->Part, this->Part.DistinctFirst, *this->PieceRows, rows);
+  }
+
+private:
+  vtkAlgorithm* Self;
+  const char* What;
+  vtkMPIController* Controller;
+  const Piece& Part;
+  const std::vector<vtkIdType>* PieceRows; // per distinct point of the piece: its global row
+};
+}
+#endif
 
 int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkInformationVector** inputVector, vtkPointSet* output, int steps, double timeFactor,
@@ -93,26 +157,17 @@ int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what
   }
   if (time > 0.0)
   {
-    self->SetProgressText("distributed factorization");
+    self->SetProgressText("distributed heat flow");
     self->UpdateProgress(0.6);
-    lbo::slepc::LinearSolver solver;
-    why = solver.Factor(problem, 1.0, time / static_cast<double>(steps));
-    if (!Proceed(self, what, "factorization", why.empty(), why))
-    {
-      return 0;
-    }
+    const PieceCollective ranks(self, what, controller, piece);
+    lbo::slepc::ProblemSolver solver(problem);
     const Eigen::Map<const Eigen::VectorXd> a(
       problem.Mass.data(), static_cast<Eigen::Index>(problem.Mass.size()));
-    self->SetProgressText("distributed solves");
-    for (int s = 0; why.empty() && s < steps; ++s)
+    if (!lbo::ImplicitHeatFlow(ranks, solver, a, time, steps, r,
+          [self](double done) { self->UpdateProgress(0.6 + 0.3 * done); })
+           .Ok)
     {
-      const Eigen::MatrixXd rhs = a.asDiagonal() * r;
-      why = solver.Solve(rhs, r);
-      self->UpdateProgress(0.6 + 0.3 * (s + 1) / steps);
-    }
-    if (!Proceed(self, what, "solve", why.empty(), why))
-    {
-      return 0;
+      return 0; // printed once, by rank 0
     }
   }
   if (merged)
@@ -184,130 +239,42 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
       rows.push_back(d);
     }
   }
-  // 1. Heat: (A + t S) u = delta on the whole cloud, delta 1 at the sources' distinct points.
-  self->SetProgressText("distributed heat solve");
-  self->UpdateProgress(0.6);
-  // (One factorization alive at a time: with SuperLU_dist, which PETSC_OPTIONS may choose, two
-  // factorizations of PETSc 3.18 on one communicator, destroyed one after the other, corrupted
-  // the heap on the open surface.)
-  std::string failure;
-  Eigen::MatrixXd u;
+  // The heat method of lbo::HeatDistance on this rank's rows: the sources' indicator at their
+  // distinct points' rows, the gradient weights of the rows on the piece.
+  std::vector<vtkIdType> at;
+  for (const vtkIdType i : chosen)
   {
-    lbo::slepc::LinearSolver heat;
-    failure = heat.Factor(problem, 1.0, time);
-    if (!Proceed(self, what, "factorization", failure.empty(), failure))
-    {
-      return 0;
-    }
-    std::vector<vtkIdType> at;
-    for (const vtkIdType i : chosen)
-    {
-      at.push_back(piece.DistinctOf[i]);
-    }
-    const Eigen::MatrixXd hits = AddToRows(
-      piece, first, at, Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(at.size()), 1));
-    const Eigen::MatrixXd delta = (hits.array() != 0.0).cast<double>().matrix();
-    failure = heat.Solve(delta, u);
+    at.push_back(piece.DistinctOf[i]);
   }
-  if (!Proceed(self, what, "solve", failure.empty(), failure))
+  const Eigen::MatrixXd hits = AddToRows(
+    piece, first, at, Eigen::MatrixXd::Ones(static_cast<Eigen::Index>(at.size()), 1));
+  const Eigen::VectorXd delta = (hits.col(0).array() != 0.0).cast<double>().matrix();
+  lbo::Points sourcesAt(3, static_cast<Eigen::Index>(chosen.size()));
+  for (std::size_t k = 0; k < chosen.size(); ++k)
   {
-    return 0;
+    sourcesAt.col(static_cast<Eigen::Index>(k)) =
+      onPiece.Merged->GetPoints().col(map->Target[piece.OwnedAt[chosen[k]]]);
   }
-  // 2. The normalised gradient on this rank's rows: their columns of the piece's operator and u
-  // at their neighbours (from the ranks holding those rows).
   lbo::HeatFlux flux;
-  const Eigen::MatrixXd uPiece = FetchRows(piece, first, pieceRows, u);
+  std::vector<double> area;
   if (piece.Owned > 0)
   {
     internals::EnsureNormals(self, piece.Extended, onPiece);
     flux.Prepare(onPiece.Merged->GetPoints(), onPiece.Normals, stiffness, rows);
+    area = onPiece.Area;
   }
-  const Eigen::Matrix3Xd x =
-    piece.Owned > 0 ? flux.Field(uPiece.col(0)) : Eigen::Matrix3Xd();
-  // 3. -A div X on this rank's rows, with X at their neighbours (from the ranks holding them).
-  Eigen::MatrixXd xRows(static_cast<Eigen::Index>(rows.size()), 3);
-  for (std::size_t k = 0; k < rows.size(); ++k)
+  self->SetProgressText("distributed heat method");
+  self->UpdateProgress(0.6);
+  const PieceCollective ranks(self, what, controller, piece, &pieceRows);
+  lbo::slepc::ProblemSolver heat(problem), poisson(problem);
+  Eigen::VectorXd phi;
+  if (!lbo::HeatDistance(ranks, flux, area, time, delta, sourcesAt, heat, poisson, phi).Ok)
   {
-    xRows.row(static_cast<Eigen::Index>(k)) = x.col(rows[k]).transpose();
+    return 0; // printed once, by rank 0
   }
-  const Eigen::MatrixXd xPiece = FetchRows(piece, first, pieceRows, xRows);
-  Eigen::MatrixXd b(static_cast<Eigen::Index>(rows.size()), 1);
-  double localScale = 0.0;
-  if (piece.Owned > 0)
-  {
-    const Eigen::VectorXd divergence = flux.Divergence(xPiece.transpose());
-    for (std::size_t k = 0; k < rows.size(); ++k)
-    {
-      b(static_cast<Eigen::Index>(k), 0) = divergence[rows[k]];
-      localScale += stiffness.coeff(rows[k], rows[k]) / onPiece.Area[rows[k]];
-    }
-  }
-  // 4. Poisson: (S + eps A) phi = -A div X, eps = 1e-10 times the mean S_pp / A_p of all
-  // distinct points (the ranks' sums added in rank order).
-  self->SetProgressText("distributed Poisson solve");
-  self->UpdateProgress(0.8);
-  Eigen::MatrixXd sum = SumOverRanks(Eigen::MatrixXd::Constant(1, 1, localScale));
-  const double scale = sum(0, 0) / static_cast<double>(first.back());
-  lbo::slepc::LinearSolver poisson;
-  failure = poisson.Factor(problem, 1e-10 * scale, 1.0);
-  if (!Proceed(self, what, "factorization", failure.empty(), failure))
-  {
-    return 0;
-  }
-  Eigen::MatrixXd phi;
-  failure = poisson.Solve(b, phi);
-  if (failure.empty() && !phi.allFinite())
-  {
-    failure = "the Poisson solve gave non-finite values";
-  }
-  if (!Proceed(self, what, "solve", failure.empty(), failure))
-  {
-    return 0;
-  }
-  double lowest = phi.size() > 0 ? phi.minCoeff() : VTK_DOUBLE_MAX, least = 0.0;
-  controller->AllReduce(&lowest, &least, 1, vtkCommunicator::MIN_OP);
-  // 5. The shift of lbo::HeatGeodesics: every rank's sources (the pieces share the centre), the
-  // ring's sums over the owned rows, added in rank order.
-  const vtkIdType mineCoordinates = 3 * static_cast<vtkIdType>(chosen.size());
-  std::vector<vtkIdType> lengths(static_cast<std::size_t>(piece.Size), 0), offsets(lengths);
-  controller->AllGather(&mineCoordinates, lengths.data(), 1);
-  vtkIdType totalCoordinates = 0;
-  for (int r = 0; r < piece.Size; ++r)
-  {
-    offsets[r] = totalCoordinates;
-    totalCoordinates += lengths[r];
-  }
-  std::vector<double> sent, gathered(static_cast<std::size_t>(totalCoordinates));
-  for (const vtkIdType i : chosen)
-  {
-    const Eigen::Vector3d at = onPiece.Merged->GetPoints().col(map->Target[piece.OwnedAt[i]]);
-    sent.insert(sent.end(), at.data(), at.data() + 3);
-  }
-  controller->AllGatherV(
-    sent.data(), gathered.data(), mineCoordinates, lengths.data(), offsets.data());
-  const lbo::Points sourcesAt =
-    Eigen::Map<const lbo::Points>(gathered.data(), 3, totalCoordinates / 3);
-  lbo::SourceRing ring;
-  if (piece.Owned > 0)
-  {
-    Eigen::VectorXd phiPiece =
-      Eigen::VectorXd::Constant(onPiece.Merged->GetPoints().cols(), VTK_DOUBLE_MAX);
-    for (std::size_t k = 0; k < rows.size(); ++k)
-    {
-      phiPiece[rows[k]] = phi(static_cast<Eigen::Index>(k), 0);
-    }
-    const double root = std::sqrt(time);
-    ring = lbo::RingDeviation(onPiece.Merged->GetPoints(), phiPiece, sourcesAt,
-      lbo::RingInner * root, lbo::RingOuter * root, least, root, rows);
-  }
-  const Eigen::MatrixXd sums = SumOverRanks(Eigen::RowVector2d(ring.Sum, ring.Count));
-  ring.Sum = sums(0, 0);
-  ring.Count = sums(0, 1);
-  if (first.back() < piece.GlobalSize)
-  {
-    phi = FetchRows(piece, first, piece.DistinctOf, phi); // every owned point: its distinct one's
-  }
-  distance = (phi.col(0).array() - ring.Shift(least)).cwiseMax(0.0);
+  distance = first.back() < piece.GlobalSize
+    ? Eigen::VectorXd(FetchRows(piece, first, piece.DistinctOf, phi).col(0)) // its distinct one's
+    : phi;
   for (const vtkIdType i : chosen)
   {
     distance[i] = 0.0; // as lbo::HeatGeodesics: the sources at zero

@@ -619,4 +619,25 @@ std::string LinearSolver::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) 
   }
   return {};
 }
+
+namespace
+{
+lbo::Status FromMessage(const std::string& why)
+{
+  return why.empty() ? lbo::Status::Success() : lbo::Status::Failure(why);
+}
+}
+
+lbo::Status ProblemSolver::Factor(double a, double b)
+{
+  this->Solver.reset(); // the previous factorization first: one alive at a time
+  this->Solver.reset(new LinearSolver);
+  return FromMessage(this->Solver->Factor(this->Rows, a, b));
+}
+
+lbo::Status ProblemSolver::Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x)
+{
+  return this->Solver ? FromMessage(this->Solver->Solve(rhs, x))
+                      : lbo::Status::Failure("the distributed linear solver was not factorized");
+}
 }

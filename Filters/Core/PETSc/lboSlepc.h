@@ -40,6 +40,8 @@
 #ifndef lboSlepc_h
 #define lboSlepc_h
 
+#include "lboCollective.h"
+
 #include <Eigen/Dense>
 
 #include <cstdint>
@@ -107,6 +109,25 @@ public:
 private:
   struct Implementation;
   std::unique_ptr<Implementation> Impl;
+};
+
+/// The core's ShiftedSolver (lboCollective.h) on a Problem's rows, for the algorithms the core
+/// writes once (the heat method, the implicit heat flow): each Factor makes a LinearSolver and
+/// Release frees it, so one is alive at a time. `problem` must outlive the solver.
+class ProblemSolver : public lbo::ShiftedSolver
+{
+public:
+  explicit ProblemSolver(const Problem& problem)
+    : Rows(problem)
+  {
+  }
+  lbo::Status Factor(double a, double b) override;
+  lbo::Status Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) override;
+  void Release() override { this->Solver.reset(); }
+
+private:
+  const Problem& Rows;
+  std::unique_ptr<LinearSolver> Solver;
 };
 }
 
