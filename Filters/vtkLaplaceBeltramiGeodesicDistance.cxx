@@ -136,14 +136,9 @@ int vtkLaplaceBeltramiGeodesicDistance::Execute(vtkLaplaceBeltramiRequest& reque
     [&](std::vector<long long>& chosen) -> std::string
     { return empty ? std::string() : Sources(this, input, chosen); },
     distance, t);
-  if (distributed == 0)
+  if (!request.AfterDistribution(distributed))
   {
-    return 0; // the error is printed on every rank
-  }
-  request.Distributed = distributed > 0;
-  if (empty)
-  {
-    return 1;
+    return request.Status;
   }
   if (request.Distributed)
   {

@@ -97,6 +97,16 @@ public:
   /// path (then the output already holds the owned points with their computed arrays and the
   /// recorded settings, and Geometry only the owned points).
   bool Distributed = false;
+  /// After a call of the distributed back-end that returns -1 (the input is not distributed), 0
+  /// (failed on every rank, the one message printed by rank 0) or 1 (done): sets Distributed and
+  /// whether Execute goes on, which it does not after a failure nor on an empty input (then
+  /// Execute returns Status).
+  bool AfterDistribution(int outcome)
+  {
+    this->Distributed = outcome > 0;
+    this->Status = outcome == 0 ? 0 : 1;
+    return outcome != 0 && !this->Empty();
+  }
 
   /// The eigenbasis of the spectral filters (vtkLaplaceBeltramiSpectralAlgorithm::GetBasis),
   /// one row per input point (or owned point), with the points' area elements and, when

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiSpectralFilter.h"
 
-#include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiGeometry.h"
@@ -12,7 +11,6 @@
 #include "lboSpectral.h"
 
 #include "vtkDataArray.h"
-#include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -203,14 +201,9 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteImplicit(vtkLaplaceBeltramiRequest&
       return bad.empty() ? internals::PointFunctions(request.Geometry, selected, functions) : bad;
     },
     f, r);
-  if (distributed == 0)
+  if (!request.AfterDistribution(distributed))
   {
-    return 0; // the error is printed on every rank
-  }
-  request.Distributed = distributed > 0;
-  if (empty)
-  {
-    return 1;
+    return request.Status;
   }
   if (!request.Distributed)
   {
@@ -240,9 +233,8 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteImplicit(vtkLaplaceBeltramiRequest&
       // On the distinct points (share-weighted means of coincident ones), then back to all.
       Eigen::MatrixXd distinct = g.Map().IsIdentity() ? f : lbo::ReduceRows(f, g.Map());
       this->UpdateProgress(0.6);
-      const lbo::Status solved =
-        lbo::ImplicitHeatFlow(
-          stiffness, g.Area, time, this->ImplicitSteps, distinct, &g.Cloud->GetPoints());
+      const lbo::Status solved = lbo::ImplicitHeatFlow(
+        stiffness, g.Area, time, this->ImplicitSteps, distinct, &g.Cloud->GetPoints());
       failure = solved.Ok ? "" : solved.Message;
       r = g.Map().IsIdentity() ? std::move(distinct) : lbo::ExpandRows(distinct, g.Map());
     }
