@@ -172,15 +172,15 @@ SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi, const
   return ring;
 }
 
-double PoissonShift(const Collective& c, const HeatFlux& flux, const std::vector<double>& area)
+double PoissonShift(const Collective& c, const HeatFlux& flux, const std::vector<double>& area,
+  const std::vector<Index>* rows)
 {
   const SparseMatrix& stiffness = flux.GetStiffness();
-  const std::vector<Index>& rows = flux.GetRows();
-  const Index count = rows.empty() ? stiffness.cols() : static_cast<Index>(rows.size());
+  const Index count = rows ? static_cast<Index>(rows->size()) : stiffness.cols();
   double scale = 0.0;
   for (Index r = 0; r < count; ++r)
   {
-    const Index p = rows.empty() ? r : rows[static_cast<std::size_t>(r)];
+    const Index p = rows ? (*rows)[static_cast<std::size_t>(r)] : r;
     scale += stiffness.coeff(p, p) / area[static_cast<std::size_t>(p)];
   }
   const Eigen::MatrixXd sums = c.Sum(Eigen::RowVector2d(scale, static_cast<double>(count)));
@@ -188,13 +188,12 @@ double PoissonShift(const Collective& c, const HeatFlux& flux, const std::vector
 }
 
 Status HeatDistance(const Collective& c, const HeatFlux& flux, const std::vector<double>& area,
-  double t, const Eigen::VectorXd& delta, const Points& sources, ShiftedSolver& heat,
-  ShiftedSolver& poisson, Eigen::VectorXd& distance)
+  const std::vector<Index>* rows, double t, const Eigen::VectorXd& delta, const Points& sources,
+  ShiftedSolver& heat, ShiftedSolver& poisson, Eigen::VectorXd& distance)
 {
-  const std::vector<Index>& rows = flux.GetRows();
   const Index pieceSize = flux.GetStiffness().cols();
-  const Index count = rows.empty() ? pieceSize : static_cast<Index>(rows.size());
-  auto row = [&](Index r) { return rows.empty() ? r : rows[static_cast<std::size_t>(r)]; };
+  const Index count = rows ? static_cast<Index>(rows->size()) : pieceSize;
+  auto row = [&](Index r) { return rows ? (*rows)[static_cast<std::size_t>(r)] : r; };
   // 1. Heat: (A + t S) u = delta.
   Status status = c.Agree("factorization", heat.Factor(1.0, t));
   if (!status.Ok)
@@ -210,7 +209,10 @@ Status HeatDistance(const Collective& c, const HeatFlux& flux, const std::vector
   }
   // 2-3. The normalised gradient at the rows, from u at their neighbours, and -A div X there,
   // from X at their neighbours.
-  const Eigen::Matrix3Xd x = flux.Field(c.RowsToPiece(u).col(0));
+  // (A process without rows, e.g. a rank whose piece is empty, takes part in the exchanges only.)
+  const Eigen::MatrixXd uPiece = c.RowsToPiece(u);
+  const Eigen::Matrix3Xd x =
+    count > 0 ? flux.Field(uPiece.col(0)) : Eigen::Matrix3Xd::Zero(3, pieceSize);
   Eigen::MatrixXd xRows(count, 3);
   for (Index r = 0; r < count; ++r)
   {
@@ -223,7 +225,7 @@ Status HeatDistance(const Collective& c, const HeatFlux& flux, const std::vector
     b[r] = divergence[row(r)];
   }
   // 4. Poisson: (S + eps A) phi = -A div X.
-  status = c.Agree("factorization", poisson.Factor(PoissonShift(c, flux, area), 1.0));
+  status = c.Agree("factorization", poisson.Factor(PoissonShift(c, flux, area, rows), 1.0));
   if (!status.Ok)
   {
     return status;
@@ -243,14 +245,15 @@ Status HeatDistance(const Collective& c, const HeatFlux& flux, const std::vector
   // 5. The shift by the ring around every process's sources, its sums over every process's rows.
   const double lowest =
     c.Min(phi.size() > 0 ? phi.minCoeff() : std::numeric_limits<double>::max());
-  Eigen::VectorXd phiPiece = Eigen::VectorXd::Constant(pieceSize, std::numeric_limits<double>::max());
+  Eigen::VectorXd phiPiece =
+    Eigen::VectorXd::Constant(pieceSize, std::numeric_limits<double>::max());
   for (Index r = 0; r < count; ++r)
   {
     phiPiece[row(r)] = phi(r, 0);
   }
   const double root = std::sqrt(t);
   SourceRing ring = RingDeviation(flux.GetPoints(), phiPiece, c.Gather(sources),
-    RingInner * root, RingOuter * root, lowest, root, rows);
+    RingInner * root, RingOuter * root, lowest, root, rows ? *rows : std::vector<Index>());
   const Eigen::MatrixXd sums = c.Sum(Eigen::RowVector2d(ring.Sum, ring.Count));
   ring.Sum = sums(0, 0);
   ring.Count = sums(0, 1);
@@ -282,7 +285,7 @@ Status HeatGeodesics::Prepare(const Points& points, const Normals& normals,
   {
     return status;
   }
-  status = this->Poisson->Factor(PoissonShift(Collective(), this->Flux, this->Area), 1.0);
+  status = this->Poisson->Factor(PoissonShift(Collective(), this->Flux, this->Area, nullptr), 1.0);
   if (!status.Ok)
   {
     return status;
@@ -341,8 +344,8 @@ Status HeatGeodesics::Distance(const std::vector<Index>& sources, Eigen::VectorX
     at.col(static_cast<Index>(k)) = this->Flux.GetPoints().col(s);
   }
   Kept heat(*this->Heat), poisson(*this->Poisson);
-  const Status status = HeatDistance(
-    Collective(), this->Flux, this->Area, this->HeatTime, delta, at, heat, poisson, distance);
+  const Status status = HeatDistance(Collective(), this->Flux, this->Area, nullptr,
+    this->HeatTime, delta, at, heat, poisson, distance);
   if (!status.Ok)
   {
     return status;

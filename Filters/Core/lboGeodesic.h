@@ -88,8 +88,6 @@ public:
   Eigen::VectorXd Divergence(const Eigen::Matrix3Xd& x) const;
   const Points& GetPoints() const { return this->Positions; }
   const SparseMatrix& GetStiffness() const { return this->Stiffness; }
-  /// The rows of Prepare (every column when empty).
-  const std::vector<Index>& GetRows() const { return this->Rows; }
 
 private:
   SparseMatrix Stiffness;
@@ -134,20 +132,23 @@ struct SourceRing
 SourceRing RingDeviation(const Points& points, const Eigen::VectorXd& phi, const Points& sources,
   double inner, double outer, double lowest, double slack, const std::vector<Index>& rows);
 
-/// The eps of step 4 over the rows of `c`'s processes (`flux`'s rows, with `area` per point of
-/// its stiffness): 1e-10 times the mean S_pp / A_p. Collective.
-double PoissonShift(const Collective& c, const HeatFlux& flux, const std::vector<double>& area);
+/// The eps of step 4 over the rows of `c`'s processes (`rows` among the points of `flux`'s
+/// stiffness, nullptr for all of them; `area` per point): 1e-10 times the mean S_pp / A_p.
+/// Collective.
+double PoissonShift(const Collective& c, const HeatFlux& flux, const std::vector<double>& area,
+  const std::vector<Index>* rows);
 
-/// Steps 1-5 of the file comment on one process's rows (lboCollective.h): `flux` prepared with
-/// the rows on the process's piece, `area` per piece point, `delta` the sources' indicator at
+/// Steps 1-5 of the file comment on one process's rows (lboCollective.h): `rows` its rows among
+/// the piece's points (nullptr: every point, serially; a process may have none), `flux`
+/// prepared with them on the piece, `area` per piece point, `delta` the sources' indicator at
 /// the rows, `sources` this process's source points (every process's count), `heat` and
 /// `poisson` the solvers of A + t S and S + PoissonShift A on the rows (each factorized here,
 /// then released: a distributed back-end may hold one at a time). `distance` at the rows, not
 /// yet 0 at the sources. Every failure is agreed by all processes before the next collective
 /// step. Collective: every process calls it, with or without rows.
 Status HeatDistance(const Collective& c, const HeatFlux& flux, const std::vector<double>& area,
-  double t, const Eigen::VectorXd& delta, const Points& sources, ShiftedSolver& heat,
-  ShiftedSolver& poisson, Eigen::VectorXd& distance);
+  const std::vector<Index>* rows, double t, const Eigen::VectorXd& delta, const Points& sources,
+  ShiftedSolver& heat, ShiftedSolver& poisson, Eigen::VectorXd& distance);
 
 class HeatGeodesics
 {

@@ -268,7 +268,8 @@ int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   const PieceCollective ranks(self, what, controller, piece, &pieceRows);
   lbo::slepc::ProblemSolver heat(problem), poisson(problem);
   Eigen::VectorXd phi;
-  if (!lbo::HeatDistance(ranks, flux, area, time, delta, sourcesAt, heat, poisson, phi).Ok)
+  if (!lbo::HeatDistance(
+        ranks, flux, area, &rows, time, delta, sourcesAt, heat, poisson, phi).Ok)
   {
     return 0; // printed once, by rank 0
   }
