@@ -24,20 +24,25 @@
 // --area sets the cells' AreaMethod (default avd, the filters' default), in the core rows and
 // the pipeline: the cost of a placement is its "cells" column against avd's, run after run.
 // --pipeline 1 also runs, after each configuration's core row and in a process of its own, the
-// chained VTK filters Normals -> AreaElements -> Eigenvectors (finite volume, the first solver)
-// on the same cloud, and prints every filter's time against the core stages it corresponds to.
+// chained VTK filters Normals -> AreaElements -> Operator (mean curvature) and, with eigenpairs,
+// AreaElements -> Eigenvectors (finite volume, the first solver) on the same cloud, and prints
+// every filter's time against the core stages it corresponds to, and the chained build
+// (Normals + AreaElements + Operator) against its floor: a bare 20-NN search of the same cloud
+// in the same process (the tree and the queries, nothing else).
 #include "lboCloud.h"
 #include "lboEigensolver.h"
 #include "lboTestShapes.h"
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiEigenvectors.h"
 #include "vtkLaplaceBeltramiNormals.h"
+#include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiSchedule.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkFieldData.h"
 #include "vtkDataArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -286,8 +291,10 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
 // What a pipeline run reports to the parent, in seconds (then the eigenvalues).
 enum PipelineTime
 {
+  FilterFloor,
   FilterNormals,
   FilterAreas,
+  FilterOperator,
   FilterEigenBuild,
   FilterEigen,
   FilterValues,
@@ -329,6 +336,10 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   normals->SetInputData(cloud);
   vtkNew<vtkLaplaceBeltramiAreaElements> areas;
   areas->SetInputConnection(normals->GetOutputPort());
+  vtkNew<vtkLaplaceBeltramiOperator> curvature;
+  curvature->SetInputConnection(areas->GetOutputPort());
+  curvature->SetComputeMeanCurvature(true);
+  curvature->SetAreaMethod(static_cast<int>(MethodOf(s)));
   vtkNew<vtkLaplaceBeltramiEigenvectors> eigen;
   eigen->SetInputConnection(areas->GetOutputPort());
   eigen->SetNumberOfEigenpairs(static_cast<int>(nev));
@@ -344,19 +355,35 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   watch->SetClientData(&start);
   eigen->AddObserver(vtkCommand::ProgressEvent, watch);
 
+  // The floor: the tree and the 20-NN queries on the distinct points (a unit sphere has no
+  // coincident ones), with the filters' schedule, freed before the filters run.
   auto t = std::chrono::steady_clock::now();
+  {
+    const NeighborSearch search(p);
+    const KnnGraph graph =
+      BuildKnnGraph(search, 20, vtkLaplaceBeltramiInternals::MakeSchedule(nullptr));
+  }
+  const double tFloor = Seconds(t);
   normals->Update();
   const double tNormals = Seconds(t);
   areas->Update();
   const double tAreas = Seconds(t);
+  curvature->Update();
+  const double tOperator = Seconds(t);
   const auto eigenStart = t;
-  eigen->Update();
+  if (nev > 0)
+  {
+    eigen->Update();
+  }
   const double tEigen = Seconds(t);
   const double tBuild =
     start.Seen ? std::chrono::duration<double>(start.Time - eigenStart).count() : 0.0;
-  vtkDataArray* values = eigen->GetOutput()->GetFieldData()->GetArray("Eigenvalues");
+  vtkDataArray* values =
+    nev > 0 ? eigen->GetOutput()->GetFieldData()->GetArray("Eigenvalues") : nullptr;
   const long count = values ? values->GetNumberOfTuples() : 0;
-  std::vector<double> out = { tNormals, tAreas, tBuild, tEigen, static_cast<double>(count) };
+  const bool curved = curvature->GetOutput()->GetPointData()->GetArray("MeanCurvature") != nullptr;
+  std::vector<double> out = { tFloor, tNormals, tAreas, curved ? tOperator : -1.0, tBuild, tEigen,
+    static_cast<double>(count) };
   for (long k = 0; k < count; ++k)
   {
     out.push_back(values->GetComponent(k, 0));
@@ -407,23 +434,31 @@ void ComparePipeline(const Settings& s, const std::string& kind, long n, int thr
   }
   const double build = core[CoreNeighbors] + core[CoreCells] + core[CoreAssembly];
   const double filterSolve = got[FilterEigen] - got[FilterEigenBuild];
-  const struct
+  struct Row
   {
     const char* Filter;
     const char* Core;
     double FilterTime, CoreTime;
-  } rows[] = {
+  };
+  std::vector<Row> rows = {
     { "Normals", "neigh + normal", got[FilterNormals], core[CoreNeighbors] + core[CoreNormals] },
     { "AreaElements", "neigh + cells (areas only)", got[FilterAreas],
       core[CoreNeighbors] + core[CoreAreaCells] },
-    { "Eigenvectors to its eigensolve", "neigh + cells + assem", got[FilterEigenBuild], build },
-    { "Eigenvectors' eigensolve and output", "eigensolve", filterSolve, core[CoreEigen] },
-    { "Eigenvectors", "neigh + cells + assem + eigensolve", got[FilterEigen],
-      build + core[CoreEigen] },
-    { "the three filters", "neigh + normal + cells + assem + eigensolve",
-      got[FilterNormals] + got[FilterAreas] + got[FilterEigen],
-      build + core[CoreNormals] + core[CoreEigen] },
+    { "Operator (mean curvature)", "neigh + cells + assem", got[FilterOperator], build },
   };
+  if (nev > 0)
+  {
+    rows.push_back(
+      { "Eigenvectors to its eigensolve", "neigh + cells + assem", got[FilterEigenBuild], build });
+    rows.push_back({ "Eigenvectors' eigensolve and output", "eigensolve", filterSolve,
+      core[CoreEigen] });
+    rows.push_back({ "Eigenvectors", "neigh + cells + assem + eigensolve", got[FilterEigen],
+      build + core[CoreEigen] });
+    rows.push_back({ "Normals, AreaElements, Eigenvectors",
+      "neigh + normal + cells + assem + eigensolve",
+      got[FilterNormals] + got[FilterAreas] + got[FilterEigen],
+      build + core[CoreNormals] + core[CoreEigen] });
+  }
   std::printf("%*s chained filters, %s %ld points, %d threads, %ld pairs (peak RSS %.2f GB, "
               "eigenvalues equal to the core's to %.1e):\n",
     8, "", kind.c_str(), n, threads, nev, usage.ru_maxrss / 1048576.0, worst);
@@ -434,6 +469,12 @@ void ComparePipeline(const Settings& s, const std::string& kind, long n, int thr
     std::printf("%*s %-36s %-44s %8.2f %8.2f %6.2fx\n", 8, "", row.Filter, row.Core, row.CoreTime,
       row.FilterTime, row.CoreTime > 0.0 ? row.FilterTime / row.CoreTime : 0.0);
   }
+  // The chained build against the floor (targets of issue 30: at most 8 s at 1M, at most 5x).
+  const double chain = got[FilterNormals] + got[FilterAreas] + got[FilterOperator];
+  std::printf("%*s chained build Normals + AreaElements + Operator (mean curvature) %.2f s, "
+              "bare 20-NN search %.2f s: %.2fx the floor%s\n",
+    8, "", chain, got[FilterFloor], got[FilterFloor] > 0.0 ? chain / got[FilterFloor] : 0.0,
+    got[FilterOperator] < 0.0 ? " (the Operator gave no MeanCurvature)" : "");
 }
 }
 
