@@ -57,6 +57,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -180,6 +181,14 @@ Points MakeCloud(const Settings& s, const std::string& kind, Index n)
   return p;
 }
 
+// The CPU time of the process (all its threads) so far: under load, the figure to compare.
+double CpuSeconds()
+{
+  timespec now;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
 double Seconds(std::chrono::steady_clock::time_point& t)
 {
   const auto now = std::chrono::steady_clock::now();
@@ -292,6 +301,8 @@ int Run(const Settings& s, const std::string& kind, long n, int threads, long ne
 enum PipelineTime
 {
   FilterFloor,
+  FilterFloorCpu,
+  FilterChainCpu,
   FilterNormals,
   FilterAreas,
   FilterOperator,
@@ -358,18 +369,22 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   // The floor: the tree and the 20-NN queries on the distinct points (a unit sphere has no
   // coincident ones), with the filters' schedule, freed before the filters run.
   auto t = std::chrono::steady_clock::now();
+  double cpu = CpuSeconds();
   {
     const NeighborSearch search(p);
     const KnnGraph graph =
       BuildKnnGraph(search, 20, vtkLaplaceBeltramiInternals::MakeSchedule(nullptr));
   }
   const double tFloor = Seconds(t);
+  const double cpuFloor = CpuSeconds() - cpu;
+  cpu = CpuSeconds();
   normals->Update();
   const double tNormals = Seconds(t);
   areas->Update();
   const double tAreas = Seconds(t);
   curvature->Update();
   const double tOperator = Seconds(t);
+  const double cpuChain = CpuSeconds() - cpu;
   const auto eigenStart = t;
   if (nev > 0)
   {
@@ -382,7 +397,7 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
     nev > 0 ? eigen->GetOutput()->GetFieldData()->GetArray("Eigenvalues") : nullptr;
   const long count = values ? values->GetNumberOfTuples() : 0;
   const bool curved = curvature->GetOutput()->GetPointData()->GetArray("MeanCurvature") != nullptr;
-  std::vector<double> out = { tFloor, tNormals, tAreas, curved ? tOperator : -1.0, tBuild, tEigen,
+  std::vector<double> out = { tFloor, cpuFloor, cpuChain, tNormals, tAreas, curved ? tOperator : -1.0, tBuild, tEigen,
     static_cast<double>(count) };
   for (long k = 0; k < count; ++k)
   {
@@ -472,8 +487,11 @@ void ComparePipeline(const Settings& s, const std::string& kind, long n, int thr
   // The chained build against the floor (targets of issue 30: at most 8 s at 1M, at most 5x).
   const double chain = got[FilterNormals] + got[FilterAreas] + got[FilterOperator];
   std::printf("%*s chained build Normals + AreaElements + Operator (mean curvature) %.2f s, "
-              "bare 20-NN search %.2f s: %.2fx the floor%s\n",
+              "bare 20-NN search %.2f s: %.2fx the floor; CPU time (both threads, the figure "
+              "under load) %.2f s against %.2f s: %.2fx%s\n",
     8, "", chain, got[FilterFloor], got[FilterFloor] > 0.0 ? chain / got[FilterFloor] : 0.0,
+    got[FilterChainCpu], got[FilterFloorCpu],
+    got[FilterFloorCpu] > 0.0 ? got[FilterChainCpu] / got[FilterFloorCpu] : 0.0,
     got[FilterOperator] < 0.0 ? " (the Operator gave no MeanCurvature)" : "");
 }
 }
