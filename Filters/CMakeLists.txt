@@ -22,6 +22,7 @@ set(private_classes
   vtkLaplaceBeltramiChecks
   vtkLaplaceBeltramiDistribution
   vtkLaplaceBeltramiGeometry
+  vtkLaplaceBeltramiSharedCloud
   vtkLaplaceBeltramiStages)
 
 vtk_module_add_module(LaplaceBeltrami::Filters

@@ -4,6 +4,7 @@
 #include "vtkLaplaceBeltramiChecks.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiSchedule.h"
+#include "vtkLaplaceBeltramiSharedCloud.h"
 
 #include "lboDimension.h"
 #include "lboMemory.h"
@@ -183,16 +184,13 @@ void WarnDetached(
                                      "Remove them first to silence this warning.");
 }
 
-std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g)
+namespace
+{
+// The memory check, the points and their scale, and the merged cloud: the part of PrepareCloud a
+// shared cloud saves. Returns an empty string on success (or when cancelled).
+std::string BuildCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g)
 {
   const vtkIdType n = input->GetNumberOfPoints();
-  if (n < 4)
-  {
-    return "the input has " + std::to_string(n) +
-      " points, and a tangent plane needs at least 4; give a larger cloud";
-  }
-  self->SetProgressText("neighbours"); // the stage, shown beside ParaView's progress bar
-  self->UpdateProgress(0.05);
   // The copied points and neighbour structures are the first large allocations: refuse before it.
   const lbo::MemoryEstimate need = lbo::EstimateCloudMemory(n, numberOfNeighbors);
   std::string limitText;
@@ -214,12 +212,32 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
   {
     return scale;
   }
+  g.Owner = std::make_shared<vtkWeakPointer<vtkAlgorithm>>(self);
   g.Merged =
-    std::make_unique<lbo::MergedCloud>(g.InputPoints, numberOfNeighbors, MakeSchedule(self));
+    std::make_shared<lbo::MergedCloud>(g.InputPoints, numberOfNeighbors, MakeSchedule(g.Owner));
   g.Cloud = &g.Merged->GetCloud();
-  if (self->GetAbortExecute())
+  return {};
+}
+}
+
+std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (n < 4)
   {
-    return {};
+    return "the input has " + std::to_string(n) +
+      " points, and a tangent plane needs at least 4; give a larger cloud";
+  }
+  self->SetProgressText("neighbours"); // the stage, shown beside ParaView's progress bar
+  self->UpdateProgress(0.05);
+  const bool taken = TakeSharedCloud(self, input, numberOfNeighbors, g);
+  if (!taken)
+  {
+    const std::string failure = BuildCloud(self, input, numberOfNeighbors, g);
+    if (!failure.empty() || self->GetAbortExecute())
+    {
+      return failure;
+    }
   }
   const lbo::Index m = g.Size();
   if (m < 4)
@@ -270,6 +288,10 @@ std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNei
     vtkWarningWithObjectMacro(self, << "NumberOfNeighbors is " << numberOfNeighbors
                                     << " but each point has only " << m - 1
                                     << " other distinct points; using " << m - 1 << ".");
+  }
+  if (!taken && !self->GetAbortExecute())
+  {
+    ShareCloud(input, numberOfNeighbors, g);
   }
   return {};
 }

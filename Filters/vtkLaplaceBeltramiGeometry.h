@@ -11,6 +11,8 @@
 #include "lboCloud.h"
 #include "lboMerge.h"
 
+#include "vtkWeakPointer.h"
+
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -32,8 +34,11 @@ struct Geometry
 {
   lbo::Points InputPoints; ///< every input point, minus Center
   Eigen::Vector3d Center = Eigen::Vector3d::Zero();
-  std::unique_ptr<lbo::MergedCloud> Merged;
+  /// Shared with the filters downstream on the same points (vtkLaplaceBeltramiSharedCloud.h).
+  std::shared_ptr<lbo::MergedCloud> Merged;
   const lbo::Cloud* Cloud = nullptr; ///< the distinct points' neighbour structures (in Merged)
+  /// The filter that Merged's loops poll for abort: the one working on it now.
+  std::shared_ptr<vtkWeakPointer<vtkAlgorithm>> Owner;
   lbo::Normals Normals;
   bool NormalsComputed = false;
   std::vector<double> Area;
@@ -54,6 +59,9 @@ struct Geometry
 /// says how many), and builds the cloud with k-NN graph of `numberOfNeighbors` (a warning when it
 /// exceeds the other points, and one when a tenth or more of the points look like a curve or a
 /// volume rather than a surface, lboDimension.h).
+/// The neighbour structures are taken from a filter upstream on the same, unchanged points with
+/// the same `numberOfNeighbors` when it left them (vtkLaplaceBeltramiSharedCloud.h), else built
+/// and left for the filters downstream; the checks and warnings are the same either way.
 /// Returns an empty string on success, else what is wrong and what to do, for the caller's error
 /// message.
 std::string PrepareCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g);

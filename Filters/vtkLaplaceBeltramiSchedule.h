@@ -23,11 +23,13 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkSMPTools.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 
 namespace vtkLaplaceBeltramiInternals
 {
@@ -38,16 +40,18 @@ inline bool UseThreadBackend()
     std::strcmp(vtkSMPTools::GetBackend(), "Sequential") == 0;
 }
 
-/// The schedule; `self` (may be null) is polled for abort.
-inline lbo::ParallelFor MakeSchedule(vtkAlgorithm* self)
+/// The schedule; `polled()` gives the filter (may be null) polled for abort before each block.
+template <class Polled>
+lbo::ParallelFor MakeScheduleOf(Polled polled)
 {
-  return [self](lbo::Index n, const lbo::RangeFunction& kernel) {
+  return [polled](lbo::Index n, const lbo::RangeFunction& kernel) {
     constexpr lbo::Index block = 1024;
     std::atomic<bool> aborted(false);
     const auto loop = [&]() {
       vtkSMPTools::For(0, n, block, [&](vtkIdType begin, vtkIdType end) {
         for (vtkIdType b = begin; b < end; b += block)
         {
+          vtkAlgorithm* self = aborted ? nullptr : polled();
           if (aborted || (self && self->GetAbortExecute()))
           {
             aborted = true;
@@ -71,6 +75,20 @@ inline lbo::ParallelFor MakeSchedule(vtkAlgorithm* self)
     }
     return !aborted;
   };
+}
+
+/// The schedule; `self` (may be null) is polled for abort.
+inline lbo::ParallelFor MakeSchedule(vtkAlgorithm* self)
+{
+  return MakeScheduleOf([self]() { return self; });
+}
+
+/// The schedule of neighbour structures that filters along a chain share
+/// (vtkLaplaceBeltramiSharedCloud.h): it polls the filter `owner` holds at the time, the one
+/// working on them (none once that filter is deleted).
+inline lbo::ParallelFor MakeSchedule(std::shared_ptr<vtkWeakPointer<vtkAlgorithm>> owner)
+{
+  return MakeScheduleOf([owner]() { return owner->GetPointer(); });
 }
 }
 

@@ -5,6 +5,7 @@
 #include "vtkLaplaceBeltramiGeometry.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiSchedule.h"
+#include "vtkLaplaceBeltramiSharedCloud.h"
 
 #include "lboBoundary.h"
 #include "lboMemory.h"
@@ -105,6 +106,11 @@ std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, 
       return "no point has a two-dimensional neighbourhood (the neighbours of each lie on a line "
              "through it), so the points sample curves, not a surface; give a cloud that samples "
              "a surface";
+    }
+    // The structures a filter upstream left are not changed: this filter detaches on its own.
+    if (!OwnCloud(self, g))
+    {
+      return {}; // cancelled
     }
     if (pass + 1 == passes || !g.Merged->DetachDegenerate(degenerate))
     {

@@ -318,8 +318,7 @@ Eigen::MatrixXd ReduceRows(const Eigen::MatrixXd& perInput, const PointMap& map)
 
 MergedCloud::MergedCloud(const Points& points, Index numberOfNeighbors, ParallelFor pfor,
   double tolerance, bool detachOutliers)
-  : Input(&points)
-  , NumberOfNeighbors(numberOfNeighbors)
+  : NumberOfNeighbors(numberOfNeighbors)
   , Schedule(std::move(pfor))
   , Tolerance(tolerance)
 {

@@ -147,9 +147,9 @@ constexpr double NearBackgroundOffPlaneFactor = 0.3;
 class MergedCloud
 {
 public:
-  /// `points` (finite) must outlive this object; k is the Cloud's number of neighbours. When the
-  /// schedule reports a cancellation, construction stops early, leaving incomplete structures for
-  /// the caller to discard.
+  /// `points` (finite) are read during construction only; k is the Cloud's number of neighbours.
+  /// When the schedule reports a cancellation, construction stops early, leaving incomplete
+  /// structures for the caller to discard.
   MergedCloud(const Points& points, Index numberOfNeighbors, ParallelFor pfor = SerialFor,
     double tolerance = DuplicateTolerance, bool detachOutliers = true);
   ~MergedCloud();
@@ -159,7 +159,8 @@ public:
   const Cloud& GetCloud() const { return *this->Distinct; }
   const PointMap& GetMap() const { return this->Map; }
   const Points& GetPoints() const { return this->DistinctPoints; }
-  const Points& GetInputPoints() const { return *this->Input; }
+  /// The k the construction was given (the Cloud's graph holds at most N - 1 of them).
+  Index GetNumberOfNeighbors() const { return this->NumberOfNeighbors; }
   const MergeSummary& GetSummary() const { return this->Summary; }
   double GetTolerance() const { return this->Tolerance; }
 
@@ -177,7 +178,6 @@ private:
   bool Cancelled() const;
   void Rebuild(Points points);
 
-  const Points* Input;
   Index NumberOfNeighbors;
   ParallelFor Schedule;
   double Tolerance;

@@ -14,6 +14,7 @@ vtk_add_test_cxx(LaplaceBeltramiFiltersCxxTests tests
   TestLaplaceBeltramiOperator.cxx
   TestLaplaceBeltramiReconstruction.cxx
   TestLaplaceBeltramiRobustness.cxx
+  TestLaplaceBeltramiSharedCloud.cxx
   TestLaplaceBeltramiSignatures.cxx
   TestLaplaceBeltramiSkeleton.cxx
   TestLaplaceBeltramiSpectralFilter.cxx)
