@@ -11,6 +11,7 @@
 #include "vtkPoints.h"
 
 #include <algorithm>
+#include <cstring>
 #include <mutex>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct Shared
   Eigen::Vector3d Center = Eigen::Vector3d::Zero();
   std::shared_ptr<lbo::MergedCloud> Merged;
   std::shared_ptr<vtkWeakPointer<vtkAlgorithm>> Owner;
+  // The cells computed on Merged, with these options and normals (ShareCells).
+  std::shared_ptr<const lbo::Cells> Cells;
+  lbo::CellOptions CellOptions;
+  lbo::Normals CellNormals;
 };
 
 // Oldest first. Never destroyed: an array deleted during the program's exit still finds it.
@@ -87,6 +92,21 @@ void Release(vtkObject* caller, unsigned long event, void*, void*)
     r.Entries.erase(entry);
   }
 }
+}
+
+// The entry of the input's points whose merged cloud is g's (the caller holds the lock), or null.
+Shared* EntryOf(Registry& r, vtkPointSet* input, const Geometry& g)
+{
+  vtkDataArray* array = PointsArray(input);
+  for (Shared& e : r.Entries)
+  {
+    if (array && e.Array == array && g.Merged && e.Merged == g.Merged &&
+      e.PointsTime == array->GetMTime())
+    {
+      return &e;
+    }
+  }
+  return nullptr;
 }
 
 bool TakeSharedCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbors, Geometry& g)
@@ -153,6 +173,63 @@ void ShareCloud(vtkPointSet* input, int numberOfNeighbors, const Geometry& g)
     r.Entries.erase(oldest);
   }
   r.Entries.push_back(std::move(entry));
+}
+
+bool SharesCloud(vtkPointSet* input, const Geometry& g)
+{
+  Registry& r = TheRegistry();
+  std::lock_guard<std::mutex> guard(r.Lock);
+  return EntryOf(r, input, g) != nullptr;
+}
+
+bool TakeSharedCells(
+  vtkPointSet* input, const Geometry& g, const lbo::CellOptions& options, lbo::Cells& cells)
+{
+  std::shared_ptr<const lbo::Cells> shared;
+  {
+    Registry& r = TheRegistry();
+    std::lock_guard<std::mutex> guard(r.Lock);
+    const Shared* e = EntryOf(r, input, g);
+    if (!e || !e->Cells)
+    {
+      return false;
+    }
+    const lbo::CellOptions& o = e->CellOptions;
+    // Exact comparisons: the cells are reused only for the very settings and normals.
+    if (o.Method != options.Method || o.Radius != options.Radius ||
+      o.RadiusFactor != options.RadiusFactor || (options.Couplings && !o.Couplings) ||
+      e->CellNormals.cols() != g.Normals.cols() ||
+      std::memcmp(e->CellNormals.data(), g.Normals.data(),
+        sizeof(double) * static_cast<std::size_t>(g.Normals.size())) != 0)
+    {
+      return false;
+    }
+    shared = e->Cells;
+  }
+  cells.Area = shared->Area;
+  cells.Boundary = shared->Boundary;
+  if (options.Couplings)
+  {
+    cells.Offsets = shared->Offsets;
+    cells.Neighbor = shared->Neighbor;
+    cells.Coupling = shared->Coupling;
+  }
+  return true;
+}
+
+void ShareCells(vtkPointSet* input, const Geometry& g, const lbo::CellOptions& options,
+  std::shared_ptr<const lbo::Cells> cells)
+{
+  std::shared_ptr<const lbo::Cells> released; // freed after the lock
+  Registry& r = TheRegistry();
+  std::lock_guard<std::mutex> guard(r.Lock);
+  if (Shared* e = EntryOf(r, input, g))
+  {
+    released = std::move(e->Cells);
+    e->Cells = std::move(cells);
+    e->CellOptions = options;
+    e->CellNormals = g.Normals;
+  }
 }
 
 bool OwnCloud(vtkAlgorithm* self, Geometry& g)

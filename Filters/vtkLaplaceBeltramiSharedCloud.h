@@ -15,6 +15,12 @@
  * (detaching degenerate points) first builds its own (OwnCloud). Distributed pieces
  * (InPiece.Depth > 0) neither share nor take.
  *
+ * The cells (lboCells.h) computed on the shared structures are shared with them, for the
+ * filters downstream that compute cells with the same AreaMethod, Radius and RadiusFactor from
+ * the same normals (compared value by value): they are computed with their couplings there, so
+ * that AreaElements' cells serve a finite-volume operator downstream (the areas and boundary
+ * flags do not depend on the couplings).
+ *
  * Memory: one set per array, for at most MaxSharedClouds arrays at a time (the oldest is
  * dropped). A set is released when its array is deleted or modified (observers of its DeleteEvent
  * and ModifiedEvent: nothing is written into the array or its information, so its MTime and the
@@ -40,6 +46,19 @@ bool TakeSharedCloud(vtkAlgorithm* self, vtkPointSet* input, int numberOfNeighbo
 
 /// Attaches g's structures (just built by PrepareCloud) to the input's points.
 void ShareCloud(vtkPointSet* input, int numberOfNeighbors, const Geometry& g);
+
+/// Whether g's merged cloud is the one shared on the input's points.
+bool SharesCloud(vtkPointSet* input, const Geometry& g);
+
+/// The cells shared with g's merged cloud on the input's points, computed with g.Normals and the
+/// options' Method, Radius and RadiusFactor (and couplings when the options ask for them; the
+/// couplings are left out when they do not); false when there are none.
+bool TakeSharedCells(
+  vtkPointSet* input, const Geometry& g, const lbo::CellOptions& options, lbo::Cells& cells);
+
+/// Leaves `cells`, computed on g's shared merged cloud with g.Normals and `options`, with it.
+void ShareCells(vtkPointSet* input, const Geometry& g, const lbo::CellOptions& options,
+  std::shared_ptr<const lbo::Cells> cells);
 
 /// Before a change to g's merged cloud: when it is shared, replaces it with one of its own, built
 /// as PrepareCloud built it. False when that was cancelled.

@@ -90,10 +90,34 @@ std::string ComputeCells(vtkLaplaceBeltramiAlgorithm* self, vtkPointSet* input, 
     EnsureNormals(self, input, g);
     self->SetProgressText("cells");
     self->UpdateProgress(0.3);
-    cells = g.Cloud->ComputeCells(g.Normals, options);
-    if (self->GetAbortExecute())
+    // On the structures shared along a chain the cells are taken from a filter upstream, or
+    // computed with their couplings and shared (vtkLaplaceBeltramiSharedCloud.h).
+    const bool shared = pass == 0 && SharesCloud(input, g);
+    if (!shared || !TakeSharedCells(input, g, options, cells))
     {
-      return {};
+      lbo::CellOptions computed = options;
+      computed.Couplings = couplings || shared;
+      auto full = std::make_shared<lbo::Cells>(g.Cloud->ComputeCells(g.Normals, computed));
+      if (self->GetAbortExecute())
+      {
+        return {};
+      }
+      if (shared)
+      {
+        ShareCells(input, g, computed, full);
+        cells.Area = full->Area;
+        cells.Boundary = full->Boundary;
+        if (couplings)
+        {
+          cells.Offsets = full->Offsets;
+          cells.Neighbor = full->Neighbor;
+          cells.Coupling = full->Coupling;
+        }
+      }
+      else
+      {
+        cells = std::move(*full);
+      }
     }
     const std::vector<lbo::Index> degenerate =
       lbo::DegenerateCells(cells.Area, g.Cloud->GetSpacing(), g.Merged->GetTolerance());
