@@ -4,13 +4,15 @@
 // bit for bit, the arrays of each filter run alone on a copy of its input (new points, so built
 // anew); the structures are offered only for the same, unchanged points and NumberOfNeighbors;
 // after the points change, the chain gives the arrays of a computation on the changed points;
-// sharing leaves the points' MTime alone, so the pipeline does not run again.
+// sharing leaves the points' MTime alone, so the pipeline does not run again; the cells are
+// offered for the same settings and normals only.
 #include "TestLaplaceBeltramiCloud.h"
 
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiNormals.h"
 #include "vtkLaplaceBeltramiOperator.h"
 #include "vtkLaplaceBeltramiSharedCloud.h"
+#include "vtkLaplaceBeltramiStages.h"
 
 #include "vtkDataArray.h"
 
@@ -123,6 +125,25 @@ bool Run()
   vtkNew<vtkPolyData> copy;
   copy->DeepCopy(cloud);
   LB_CHECK(!Offered(op, copy, op->GetNumberOfNeighbors()));
+
+  // AreaElements' cells, with their couplings, offered for the Operator's settings and normals
+  // only.
+  {
+    namespace internals = vtkLaplaceBeltramiInternals;
+    internals::Geometry g;
+    LB_CHECK(internals::TakeSharedCloud(op, op->GetOutput(), op->GetNumberOfNeighbors(), g));
+    internals::EnsureNormals(op, op->GetOutput(), g); // the input's, as the Operator took them
+    lbo::CellOptions options = internals::CellOptionsOf(op);
+    options.Couplings = true;
+    lbo::Cells cells;
+    LB_CHECK(internals::TakeSharedCells(op->GetOutput(), g, options, cells));
+    LB_CHECK(!cells.Coupling.empty() && cells.Area.size() == static_cast<std::size_t>(g.Size()));
+    options.RadiusFactor *= 2.0;
+    LB_CHECK(!internals::TakeSharedCells(op->GetOutput(), g, options, cells));
+    options = internals::CellOptionsOf(op);
+    g.Normals.col(0) = -g.Normals.col(0);
+    LB_CHECK(!internals::TakeSharedCells(op->GetOutput(), g, options, cells));
+  }
 
   // Sharing changes nothing the pipeline sees: the points keep their MTime, and a second Update
   // runs nothing.
