@@ -82,7 +82,9 @@ void NeighborSearch::Nearest(
 void NeighborSearch::WithinRadius2(
   const Eigen::Vector3d& q, double r2, std::vector<Index>& ids, std::vector<double>& dist2) const
 {
-  std::vector<std::pair<std::size_t, double>> matches;
+  // One buffer per thread, kept between queries: a stage's million queries then allocate and
+  // grow it once instead of each time (nanoflann clears it first).
+  thread_local std::vector<std::pair<std::size_t, double>> matches;
   nanoflann::SearchParams params;
   params.sorted = false;
   this->Tree->Kd.radiusSearch(q.data(), r2, matches, params);

@@ -330,6 +330,50 @@ void OnProgress(vtkObject* caller, unsigned long, void* clientData, void*)
   }
 }
 
+// The chain's stage table: every filter's stages as its progress reports them (the progress text
+// and value at which a stage starts), with the CPU time (both threads) and wall time of each.
+struct StageClock
+{
+  struct Stage
+  {
+    std::string Name;
+    double Cpu = 0.0, Wall = 0.0;
+  };
+  std::vector<Stage> Stages;
+  std::string Current;
+  double CpuStart = 0.0;
+  std::chrono::steady_clock::time_point WallStart;
+
+  void Mark(const std::string& name)
+  {
+    const double cpu = CpuSeconds();
+    const auto now = std::chrono::steady_clock::now();
+    if (!this->Current.empty())
+    {
+      this->Stages.push_back({ this->Current, cpu - this->CpuStart,
+        std::chrono::duration<double>(now - this->WallStart).count() });
+    }
+    this->Current = name;
+    this->CpuStart = cpu;
+    this->WallStart = now;
+  }
+};
+
+void OnStage(vtkObject* caller, unsigned long, void* clientData, void*)
+{
+  auto* clock = static_cast<StageClock*>(clientData);
+  auto* filter = static_cast<vtkAlgorithm*>(caller);
+  const char* text = filter->GetProgressText();
+  char name[160];
+  std::snprintf(name, sizeof(name), "%s: %s at %.2f",
+    filter->GetClassName() + std::strlen("vtkLaplaceBeltrami"), text ? text : "(start)",
+    filter->GetProgress());
+  if (clock->Current != name)
+  {
+    clock->Mark(name);
+  }
+}
+
 // The chained filters on the cloud of Run, in the child process: each Update() runs one filter
 // (its input is up to date by then).
 int RunPipeline(const Settings& s, const std::string& kind, long n, int threads, long nev,
@@ -368,6 +412,15 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
 
   // The floor: the tree and the 20-NN queries on the distinct points (a unit sphere has no
   // coincident ones), with the filters' schedule, freed before the filters run.
+  StageClock clock;
+  vtkNew<vtkCallbackCommand> stages;
+  stages->SetCallback(OnStage);
+  stages->SetClientData(&clock);
+  for (vtkAlgorithm* filter : { static_cast<vtkAlgorithm*>(normals), static_cast<vtkAlgorithm*>(areas),
+         static_cast<vtkAlgorithm*>(curvature) })
+  {
+    filter->AddObserver(vtkCommand::ProgressEvent, stages);
+  }
   auto t = std::chrono::steady_clock::now();
   double cpu = CpuSeconds();
   {
@@ -385,6 +438,15 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   curvature->Update();
   const double tOperator = Seconds(t);
   const double cpuChain = CpuSeconds() - cpu;
+  clock.Mark("");
+  std::printf("%*s the chain's stages (progress text and value at their start), %ld points:\n",
+    8, "", n);
+  std::printf("%*s %-44s %8s %8s\n", 8, "", "filter: stage", "CPU s", "wall s");
+  for (const auto& stage : clock.Stages)
+  {
+    std::printf("%*s %-44s %8.2f %8.2f\n", 8, "", stage.Name.c_str(), stage.Cpu, stage.Wall);
+  }
+  std::fflush(stdout);
   const auto eigenStart = t;
   if (nev > 0)
   {
