@@ -416,8 +416,8 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   vtkNew<vtkCallbackCommand> stages;
   stages->SetCallback(OnStage);
   stages->SetClientData(&clock);
-  for (vtkAlgorithm* filter : { static_cast<vtkAlgorithm*>(normals), static_cast<vtkAlgorithm*>(areas),
-         static_cast<vtkAlgorithm*>(curvature) })
+  vtkAlgorithm* chain[] = { normals, areas, curvature };
+  for (vtkAlgorithm* filter : chain)
   {
     filter->AddObserver(vtkCommand::ProgressEvent, stages);
   }
@@ -459,8 +459,8 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
     nev > 0 ? eigen->GetOutput()->GetFieldData()->GetArray("Eigenvalues") : nullptr;
   const long count = values ? values->GetNumberOfTuples() : 0;
   const bool curved = curvature->GetOutput()->GetPointData()->GetArray("MeanCurvature") != nullptr;
-  std::vector<double> out = { tFloor, cpuFloor, cpuChain, tNormals, tAreas, curved ? tOperator : -1.0, tBuild, tEigen,
-    static_cast<double>(count) };
+  std::vector<double> out = { tFloor, cpuFloor, cpuChain, tNormals, tAreas,
+    curved ? tOperator : -1.0, tBuild, tEigen, static_cast<double>(count) };
   for (long k = 0; k < count; ++k)
   {
     out.push_back(values->GetComponent(k, 0));

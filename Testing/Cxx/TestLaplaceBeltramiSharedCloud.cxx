@@ -7,6 +7,7 @@
 // sharing leaves the points' MTime alone, so the pipeline does not run again; the cells are
 // offered for the same settings and normals only.
 #include "TestLaplaceBeltramiCloud.h"
+#include "TestLaplaceBeltramiInputs.h"
 
 #include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiNormals.h"
@@ -16,6 +17,7 @@
 
 #include "vtkDataArray.h"
 
+#include <array>
 #include <cstring>
 #include <iostream>
 #include <random>
@@ -71,7 +73,7 @@ vtkSmartPointer<vtkPolyData> Alone(vtkPolyData* input, void (*setup)(Filter*) = 
 }
 
 // A jittered sphere with a few coincident points (merged, so the map is not the identity).
-vtkSmartPointer<vtkPolyData> MakeCloud()
+vtkSmartPointer<vtkPolyData> MakeJitteredCloud()
 {
   auto cloud = MakeSphereCloud(3000);
   std::mt19937 rng(7);
@@ -101,7 +103,7 @@ bool Offered(vtkAlgorithm* self, vtkPolyData* data, int neighbors)
 
 bool Run()
 {
-  auto cloud = MakeCloud();
+  auto cloud = MakeJitteredCloud();
   vtkNew<vtkLaplaceBeltramiNormals> normals;
   normals->SetInputData(cloud);
   vtkNew<vtkLaplaceBeltramiAreaElements> areas;
@@ -115,7 +117,8 @@ bool Run()
 
   // Reuse against recomputation, filter by filter.
   LB_CHECK(SameArrays(normals->GetOutput(), Alone<vtkLaplaceBeltramiNormals>(cloud)));
-  LB_CHECK(SameArrays(areas->GetOutput(), Alone<vtkLaplaceBeltramiAreaElements>(normals->GetOutput())));
+  LB_CHECK(SameArrays(
+    areas->GetOutput(), Alone<vtkLaplaceBeltramiAreaElements>(normals->GetOutput())));
   LB_CHECK(SameArrays(op->GetOutput(), Alone(areas->GetOutput(), Curvature)));
 
   // Offered for the chain's points and NumberOfNeighbors only.
@@ -164,19 +167,48 @@ bool Run()
   curvature = op->GetOutput()->GetPointData()->GetArray("MeanCurvature");
   LB_CHECK(curvature->GetComponent(0, 0) != h0);
   LB_CHECK(Offered(op, cloud, op->GetNumberOfNeighbors())); // the chain shared them again
-  auto changed =
-    Alone(Alone<vtkLaplaceBeltramiAreaElements>(Alone<vtkLaplaceBeltramiNormals>(cloud)), Curvature);
+  auto changedNormals = Alone<vtkLaplaceBeltramiNormals>(cloud);
+  auto changed = Alone(Alone<vtkLaplaceBeltramiAreaElements>(changedNormals), Curvature);
   LB_CHECK(SameArrays(op->GetOutput(), changed));
   // The three filters alone shared theirs, and only MaxSharedClouds arrays keep them: the
   // oldest, the chain's, went.
   LB_CHECK(!Offered(op, cloud, op->GetNumberOfNeighbors()));
   return true;
 }
+
+// A filament (99 points on a line) sticking out of a sphere: AreaElements and the Operator detach
+// its points (no two-dimensional cell) on structures of their own (OwnCloud), so the shared ones
+// stay as built and the chain still equals the filters alone, bit for bit.
+bool RunFilament()
+{
+  auto sphere = MakeRandomSphereCloud(2000, 8);
+  std::vector<std::array<double, 3>> line;
+  for (int i = 1; i < 100; ++i)
+  {
+    line.push_back({ 0.0, 0.0, 1.0 + 0.02 * i });
+  }
+  auto cloud = AppendCopies(sphere, MakeCloud(line), 0, 99);
+  vtkNew<vtkLaplaceBeltramiNormals> normals;
+  normals->SetInputData(cloud);
+  vtkNew<vtkLaplaceBeltramiAreaElements> areas;
+  areas->SetInputConnection(normals->GetOutputPort());
+  vtkNew<vtkLaplaceBeltramiOperator> op;
+  op->SetInputConnection(areas->GetOutputPort());
+  Curvature(op);
+  op->Update();
+  vtkDataArray* area = areas->GetOutput()->GetPointData()->GetArray("AreaElement");
+  LB_CHECK(area && area->GetComponent(2098, 0) == 0.0); // detached
+  LB_CHECK(SameArrays(
+    areas->GetOutput(), Alone<vtkLaplaceBeltramiAreaElements>(normals->GetOutput())));
+  LB_CHECK(SameArrays(op->GetOutput(), Alone(areas->GetOutput(), Curvature)));
+  LB_CHECK(SameArrays(normals->GetOutput(), Alone<vtkLaplaceBeltramiNormals>(cloud)));
+  return true;
+}
 }
 
 int TestLaplaceBeltramiSharedCloud(int, char*[])
 {
-  if (!Run())
+  if (!Run() || !RunFilament())
   {
     return 1;
   }
