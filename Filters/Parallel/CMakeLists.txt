@@ -25,6 +25,7 @@ vtk_module_add_module(LaplaceBeltrami::FiltersParallel
   SOURCES
     vtkLaplaceBeltramiAgreedNormals.cxx
     vtkLaplaceBeltramiCommunicator.cxx
+    vtkLaplaceBeltramiGhostReach.cxx
     vtkLaplaceBeltramiMPIEigensolve.cxx
     vtkLaplaceBeltramiMPIHeat.cxx
     vtkLaplaceBeltramiRowExchange.cxx

@@ -41,8 +41,7 @@ Eigen::Vector3d GlobalCentroid(const Piece& piece, const internals::Geometry& g)
 }
 }
 
-void AgreedNormals(vtkAlgorithm* self, const Piece& piece, double rk, bool ghosts,
-  lbo::Normals& normals)
+void AgreedNormals(vtkAlgorithm* self, const Piece& piece, bool ghosts, lbo::Normals& normals)
 {
   // The filter's normal settings (the defaults, consistent orientation, but for the Normals
   // filter's own).
@@ -73,21 +72,15 @@ void AgreedNormals(vtkAlgorithm* self, const Piece& piece, double rk, bool ghost
   std::vector<int> flip(piece.Size, 1);
   if (agree)
   {
-    // Agreement: this piece's normals at its ghosts within 3 r_k of its points' box against
-    // their owners' normals.
+    // Agreement: this piece's normals at its ghosts within 3 r_k of its owned points' cells
+    // against their owners' normals.
     Stage(self, "orientation of the pieces", 0.03);
     std::vector<double> agreement(piece.Size, 0.0), all(piece.Size * piece.Size, 0.0);
+    const std::vector<char> near = NearOwnedCells(piece);
     for (vtkIdType e = 0; e < m; ++e)
     {
       const int owner = piece.ExtendedOwner[e];
-      double x[3];
-      piece.Extended->GetPoint(e, x);
-      bool near = owner != piece.Rank;
-      for (int d = 0; near && d < 3; ++d)
-      {
-        near = x[d] >= piece.Bounds[2 * d] - 3.0 * rk && x[d] <= piece.Bounds[2 * d + 1] + 3.0 * rk;
-      }
-      if (near)
+      if (owner != piece.Rank && near[e])
       {
         agreement[owner] += normals.col(e).dot(theirs.row(e).transpose());
       }
@@ -146,6 +139,18 @@ void AgreedNormals(vtkAlgorithm* self, const Piece& piece, double rk, bool ghost
     if (owner == piece.Rank || ghosts)
     {
       normals.col(e) = flip[owner] * theirs.row(e).transpose();
+    }
+  }
+  // A far (detached) point: the normal of its nearest kept point, as its owner has it (the piece
+  // may hold that point's neighbourhood apart from the rest, oriented on its own).
+  for (vtkIdType i = 0; i < piece.Owned; ++i)
+  {
+    if (piece.Regions.Far[i])
+    {
+      const lbo::PointMap& map = piece.Cloud.Map();
+      const vtkIdType e = piece.OwnedAt[i];
+      const vtkIdType t = map.Source[map.Target[e]];
+      normals.col(e) = flip[piece.ExtendedOwner[t]] * theirs.row(t).transpose();
     }
   }
 }

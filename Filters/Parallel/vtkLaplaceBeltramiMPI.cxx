@@ -284,7 +284,6 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   Stage(self, "reach", 0.01);
   Begin(piece, controller, input);
   piece.K = Settings(self).NumberOfNeighbors;
-  const double rk = LargestReach(self, piece, piece.K);
   const vtkLaplaceBeltramiPieceSettings settings = Settings(self);
   // The operator's smoothing reaches further, by a width from the median spacing of the cloud.
   const bool smoothing = reach == Reach::Operator && settings.Smoothing;
@@ -307,17 +306,18 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
   // One piece for the normals and for the filter's run: the points within the filter's ghost
   // width. With the smoothing the normals' and the median's piece (3 r_k), then the wider one.
   const bool onePiece = reach != Reach::Normals && !smoothing;
-  if (!GrowPiece(self, what, piece, onePiece ? GhostWidth(self, reach, rk, 0.0) : 3.0 * rk,
-        onePiece))
+  const Width normalsWidth = [](double rk) { return 3.0 * rk; };
+  const Width filterWidth = [&](double rk) { return GhostWidth(self, reach, rk, 0.0); };
+  if (!GrowPiece(self, what, piece, onePiece ? filterWidth : normalsWidth, onePiece))
   {
     return 0;
   }
   WarnMerged(self, piece);
-  WarnWideBand(self, piece, rk);
+  WarnWideBand(self, piece);
   lbo::Normals normals;
   if (!useInput)
   {
-    AgreedNormals(self, piece, rk, onePiece, normals);
+    AgreedNormals(self, piece, onePiece, normals);
   }
   if (needMedian)
   {
@@ -357,7 +357,8 @@ int Prepare(vtkAlgorithm* self, const char* what, Reach reach, vtkMPIController*
     {
       source->GetPointData()->SetActiveNormals(internals::NormalsName);
     }
-    Extend(piece, source, Exchange(piece, source, GhostWidth(self, reach, rk, median)));
+    Extend(piece, source,
+      Exchange(piece, source, [&](double rk) { return GhostWidth(self, reach, rk, median); }));
     piece.Cloud = internals::Geometry();
     if (!useInput)
     {

@@ -10,12 +10,13 @@
  * nothing here communicates and the filter runs serially, exactly as without MPI.
  *
  * On distributed input every rank computes on its own (owned) points, with a layer of ghost
- * points from the other ranks within a width w of its points' bounding box, so that the values
- * on owned points equal those of the serial run on the whole cloud (to round-off):
+ * points from the other ranks within a width w of its points (per region, see "Ghost reach"
+ * below), so that the values on owned points equal those of the serial run on the whole cloud
+ * (to round-off):
  * 1. Normals: the rank's points plus ghosts within w_n = 3 r_k (r_k the largest k-th neighbour
- *    distance of any rank's owned points, reduced over the ranks: the PCA of a point needs its k
- *    nearest neighbours, whose merge and outlier decisions need theirs, and those the k-th
- *    distances of their neighbours). The consistent orientation is then made to agree across the
+ *    distance of the points in reach: the PCA of a point needs its k nearest neighbours, whose
+ *    merge and outlier decisions need theirs, and those the k-th distances of their
+ *    neighbours). The consistent orientation is then made to agree across the
  *    pieces: every rank compares its normals on the ghost points within w_n of its box with
  *    their owners' (sent by global row), and whole pieces are flipped along a spanning tree of
  *    the pieces from the piece holding the highest point (the seed of the serial orientation).
@@ -67,9 +68,37 @@
  * area; functions given per point are reduced to the distinct points as share-weighted means
  * (AddToRows). The merge warnings count the whole cloud and come once, from rank 0.
  *
- * The widths follow the largest r_k of any point: a few far points (isolated outliers) widen
- * every piece's band, so that each rank holds much of the cloud (correct, but the memory is not
- * spread); rank 0 warns then (WarnWideBand).
+ * Ghost reach (vtkLaplaceBeltramiGhostReach.cxx). Each width above is a sum of hops w(rho), each
+ * hop from a point x no longer than r_k(x) (a neighbour) or 2 delta(x) (a cell's bound), rho
+ * bounding the r_k of every point a hop starts from. rho need not be the whole cloud's largest:
+ * - Regions. A coarse grid (cells of three median r_k) holds per cell the largest r_k bound of its
+ *   points over all ranks (each point's r_k among its own rank's points: a subset's k-th
+ *   neighbour is no nearer). A cell c asks for the other ranks' points in its box grown by
+ *   w = w(rho), rho the largest bound of the cells that meet that grown box: the fixed point,
+ *   found by raising rho until no cell within w(rho) has a larger one. Why it suffices: a chain
+ *   of hops from an owned point p in c stays within the hops' sum of p; while it has gone no
+ *   further than w, each hop starts in a cell meeting the grown box, so it is at most a hop of
+ *   rho; so the whole chain, w(rho) = w, stays in the grown box, and the piece holds every point
+ *   p's values depend on, as the global width did.
+ * - Far points. A point whose r_k (exact: every rank's k nearest points merged) exceeds twice the
+ *   outlier factor (lboMerge.h) times the median r_k, with no other such point within it, is
+ *   an isolated outlier: detached, it has no cell and takes the values of its nearest kept
+ *   point. Its own hops are then only to its k nearest neighbours, within r_k of it, and every
+ *   chain from it continues from one of those. So it asks for the ball of its r_k (not its
+ *   cell's box grown by 3 r_k, which would hold much of the cloud), and about each point received
+ *   there that another rank owns, the ball of that point's own width (its cell's, above); the
+ *   points it owns have their cells' requests already. The piece then checks what this assumed:
+ *   the point detached, with k kept points within its r_k (so its k nearest distinct points and
+ *   its nearest kept point are those of the whole cloud, each with all it reaches); a far point
+ *   that fails takes its cell's width, and the piece is grown again (GrowPiece). Its normal is
+ *   its nearest kept point's as that point's owner has it (the piece may hold that point's
+ *   neighbourhood apart from the rest, oriented on its own). The chains of the other points
+ *   still count a far point's r_k in any cell they reach, so a far point next to the surface
+ *   widens the pieces about it, and only those.
+ * Far stray points thus cost their owner a few balls and the other ranks nothing. The widths
+ * stay wide where points in reach have a wide r_k: a cluster of far points, or a sparse region,
+ * widens the bands of the pieces about it, which may then hold much of the cloud (correct, but
+ * the memory is not spread); rank 0 warns then (WarnWideBand).
  *
  * Every rank ends together: before each collective the ranks decide, with one reduction of
  * their status (vtkLaplaceBeltramiCommunicator.h), whether all can go on. A run starts with the

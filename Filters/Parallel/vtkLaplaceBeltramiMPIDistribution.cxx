@@ -3,6 +3,7 @@
 
 #include "vtkLaplaceBeltramiCommunicator.h"
 #include "vtkLaplaceBeltramiMPI.h"
+#include "vtkLaplaceBeltramiPiece.h"
 
 #include "vtkObjectFactory.h"
 
@@ -18,6 +19,11 @@ vtkLaplaceBeltramiMPIDistribution::~vtkLaplaceBeltramiMPIDistribution() = defaul
 bool vtkLaplaceBeltramiMPIDistribution::EndedTogether() const
 {
   return this->Ranks && this->Ranks->Ended();
+}
+
+vtkIdType vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount()
+{
+  return vtkLaplaceBeltramiMPI::detail::LastGhostCount();
 }
 
 bool vtkLaplaceBeltramiMPIDistribution::Run(vtkAlgorithm* self, const char* what, Reach reach,

@@ -54,6 +54,10 @@ public:
     int& status, const char* why) override;
   bool EndedTogether() const override;
 
+  /// The number of ghost points (other ranks' points) that this process's piece held in the last
+  /// distributed run, for tests and benchmarks that measure how far the ghost bands spread.
+  static vtkIdType GetLastGhostCount();
+
 protected:
   vtkLaplaceBeltramiMPIDistribution();
   ~vtkLaplaceBeltramiMPIDistribution() override;

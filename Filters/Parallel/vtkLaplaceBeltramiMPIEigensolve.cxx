@@ -336,7 +336,7 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
       Piece piece;
       Begin(piece, controller, input);
       piece.K = Settings(self).NumberOfNeighbors;
-      if (!GrowPiece(self, what, piece, 3.0 * LargestReach(self, piece, piece.K), false))
+      if (!GrowPiece(self, what, piece, [](double rk) { return 3.0 * rk; }, false))
       {
         return 0;
       }

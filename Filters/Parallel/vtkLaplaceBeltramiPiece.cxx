@@ -3,8 +3,9 @@
 // rows, the whole cloud's centre), the exchange that extends it by the other ranks' points within
 // a ghost width (Source, Exchange, Extend), the filter's serial run on it (RunOnPiece, GrowPiece)
 // and the restriction of that run's output to the owned points (Restrict); and the ghost-width
-// policy: the width each filter's reach needs (Settings, LargestReach, GhostWidth) and the warning
-// when a few far points make it wide (WarnWideBand). vtkLaplaceBeltramiMPI.h explains the widths.
+// policy: the width each filter's reach needs for a region's largest r_k (Settings, GhostWidth;
+// the regions in vtkLaplaceBeltramiGhostReach.cxx) and the warning when a few far points make it
+// wide (WarnWideBand). vtkLaplaceBeltramiMPI.h explains the widths.
 #include "vtkLaplaceBeltramiPiece.h"
 
 #include "vtkLaplaceBeltramiRequest.h"
@@ -15,7 +16,6 @@
 #include "lboNeighbors.h"
 
 #include "vtkDataObject.h"
-#include "vtkDistributedPointCloudFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -168,29 +168,6 @@ void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input)
     std::pow(all[3] + all[0], 2) + std::pow(all[4] + all[1], 2) + std::pow(all[5] + all[2], 2));
 }
 
-double LargestReach(vtkAlgorithm* self, const Piece& piece, int k)
-{
-  double local = 0.0;
-  if (piece.Owned > k)
-  {
-    lbo::Points points(3, piece.Owned);
-    for (vtkIdType i = 0; i < piece.Owned; ++i)
-    {
-      double x[3];
-      OwnedPoint(piece, i, x);
-      points.col(i) =
-        Eigen::Vector3d(x[0] - piece.Bounds[0], x[1] - piece.Bounds[2], x[2] - piece.Bounds[4]);
-    }
-    const lbo::NeighborSearch search(points);
-    local = lbo::LargestKthDistance(search, k, internals::MakeSchedule(self));
-  }
-  else if (piece.Owned > 0)
-  {
-    local = piece.Diagonal;
-  }
-  return std::min(piece.AllMax(local), piece.Diagonal);
-}
-
 vtkSmartPointer<vtkPolyData> Source(const Piece& piece, vtkPointData* extra, bool inputArrays)
 {
   auto source = vtkSmartPointer<vtkPolyData>::New();
@@ -257,17 +234,10 @@ vtkSmartPointer<vtkPolyData> Source(const Piece& piece, vtkPointData* extra, boo
   return source;
 }
 
-vtkSmartPointer<vtkPolyData> Exchange(const Piece& piece, vtkPolyData* source, double width)
+vtkIdType& LastGhostCount()
 {
-  double box[6];
-  for (int d = 0; d < 3; ++d)
-  {
-    box[2 * d] = piece.Owned > 0 ? piece.Bounds[2 * d] - width : 1.0;
-    box[2 * d + 1] = piece.Owned > 0 ? piece.Bounds[2 * d + 1] + width : -1.0;
-  }
-  auto received = vtkSmartPointer<vtkPolyData>::New();
-  vtkDistributedPointCloudFilter::GetPointsInsideBounds(piece.Controller, source, received, box);
-  return received;
+  static vtkIdType count = 0;
+  return count;
 }
 
 void Extend(Piece& piece, vtkPolyData* source, vtkPolyData* received)
@@ -364,6 +334,7 @@ void Extend(Piece& piece, vtkPolyData* source, vtkPolyData* received)
   {
     piece.Extended->GetFieldData()->ShallowCopy(piece.Input->GetFieldData());
   }
+  LastGhostCount() = m - piece.Owned;
 }
 
 void Restrict(const Piece& piece, vtkPointSet* extendedOutput,
@@ -471,19 +442,43 @@ double GhostWidth(vtkAlgorithm* self, Reach reach, double rk, double median)
   return width;
 }
 
-int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, bool inputArrays)
+int GrowPiece(
+  vtkAlgorithm* self, const char* what, Piece& piece, const Width& width, bool inputArrays)
 {
   Stage(self, "ghost points", 0.02);
-  vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr, inputArrays);
-  Extend(piece, source, Exchange(piece, source, width));
-  int status = 1;
-  auto cloud = [&]() -> int
+  if (!piece.Regions.Mapped)
   {
-    const Scope scope(0.0, piece.Center);
-    return internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status);
-  };
-  const int ok = piece.Owned == 0 || Local(self, what, cloud);
-  return Proceed(self, what, "piece", ok) ? 1 : 0;
+    MapReach(self, piece);
+  }
+  vtkSmartPointer<vtkPolyData> source = Source(piece, nullptr, inputArrays);
+  for (;;)
+  {
+    Extend(piece, source, Exchange(piece, source, width));
+    int status = 1;
+    auto cloud = [&]() -> int
+    {
+      const Scope scope(0.0, piece.Center);
+      return internals::StartRequest(self, piece.Extended, piece.K, what, piece.Cloud, status);
+    };
+    const int ok = piece.Owned == 0 || Local(self, what, cloud);
+    if (!Proceed(self, what, "piece", ok))
+    {
+      return 0;
+    }
+    // A far point whose piece did not hold what its own reach assumed takes its cell's width.
+    const std::vector<double> failed = FarPointsHeld(piece);
+    if (failed.empty())
+    {
+      return 1;
+    }
+    for (vtkIdType i = 0; i < piece.Owned; ++i)
+    {
+      const double gid = static_cast<double>(piece.Gid[i]);
+      piece.Regions.Far[i] =
+        std::find(failed.begin(), failed.end(), gid) != failed.end() ? 0 : piece.Regions.Far[i];
+    }
+    MapCells(piece);
+  }
 }
 
 double WholeMedianSpacing(const Piece& piece)
@@ -503,7 +498,7 @@ double WholeMedianSpacing(const Piece& piece)
   return GlobalMedian(piece.Controller, mine);
 }
 
-void WarnWideBand(vtkAlgorithm* self, const Piece& piece, double rk)
+void WarnWideBand(vtkAlgorithm* self, const Piece& piece)
 {
   vtkIdType mine[2] = { static_cast<vtkIdType>(piece.ExtendedGid.size()) - piece.Owned,
     piece.Owned };
@@ -513,18 +508,19 @@ void WarnWideBand(vtkAlgorithm* self, const Piece& piece, double rk)
   {
     return;
   }
+  const double rk = piece.AllMax(piece.Regions.Widest);
   const double median = WholeMedianSpacing(piece);
   const double widest = rk * std::sqrt(3.14159265358979323846 / (piece.K + 0.5));
   if (piece.Rank == 0 && median > 0.0 && widest > 2.0 * lbo::OutlierFactor(piece.K) * median)
   {
     vtkWarningWithObjectMacro(self, "The pieces hold "
         << static_cast<double>(sums[0]) / static_cast<double>(sums[1])
-        << " ghost points per owned point: the ghost width follows the largest k-th neighbour "
-           "distance of any point, "
+        << " ghost points per owned point: the ghost width about some points follows their "
+           "k-th neighbour distance, up to "
         << rk << ", a spacing " << widest / median
-        << " times the median, which a few far points (isolated outliers) set. Each process then "
-           "holds much of the whole cloud, and the memory is not spread over the processes; "
-           "remove such points first.");
+        << " times the median, which points far from the rest set (a cluster of outliers, or "
+           "outliers among the surface's points). Each process then holds much of the whole "
+           "cloud, and the memory is not spread over the processes; remove such points first.");
   }
 }
 }

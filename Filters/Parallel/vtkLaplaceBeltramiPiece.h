@@ -27,8 +27,10 @@
 #include "lboSlepc.h"
 #endif
 
+#include <functional>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 class vtkAlgorithm;
@@ -59,6 +61,28 @@ struct Scope
 // The global MPI controller when it has more than one process and no piece's run is under way,
 // else null.
 vtkMPIController* Controller();
+
+// The ghost reach per region (vtkLaplaceBeltramiMPI.h, "Ghost reach"): what each rank knows of
+// the k-th neighbour distances r_k, for the widths of its requests.
+struct GhostRegions
+{
+  bool Mapped = false;
+  // The coarse grid over the whole cloud's box: cells of side Side (three median r_k: some 60
+  // points of a surface, so that a cell's width follows its own region) from Origin.
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double Side = 1.0;
+  double Median = 0.0;       // the whole cloud's median of Reach
+  std::vector<double> Reach; // per owned point: an upper bound of its r_k (exact when far)
+  std::vector<char> Far;     // per owned point: far, its requests its own (see the header)
+  // Every rank's occupied cells: the largest Reach of their points, and whether one of them is
+  // not far.
+  std::unordered_map<long long, std::pair<double, bool>> Cells;
+  std::vector<double> FarPoints; // this rank's far points: x, y, z, r_k
+  double Widest = 0.0;           // the largest r_k that set a width of the last requests
+};
+
+// A reach's width for the largest r_k of a region.
+using Width = std::function<double(double)>;
 
 // A rank's part of a distributed run: its owned points and, once extended, its piece with ghosts.
 struct Piece
@@ -97,6 +121,8 @@ struct Piece
   std::vector<double> Share;            // per owned point: its share of its distinct point
   std::vector<double> OwnedArea;        // per owned point: its area element (Share times A)
 
+  GhostRegions Regions; // MapReach: the r_k per region that set the ghost widths
+
   double AllMax(double v) const
   {
     double r = v;
@@ -132,8 +158,6 @@ void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input);
 // normals' exchanges need no input array: each array left out is one less to send per point.
 vtkSmartPointer<vtkPolyData> Source(const Piece& piece, vtkPointData* extra, bool inputArrays);
 
-// Every other rank's points within `width` of this rank's bounding box (collective).
-vtkSmartPointer<vtkPolyData> Exchange(const Piece& piece, vtkPolyData* source, double width);
 
 // piece.Extended: the owned points of `source` and the ghosts of `received`, in ascending global
 // id, with the source's arrays (helpers excluded) and the input's field data.
@@ -149,10 +173,18 @@ void Restrict(const Piece& piece, vtkPointSet* extendedOutput,
 int RunOnPiece(Piece& piece, const SerialRequest& serial, vtkInformationVector* outputVector,
   double medianSpacing, vtkSmartPointer<vtkPolyData>& result);
 
-// piece.Extended: the owned points and every other rank's points within `width` of their box,
-// with the input's arrays when `inputArrays`; and its cloud in piece.Cloud (PrepareCloud with
-// piece.K neighbours). Returns 0 on every rank after a failure on any (Proceed).
-int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, double width, bool inputArrays);
+// piece.Extended: the owned points and the other ranks' points that the `width` of their
+// regions asks for (Exchange), with the input's arrays when `inputArrays`; and its cloud in
+// piece.Cloud (PrepareCloud with piece.K neighbours). The far points whose piece did not hold
+// what their own reach assumed (FarPointsHeld) then take their cell's width, and the piece is
+// grown again. Maps the reach first (MapReach) when not yet done. Returns 0 on every rank after a
+// failure on any (Proceed).
+int GrowPiece(vtkAlgorithm* self, const char* what, Piece& piece, const Width& width,
+  bool inputArrays);
+
+// The number of ghost points of this process's last piece (Extend), for the tests and
+// benchmarks (vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount).
+vtkIdType& LastGhostCount();
 
 // The stage of a distributed run, shown beside ParaView's progress bar (before the piece's own
 // stages, which start at 0.05).
@@ -164,24 +196,51 @@ void Stage(vtkAlgorithm* self, const char* text, double progress);
 // neighbours, cells, normals, smoothing, export; the defaults for another algorithm.
 vtkLaplaceBeltramiPieceSettings Settings(vtkAlgorithm* self);
 
-// The largest k-th neighbour distance r_k of the owned points among themselves (at least the
-// distance among all points, so an upper bound), maximised over the ranks; the whole cloud's
-// diagonal when a rank has too few points to tell. The search runs on the filters' threads.
-double LargestReach(vtkAlgorithm* self, const Piece& piece, int k);
-
-// The ghost width of the filter's reach (see the header).
+// The ghost width of the filter's reach for a region whose largest r_k is `rk` (see the header).
 double GhostWidth(vtkAlgorithm* self, Reach reach, double rk, double median);
+
+// The ghost reach per region (vtkLaplaceBeltramiGhostReach.cxx).
+
+// piece.Regions: each owned point's r_k among the owned points (an upper bound: a subset's k-th
+// neighbour is no nearer; the whole cloud's diagonal on a rank of k points or fewer), the whole
+// cloud's median of those; the exact r_k (every rank's k nearest points merged) of the points
+// whose bound exceeds twice the outlier factor (lboMerge.h) times that median, far when it still
+// does and no other far point lies within it; the grid, and its cells (MapCells). The search
+// runs on the filters' threads. Collective.
+void MapReach(vtkAlgorithm* self, Piece& piece);
+
+// piece.Regions.Cells and FarPoints from the owned points' Reach and Far. Collective.
+void MapCells(Piece& piece);
+
+// The width of the cell holding x: the fixed point w = width(rho), rho the largest r_k of the
+// cells that meet the cell's box grown by w (in rho).
+double CellWidth(const GhostRegions& g, const double x[3], const Width& width, double& rho);
+
+// The other ranks' points of their `source` (Source) that this rank's regions ask for: each cell
+// holding an owned point that is not far, its box grown by its CellWidth; each far point the
+// ball of its r_k, then, about each point received within it, the ball of that point's
+// CellWidth. Collective.
+vtkSmartPointer<vtkPolyData> Exchange(Piece& piece, vtkPolyData* source, const Width& width);
+
+// Per point of piece.Extended: whether it lies within three r_k of an owned point's cell (the
+// cell's box grown by its CellWidth for 3 r_k), where the piece's normals are its own.
+std::vector<char> NearOwnedCells(const Piece& piece);
+
+// The global ids (as doubles, every rank's) of the far points whose piece (piece.Cloud) does not
+// show them detached with k kept points within their r_k, as their own reach assumes. Collective.
+std::vector<double> FarPointsHeld(const Piece& piece);
 
 // The whole cloud's median spacing: the spacings of the owned distinct points of piece.Cloud
 // gathered, then the serial Median. Collective.
 double WholeMedianSpacing(const Piece& piece);
 
-// A warning (rank 0) when the pieces' ghosts outnumber their owned points and the ghost width
-// comes from a few far points: the largest k-th neighbour distance r_k, which sets the width,
-// gives a spacing more than twice the outlier threshold (lboMerge.h OutlierFactor) times the
-// median spacing. Such points (isolated outliers, detached anyway) make every piece hold much
-// of the others, so the memory is not spread over the ranks. Collective.
-void WarnWideBand(vtkAlgorithm* self, const Piece& piece, double rk);
+// A warning (rank 0) when the pieces' ghosts outnumber their owned points and a few far points
+// set the widths: the largest r_k that set a width of any rank's requests (Regions.Widest) gives
+// a spacing more than twice the outlier threshold (lboMerge.h OutlierFactor) times the median
+// spacing. The far points that take their own reach never set one; those that cannot (a cluster
+// of them, or one whose piece did not hold what its reach assumed) make the pieces about them
+// hold much of the others, so the memory is not spread over the ranks. Collective.
+void WarnWideBand(vtkAlgorithm* self, const Piece& piece);
 
 // Row exchange (vtkLaplaceBeltramiRowExchange.cxx).
 
@@ -207,10 +266,11 @@ Eigen::MatrixXd GhostValues(const Piece& piece, const Eigen::MatrixXd& owned);
 // Agreed normals (vtkLaplaceBeltramiAgreedNormals.cxx).
 
 // The normals of the piece's points (3 x Extended) on the piece's cloud, made to agree across the
-// pieces: the owned points' columns are the serial run's normals; with `ghosts` each ghost's
-// column is its owner's, else the piece's own. Collective.
-void AgreedNormals(vtkAlgorithm* self, const Piece& piece, double rk, bool ghosts,
-  lbo::Normals& normals);
+// pieces: the owned points' columns are the serial run's normals (a far point's those of its
+// nearest kept point, sent by that point's owner); with `ghosts` each ghost's column is its
+// owner's, else the piece's own. The pieces' agreement is measured on the ghosts within three
+// r_k (their cell's) of the owned points' cells. Collective.
+void AgreedNormals(vtkAlgorithm* self, const Piece& piece, bool ghosts, lbo::Normals& normals);
 
 // The agreed normals of the piece's points (3 x Extended) as the normals of its cloud, for the
 // filter's run on the piece: computed, as in the serial run, and used as they are.

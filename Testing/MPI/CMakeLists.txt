@@ -35,6 +35,17 @@ if (LaplaceBeltrami_MPIEXEC)
   lb_add_mpi_tests(Filters TestLaplaceBeltramiMPI 1 2 3)
 endif ()
 
+# Ghost reach per region (TestLaplaceBeltramiMPIGhosts.cxx): a 200 000-point sphere with 10 far
+# stray points on 4 ranks; every rank's ghost count within 2 % of the sphere's alone, the
+# Operator's arrays equal to serial.
+add_executable(TestLaplaceBeltramiMPIGhosts TestLaplaceBeltramiMPIGhosts.cxx)
+target_link_libraries(TestLaplaceBeltramiMPIGhosts PRIVATE LaplaceBeltrami::Filters
+  LaplaceBeltrami::FiltersParallel VTK::ParallelMPI VTK::ParallelCore VTK::CommonDataModel
+  VTK::mpi)
+if (LaplaceBeltrami_MPIEXEC)
+  lb_add_mpi_tests(Ghosts TestLaplaceBeltramiMPIGhosts 4)
+endif ()
+
 # Every rank ends together (TestLaplaceBeltramiMPIFaults.cxx): a fault on one rank, injected at
 # each stage through the parallel module's test-only hook or real, ends the request on every rank
 # with one error from rank 0. The TIMEOUT is what catches a hang.

@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Ghost reach per region (vtkLaplaceBeltramiMPI.h, "Ghost reach"): a 200 000-point unit sphere
+// with 10 far stray points (at radius 10, so their k-th neighbour distance is about 9, some 450
+// times the sphere's 0.02) on the ranks of vtkLaplaceBeltramiDistribute. Checked:
+// - every rank's ghost count (vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount) within 2 %
+//   of its count for the same sphere without the strays: the strays take their own reach and
+//   widen no piece's band (with one global width every piece would hold nearly the whole
+//   sphere);
+// - the results equal serial: the Operator's Normals, AreaElement, MeanCurvature and F_Laplacian
+//   of every rank's points against rank 0's serial run, by global id (the bounds are those of
+//   TestLaplaceBeltramiMPI, 1e-12 relative: the owned points' arrays are the serial run's to
+//   round-off, the pieces seeing their points in the serial order);
+// - no wide ghost band warning (none of the ghosts outnumber the owned points).
+// Prints the ghost counts per rank.
+#include "vtkLaplaceBeltramiMPIDistribution.h"
+#include "vtkLaplaceBeltramiDistribute.h"
+#include "vtkLaplaceBeltramiOperator.h"
+
+#include "../Cxx/TestLaplaceBeltramiCloud.h"
+
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkDummyController.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMPIController.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr vtkIdType SpherePoints = 200000;
+constexpr int Strays = 10;
+const char* const Compared[] = { "Normals", "AreaElement", "MeanCurvature", "F_Laplacian" };
+
+struct WarningCatcher : public vtkCommand
+{
+  static WarningCatcher* New() { return new WarningCatcher; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Text += static_cast<const char*>(data);
+  }
+  std::string Text;
+};
+
+// The sphere, with `strays` points at radius 10 along spread directions (a Fibonacci spiral),
+// and F = x y + z^2 for the operator.
+vtkSmartPointer<vtkPolyData> MakeCloud(int strays)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphereCloud(SpherePoints);
+  vtkPoints* points = sphere->GetPoints();
+  vtkDataArray* tag = sphere->GetPointData()->GetArray("Tag");
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int s = 0; s < strays; ++s)
+  {
+    const double z = 1.0 - (2.0 * s + 1.0) / strays;
+    const double r = std::sqrt(1.0 - z * z);
+    points->InsertNextPoint(10.0 * r * std::cos(golden * s), 10.0 * r * std::sin(golden * s),
+      10.0 * z);
+    tag->InsertNextTuple1(static_cast<double>(SpherePoints + s));
+  }
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("F");
+  f->SetNumberOfTuples(points->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    f->SetValue(i, x[0] * x[1] + x[2] * x[2]);
+  }
+  sphere->GetPointData()->AddArray(f);
+  return sphere;
+}
+
+vtkSmartPointer<vtkPolyData> RunOperator(vtkPolyData* input, std::string* warnings)
+{
+  vtkNew<vtkLaplaceBeltramiOperator> op;
+  vtkNew<WarningCatcher> catcher;
+  op->AddObserver(vtkCommand::WarningEvent, catcher);
+  op->SetInputData(input);
+  op->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
+  op->Update();
+  if (warnings)
+  {
+    *warnings = catcher->Text;
+  }
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->ShallowCopy(op->GetOutput());
+  return output;
+}
+
+// The cloud from rank 0 over the ranks, and the Operator on it: this rank's piece's output and
+// ghost count.
+vtkSmartPointer<vtkPolyData> Distributed(vtkMPIController* controller, vtkPolyData* cloud,
+  vtkIdType& ghosts, std::string& warnings)
+{
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkLaplaceBeltramiDistribute> distribute;
+  distribute->SetInputData(controller->GetLocalProcessId() == 0 ? cloud : empty.Get());
+  distribute->Update();
+  vtkSmartPointer<vtkPolyData> result = RunOperator(distribute->GetOutput(), &warnings);
+  ghosts = vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount();
+  return result;
+}
+
+// max over the points of every rank |distributed - serial| / max |serial| per compared array,
+// on rank 0 (the pieces sent there; their points found by global id); -1 when one is missing.
+std::vector<double> Differences(
+  vtkMPIController* controller, vtkPolyData* serial, vtkPolyData* piece)
+{
+  const int ranks = controller->GetNumberOfProcesses();
+  std::vector<double> worst(4, 0.0);
+  if (controller->GetLocalProcessId() != 0)
+  {
+    controller->Send(piece, 0, 4711);
+    return worst;
+  }
+  for (int r = 0; r < ranks; ++r)
+  {
+    vtkSmartPointer<vtkPolyData> part = piece;
+    if (r > 0)
+    {
+      part = vtkSmartPointer<vtkPolyData>::New();
+      controller->Receive(part, r, 4711);
+    }
+    auto* ids = vtkIdTypeArray::SafeDownCast(part->GetPointData()->GetArray("GlobalPointIds"));
+    for (int a = 0; a < 4; ++a)
+    {
+      vtkDataArray* s = serial->GetPointData()->GetArray(Compared[a]);
+      vtkDataArray* d = part->GetPointData()->GetArray(Compared[a]);
+      if (!ids || !s || !d)
+      {
+        worst[a] = part->GetNumberOfPoints() > 0 ? -1.0 : worst[a];
+        continue;
+      }
+      double scale = 0.0;
+      for (int c = 0; c < s->GetNumberOfComponents(); ++c)
+      {
+        const double* range = s->GetRange(c);
+        scale = std::max({ scale, std::abs(range[0]), std::abs(range[1]) });
+      }
+      for (vtkIdType i = 0; worst[a] >= 0.0 && i < part->GetNumberOfPoints(); ++i)
+      {
+        for (int c = 0; c < s->GetNumberOfComponents(); ++c)
+        {
+          const double diff =
+            std::abs(d->GetComponent(i, c) - s->GetComponent(ids->GetValue(i), c));
+          worst[a] = std::max(worst[a], diff / (scale > 0.0 ? scale : 1.0));
+        }
+      }
+    }
+  }
+  return worst;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  vtkNew<vtkMPIController> controller;
+  controller->Initialize(&argc, &argv, 0);
+  vtkMultiProcessController::SetGlobalController(controller);
+  const int rank = controller->GetLocalProcessId();
+  const int ranks = controller->GetNumberOfProcesses();
+
+  vtkSmartPointer<vtkPolyData> plain = MakeCloud(0);
+  vtkSmartPointer<vtkPolyData> stray = MakeCloud(Strays);
+  vtkIdType plainGhosts = 0, strayGhosts = 0;
+  std::string plainWarnings, strayWarnings;
+  Distributed(controller, plain, plainGhosts, plainWarnings);
+  vtkSmartPointer<vtkPolyData> piece = Distributed(controller, stray, strayGhosts, strayWarnings);
+  const bool wide = strayWarnings.find("ghost points per owned point") != std::string::npos ||
+    plainWarnings.find("ghost points per owned point") != std::string::npos;
+
+  // The serial run, on rank 0 (a one-process controller).
+  vtkSmartPointer<vtkPolyData> serial;
+  if (rank == 0)
+  {
+    vtkNew<vtkDummyController> dummy;
+    vtkMultiProcessController::SetGlobalController(dummy);
+    serial = RunOperator(stray, nullptr);
+    vtkMultiProcessController::SetGlobalController(controller);
+  }
+  const std::vector<double> worst = Differences(controller, serial, piece);
+
+  std::vector<vtkIdType> counts(2 * ranks);
+  vtkIdType mine[2] = { plainGhosts, strayGhosts };
+  controller->AllGather(mine, counts.data(), 2);
+  vtkIdType owned = piece->GetNumberOfPoints(), strays = 0;
+  vtkDataArray* tag = piece->GetPointData()->GetArray("Tag");
+  for (vtkIdType i = 0; tag && i < owned; ++i)
+  {
+    strays += tag->GetComponent(i, 0) >= SpherePoints ? 1 : 0;
+  }
+  std::vector<vtkIdType> held(2 * ranks);
+  vtkIdType pair[2] = { owned, strays };
+  controller->AllGather(pair, held.data(), 2);
+
+  int ok = 1;
+  if (rank == 0)
+  {
+    for (int r = 0; r < ranks; ++r)
+    {
+      const double plainCount = static_cast<double>(counts[2 * r]);
+      const double change = plainCount > 0.0
+        ? std::abs(static_cast<double>(counts[2 * r + 1]) - plainCount) / plainCount
+        : (counts[2 * r + 1] == 0 ? 0.0 : 1.0);
+      std::printf("rank %d: %lld owned points (%lld strays), ghosts %lld without the strays, "
+                  "%lld with them (%.3f %%)\n",
+        r, static_cast<long long>(held[2 * r]), static_cast<long long>(held[2 * r + 1]),
+        static_cast<long long>(counts[2 * r]), static_cast<long long>(counts[2 * r + 1]),
+        100.0 * change);
+      ok = ok && change <= 0.02;
+    }
+    std::printf("against serial: Normals %.2e, AreaElement %.2e, MeanCurvature %.2e, "
+                "F_Laplacian %.2e; wide ghost band warned: %s\n",
+      worst[0], worst[1], worst[2], worst[3], wide ? "yes" : "no");
+    for (const double w : worst)
+    {
+      ok = ok && w >= 0.0 && w <= 1e-12;
+    }
+    ok = ok && !wide;
+    if (ranks > 1)
+    {
+      // Every rank holds sphere points and ghosts: the check compares bands, not empty pieces.
+      for (int r = 0; r < ranks; ++r)
+      {
+        ok = ok && counts[2 * r] > 0 && held[2 * r] > 0;
+      }
+    }
+    std::printf("%s\n", ok ? "passed" : "FAILED");
+  }
+  controller->Broadcast(&ok, 1, 0);
+  vtkMultiProcessController::SetGlobalController(nullptr);
+  controller->Finalize();
+  return ok ? 0 : 1;
+}
