@@ -397,9 +397,10 @@ void MapReach(vtkAlgorithm* self, Piece& piece)
     std::nth_element(merged.begin(), merged.begin() + (k - 1), merged.end());
     // (Raised by 1e-9 of itself, over the round-off of the distances from shifted coordinates, so
     // that its ball holds its k-th neighbour.)
-    const double exact = merged[k - 1] * (1.0 + 1e-9);
+    const double exact = merged[k - 1];
     const vtkIdType i = candidates[c];
-    g.Reach[i] = exact < std::numeric_limits<double>::max() ? std::min(exact, g.Reach[i]) : g.Reach[i];
+    g.Reach[i] = (exact < std::numeric_limits<double>::max() ? std::min(exact, g.Reach[i])
+                                                             : g.Reach[i]) * (1.0 + 1e-9);
     if (g.Reach[i] > far)
     {
       g.Far[i] = 1;
@@ -428,7 +429,7 @@ void MapReach(vtkAlgorithm* self, Piece& piece)
       }
     }
   }
-  // The grid: cells of three median r_k over the whole cloud's box.
+  // The grid: cells of three to six median r_k over the whole cloud's box.
   double mineBox[6] = { -piece.Bounds[0], -piece.Bounds[2], -piece.Bounds[4], piece.Bounds[1],
     piece.Bounds[3], piece.Bounds[5] };
   if (piece.Owned == 0)
@@ -437,14 +438,19 @@ void MapReach(vtkAlgorithm* self, Piece& piece)
   }
   double box[6];
   piece.Controller->AllReduce(mineBox, box, 6, vtkCommunicator::MAX_OP);
+  // A power of two, and the origin on its multiples: the same lattice of cells whatever the
+  // box (a few far points) and small changes of the median.
   double extent = 0.0;
   for (int d = 0; d < 3; ++d)
   {
-    g.Origin[d] = -box[d];
     extent = std::max(extent, box[3 + d] + box[d]);
   }
-  g.Side = std::max(3.0 * g.Median, extent / static_cast<double>(Span - 2));
-  g.Side = g.Side > 0.0 ? g.Side : 1.0;
+  g.Side = std::max(3.0 * g.Median, extent / static_cast<double>(Span - 4));
+  g.Side = g.Side > 0.0 && std::isfinite(g.Side) ? std::exp2(std::ceil(std::log2(g.Side))) : 1.0;
+  for (int d = 0; d < 3; ++d)
+  {
+    g.Origin[d] = std::floor(-box[d] / g.Side) * g.Side;
+  }
   MapCells(piece);
 }
 
@@ -643,22 +649,45 @@ std::vector<double> FarPointsHeld(const Piece& piece)
     {
       continue;
     }
-    // Detached, and k kept points within its r_k (so its k nearest distinct points and its
-    // nearest kept one are there, with all that their decisions reach).
+    // Detached, and k distinct points within its r_k besides it, one of them kept: then its k
+    // nearest distinct points and its nearest kept point are within the ball, which holds all
+    // the whole cloud's points there, each with all that its decisions reach. Distinct: the
+    // kept points by their group (Target), the detached ones unless within 1e-6 r_k of another
+    // (coincident points are closer than 1e-6 times their spacing, below r_k here).
     const lbo::PointMap& map = piece.Cloud.Map();
     const vtkIdType e = piece.OwnedAt[i];
     double x[3];
     OwnedPoint(piece, i, x);
-    vtkIdType kept = 0;
-    for (lbo::Index d = 0; map.Share[e] == 0.0 && d < map.Size(); ++d)
+    const double r2 = g.Reach[i] * g.Reach[i];
+    const double close2 = 1e-12 * r2;
+    std::vector<lbo::Index> groups;
+    std::vector<Eigen::Vector3d> detached;
+    for (vtkIdType y = 0; map.Share[e] == 0.0 && y < piece.Extended->GetNumberOfPoints(); ++y)
     {
-      double y[3];
-      piece.Extended->GetPoint(map.Source[d], y);
-      const double d2 =
-        (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
-      kept += d2 <= g.Reach[i] * g.Reach[i] ? 1 : 0;
+      Eigen::Vector3d p;
+      piece.Extended->GetPoint(y, p.data());
+      if (y == e || (p - Eigen::Vector3d(x[0], x[1], x[2])).squaredNorm() > r2)
+      {
+        continue;
+      }
+      if (map.Share[y] > 0.0)
+      {
+        groups.push_back(map.Target[y]);
+        continue;
+      }
+      bool apart = true;
+      for (const Eigen::Vector3d& q : detached)
+      {
+        apart = apart && (p - q).squaredNorm() > close2;
+      }
+      if (apart)
+      {
+        detached.push_back(p);
+      }
     }
-    if (kept < piece.K)
+    std::sort(groups.begin(), groups.end());
+    groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+    if (groups.empty() || groups.size() + detached.size() < static_cast<std::size_t>(piece.K))
     {
       failed.push_back(static_cast<double>(piece.Gid[i]));
     }

@@ -67,8 +67,9 @@ vtkMPIController* Controller();
 struct GhostRegions
 {
   bool Mapped = false;
-  // The coarse grid over the whole cloud's box: cells of side Side (three median r_k: some 60
-  // points of a surface, so that a cell's width follows its own region) from Origin.
+  // The coarse grid over the whole cloud's box: cells of side Side (the power of two from three
+  // to six median r_k: some 60 to 240 points of a surface, few enough that a cell's width
+  // follows its own region) from Origin, a multiple of Side.
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double Side = 1.0;
   double Median = 0.0;       // the whole cloud's median of Reach

@@ -42,8 +42,14 @@ add_executable(TestLaplaceBeltramiMPIGhosts TestLaplaceBeltramiMPIGhosts.cxx)
 target_link_libraries(TestLaplaceBeltramiMPIGhosts PRIVATE LaplaceBeltrami::Filters
   LaplaceBeltrami::FiltersParallel VTK::ParallelMPI VTK::ParallelCore VTK::CommonDataModel
   VTK::mpi)
+# vtkLaplaceBeltramiMPIDistribution.h (the ghost count) includes the core's headers.
+target_include_directories(TestLaplaceBeltramiMPIGhosts PRIVATE
+  $<TARGET_PROPERTY:LaplaceBeltramiCore,INTERFACE_INCLUDE_DIRECTORIES>)
+# About a minute on 2 loaded cores (4 ranks, a serial run of the 200 000 points): label Long, so
+# that CI's second pass (the STDThread back-end) skips it.
 if (LaplaceBeltrami_MPIEXEC)
   lb_add_mpi_tests(Ghosts TestLaplaceBeltramiMPIGhosts 4)
+  set_tests_properties(MPI.Ghosts.4 PROPERTIES LABELS "MPI;Long")
 endif ()
 
 # Every rank ends together (TestLaplaceBeltramiMPIFaults.cxx): a fault on one rank, injected at

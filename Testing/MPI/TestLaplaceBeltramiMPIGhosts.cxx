@@ -98,18 +98,59 @@ vtkSmartPointer<vtkPolyData> RunOperator(vtkPolyData* input, std::string* warnin
   return output;
 }
 
-// The cloud from rank 0 over the ranks, and the Operator on it: this rank's piece's output and
-// ghost count.
-vtkSmartPointer<vtkPolyData> Distributed(vtkMPIController* controller, vtkPolyData* cloud,
-  vtkIdType& ghosts, std::string& warnings)
+// The cloud from rank 0 over the ranks (vtkLaplaceBeltramiDistribute).
+vtkSmartPointer<vtkPolyData> Distribute(vtkMPIController* controller, vtkPolyData* cloud)
 {
   vtkNew<vtkPolyData> empty;
   vtkNew<vtkLaplaceBeltramiDistribute> distribute;
   distribute->SetInputData(controller->GetLocalProcessId() == 0 ? cloud : empty.Get());
   distribute->Update();
-  vtkSmartPointer<vtkPolyData> result = RunOperator(distribute->GetOutput(), &warnings);
-  ghosts = vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount();
-  return result;
+  auto piece = vtkSmartPointer<vtkPolyData>::New();
+  piece->ShallowCopy(distribute->GetOutput());
+  return piece;
+}
+
+// The piece without its strays (Tag >= SpherePoints), its arrays and global ids kept: the same
+// partition of the sphere's points.
+vtkSmartPointer<vtkPolyData> WithoutStrays(vtkPolyData* piece)
+{
+  vtkDataArray* tag = piece->GetPointData()->GetArray("Tag");
+  std::vector<vtkIdType> kept;
+  for (vtkIdType i = 0; i < piece->GetNumberOfPoints(); ++i)
+  {
+    if (tag->GetComponent(i, 0) < SpherePoints)
+    {
+      kept.push_back(i);
+    }
+  }
+  auto plain = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(piece->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(static_cast<vtkIdType>(kept.size()));
+  vtkPointData* from = piece->GetPointData();
+  for (std::size_t j = 0; j < kept.size(); ++j)
+  {
+    points->SetPoint(static_cast<vtkIdType>(j), piece->GetPoint(kept[j]));
+  }
+  plain->SetPoints(points);
+  for (int a = 0; a < from->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = from->GetAbstractArray(a);
+    vtkSmartPointer<vtkAbstractArray> to = vtk::TakeSmartPointer(array->NewInstance());
+    to->SetName(array->GetName());
+    to->SetNumberOfComponents(array->GetNumberOfComponents());
+    to->SetNumberOfTuples(static_cast<vtkIdType>(kept.size()));
+    for (std::size_t j = 0; j < kept.size(); ++j)
+    {
+      to->SetTuple(static_cast<vtkIdType>(j), kept[j], array);
+    }
+    plain->GetPointData()->AddArray(to);
+  }
+  if (from->GetGlobalIds())
+  {
+    plain->GetPointData()->SetActiveGlobalIds(from->GetGlobalIds()->GetName());
+  }
+  return plain;
 }
 
 // max over the points of every rank |distributed - serial| / max |serial| per compared array,
@@ -171,12 +212,14 @@ int main(int argc, char* argv[])
   const int rank = controller->GetLocalProcessId();
   const int ranks = controller->GetNumberOfProcesses();
 
-  vtkSmartPointer<vtkPolyData> plain = MakeCloud(0);
+  // The cloud with its strays spread over the ranks; the same pieces without the strays.
   vtkSmartPointer<vtkPolyData> stray = MakeCloud(Strays);
-  vtkIdType plainGhosts = 0, strayGhosts = 0;
+  vtkSmartPointer<vtkPolyData> strayPiece = Distribute(controller, stray);
   std::string plainWarnings, strayWarnings;
-  Distributed(controller, plain, plainGhosts, plainWarnings);
-  vtkSmartPointer<vtkPolyData> piece = Distributed(controller, stray, strayGhosts, strayWarnings);
+  RunOperator(WithoutStrays(strayPiece), &plainWarnings);
+  const vtkIdType plainGhosts = vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount();
+  vtkSmartPointer<vtkPolyData> piece = RunOperator(strayPiece, &strayWarnings);
+  const vtkIdType strayGhosts = vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount();
   const bool wide = strayWarnings.find("ghost points per owned point") != std::string::npos ||
     plainWarnings.find("ghost points per owned point") != std::string::npos;
 
