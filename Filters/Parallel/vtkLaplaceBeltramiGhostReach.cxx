@@ -304,6 +304,32 @@ double LargestNear(const GhostRegions& g, const int index[3], double w)
   }
   return largest;
 }
+// piece.Regions' grid: cells of three to six median r_k over the whole cloud's box. Collective.
+void Grid(Piece& piece)
+{
+  GhostRegions& g = piece.Regions;
+  double mineBox[6] = { -piece.Bounds[0], -piece.Bounds[2], -piece.Bounds[4], piece.Bounds[1],
+    piece.Bounds[3], piece.Bounds[5] };
+  if (piece.Owned == 0)
+  {
+    std::fill(mineBox, mineBox + 6, -VTK_DOUBLE_MAX);
+  }
+  double box[6];
+  piece.Controller->AllReduce(mineBox, box, 6, vtkCommunicator::MAX_OP);
+  // A power of two, and the origin on its multiples: the same lattice of cells whatever the
+  // box (a few far points) and small changes of the median.
+  double extent = 0.0;
+  for (int d = 0; d < 3; ++d)
+  {
+    extent = std::max(extent, box[3 + d] + box[d]);
+  }
+  g.Side = std::max(3.0 * g.Median, extent / static_cast<double>(Span - 4));
+  g.Side = g.Side > 0.0 && std::isfinite(g.Side) ? std::exp2(std::ceil(std::log2(g.Side))) : 1.0;
+  for (int d = 0; d < 3; ++d)
+  {
+    g.Origin[d] = std::floor(-box[d] / g.Side) * g.Side;
+  }
+}
 }
 
 void MapReach(vtkAlgorithm* self, Piece& piece)
@@ -322,20 +348,66 @@ void MapReach(vtkAlgorithm* self, Piece& piece)
       Eigen::Vector3d(x[0] - piece.Bounds[0], x[1] - piece.Bounds[2], x[2] - piece.Bounds[4]);
   }
   std::unique_ptr<lbo::NeighborSearch> search;
+  if (piece.Owned > 0)
+  {
+    search.reset(new lbo::NeighborSearch(points));
+  }
+  // The grid from the median of every 16th point's r_k among its rank's points.
+  std::vector<double> sample;
+  std::vector<lbo::Index> ids;
+  std::vector<double> d2;
+  for (vtkIdType i = 0; piece.Owned > k && i < piece.Owned; i += 16)
+  {
+    search->Nearest(points.col(i), k + 1, ids, d2);
+    sample.push_back(std::sqrt(d2.back()));
+  }
+  g.Median = GlobalMedian(piece.Controller, sample);
+  Grid(piece);
   if (piece.Owned > k)
   {
-    search.reset(new lbo::NeighborSearch(points));
-    const lbo::KnnGraph graph = lbo::BuildKnnGraph(*search, k, internals::MakeSchedule(self));
+    // Per cell, a point with k others closer than the cell's largest r_k so far is only
+    // counted (its bound that largest), else searched: the cells' largest are exact.
+    std::vector<std::pair<long long, vtkIdType>> byCell(piece.Owned);
     for (vtkIdType i = 0; i < piece.Owned; ++i)
     {
-      g.Reach[i] = std::sqrt(graph.FarthestDist2(i));
+      double x[3];
+      OwnedPoint(piece, i, x);
+      int index[3];
+      byCell[i] = { CellOf(g, x, index), i };
     }
+    std::sort(byCell.begin(), byCell.end());
+    std::vector<vtkIdType> starts;
+    for (vtkIdType j = 0; j < piece.Owned; ++j)
+    {
+      if (j == 0 || byCell[j].first != byCell[j - 1].first)
+      {
+        starts.push_back(j);
+      }
+    }
+    starts.push_back(piece.Owned);
+    const lbo::ParallelFor pfor = internals::MakeSchedule(self);
+    pfor(static_cast<lbo::Index>(starts.size()) - 1, [&](lbo::Index begin, lbo::Index end) {
+      std::vector<lbo::Index> near;
+      std::vector<double> near2;
+      for (lbo::Index c = begin; c < end; ++c)
+      {
+        double largest = 0.0;
+        for (vtkIdType j = starts[c]; j < starts[c + 1]; ++j)
+        {
+          const vtkIdType i = byCell[j].second;
+          if (largest > 0.0 && search->CountCloser(points.col(i), largest, k + 1) > k)
+          {
+            g.Reach[i] = std::sqrt(largest);
+            continue;
+          }
+          search->Nearest(points.col(i), k + 1, near, near2);
+          largest = std::max(largest, near2.back());
+          g.Reach[i] = std::sqrt(near2.back());
+        }
+      }
+      return true;
+    });
   }
-  else if (piece.Owned > 0)
-  {
-    search.reset(new lbo::NeighborSearch(points));
-  }
-  g.Median = GlobalMedian(piece.Controller, g.Reach);
   // The candidates (bound beyond twice the outlier factor times the median) get their exact r_k:
   // every rank's k nearest owned points to each, merged.
   const double far = 2.0 * lbo::OutlierFactor(k) * g.Median;
@@ -428,28 +500,6 @@ void MapReach(vtkAlgorithm* self, Piece& piece)
         }
       }
     }
-  }
-  // The grid: cells of three to six median r_k over the whole cloud's box.
-  double mineBox[6] = { -piece.Bounds[0], -piece.Bounds[2], -piece.Bounds[4], piece.Bounds[1],
-    piece.Bounds[3], piece.Bounds[5] };
-  if (piece.Owned == 0)
-  {
-    std::fill(mineBox, mineBox + 6, -VTK_DOUBLE_MAX);
-  }
-  double box[6];
-  piece.Controller->AllReduce(mineBox, box, 6, vtkCommunicator::MAX_OP);
-  // A power of two, and the origin on its multiples: the same lattice of cells whatever the
-  // box (a few far points) and small changes of the median.
-  double extent = 0.0;
-  for (int d = 0; d < 3; ++d)
-  {
-    extent = std::max(extent, box[3 + d] + box[d]);
-  }
-  g.Side = std::max(3.0 * g.Median, extent / static_cast<double>(Span - 4));
-  g.Side = g.Side > 0.0 && std::isfinite(g.Side) ? std::exp2(std::ceil(std::log2(g.Side))) : 1.0;
-  for (int d = 0; d < 3; ++d)
-  {
-    g.Origin[d] = std::floor(-box[d] / g.Side) * g.Side;
   }
   MapCells(piece);
 }

@@ -72,7 +72,7 @@ struct GhostRegions
   // follows its own region) from Origin, a multiple of Side.
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double Side = 1.0;
-  double Median = 0.0;       // the whole cloud's median of Reach
+  double Median = 0.0;       // the median r_k of every 16th point (among its rank's points)
   std::vector<double> Reach; // per owned point: an upper bound of its r_k (exact when far)
   std::vector<char> Far;     // per owned point: far, its requests its own (see the header)
   // Every rank's occupied cells: the largest Reach of their points, and whether one of them is
@@ -203,8 +203,9 @@ double GhostWidth(vtkAlgorithm* self, Reach reach, double rk, double median);
 // The ghost reach per region (vtkLaplaceBeltramiGhostReach.cxx).
 
 // piece.Regions: each owned point's r_k among the owned points (an upper bound: a subset's k-th
-// neighbour is no nearer; the whole cloud's diagonal on a rank of k points or fewer), the whole
-// cloud's median of those; the exact r_k (every rank's k nearest points merged) of the points
+// neighbour is no nearer; the whole cloud's diagonal on a rank of k points or fewer; a point
+// with k others closer than its cell's largest so far gets that largest, so that each cell's
+// largest is found at the cost of a count for most points), the median of a sample; the exact r_k (every rank's k nearest points merged) of the points
 // whose bound exceeds twice the outlier factor (lboMerge.h) times that median, far when it still
 // does and no other far point lies within it; the grid, and its cells (MapCells). The search
 // runs on the filters' threads. Collective.
