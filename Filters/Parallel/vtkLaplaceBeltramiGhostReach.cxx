@@ -426,7 +426,9 @@ void MapReach(vtkAlgorithm* self, Piece& piece)
   }
   const std::vector<double> queries = GatherAll(piece.Controller, where);
   const vtkIdType nq = static_cast<vtkIdType>(queries.size() / 3);
-  std::vector<double> nearest(nq * k, std::numeric_limits<double>::max());
+  // Twice k from each rank: enough for k distinct points among coincident copies.
+  const int m = 2 * k;
+  std::vector<double> nearest(nq * m, std::numeric_limits<double>::max());
   vtkIdType firstMine = 0;
   {
     vtkIdType count = static_cast<vtkIdType>(candidates.size());
@@ -443,14 +445,14 @@ void MapReach(vtkAlgorithm* self, Piece& piece)
       queries[3 * q + 1] - piece.Bounds[2], queries[3 * q + 2] - piece.Bounds[4]);
     std::vector<lbo::Index> ids;
     std::vector<double> d2;
-    search->Nearest(at, k + 1, ids, d2);
+    search->Nearest(at, m + 1, ids, d2);
     const bool own = q >= firstMine && q < firstMine + static_cast<vtkIdType>(candidates.size());
     int taken = 0;
-    for (std::size_t j = 0; j < ids.size() && taken < k; ++j)
+    for (std::size_t j = 0; j < ids.size() && taken < m; ++j)
     {
       if (!(own && ids[j] == candidates[q - firstMine]))
       {
-        nearest[q * k + taken++] = std::sqrt(d2[j]);
+        nearest[q * m + taken++] = std::sqrt(d2[j]);
       }
     }
   }
@@ -463,16 +465,27 @@ void MapReach(vtkAlgorithm* self, Piece& piece)
     std::vector<double> merged;
     for (int r = 0; r < piece.Size; ++r)
     {
-      merged.insert(merged.end(), everyone.begin() + (r * nq + q) * k,
-        everyone.begin() + (r * nq + q + 1) * k);
+      merged.insert(merged.end(), everyone.begin() + (r * nq + q) * m,
+        everyone.begin() + (r * nq + q + 1) * m);
     }
-    std::nth_element(merged.begin(), merged.begin() + (k - 1), merged.end());
+    // The k-th distinct distance: a distance within 1e-6 of itself of the last one counted is a
+    // copy's (coincident points are closer than 1e-6 times their spacing). Counting too few
+    // only widens the ball; too many, the piece's check (FarPointsHeld) finds.
+    std::sort(merged.begin(), merged.end());
+    double exact = std::numeric_limits<double>::max(), last = -1.0;
+    for (std::size_t j = 0, distinct = 0; j < merged.size() && distinct < std::size_t(k); ++j)
+    {
+      if (merged[j] < std::numeric_limits<double>::max() && merged[j] - last > 1e-6 * merged[j])
+      {
+        last = merged[j];
+        exact = ++distinct == std::size_t(k) ? merged[j] : exact;
+      }
+    }
     // (Raised by 1e-9 of itself, over the round-off of the distances from shifted coordinates, so
     // that its ball holds its k-th neighbour.)
-    const double exact = merged[k - 1];
     const vtkIdType i = candidates[c];
-    g.Reach[i] = (exact < std::numeric_limits<double>::max() ? std::min(exact, g.Reach[i])
-                                                             : g.Reach[i]) * (1.0 + 1e-9);
+    g.Reach[i] =
+      (exact < std::numeric_limits<double>::max() ? exact : g.Reach[i]) * (1.0 + 1e-9);
     if (g.Reach[i] > far)
     {
       g.Far[i] = 1;

@@ -538,9 +538,11 @@ bool CheckMergeWarnings(const char* shape, vtkPolyData* piece)
   const bool detached =
     text.find("2 of the 2092 points are isolated outliers") != std::string::npos &&
     text.find("the first is point 2090") != std::string::npos;
-  // The far points' r_k (at least 2, their distance to the sphere) spans the whole cloud, so
-  // every piece holds all the others' points as ghosts, more than the owned ones from 3 ranks
-  // on, and its spacing r_k sqrt(pi / 20.5) >= 0.78 is 9.9 times the median (0.079 on 2000
+  // The far points lie within the reach of the sphere's cells (on 2000 points the grid's cells
+  // are of side 1, three to six median r_k, and grown by the cells' width 3 r_k + 2 delta their
+  // boxes pass the far points' distance 2 to the sphere), so the cells about them take their r_k (at least 2: the ghost reach per region counts every r_k in reach)
+  // and those pieces hold the others' points as ghosts, more than the owned ones from 3 ranks
+  // on; that r_k's spacing r_k sqrt(pi / 20.5) >= 0.78 is 9.9 times the median (0.079 on 2000
   // points of the unit sphere), beyond twice the outlier factor 4.4: the wide band's warning.
   const int ranks = Controller->GetNumberOfProcesses();
   const bool wide = text.find("ghost points per owned point") != std::string::npos;
