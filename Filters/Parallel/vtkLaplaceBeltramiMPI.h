@@ -80,7 +80,8 @@
  *   further than w, each hop starts in a cell meeting the grown box, so it is at most a hop of
  *   rho; so the whole chain, w(rho) = w, stays in the grown box, and the piece holds every point
  *   p's values depend on, as the global width did.
- * - Far points. A point whose r_k (exact: every rank's k nearest points merged) exceeds twice the
+ * - Far points. A point whose r_k (its k-th distinct distance from every rank's 2k nearest points
+ *   merged, copies within 1e-6 counted once) exceeds twice the
  *   outlier factor (lboMerge.h) times the median r_k, with no other such point within it, is
  *   an isolated outlier: detached, it has no cell and takes the values of its nearest kept
  *   point. Its own hops are then only to its k nearest neighbours, within r_k of it, and every

@@ -205,10 +205,11 @@ double GhostWidth(vtkAlgorithm* self, Reach reach, double rk, double median);
 // piece.Regions: each owned point's r_k among the owned points (an upper bound: a subset's k-th
 // neighbour is no nearer; the whole cloud's diagonal on a rank of k points or fewer; a point
 // with k others closer than its cell's largest so far gets that largest, so that each cell's
-// largest is found at the cost of a count for most points), the median of a sample; the exact r_k (every rank's k nearest points merged) of the points
-// whose bound exceeds twice the outlier factor (lboMerge.h) times that median, far when it still
-// does and no other far point lies within it; the grid, and its cells (MapCells). The search
-// runs on the filters' threads. Collective.
+// largest is found at the cost of a count for most points) and the median of a sample; for the
+// points whose bound exceeds twice the outlier factor (lboMerge.h) times that median, their k-th
+// distinct distance (every rank's 2k nearest points merged, distances within 1e-6 of each other
+// counted once), far when it still does and no other far point lies within it; the grid, and its
+// cells (MapCells). The search runs on the filters' threads. Collective.
 void MapReach(vtkAlgorithm* self, Piece& piece);
 
 // piece.Regions.Cells and FarPoints from the owned points' Reach and Far. Collective.

@@ -6,14 +6,16 @@
 //   of its count for the same sphere without the strays: the strays take their own reach and
 //   widen no piece's band (with one global width every piece would hold nearly the whole
 //   sphere);
-// - the results equal serial: the Operator's Normals, AreaElement, MeanCurvature and F_Laplacian
-//   of every rank's points against rank 0's serial run, by global id (the bounds are those of
+// - the results equal serial: the Operator's Normals, AreaElement, MeanCurvature and F_Laplacian,
+//   and the AreaElements' Normals, AreaElement and BoundaryPoints (the filter of one piece), of
+//   every rank's points against rank 0's serial run, by global id (the bounds are those of
 //   TestLaplaceBeltramiMPI, 1e-12 relative: the owned points' arrays are the serial run's to
 //   round-off, the pieces seeing their points in the serial order);
 // - no wide ghost band warning (none of the ghosts outnumber the owned points).
-// Prints the ghost counts per rank.
+// Prints the ghost counts per rank, for both filters.
 #include "vtkLaplaceBeltramiMPIDistribution.h"
 #include "vtkLaplaceBeltramiDistribute.h"
+#include "vtkLaplaceBeltramiAreaElements.h"
 #include "vtkLaplaceBeltramiOperator.h"
 
 #include "../Cxx/TestLaplaceBeltramiCloud.h"
@@ -40,7 +42,11 @@ namespace
 {
 constexpr vtkIdType SpherePoints = 200000;
 constexpr int Strays = 10;
-const char* const Compared[] = { "Normals", "AreaElement", "MeanCurvature", "F_Laplacian" };
+// The Operator's arrays (its default smoothing: a narrow piece for the normals, then the wide
+// one), then the AreaElements' (one piece for the normals and the cells).
+const char* const Compared[] = { "Normals", "AreaElement", "MeanCurvature", "F_Laplacian",
+  "Normals", "AreaElement", "BoundaryPoints" };
+constexpr int NumberCompared = 7;
 
 struct WarningCatcher : public vtkCommand
 {
@@ -81,13 +87,25 @@ vtkSmartPointer<vtkPolyData> MakeCloud(int strays)
   return sphere;
 }
 
-vtkSmartPointer<vtkPolyData> RunOperator(vtkPolyData* input, std::string* warnings)
+// The Operator on `input`, or with `areas` the AreaElements.
+vtkSmartPointer<vtkPolyData> RunOperator(vtkPolyData* input, std::string* warnings, bool areas = false)
 {
-  vtkNew<vtkLaplaceBeltramiOperator> op;
+  vtkSmartPointer<vtkLaplaceBeltramiFilter> op;
+  if (areas)
+  {
+    op = vtkSmartPointer<vtkLaplaceBeltramiAreaElements>::New();
+  }
+  else
+  {
+    op = vtkSmartPointer<vtkLaplaceBeltramiOperator>::New();
+  }
   vtkNew<WarningCatcher> catcher;
   op->AddObserver(vtkCommand::WarningEvent, catcher);
   op->SetInputData(input);
-  op->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
+  if (!areas)
+  {
+    op->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "F");
+  }
   op->Update();
   if (warnings)
   {
@@ -155,11 +173,11 @@ vtkSmartPointer<vtkPolyData> WithoutStrays(vtkPolyData* piece)
 
 // max over the points of every rank |distributed - serial| / max |serial| per compared array,
 // on rank 0 (the pieces sent there; their points found by global id); -1 when one is missing.
-std::vector<double> Differences(
-  vtkMPIController* controller, vtkPolyData* serial, vtkPolyData* piece)
+std::vector<double> Differences(vtkMPIController* controller, vtkPolyData* serial,
+  vtkPolyData* piece, int first, int count)
 {
   const int ranks = controller->GetNumberOfProcesses();
-  std::vector<double> worst(4, 0.0);
+  std::vector<double> worst(count, 0.0);
   if (controller->GetLocalProcessId() != 0)
   {
     controller->Send(piece, 0, 4711);
@@ -174,10 +192,10 @@ std::vector<double> Differences(
       controller->Receive(part, r, 4711);
     }
     auto* ids = vtkIdTypeArray::SafeDownCast(part->GetPointData()->GetArray("GlobalPointIds"));
-    for (int a = 0; a < 4; ++a)
+    for (int a = 0; a < count; ++a)
     {
-      vtkDataArray* s = serial->GetPointData()->GetArray(Compared[a]);
-      vtkDataArray* d = part->GetPointData()->GetArray(Compared[a]);
+      vtkDataArray* s = serial->GetPointData()->GetArray(Compared[first + a]);
+      vtkDataArray* d = part->GetPointData()->GetArray(Compared[first + a]);
       if (!ids || !s || !d)
       {
         worst[a] = part->GetNumberOfPoints() > 0 ? -1.0 : worst[a];
@@ -215,30 +233,9 @@ int main(int argc, char* argv[])
   // The cloud with its strays spread over the ranks; the same pieces without the strays.
   vtkSmartPointer<vtkPolyData> stray = MakeCloud(Strays);
   vtkSmartPointer<vtkPolyData> strayPiece = Distribute(controller, stray);
-  std::string plainWarnings, strayWarnings;
-  RunOperator(WithoutStrays(strayPiece), &plainWarnings);
-  const vtkIdType plainGhosts = vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount();
-  vtkSmartPointer<vtkPolyData> piece = RunOperator(strayPiece, &strayWarnings);
-  const vtkIdType strayGhosts = vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount();
-  const bool wide = strayWarnings.find("ghost points per owned point") != std::string::npos ||
-    plainWarnings.find("ghost points per owned point") != std::string::npos;
-
-  // The serial run, on rank 0 (a one-process controller).
-  vtkSmartPointer<vtkPolyData> serial;
-  if (rank == 0)
-  {
-    vtkNew<vtkDummyController> dummy;
-    vtkMultiProcessController::SetGlobalController(dummy);
-    serial = RunOperator(stray, nullptr);
-    vtkMultiProcessController::SetGlobalController(controller);
-  }
-  const std::vector<double> worst = Differences(controller, serial, piece);
-
-  std::vector<vtkIdType> counts(2 * ranks);
-  vtkIdType mine[2] = { plainGhosts, strayGhosts };
-  controller->AllGather(mine, counts.data(), 2);
-  vtkIdType owned = piece->GetNumberOfPoints(), strays = 0;
-  vtkDataArray* tag = piece->GetPointData()->GetArray("Tag");
+  vtkSmartPointer<vtkPolyData> plainPiece = WithoutStrays(strayPiece);
+  vtkIdType owned = strayPiece->GetNumberOfPoints(), strays = 0;
+  vtkDataArray* tag = strayPiece->GetPointData()->GetArray("Tag");
   for (vtkIdType i = 0; tag && i < owned; ++i)
   {
     strays += tag->GetComponent(i, 0) >= SpherePoints ? 1 : 0;
@@ -248,37 +245,60 @@ int main(int argc, char* argv[])
   controller->AllGather(pair, held.data(), 2);
 
   int ok = 1;
-  if (rank == 0)
+  for (int areas = 0; areas < 2; ++areas)
   {
+    const char* name = areas ? "AreaElements" : "Operator";
+    std::string plainWarnings, strayWarnings;
+    RunOperator(plainPiece, &plainWarnings, areas);
+    const vtkIdType plainGhosts = vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount();
+    vtkSmartPointer<vtkPolyData> piece = RunOperator(strayPiece, &strayWarnings, areas);
+    const vtkIdType strayGhosts = vtkLaplaceBeltramiMPIDistribution::GetLastGhostCount();
+    const bool wide = strayWarnings.find("ghost points per owned point") != std::string::npos ||
+      plainWarnings.find("ghost points per owned point") != std::string::npos;
+    // The serial run, on rank 0 (a one-process controller).
+    vtkSmartPointer<vtkPolyData> serial;
+    if (rank == 0)
+    {
+      vtkNew<vtkDummyController> dummy;
+      vtkMultiProcessController::SetGlobalController(dummy);
+      serial = RunOperator(stray, nullptr, areas);
+      vtkMultiProcessController::SetGlobalController(controller);
+    }
+    const int first = areas ? 4 : 0, count = areas ? 3 : 4;
+    const std::vector<double> worst = Differences(controller, serial, piece, first, count);
+    std::vector<vtkIdType> counts(2 * ranks);
+    vtkIdType mine[2] = { plainGhosts, strayGhosts };
+    controller->AllGather(mine, counts.data(), 2);
+    if (rank != 0)
+    {
+      continue;
+    }
     for (int r = 0; r < ranks; ++r)
     {
       const double plainCount = static_cast<double>(counts[2 * r]);
       const double change = plainCount > 0.0
         ? std::abs(static_cast<double>(counts[2 * r + 1]) - plainCount) / plainCount
         : (counts[2 * r + 1] == 0 ? 0.0 : 1.0);
-      std::printf("rank %d: %lld owned points (%lld strays), ghosts %lld without the strays, "
+      std::printf("%s rank %d: %lld owned points (%lld strays), ghosts %lld without the strays, "
                   "%lld with them (%.3f %%)\n",
-        r, static_cast<long long>(held[2 * r]), static_cast<long long>(held[2 * r + 1]),
+        name, r, static_cast<long long>(held[2 * r]), static_cast<long long>(held[2 * r + 1]),
         static_cast<long long>(counts[2 * r]), static_cast<long long>(counts[2 * r + 1]),
         100.0 * change);
       ok = ok && change <= 0.02;
-    }
-    std::printf("against serial: Normals %.2e, AreaElement %.2e, MeanCurvature %.2e, "
-                "F_Laplacian %.2e; wide ghost band warned: %s\n",
-      worst[0], worst[1], worst[2], worst[3], wide ? "yes" : "no");
-    for (const double w : worst)
-    {
-      ok = ok && w >= 0.0 && w <= 1e-12;
-    }
-    ok = ok && !wide;
-    if (ranks > 1)
-    {
       // Every rank holds sphere points and ghosts: the check compares bands, not empty pieces.
-      for (int r = 0; r < ranks; ++r)
-      {
-        ok = ok && counts[2 * r] > 0 && held[2 * r] > 0;
-      }
+      ok = ok && (ranks == 1 || (counts[2 * r] > 0 && held[2 * r] > 0));
     }
+    std::printf("%s against serial:", name);
+    for (int a = 0; a < count; ++a)
+    {
+      std::printf(" %s %.2e", Compared[first + a], worst[a]);
+      ok = ok && worst[a] >= 0.0 && worst[a] <= 1e-12;
+    }
+    std::printf("; wide ghost band warned: %s\n", wide ? "yes" : "no");
+    ok = ok && !wide;
+  }
+  if (rank == 0)
+  {
     std::printf("%s\n", ok ? "passed" : "FAILED");
   }
   controller->Broadcast(&ok, 1, 0);
