@@ -122,19 +122,19 @@ bool Run()
   LB_CHECK(SameArrays(op->GetOutput(), Alone(areas->GetOutput(), Curvature)));
 
   // Offered for the chain's points and NumberOfNeighbors only.
-  LB_CHECK(Offered(op, op->GetOutput(), op->GetNumberOfNeighbors()));
-  LB_CHECK(Offered(op, cloud, op->GetNumberOfNeighbors()));
-  LB_CHECK(!Offered(op, op->GetOutput(), op->GetNumberOfNeighbors() + 1));
+  LB_CHECK(Offered(op, op->GetOutput(), op->GetNumberOfNeighborsInUse()));
+  LB_CHECK(Offered(op, cloud, op->GetNumberOfNeighborsInUse()));
+  LB_CHECK(!Offered(op, op->GetOutput(), op->GetNumberOfNeighborsInUse() + 1));
   vtkNew<vtkPolyData> copy;
   copy->DeepCopy(cloud);
-  LB_CHECK(!Offered(op, copy, op->GetNumberOfNeighbors()));
+  LB_CHECK(!Offered(op, copy, op->GetNumberOfNeighborsInUse()));
 
   // AreaElements' cells, with their couplings, offered for the Operator's settings and normals
   // only.
   {
     namespace internals = vtkLaplaceBeltramiInternals;
     internals::Geometry g;
-    LB_CHECK(internals::TakeSharedCloud(op, op->GetOutput(), op->GetNumberOfNeighbors(), g));
+    LB_CHECK(internals::TakeSharedCloud(op, op->GetOutput(), op->GetNumberOfNeighborsInUse(), g));
     internals::EnsureNormals(op, op->GetOutput(), g); // the input's, as the Operator took them
     lbo::CellOptions options = internals::CellOptionsOf(op);
     options.Couplings = true;
@@ -162,17 +162,17 @@ bool Run()
   cloud->GetPoints()->GetPoint(0, p);
   cloud->GetPoints()->SetPoint(0, 1.05 * p[0], 1.05 * p[1], 1.05 * p[2]);
   cloud->GetPoints()->Modified();
-  LB_CHECK(!Offered(op, cloud, op->GetNumberOfNeighbors()));
+  LB_CHECK(!Offered(op, cloud, op->GetNumberOfNeighborsInUse()));
   op->Update();
   curvature = op->GetOutput()->GetPointData()->GetArray("MeanCurvature");
   LB_CHECK(curvature->GetComponent(0, 0) != h0);
-  LB_CHECK(Offered(op, cloud, op->GetNumberOfNeighbors())); // the chain shared them again
+  LB_CHECK(Offered(op, cloud, op->GetNumberOfNeighborsInUse())); // the chain shared them again
   auto changedNormals = Alone<vtkLaplaceBeltramiNormals>(cloud);
   auto changed = Alone(Alone<vtkLaplaceBeltramiAreaElements>(changedNormals), Curvature);
   LB_CHECK(SameArrays(op->GetOutput(), changed));
   // The three filters alone shared theirs, and only MaxSharedClouds arrays keep them: the
   // oldest, the chain's, went.
-  LB_CHECK(!Offered(op, cloud, op->GetNumberOfNeighbors()));
+  LB_CHECK(!Offered(op, cloud, op->GetNumberOfNeighborsInUse()));
   return true;
 }
 
