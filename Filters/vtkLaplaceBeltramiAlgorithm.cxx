@@ -23,6 +23,7 @@ void vtkLaplaceBeltramiAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "RadiusInUse: " << this->RadiusInUse << "\n";
   os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
+  os << indent << "RadiusFactorInUse: " << this->RadiusFactorInUse << "\n";
 }
 
 const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodName(int method)
@@ -44,15 +45,47 @@ const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodName(int method)
   }
 }
 
+namespace
+{
+// A setting's new value: FromInput and NaN kept (NaN for CheckSettings to refuse with its
+// message, as the clamp macros let it pass), anything else clamped to [low, high]. Whether it
+// changed.
+bool SetOrFromInput(double& setting, double value, double low, double high)
+{
+  if (!(value == vtkLaplaceBeltramiAlgorithm::FromInput || std::isnan(value)))
+  {
+    value = std::min(std::max(value, low), high);
+  }
+  if (value == setting || (std::isnan(value) && std::isnan(setting)))
+  {
+    return false;
+  }
+  setting = value;
+  return true;
+}
+
+// The recorded number `name` if it lies in [low, high], else `otherwise`.
+double RecordedWithin(vtkFieldData* recorded, const char* name, double low, double high,
+  double otherwise)
+{
+  const double value = internals::RecordedNumber(recorded, name);
+  return value >= low && value <= high ? value : otherwise;
+}
+}
+
 void vtkLaplaceBeltramiAlgorithm::SetRadius(double radius)
 {
-  // NaN is kept, for CheckSettings to refuse with its message (as the clamp macros let it pass).
-  const double value = radius == FromInput || std::isnan(radius)
-    ? radius
-    : std::min(std::max(radius, this->GetRadiusMinValue()), this->GetRadiusMaxValue());
-  if (!(value == this->Radius || (std::isnan(value) && std::isnan(this->Radius))))
+  if (SetOrFromInput(this->Radius, radius, this->GetRadiusMinValue(), this->GetRadiusMaxValue()))
   {
-    this->Radius = value;
+    this->Modified();
+  }
+}
+
+void vtkLaplaceBeltramiAlgorithm::SetRadiusFactor(double factor)
+{
+  if (SetOrFromInput(this->RadiusFactor, factor, this->GetRadiusFactorMinValue(),
+        this->GetRadiusFactorMaxValue()))
+  {
     this->Modified();
   }
 }
@@ -60,13 +93,12 @@ void vtkLaplaceBeltramiAlgorithm::SetRadius(double radius)
 void vtkLaplaceBeltramiAlgorithm::ResolveSettings(vtkFieldData* recorded)
 {
   this->Superclass::ResolveSettings(recorded);
-  this->RadiusInUse = this->Radius;
-  if (this->Radius == FromInput)
-  {
-    // 0 (RadiusFactor times the spacing) when the input records no Radius, or an unusable one.
-    const double radius = internals::RecordedNumber(recorded, "Radius");
-    this->RadiusInUse = radius >= 0.0 && radius <= this->GetRadiusMaxValue() ? radius : 0.0;
-  }
+  // Without a usable record: Radius 0 (RadiusFactor times the spacing), RadiusFactor 3.
+  this->RadiusInUse = this->Radius != FromInput ? this->Radius
+    : RecordedWithin(recorded, "Radius", this->GetRadiusMinValue(), this->GetRadiusMaxValue(), 0.0);
+  this->RadiusFactorInUse = this->RadiusFactor != FromInput ? this->RadiusFactor
+    : RecordedWithin(recorded, "RadiusFactor", this->GetRadiusFactorMinValue(),
+        this->GetRadiusFactorMaxValue(), 3.0);
   this->AreaMethodInUse = this->AreaMethod;
   if (this->AreaMethod == FromInput)
   {
@@ -87,14 +119,15 @@ std::string vtkLaplaceBeltramiAlgorithm::CheckSettings()
   return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
     { vtkLaplaceBeltramiSetting(AreaMethod),
       { "Radius", this->RadiusInUse, this->GetRadiusMinValue(), this->GetRadiusMaxValue() },
-      vtkLaplaceBeltramiSetting(RadiusFactor) });
+      { "RadiusFactor", this->RadiusFactorInUse, this->GetRadiusFactorMinValue(),
+        this->GetRadiusFactorMaxValue() } });
 }
 
 void vtkLaplaceBeltramiAlgorithm::DescribePiece(vtkLaplaceBeltramiPieceSettings& settings)
 {
   this->Superclass::DescribePiece(settings);
   settings.Radius = this->RadiusInUse;
-  settings.RadiusFactor = this->RadiusFactor;
+  settings.RadiusFactor = this->RadiusFactorInUse;
 }
 
 void vtkLaplaceBeltramiAlgorithm::RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth)
@@ -107,5 +140,6 @@ void vtkLaplaceBeltramiAlgorithm::RecordSettings(vtkFieldData* fd, bool cells, d
     method->InsertNextValue(this->GetAreaMethodInUseAsString());
     fd->AddArray(method);
     fd->AddArray(internals::MakeScalarArray("Radius", &this->RadiusInUse, 1));
+    fd->AddArray(internals::MakeScalarArray("RadiusFactor", &this->RadiusFactorInUse, 1));
   }
 }

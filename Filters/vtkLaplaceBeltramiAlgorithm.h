@@ -179,10 +179,18 @@ public:
 
   ///@{
   /**
-   * delta in multiples of the local point spacing when Radius is 0. Default 3, range 1-20.
+   * delta in multiples of the local point spacing when Radius is 0, 1-20, or FromInput (-1, the
+   * default; other values are clamped to the range): the RadiusFactor recorded in the input's
+   * field data (RadiusFactor, recorded with the cells), and 3 when none is recorded (three
+   * spacings hold every Voronoi neighbour of a cell on the irregular clouds of the tests).
+   * GetRadiusFactorInUse() gives the RadiusFactor of the last request.
    */
-  vtkSetClampMacro(RadiusFactor, double, 1.0, 20.0);
+  void SetRadiusFactor(double factor);
   vtkGetMacro(RadiusFactor, double);
+  void SetRadiusFactorToFromInput() { this->SetRadiusFactor(FromInput); }
+  double GetRadiusFactorMinValue() const { return 1.0; }
+  double GetRadiusFactorMaxValue() const { return 20.0; }
+  double GetRadiusFactorInUse() const { return this->RadiusFactorInUse; }
   ///@}
 
 protected:
@@ -198,7 +206,8 @@ protected:
   int AreaMethodInUse = Adaptive;
   double Radius = FromInput;
   double RadiusInUse = 0.0; // the Radius when the input records none
-  double RadiusFactor = 3.0;
+  double RadiusFactor = FromInput;
+  double RadiusFactorInUse = 3.0; // the RadiusFactor when the input records none
 
 private:
   vtkLaplaceBeltramiAlgorithm(const vtkLaplaceBeltramiAlgorithm&) = delete;

@@ -193,6 +193,7 @@ std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOp
   if (auto* a = vtkLaplaceBeltramiAlgorithm::SafeDownCast(self))
   {
     compareNumber("Radius", a->GetRadiusInUse());
+    compareNumber("RadiusFactor", a->GetRadiusFactorInUse());
     compare("AreaMethod", a->GetAreaMethodInUseAsString());
   }
   auto* o = vtkLaplaceBeltramiOperatorAlgorithm::SafeDownCast(self);

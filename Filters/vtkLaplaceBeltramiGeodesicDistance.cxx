@@ -59,7 +59,7 @@ Key KeyOf(vtkLaplaceBeltramiGeodesicDistance* self, vtkPointSet* input)
   key.AreaTime = key.Area ? key.Area->GetMTime() : 0;
   key.Settings = { static_cast<double>(self->GetNumberOfNeighborsInUse()),
     static_cast<double>(self->GetAreaMethodInUse()), self->GetRadiusInUse(),
-    self->GetRadiusFactor(),
+    self->GetRadiusFactorInUse(),
     static_cast<double>(self->GetOperatorTypeInUse()), self->GetKernelWidth(),
     self->GetKernelWidthFactor(), self->GetKernelSupport(),
     static_cast<double>(self->GetAdaptiveKernelWidth()),

@@ -74,7 +74,7 @@ lbo::CellOptions CellOptionsOf(vtkLaplaceBeltramiAlgorithm* self)
     : method == vtkLaplaceBeltramiAlgorithm::Adaptive          ? lbo::AreaMethod::Adaptive
                                                                : lbo::AreaMethod::AVD;
   options.Radius = self->GetRadiusInUse();
-  options.RadiusFactor = self->GetRadiusFactor();
+  options.RadiusFactor = self->GetRadiusFactorInUse();
   return options;
 }
 

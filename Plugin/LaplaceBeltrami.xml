@@ -50,10 +50,10 @@
         <Documentation>Bound delta of a cell, in coordinate units. 0 selects RadiusFactor times the local point spacing. -1 (default, FromInput): the Radius the input's area elements were made with (field data Radius), and 0 when the input records none. A Radius other than the recorded one recomputes the input's AreaElement and eigenvectors, with a warning.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RadiusFactor" command="SetRadiusFactor"
-                            number_of_elements="1" default_values="3"
+                            number_of_elements="1" default_values="-1"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" max="20"/>
-        <Documentation>delta in multiples of the local point spacing when Radius is 0. Default 3, range 1-20.</Documentation>
+        <Documentation>delta in multiples of the local point spacing when Radius is 0, range 1-20. -1 (default, FromInput): the RadiusFactor the input's area elements were made with (field data RadiusFactor), and 3 when the input records none. A RadiusFactor other than the recorded one recomputes the input's AreaElement and eigenvectors, with a warning.</Documentation>
       </DoubleVectorProperty>
       <!-- Panel sections; groups refer to properties by name and are copied into the filters. -->
       <PropertyGroup label="Neighbourhood">

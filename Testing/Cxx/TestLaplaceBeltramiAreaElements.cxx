@@ -36,11 +36,12 @@ bool TestSphereArea()
   vtkNew<vtkLaplaceBeltramiAreaElements> filter;
   LB_CHECK(filter->GetNumberOfNeighbors() == vtkLaplaceBeltramiAreaElements::FromInput &&
     filter->GetRadius() == vtkLaplaceBeltramiAreaElements::FromInput);
-  LB_CHECK(filter->GetRadiusFactor() == 3.0);
+  LB_CHECK(filter->GetRadiusFactor() == vtkLaplaceBeltramiAreaElements::FromInput);
   filter->SetInputData(MakeSphereCloud(8000));
   filter->Update();
-  // Nothing recorded on the input: k = 20 and Radius 0 (RadiusFactor times the spacing).
+  // Nothing recorded on the input: k = 20 and Radius 0 (RadiusFactor, 3, times the spacing).
   LB_CHECK(filter->GetNumberOfNeighborsInUse() == 20 && filter->GetRadiusInUse() == 0.0);
+  LB_CHECK(filter->GetRadiusFactorInUse() == 3.0);
   vtkPointSet* out = filter->GetOutput();
   vtkDataArray* area = out->GetPointData()->GetArray("AreaElement");
   LB_CHECK(area && area->GetNumberOfTuples() == 8000);

@@ -362,6 +362,35 @@ bool TestNeighbourhoodFromInput()
   named->Update();
   LB_CHECK(same(unrecorded, named));
 
+  // RadiusFactor (with Radius 0) flows down the same way; 3 when nothing is recorded.
+  LB_CHECK(unrecorded->GetRadiusFactorInUse() == 3.0 && recorded(unrecorded, "RadiusFactor") == 3.0);
+  vtkNew<vtkLaplaceBeltramiAreaElements> wider;
+  wider->SetRadiusFactor(4.0);
+  wider->SetInputData(cloud);
+  vtkNew<vtkLaplaceBeltramiEigenvectors> factorChained, factorDirect, factorNamed;
+  LB_CHECK(factorChained->GetRadiusFactor() == vtkLaplaceBeltramiEigenvectors::FromInput);
+  factorChained->SetNumberOfEigenpairs(6);
+  factorChained->SetInputConnection(wider->GetOutputPort());
+  vtkNew<vtkTest::ErrorObserver> factorQuiet;
+  factorChained->AddObserver(vtkCommand::WarningEvent, factorQuiet);
+  factorChained->Update();
+  LB_CHECK(!factorQuiet->GetWarning());
+  LB_CHECK(factorChained->GetRadiusFactorInUse() == 4.0);
+  factorDirect->SetRadiusFactor(4.0);
+  factorDirect->SetNumberOfEigenpairs(6);
+  factorDirect->SetInputData(cloud);
+  factorDirect->Update();
+  LB_CHECK(same(factorChained, factorDirect));
+  factorNamed->SetRadiusFactor(3.0);
+  factorNamed->SetNumberOfEigenpairs(6);
+  factorNamed->SetInputConnection(wider->GetOutputPort());
+  vtkNew<vtkTest::ErrorObserver> factorWarning;
+  factorNamed->AddObserver(vtkCommand::WarningEvent, factorWarning);
+  factorNamed->Update();
+  LB_CHECK(Contains(factorWarning->GetWarningMessage(),
+    "made with RadiusFactor 4 (the input's field data) and this filter's RadiusFactor is 3"));
+  LB_CHECK(recorded(factorNamed, "RadiusFactor") == 3.0);
+
   // The k of the Normals flows on too, to a filter that records no cells of its own upstream.
   vtkNew<vtkLaplaceBeltramiNormals> normals;
   normals->SetNumberOfNeighbors(12);
@@ -380,6 +409,12 @@ bool TestNeighbourhoodFromInput()
   clamp->SetRadiusToFromInput();
   clamp->SetNumberOfNeighborsToFromInput();
   LB_CHECK(clamp->GetRadius() == -1.0 && clamp->GetNumberOfNeighbors() == -1);
+  clamp->SetRadiusFactor(0.5);
+  LB_CHECK(clamp->GetRadiusFactor() == 1.0);
+  clamp->SetRadiusFactor(50.0);
+  LB_CHECK(clamp->GetRadiusFactor() == 20.0);
+  clamp->SetRadiusFactorToFromInput();
+  LB_CHECK(clamp->GetRadiusFactor() == -1.0);
   return true;
 }
 
