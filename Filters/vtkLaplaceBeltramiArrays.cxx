@@ -29,6 +29,12 @@
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <cstdint>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <cfloat>
@@ -385,8 +391,45 @@ bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vecto
   return basis.allFinite();
 }
 
-void AddSpectrum(const double* values, lbo::Index count, const Eigen::MatrixXd& vectors,
-  lbo::Index rows, vtkPointSet* output, vtkTable* table)
+void ReleaseColumns(Eigen::MatrixXd& m, lbo::Index from)
+{
+#ifdef __linux__
+  const std::uintptr_t page = 4096;
+  const std::uintptr_t begin =
+    (reinterpret_cast<std::uintptr_t>(m.data() + from * m.rows()) + page - 1) & ~(page - 1);
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(m.data() + m.size()) & ~(page - 1);
+  if (end > begin)
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED); // advice only
+  }
+#else
+  (void)m;
+  (void)from;
+#endif
+}
+
+namespace
+{
+// Column j of `vectors` as an array of `rows` values (through `map` when given).
+template <class ArrayT>
+vtkSmartPointer<vtkDataArray> EigenvectorArray(
+  const Eigen::MatrixXd& vectors, lbo::Index j, lbo::Index rows, const lbo::PointMap* map)
+{
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetNumberOfTuples(rows);
+  auto* out = array->GetPointer(0);
+  using Value = typename ArrayT::ValueType;
+  const double* column = vectors.col(j).data();
+  for (lbo::Index i = 0; i < rows; ++i)
+  {
+    out[i] = static_cast<Value>(column[map ? map->Target[i] : i]);
+  }
+  return array;
+}
+}
+
+void AddSpectrum(const double* values, lbo::Index count, Eigen::MatrixXd& vectors,
+  lbo::Index rows, vtkPointSet* output, vtkTable* table, bool single, const lbo::PointMap* map)
 {
   if (output)
   {
@@ -394,11 +437,25 @@ void AddSpectrum(const double* values, lbo::Index count, const Eigen::MatrixXd& 
     // The whole family is replaced: an input's Eigenvector_008... of an earlier, larger request
     // would otherwise stay next to fewer Eigenvalues.
     RemoveFamily(pd, "Eigenvector_");
+    // Last column first, the columns written released every 32, then added in ascending order.
+    std::vector<vtkSmartPointer<vtkDataArray>> arrays(static_cast<size_t>(count));
+    for (lbo::Index j = count - 1; j >= 0; --j)
+    {
+      arrays[j] = single ? EigenvectorArray<vtkFloatArray>(vectors, j, rows, map)
+                         : EigenvectorArray<vtkDoubleArray>(vectors, j, rows, map);
+      if (j % 32 == 0)
+      {
+        ReleaseColumns(vectors, j);
+      }
+    }
+    vectors.resize(0, 0);
     for (lbo::Index j = 0; j < count; ++j)
     {
       char name[32];
       std::snprintf(name, sizeof(name), "Eigenvector_%03d", static_cast<int>(j));
-      pd->AddArray(MakeScalarArray(name, vectors.col(j).data(), rows));
+      arrays[j]->SetName(name);
+      pd->AddArray(arrays[j]);
+      arrays[j] = nullptr;
     }
     if (count > 0)
     {
@@ -406,6 +463,7 @@ void AddSpectrum(const double* values, lbo::Index count, const Eigen::MatrixXd& 
     }
     output->GetFieldData()->AddArray(MakeScalarArray("Eigenvalues", values, count));
   }
+  vectors.resize(0, 0);
   if (table)
   {
     vtkNew<vtkIntArray> index;

@@ -88,10 +88,21 @@ bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vecto
 
 /// The eigenpairs as the filters write them: in `output` (when given) the family
 /// Eigenvector_000... replaced by the first `rows` rows of the columns of `vectors` (one per
-/// point), Eigenvector_001 as the active scalars, and the field data Eigenvalues; in `table`
-/// the spectrum's columns Index and Eigenvalue.
-void AddSpectrum(const double* values, lbo::Index count, const Eigen::MatrixXd& vectors,
-  lbo::Index rows, vtkPointSet* output, vtkTable* table);
+/// point; with `map`, `rows` is map->InputSize() and input point i takes row map->Target[i],
+/// so the expanded matrix is never formed), as vtkFloatArray when `single` (each value rounded
+/// once) else vtkDoubleArray, Eigenvector_001 as the active scalars, and the field data
+/// Eigenvalues; in `table` the spectrum's columns Index and Eigenvalue. `vectors` is consumed
+/// (empty afterwards): the arrays are written from the last column to the first and the memory
+/// of the columns already written is returned to the system as they go (ReleaseColumns), so the
+/// eigenvectors are never held twice in full.
+void AddSpectrum(const double* values, lbo::Index count, Eigen::MatrixXd& vectors,
+  lbo::Index rows, vtkPointSet* output, vtkTable* table, bool single = false,
+  const lbo::PointMap* map = nullptr);
+
+/// Returns to the system the whole memory pages of the columns [from, cols) of `m`, which must
+/// not be read again (Linux: madvise MADV_DONTNEED, after which a page reads as zeros; elsewhere
+/// nothing). The matrix keeps its size; it is freed as usual.
+void ReleaseColumns(Eigen::MatrixXd& m, lbo::Index from);
 
 /// A point array of the rows of `values` (N x c: c components).
 vtkSmartPointer<vtkDoubleArray> MakeMatrixArray(const char* name, const Eigen::MatrixXd& values);

@@ -73,12 +73,8 @@ int vtkLaplaceBeltramiEigenvectors::Execute(vtkLaplaceBeltramiRequest& request)
   this->UpdateProgress(0.9);
 
   // One entry per input point: coincident and detached points take their distinct point's.
-  if (!g.Map().IsIdentity())
-  {
-    spectrum.Vectors = lbo::ExpandRows(spectrum.Vectors, g.Map());
-  }
   internals::AddSpectrum(spectrum.Values.data(), spectrum.Values.size(), spectrum.Vectors,
-    g.InputSize(), request.GetOutputPolyData(),
-    vtkTable::SafeDownCast(request.GetOutput(1)));
+    g.InputSize(), request.GetOutputPolyData(), vtkTable::SafeDownCast(request.GetOutput(1)),
+    this->EigenvectorPrecision == Float, g.Map().IsIdentity() ? nullptr : &g.Map());
   return 1;
 }

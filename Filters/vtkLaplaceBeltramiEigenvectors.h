@@ -22,6 +22,9 @@
  * ascending), `OperatorType`, `AreaMethod`, `BoundaryCondition` and, for the heat kernel,
  * `KernelWidth`. Output port 1: a vtkTable with columns `Index` and `Eigenvalue`, for plotting
  * the spectrum. Eigenvalues follow the scale: a cloud scaled by s gives eigenvalues times 1/s^2.
+ * The eigenvector arrays are vtkDoubleArray, or vtkFloatArray with EigenvectorPrecision Float
+ * (vtkLaplaceBeltramiSpectralAlgorithm); the solver's double copy is released column by column
+ * as they are written, so the eigenvectors are never held twice in full.
  * Input arrays `Eigenvector_NNN` (of an earlier run) are dropped from the output, so that the
  * family always matches `Eigenvalues`. An input `AreaElement` recorded with another AreaMethod
  * (field data `AreaMethod`) is recomputed with this filter's, with a warning.
@@ -35,8 +38,8 @@
  * solver slices the spectrum (lboEigensolver.h; PairsPerSlice, see
  * vtkLaplaceBeltramiOperatorAlgorithm): slices of 250 pairs, each around its own shift with an
  * LDL^T factorization whose inertia proves that no eigenpair is missed or doubled; its basis is
- * then that of one slice, about N x 1270 doubles, plus the eigenvectors once in the solver and
- * once as output arrays.
+ * then that of one slice, about N x 1270 doubles, plus the eigenvectors in the solver, which the
+ * output arrays replace as they are written.
  * Progress is reported per block iteration of every slice, and Abort stops between solves.
  *
  * @sa vtkLaplaceBeltramiAreaElements vtkLaplaceBeltramiNormals vtkLaplaceBeltramiOperatorAlgorithm

@@ -18,6 +18,12 @@ void vtkLaplaceBeltramiSpectralAlgorithm::PrintSelf(ostream& os, vtkIndent inden
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PairsPerSlice: " << this->PairsPerSlice << "\n";
   os << indent << "BoundaryCondition: " << this->GetBoundaryConditionAsString() << "\n";
+  os << indent << "EigenvectorPrecision: " << this->GetEigenvectorPrecisionAsString() << "\n";
+}
+
+const char* vtkLaplaceBeltramiSpectralAlgorithm::GetEigenvectorPrecisionAsString() const
+{
+  return this->EigenvectorPrecision == Float ? "Float" : "Double";
 }
 
 const char* vtkLaplaceBeltramiSpectralAlgorithm::GetBoundaryConditionAsString() const
@@ -28,7 +34,8 @@ const char* vtkLaplaceBeltramiSpectralAlgorithm::GetBoundaryConditionAsString() 
 std::string vtkLaplaceBeltramiSpectralAlgorithm::CheckSettings()
 {
   return internals::FirstOutOfRange(this->Superclass::CheckSettings(),
-    { vtkLaplaceBeltramiSetting(PairsPerSlice), vtkLaplaceBeltramiSetting(BoundaryCondition) });
+    { vtkLaplaceBeltramiSetting(PairsPerSlice), vtkLaplaceBeltramiSetting(BoundaryCondition),
+      vtkLaplaceBeltramiSetting(EigenvectorPrecision) });
 }
 
 void vtkLaplaceBeltramiSpectralAlgorithm::RecordSettings(
@@ -39,6 +46,10 @@ void vtkLaplaceBeltramiSpectralAlgorithm::RecordSettings(
   condition->SetName("BoundaryCondition");
   condition->InsertNextValue(this->GetBoundaryConditionAsString());
   fd->AddArray(condition);
+  vtkNew<vtkStringArray> precision;
+  precision->SetName("EigenvectorPrecision");
+  precision->InsertNextValue(this->GetEigenvectorPrecisionAsString());
+  fd->AddArray(precision);
 }
 
 bool vtkLaplaceBeltramiSpectralAlgorithm::GetBasis(vtkLaplaceBeltramiRequest& request, int count,

@@ -70,6 +70,30 @@ public:
   const char* GetBoundaryConditionAsString() const;
   ///@}
 
+  enum EigenvectorPrecisions
+  {
+    Double = 0,
+    Float = 1
+  };
+
+  ///@{
+  /**
+   * The type of the `Eigenvector_NNN` point arrays a filter writes (Eigenvectors; the others
+   * write none and ignore it): Double (0, the default: vtkDoubleArray, the solver's values) or
+   * Float (1: vtkFloatArray, each value rounded once to float, |float(x) - x| <= 2^-24 |x|, half
+   * the memory). The eigensolve runs in double either way, so the eigenvalues are the same.
+   * Double is the default because the arrays are then exactly the solver's A-orthonormal
+   * vectors; Float suits thousands of eigenpairs (1500 pairs of 437k points are 5.2 GB as
+   * double). Recorded in the output's field data (EigenvectorPrecision); Reconstruction,
+   * SpectralFilter and Signatures read an input basis of either type.
+   */
+  vtkSetClampMacro(EigenvectorPrecision, int, Double, Float);
+  vtkGetMacro(EigenvectorPrecision, int);
+  void SetEigenvectorPrecisionToDouble() { this->SetEigenvectorPrecision(Double); }
+  void SetEigenvectorPrecisionToFloat() { this->SetEigenvectorPrecision(Float); }
+  const char* GetEigenvectorPrecisionAsString() const;
+  ///@}
+
 
 protected:
   vtkLaplaceBeltramiSpectralAlgorithm() = default;
@@ -96,6 +120,7 @@ protected:
 
   int PairsPerSlice = 0;
   int BoundaryCondition = Neumann;
+  int EigenvectorPrecision = Double;
 
 private:
   vtkLaplaceBeltramiSpectralAlgorithm(const vtkLaplaceBeltramiSpectralAlgorithm&) = delete;

@@ -293,6 +293,15 @@
         </EnumerationDomain>
         <Documentation>Which iterative eigensolver runs (small clouds are solved densely either way). Block (default): block Krylov-Schur with 8 right-hand sides per solve of the Cholesky factor, locking and exact deflation of the constant mode of every connected component, about 0.3-0.5 times the time of Spectra at 36-100 eigenpairs. Spectra: Spectra's Lanczos solver, one right-hand side per solve, the previous default. Both give the same eigenvalues to the convergence tolerance.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="EigenvectorPrecision" command="SetEigenvectorPrecision"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Double"/>
+          <Entry value="1" text="Float"/>
+        </EnumerationDomain>
+        <Documentation>The type of the Eigenvector_NNN arrays. Double (default): the solver's values. Float: each value rounded once to 32 bits (relative error at most 2^-24), half the memory, for thousands of eigenpairs. The eigensolve runs in double either way, so the eigenvalues do not change. Recorded in the field data (EigenvectorPrecision); Reconstruction, Spectral Filter and Signatures accept either type as input.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Laplace-Beltrami" icon=":/LaplaceBeltrami/Icons/Eigenvectors.svg"/>
         <PipelineIcon name=":/LaplaceBeltrami/Icons/Eigenvectors.svg" port="0"/>

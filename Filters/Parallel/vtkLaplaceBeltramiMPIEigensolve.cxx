@@ -284,7 +284,8 @@ bool RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self, int pairs,
       // A rank without points fills the spectrum table only.
       internals::AddSpectrum(spectrum.Values.data(),
         static_cast<lbo::Index>(spectrum.Values.size()), spectrum.Vectors, piece.Owned,
-        piece.Owned > 0 ? output : nullptr, table);
+        piece.Owned > 0 ? output : nullptr, table,
+        self->GetEigenvectorPrecision() == vtkLaplaceBeltramiSpectralAlgorithm::Float);
       self->UpdateProgress(1.0);
       return 1;
     });

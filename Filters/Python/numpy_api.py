@@ -113,18 +113,20 @@ def _settings_of(cls, excluded=()):
 # Per function: the filter class and the settings it does not take from the caller (set by the
 # function, or without effect on what it returns).
 _EIGEN_FREE = ("PairsPerSlice",)  # a setting of the base class that only eigensolves read
+# A setting of the base class that only the filter writing Eigenvector_ arrays reads.
+_PRECISION = ("EigenvectorPrecision",)
 _FUNCTIONS = {
     "normals": (vtkLaplaceBeltramiNormals, ()),
     "area_elements": (vtkLaplaceBeltramiAreaElements, ()),
     # Smoothing and ComputeMeanCurvature change only the filter's pointwise arrays, not S or A.
     "laplacian": (vtkLaplaceBeltramiOperator,
                   ("ExportOperator", "ComputeMeanCurvature", "Smoothing", "SmoothingWidthFactor")
-                  + _EIGEN_FREE),
+                  + _EIGEN_FREE + _PRECISION),
     "eigenpairs": (vtkLaplaceBeltramiEigenvectors, ("NumberOfEigenpairs",)),
-    "signatures": (vtkLaplaceBeltramiSignatures, ()),
-    "geodesic_distance": (vtkLaplaceBeltramiGeodesicDistance, _EIGEN_FREE),
-    "spectral_filter": (vtkLaplaceBeltramiSpectralFilter, ()),
-    "correspondence": (vtkLaplaceBeltramiCorrespondence, ()),
+    "signatures": (vtkLaplaceBeltramiSignatures, _PRECISION),
+    "geodesic_distance": (vtkLaplaceBeltramiGeodesicDistance, _EIGEN_FREE + _PRECISION),
+    "spectral_filter": (vtkLaplaceBeltramiSpectralFilter, _PRECISION),
+    "correspondence": (vtkLaplaceBeltramiCorrespondence, _PRECISION),
 }
 _SETTINGS = {name: _settings_of(cls, excluded) for name, (cls, excluded) in _FUNCTIONS.items()}
 
@@ -461,10 +463,12 @@ def laplacian(points, normals=None, return_rows=False, boundary_condition="neuma
 
 def _eigenvectors(output, count):
     """The (N, count) matrix of Eigenvector_000.. (Fortran order: each column one copy of its
-    array); each array is dropped from the (private) output once copied, so that the arrays and
-    the matrix are not both held in full."""
+    array; float32 when the arrays are, eigenvector_precision="float"); each array is dropped
+    from the (private) output once copied, so that the arrays and the matrix are not both held
+    in full."""
     pd = output.GetPointData()
-    vectors = np.empty((output.GetNumberOfPoints(), count), order="F")
+    dtype = _point_array(output, "Eigenvector_000").dtype if count > 0 else np.float64
+    vectors = np.empty((output.GetNumberOfPoints(), count), dtype=dtype, order="F")
     for j in range(count):
         name = "Eigenvector_%03d" % j
         vectors[:, j] = _point_array(output, name)
@@ -484,6 +488,9 @@ def eigenpairs(points, k, normals=None, return_areas=False, **settings):
     boundary_condition="dirichlet": vectors are 0 on the boundary points and solve the reduced
     laplacian(..., boundary_condition="dirichlet") on its rows; no zero eigenvalue on a
     component with a boundary (module docstring, Boundary conditions).
+
+    eigenvector_precision="float" returns float32 vectors (each value of the double solve rounded
+    once, half the memory; the values stay float64).
 
     points: (N, 3) array or vtkPointSet; normals: optional (N, 3) normals. Settings: those of
     vtkLaplaceBeltramiEigenvectors, e.g. eigensolver="Spectra", operator_type="HeatKernel".

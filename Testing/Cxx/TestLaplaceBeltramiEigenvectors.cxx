@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkLaplaceBeltramiEigenvectors.h"
 #include "vtkLaplaceBeltramiAreaElements.h"
+#include "vtkLaplaceBeltramiReconstruction.h"
+#include "vtkLaplaceBeltramiSignatures.h"
+#include "vtkLaplaceBeltramiSpectralFilter.h"
 
 #include "TestLaplaceBeltramiCloud.h"
 
@@ -11,9 +14,12 @@
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkMathUtilities.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTestErrorObserver.h"
 
@@ -272,6 +278,193 @@ bool TestSettingsFromInput()
   return true;
 }
 
+// EigenvectorPrecision. Float rounds each double value once to nearest: |float(x) - x| <=
+// 2^-24 |x| for x in float's normal range (eigenvector entries here are about 1 / sqrt(4 pi)).
+constexpr double FloatRounding = 0x1p-24;
+
+// The Eigenvectors filter's output on `cloud` with `pairs` pairs at the given precision.
+vtkSmartPointer<vtkPolyData> EigenvectorsAt(vtkPolyData* cloud, int pairs, int precision)
+{
+  vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
+  filter->SetNumberOfEigenpairs(pairs);
+  filter->SetEigenvectorPrecision(precision);
+  filter->SetInputData(cloud);
+  filter->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(filter->GetOutput());
+  return out;
+}
+
+// The setting is Double by default and clamped to its two values; the solve is the same double
+// solve (deterministic, TestLaplaceBeltramiDeterminism), so the eigenvalues agree to the last
+// bits (1e-15 relative) and every Float entry is its Double entry rounded (bound above), also at
+// a coincident point, which is written through the point map; the arrays have the chosen type
+// and the setting is recorded in the field data.
+bool TestEigenvectorPrecision()
+{
+  vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
+  LB_CHECK(filter->GetEigenvectorPrecision() == vtkLaplaceBeltramiEigenvectors::Double);
+  filter->SetEigenvectorPrecision(5);
+  LB_CHECK(filter->GetEigenvectorPrecision() == vtkLaplaceBeltramiEigenvectors::Float);
+  filter->SetEigenvectorPrecision(-1);
+  LB_CHECK(filter->GetEigenvectorPrecision() == vtkLaplaceBeltramiEigenvectors::Double);
+  auto cloud = MakeSphereCloud(2000);
+  double p[3];
+  cloud->GetPoint(7, p);
+  cloud->GetPoints()->InsertNextPoint(p); // point 2000 coincides with point 7
+  cloud->GetPointData()->GetArray("Tag")->InsertNextTuple1(2000.0);
+  const int pairs = 12;
+  auto d = EigenvectorsAt(cloud, pairs, vtkLaplaceBeltramiEigenvectors::Double);
+  auto f = EigenvectorsAt(cloud, pairs, vtkLaplaceBeltramiEigenvectors::Float);
+  const vtkIdType n = cloud->GetNumberOfPoints();
+  LB_CHECK(d->GetNumberOfPoints() == n && f->GetNumberOfPoints() == n);
+  vtkDataArray* ld = d->GetFieldData()->GetArray("Eigenvalues");
+  vtkDataArray* lf = f->GetFieldData()->GetArray("Eigenvalues");
+  LB_CHECK(ld && lf && ld->GetNumberOfTuples() == pairs && lf->GetNumberOfTuples() == pairs);
+  for (int k = 0; k < pairs; ++k)
+  {
+    const double a = ld->GetComponent(k, 0), b = lf->GetComponent(k, 0);
+    LB_CHECK(std::abs(a - b) <= 1e-15 * std::max(std::abs(a), 1.0));
+  }
+  for (int k = 0; k < pairs; ++k)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", k);
+    auto* hd = vtkDoubleArray::SafeDownCast(d->GetPointData()->GetArray(name));
+    auto* hf = vtkFloatArray::SafeDownCast(f->GetPointData()->GetArray(name));
+    LB_CHECK(hd && hf && hd->GetNumberOfTuples() == n && hf->GetNumberOfTuples() == n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double x = hd->GetValue(i);
+      LB_CHECK(std::abs(static_cast<double>(hf->GetValue(i)) - x) <= FloatRounding * std::abs(x));
+    }
+    const double twin = hd->GetValue(7);
+    LB_CHECK(std::abs(hd->GetValue(2000) - twin) <= 1e-15 * std::abs(twin));
+    LB_CHECK(std::abs(static_cast<double>(hf->GetValue(2000)) - twin) <=
+      FloatRounding * std::abs(twin));
+  }
+  const auto recorded = [](vtkPolyData* out)
+  {
+    auto* a = vtkStringArray::SafeDownCast(
+      out->GetFieldData()->GetAbstractArray("EigenvectorPrecision"));
+    return a && a->GetNumberOfValues() == 1 ? a->GetValue(0) : std::string();
+  };
+  LB_CHECK(recorded(d) == "Double" && recorded(f) == "Float");
+  return true;
+}
+
+// The largest |a - b| over the components of two arrays of the same shape, and whether every
+// |a - b| is within bound(i, c, |b|).
+template <class Bound>
+bool WithinBound(vtkDataArray* a, vtkDataArray* b, const Bound& bound, double& largest)
+{
+  if (!a || !b || a->GetNumberOfTuples() != b->GetNumberOfTuples() ||
+    a->GetNumberOfComponents() != b->GetNumberOfComponents())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+    {
+      const double x = a->GetComponent(i, c), y = b->GetComponent(i, c);
+      largest = std::max(largest, std::abs(x - y));
+      if (!(std::abs(x - y) <= bound(i, c, std::abs(y))))
+      {
+        std::cerr << a->GetName() << "(" << i << ", " << c << "): " << x << " against " << y
+                  << ", bound " << bound(i, c, std::abs(y)) << std::endl;
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// `consumer` run on the output `basis` of the Eigenvectors filter.
+vtkSmartPointer<vtkPolyData> Consume(vtkLaplaceBeltramiSpectralAlgorithm* consumer, vtkPolyData* basis)
+{
+  consumer->SetInputData(basis);
+  consumer->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(vtkPolyData::SafeDownCast(consumer->GetOutputDataObject(0)));
+  return out;
+}
+
+// Reconstruction, SpectralFilter (LowPass) and Signatures read a Float basis (they do not compute
+// their own: their results differ from those on the Double basis, which an own computation,
+// deterministic, would not) within the bounds of its rounding, h~ = h + e, |e| <= u |h|,
+// u = 2^-24, to first order (u^2 terms and the double evaluation's K eps terms are below 1e-6 of
+// it: the 1.01 margin):
+// - Reconstruction and LowPass, f' = sum_k T_k c_k h_k with c_k = <f, h_k>_A and 0 <= T_k <= 1:
+//   |c~_k - c_k| <= u ||f||_A ||h_k||_A = u ||f||_A (Cauchy-Schwarz, A-orthonormal h_k) and
+//   |c_k| <= ||f||_A, so |f~'(i) - f'(i)| <= 2 u ||f||_A sum_k |h_k(i)|. f is a centred
+//   coordinate of the unit sphere: |f| <= 2 (the centre lies in the cloud's box), so
+//   ||f||_A <= 2 sqrt(sum A).
+// - HKS and WKS, sums of w_k h_k(x)^2 with weights w_k >= 0 of the eigenvalues alone (equal in
+//   both): relative 2u + u^2; GPS, h_k(x) / sqrt(lambda_k): relative u.
+bool TestFloatBasisConsumers()
+{
+  auto cloud = MakeSphereCloud(2000);
+  const int pairs = 12;
+  auto d = EigenvectorsAt(cloud, pairs, vtkLaplaceBeltramiEigenvectors::Double);
+  auto f = EigenvectorsAt(cloud, pairs, vtkLaplaceBeltramiEigenvectors::Float);
+  const vtkIdType n = d->GetNumberOfPoints();
+  vtkDataArray* area = d->GetPointData()->GetArray("AreaElement");
+  double total = 0.0;
+  std::vector<double> sumAbs(n, 0.0); // sum_k |h_k(i)|
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    total += area->GetComponent(i, 0);
+  }
+  for (int k = 0; k < pairs; ++k)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "Eigenvector_%03d", k);
+    vtkDataArray* h = d->GetPointData()->GetArray(name);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      sumAbs[i] += std::abs(h->GetComponent(i, 0));
+    }
+  }
+  const double margin = 1.01;
+  const auto projection = [&](vtkIdType i, int, double)
+  { return margin * 2.0 * FloatRounding * 2.0 * std::sqrt(total) * sumAbs[i]; };
+  const auto points = [](vtkPolyData* out) { return out->GetPoints()->GetData(); };
+
+  vtkNew<vtkLaplaceBeltramiReconstruction> rd, rf;
+  rd->SetNumberOfBases(pairs);
+  rf->SetNumberOfBases(pairs);
+  auto recD = Consume(rd, d), recF = Consume(rf, f);
+  double largest = 0.0;
+  LB_CHECK(WithinBound(points(recF), points(recD), projection, largest));
+  LB_CHECK(largest > 0.0);
+
+  vtkNew<vtkLaplaceBeltramiSpectralFilter> sd, sf;
+  sd->SetNumberOfBases(pairs);
+  sf->SetNumberOfBases(pairs);
+  auto lowD = Consume(sd, d), lowF = Consume(sf, f);
+  largest = 0.0;
+  LB_CHECK(WithinBound(points(lowF), points(lowD), projection, largest));
+  LB_CHECK(largest > 0.0);
+
+  vtkNew<vtkLaplaceBeltramiSignatures> gd, gf;
+  gd->SetNumberOfEigenpairs(pairs);
+  gf->SetNumberOfEigenpairs(pairs);
+  auto sigD = Consume(gd, d), sigF = Consume(gf, f);
+  const auto squares = [&](vtkIdType, int, double y)
+  { return margin * (2.0 * FloatRounding + FloatRounding * FloatRounding) * y; };
+  const auto ratios = [&](vtkIdType, int, double y) { return margin * FloatRounding * y; };
+  largest = 0.0;
+  LB_CHECK(WithinBound(sigF->GetPointData()->GetArray("HeatKernelSignature"),
+    sigD->GetPointData()->GetArray("HeatKernelSignature"), squares, largest));
+  LB_CHECK(WithinBound(sigF->GetPointData()->GetArray("WaveKernelSignature"),
+    sigD->GetPointData()->GetArray("WaveKernelSignature"), squares, largest));
+  LB_CHECK(WithinBound(sigF->GetPointData()->GetArray("GlobalPointSignature"),
+    sigD->GetPointData()->GetArray("GlobalPointSignature"), ratios, largest));
+  LB_CHECK(largest > 0.0);
+  return true;
+}
+
 bool TestEmptyInput()
 {
   vtkNew<vtkLaplaceBeltramiEigenvectors> filter;
@@ -289,6 +482,7 @@ int TestLaplaceBeltramiEigenvectors(int, char*[])
   const bool ok = TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::FiniteVolume) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel) &&
     TestSphereSpectrum(vtkLaplaceBeltramiEigenvectors::HeatKernel, true) && TestTooManyEigenpairs() &&
-    TestEigensolverSetting() && TestPairsPerSlice() && TestSettingsFromInput() && TestEmptyInput();
+    TestEigensolverSetting() && TestPairsPerSlice() && TestSettingsFromInput() && TestEigenvectorPrecision() &&
+    TestFloatBasisConsumers() && TestEmptyInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -94,6 +94,16 @@ sliced_values, sliced_vectors = lb.eigenpairs(small, 40, pairs_per_slice=16)
 check(same(sliced_values, field(out, "Eigenvalues"))
       and same(sliced_vectors, np.column_stack([point(out, "Eigenvector_%03d" % j) for j in range(40)])),
       "eigenpairs with pairs_per_slice = the filter's sliced eigenpairs")
+# eigenvector_precision="float": float32 vectors, each the float64 one rounded once to nearest
+# (|float(x) - x| <= 2^-24 |x|), and the same eigenvalues (the same double solve).
+float_values, float_vectors = lb.eigenpairs(xyz, 36, eigenvector_precision="float")
+check(float_vectors.dtype == np.float32 and vectors.dtype == np.float64
+      and np.all(np.abs(float_vectors.astype(np.float64) - vectors) <= 2.0 ** -24 * np.abs(vectors))
+      and np.allclose(float_values, values, rtol=1e-15, atol=0.0),
+      "eigenpairs with eigenvector_precision='float' = the double eigenpairs rounded to float32")
+check(lb.default_settings("eigenpairs")["eigenvector_precision"] == "Double"
+      and "eigenvector_precision" not in lb.default_settings("signatures"),
+      "eigenvector_precision: an eigenpairs keyword, Double by default, not one of signatures")
 
 sig = lb.signatures(xyz, number_of_eigenpairs=30, number_of_times=8)
 signature_filter = lb.vtkLaplaceBeltramiSignatures()
