@@ -8,6 +8,7 @@
 //                     [--eigensolver block,single,spectra] [--ply FILE] [--pairs-per-slice P]
 //                     [--pipeline 1] [--orderings auto,cholmod]
 //                     [--block-size B] [--max-basis M] [--area avd|adaptive|geodesic]
+//                     [--precision double|float] [--values FILE]
 // --ply runs on the vertices of an ASCII PLY file (x y z first on every vertex line) instead of
 // generated spheres (the sphere columns "area" and "max err" then mean nothing).
 // --pairs-per-slice sets EigenOptions::PairsPerSlice for "block" (0: automatic); "single" is the
@@ -26,6 +27,10 @@
 // --pipeline 1 also runs, after each configuration's core row and in a process of its own, the
 // chained VTK filters Normals -> AreaElements -> Eigenvectors (finite volume, the first solver)
 // on the same cloud, and prints every filter's time against the core stages it corresponds to.
+// The pipeline's Eigenvectors filter takes --pairs-per-slice and --precision (its
+// EigenvectorPrecision, default double); its peak RSS is that of its process.
+// --values writes the eigenvalues of the first core run, one per line with 17 digits, to FILE,
+// so that runs of different builds or slice sizes can be compared.
 #include "lboCloud.h"
 #include "lboEigensolver.h"
 #include "lboTestShapes.h"
@@ -78,6 +83,8 @@ struct Settings
   long MaxBasis = 0;
   bool Pipeline = false;
   std::string Area = "avd";
+  std::string Precision = "double";
+  std::string Values;
 };
 
 AreaMethod MethodOf(const Settings& s)
@@ -332,6 +339,11 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   vtkNew<vtkLaplaceBeltramiEigenvectors> eigen;
   eigen->SetInputConnection(areas->GetOutputPort());
   eigen->SetNumberOfEigenpairs(static_cast<int>(nev));
+  eigen->SetPairsPerSlice(static_cast<int>(s.PairsPerSlice));
+  if (s.Precision == "float")
+  {
+    eigen->SetEigenvectorPrecisionToFloat();
+  }
   areas->SetAreaMethod(static_cast<int>(MethodOf(s)));
   eigen->SetAreaMethod(static_cast<int>(MethodOf(s)));
   if (s.Eigensolvers[0] == "spectra")
@@ -363,6 +375,19 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   }
   const ssize_t bytes = static_cast<ssize_t>(sizeof(double) * out.size());
   return write(pipe, out.data(), bytes) == bytes && count == nev ? 0 : 1;
+}
+
+// The eigenvalues, one per line with 17 significant digits (--values).
+void WriteValues(const std::string& path, const std::vector<double>& values)
+{
+  if (FILE* f = std::fopen(path.c_str(), "w"))
+  {
+    for (const double v : values)
+    {
+      std::fprintf(f, "%.17g\n", v);
+    }
+    std::fclose(f);
+  }
 }
 
 // Runs the chained filters in a child process and prints each against the core stages of `core`
@@ -470,6 +495,10 @@ int main(int argc, char* argv[])
       s.Area = argv[i + 1];
     else if (!std::strcmp(argv[i], "--ply"))
       s.Ply = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--precision"))
+      s.Precision = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--values"))
+      s.Values = argv[i + 1];
     else
     {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
@@ -548,6 +577,10 @@ int main(int argc, char* argv[])
             {
               firstTime = head[CoreEigen];
               firstValues = values;
+              if (!s.Values.empty())
+              {
+                WriteValues(s.Values, values);
+              }
             }
             else if (firstTime > 0.0 && values.size() == firstValues.size())
             {
