@@ -8,6 +8,7 @@
 //                     [--eigensolver block,single,spectra] [--ply FILE] [--pairs-per-slice P]
 //                     [--pipeline 1] [--orderings auto,cholmod]
 //                     [--block-size B] [--max-basis M] [--area avd|adaptive|geodesic]
+//                     [--precision double|float] [--values FILE]
 // --ply runs on the vertices of an ASCII PLY file (x y z first on every vertex line) instead of
 // generated spheres (the sphere columns "area" and "max err" then mean nothing).
 // --pairs-per-slice sets EigenOptions::PairsPerSlice for "block" (0: automatic); "single" is the
@@ -21,7 +22,7 @@
 // followed by its factorization: the ordering used, the analysis (ordering and symbolic), the
 // numeric factorizations, the solve time per right-hand side, the entries in L and the
 // factorization's flops (CHOLMOD's count: its cost whatever the machine's load).
-// --area sets the cells' AreaMethod (default avd, the filters' default), in the core rows and
+// --area sets the cells' AreaMethod (default avd; the filters' default is adaptive), in the core rows and
 // the pipeline: the cost of a placement is its "cells" column against avd's, run after run.
 // --pipeline 1 also runs, after each configuration's core row and in a process of its own, the
 // chained VTK filters Normals -> AreaElements -> Operator (mean curvature) and, with eigenpairs,
@@ -29,6 +30,10 @@
 // every filter's time against the core stages it corresponds to, and the chained build
 // (Normals + AreaElements + Operator) against its floor: a bare 20-NN search of the same cloud
 // in the same process (the tree and the queries, nothing else).
+// The pipeline's Eigenvectors filter takes --pairs-per-slice and --precision (its
+// EigenvectorPrecision, default double); its peak RSS is that of its process.
+// --values writes the eigenvalues of the first core run, one per line with 17 digits, to FILE,
+// so that runs of different builds or slice sizes can be compared.
 #include "lboCloud.h"
 #include "lboEigensolver.h"
 #include "lboTestShapes.h"
@@ -84,6 +89,8 @@ struct Settings
   long MaxBasis = 0;
   bool Pipeline = false;
   std::string Area = "avd";
+  std::string Precision = "double";
+  std::string Values;
 };
 
 AreaMethod MethodOf(const Settings& s)
@@ -398,6 +405,11 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   vtkNew<vtkLaplaceBeltramiEigenvectors> eigen;
   eigen->SetInputConnection(areas->GetOutputPort());
   eigen->SetNumberOfEigenpairs(static_cast<int>(nev));
+  eigen->SetPairsPerSlice(static_cast<int>(s.PairsPerSlice));
+  if (s.Precision == "float")
+  {
+    eigen->SetEigenvectorPrecisionToFloat();
+  }
   areas->SetAreaMethod(static_cast<int>(MethodOf(s)));
   eigen->SetAreaMethod(static_cast<int>(MethodOf(s)));
   if (s.Eigensolvers[0] == "spectra")
@@ -467,6 +479,19 @@ int RunPipeline(const Settings& s, const std::string& kind, long n, int threads,
   }
   const ssize_t bytes = static_cast<ssize_t>(sizeof(double) * out.size());
   return write(pipe, out.data(), bytes) == bytes && count == nev ? 0 : 1;
+}
+
+// The eigenvalues, one per line with 17 significant digits (--values).
+void WriteValues(const std::string& path, const std::vector<double>& values)
+{
+  if (FILE* f = std::fopen(path.c_str(), "w"))
+  {
+    for (const double v : values)
+    {
+      std::fprintf(f, "%.17g\n", v);
+    }
+    std::fclose(f);
+  }
 }
 
 // Runs the chained filters in a child process and prints each against the core stages of `core`
@@ -591,6 +616,10 @@ int main(int argc, char* argv[])
       s.Area = argv[i + 1];
     else if (!std::strcmp(argv[i], "--ply"))
       s.Ply = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--precision"))
+      s.Precision = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--values"))
+      s.Values = argv[i + 1];
     else
     {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
@@ -669,6 +698,10 @@ int main(int argc, char* argv[])
             {
               firstTime = head[CoreEigen];
               firstValues = values;
+              if (!s.Values.empty())
+              {
+                WriteValues(s.Values, values);
+              }
             }
             else if (firstTime > 0.0 && values.size() == firstValues.size())
             {
