@@ -775,31 +775,21 @@ int main(int argc, char* argv[])
   }
   // Every shape, or only the one named by the first argument (e.g. "copies apart").
   const std::string only = argc > 1 ? argv[1] : "";
-  auto wanted = [&](const char* shape) { return only.empty() || only == shape; };
-  if (wanted("sphere"))
+  const auto run = [&](const char* shape, vtkSmartPointer<vtkPolyData> cloud, int pairs,
+                     vtkSmartPointer<vtkPolyData> (*pieces)(vtkPolyData*) = nullptr,
+                     bool merged = false)
   {
-    ok = CheckShape("sphere", MakeSphereCloud(2000), 16) && ok;
-  }
-  if (wanted("open surface"))
-  {
-    ok = CheckShape("open surface", MakeOpenSurface(40), 12) && ok;
-  }
-  if (wanted("non-uniform"))
-  {
-    ok = CheckShape("non-uniform", MakeNonUniform(2000), 12) && ok;
-  }
-  if (wanted("scan-like"))
-  {
-    ok = CheckShape("scan-like", MakeScanLike(), 12, nullptr, true) && ok;
-  }
-  if (wanted("interleaved"))
-  {
-    ok = CheckShape("interleaved", MakeScanLike(), 12, Interleaved, true) && ok;
-  }
-  if (wanted("copies apart"))
-  {
-    ok = CheckShape("copies apart", MakeScanLike(), 12, CopiesApart, true) && ok;
-  }
+    if (only.empty() || only == shape)
+    {
+      ok = CheckShape(shape, cloud, pairs, pieces, merged) && ok;
+    }
+  };
+  run("sphere", MakeSphereCloud(2000), 16);
+  run("open surface", MakeOpenSurface(40), 12);
+  run("non-uniform", MakeNonUniform(2000), 12);
+  run("scan-like", MakeScanLike(), 12, nullptr, true);
+  run("interleaved", MakeScanLike(), 12, Interleaved, true);
+  run("copies apart", MakeScanLike(), 12, CopiesApart, true);
   int failed = ok ? 0 : 1, any = 0;
   controller->AllReduce(&failed, &any, 1, vtkCommunicator::MAX_OP);
   vtkMultiProcessController::SetGlobalController(nullptr);
