@@ -47,7 +47,7 @@ ScanSkeleton Extract(const Points& p)
 {
   const Cloud cloud(p, 20);
   CellOptions options;
-  options.Couplings = true; // AVD cells: the filter's default
+  options.Couplings = true; // AVD cells (the core's CellOptions default; the filters' is Adaptive)
   const Cells cells = cloud.ComputeCells(cloud.ComputeNormals(), options);
   const SparseMatrix stiffness = cloud.FiniteVolumeStiffness(cells);
   ScanSkeleton s;
