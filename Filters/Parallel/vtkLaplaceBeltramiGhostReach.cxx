@@ -56,22 +56,6 @@ long long CellOf(const GhostRegions& g, const double x[3], int index[3])
   return KeyOf(index);
 }
 
-// Every rank's values, in rank order.
-std::vector<double> GatherAll(vtkMPIController* controller, const std::vector<double>& mine)
-{
-  const int size = controller->GetNumberOfProcesses();
-  vtkIdType length = static_cast<vtkIdType>(mine.size());
-  std::vector<vtkIdType> lengths(size), offsets(size, 0);
-  controller->AllGather(&length, lengths.data(), 1);
-  for (int r = 1; r < size; ++r)
-  {
-    offsets[r] = offsets[r - 1] + lengths[r - 1];
-  }
-  std::vector<double> all(offsets[size - 1] + lengths[size - 1]);
-  controller->AllGatherV(mine.data(), all.data(), length, lengths.data(), offsets.data());
-  return all;
-}
-
 void AddRequest(std::vector<double>& requests, const double low[3], const double high[3],
   double grow, double radius)
 {

@@ -53,19 +53,9 @@ public:
   }
   lbo::Points Gather(const lbo::Points& local) const override
   {
-    const vtkIdType mine = 3 * static_cast<vtkIdType>(local.cols());
-    std::vector<vtkIdType> lengths(static_cast<std::size_t>(this->Part.Size), 0), offsets(lengths);
-    this->Controller->AllGather(&mine, lengths.data(), 1);
-    vtkIdType total = 0;
-    for (int r = 0; r < this->Part.Size; ++r)
-    {
-      offsets[r] = total;
-      total += lengths[r];
-    }
-    std::vector<double> gathered(static_cast<std::size_t>(total));
-    this->Controller->AllGatherV(
-      local.data(), gathered.data(), mine, lengths.data(), offsets.data());
-    return Eigen::Map<const lbo::Points>(gathered.data(), 3, total / 3);
+    const std::vector<double> all = GatherAll(
+      this->Controller, std::vector<double>(local.data(), local.data() + local.size()));
+    return Eigen::Map<const lbo::Points>(all.data(), 3, static_cast<Eigen::Index>(all.size() / 3));
   }
   // (Only with the piece's rows given.)
   Eigen::MatrixXd RowsToPiece(const Eigen::MatrixXd& rows) const override

@@ -65,6 +65,21 @@ void OwnedPoint(const Piece& piece, vtkIdType i, double x[3])
   piece.Input->GetPoints()->GetData()->GetTuple(i, x);
 }
 
+std::vector<double> GatherAll(vtkMPIController* controller, const std::vector<double>& mine)
+{
+  const int size = controller->GetNumberOfProcesses();
+  vtkIdType length = static_cast<vtkIdType>(mine.size());
+  std::vector<vtkIdType> lengths(size), offsets(size, 0);
+  controller->AllGather(&length, lengths.data(), 1);
+  for (int r = 1; r < size; ++r)
+  {
+    offsets[r] = offsets[r - 1] + lengths[r - 1];
+  }
+  std::vector<double> all(offsets[size - 1] + lengths[size - 1]);
+  controller->AllGatherV(mine.data(), all.data(), length, lengths.data(), offsets.data());
+  return all;
+}
+
 double GlobalMedian(vtkMPIController* controller, const std::vector<double>& mine)
 {
   constexpr std::uint64_t sign = std::uint64_t(1) << 63;

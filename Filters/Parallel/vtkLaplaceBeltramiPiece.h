@@ -150,6 +150,9 @@ void OwnedPoint(const Piece& piece, vtkIdType i, double x[3]);
 // values). Collective.
 double GlobalMedian(vtkMPIController* controller, const std::vector<double>& mine);
 
+// Every rank's values, concatenated in rank order, on every rank. Collective.
+std::vector<double> GatherAll(vtkMPIController* controller, const std::vector<double>& mine);
+
 // piece: this rank's owned points of `input`, their global ids and rows, the bounds, the whole
 // cloud's diagonal and per-axis median centre. Collective.
 void Begin(Piece& piece, vtkMPIController* controller, vtkPointSet* input);
