@@ -45,37 +45,10 @@ const char* vtkLaplaceBeltramiAlgorithm::GetAreaMethodName(int method)
   }
 }
 
-namespace
-{
-// A setting's new value: FromInput and NaN kept (NaN for CheckSettings to refuse with its
-// message, as the clamp macros let it pass), anything else clamped to [low, high]. Whether it
-// changed.
-bool SetOrFromInput(double& setting, double value, double low, double high)
-{
-  if (!(value == vtkLaplaceBeltramiAlgorithm::FromInput || std::isnan(value)))
-  {
-    value = std::min(std::max(value, low), high);
-  }
-  if (value == setting || (std::isnan(value) && std::isnan(setting)))
-  {
-    return false;
-  }
-  setting = value;
-  return true;
-}
-
-// The recorded number `name` if it lies in [low, high], else `otherwise`.
-double RecordedWithin(vtkFieldData* recorded, const char* name, double low, double high,
-  double otherwise)
-{
-  const double value = internals::RecordedNumber(recorded, name);
-  return value >= low && value <= high ? value : otherwise;
-}
-}
-
 void vtkLaplaceBeltramiAlgorithm::SetRadius(double radius)
 {
-  if (SetOrFromInput(this->Radius, radius, this->GetRadiusMinValue(), this->GetRadiusMaxValue()))
+  if (internals::SetOrFromInput(this->Radius, radius, this->GetRadiusMinValue(),
+        this->GetRadiusMaxValue(), static_cast<double>(FromInput)))
   {
     this->Modified();
   }
@@ -83,8 +56,8 @@ void vtkLaplaceBeltramiAlgorithm::SetRadius(double radius)
 
 void vtkLaplaceBeltramiAlgorithm::SetRadiusFactor(double factor)
 {
-  if (SetOrFromInput(this->RadiusFactor, factor, this->GetRadiusFactorMinValue(),
-        this->GetRadiusFactorMaxValue()))
+  if (internals::SetOrFromInput(this->RadiusFactor, factor, this->GetRadiusFactorMinValue(),
+        this->GetRadiusFactorMaxValue(), static_cast<double>(FromInput)))
   {
     this->Modified();
   }
@@ -95,9 +68,10 @@ void vtkLaplaceBeltramiAlgorithm::ResolveSettings(vtkFieldData* recorded)
   this->Superclass::ResolveSettings(recorded);
   // Without a usable record: Radius 0 (RadiusFactor times the spacing), RadiusFactor 3.
   this->RadiusInUse = this->Radius != FromInput ? this->Radius
-    : RecordedWithin(recorded, "Radius", this->GetRadiusMinValue(), this->GetRadiusMaxValue(), 0.0);
+    : internals::RecordedWithin(
+        recorded, "Radius", this->GetRadiusMinValue(), this->GetRadiusMaxValue(), 0.0);
   this->RadiusFactorInUse = this->RadiusFactor != FromInput ? this->RadiusFactor
-    : RecordedWithin(recorded, "RadiusFactor", this->GetRadiusFactorMinValue(),
+    : internals::RecordedWithin(recorded, "RadiusFactor", this->GetRadiusFactorMinValue(),
         this->GetRadiusFactorMaxValue(), 3.0);
   this->AreaMethodInUse = this->AreaMethod;
   if (this->AreaMethod == FromInput)

@@ -163,6 +163,13 @@ double RecordedNumber(vtkFieldData* fd, const char* name)
                                                          : std::numeric_limits<double>::quiet_NaN();
 }
 
+double RecordedWithin(vtkFieldData* fd, const char* name, double low, double high,
+  double otherwise)
+{
+  const double value = RecordedNumber(fd, name);
+  return value >= low && value <= high ? value : otherwise;
+}
+
 std::string RecordedMismatch(vtkAlgorithm* self, vtkPointSet* input, bool withOperator)
 {
   vtkFieldData* fd = input->GetFieldData();

@@ -48,6 +48,11 @@ std::string RecordedSetting(vtkFieldData* fd, const char* name);
 /// filter upstream, e.g. "NumberOfNeighbors"), or NaN when `fd` has none.
 double RecordedNumber(vtkFieldData* fd, const char* name);
 
+/// RecordedNumber(fd, name) when it lies in [low, high] (a value a filter could have used), else
+/// `otherwise` (nothing recorded, or an unusable record).
+double RecordedWithin(vtkFieldData* fd, const char* name, double low, double high,
+  double otherwise);
+
 /// Empty, or why the input's reusable arrays (AreaElement, eigenvectors) were made with other
 /// settings than the filter's: the NumberOfNeighbors, Radius and AreaMethod (and with
 /// `withOperator` the OperatorType and, for a spectral filter, the BoundaryCondition, Neumann when

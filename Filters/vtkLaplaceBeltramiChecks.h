@@ -10,6 +10,8 @@
 
 #include "lboCommon.h"
 
+#include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <functional>
 #include <string>
@@ -66,6 +68,25 @@ std::string CheckScaledSettings(vtkAlgorithm* self, const Geometry& g);
 /// standard library) becomes one error "<what>: <why>." and empty outputs, return 0.
 int Guard(vtkAlgorithm* self, const char* what, vtkInformationVector* outputVector,
   const std::function<int()>& body);
+
+/// Sets a setting under the FromInput convention: `fromInput` and NaN kept as given (NaN for
+/// CheckSettings to refuse with its message, as VTK's clamp macros let it pass), any other value
+/// clamped to [low, high]. Whether the setting changed (the caller then calls Modified()).
+template <typename T>
+bool SetOrFromInput(T& setting, T value, T low, T high, T fromInput)
+{
+  if (!(value == fromInput || std::isnan(static_cast<double>(value))))
+  {
+    value = std::min(std::max(value, low), high);
+  }
+  if (value == setting ||
+    (std::isnan(static_cast<double>(value)) && std::isnan(static_cast<double>(setting))))
+  {
+    return false;
+  }
+  setting = value;
+  return true;
+}
 
 /// `value` with 3 significant digits, for messages.
 std::string Number(double value);

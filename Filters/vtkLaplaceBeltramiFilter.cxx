@@ -29,12 +29,9 @@ void vtkLaplaceBeltramiFilter::PrintSelf(ostream& os, vtkIndent indent)
 
 void vtkLaplaceBeltramiFilter::SetNumberOfNeighbors(int k)
 {
-  const int value = k == FromInput ? FromInput
-                                   : std::min(std::max(k, this->GetNumberOfNeighborsMinValue()),
-                                       this->GetNumberOfNeighborsMaxValue());
-  if (value != this->NumberOfNeighbors)
+  if (internals::SetOrFromInput(this->NumberOfNeighbors, k, this->GetNumberOfNeighborsMinValue(),
+        this->GetNumberOfNeighborsMaxValue(), static_cast<int>(FromInput)))
   {
-    this->NumberOfNeighbors = value;
     this->Modified();
   }
 }
@@ -59,10 +56,9 @@ void vtkLaplaceBeltramiFilter::ResolveSettings(vtkFieldData* recorded)
   if (this->NumberOfNeighbors == FromInput)
   {
     // 20 when the input records no k, or one no filter could have used.
-    const double k = internals::RecordedNumber(recorded, "NumberOfNeighbors");
-    const bool usable = k >= this->GetNumberOfNeighborsMinValue() &&
-      k <= this->GetNumberOfNeighborsMaxValue() && k == std::floor(k);
-    this->NumberOfNeighborsInUse = usable ? static_cast<int>(k) : 20;
+    const double k = internals::RecordedWithin(recorded, "NumberOfNeighbors",
+      this->GetNumberOfNeighborsMinValue(), this->GetNumberOfNeighborsMaxValue(), 20.0);
+    this->NumberOfNeighborsInUse = k == std::floor(k) ? static_cast<int>(k) : 20;
   }
 }
 
