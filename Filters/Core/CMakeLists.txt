@@ -37,11 +37,17 @@ target_link_libraries(LaplaceBeltramiCore
 # SimplicialLDLT on surface-like graphs; without it the core falls back to SimplicialLDLT.
 find_path(LaplaceBeltrami_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(LaplaceBeltrami_CHOLMOD_LIBRARY cholmod)
+# SuiteSparse's allocator hooks (lboCholmod.cxx puts CHOLMOD's large arrays on huge pages).
+find_library(LaplaceBeltrami_SUITESPARSECONFIG_LIBRARY suitesparseconfig)
 option(LaplaceBeltrami_USE_CHOLMOD "Factorize with CHOLMOD (SuiteSparse) when it is found" ON)
 if (LaplaceBeltrami_USE_CHOLMOD AND LaplaceBeltrami_CHOLMOD_INCLUDE_DIR AND LaplaceBeltrami_CHOLMOD_LIBRARY)
   target_compile_definitions(LaplaceBeltramiCore PRIVATE LBO_HAVE_CHOLMOD)
   target_include_directories(LaplaceBeltramiCore PRIVATE "${LaplaceBeltrami_CHOLMOD_INCLUDE_DIR}")
   target_link_libraries(LaplaceBeltramiCore PRIVATE "${LaplaceBeltrami_CHOLMOD_LIBRARY}")
+  if (LaplaceBeltrami_SUITESPARSECONFIG_LIBRARY)
+    target_compile_definitions(LaplaceBeltramiCore PRIVATE LBO_HAVE_SUITESPARSE_CONFIG)
+    target_link_libraries(LaplaceBeltramiCore PRIVATE "${LaplaceBeltrami_SUITESPARSECONFIG_LIBRARY}")
+  endif ()
   message(STATUS "LaplaceBeltrami: factorizing with CHOLMOD (${LaplaceBeltrami_CHOLMOD_LIBRARY})")
 else ()
   message(STATUS "LaplaceBeltrami: CHOLMOD not used; factorizing with Eigen's SimplicialLDLT")

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboBlockEigensolver.h"
+#include "lboMemory.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -9,10 +10,6 @@
 #include <mutex>
 #include <numeric>
 #include <sstream>
-
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
 
 namespace lbo
 {
@@ -139,26 +136,6 @@ bool ForChunks(const ParallelFor& pfor, Index n, const F& f)
     });
 }
 
-// Asks Linux to back a large array with transparent huge pages where the system allows it
-// (madvise mode): the basis is touched first column by column, and 4 KiB page faults cost about
-// a tenth of the block iteration at 128k points in a virtual machine.
-void AdviseHugePages(double* data, Index count)
-{
-#ifdef __linux__
-  const std::uintptr_t page = 4096;
-  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) & ~(page - 1);
-  const std::uintptr_t end =
-    reinterpret_cast<std::uintptr_t>(data + count) & ~(page - 1);
-  if (end > begin + (std::uintptr_t(2) << 20))
-  {
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // advice only
-  }
-#else
-  (void)data;
-  (void)count;
-#endif
-}
-
 // Column `col` of the fixed pseudo-random block, on the rows first, first + 1, ...
 void FillHash(Eigen::Ref<Eigen::VectorXd> v, Index col, Index first)
 {
@@ -186,7 +163,9 @@ public:
     , W(n, b)
     , Q(n, b)
   {
-    AdviseHugePages(this->V.data(), this->V.size());
+    // First touched column by column: 4 KiB page faults cost about a tenth of the block
+    // iteration at 128k points in a virtual machine.
+    AdviseHugePages(this->V.data(), sizeof(double) * static_cast<std::size_t>(this->V.size()));
   }
 
   /// Adds `count` values over the processes (nothing on one process).

@@ -2,14 +2,65 @@
 // Compiled in builds with CHOLMOD only (the file is empty otherwise).
 #ifdef LBO_HAVE_CHOLMOD
 #include "lboCholmod.h"
+#include "lboMemory.h"
 
 #include <chrono>
+#include <cstdlib>
+#include <mutex>
 
 namespace lbo
 {
+namespace
+{
+#ifdef LBO_HAVE_SUITESPARSE_CONFIG
+#define LBO_HUGE_PAGES
+void* HugeMalloc(std::size_t size)
+{
+  void* p = std::malloc(size);
+  AdviseHugePages(p, size);
+  return p;
+}
+
+void* HugeCalloc(std::size_t count, std::size_t size)
+{
+  void* p = std::calloc(count, size);
+  AdviseHugePages(p, count * size);
+  return p;
+}
+
+void* HugeRealloc(void* block, std::size_t size)
+{
+  void* p = std::realloc(block, size);
+  AdviseHugePages(p, size);
+  return p;
+}
+#endif
+
+// CHOLMOD's large arrays (the factor's values, hundreds of MB at 1M rows, and the supernodal
+// workspace) on huge pages: with 4 KiB pages the factorization spends a fifth of its time in
+// page faults on first touch, and the solves miss the TLB on every supernode. SuiteSparse's
+// allocator hooks are process-wide; these keep malloc/free semantics (a block from them is
+// freed by free(), and a block from plain malloc is resized by realloc), so any other user of
+// SuiteSparse in the process is unaffected.
+void UseHugePages()
+{
+#ifdef LBO_HUGE_PAGES
+  static std::once_flag once;
+  std::call_once(once,
+    []
+    {
+      SuiteSparse_config.malloc_func = HugeMalloc;
+      SuiteSparse_config.calloc_func = HugeCalloc;
+      SuiteSparse_config.realloc_func = HugeRealloc;
+    });
+#endif
+}
+}
+
 cholmod_factor* AnalyzeOrdered(const SparseMatrix& m, OrderingType ordering,
   const Points* coordinates, cholmod_common& common, FactorizationStatistics& stats)
 {
+  UseHugePages();
   const auto t0 = std::chrono::steady_clock::now();
   const Index n = m.rows();
   cholmod_sparse a = Eigen::viewAsCholmod(m.selfadjointView<Eigen::Lower>());

@@ -11,6 +11,10 @@
  * goes to CHOLMOD as its only method (CHOLMOD_GIVEN; CHOLMOD still postorders its elimination
  * tree). Otherwise CHOLMOD chooses (AMD, then METIS when AMD fills much). Only the lower
  * triangle is read.
+ *
+ * The first analysis points SuiteSparse's allocator at malloc/calloc/realloc followed by
+ * AdviseHugePages (lboMemory.h), so the factor's values and the supernodal workspace lie on huge
+ * pages: their first touch and the solves' scans of the factor are then far cheaper.
  */
 #ifndef lboCholmod_h
 #define lboCholmod_h

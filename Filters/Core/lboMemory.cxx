@@ -5,9 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace lbo
 {
@@ -15,6 +19,27 @@ double HeatKernelEntriesPerRow(double t, double support, double h, Index n)
 {
   const double disk = h > 0.0 ? 4.0 * M_PI * support * t / (h * h) : static_cast<double>(n);
   return std::min(static_cast<double>(n), 1.0 + disk);
+}
+
+void AdviseHugePages(void* block, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  if (!block || bytes < 2 * huge)
+  {
+    return;
+  }
+  const std::uintptr_t first = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t begin = (first + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (first + bytes) & ~(huge - 1);
+  if (end > begin)
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // advice only
+  }
+#else
+  (void)block;
+  (void)bytes;
+#endif
 }
 
 MemoryEstimate EstimateCloudMemory(Index n, Index k)

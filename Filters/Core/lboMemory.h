@@ -31,6 +31,7 @@
 #include "lboCommon.h"
 #include "lboEigensolver.h"
 
+#include <cstddef>
 #include <string>
 
 namespace lbo
@@ -74,6 +75,13 @@ MemoryEstimate EstimateEigenMemory(Index n, Index nev, double entriesPerRow, Ind
 
 /// The physical memory of this machine in bytes (0 when it cannot be determined).
 double PhysicalMemory();
+
+/// Asks Linux to back the whole 2 MiB pages inside a large, not yet touched block with
+/// transparent huge pages, where the system gives them only on request (the "madvise" mode of
+/// most distributions): first touches then fault once per 2 MiB instead of once per 4 KiB, and
+/// long scans of the block miss the TLB far less. Advice only: nothing changes where it is
+/// refused, and the block stays what it was (freed as before). Blocks under 4 MiB are left alone.
+void AdviseHugePages(void* block, std::size_t bytes);
 
 /// "1.5 GB", "320 MB", "12 kB": bytes for a message.
 std::string FormatBytes(double bytes);
