@@ -41,6 +41,69 @@ std::vector<Neighborhood> Neighborhoods(
   return out;
 }
 
+namespace
+{
+// The plane of a point's neighbours fitted again without those far off the first fit (farther
+// than three robust standard deviations, 1.4826 times the median offset, of the neighbours'
+// offsets): a few stray points among the neighbours then neither tilt the plane nor widen the
+// spread that protects noisy surfaces. The point's offset from it and the variance across it.
+Neighborhood TrimmedNeighborhood(const Points& points, const Index* row, Index k, Index self)
+{
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (Index j = 0; j < k; ++j)
+  {
+    mean += points.col(row[j]);
+  }
+  mean /= static_cast<double>(k);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (Index j = 0; j < k; ++j)
+  {
+    const Eigen::Vector3d d = points.col(row[j]) - mean;
+    cov.noalias() += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> first(cov);
+  const Eigen::Vector3d normal = first.eigenvectors().col(0);
+  std::vector<double> offsets(static_cast<std::size_t>(k));
+  for (Index j = 0; j < k; ++j)
+  {
+    offsets[j] = std::abs(normal.dot(points.col(row[j]) - mean));
+  }
+  const double keep = 3.0 * 1.4826 * Median(offsets);
+  Eigen::Vector3d kept = Eigen::Vector3d::Zero();
+  Index count = 0;
+  for (Index j = 0; j < k; ++j)
+  {
+    if (offsets[j] <= keep)
+    {
+      kept += points.col(row[j]);
+      ++count;
+    }
+  }
+  Neighborhood out;
+  if (count < MinimumBackgroundNeighbors)
+  {
+    out.Variances = first.eigenvalues().cwiseMax(0.0).reverse() / static_cast<double>(k);
+    out.Offset = std::abs(normal.dot(points.col(self) - mean));
+    return out;
+  }
+  kept /= static_cast<double>(count);
+  cov.setZero();
+  for (Index j = 0; j < k; ++j)
+  {
+    if (offsets[j] <= keep)
+    {
+      const Eigen::Vector3d d = points.col(row[j]) - kept;
+      cov.noalias() += d * d.transpose();
+    }
+  }
+  cov /= static_cast<double>(count);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> second(cov);
+  out.Variances = second.eigenvalues().cwiseMax(0.0).reverse();
+  out.Offset = std::abs(second.eigenvectors().col(0).dot(points.col(self) - kept));
+  return out;
+}
+}
+
 LocalShape ClassifyShape(const Eigen::Vector3d& variances)
 {
   if (!(variances[1] >= CurveRatio * variances[0]))
@@ -77,7 +140,8 @@ ShapeCount CountShapes(const std::vector<Neighborhood>& neighborhoods)
 }
 
 std::vector<Index> BackgroundOutliers(const KnnGraph& graph,
-  const std::vector<Neighborhood>& neighborhoods, const ParallelFor& pfor, double offPlaneFactor)
+  const std::vector<Neighborhood>& neighborhoods, const ParallelFor& pfor, double offPlaneFactor,
+  const Points* trimmedOn)
 {
   const Index n = graph.Size();
   std::vector<Index> outliers;
@@ -103,11 +167,14 @@ std::vector<Index> BackgroundOutliers(const KnnGraph& graph,
           around[k] = rk2[graph.Row(i)[k]];
         }
         const double local2 = Median(around);
-        const double offset = neighborhoods[i].Offset;
+        const Neighborhood plane = trimmedOn
+          ? TrimmedNeighborhood(*trimmedOn, graph.Row(i), graph.K, i)
+          : neighborhoods[i];
+        const double offset = plane.Offset;
         // Farther than 0.6 times the neighbours' reach (points of a surface, even at a sharp
         // crease or a corner, lie within about 0.4 of it) and than 5 standard deviations of their
         // own noise.
-        const double noise2 = 25.0 * neighborhoods[i].Variances[2];
+        const double noise2 = 25.0 * plane.Variances[2];
         const bool offPlane =
           offset * offset > std::max(offPlaneFactor * offPlaneFactor * local2, noise2);
         // Twice as sparse as the median point (its reach) and not on a surface of its own: a

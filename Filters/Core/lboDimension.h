@@ -36,7 +36,9 @@
  * 2 r of the surface, whose neighbours mix surface and background, are not found on the whole
  * cloud; the merge (lboMerge.h, BackgroundRounds) looks again on what remains once the farther
  * background is gone, where their neighbours are the surface's, with half the off-plane factor
- * (the noise bound still protects creases and noisy surfaces). README, Raw scans and bad input,
+ * (the noise bound still protects creases and noisy surfaces) and each point's plane fitted
+ * again without the neighbours far off the first fit, so that the few background points still
+ * among its neighbours neither tilt the plane towards it nor widen the spread that protects it. README, Raw scans and bad input,
  * has the figures. With fewer than
  * MinimumBackgroundNeighbors neighbours the plane and the spread are too uncertain, and nothing
  * is flagged.
@@ -105,10 +107,13 @@ struct ShapeCount
 ShapeCount CountShapes(const std::vector<Neighborhood>& neighborhoods);
 
 /// The off-surface points of a sparse background, ascending (see the file comment). The same for
-/// any schedule.
+/// any schedule. With `trimmedOn` (the graph's points) the off-plane test fits each point's
+/// plane again without the neighbours far off the first fit (three robust standard deviations):
+/// the near-background rounds, where a few stray neighbours would tilt the plane and widen the
+/// spread that protects the point.
 std::vector<Index> BackgroundOutliers(const KnnGraph& graph,
   const std::vector<Neighborhood>& neighborhoods, const ParallelFor& pfor = SerialFor,
-  double offPlaneFactor = OffPlaneFactor);
+  double offPlaneFactor = OffPlaneFactor, const Points* trimmedOn = nullptr);
 }
 
 #endif

@@ -407,7 +407,7 @@ void MergedCloud::DetachNearBackground()
   {
     const std::vector<Index> more =
       BackgroundOutliers(this->Distinct->GetGraph(), this->GetNeighborhoods(), this->Schedule,
-        NearBackgroundOffPlaneFactor);
+        NearBackgroundOffPlaneFactor, &this->DistinctPoints);
     const Index detached = this->Summary.Outliers + this->Summary.Background;
     if (more.empty() || 2 * (detached + static_cast<Index>(more.size())) > this->Map.InputSize() ||
       !this->Detach(more, this->Summary.Background, this->Summary.FirstBackground))

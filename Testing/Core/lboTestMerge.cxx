@@ -329,3 +329,49 @@ TEST(Merge, ScheduleDoesNotChangeTheMerge)
   EXPECT_FALSE(
     HasNearDuplicates(graph, scheduled.GetCloud().GetSpacing(), tolerance, backwards));
 }
+
+// 10 % uniform background in the bounding box of an 8000-point random sphere (spacing
+// h = 0.040, k-th neighbour distance r = 2.55 h): the questionable case. The rounds
+// after the first look for background with half the off-plane factor (0.3 r, about 0.8 h) on
+// planes fitted without the neighbours far off the first fit, so a background point more than
+// 2 h from the sphere is found unless its neighbours hold several others: at most 1 % of the
+// background may remain there (measured with seeds 4 and 5: 5 of 800 each; 38 and 30 with the
+// untrimmed planes of the earlier rounds). No sphere point is detached (the trimmed fit sees
+// the sphere's own plane), and the area left to the kept points off the sphere stays below the
+// share they would hold as ordinary samples of it, twice over.
+TEST(Merge, NearSurfaceBackgroundRounds)
+{
+  for (const unsigned seed : { 4u, 5u })
+  {
+    const Index n = 8000, background = 800;
+    Points p(3, n + background);
+    p.leftCols(n) = shapes::RandomSphere(n, 9 + seed);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Index i = n; i < p.cols(); ++i)
+    {
+      p.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    }
+    MergedCloud merged(p, 20);
+    const Points& kept = merged.GetPoints();
+    const double h = std::sqrt(4.0 * M_PI / static_cast<double>(n));
+    Index far = 0, near = 0, onSphere = 0;
+    for (Index i = 0; i < kept.cols(); ++i)
+    {
+      const double distance = std::abs(kept.col(i).norm() - 1.0);
+      far += distance > 2.0 * h;
+      near += distance > 1e-9 && distance <= 2.0 * h;
+      onSphere += distance <= 1e-9;
+    }
+    EXPECT_EQ(onSphere, n) << "seed " << seed;
+    EXPECT_LE(far, background / 100) << "seed " << seed;
+    const Cells cells = merged.GetCloud().ComputeCells(merged.GetCloud().ComputeNormals());
+    double off = 0.0;
+    for (Index i = 0; i < kept.cols(); ++i)
+    {
+      off += std::abs(kept.col(i).norm() - 1.0) > 1e-9 ? cells.Area[i] : 0.0;
+    }
+    EXPECT_LT(off, 2.0 * static_cast<double>(far + near) * 4.0 * M_PI / static_cast<double>(n))
+      << "seed " << seed << ": " << far << " far and " << near << " near background points kept";
+  }
+}

@@ -581,10 +581,11 @@ bool TestRecordedSettings()
 
 // 10 % uniformly random background points in the bounding box of a unit sphere: most are
 // detached (a warning counts them). Those within about two k-th neighbour distances of the
-// surface stay and add area: measured +10.2 % of 4 pi at the defaults (it was +41 % in the report
-// of issue 14, and +19 % with the Adaptive placement before the merge looked for the near
-// background again). The bound, 15 %, is a guard against that regression, not a derived
-// accuracy: the remaining excess is a known limit (lboDimension.h).
+// surface partly stay and add area: measured +5.1 % of 4 pi at the defaults (it was +41 % in the
+// report of issue 14, +19 % with the Adaptive placement before the merge looked for the near
+// background again, and +10.2 % before those rounds fitted trimmed planes). The bound, 10 %, is
+// a guard against a return to the untrimmed rounds, not a derived accuracy: the remaining excess
+// is a known limit (lboDimension.h).
 bool TestSparseBackground()
 {
   auto sphere = MakeRandomSphereCloud(4000, 9);
@@ -608,7 +609,7 @@ bool TestSparseBackground()
   LB_CHECK(Contains(observer->GetWarningMessage(), "lie off the surface their neighbours sample"));
   const double total = Total(area->GetOutput()->GetPointData()->GetArray("AreaElement"));
   std::cout << "sparse background: total area " << total << " (4 pi = " << 4.0 * M_PI << ")\n";
-  LB_CHECK(std::abs(total - 4.0 * M_PI) < 0.15 * 4.0 * M_PI);
+  LB_CHECK(std::abs(total - 4.0 * M_PI) < 0.10 * 4.0 * M_PI);
   return true;
 }
 
