@@ -5,8 +5,9 @@
  * sums and exchanges over the processes (Collective) and the factorization of a shifted operator
  * (ShiftedSolver).
  *
- * The heat method (lboGeodesic.h) and the implicit heat flow (lboSpectral.h) are written once,
- * against these two interfaces. Run serially, the process holds every row: Collective's own
+ * The heat method (lboGeodesic.h), the implicit heat flow (lboSpectral.h) and the shift-invert
+ * eigensolve (ShiftInvertEigenpairs, lboEigensolver.h) are written once, against these
+ * interfaces. Run serially, the process holds every row: Collective's own
  * members are the identity, and ShiftedSpdSolver (lboSolve.h) factorizes on this process. A
  * cloud distributed over MPI ranks gives each rank its rows and a piece around them (its points
  * plus the ghosts its rows' couplings reach); the parallel module (Filters/Parallel) implements
@@ -29,6 +30,10 @@ class Collective
 {
 public:
   virtual ~Collective() = default;
+
+  /// Whether the rows are spread over more than one process (serially false): the block
+  /// eigensolver then sums its inner products through Sum (lboBlockEigensolver.h).
+  virtual bool Distributed() const { return false; }
 
   /// Every process's status decided together before the next collective step, so no process
   /// returns while the others wait: a failure on any process is a failure on every one (with

@@ -236,57 +236,121 @@ Index Negatives(const CholmodLDLT& f)
 }
 #endif
 
-// The block Krylov-Schur solver on (M - sigma I)^-1, on the complement of z: `want` pairs.
+// ShiftInverse of the serial path: a factorization of M - sigma I itself (Solver, public for
+// spectrum slicing's symbolic analysis once and its inertia).
 template <class Factorization>
-Status BlockShiftInvert(const SparseMatrix& m, double sigma, const DisjointBasis& z, Index want,
-  const EigenOptions& options, Eigen::VectorXd& values, Eigen::MatrixXd& vectors,
-  EigenStatistics& stats)
+class MatrixShiftInverse : public ShiftInverse
 {
-  auto t0 = std::chrono::steady_clock::now();
-  Factorization solver;
-  SetOrdering(solver, options);
-  solver.compute(Shifted(m, sigma));
-  if (solver.info() != Eigen::Success)
+public:
+  MatrixShiftInverse(const SparseMatrix& m, const EigenOptions& options)
+    : Matrix(m)
   {
-    return Status::Failure("the factorization of the shifted operator failed (is the stiffness "
-                           "matrix symmetric and the mass positive?)");
+    SetOrdering(this->Solver, options);
   }
-  auto t1 = std::chrono::steady_clock::now();
-  double solveSeconds = 0.0;
-  const BlockOperator apply = [&solver, &solveSeconds](const Eigen::MatrixXd& in,
-                                Eigen::MatrixXd& out)
+  Status Factor(double sigma) override
   {
-    const auto ts = std::chrono::steady_clock::now();
-    SolveInto(solver, in, out);
-    solveSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    this->Solver.compute(Shifted(this->Matrix, sigma));
+    return this->Solver.info() == Eigen::Success
+      ? Status::Success()
+      : Status::Failure("the factorization of the shifted operator failed (is the stiffness "
+                        "matrix symmetric and the mass positive?)");
+  }
+  Status Apply(const Eigen::MatrixXd& in, Eigen::MatrixXd& out) override
+  {
+    SolveInto(this->Solver, in, out);
+    return Status::Success();
+  }
+  FactorizationStatistics Analysis() const override { return lbo::Analysis(this->Solver); }
+
+  const SparseMatrix& Matrix;
+  Factorization Solver;
+};
+
+// The block solver on the factorized `inverse` = (M - sigma I)^-1 for `want` pairs on the
+// complement of z (and of `locked`, inside the spectrum: `indefinite`), its sums over the
+// processes through `across`: the eigenvalues of M (sigma + 1 / theta, ascending below the
+// spectrum, by |theta| inside it) and the vectors y. Adds its counts and times to `stats`.
+Status BlockSolve(const Collective& across, ShiftInverse& inverse, const PencilRows& rows,
+  double sigma, const DisjointBasis& z, Index want, Index maxBasis, const Eigen::MatrixXd* locked,
+  const EigenOptions& options, const std::function<void(double)>& progress,
+  Eigen::VectorXd& values, Eigen::MatrixXd& vectors, EigenStatistics& stats)
+{
+  const auto t1 = std::chrono::steady_clock::now();
+  double solveSeconds = 0.0;
+  Status applied; // the first failed application (a distributed solve's error)
+  const BlockOperator apply = [&](const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+  {
+    if (applied.Ok)
+    {
+      const auto ts = std::chrono::steady_clock::now();
+      applied = inverse.Apply(in, out);
+      solveSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    }
   };
   BlockKrylovOptions o;
   o.NumberOfEigenpairs = want;
   o.BlockSize = options.BlockSize;
-  o.MaxBasis = options.MaxBasis;
-  o.Deflated = z.Count;
+  o.MaxBasis = maxBasis;
+  o.Deflated = z.Count + (locked ? locked->cols() : 0);
   o.Tolerance = options.Tolerance;
   o.MaxRestarts = options.MaxIterations;
-  o.Abort = options.Abort;
+  o.Abort = [&]() { return !applied.Ok || (options.Abort && options.Abort()); };
   o.Schedule = options.Schedule;
-  o.Progress = options.Progress;
-  BlockKrylovResult r = BlockKrylovSchur(apply, m.rows(), z, o);
-  stats.FactorizationSeconds = std::chrono::duration<double>(t1 - t0).count();
-  Record(Analysis(solver), stats);
-  stats.IterationSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  stats.SolveSeconds = solveSeconds;
-  stats.BasisReads = r.BasisReads;
-  stats.Operations = r.Operations;
-  stats.Restarts = r.Restarts;
-  stats.Factorizations = 1;
-  if (!r.Outcome.Ok)
+  o.Progress = progress;
+  o.Indefinite = locked != nullptr;
+  o.Locked = locked;
+  if (across.Distributed())
   {
-    return r.Outcome;
+    o.Sum = [&across](double* data, Index count)
+    {
+      Eigen::Map<Eigen::MatrixXd> x(data, count, 1);
+      x = across.Sum(x);
+    };
+    o.GlobalRows = rows.GlobalRows;
+    o.FirstRow = rows.FirstRow;
+  }
+  BlockKrylovResult r = BlockKrylovSchur(apply, rows.Mass.size(), z, o);
+  stats.IterationSeconds +=
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  stats.SolveSeconds += solveSeconds;
+  stats.BasisReads += r.BasisReads;
+  stats.Operations += r.Operations;
+  stats.Restarts += r.Restarts;
+  Status outcome = !applied.Ok ? applied : r.Outcome;
+  if (applied.Ok && !r.Outcome.Ok && r.Outcome.Message != "cancelled")
+  {
+    outcome.Message += rows.Advice;
+  }
+  outcome = across.Agree("eigensolve", outcome);
+  if (!outcome.Ok)
+  {
+    return outcome;
   }
   values = sigma + r.Values.array().inverse();
   vectors = std::move(r.Vectors);
   return Status::Success();
+}
+
+// The block solver below the spectrum at sigma: `inverse` factorized (timed, agreed), then
+// BlockSolve.
+Status OneShift(const Collective& across, ShiftInverse& inverse, const PencilRows& rows,
+  double sigma, const DisjointBasis& z, Index want, Index maxBasis, const EigenOptions& options,
+  const std::function<void(double)>& progress, Eigen::VectorXd& values, Eigen::MatrixXd& vectors,
+  EigenStatistics& stats)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  const Status factored = across.Agree("factorization", inverse.Factor(sigma));
+  if (!factored.Ok)
+  {
+    return factored;
+  }
+  stats.FactorizationSeconds +=
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Record(inverse.Analysis(), stats);
+  ++stats.Factorizations;
+  return BlockSolve(across, inverse, rows, sigma, z, want, maxBasis, nullptr, options, progress,
+    values, vectors, stats);
 }
 
 // The number of negative entries of D in an LDL^T factorization: by Sylvester's law of inertia,
@@ -308,10 +372,11 @@ Index Negatives(const Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>& f)
 // The results include the zero modes: `values` and the columns of `vectors` (z.Count + want)
 // start with them.
 template <class Factorization, class LDLT>
-Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasis& z, Index want,
-  Index per, const EigenOptions& options, Eigen::VectorXd& values, Eigen::MatrixXd& vectors,
-  EigenStatistics& stats)
+Status SlicedEigenpairs(const SparseMatrix& m, const PencilRows& rows, double sigma0,
+  const DisjointBasis& z, Index want, Index per, const EigenOptions& options,
+  Eigen::VectorXd& values, Eigen::MatrixXd& vectors, EigenStatistics& stats)
 {
+  const Collective serial;
   using Clock = std::chrono::steady_clock;
   const Index n = m.rows();
   const Index total = want + z.Count; // the counts of inertia include the zero modes
@@ -335,14 +400,12 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     {
       options.SliceStarted(0, 0);
     }
-    EigenOptions first = options;
-    first.Progress = [&](double f) { progress(f); };
-    first.MaxBasis = BlockBasis(options.MaxBasis, per, options.BlockSize);
     Eigen::VectorXd v;
     Eigen::MatrixXd x;
-    EigenStatistics s0;
-    const Status st = BlockShiftInvert<Factorization>(m, sigma0, z, per, first, v, x, s0);
-    stats = s0;
+    MatrixShiftInverse<Factorization> first(m, options);
+    const Status st = OneShift(serial, first, rows, sigma0, z, per,
+      BlockBasis(options.MaxBasis, per, options.BlockSize), options,
+      [&](double f) { progress(f); }, v, x, stats);
     if (!st.Ok)
     {
       return st;
@@ -350,8 +413,8 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     accepted.middleCols(zeros, per) = x;
     lambda.assign(v.data(), v.data() + per);
   }
-  LDLT ldlt;
-  SetOrdering(ldlt, options);
+  MatrixShiftInverse<LDLT> slicing(m, options);
+  LDLT& ldlt = slicing.Solver;
   {
     const auto t0 = Clock::now();
     ldlt.analyzePattern(m);
@@ -446,42 +509,22 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
     {
       locked.col(j) = accepted.col(zeros + lockedCols[j]);
     }
-    double solveSeconds = 0.0;
-    const auto apply = [&ldlt, &solveSeconds](const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
-    {
-      const auto ts = Clock::now();
-      SolveInto(ldlt, in, out);
-      solveSeconds += std::chrono::duration<double>(Clock::now() - ts).count();
-    };
-    BlockKrylovOptions o;
-    o.NumberOfEigenpairs = std::min(per, n - z.Count - locked.cols() - 2 * options.BlockSize);
-    o.BlockSize = options.BlockSize;
-    o.MaxBasis = BlockBasis(options.MaxBasis, per, options.BlockSize);
-    o.Deflated = z.Count + locked.cols();
-    o.Tolerance = options.Tolerance;
-    o.MaxRestarts = options.MaxIterations;
-    o.Abort = options.Abort;
-    o.Schedule = options.Schedule;
-    o.Progress = [&](double f) { progress(f); };
-    o.Indefinite = true;
-    o.Locked = &locked;
-    const auto t1 = Clock::now();
-    BlockKrylovResult r = BlockKrylovSchur(apply, n, z, o);
-    stats.IterationSeconds += std::chrono::duration<double>(Clock::now() - t1).count();
-    stats.SolveSeconds += solveSeconds;
-    stats.BasisReads += r.BasisReads;
-    stats.Operations += r.Operations;
-    stats.Restarts += r.Restarts;
+    Eigen::VectorXd found;
+    Eigen::MatrixXd vectors;
+    const Status st = BlockSolve(serial, slicing, rows, sigma, z,
+      std::min(per, n - z.Count - locked.cols() - 2 * options.BlockSize),
+      BlockBasis(options.MaxBasis, per, options.BlockSize), &locked, options,
+      [&](double f) { progress(f); }, found, vectors, stats);
     stats.Slices = slice + 1;
-    if (!r.Outcome.Ok)
+    if (!st.Ok)
     {
-      return r.Outcome;
+      return st;
     }
     locked.resize(0, 0);
     double lowestNew = sigma;
-    for (Index j = 0; j < r.Values.size(); ++j)
+    for (Index j = 0; j < found.size(); ++j)
     {
-      const double l = sigma + 1.0 / r.Values[j];
+      const double l = found[j];
       if (l < verified)
       {
         continue; // counted complete before: found again only as a numerical echo
@@ -495,7 +538,7 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
         capacity = std::min(n - z.Count, capacity + per);
         accepted.conservativeResize(n, zeros + capacity);
       }
-      accepted.col(zeros + lambda.size()) = r.Vectors.col(j);
+      accepted.col(zeros + lambda.size()) = vectors.col(j);
       lambda.push_back(l);
       lowestNew = std::min(lowestNew, l);
     }
@@ -555,17 +598,59 @@ Status SlicedEigenpairs(const SparseMatrix& m, double sigma0, const DisjointBasi
   return Status::Success();
 }
 
-void FixSigns(Eigen::MatrixXd& vectors)
+// The sign convention over the processes: each vector's entry of largest magnitude (the lowest
+// key among equal ones; serially the first) positive. Each process's best entry of every vector
+// as a (magnitude, key, sign) column, gathered in process order.
+void FixSigns(const Collective& across, const PencilRows& rows, Eigen::MatrixXd& vectors)
 {
-  for (Index j = 0; j < vectors.cols(); ++j)
+  const Index count = vectors.cols();
+  Points mine(3, count);
+  for (Index j = 0; j < count; ++j)
   {
-    Index at = 0;
-    vectors.col(j).cwiseAbs().maxCoeff(&at);
-    if (vectors(at, j) < 0.0)
+    double best = -1.0, key = 0.0, sign = 1.0;
+    for (Index r = 0; r < vectors.rows(); ++r)
+    {
+      const double a = std::abs(vectors(r, j));
+      const double k =
+        static_cast<double>(rows.Keys ? (*rows.Keys)[r] : rows.FirstRow + r);
+      if (a > best || (a == best && k < key))
+      {
+        best = a;
+        key = k;
+        sign = vectors(r, j) < 0.0 ? -1.0 : 1.0;
+      }
+    }
+    mine.col(j) << best, key, sign;
+  }
+  const Points all = across.Gather(mine);
+  for (Index j = 0; j < count; ++j)
+  {
+    double best = -1.0, key = 0.0, sign = 1.0;
+    for (Index q = j; q < all.cols(); q += count)
+    {
+      if (all(0, q) > best || (all(0, q) == best && all(1, q) < key))
+      {
+        best = all(0, q);
+        key = all(1, q);
+        sign = all(2, q);
+      }
+    }
+    if (sign < 0.0)
     {
       vectors.col(j) = -vectors.col(j);
     }
   }
+}
+
+// The pencil's pairs from M's (ascending `values`, vectors y on this process's rows): lambda =
+// mu / Unit and h = D y / sqrt(Unit), signed by FixSigns.
+void Finish(const Collective& across, const PencilRows& rows, const Eigen::VectorXd& values,
+  Eigen::MatrixXd& y, EigenResult& result)
+{
+  result.Values = values / rows.Unit;
+  y.array().colwise() *= (rows.D / std::sqrt(rows.Unit)).array(); // in place: no N x nev copy
+  result.Vectors.swap(y);
+  FixSigns(across, rows, result.Vectors);
 }
 }
 
@@ -604,12 +689,17 @@ EigenResult Smallest(
     result.Outcome = Status::Failure("every area element must be finite and positive");
     return result;
   }
-  // The mass is scaled to mean 1 (eigenvalues times `unit`): Spectra's convergence test floors
+  // The mass is scaled to mean 1 (eigenvalues times Unit): Spectra's convergence test floors
   // the Ritz values of the shift-inverted operator at eps^(2/3) = 4e-11, so a cloud of size 1e-6
   // (eigenvalues ~1e12) would converge to 1e-4 instead of the tolerance.
-  const double unit = mass.mean();
-  const Eigen::VectorXd d = (mass / unit).cwiseSqrt().cwiseInverse();
-  const SparseMatrix m = d.asDiagonal() * stiffness * d.asDiagonal();
+  const Collective serial;
+  const PencilRows rows(serial, mass, n);
+  const SparseMatrix m = rows.D.asDiagonal() * stiffness * rows.D.asDiagonal();
+  bool cholmod = false;
+#ifdef LBO_HAVE_CHOLMOD
+  cholmod = options.Factorization != FactorizationType::SimplicialLDLT;
+#endif
+  using EigenLDLT = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>;
 
   Eigen::VectorXd values;
   Eigen::MatrixXd y;
@@ -627,83 +717,58 @@ EigenResult Smallest(
   }
   else
   {
-    const double sigma = -1.0 / static_cast<double>(n); // -1 / sum of the scaled mass
-    bool cholmod = false;
-#ifdef LBO_HAVE_CHOLMOD
-    cholmod = options.Factorization != FactorizationType::SimplicialLDLT;
-#endif
     // The block solver runs on the complement of the exact null vectors; it needs room for the
     // wanted pairs and two blocks there, else Spectra solves the whole problem.
     DisjointBasis z;
     bool block = options.Eigensolver == EigensolverType::Block;
     if (block)
     {
-      z = ConstantModes(stiffness, (mass / unit).cwiseSqrt());
+      z = ConstantModes(stiffness, (mass / rows.Unit).cwiseSqrt());
       block = z.Count >= nev || n >= nev + 2 * std::max<Index>(1, options.BlockSize);
     }
-    if (block && z.Count >= nev)
+    const Index per = block ? SlicePairs(options.PairsPerSlice, nev - z.Count) : 0;
+    if (block && z.Count < nev && per > 0)
     {
-      values = Eigen::VectorXd::Zero(nev);
-      y = z.Dense(nev);
-    }
-    else if (block && SlicePairs(options.PairsPerSlice, nev - z.Count) > 0)
-    {
-      const Index per = SlicePairs(options.PairsPerSlice, nev - z.Count);
+      const double sigma = -1.0 / static_cast<double>(n); // -1 / sum of the scaled mass
 #ifdef LBO_HAVE_CHOLMOD
       if (cholmod)
       {
-        result.Outcome =
-          SlicedEigenpairs<CholmodLLT, CholmodLDLT>(
-          m, sigma, z, nev - z.Count, per, options, values, y, result.Statistics);
+        result.Outcome = SlicedEigenpairs<CholmodLLT, CholmodLDLT>(
+          m, rows, sigma, z, nev - z.Count, per, options, values, y, result.Statistics);
       }
 #endif
       if (!cholmod)
       {
-        result.Outcome = SlicedEigenpairs<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>,
-          Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
-          m, sigma, z, nev - z.Count, per, options, values, y, result.Statistics);
+        result.Outcome = SlicedEigenpairs<EigenLDLT, EigenLDLT>(
+          m, rows, sigma, z, nev - z.Count, per, options, values, y, result.Statistics);
       }
     }
     else if (block)
     {
-      const Index zeros = z.Count;
-      Eigen::VectorXd v;
-      Eigen::MatrixXd x;
 #ifdef LBO_HAVE_CHOLMOD
       if (cholmod)
       {
-        result.Outcome = BlockShiftInvert<CholmodLLT>(
-          m, sigma, z, nev - zeros, options, v, x, result.Statistics);
+        MatrixShiftInverse<CholmodLLT> inverse(m, options);
+        return ShiftInvertEigenpairs(serial, inverse, rows, z, options);
       }
 #endif
-      if (!cholmod)
-      {
-        result.Outcome = BlockShiftInvert<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
-          m, sigma, z, nev - zeros, options, v, x, result.Statistics);
-      }
-      if (result.Outcome.Ok)
-      {
-        values.resize(nev);
-        values.head(zeros).setZero();
-        values.tail(nev - zeros) = v;
-        y.resize(n, nev);
-        y.leftCols(zeros) = z.Dense(zeros);
-        y.rightCols(nev - zeros) = x;
-      }
+      MatrixShiftInverse<EigenLDLT> inverse(m, options);
+      return ShiftInvertEigenpairs(serial, inverse, rows, z, options);
     }
     else
     {
+      const double sigma = -1.0 / static_cast<double>(n);
 #ifdef LBO_HAVE_CHOLMOD
       if (cholmod)
       {
-        result.Outcome = ShiftInvertLanczos<CholmodLLT>(
-          m, sigma, options, values, y, result.Statistics);
+        result.Outcome =
+          ShiftInvertLanczos<CholmodLLT>(m, sigma, options, values, y, result.Statistics);
       }
 #endif
       if (!cholmod)
       {
-        result.Outcome = ShiftInvertLanczos<Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>>(
-          m, sigma, options, values, y, result.Statistics);
+        result.Outcome =
+          ShiftInvertLanczos<EigenLDLT>(m, sigma, options, values, y, result.Statistics);
       }
     }
     if (!result.Outcome.Ok)
@@ -711,10 +776,7 @@ EigenResult Smallest(
       return result;
     }
   }
-  result.Values = values / unit;
-  y.array().colwise() *= (d / std::sqrt(unit)).array(); // in place: no second N x nev copy
-  result.Vectors.swap(y);
-  FixSigns(result.Vectors);
+  Finish(serial, rows, values, y, result);
   return result;
 }
 
@@ -794,5 +856,65 @@ EigenResult SmallestEigenpairs(
     result.Outcome = Status::Failure("the eigensolver failed");
     return result;
   }
+}
+
+PencilRows::PencilRows(
+  const Collective& across, const Eigen::VectorXd& mass, Index globalRows, Index firstRow)
+  : GlobalRows(globalRows)
+  , FirstRow(firstRow)
+  , Mass(mass)
+{
+  // Serially mass.mean() itself: the same sum divided by the rows.
+  const Eigen::MatrixXd total = across.Sum(Eigen::MatrixXd::Constant(1, 1, mass.sum()));
+  this->Unit = total(0, 0) / static_cast<double>(globalRows);
+  this->D = (mass / this->Unit).cwiseSqrt().cwiseInverse();
+}
+
+ScaledShiftedSolver::ScaledShiftedSolver(ShiftedSolver& solver, const PencilRows& rows)
+  : Solver(solver)
+  , Rows(rows)
+  , Root((rows.Mass / rows.Unit).cwiseSqrt())
+{
+}
+
+Status ScaledShiftedSolver::Factor(double sigma)
+{
+  return this->Solver.Factor(-sigma / this->Rows.Unit, 1.0);
+}
+
+Status ScaledShiftedSolver::Apply(const Eigen::MatrixXd& in, Eigen::MatrixXd& out)
+{
+  this->Rhs = this->Root.asDiagonal() * in;
+  const Status solved = this->Solver.Solve(this->Rhs, out);
+  out = this->Root.asDiagonal() * out;
+  return solved;
+}
+
+EigenResult ShiftInvertEigenpairs(const Collective& across, ShiftInverse& inverse,
+  const PencilRows& rows, const DisjointBasis& zeros, const EigenOptions& options)
+{
+  EigenResult result;
+  const Index nev = options.NumberOfEigenpairs;
+  const Index deflated = std::min(zeros.Count, nev);
+  Eigen::VectorXd values = Eigen::VectorXd::Zero(nev);
+  Eigen::MatrixXd y(rows.Mass.size(), nev);
+  y.leftCols(deflated) = zeros.Dense(deflated);
+  if (deflated < nev)
+  {
+    // Below the spectrum: -1 / sum of the scaled mass (the file comment).
+    const double sigma = -1.0 / static_cast<double>(rows.GlobalRows);
+    Eigen::VectorXd v;
+    Eigen::MatrixXd x;
+    result.Outcome = OneShift(across, inverse, rows, sigma, zeros, nev - deflated,
+      options.MaxBasis, options, options.Progress, v, x, result.Statistics);
+    if (!result.Outcome.Ok)
+    {
+      return result;
+    }
+    values.tail(nev - deflated) = v;
+    y.rightCols(nev - deflated) = x;
+  }
+  Finish(across, rows, values, y, result);
+  return result;
 }
 }
