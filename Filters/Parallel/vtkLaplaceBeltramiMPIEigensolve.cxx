@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The operator and the eigensolve on the pieces: the whole cloud's operator assembled from the
 // pieces' owned rows in the global numbering of the distinct points (OperatorOnPiece, with the
-// owned points' output, OwnedOutput), its distributed eigensolve on PETSc/SLEPc (SolveOnPiece),
+// owned points' output, OwnedOutput), its distributed eigensolve (the core's, on PETSc's factorization: SolveOnPiece),
 // and the runs built on it: the Eigenvectors filter (RunEigenvectors) and the eigenbasis of the
 // filters that use one, taken from the input when every piece holds it (Eigenbasis).
 #include "vtkLaplaceBeltramiMPI.h"
@@ -11,6 +11,8 @@
 #include "vtkLaplaceBeltramiPiece.h"
 #include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 #include "vtkLaplaceBeltramiStages.h"
+
+#include "lboEigensolver.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -173,14 +175,15 @@ void OwnedOutput(vtkLaplaceBeltramiOperatorAlgorithm* self, const Piece& piece,
 
 namespace
 {
-// The distributed eigensolve of the filter's operator (OperatorOnPiece) on PETSc
-// (lboSlepc.h) for the `pairs` smallest pairs (at most the points of all ranks;
+// The distributed eigensolve of the filter's operator (OperatorOnPiece): the core's
+// lbo::ShiftInvertEigenpairs on this rank's rows (PieceCollective's sums, the factorization of
+// lbo::slepc::ProblemSolver) for the `pairs` smallest pairs (at most the points of all ranks;
 // a warning naming `countName` when fewer). On a rank with points, `output` as OwnedOutput
 // gives it, and `area` the owned points' A; with `medianSpacing` also the global median
 // spacing. Returns 0 after one error on every rank.
 int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkMPIController* controller, vtkPointSet* input, int pairs, const char* countName,
-  vtkPointSet* output, Piece& piece, lbo::slepc::Result& spectrum,
+  vtkPointSet* output, Piece& piece, lbo::EigenResult& spectrum,
   std::vector<double>& area, double* medianSpacing = nullptr)
 {
   // The distributed solve has no Dirichlet reduction: refused on every rank alike rather than
@@ -212,13 +215,26 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
     return 0;
   }
   const vtkIdType distinct = piece.DistinctFirst.back();
-  problem.Pairs = static_cast<int>(std::min<vtkIdType>(pairs, distinct));
-  if (problem.Pairs < pairs && piece.Rank == 0)
+  lbo::EigenOptions options;
+  options.NumberOfEigenpairs = std::min<vtkIdType>(pairs, distinct);
+  if (options.NumberOfEigenpairs < pairs && piece.Rank == 0)
   {
     vtkWarningWithObjectMacro(self, "Asked for "
         << pairs << " " << countName << " of " << distinct
         << (distinct < piece.GlobalSize ? " distinct" : "") << " points; computing "
-        << problem.Pairs << ".");
+        << options.NumberOfEigenpairs << ".");
+  }
+  // The block solver needs the wanted pairs and two blocks in the space (lboBlockEigensolver.h):
+  // smaller blocks for a cloud of few points, else an error (the constant modes are not deflated
+  // here, so no room is gained from them).
+  options.BlockSize = std::min<lbo::Index>(
+    options.BlockSize, std::max<lbo::Index>(0, (distinct - options.NumberOfEigenpairs) / 2));
+  if (!Proceed(self, what, "settings", options.BlockSize >= 1,
+        "the distributed eigensolve needs at least 2 more distinct points than " +
+          std::string(countName) + " (" + std::to_string(distinct) + " points); ask for fewer " +
+          countName + ", or run the filter on one process"))
+  {
+    return 0;
   }
   if (piece.Owned > 0)
   {
@@ -230,18 +246,36 @@ int SolveOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   piece.Extended = nullptr;
   self->SetProgressText("distributed eigensolve");
   self->UpdateProgress(0.6);
-  problem.Progress = [self](double converged) { self->UpdateProgress(0.6 + 0.3 * converged); };
+  options.Progress = [self](double converged) { self->UpdateProgress(0.6 + 0.3 * converged); };
   // Every rank enters the factorization and eigensolve (collective in PETSc) or none does.
   if (!Proceed(self, what, "factorization", true))
   {
     return 0;
   }
-  const std::string why = lbo::slepc::Solve(problem, spectrum);
-  const std::string advice =
-    spectrum.Unconverged ? std::string("; ask for fewer ") + countName : "";
-  if (!Proceed(self, what, "eigensolve", why.empty(), why + advice))
+  const PieceCollective across(self, what, controller, piece);
+  lbo::slepc::ProblemSolver solver(problem);
+  lbo::PencilRows rows(across,
+    Eigen::Map<const Eigen::VectorXd>(
+      problem.Mass.data(), static_cast<Eigen::Index>(problem.Mass.size())),
+    problem.GlobalRows, problem.FirstRow);
+  rows.Keys = &problem.Order;
+  rows.Advice = std::string("; ask for fewer ") + countName;
+  lbo::ScaledShiftedSolver inverse(solver, rows);
+  spectrum = lbo::ShiftInvertEigenpairs(across, inverse, rows, lbo::DisjointBasis{}, options);
+  if (!spectrum.Outcome.Ok)
   {
-    return 0;
+    return 0; // printed once, by rank 0
+  }
+  if (lbo::slepc::Flag("-lbo_eigensolver_view") && piece.Rank == 0)
+  {
+    const lbo::EigenStatistics& s = spectrum.Statistics;
+    std::printf("block Krylov-Schur (%d right-hand sides per solve), shift-invert, %s: "
+                "factorization %.2f s, iteration %.2f s (solves %.2f s), %ld solves, %ld "
+                "restarts\n",
+      static_cast<int>(options.BlockSize), solver.Info().c_str(), s.FactorizationSeconds,
+      s.IterationSeconds, s.SolveSeconds, static_cast<long>(s.Operations),
+      static_cast<long>(s.Restarts));
+    std::fflush(stdout);
   }
   if (distinct < piece.GlobalSize)
   {
@@ -274,7 +308,7 @@ bool RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self, int pairs,
       vtkPointSet* output = vtkPointSet::GetData(outputVector, 0);
       vtkTable* table = vtkTable::GetData(outputVector, 1);
       Piece piece;
-      lbo::slepc::Result spectrum;
+      lbo::EigenResult spectrum;
       std::vector<double> area;
       if (!SolveOnPiece(self, what, controller, input, pairs,
             "eigenpairs", output, piece, spectrum, area))
@@ -373,7 +407,7 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   return NoSolver(self, what, controller);
 #else
   Piece piece;
-  lbo::slepc::Result spectrum;
+  lbo::EigenResult spectrum;
   area.clear();
   if (!SolveOnPiece(self, what, controller, input, count, countName, output, piece, spectrum, area,
         medianSpacing))
@@ -383,8 +417,7 @@ int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   basis = std::move(spectrum.Vectors);
   if (values)
   {
-    *values = Eigen::Map<const Eigen::VectorXd>(
-      spectrum.Values.data(), static_cast<Eigen::Index>(spectrum.Values.size()));
+    *values = std::move(spectrum.Values);
   }
   return 1;
 #endif

@@ -2,9 +2,10 @@
 // The distributed linear solves on the pieces' operator (OperatorOnPiece): SpectralFilter's
 // Implicit method (ImplicitHeatFlow) and GeodesicDistance's heat method (HeatGeodesics). Both
 // algorithms are the core's own (lbo::ImplicitHeatFlow, lbo::HeatDistance), run on this rank's
-// rows through the core's two interfaces (lboCollective.h): PieceCollective below (sums in rank
-// order, the row exchange, one agreed status before each collective) and lbo::slepc's
-// ProblemSolver (the factorization of the whole cloud's a A + b S).
+// rows through the core's two interfaces (lboCollective.h): PieceCollective
+// (vtkLaplaceBeltramiPiece.h: sums in rank order, the row exchange, one agreed status before
+// each collective) and lbo::slepc's ProblemSolver (the factorization of the whole cloud's
+// a A + b S).
 #include "vtkLaplaceBeltramiMPI.h"
 
 #include "vtkLaplaceBeltramiOperatorAlgorithm.h"
@@ -20,58 +21,6 @@
 namespace vtkLaplaceBeltramiMPI
 {
 using namespace detail;
-
-#if defined(LAPLACEBELTRAMI_HAVE_SLEPC)
-namespace
-{
-// The core's Collective on this rank's rows (the piece's distinct points that are its global
-// rows): every decision through Proceed, so a failure on any rank ends the request on all.
-class PieceCollective : public lbo::Collective
-{
-public:
-  PieceCollective(vtkAlgorithm* self, const char* what, vtkMPIController* controller,
-    const Piece& piece, const std::vector<vtkIdType>* pieceRows = nullptr)
-    : Self(self)
-    , What(what)
-    , Controller(controller)
-    , Part(piece)
-    , PieceRows(pieceRows)
-  {
-  }
-  lbo::Status Agree(const char* stage, const lbo::Status& local) const override
-  {
-    return Proceed(this->Self, this->What, stage, local.Ok, local.Message)
-      ? lbo::Status::Success()
-      : lbo::Status::Failure(local.Message); // printed once, by rank 0
-  }
-  Eigen::MatrixXd Sum(const Eigen::MatrixXd& local) const override { return SumOverRanks(local); }
-  double Min(double local) const override
-  {
-    double least = local;
-    this->Controller->AllReduce(&local, &least, 1, vtkCommunicator::MIN_OP);
-    return least;
-  }
-  lbo::Points Gather(const lbo::Points& local) const override
-  {
-    const std::vector<double> all = GatherAll(
-      this->Controller, std::vector<double>(local.data(), local.data() + local.size()));
-    return Eigen::Map<const lbo::Points>(all.data(), 3, static_cast<Eigen::Index>(all.size() / 3));
-  }
-  // (Only with the piece's rows given.)
-  Eigen::MatrixXd RowsToPiece(const Eigen::MatrixXd& rows) const override
-  {
-    return FetchRows(this->Part, this->Part.DistinctFirst, *this->PieceRows, rows);
-  }
-
-private:
-  vtkAlgorithm* Self;
-  const char* What;
-  vtkMPIController* Controller;
-  const Piece& Part;
-  const std::vector<vtkIdType>* PieceRows; // per distinct point of the piece: its global row
-};
-}
-#endif
 
 int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
   vtkInformationVector** inputVector, vtkPointSet* output, int steps, double timeFactor,

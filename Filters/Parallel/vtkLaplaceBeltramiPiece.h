@@ -318,7 +318,7 @@ bool CentredPoints(vtkAlgorithm* self, const char* what, vtkMPIController* contr
 // The whole cloud's operator from the pieces (vtkLaplaceBeltramiMPIEigensolve.cxx).
 
 // The whole cloud's operator for a distributed solve: the piece with its ghosts (Prepare), the
-// operator on it, and in `problem` (its Pairs left 0) the rows of the distinct points this rank
+// operator on it, and in `problem` the rows of the distinct points this rank
 // represents (Piece::DistinctFirst: as in serial, the operator is built on the distinct points,
 // a group of coincident points being one row of their lowest global id), in the global distinct
 // numbering, with their A in problem.Mass; piece.DistinctOf and OwnedArea say where each owned
@@ -337,6 +337,55 @@ int OperatorOnPiece(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
 // recorded settings, as the serial filter's output holds them.
 void OwnedOutput(vtkLaplaceBeltramiOperatorAlgorithm* self, const Piece& piece,
   const internals::Geometry& g, const std::set<std::string>& injected, vtkPointSet* output);
+
+// The core's Collective (lboCollective.h) on this rank's rows (the piece's distinct points that
+// are its global rows), for the algorithms the core writes once (the eigensolve, the implicit
+// heat flow, the heat method): every decision through Proceed, so a failure on any rank ends the
+// request on all, printed once by rank 0. RowsToPiece needs the piece's rows given.
+class PieceCollective : public lbo::Collective
+{
+public:
+  PieceCollective(vtkAlgorithm* self, const char* what, vtkMPIController* controller,
+    const Piece& piece, const std::vector<vtkIdType>* pieceRows = nullptr)
+    : Self(self)
+    , What(what)
+    , Controller(controller)
+    , Part(piece)
+    , PieceRows(pieceRows)
+  {
+  }
+  bool Distributed() const override { return true; }
+  lbo::Status Agree(const char* stage, const lbo::Status& local) const override
+  {
+    return Proceed(this->Self, this->What, stage, local.Ok, local.Message)
+      ? lbo::Status::Success()
+      : lbo::Status::Failure(local.Message);
+  }
+  Eigen::MatrixXd Sum(const Eigen::MatrixXd& local) const override { return SumOverRanks(local); }
+  double Min(double local) const override
+  {
+    double least = local;
+    this->Controller->AllReduce(&local, &least, 1, vtkCommunicator::MIN_OP);
+    return least;
+  }
+  lbo::Points Gather(const lbo::Points& local) const override
+  {
+    const std::vector<double> all = GatherAll(
+      this->Controller, std::vector<double>(local.data(), local.data() + local.size()));
+    return Eigen::Map<const lbo::Points>(all.data(), 3, static_cast<Eigen::Index>(all.size() / 3));
+  }
+  Eigen::MatrixXd RowsToPiece(const Eigen::MatrixXd& rows) const override
+  {
+    return FetchRows(this->Part, this->Part.DistinctFirst, *this->PieceRows, rows);
+  }
+
+private:
+  vtkAlgorithm* Self;
+  const char* What;
+  vtkMPIController* Controller;
+  const Piece& Part;
+  const std::vector<vtkIdType>* PieceRows; // per distinct point of the piece: its global row
+};
 #endif
 }
 }
