@@ -423,28 +423,142 @@ private:
 // -1 / N, agrees with the one-process solve (which deflates the constant mode) within
 // ExpectSameValues's bound, since both stop at the same residual test, and the rows put together
 // are A-orthonormal.
+namespace
+{
+// The core's Collective for threads standing in for processes, each holding some of the rows:
+// sums and gathers in thread order through shared slots, two barriers a call.
+class ThreadCollective : public Collective
+{
+public:
+  ThreadCollective(int thread, Barrier& barrier, std::vector<Eigen::MatrixXd>& slots)
+    : Thread(thread)
+    , Wall(barrier)
+    , Slots(slots)
+  {
+  }
+  bool Distributed() const override { return true; }
+  Status Agree(const char* stage, const Status& local) const override
+  {
+    const double failed = this->Sum(Eigen::MatrixXd::Constant(1, 1, local.Ok ? 0.0 : 1.0))(0, 0);
+    return failed == 0.0 ? Status::Success() : Status::Failure(std::string(stage) + " failed");
+  }
+  Eigen::MatrixXd Sum(const Eigen::MatrixXd& local) const override
+  {
+    this->Slots[this->Thread] = local;
+    this->Wall.Wait();
+    Eigen::MatrixXd sum = this->Slots[0];
+    for (size_t q = 1; q < this->Slots.size(); ++q)
+    {
+      sum += this->Slots[q];
+    }
+    this->Wall.Wait();
+    return sum;
+  }
+  Points Gather(const Points& local) const override
+  {
+    this->Slots[this->Thread] = local;
+    this->Wall.Wait();
+    Index columns = 0;
+    for (const Eigen::MatrixXd& slot : this->Slots)
+    {
+      columns += slot.cols();
+    }
+    Points all(3, columns);
+    for (Index q = 0, at = 0; q < static_cast<Index>(this->Slots.size()); ++q)
+    {
+      all.middleCols(at, this->Slots[q].cols()) = this->Slots[q];
+      at += this->Slots[q].cols();
+    }
+    this->Wall.Wait();
+    return all;
+  }
+
+private:
+  const int Thread;
+  Barrier& Wall;
+  std::vector<Eigen::MatrixXd>& Slots;
+};
+
+// The core's ShiftedSolver for those threads: thread 0 factorizes and solves the whole a A + b S,
+// every thread gives and takes its rows.
+struct SharedFactor
+{
+  const SparseMatrix& S;
+  const Eigen::VectorXd& A;
+  Barrier& Wall;
+  Eigen::SimplicialLDLT<SparseMatrix> Factor;
+  Eigen::MatrixXd In, Out;
+};
+
+class ThreadSolver : public ShiftedSolver
+{
+public:
+  ThreadSolver(SharedFactor& shared, int thread, Index first, Index rows)
+    : Shared(shared)
+    , Thread(thread)
+    , First(first)
+    , Rows(rows)
+  {
+  }
+  Status Factor(double a, double b) override
+  {
+    if (this->Thread == 0)
+    {
+      SparseMatrix k = b * this->Shared.S;
+      for (Index i = 0; i < k.rows(); ++i)
+      {
+        k.coeffRef(i, i) += a * this->Shared.A[i];
+      }
+      this->Shared.Factor.compute(k);
+    }
+    this->Shared.Wall.Wait();
+    return this->Shared.Factor.info() == Eigen::Success ? Status::Success()
+                                                          : Status::Failure("not factorized");
+  }
+  Status Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) override
+  {
+    if (this->Thread == 0)
+    {
+      this->Shared.In.resize(this->Shared.S.rows(), rhs.cols());
+    }
+    this->Shared.Wall.Wait();
+    this->Shared.In.middleRows(this->First, this->Rows) = rhs;
+    this->Shared.Wall.Wait();
+    if (this->Thread == 0)
+    {
+      this->Shared.Out = this->Shared.Factor.solve(this->Shared.In);
+    }
+    this->Shared.Wall.Wait();
+    x = this->Shared.Out.middleRows(this->First, this->Rows);
+    this->Shared.Wall.Wait();
+    return Status::Success();
+  }
+
+private:
+  SharedFactor& Shared;
+  const int Thread;
+  const Index First, Rows;
+};
+}
+
+// The eigensolve written once (ShiftInvertEigenpairs) with the rows spread over three threads
+// standing in for processes, as the parallel module runs it (sums through the Collective, the
+// factorization of S + A / sum A through a ShiftedSolver, no deflation): every thread gets the
+// same eigenvalues bit for bit, they match the serial solve, the rows together are A-orthonormal
+// and every vector's entry of largest magnitude is positive.
 TEST(Eigensolver, BlockRowsSpreadOverProcesses)
 {
   const Problem p = FiniteVolumeProblem(shapes::RandomSphere(3000, 5));
-  const Index n = p.S.rows(), nev = 20, b = 8;
+  const Index n = p.S.rows(), nev = 20;
   const EigenResult serial = Solve(p, nev, EigensolverType::Block);
   ASSERT_TRUE(serial.Outcome.Ok) << serial.Outcome.Message;
-  const double total = p.A.sum(), unit = total / static_cast<double>(n);
-  SparseMatrix k = p.S;
-  for (Index i = 0; i < n; ++i)
-  {
-    k.coeffRef(i, i) += p.A[i] / total;
-  }
-  const Eigen::SimplicialLDLT<SparseMatrix> factor(k);
-  ASSERT_EQ(factor.info(), Eigen::Success);
-  const Eigen::VectorXd d = (p.A / unit).cwiseSqrt();
 
   const int threads = 3;
   const Index first[threads + 1] = { 0, 1000, 2100, 3000 };
   Barrier barrier(threads);
-  Eigen::MatrixXd in(n, b), out(n, b);
-  std::vector<std::vector<double>> terms(threads);
-  std::vector<BlockKrylovResult> results(threads);
+  std::vector<Eigen::MatrixXd> slots(threads);
+  SharedFactor shared{ p.S, p.A, barrier, {}, {}, {} };
+  std::vector<EigenResult> results(threads);
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t)
   {
@@ -452,39 +566,13 @@ TEST(Eigensolver, BlockRowsSpreadOverProcesses)
       [&, t]()
       {
         const Index r0 = first[t], rows = first[t + 1] - first[t];
-        BlockKrylovOptions o;
-        o.NumberOfEigenpairs = nev;
-        o.BlockSize = b;
-        o.GlobalRows = n;
-        o.FirstRow = r0;
-        o.Sum = [&, t](double* data, Index count)
-        {
-          terms[t].assign(data, data + count);
-          barrier.Wait();
-          for (Index i = 0; i < count; ++i)
-          {
-            double sum = 0.0;
-            for (int q = 0; q < threads; ++q)
-            {
-              sum += terms[q][i];
-            }
-            data[i] = sum;
-          }
-          barrier.Wait();
-        };
-        const BlockOperator apply = [&, t, r0, rows](const Eigen::MatrixXd& x, Eigen::MatrixXd& y)
-        {
-          in.middleRows(r0, rows) = d.segment(r0, rows).asDiagonal() * x;
-          barrier.Wait();
-          if (t == 0)
-          {
-            out = factor.solve(in);
-          }
-          barrier.Wait();
-          y = d.segment(r0, rows).asDiagonal() * out.middleRows(r0, rows);
-          barrier.Wait();
-        };
-        results[t] = BlockKrylovSchur(apply, rows, DisjointBasis{}, o);
+        const ThreadCollective across(t, barrier, slots);
+        ThreadSolver solver(shared, t, r0, rows);
+        const PencilRows pencil(across, p.A.segment(r0, rows), n, r0);
+        ScaledShiftedSolver inverse(solver, pencil);
+        EigenOptions options;
+        options.NumberOfEigenpairs = nev;
+        results[t] = ShiftInvertEigenpairs(across, inverse, pencil, DisjointBasis{}, options);
       });
   }
   for (auto& t : pool)
@@ -492,7 +580,6 @@ TEST(Eigensolver, BlockRowsSpreadOverProcesses)
     t.join();
   }
   EigenResult spread;
-  spread.Values.resize(nev);
   spread.Vectors.resize(n, nev);
   for (int t = 0; t < threads; ++t)
   {
@@ -500,17 +587,17 @@ TEST(Eigensolver, BlockRowsSpreadOverProcesses)
     ASSERT_EQ(results[t].Values.size(), nev);
     EXPECT_EQ(0,
       std::memcmp(results[0].Values.data(), results[t].Values.data(), sizeof(double) * nev));
-    const Index r0 = first[t], rows = first[t + 1] - first[t];
-    spread.Vectors.middleRows(r0, rows) =
-      d.segment(r0, rows).cwiseInverse().asDiagonal() * results[t].Vectors / std::sqrt(unit);
+    spread.Vectors.middleRows(first[t], first[t + 1] - first[t]) = results[t].Vectors;
   }
-  const double sigma = -1.0 / static_cast<double>(n);
+  spread.Values = results[0].Values;
+  ExpectSameValues(serial.Values, spread.Values, p.A.sum());
+  ExpectAOrthonormal(spread, p.A);
   for (Index j = 0; j < nev; ++j)
   {
-    spread.Values[j] = (sigma + 1.0 / results[0].Values[j]) / unit;
+    Index at = 0;
+    spread.Vectors.col(j).cwiseAbs().maxCoeff(&at);
+    EXPECT_GT(spread.Vectors(at, j), 0.0) << "j = " << j;
   }
-  ExpectSameValues(serial.Values, spread.Values, total);
-  ExpectAOrthonormal(spread, p.A);
 
   // Deflation is not summed over processes: refused, not silently wrong.
   BlockKrylovOptions o;
