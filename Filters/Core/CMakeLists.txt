@@ -21,6 +21,7 @@ add_library(LaplaceBeltramiCore STATIC
   lboOrientation.cxx
   lboOrdering.cxx
   lboPlacement.cxx
+  lboShiftInvert.cxx
   lboSignatures.cxx
   lboSkeleton.cxx
   lboSolve.cxx

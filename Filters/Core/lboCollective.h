@@ -6,7 +6,7 @@
  * (ShiftedSolver).
  *
  * The heat method (lboGeodesic.h), the implicit heat flow (lboSpectral.h) and the shift-invert
- * eigensolve (ShiftInvertEigenpairs, lboEigensolver.h) are written once, against these
+ * eigensolve (ShiftInvertEigenpairs, lboShiftInvert.h) are written once, against these
  * interfaces. Run serially, the process holds every row: Collective's own
  * members are the identity, and ShiftedSpdSolver (lboSolve.h) factorizes on this process. A
  * cloud distributed over MPI ranks gives each rank its rows and a piece around them (its points

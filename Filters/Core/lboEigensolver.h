@@ -52,24 +52,16 @@
  * largest magnitude (the first such) is positive, so results are reproducible; the block solver
  * gives bit-identical results in every run (fixed start block, serial orthogonalization).
  *
- * The block solver's shift-invert solve is written once (ShiftInvertEigenpairs) for a process
- * that holds every row and for the rows of a cloud distributed over MPI ranks: the sums over the
- * processes come from a Collective (lboCollective.h), the shifted factorization from a
- * ShiftInverse (serially CHOLMOD or Eigen on M - sigma I; distributed, ScaledShiftedSolver over
- * the parallel module's ShiftedSolver). Distributed, the constant modes are not deflated (their
- * components are not known across the processes): their zero eigenvalues come out of the
- * iteration.
+ * The block solver's shift-invert solve, for one shift and for every slice, is written once
+ * (lboShiftInvert.h) for a process that holds every row and for the rows of a cloud distributed
+ * over MPI ranks.
  */
 #ifndef lboEigensolver_h
 #define lboEigensolver_h
 
-#include "lboBlockEigensolver.h"
-#include "lboCollective.h"
 #include "lboHeatKernel.h"
 #include "lboOrdering.h"
 
-#include <cstdint>
-#include <string>
 #include <vector>
 
 namespace lbo
@@ -169,71 +161,6 @@ struct EigenResult
   Eigen::VectorXd Values;  ///< ascending
   Eigen::MatrixXd Vectors; ///< N x NumberOfEigenpairs, A-orthonormal columns
 };
-
-/// The shift-inverted scaled pencil on this process's rows, for ShiftInvertEigenpairs:
-/// (M - sigma I)^-1 with M = D S D and D = (A / mean A)^-1/2 (the file comment).
-class ShiftInverse
-{
-public:
-  virtual ~ShiftInverse() = default;
-  /// Factorizes M - sigma I. Collective where the rows are distributed.
-  virtual Status Factor(double sigma) = 0;
-  /// out = (M - sigma I)^-1 in on this process's rows (n x b), after a successful Factor.
-  /// Collective where the rows are distributed.
-  virtual Status Apply(const Eigen::MatrixXd& in, Eigen::MatrixXd& out) = 0;
-  /// What the last Factor's ordering and analysis reported (CHOLMOD's; else empty).
-  virtual FactorizationStatistics Analysis() const { return {}; }
-};
-
-/// This process's rows of the pencil and their scaling (the mass scaled to mean 1, so that the
-/// convergence test is relative at any scale), for ShiftInvertEigenpairs.
-struct PencilRows
-{
-  /// `mass`: A on this process's rows (copied); the mean over all rows is summed by `across`.
-  PencilRows(const Collective& across, const Eigen::VectorXd& mass, Index globalRows,
-    Index firstRow = 0);
-  Index GlobalRows; ///< the rows over all processes
-  Index FirstRow;   ///< the global index of this process's first row
-  double Unit;      ///< the mean of A over all rows: M's eigenvalues are Unit times the pencil's
-  Eigen::VectorXd Mass; ///< A on this process's rows
-  Eigen::VectorXd D;    ///< (A / Unit)^-1/2 on this process's rows
-  /// Per row: the key deciding ties of the sign convention, the lowest winning (nullptr, the
-  /// default: the global row). Not owned.
-  const std::vector<std::int64_t>* Keys = nullptr;
-  /// Appended to the message of an eigensolve whose pairs did not converge (e.g. "; ask for
-  /// fewer eigenpairs").
-  std::string Advice;
-};
-
-/// ShiftInverse through a ShiftedSolver of the unscaled pencil (a A + b S, lboCollective.h):
-/// M - sigma I = D (S - (sigma / Unit) A) D, so Factor factorizes S - (sigma / Unit) A and Apply
-/// solves between two products with D^-1. `solver` and `rows` must outlive it.
-class ScaledShiftedSolver : public ShiftInverse
-{
-public:
-  ScaledShiftedSolver(ShiftedSolver& solver, const PencilRows& rows);
-  Status Factor(double sigma) override;
-  Status Apply(const Eigen::MatrixXd& in, Eigen::MatrixXd& out) override;
-
-private:
-  ShiftedSolver& Solver;
-  const PencilRows& Rows;
-  Eigen::VectorXd Root; // D^-1 = (A / Unit)^1/2
-  Eigen::MatrixXd Rhs;
-};
-
-/// The NumberOfEigenpairs smallest eigenpairs of S h = lambda A h by the block solver
-/// (lboBlockEigensolver.h) in shift-invert mode below the spectrum (sigma = -1 / GlobalRows on M,
-/// -1 / sum A on the pencil), on the complement of `zeros` (the constant modes deflated exactly,
-/// their pairs first; empty where the rows are distributed): ascending eigenvalues (the same on
-/// every process) and this process's rows of the A-orthonormal eigenvectors, each signed so that
-/// its entry of largest magnitude (the lowest key among equal ones) is positive. Uses
-/// NumberOfEigenpairs, BlockSize, MaxBasis, Tolerance, MaxIterations, Schedule, Abort and
-/// Progress of `options`. Every process calls it alike; the factorization's and the
-/// iteration's outcomes are agreed (Collective::Agree). The one path of the block eigensolve:
-/// SmallestEigenpairs's solve with one shift, and the distributed eigensolve (Filters/Parallel).
-EigenResult ShiftInvertEigenpairs(const Collective& across, ShiftInverse& inverse,
-  const PencilRows& rows, const DisjointBasis& zeros, const EigenOptions& options);
 
 /// Requires 1 <= NumberOfEigenpairs <= N (with Dirichlet, the rows not flagged), S symmetric and
 /// every mass entry finite and > 0 (the

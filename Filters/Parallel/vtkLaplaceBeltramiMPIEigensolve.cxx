@@ -12,7 +12,7 @@
 #include "vtkLaplaceBeltramiSpectralAlgorithm.h"
 #include "vtkLaplaceBeltramiStages.h"
 
-#include "lboEigensolver.h"
+#include "lboShiftInvert.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "lboEigensolver.h"
+#include "lboShiftInvert.h"
 
 #include "lboTestShapes.h"
 
