@@ -21,8 +21,7 @@ void FixSigns(const Collective& across, const PencilRows& rows, Eigen::MatrixXd&
     for (Index r = 0; r < vectors.rows(); ++r)
     {
       const double a = std::abs(vectors(r, j));
-      const double k =
-        static_cast<double>(rows.Keys ? (*rows.Keys)[r] : rows.FirstRow + r);
+      const double k = static_cast<double>(rows.Keys ? (*rows.Keys)[r] : rows.FirstRow + r);
       if (a > best || (a == best && k < key))
       {
         best = a;
@@ -197,15 +196,18 @@ EigenResult ShiftInvertEigenpairs(const Collective& across, ShiftInverse& invers
   const Index deflated = std::min(zeros.Count, nev);
   Eigen::VectorXd values = Eigen::VectorXd::Zero(nev);
   Eigen::MatrixXd y(rows.Mass.size(), nev);
-  y.leftCols(deflated) = zeros.Dense(deflated);
+  if (deflated > 0)
+  {
+    y.leftCols(deflated) = zeros.Dense(deflated);
+  }
   if (deflated < nev)
   {
     // Below the spectrum: -1 / sum of the scaled mass (the file comment).
     const double sigma = -1.0 / static_cast<double>(rows.GlobalRows);
     Eigen::VectorXd v;
     Eigen::MatrixXd x;
-    result.Outcome = shiftinvert::FactorAndSolve(across, inverse, rows, sigma, zeros, nev - deflated,
-      options.MaxBasis, options, options.Progress, v, x, result.Statistics);
+    result.Outcome = shiftinvert::FactorAndSolve(across, inverse, rows, sigma, zeros,
+      nev - deflated, options.MaxBasis, options, options.Progress, v, x, result.Statistics);
     if (!result.Outcome.Ok)
     {
       return result;

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The operator and the eigensolve on the pieces: the whole cloud's operator assembled from the
 // pieces' owned rows in the global numbering of the distinct points (OperatorOnPiece, with the
-// owned points' output, OwnedOutput), its distributed eigensolve (the core's, on PETSc's factorization: SolveOnPiece),
-// and the runs built on it: the Eigenvectors filter (RunEigenvectors) and the eigenbasis of the
-// filters that use one, taken from the input when every piece holds it (Eigenbasis).
+// owned points' output, OwnedOutput), its distributed eigensolve (the core's, on PETSc's
+// factorization: SolveOnPiece), and the runs built on it: the Eigenvectors filter
+// (RunEigenvectors) and the eigenbasis of the filters that use one, taken from the input when
+// every piece holds it (Eigenbasis).
 #include "vtkLaplaceBeltramiMPI.h"
 
 #include "vtkLaplaceBeltramiArrays.h"

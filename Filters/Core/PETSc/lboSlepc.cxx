@@ -212,7 +212,8 @@ struct LinearSolver::Implementation
     return 0;
   }
 
-  PetscErrorCode SolveColumn(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, KSPConvergedReason& reason)
+  PetscErrorCode SolveColumn(
+    const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, KSPConvergedReason& reason)
   {
     PetscScalar* data = nullptr;
     PetscCall(VecGetArray(this->B, &data));
@@ -233,7 +234,8 @@ struct LinearSolver::Implementation
     return 0;
   }
 
-  PetscErrorCode SolveBlock(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, KSPConvergedReason& reason)
+  PetscErrorCode SolveBlock(
+    const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, KSPConvergedReason& reason)
   {
     const PetscInt columns = static_cast<PetscInt>(rhs.cols());
     if (columns != this->Columns)
