@@ -74,8 +74,9 @@ public:
 
   /// Assembles and factorizes M. Returns an empty string on success, else what went wrong.
   std::string Factor(const Problem& problem, double a, double b);
-  /// x = M^-1 rhs, column by column, for this rank's rows (LocalRows x columns). Returns an
-  /// empty string on success, else what went wrong (the same on every rank).
+  /// x = M^-1 rhs for this rank's rows (LocalRows x columns; several columns in one
+  /// KSPMatSolve). Returns an empty string on success, else what went wrong (the same on every
+  /// rank).
   std::string Solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) const;
   /// Which solver ran (after Factor).
   std::string Info;
