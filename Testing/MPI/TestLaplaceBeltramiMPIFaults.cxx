@@ -11,8 +11,9 @@
 //   run on the piece, AreaElements), and an exception (std::bad_alloc) in a rank's own step;
 // - real: NaN coordinates in one piece, a point array that one rank's piece has and the others'
 //   not, a NumberOfNeighbors or a NumberOfEigenpairs that differs on one rank, a memory limit
-//   (LAPLACEBELTRAMI_MEMORY_LIMIT) that only one rank's piece exceeds; and a setting that no rank
-//   can run distributed (the heat-kernel operator), one error saying so for all ranks.
+//   (LAPLACEBELTRAMI_MEMORY_LIMIT) that only one rank's piece exceeds; and settings that no rank
+//   can run distributed (the heat-kernel operator; more eigenpairs than the distributed block
+//   solver has room for, 2999 of 3000 points), one error saying so for all ranks.
 // Every error any rank prints goes through a counting output window (VTK's generic "returned
 // failure" lines included). The test prints, per case, the errors per rank, the time from the
 // fault's message (printed by rank 0 at the decision) until the last rank ended, and the whole
@@ -284,6 +285,10 @@ int main(int argc, char* argv[])
           vtkLaplaceBeltramiOperatorAlgorithm::HeatKernel);
       },
       "heat-kernel operator is not available" },
+    { "pairs beyond the block solver's room", false, nullptr, -2,
+      [](vtkPolyData*, F* f)
+      { vtkLaplaceBeltramiEigenvectors::SafeDownCast(f)->SetNumberOfEigenpairs(2999); },
+      "at least 2 more distinct points than eigenpairs" },
     { "memory limit here", false, nullptr, -1,
       [](vtkPolyData*, F*) { setenv("LAPLACEBELTRAMI_MEMORY_LIMIT", "100000", 1); },
       "LAPLACEBELTRAMI_MEMORY_LIMIT" },
