@@ -51,6 +51,10 @@
  * Eigenvalues come out ascending. The sign of each eigenvector is fixed so that its entry of
  * largest magnitude (the first such) is positive, so results are reproducible; the block solver
  * gives bit-identical results in every run (fixed start block, serial orthogonalization).
+ *
+ * The block solver's shift-invert solve, for one shift and for every slice, is written once
+ * (lboShiftInvert.h) for a process that holds every row and for the rows of a cloud distributed
+ * over MPI ranks.
  */
 #ifndef lboEigensolver_h
 #define lboEigensolver_h
