@@ -46,11 +46,10 @@ int vtkLaplaceBeltramiEigenvectors::FillOutputPortInformation(int port, vtkInfor
   return this->Superclass::FillOutputPortInformation(port, info);
 }
 
-bool vtkLaplaceBeltramiEigenvectors::RunDistributed(
-  vtkLaplaceBeltramiRequest& request, int& status)
+void vtkLaplaceBeltramiEigenvectors::DescribePiece(vtkLaplaceBeltramiPieceSettings& settings)
 {
-  return request.Distribution->RunEigenvectors(
-    this, this->NumberOfEigenpairs, request.InputVector, request.OutputVector, status);
+  this->Superclass::DescribePiece(settings);
+  settings.Eigenpairs = this->NumberOfEigenpairs;
 }
 
 int vtkLaplaceBeltramiEigenvectors::Execute(vtkLaplaceBeltramiRequest& request)

@@ -94,11 +94,13 @@ protected:
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   const char* GetFailurePrefix() const override { return "Cannot compute eigenvectors"; }
-  /// This filter computes the eigenpairs itself: on its whole input, or on a distributed cloud
-  /// by the distributed eigensolve (RunDistributed).
+  /// This filter's output is the spectrum itself: Execute computes it on the whole input; the
+  /// back-end runs the whole request on a distributed cloud (the distributed eigensolve of
+  /// NumberOfEigenpairs pairs, DescribePiece).
+  int GetPieceReach() const override { return ReachSpectrum; }
   bool PreparesGeometry() const override { return true; }
   bool ExecutesOnEmptyInput() const override { return false; }
-  bool RunDistributed(vtkLaplaceBeltramiRequest& request, int& status) override;
+  void DescribePiece(vtkLaplaceBeltramiPieceSettings& settings) override;
   int Execute(vtkLaplaceBeltramiRequest& request) override;
 
   int NumberOfEigenpairs = 20;

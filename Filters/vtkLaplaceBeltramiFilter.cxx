@@ -93,7 +93,8 @@ bool vtkLaplaceBeltramiFilter::RunDistributed(vtkLaplaceBeltramiRequest& request
   }
   const Reach piece = reach == ReachNormals ? Reach::Normals
     : reach == ReachCells                   ? Reach::Cells
-                                            : Reach::Operator;
+    : reach == ReachOperator                ? Reach::Operator
+                                            : Reach::Spectrum;
   vtkInformation* info = request.Request;
   return request.Distribution->Run(this, this->GetFailurePrefix(), piece, request.InputVector,
     request.OutputVector,
@@ -196,7 +197,7 @@ int vtkLaplaceBeltramiFilter::RequestData(
       }
       const internals::Geometry* used =
         request.Kept ? request.Kept : request.Prepared() ? &request.Geometry : nullptr;
-      if (used && !request.Distributed)
+      if (used) // none on a distributed cloud: the back-end gave the owned points' output
       {
         internals::AddComputedArrays(*used, output->GetPointData());
         this->RecordSettings(output->GetFieldData(), !used->Boundary.empty(), used->KernelWidth);
@@ -215,9 +216,4 @@ int vtkLaplaceBeltramiFilter::RequestData(
     status = together ? 1 : 0;
   }
   return status;
-}
-
-Eigen::MatrixXd vtkLaplaceBeltramiRequest::SumOverPoints(const Eigen::MatrixXd& local) const
-{
-  return this->Distributed ? this->Distribution->SumOverRanks(local) : local;
 }

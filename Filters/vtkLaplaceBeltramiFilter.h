@@ -5,8 +5,11 @@
  * holds its settings, their checks and one Execute.
  *
  * RequestData (a template method, the same for every filter):
- * 1. on a cloud distributed over MPI ranks, RunDistributed (by default: the filter runs on its
- *    rank's piece grown by ghost points of the reach the filter declares, GetPieceReach);
+ * 1. on a cloud distributed over MPI ranks, the whole request by the back-end for the reach
+ *    the filter declares (GetPieceReach: the filter runs on its rank's piece grown by ghost
+ *    points, or the distributed eigensolve); a filter that runs InExecute takes one path
+ *    whatever the back-end, which answers the questions that differ (the request's
+ *    Distribution, vtkLaplaceBeltramiDistribution.h);
  * 2. the input, as a vtkPolyData (below); an empty input gives empty outputs and no message,
  *    unless the filter must take part in a distributed run with an empty piece
  *    (ExecutesOnEmptyInput);
@@ -14,7 +17,7 @@
  *    the ranges are those of the clamp macros, so each is written once);
  * 4. the input, by CheckInput (the filter's selected array, its sources);
  * 5. the geometry: the distinct points and their neighbour structures (unless the filter
- *    prepares it itself after a distributed step, PreparesGeometry);
+ *    leaves it to the back-end's answers, PreparesGeometry);
  * 6. the output: the input passed through (points, cells, point and field data) with field
  *    data of its own; then Execute adds the filter's arrays;
  * 7. the arrays computed on the way (Normals, AreaElement, BoundaryPoints) and the settings
@@ -94,16 +97,19 @@ protected:
   ~vtkLaplaceBeltramiFilter() override = default;
 
   /// What a filter computes on its rank's piece of a distributed cloud, for the width of the
-  /// ghost layer (Filters/Parallel/vtkLaplaceBeltramiMPI.h); InExecute: Execute handles the
-  /// distributed cloud itself; NotDistributed: the filter refuses a distributed cloud with an
-  /// error.
+  /// ghost layer (Filters/Parallel/vtkLaplaceBeltramiMPI.h); ReachSpectrum: the spectrum of the
+  /// whole cloud's operator (the distributed eigensolve; DescribePiece gives the pairs);
+  /// InExecute: Execute runs on every rank, asking the back-end its questions (the basis, the
+  /// functions and the sums of its rows); NotDistributed: the filter refuses a distributed cloud
+  /// with an error.
   enum PieceReaches
   {
     ReachNormals = 0,
     ReachCells = 1,
     ReachOperator = 2,
     InExecute = 3,
-    NotDistributed = 4
+    NotDistributed = 4,
+    ReachSpectrum = 5
   };
   virtual int GetPieceReach() const = 0;
 
@@ -130,13 +136,14 @@ protected:
   /// request (Selected, Given) for Execute.
   virtual std::string CheckInput(vtkLaplaceBeltramiRequest&) { return {}; }
 
-  /// Whether the base class prepares the geometry before Execute (the default), or Execute does
-  /// it itself (StartGeometry) once it knows that the cloud is not distributed.
+  /// Whether the base class prepares the geometry before Execute (the default), or the
+  /// back-end's answer does (the request's Distribution: serially it prepares the request's
+  /// geometry, or a kept one; a distributed cloud's pieces have their own).
   virtual bool PreparesGeometry() const { return true; }
 
   /// Whether Execute runs on an empty input too (a rank of a distributed run must take part in
-  /// its collective steps); then Execute returns 1 at once on an empty input that is not
-  /// distributed.
+  /// its collective steps); then the back-end's answers stop Execute at once, with status 1, on
+  /// an empty input that is not distributed.
   virtual bool ExecutesOnEmptyInput() const { return false; }
 
   /// Prepares the request's geometry (the distinct points, neighbour structures, settings checked
@@ -152,11 +159,6 @@ protected:
   /// normals, smoothing, export). Chain to the superclass first.
   virtual void DescribePiece(vtkLaplaceBeltramiPieceSettings& settings);
 
-  /// On a distributed cloud: runs the whole request (by its Distribution) and returns true with
-  /// `status` set; returns false at once, without communicating on one process, when the input
-  /// is not distributed.
-  virtual bool RunDistributed(vtkLaplaceBeltramiRequest& request, int& status);
-
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) final;
 
@@ -165,6 +167,11 @@ protected:
 
 private:
   friend struct vtkLaplaceBeltramiAccess;
+  /// On a distributed cloud: runs the whole request (by its Distribution, for the reach the
+  /// filter declares) and returns true with `status` set; returns false at once, without
+  /// communicating on one process, when the input is not distributed or the filter runs
+  /// InExecute.
+  bool RunDistributed(vtkLaplaceBeltramiRequest& request, int& status);
   int RequestDepth = 0; // a distributed run re-enters RequestData on its piece
   vtkLaplaceBeltramiFilter(const vtkLaplaceBeltramiFilter&) = delete;
   void operator=(const vtkLaplaceBeltramiFilter&) = delete;

@@ -4,11 +4,7 @@
 #include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiArrays.h"
 #include "vtkLaplaceBeltramiChecks.h"
-#include "vtkLaplaceBeltramiGeometry.h"
-#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiRequest.h"
-
-#include "lboGeodesic.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -72,8 +68,7 @@ Key KeyOf(vtkLaplaceBeltramiGeodesicDistance* self, vtkPointSet* input)
 struct vtkLaplaceBeltramiGeodesicDistance::Cache
 {
   Key Of;
-  internals::Geometry Geometry;
-  lbo::HeatGeodesics Method;
+  vtkLaplaceBeltramiKeptHeat Heat;
 };
 
 vtkLaplaceBeltramiGeodesicDistance::vtkLaplaceBeltramiGeodesicDistance() = default;
@@ -92,137 +87,31 @@ std::string vtkLaplaceBeltramiGeodesicDistance::CheckSettings()
     { vtkLaplaceBeltramiSetting(TimeFactor) });
 }
 
-namespace
-{
-// The input points where the selected array is nonzero, or why there are none.
-std::string Sources(vtkAlgorithm* self, vtkPointSet* input, std::vector<long long>& chosen)
-{
-  vtkDataArray* sources = nullptr;
-  const std::string unusable = internals::SelectedArray(self, input, sources);
-  if (!unusable.empty())
-  {
-    return unusable;
-  }
-  if (!sources)
-  {
-    return "no source array; select a point array (SourceArray) that is nonzero at the source "
-           "points";
-  }
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    for (int c = 0; c < sources->GetNumberOfComponents(); ++c)
-    {
-      if (sources->GetComponent(i, c) != 0.0)
-      {
-        chosen.push_back(i);
-        break;
-      }
-    }
-  }
-  return {};
-}
-}
-
 int vtkLaplaceBeltramiGeodesicDistance::Execute(vtkLaplaceBeltramiRequest& request)
 {
+  // The heat method kept from the last run when the operator it factorized depends on nothing
+  // that changed (a new source selection reuses it), else a new one.
   vtkPolyData* input = request.GetInput();
-  vtkPolyData* output = request.GetOutputPolyData();
-  const bool empty = request.Empty();
-  // A cloud distributed over MPI ranks (Filters/Parallel/vtkLaplaceBeltramiMPI.h): the distributed heat
-  // method, no factorization kept.
+  const Key key = request.Empty() ? Key() : KeyOf(this, input);
+  if (!this->Prepared || !(this->Prepared->Of == key))
+  {
+    this->Prepared = std::make_unique<Cache>();
+    this->Prepared->Of = key;
+  }
+  vtkLaplaceBeltramiKeptHeat& kept = this->Prepared->Heat;
+  const bool factorized = kept.Method.Ok();
+  // The distance at this process's points (the back-end's heat method of its rows).
   Eigen::VectorXd distance;
   double t = 0.0;
-  const int distributed = request.Distribution->HeatGeodesics(this,
-    this->GetFailurePrefix(), request.InputVector, output, this->TimeFactor,
-    [&](std::vector<long long>& chosen) -> std::string
-    { return empty ? std::string() : Sources(this, input, chosen); },
-    distance, t);
-  if (!request.AfterDistribution(distributed))
+  if (!request.Distribution->HeatGeodesics(this, request, this->TimeFactor, kept, distance, t))
   {
     return request.Status;
   }
-  if (request.Distributed)
-  {
-    vtkPointData* pd = output->GetPointData();
-    pd->AddArray(internals::MakeScalarArray("GeodesicDistance", distance.data(), distance.size()));
-    pd->SetActiveScalars("GeodesicDistance");
-    output->GetFieldData()->AddArray(internals::MakeScalarArray("HeatTime", &t, 1));
-    return 1;
-  }
-
-  std::vector<long long> chosen;
-  const std::string unusable = Sources(this, input, chosen);
-  if (!unusable.empty())
-  {
-    return request.Fail(unusable);
-  }
-  if (chosen.empty())
-  {
-    vtkDataArray* sources = nullptr;
-    internals::SelectedArray(this, input, sources);
-    return request.Fail(std::string("the array '") +
-      (sources && sources->GetName() ? sources->GetName() : "") +
-      "' is zero at every point; set it nonzero at the source points");
-  }
-
-  const Key key = KeyOf(this, input);
-  if (!this->Prepared || !(this->Prepared->Of == key))
-  {
-    this->Prepared.reset();
-    if (!this->StartGeometry(request))
-    {
-      return request.Status;
-    }
-    auto cache = std::make_unique<Cache>();
-    internals::Geometry& g = cache->Geometry;
-    g = std::move(request.Geometry);
-    request.Geometry = internals::Geometry();
-    lbo::SparseMatrix stiffness;
-    std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
-    if (this->CheckAbort())
-    {
-      return 1;
-    }
-    if (failure.empty())
-    {
-      internals::EnsureNormals(this, input, g);
-      this->UpdateProgress(0.6);
-      const double h = lbo::Median(g.Cloud->GetSpacing());
-      const lbo::Status prepared = cache->Method.Prepare(
-        g.Merged->GetPoints(), g.Normals, stiffness, g.Area, this->TimeFactor * h * h);
-      failure = prepared.Ok ? "" : prepared.Message;
-    }
-    if (!failure.empty())
-    {
-      return request.Fail(failure);
-    }
-    ++this->NumberOfFactorizations;
-    cache->Of = key;
-    this->Prepared = std::move(cache);
-  }
-  const internals::Geometry& g = this->Prepared->Geometry;
-  request.Kept = &g;
-  std::vector<lbo::Index> distinct;
-  for (const long long i : chosen)
-  {
-    distinct.push_back(g.Map().Target[static_cast<std::size_t>(i)]);
-  }
-  this->UpdateProgress(0.8);
-  if (this->CheckAbort())
-  {
-    return 1; // cancelled (also when the factorizations were reused: no stage before this one)
-  }
-  const lbo::Status solved = this->Prepared->Method.Distance(distinct, distance);
-  if (!solved.Ok)
-  {
-    return request.Fail(solved.Message);
-  }
-  const Eigen::MatrixXd perInput =
-    g.Map().IsIdentity() ? Eigen::MatrixXd(distance) : lbo::ExpandRows(distance, g.Map());
+  this->NumberOfFactorizations += !factorized && kept.Method.Ok() ? 1 : 0;
+  vtkPolyData* output = request.GetOutputPolyData();
   vtkPointData* pd = output->GetPointData();
-  pd->AddArray(internals::MakeScalarArray("GeodesicDistance", perInput.data(), perInput.rows()));
+  pd->AddArray(internals::MakeScalarArray("GeodesicDistance", distance.data(), distance.size()));
   pd->SetActiveScalars("GeodesicDistance");
-  t = this->Prepared->Method.Time();
   output->GetFieldData()->AddArray(internals::MakeScalarArray("HeatTime", &t, 1));
   return 1;
 }

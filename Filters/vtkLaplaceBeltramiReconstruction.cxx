@@ -52,15 +52,13 @@ int vtkLaplaceBeltramiReconstruction::Execute(vtkLaplaceBeltramiRequest& request
   }
   this->UpdateProgress(0.9);
   // An array is reconstructed only when one was selected.
-  vtkDataArray* selected = nullptr;
-  Eigen::MatrixXd f(0, 3);
-  vtkPolyData* input = request.GetInput();
-  if (!request.Distribution->SelectedFunctions(this, this->GetFailurePrefix(), input,
-        request.Distributed, request.Geometry, selected, f))
+  if (!request.Distribution->SelectedFunctions(this, request))
   {
     return 0;
   }
-  // The coefficients sum over the points: over the ranks' owned points when distributed.
+  vtkDataArray* selected = request.Selected;
+  const Eigen::MatrixXd& f = request.Given;
+  // The coefficients sum over the points (the back-end's sum over the processes' rows).
   const Eigen::MatrixXd coefficients =
     request.SumOverPoints(lbo::ProjectionCoefficients(request.Basis, request.BasisArea, f));
   if (request.Empty())

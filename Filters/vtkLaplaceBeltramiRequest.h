@@ -82,7 +82,7 @@ public:
   }
 
   /// The input array the filter selected (SetInputArrayToProcess) and its values, one row per
-  /// input point, when CheckInput read them.
+  /// input point (or owned point), when CheckInput or the back-end's SelectedFunctions read them.
   vtkDataArray* Selected = nullptr;
   Eigen::MatrixXd Given;
 
@@ -93,21 +93,6 @@ public:
   /// runs); the base class adds its computed arrays and records to the output.
   const vtkLaplaceBeltramiInternals::Geometry* Kept = nullptr;
 
-  /// Set when the input is a cloud distributed over MPI ranks and Execute took the distributed
-  /// path (then the output already holds the owned points with their computed arrays and the
-  /// recorded settings, and Geometry only the owned points).
-  bool Distributed = false;
-  /// After a call of the distributed back-end that returns -1 (the input is not distributed), 0
-  /// (failed on every rank, the one message printed by rank 0) or 1 (done): sets Distributed and
-  /// whether Execute goes on, which it does not after a failure nor on an empty input (then
-  /// Execute returns Status).
-  bool AfterDistribution(int outcome)
-  {
-    this->Distributed = outcome > 0;
-    this->Status = outcome == 0 ? 0 : 1;
-    return outcome != 0 && !this->Empty();
-  }
-
   /// The eigenbasis of the spectral filters (vtkLaplaceBeltramiSpectralAlgorithm::GetBasis),
   /// one row per input point (or owned point), with the points' area elements and, when
   /// asked for, the eigenvalues and the median spacing of the whole cloud.
@@ -117,9 +102,12 @@ public:
   double MedianSpacing = 0.0;
 
   /// The sum over the points of `local` (this request's points' terms, summed by the caller):
-  /// on a distributed cloud the ranks' partial sums added in rank order, the same bits on every
-  /// rank (collective then); else `local` itself.
-  Eigen::MatrixXd SumOverPoints(const Eigen::MatrixXd& local) const;
+  /// the back-end's sum over the processes (vtkLaplaceBeltramiDistribution::SumOverRanks; on a
+  /// distributed cloud the ranks' partial sums added in rank order, collective then).
+  Eigen::MatrixXd SumOverPoints(const Eigen::MatrixXd& local) const
+  {
+    return this->Distribution->SumOverRanks(local);
+  }
 
   /// What RequestData returns when the filter stops early (1 cancelled, 0 error).
   int Status = 1;
@@ -139,9 +127,18 @@ private:
 };
 
 /// The shared code's way to a filter's own checks and records (vtkLaplaceBeltramiFilter's
-/// protected hooks), for the distributed runs that prepare a piece before the filter runs on it.
+/// protected hooks), for the distributed runs that prepare a piece before the filter runs on it
+/// and for the back-ends' answers that prepare the request's geometry.
 struct vtkLaplaceBeltramiAccess
 {
+  static const char* Prefix(vtkLaplaceBeltramiFilter* filter)
+  {
+    return filter->GetFailurePrefix();
+  }
+  static bool StartGeometry(vtkLaplaceBeltramiFilter* filter, vtkLaplaceBeltramiRequest& request)
+  {
+    return filter->StartGeometry(request);
+  }
   static std::string CheckSettings(vtkLaplaceBeltramiFilter* filter)
   {
     return filter->CheckSettings();

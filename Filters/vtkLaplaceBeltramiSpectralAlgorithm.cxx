@@ -3,8 +3,6 @@
 
 #include "vtkLaplaceBeltramiDistribution.h"
 #include "vtkLaplaceBeltramiChecks.h"
-#include "vtkLaplaceBeltramiGeometry.h"
-#include "vtkLaplaceBeltramiStages.h"
 #include "vtkLaplaceBeltramiRequest.h"
 
 #include "vtkFieldData.h"
@@ -55,30 +53,7 @@ void vtkLaplaceBeltramiSpectralAlgorithm::RecordSettings(
 bool vtkLaplaceBeltramiSpectralAlgorithm::GetBasis(vtkLaplaceBeltramiRequest& request, int count,
   const char* countName, bool values, bool spacing)
 {
-  const char* what = this->GetFailurePrefix();
-  Eigen::VectorXd* eigenvalues = values ? &request.Eigenvalues : nullptr;
-  const int distributed = request.Distribution->Eigenbasis(this, what,
-    request.InputVector, request.GetOutputPolyData(), count, countName, request.Geometry,
-    request.Basis, request.BasisArea, eigenvalues, spacing ? &request.MedianSpacing : nullptr);
-  if (distributed >= 0)
-  {
-    request.Distributed = distributed > 0;
-    request.Status = distributed > 0 ? 1 : 0;
-    return distributed > 0;
-  }
-  request.Status = 1;
-  if (request.Empty() || !this->StartGeometry(request))
-  {
-    return false;
-  }
-  if (!internals::Eigenbasis(this, what, request.GetInput(), request.Geometry, count, countName,
-        request.Basis, request.BasisArea, eigenvalues, request.Status))
-  {
-    return false;
-  }
-  if (spacing)
-  {
-    request.MedianSpacing = lbo::Median(request.Geometry.Cloud->GetSpacing());
-  }
-  return true;
+  // The back-end's basis of this process's rows (the whole input's, or a distributed cloud's
+  // owned points').
+  return request.Distribution->Eigenbasis(this, request, count, countName, values, spacing);
 }

@@ -106,13 +106,11 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteSpectral(vtkLaplaceBeltramiRequest&
   {
     return request.Status;
   }
-  vtkDataArray* selected = nullptr;
-  Eigen::MatrixXd f(0, 3);
-  if (!request.Distribution->SelectedFunctions(this, this->GetFailurePrefix(),
-        request.GetInput(), request.Distributed, request.Geometry, selected, f))
+  if (!request.Distribution->SelectedFunctions(this, request))
   {
     return 0;
   }
+  const Eigen::MatrixXd& f = request.Given;
   const double h = request.MedianSpacing;
   lbo::TransferOptions options;
   options.Type = this->Transfer == BandGain ? lbo::TransferType::BandGain
@@ -153,8 +151,8 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteSpectral(vtkLaplaceBeltramiRequest&
     transfer[k] = lbo::Transfer(options, values[k]);
   }
   this->UpdateProgress(0.9);
-  // The coefficients <f, h_k>_A sum over the points (over the ranks' owned points when
-  // distributed); the rest of the filter is per point.
+  // The coefficients <f, h_k>_A sum over the points (the back-end's sum over the processes'
+  // rows); the rest of the filter is per point.
   const Eigen::MatrixXd coefficients =
     request.SumOverPoints(lbo::ProjectionCoefficients(request.Basis, request.BasisArea, f));
   if (request.Empty())
@@ -163,7 +161,7 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteSpectral(vtkLaplaceBeltramiRequest&
   }
   const Eigen::MatrixXd r =
     lbo::ApplyTransfer(request.Basis, values, coefficients, f, options);
-  AddFiltered(request, f, r, selected);
+  AddFiltered(request, f, r, request.Selected);
   vtkFieldData* fd = request.GetOutputPolyData()->GetFieldData();
   fd->AddArray(internals::MakeScalarArray("TransferFunction", transfer.data(), transfer.size()));
   fd->AddArray(internals::MakeScalarArray("FilterEigenvalues", values.data(), values.size()));
@@ -172,78 +170,20 @@ int vtkLaplaceBeltramiSpectralFilter::ExecuteSpectral(vtkLaplaceBeltramiRequest&
 
 int vtkLaplaceBeltramiSpectralFilter::ExecuteImplicit(vtkLaplaceBeltramiRequest& request)
 {
-  const char* what = this->GetFailurePrefix();
-  const std::string heatOnly =
-    std::string("the Implicit method computes the heat flow only (Transfer ") +
-    this->GetTransferAsString() + " was chosen); choose Transfer Heat or Method Spectral";
-  vtkPolyData* input = request.GetInput();
-  const bool empty = request.Empty();
-  vtkDataArray* selected = nullptr;
-  Eigen::MatrixXd f(0, 3);
-  Eigen::MatrixXd r;
-  // On a cloud distributed over MPI ranks: the heat flow of the owned points' functions on the
-  // whole cloud's operator, its time from the whole cloud's median spacing by default.
+  const std::string heatOnly = this->Transfer == Heat
+    ? std::string()
+    : std::string("the Implicit method computes the heat flow only (Transfer ") +
+      this->GetTransferAsString() + " was chosen); choose Transfer Heat or Method Spectral";
+  // The heat flow of this process's rows on the whole cloud's operator, its time from the
+  // cloud's median spacing by default.
   double time = this->Time;
-  const int distributed = request.Distribution->ImplicitHeatFlow(this, what,
-    request.InputVector, request.GetOutputPolyData(), this->ImplicitSteps, 10.0, time,
-    request.Geometry,
-    [&](Eigen::MatrixXd& functions) -> std::string
-    {
-      if (this->Transfer != Heat)
-      {
-        return heatOnly;
-      }
-      if (empty)
-      {
-        return {};
-      }
-      const std::string bad = internals::SelectedArray(this, input, selected);
-      return bad.empty() ? internals::PointFunctions(request.Geometry, selected, functions) : bad;
-    },
-    f, r);
-  if (!request.AfterDistribution(distributed))
+  Eigen::MatrixXd r;
+  if (!request.Distribution->ImplicitHeatFlow(
+        this, request, this->ImplicitSteps, 10.0, heatOnly, time, r))
   {
     return request.Status;
   }
-  if (!request.Distributed)
-  {
-    if (this->Transfer != Heat)
-    {
-      return request.Fail(heatOnly);
-    }
-    if (!this->StartGeometry(request))
-    {
-      return request.Status;
-    }
-    internals::Geometry& g = request.Geometry;
-    if (!request.Distribution->SelectedFunctions(this, what, input, false, g, selected, f))
-    {
-      return 0;
-    }
-    const double h = lbo::Median(g.Cloud->GetSpacing());
-    time = this->Time > 0.0 ? this->Time : 10.0 * h * h;
-    lbo::SparseMatrix stiffness;
-    std::string failure = internals::BuildOperatorWithinMemory(this, input, g, stiffness);
-    if (this->CheckAbort())
-    {
-      return 1;
-    }
-    if (failure.empty())
-    {
-      // On the distinct points (share-weighted means of coincident ones), then back to all.
-      Eigen::MatrixXd distinct = g.Map().IsIdentity() ? f : lbo::ReduceRows(f, g.Map());
-      this->UpdateProgress(0.6);
-      const lbo::Status solved = lbo::ImplicitHeatFlow(
-        stiffness, g.Area, time, this->ImplicitSteps, distinct, &g.Cloud->GetPoints());
-      failure = solved.Ok ? "" : solved.Message;
-      r = g.Map().IsIdentity() ? std::move(distinct) : lbo::ExpandRows(distinct, g.Map());
-    }
-    if (!failure.empty())
-    {
-      return request.Fail(failure);
-    }
-  }
-  AddFiltered(request, f, r, selected);
+  AddFiltered(request, request.Given, r, request.Selected);
   request.GetOutputPolyData()->GetFieldData()->AddArray(
     internals::MakeScalarArray("HeatTime", &time, 1));
   return 1;

@@ -122,17 +122,31 @@
 
 #include "vtkLaplaceBeltramiDistribution.h"
 
+#include <functional>
+
 /// The parallel back-end's runs, one per method of vtkLaplaceBeltramiDistribution (which says
-/// what each does); on one process, or when no more than one rank holds points, each returns
+/// what each answers); on one process, or when no more than one rank holds points, each returns
 /// "not distributed" after one reduction (Run, RunEigenvectors, Refuse: false; Eigenbasis,
-/// ImplicitHeatFlow, HeatGeodesics: -1).
+/// ImplicitHeatFlow, HeatGeodesics: -1), and the back-end gives the serial answer. Eigenbasis,
+/// ImplicitHeatFlow and HeatGeodesics return 1 on success and 0 on every rank after one error,
+/// printed by rank 0. Eigenbasis: the owned points' rows of the first `count` eigenpairs (the
+/// input's Eigenvector_000... and AreaElement when every rank's piece has them, made with the
+/// filter's settings, else the distributed eigensolve), `g` the owned points centred on the
+/// whole cloud's per-axis median (InputPoints, Center), `output` the owned points with the input
+/// passed through and the arrays and records of the serial output; `values` the eigenvalues on
+/// every rank, `medianSpacing` the global median spacing. ImplicitHeatFlow: the owned points'
+/// functions (`functions`, called on every rank) flowed on the whole cloud's A + t S, one
+/// distributed factorization. HeatGeodesics: lbo::HeatDistance on the owned rows, the sources
+/// from `sources` on every rank.
 namespace vtkLaplaceBeltramiMPI
 {
 using Geometry = vtkLaplaceBeltramiInternals::Geometry;
 using Reach = vtkLaplaceBeltramiDistribution::Reach;
 using SerialRequest = vtkLaplaceBeltramiDistribution::SerialRequest;
-using PointFunctions = vtkLaplaceBeltramiDistribution::PointFunctions;
-using SourcePoints = vtkLaplaceBeltramiDistribution::SourcePoints;
+/// Fills the functions to filter (rows: g's owned points) or says why it cannot.
+using PointFunctions = std::function<std::string(Eigen::MatrixXd&)>;
+/// Fills the indices of the owned points that are sources or says why it cannot.
+using SourcePoints = std::function<std::string(std::vector<long long>&)>;
 
 bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, const SerialRequest& serial, int& status);

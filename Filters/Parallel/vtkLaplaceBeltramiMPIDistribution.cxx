@@ -4,6 +4,10 @@
 #include "vtkLaplaceBeltramiCommunicator.h"
 #include "vtkLaplaceBeltramiMPI.h"
 #include "vtkLaplaceBeltramiPiece.h"
+#include "vtkLaplaceBeltramiRequest.h"
+#include "vtkLaplaceBeltramiSpectralAlgorithm.h"
+
+#include "vtkDataArray.h"
 
 #include "vtkObjectFactory.h"
 
@@ -31,52 +35,113 @@ bool vtkLaplaceBeltramiMPIDistribution::Run(vtkAlgorithm* self, const char* what
   const SerialRequest& serial, int& status)
 {
   const Ranks::Scope scope(this->Ranks);
+  if (reach == Reach::Spectrum)
+  {
+    auto* spectral = vtkLaplaceBeltramiSpectralAlgorithm::SafeDownCast(self);
+    const int pairs = mpi::detail::Settings(self).Eigenpairs;
+    return spectral && mpi::RunEigenvectors(spectral, pairs, inputVector, outputVector, status);
+  }
   return mpi::Run(self, what, reach, inputVector, outputVector, serial, status);
 }
 
-bool vtkLaplaceBeltramiMPIDistribution::RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self,
-  int pairs, vtkInformationVector** inputVector, vtkInformationVector* outputVector, int& status)
+namespace
 {
-  const Ranks::Scope scope(this->Ranks);
-  return mpi::RunEigenvectors(self, pairs, inputVector, outputVector, status);
+// After a distributed run that returned `outcome` (1 done, 0 failed on every rank, printed by
+// rank 0): the request's status, and whether the filter goes on (not on an empty piece, which
+// only took part in the collective steps, unless `emptyToo`).
+bool After(vtkLaplaceBeltramiRequest& request, int outcome, bool emptyToo)
+{
+  request.Status = outcome > 0 ? 1 : 0;
+  return outcome > 0 && (emptyToo || !request.Empty());
+}
 }
 
-int vtkLaplaceBeltramiMPIDistribution::Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self,
-  const char* what, vtkInformationVector** inputVector, vtkPointSet* output, int count,
-  const char* countName, Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area,
-  Eigen::VectorXd* values, double* medianSpacing)
+bool vtkLaplaceBeltramiMPIDistribution::Eigenbasis(vtkLaplaceBeltramiSpectralAlgorithm* self,
+  vtkLaplaceBeltramiRequest& request, int count, const char* countName, bool values, bool spacing)
 {
-  const Ranks::Scope scope(this->Ranks);
-  return mpi::Eigenbasis(
-    self, what, inputVector, output, count, countName, g, basis, area, values, medianSpacing);
+  int outcome = -1;
+  {
+    const Ranks::Scope scope(this->Ranks);
+    outcome = mpi::Eigenbasis(self, vtkLaplaceBeltramiAccess::Prefix(self), request.InputVector,
+      request.GetOutputPolyData(), count, countName, request.Geometry, request.Basis,
+      request.BasisArea, values ? &request.Eigenvalues : nullptr,
+      spacing ? &request.MedianSpacing : nullptr);
+  }
+  // A rank without points goes on too: it takes part in the sums over the ranks.
+  return outcome < 0
+    ? this->Superclass::Eigenbasis(self, request, count, countName, values, spacing)
+    : After(request, outcome, true);
 }
 
-int vtkLaplaceBeltramiMPIDistribution::ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self,
-  const char* what, vtkInformationVector** inputVector, vtkPointSet* output, int steps,
-  double timeFactor, double& time, Geometry& g, const PointFunctions& functions,
-  Eigen::MatrixXd& f, Eigen::MatrixXd& r)
+bool vtkLaplaceBeltramiMPIDistribution::ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self,
+  vtkLaplaceBeltramiRequest& request, int steps, double timeFactor, const std::string& refusal,
+  double& time, Eigen::MatrixXd& r)
 {
-  const Ranks::Scope scope(this->Ranks);
-  return mpi::ImplicitHeatFlow(
-    self, what, inputVector, output, steps, timeFactor, time, g, functions, f, r);
+  // The functions of the owned points (every rank: the filter's own checks first).
+  const bool empty = request.Empty();
+  const mpi::PointFunctions functions = [&](Eigen::MatrixXd& f) -> std::string
+  {
+    if (!refusal.empty() || empty)
+    {
+      return refusal;
+    }
+    const std::string bad =
+      vtkLaplaceBeltramiInternals::SelectedArray(self, request.GetInput(), request.Selected);
+    return bad.empty()
+      ? vtkLaplaceBeltramiInternals::PointFunctions(request.Geometry, request.Selected, f)
+      : bad;
+  };
+  request.Given.resize(0, 3);
+  int outcome = -1;
+  {
+    const Ranks::Scope scope(this->Ranks);
+    outcome = mpi::ImplicitHeatFlow(self, vtkLaplaceBeltramiAccess::Prefix(self),
+      request.InputVector, request.GetOutputPolyData(), steps, timeFactor, time,
+      request.Geometry, functions, request.Given, r);
+  }
+  return outcome < 0
+    ? this->Superclass::ImplicitHeatFlow(self, request, steps, timeFactor, refusal, time, r)
+    : After(request, outcome, false);
 }
 
-int vtkLaplaceBeltramiMPIDistribution::HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self,
-  const char* what, vtkInformationVector** inputVector, vtkPointSet* output, double timeFactor,
-  const SourcePoints& sources, Eigen::VectorXd& distance, double& time)
+bool vtkLaplaceBeltramiMPIDistribution::HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self,
+  vtkLaplaceBeltramiRequest& request, double timeFactor, vtkLaplaceBeltramiKeptHeat& kept,
+  Eigen::VectorXd& distance, double& time)
 {
-  const Ranks::Scope scope(this->Ranks);
-  return mpi::HeatGeodesics(self, what, inputVector, output, timeFactor, sources, distance, time);
+  // The sources among the owned points (every rank; none on an empty piece).
+  const bool empty = request.Empty();
+  const mpi::SourcePoints sources = [&](std::vector<long long>& chosen) -> std::string
+  {
+    vtkDataArray* array = nullptr;
+    return empty ? std::string() : SourcePoints(self, request.GetInput(), chosen, array);
+  };
+  int outcome = -1;
+  {
+    const Ranks::Scope scope(this->Ranks);
+    outcome = mpi::HeatGeodesics(self, vtkLaplaceBeltramiAccess::Prefix(self),
+      request.InputVector, request.GetOutputPolyData(), timeFactor, sources, distance, time);
+  }
+  return outcome < 0
+    ? this->Superclass::HeatGeodesics(self, request, timeFactor, kept, distance, time)
+    : After(request, outcome, false);
 }
 
 bool vtkLaplaceBeltramiMPIDistribution::Agree(vtkAlgorithm* self, const char* what, bool ok)
 {
+  if (!this->Ranks)
+  {
+    return this->Superclass::Agree(self, what, ok);
+  }
   const Ranks::Scope scope(this->Ranks);
   return mpi::Agree(self, what, ok);
 }
 
 Eigen::MatrixXd vtkLaplaceBeltramiMPIDistribution::SumOverRanks(const Eigen::MatrixXd& local)
 {
+  if (!this->Ranks)
+  {
+    return this->Superclass::SumOverRanks(local);
+  }
   const Ranks::Scope scope(this->Ranks);
   return mpi::SumOverRanks(local);
 }

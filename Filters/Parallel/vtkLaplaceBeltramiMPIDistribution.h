@@ -8,7 +8,8 @@
  * (LaplaceBeltrami::FiltersParallel) is loaded: the plugin and the Python package load it, and a
  * C++ program links it. Each method runs the distributed counterpart in vtkLaplaceBeltramiMPI.h,
  * which says how (ghost points, global rows, the distributed solves); on one process, or when
- * at most one rank holds points, the filter runs serially as with the serial back-end.
+ * at most one rank holds points, it hands the question to the serial back-end (Superclass), so
+ * the filter's one path runs serially.
  */
 #ifndef vtkLaplaceBeltramiMPIDistribution_h
 #define vtkLaplaceBeltramiMPIDistribution_h
@@ -35,20 +36,17 @@ public:
 
   bool Run(vtkAlgorithm* self, const char* what, Reach reach, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector, const SerialRequest& serial, int& status) override;
-  bool RunEigenvectors(vtkLaplaceBeltramiSpectralAlgorithm* self, int pairs,
-    vtkInformationVector** inputVector, vtkInformationVector* outputVector, int& status) override;
-  int Eigenbasis(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
-    vtkInformationVector** inputVector, vtkPointSet* output, int count, const char* countName,
-    Geometry& g, Eigen::MatrixXd& basis, std::vector<double>& area, Eigen::VectorXd* values,
-    double* medianSpacing) override;
-  int ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
-    vtkInformationVector** inputVector, vtkPointSet* output, int steps, double timeFactor,
-    double& time, Geometry& g, const PointFunctions& functions, Eigen::MatrixXd& f,
-    Eigen::MatrixXd& r) override;
-  int HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self, const char* what,
-    vtkInformationVector** inputVector, vtkPointSet* output, double timeFactor,
-    const SourcePoints& sources, Eigen::VectorXd& distance, double& time) override;
+  bool Eigenbasis(vtkLaplaceBeltramiSpectralAlgorithm* self, vtkLaplaceBeltramiRequest& request,
+    int count, const char* countName, bool values, bool spacing) override;
+  bool ImplicitHeatFlow(vtkLaplaceBeltramiOperatorAlgorithm* self,
+    vtkLaplaceBeltramiRequest& request, int steps, double timeFactor, const std::string& refusal,
+    double& time, Eigen::MatrixXd& r) override;
+  bool HeatGeodesics(vtkLaplaceBeltramiOperatorAlgorithm* self,
+    vtkLaplaceBeltramiRequest& request, double timeFactor, vtkLaplaceBeltramiKeptHeat& kept,
+    Eigen::VectorXd& distance, double& time) override;
+  /// Distributed only once a run of this request found the cloud distributed (else `ok`).
   bool Agree(vtkAlgorithm* self, const char* what, bool ok) override;
+  /// Distributed only once a run of this request found the cloud distributed (else `local`).
   Eigen::MatrixXd SumOverRanks(const Eigen::MatrixXd& local) override;
   bool Refuse(vtkAlgorithm* self, const char* what, vtkInformationVector** inputVector,
     int& status, const char* why) override;
