@@ -57,8 +57,8 @@ struct vtkLaplaceBeltramiPieceSettings
   int Eigenpairs = 0; ///< the pairs a filter of reach Spectrum computes
 };
 
-/// The serial heat method a filter keeps between runs (GeodesicDistance: a second set of sources
-/// reuses the factorizations): the geometry it was prepared on and the method; empty until
+/// The serial heat method a filter keeps between runs (so that a second set of sources reuses
+/// the factorizations): the geometry it was prepared on and the method; empty until
 /// HeatGeodesics prepares it on a cloud that is not distributed.
 struct vtkLaplaceBeltramiKeptHeat
 {
@@ -79,7 +79,7 @@ public:
     Normals,
     Cells,
     Operator,
-    Spectrum ///< the filter's output is the spectrum itself (Eigenvectors: the eigensolve)
+    Spectrum ///< the filter's output is the spectrum itself (the eigensolve)
   };
 
   /// The serial RequestData, called on the rank's piece with its ghosts.
@@ -110,7 +110,7 @@ public:
     vtkLaplaceBeltramiRequest& request, int count, const char* countName, bool values,
     bool spacing);
 
-  /// SpectralFilter's Implicit method: the heat flow of lbo::ImplicitHeatFlow, `steps`
+  /// The implicit heat flow (a filter's Implicit method): the heat flow of lbo::ImplicitHeatFlow, `steps`
   /// backward-Euler steps (A + (time / steps) S) f_{j+1} = A f_j of the selected array's
   /// values on this process's rows (request.Selected and request.Given, as SelectedFunctions
   /// gives them) into `r`. `refusal`, when not empty, is why the filter's settings cannot run
@@ -121,7 +121,7 @@ public:
     vtkLaplaceBeltramiRequest& request, int steps, double timeFactor, const std::string& refusal,
     double& time, Eigen::MatrixXd& r);
 
-  /// GeodesicDistance: the heat method of lbo::HeatGeodesics from the points where the selected
+  /// The heat geodesics: the heat method of lbo::HeatGeodesics from the points where the selected
   /// array is nonzero (SourcePoints), t = timeFactor h^2 (h the cloud's median spacing; `time`
   /// gets t), `distance` one value per point of this process's output. Here the method `kept`
   /// (the caller's, between runs) is prepared on the request's geometry when it is not yet, and
@@ -133,7 +133,6 @@ public:
   /// The selected array's values on this process's rows (SelectedArray, then PointFunctions of
   /// vtkLaplaceBeltramiArrays.h; none on an empty input) into request.Selected and
   /// request.Given: false after one error "<what>: <why>." on this process or any other (Agree).
-  /// For the filters that take an array (Reconstruction, SpectralFilter).
   bool SelectedFunctions(vtkLaplaceBeltramiFilter* self, vtkLaplaceBeltramiRequest& request);
 
   /// Whether `ok` holds on every process of the request (here `ok` itself); on a distributed

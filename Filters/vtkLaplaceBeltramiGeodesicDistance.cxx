@@ -103,11 +103,13 @@ int vtkLaplaceBeltramiGeodesicDistance::Execute(vtkLaplaceBeltramiRequest& reque
   // The distance at this process's points (the back-end's heat method of its rows).
   Eigen::VectorXd distance;
   double t = 0.0;
-  if (!request.Distribution->HeatGeodesics(this, request, this->TimeFactor, kept, distance, t))
+  const bool solved =
+    request.Distribution->HeatGeodesics(this, request, this->TimeFactor, kept, distance, t);
+  this->NumberOfFactorizations += !factorized && kept.Method.Ok() ? 1 : 0;
+  if (!solved)
   {
     return request.Status;
   }
-  this->NumberOfFactorizations += !factorized && kept.Method.Ok() ? 1 : 0;
   vtkPolyData* output = request.GetOutputPolyData();
   vtkPointData* pd = output->GetPointData();
   pd->AddArray(internals::MakeScalarArray("GeodesicDistance", distance.data(), distance.size()));
