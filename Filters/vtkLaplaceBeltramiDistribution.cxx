@@ -112,7 +112,8 @@ bool vtkLaplaceBeltramiDistribution::HeatGeodesics(vtkLaplaceBeltramiOperatorAlg
   }
   if (chosen.empty())
   {
-    return request.Fail(std::string("the array '") + (sources->GetName() ? sources->GetName() : "") +
+    const char* name = sources->GetName() ? sources->GetName() : "";
+    return request.Fail(std::string("the array '") + name +
       "' is zero at every point; set it nonzero at the source points");
   }
   if (!kept.Method.Ok())

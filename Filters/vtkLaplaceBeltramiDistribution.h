@@ -110,7 +110,7 @@ public:
     vtkLaplaceBeltramiRequest& request, int count, const char* countName, bool values,
     bool spacing);
 
-  /// The implicit heat flow (a filter's Implicit method): the heat flow of lbo::ImplicitHeatFlow, `steps`
+  /// The implicit heat flow (a filter's Implicit method) of lbo::ImplicitHeatFlow, `steps`
   /// backward-Euler steps (A + (time / steps) S) f_{j+1} = A f_j of the selected array's
   /// values on this process's rows (request.Selected and request.Given, as SelectedFunctions
   /// gives them) into `r`. `refusal`, when not empty, is why the filter's settings cannot run

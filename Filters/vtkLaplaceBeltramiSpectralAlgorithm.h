@@ -102,8 +102,9 @@ protected:
   std::string CheckSettings() override;
   void RecordSettings(vtkFieldData* fd, bool cells, double kernelWidth) override;
 
-  /// The filters on the eigenbasis run distributed in Execute (GetBasis), on every rank, also one
-  /// whose piece is empty, and prepare the geometry there when the cloud is not distributed.
+  /// The filters on the eigenbasis run their one Execute on every rank, also one whose piece is
+  /// empty (it takes part in the sums); the back-end's Eigenbasis answer (GetBasis) prepares the
+  /// geometry when the cloud is not distributed.
   int GetPieceReach() const override { return InExecute; }
   bool PreparesGeometry() const override { return false; }
   bool ExecutesOnEmptyInput() const override { return true; }
