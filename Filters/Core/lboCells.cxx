@@ -203,6 +203,22 @@ public:
     }
   }
 
+  /// Calls f(a, b, v) for every vertex v where the edge on site a's bisector meets the edge on
+  /// site b's (a != b, neither on the bound), in counter-clockwise order.
+  template <typename F>
+  void ForEachSiteVertex(F&& f) const
+  {
+    const std::size_t m = this->Poly.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const int a = this->Label[k], b = this->Label[(k + 1) % m];
+      if (a != DiskLabel && b != DiskLabel && a != b)
+      {
+        f(a, b, this->Poly[(k + 1) % m]);
+      }
+    }
+  }
+
 private:
   std::vector<Eigen::Vector2d> UnitDisk, Poly, NextPoly;
   double UnitMaxNorm2 = 0.0;
@@ -311,6 +327,84 @@ double WidestGap(const std::vector<Eigen::Vector2d>& sites,
   return widest;
 }
 
+// Whether the cell vertex v, where the bisectors of the sites a and b meet, lies beyond the line
+// from a to b (the origin, p, behind it: an obtuse Delaunay triangle at p) and that line is a rim
+// of the sampled surface: no site beyond it closes a circle through a and b smaller than `radius`
+// whose centre lies beyond the line. Inside a sampled surface the next site across a-b (the
+// Delaunay triangle on the far side) makes such a circle a spacing or two wide; across a rim there
+// is none, and across a concave rim or a hole only one far along the rim, whose circle is as wide
+// as the hole. `normal` receives the unit normal of the line pointing away from the origin.
+bool VertexPastRim(const std::vector<Eigen::Vector2d>& sites, const Eigen::Vector2d& a,
+  const Eigen::Vector2d& b, const Eigen::Vector2d& v, double radius, double tiny,
+  Eigen::Vector2d& normal)
+{
+  const Eigen::Vector2d m = 0.5 * (a + b);
+  normal = Eigen::Vector2d(a.y() - b.y(), b.x() - a.x());
+  const double length = normal.norm();
+  if (length <= tiny)
+  {
+    return false;
+  }
+  normal /= length;
+  if (normal.dot(m) < 0.0)
+  {
+    normal = -normal;
+  }
+  if (normal.dot(m) <= tiny || normal.dot(v - a) <= tiny)
+  {
+    return false; // p on the line, or v on p's side of it
+  }
+  // The circle through a and b centred at m + t normal holds the site x beyond the line once
+  // t < (|x - m|^2 - |a - m|^2) / (2 normal . (x - m)); the widest empty one stops at the least.
+  const double half2 = 0.25 * length * length;
+  const double wide = std::sqrt(std::max(0.0, radius * radius - half2));
+  for (const Eigen::Vector2d& x : sites)
+  {
+    const double e = normal.dot(x - m);
+    if (e > tiny && ((x - m).squaredNorm() - half2) / (2.0 * e) <= wide)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// A rim line through two rim samples `chord` apart, h the local spacing, is moved outward by this
+// much. Samples a spacing apart along the rim are a sampled rim, which passes through them (0).
+// A longer chord misses rim samples: the surface was sampled with no row on its rim, and its
+// outermost samples lie anywhere from 0 to half a spacing inside it, a quarter on average, which
+// is the offset from a chord of two spacings on.
+double RimGap(double chord, double h)
+{
+  return 0.25 * h * std::min(1.0, std::max(0.0, chord / h - 1.0));
+}
+
+// The longest step between consecutive samples along the hull edge from a to b: the hull drops
+// the samples in between, which a sampled rim (a grid's edge) has a spacing apart.
+double WidestStep(const std::vector<Eigen::Vector2d>& sites, const Eigen::Vector2d& a,
+  const Eigen::Vector2d& b, double tiny)
+{
+  const Eigen::Vector2d along = b - a;
+  const double length = along.norm();
+  std::vector<double> steps{ 0.0, length };
+  for (const Eigen::Vector2d& x : sites)
+  {
+    const Eigen::Vector2d d = x - a;
+    const double t = d.dot(along) / length;
+    if (t > 0.0 && t < length && std::abs(d.x() * along.y() - d.y() * along.x()) <= tiny * length)
+    {
+      steps.push_back(t);
+    }
+  }
+  std::sort(steps.begin(), steps.end());
+  double widest = 0.0;
+  for (std::size_t k = 1; k < steps.size(); ++k)
+  {
+    widest = std::max(widest, steps[k] - steps[k - 1]);
+  }
+  return widest;
+}
+
 // A neighbour of a cell's point, as the cell's rounds on one neighbourhood see it: its place
 // in the neighbourhood, its site in p's tangent plane at the placed distance, whether it passes
 // the sheet test, and whether it was cut as not reached over the surface.
@@ -365,6 +459,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
     std::vector<Candidate> candidates;
     std::vector<double> d2, placedDist;
     std::vector<Eigen::Vector2d> placedAt, near, hull;
+    std::vector<std::pair<Eigen::Vector2d, double>> rimCuts;
     Eigen::Vector3d u, w;
     for (Index i = begin; i < end; ++i)
     {
@@ -505,6 +600,24 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       {
         starArea = clipper.DelaunayStarArea(placedAt, tiny);
       }
+      // A cell vertex beyond the line of the two sites whose bisectors meet there (an obtuse
+      // Delaunay triangle at p) lies outside the sampled surface when that line is a rim: the
+      // cell is cut at the rim, as the Voronoi diagram restricted to the surface is (a point half
+      // a spacing in, where the sampling meets the rim between two samples, bulged past it).
+      const bool reachesBound = clipper.TouchesBound();
+      rimCuts.clear();
+      clipper.ForEachSiteVertex([&](int a, int b, const Eigen::Vector2d& v) {
+        Eigen::Vector2d normal;
+        if (VertexPastRim(placedAt, placedAt[a], placedAt[b], v, delta, tiny, normal))
+        {
+          const double chord = (placedAt[a] - placedAt[b]).norm();
+          rimCuts.emplace_back(normal, normal.dot(placedAt[a]) + RimGap(chord, spacing[i]));
+        }
+      });
+      for (const auto& cut : rimCuts)
+      {
+        clipper.ClipHalfPlane(cut.first, cut.second, DiskLabel);
+      }
       // At a boundary p lies on the convex hull of its placed neighbours, or (a concave rim, a
       // hole, a point just inside a rim) its neighbours within delta leave an angular gap wider
       // than BoundaryGap; near one (a point a row in, between two boundary points) its cell may
@@ -531,7 +644,7 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       {
         clipper.ClipHalfPlane(gapDirection, rimOffset, DiskLabel);
       }
-      if (onHull || wideGap || clipper.TouchesBound())
+      if (onHull || wideGap || reachesBound)
       {
         for (std::size_t e = 0; e < hull.size(); ++e)
         {
@@ -540,7 +653,10 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           const Eigen::Vector2d outward(b.y() - a.y(), a.x() - b.x());
           if (outward.squaredNorm() > 0.0)
           {
-            clipper.ClipHalfPlane(outward, outward.dot(a), DiskLabel);
+            const double chord = outward.norm();
+            clipper.ClipHalfPlane(outward,
+              outward.dot(a) + RimGap(WidestStep(placedAt, a, b, tiny), spacing[i]) * chord,
+              DiskLabel);
           }
         }
       }
