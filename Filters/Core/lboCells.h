@@ -69,7 +69,15 @@
  * the delta-disk (disk-bounded cells inflated the total area of an open cone by 6 %). On a regular
  * grid an edge point gets half a cell and a corner a quarter, exactly as the Voronoi diagram
  * restricted to the domain. Cells inside the disk are not clipped by the hull: next to a void it
- * can pass closer to p than the cell's true extent.
+ * can pass closer to p than the cell's true extent. A cell vertex beyond the line of the two
+ * sites whose bisectors meet there (an obtuse Delaunay triangle at p), when that line is a rim
+ * (no site beyond it closes a circle through both smaller than the delta-disk), is cut at that
+ * line: a point half a spacing in, where a sampling with no row on its rim (a spiral, a jittered
+ * or random cloud) meets the rim between two samples, otherwise bulged past the rim. A rim line,
+ * that cut or a hull edge, lies through the samples when they are a spacing apart along it (a
+ * sampled rim); where they are two spacings apart or more, the rim was not sampled, its outermost
+ * samples lie 0 to h/2 inside it, and the line is moved outward by the mean, h/4 (linearly in
+ * between).
  *
  * Finite-volume couplings: for the edge of length l_pq on the bisector of the placed neighbour
  * q-hat at distance d_pq = |q-hat - p|, the coupling is l_pq / d_pq (the flux of a linear function

@@ -3,6 +3,7 @@
 #include "lboCloud.h"
 #include "lboEigensolver.h"
 #include "lboTestShapes.h"
+#include "lboTestSpectra.h"
 
 #include <gtest/gtest.h>
 
@@ -191,4 +192,39 @@ TEST(FiniteVolume, FoldedSquareIsometry)
   };
   EXPECT_LT(drift(30.0, AreaMethod::AVD), h);
   EXPECT_LT(drift(120.0, AreaMethod::AVD), drift(120.0, AreaMethod::PBMH) / 2.0);
+}
+
+// Free rims sampled with no row on them (issue 29): sunflower spirals of the annulus 1/2 <= r <= 1
+// (a concave inner rim) and of the disk, first seven non-zero Neumann eigenvalues against the
+// analytic ones, at the filters' default placement. The interior is second order, lambda h^2 / 6
+// as above (at most 0.12 % for lambda_7 at 9k points, 0.3 % at 4k); the rest is the rim's first
+// order error, the cells ending within a fraction of h of the true rim. The issue's target bounds
+// the sum: every one within 0.6 %, as close as the disk's own were (the spiral's rim samples,
+// half a spacing deep where it meets the rim between two of them, left the annulus 2.1 % off).
+TEST(FiniteVolume, SunflowerRimsNeumannSpectrum)
+{
+  const auto largest = [](const Points& p, const double* exact) {
+    const Cloud cloud(p, 20);
+    CellOptions options;
+    options.Method = AreaMethod::Adaptive;
+    options.Couplings = true;
+    Operator op;
+    op.Cell = cloud.ComputeCells(cloud.ComputeNormals(), options);
+    op.S = cloud.FiniteVolumeStiffness(op.Cell);
+    const EigenResult r = Spectrum(op, 8);
+    EXPECT_TRUE(r.Outcome.Ok) << r.Outcome.Message;
+    double worst = 0.0;
+    for (Index k = 1; k <= 7; ++k)
+    {
+      worst = std::max(worst, std::abs(r.Values[k] / exact[k - 1] - 1.0));
+    }
+    return worst;
+  };
+  for (const Index n : { 4000, 9000 })
+  {
+    EXPECT_LT(largest(shapes::SunflowerAnnulus(n, 0.5), shapes::HalfAnnulusNeumann), 0.006)
+      << "annulus, " << n << " points";
+    EXPECT_LT(largest(shapes::SunflowerAnnulus(n, 0.0), shapes::DiskNeumann), 0.006)
+      << "disk, " << n << " points";
+  }
 }
