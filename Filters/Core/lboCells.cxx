@@ -327,47 +327,56 @@ double WidestGap(const std::vector<Eigen::Vector2d>& sites,
   return widest;
 }
 
-// Whether the cell vertex v, where the bisectors of the sites a and b meet, lies beyond the line
-// from a to b (the origin, p, behind it: an obtuse Delaunay triangle at p) and that line is a rim
-// of the sampled surface: no site beyond it closes a circle through a and b smaller than `radius`
-// whose centre lies beyond the line. Inside a sampled surface the next site across a-b (the
-// Delaunay triangle on the far side) makes such a circle a spacing or two wide; across a rim there
-// is none, and across a concave rim or a hole only one far along the rim, whose circle is as wide
-// as the hole. `normal` receives the unit normal of the line pointing away from the origin.
-bool VertexPastRim(const std::vector<Eigen::Vector2d>& sites, const Eigen::Vector2d& a,
-  const Eigen::Vector2d& b, const Eigen::Vector2d& v, double radius, double tiny,
-  Eigen::Vector2d& normal)
+// The line from a to b of a cell vertex v where the bisectors of the sites a and b meet, when v
+// lies beyond it (the origin, p, behind it: an obtuse Delaunay triangle at p). The line is a rim
+// of the sampled surface when no sample beyond it closes a circle through a and b smaller than
+// `radius` whose centre lies beyond the line. Inside a sampled surface the next sample across a-b
+// (the Delaunay triangle on the far side) makes such a circle a spacing or two wide; across a rim
+// there is none, and across a concave rim or a hole only one far along the rim, whose circle is
+// as wide as the hole.
+class RimLine
 {
-  const Eigen::Vector2d m = 0.5 * (a + b);
-  normal = Eigen::Vector2d(a.y() - b.y(), b.x() - a.x());
-  const double length = normal.norm();
-  if (length <= tiny)
+public:
+  /// Whether v lies beyond the line (and p off it); then Normal points away from the origin.
+  bool Set(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& v,
+    double radius, double tiny)
   {
-    return false;
-  }
-  normal /= length;
-  if (normal.dot(m) < 0.0)
-  {
-    normal = -normal;
-  }
-  if (normal.dot(m) <= tiny || normal.dot(v - a) <= tiny)
-  {
-    return false; // p on the line, or v on p's side of it
-  }
-  // The circle through a and b centred at m + t normal holds the site x beyond the line once
-  // t < (|x - m|^2 - |a - m|^2) / (2 normal . (x - m)); the widest empty one stops at the least.
-  const double half2 = 0.25 * length * length;
-  const double wide = std::sqrt(std::max(0.0, radius * radius - half2));
-  for (const Eigen::Vector2d& x : sites)
-  {
-    const double e = normal.dot(x - m);
-    if (e > tiny && ((x - m).squaredNorm() - half2) / (2.0 * e) <= wide)
+    this->M = 0.5 * (a + b);
+    this->Normal = Eigen::Vector2d(a.y() - b.y(), b.x() - a.x());
+    const double length = this->Normal.norm();
+    if (length <= tiny)
     {
       return false;
     }
+    this->Normal /= length;
+    if (this->Normal.dot(this->M) < 0.0)
+    {
+      this->Normal = -this->Normal;
+    }
+    this->Half2 = 0.25 * length * length;
+    this->Radius = radius;
+    this->Wide = std::sqrt(std::max(0.0, radius * radius - this->Half2));
+    this->Tiny = tiny;
+    return this->Normal.dot(this->M) > tiny && this->Normal.dot(v - a) > tiny;
   }
-  return true;
-}
+
+  /// Whether one of the sites closes a circle through a and b smaller than the radius beyond the
+  /// line: the circle centred at M + t Normal holds x beyond the line once
+  /// t < (|x - M|^2 - |a - M|^2) / (2 Normal . (x - M)); the widest empty one stops at the least.
+  bool Closed(const std::vector<Eigen::Vector2d>& sites) const
+  {
+    return std::any_of(sites.begin(), sites.end(), [&](const Eigen::Vector2d& x) {
+      const double e = this->Normal.dot(x - this->M);
+      return e > this->Tiny && ((x - this->M).squaredNorm() - this->Half2) / (2.0 * e) <= this->Wide;
+    });
+  }
+
+  /// The farthest any sample that could close such a circle lies from the origin.
+  double Reach() const { return (this->M + this->Wide * this->Normal).norm() + this->Radius; }
+
+  Eigen::Vector2d M, Normal;
+  double Half2 = 0.0, Radius = 0.0, Wide = 0.0, Tiny = 0.0;
+};
 
 // A rim line through two rim samples `chord` apart, h the local spacing, is moved outward by this
 // much. Samples a spacing apart along the rim are a sampled rim, which passes through them (0).
@@ -454,11 +463,11 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
   pfor(n, [&](Index begin, Index end) {
     CellClipper clipper;
     SurfacePaths paths;
-    std::vector<Index> ids, placedIds, unreached;
+    std::vector<Index> ids, placedIds, unreached, farIds;
     std::vector<std::size_t> placedCandidate;
     std::vector<Candidate> candidates;
-    std::vector<double> d2, placedDist;
-    std::vector<Eigen::Vector2d> placedAt, near, hull;
+    std::vector<double> d2, placedDist, farD2;
+    std::vector<Eigen::Vector2d> placedAt, leftOut, near, hull, farSites;
     std::vector<std::pair<Eigen::Vector2d, double>> rimCuts;
     Eigen::Vector3d u, w;
     for (Index i = begin; i < end; ++i)
@@ -545,12 +554,14 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
         placedCandidate.clear();
         placedDist.clear();
         placedAt.clear();
+        leftOut.clear();
         for (std::size_t c = 0; c < candidates.size(); ++c)
         {
           const Candidate& candidate = candidates[c];
           if (sheets && (!candidate.SameSheet || candidate.Cut))
           {
             ++across;
+            leftOut.push_back(candidate.Site);
             continue;
           }
           clipper.Clip(candidate.Site, static_cast<int>(placedIds.size()));
@@ -605,14 +616,36 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       // cell is cut at the rim, as the Voronoi diagram restricted to the surface is (a point half
       // a spacing in, where the sampling meets the rim between two samples, bulged past it).
       const bool reachesBound = clipper.TouchesBound();
+      // The samples the sheet or path tests left out count too: where one lies beyond the line
+      // the surface turns there and goes on (a coarsely sampled thin part), which is no rim. So
+      // do the samples beyond the search, where the circle reaches past it (their sites the
+      // plain projections: only whether they lie in the circle matters).
       rimCuts.clear();
       clipper.ForEachSiteVertex([&](int a, int b, const Eigen::Vector2d& v) {
-        Eigen::Vector2d normal;
-        if (VertexPastRim(placedAt, placedAt[a], placedAt[b], v, delta, tiny, normal))
+        RimLine line;
+        if (!line.Set(placedAt[a], placedAt[b], v, delta, tiny) || line.Closed(placedAt) ||
+          line.Closed(leftOut))
         {
-          const double chord = (placedAt[a] - placedAt[b]).norm();
-          rimCuts.emplace_back(normal, normal.dot(placedAt[a]) + RimGap(chord, spacing[i]));
+          return;
         }
+        const double reach = line.Reach();
+        if (reach * reach > searched2)
+        {
+          search.WithinRadius2(p, reach * reach, farIds, farD2);
+          farSites.clear();
+          for (const Index j : farIds)
+          {
+            const Eigen::Vector3d x = points.col(j) - p;
+            farSites.emplace_back(x.dot(u), x.dot(w));
+          }
+          if (line.Closed(farSites))
+          {
+            return;
+          }
+        }
+        const double chord = (placedAt[a] - placedAt[b]).norm();
+        rimCuts.emplace_back(
+          line.Normal, line.Normal.dot(placedAt[a]) + RimGap(chord, spacing[i]));
       });
       for (const auto& cut : rimCuts)
       {
