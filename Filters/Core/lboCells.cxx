@@ -670,7 +670,26 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       }
       Eigen::Vector2d gapDirection;
       double rimOffset = 0.0;
-      const bool wideGap = WidestGap(near, gapDirection, rimOffset) > BoundaryGap;
+      const double widest = WidestGap(near, gapDirection, rimOffset);
+      bool wideGap = widest > BoundaryGap;
+      if (wideGap && sheets)
+      {
+        // A gap that holds samples of the surface within delta, left out of the cell by the
+        // sheet or path tests, is no rim: the surface turns there (a coarsely sampled thin part)
+        // and goes on. Those samples bound the cell, without a coupling, instead of a rim line.
+        const double cosHalf = std::cos(0.5 * widest);
+        for (const Candidate& candidate : candidates)
+        {
+          const double r2 = candidate.Site.squaredNorm();
+          if ((!candidate.SameSheet || candidate.Cut) && r2 <= delta * delta &&
+            candidate.Site.dot(gapDirection) > cosHalf * std::sqrt(r2))
+          {
+            wideGap = false;
+            clipper.Clip(candidate.Site, DiskLabel);
+            placedAt.push_back(candidate.Site);
+          }
+        }
+      }
       const bool onHull = HullWithOrigin(placedAt, hull, tiny);
       cells.Boundary[i] = onHull || wideGap ? 1 : 0;
       if (wideGap && !onHull)

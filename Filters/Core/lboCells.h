@@ -62,7 +62,11 @@
  * holds them all), or when its placed neighbours within delta leave an angular gap wider than
  * 150 degrees (concave rims such as the inner rim of an annulus and holes, and points just
  * inside an irregular rim, whose cells would otherwise bulge past it), p is a boundary point,
- * flagged in Cells::Boundary. A gap point off the hull is cut at the line across its gap through
+ * flagged in Cells::Boundary. A gap that holds a sample within delta which the sheet or path
+ * tests left out of the cell is no rim: the surface turns there and goes on (a thin part sampled
+ * coarsely, such as a random subset of a scan's vertices, whose gaps were otherwise cut as rims);
+ * the point is not flagged and those samples bound its cell, with no coupling, where a rim line
+ * would. A gap point off the hull is cut at the line across its gap through
  * the nearer of the two samples that bound the gap (not behind p). Its cell, and that of any
  * point whose cell still reaches the delta-disk (a point just inside an irregular boundary), is
  * also clipped by that hull, so that it stops at the samples' extent instead of bulging out to
