@@ -367,7 +367,8 @@ public:
   {
     return std::any_of(sites.begin(), sites.end(), [&](const Eigen::Vector2d& x) {
       const double e = this->Normal.dot(x - this->M);
-      return e > this->Tiny && ((x - this->M).squaredNorm() - this->Half2) / (2.0 * e) <= this->Wide;
+      return e > this->Tiny &&
+        ((x - this->M).squaredNorm() - this->Half2) / (2.0 * e) <= this->Wide;
     });
   }
 

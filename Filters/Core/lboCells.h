@@ -75,8 +75,8 @@
  * restricted to the domain. Cells inside the disk are not clipped by the hull: next to a void it
  * can pass closer to p than the cell's true extent. A cell vertex beyond the line of the two
  * sites whose bisectors meet there (an obtuse Delaunay triangle at p), when that line is a rim
- * (no site beyond it closes a circle through both smaller than the delta-disk), is cut at that
- * line: a point half a spacing in, where a sampling with no row on its rim (a spiral, a jittered
+ * (no sample beyond it, placed or left out of the cell, and searched as far as that circle
+ * reaches, closes a circle through both smaller than the delta-disk), is cut at that line: a point half a spacing in, where a sampling with no row on its rim (a spiral, a jittered
  * or random cloud) meets the rim between two samples, otherwise bulged past the rim. A rim line,
  * that cut or a hull edge, lies through the samples when they are a spacing apart along it (a
  * sampled rim); where they are two spacings apart or more, the rim was not sampled, its outermost
