@@ -203,6 +203,22 @@ public:
     }
   }
 
+  /// Calls f(a, b, v) for every vertex v where the edge on site a's bisector meets the edge on
+  /// site b's (a != b, neither on the bound), in counter-clockwise order.
+  template <typename F>
+  void ForEachSiteVertex(F&& f) const
+  {
+    const std::size_t m = this->Poly.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const int a = this->Label[k], b = this->Label[(k + 1) % m];
+      if (a != DiskLabel && b != DiskLabel && a != b)
+      {
+        f(a, b, this->Poly[(k + 1) % m]);
+      }
+    }
+  }
+
 private:
   std::vector<Eigen::Vector2d> UnitDisk, Poly, NextPoly;
   double UnitMaxNorm2 = 0.0;
@@ -311,6 +327,94 @@ double WidestGap(const std::vector<Eigen::Vector2d>& sites,
   return widest;
 }
 
+// The line from a to b of a cell vertex v where the bisectors of the sites a and b meet, when v
+// lies beyond it (the origin, p, behind it: an obtuse Delaunay triangle at p). The line is a rim
+// of the sampled surface when no sample beyond it closes a circle through a and b smaller than
+// `radius` whose centre lies beyond the line. Inside a sampled surface the next sample across a-b
+// (the Delaunay triangle on the far side) makes such a circle a spacing or two wide; across a rim
+// there is none, and across a concave rim or a hole only one far along the rim, whose circle is
+// as wide as the hole.
+class RimLine
+{
+public:
+  /// Whether v lies beyond the line (and p off it); then Normal points away from the origin.
+  bool Set(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& v,
+    double radius, double tiny)
+  {
+    this->M = 0.5 * (a + b);
+    this->Normal = Eigen::Vector2d(a.y() - b.y(), b.x() - a.x());
+    const double length = this->Normal.norm();
+    if (length <= tiny)
+    {
+      return false;
+    }
+    this->Normal /= length;
+    if (this->Normal.dot(this->M) < 0.0)
+    {
+      this->Normal = -this->Normal;
+    }
+    this->Half2 = 0.25 * length * length;
+    this->Radius = radius;
+    this->Wide = std::sqrt(std::max(0.0, radius * radius - this->Half2));
+    this->Tiny = tiny;
+    return this->Normal.dot(this->M) > tiny && this->Normal.dot(v - a) > tiny;
+  }
+
+  /// Whether one of the sites closes a circle through a and b smaller than the radius beyond the
+  /// line: the circle centred at M + t Normal holds x beyond the line once
+  /// t < (|x - M|^2 - |a - M|^2) / (2 Normal . (x - M)); the widest empty one stops at the least.
+  bool Closed(const std::vector<Eigen::Vector2d>& sites) const
+  {
+    return std::any_of(sites.begin(), sites.end(), [&](const Eigen::Vector2d& x) {
+      const double e = this->Normal.dot(x - this->M);
+      return e > this->Tiny &&
+        ((x - this->M).squaredNorm() - this->Half2) / (2.0 * e) <= this->Wide;
+    });
+  }
+
+  /// The farthest any sample that could close such a circle lies from the origin.
+  double Reach() const { return (this->M + this->Wide * this->Normal).norm() + this->Radius; }
+
+  Eigen::Vector2d M, Normal;
+  double Half2 = 0.0, Radius = 0.0, Wide = 0.0, Tiny = 0.0;
+};
+
+// A rim line through two rim samples `chord` apart, h the local spacing, is moved outward by this
+// much. Samples a spacing apart along the rim are a sampled rim, which passes through them (0).
+// A longer chord misses rim samples: the surface was sampled with no row on its rim, and its
+// outermost samples lie anywhere from 0 to half a spacing inside it, a quarter on average, which
+// is the offset from a chord of two spacings on.
+double RimGap(double chord, double h)
+{
+  return 0.25 * h * std::min(1.0, std::max(0.0, chord / h - 1.0));
+}
+
+// The longest step between consecutive samples along the hull edge from a to b: the hull drops
+// the samples in between, which a sampled rim (a grid's edge) has a spacing apart.
+double WidestStep(const std::vector<Eigen::Vector2d>& sites, const Eigen::Vector2d& a,
+  const Eigen::Vector2d& b, double tiny)
+{
+  const Eigen::Vector2d along = b - a;
+  const double length = along.norm();
+  std::vector<double> steps{ 0.0, length };
+  for (const Eigen::Vector2d& x : sites)
+  {
+    const Eigen::Vector2d d = x - a;
+    const double t = d.dot(along) / length;
+    if (t > 0.0 && t < length && std::abs(d.x() * along.y() - d.y() * along.x()) <= tiny * length)
+    {
+      steps.push_back(t);
+    }
+  }
+  std::sort(steps.begin(), steps.end());
+  double widest = 0.0;
+  for (std::size_t k = 1; k < steps.size(); ++k)
+  {
+    widest = std::max(widest, steps[k] - steps[k - 1]);
+  }
+  return widest;
+}
+
 // A neighbour of a cell's point, as the cell's rounds on one neighbourhood see it: its place
 // in the neighbourhood, its site in p's tangent plane at the placed distance, whether it passes
 // the sheet test, and whether it was cut as not reached over the surface.
@@ -360,11 +464,12 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
   pfor(n, [&](Index begin, Index end) {
     CellClipper clipper;
     SurfacePaths paths;
-    std::vector<Index> ids, placedIds, unreached;
+    std::vector<Index> ids, placedIds, unreached, farIds;
     std::vector<std::size_t> placedCandidate;
     std::vector<Candidate> candidates;
-    std::vector<double> d2, placedDist;
-    std::vector<Eigen::Vector2d> placedAt, near, hull;
+    std::vector<double> d2, placedDist, farD2;
+    std::vector<Eigen::Vector2d> placedAt, leftOut, near, hull, farSites;
+    std::vector<std::pair<Eigen::Vector2d, double>> rimCuts;
     Eigen::Vector3d u, w;
     for (Index i = begin; i < end; ++i)
     {
@@ -450,12 +555,14 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
         placedCandidate.clear();
         placedDist.clear();
         placedAt.clear();
+        leftOut.clear();
         for (std::size_t c = 0; c < candidates.size(); ++c)
         {
           const Candidate& candidate = candidates[c];
           if (sheets && (!candidate.SameSheet || candidate.Cut))
           {
             ++across;
+            leftOut.push_back(candidate.Site);
             continue;
           }
           clipper.Clip(candidate.Site, static_cast<int>(placedIds.size()));
@@ -505,6 +612,46 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       {
         starArea = clipper.DelaunayStarArea(placedAt, tiny);
       }
+      // A cell vertex beyond the line of the two sites whose bisectors meet there (an obtuse
+      // Delaunay triangle at p) lies outside the sampled surface when that line is a rim: the
+      // cell is cut at the rim, as the Voronoi diagram restricted to the surface is (a point half
+      // a spacing in, where the sampling meets the rim between two samples, bulged past it).
+      const bool reachesBound = clipper.TouchesBound();
+      // The samples the sheet or path tests left out count too: where one lies beyond the line
+      // the surface turns there and goes on (a coarsely sampled thin part), which is no rim. So
+      // do the samples beyond the search, where the circle reaches past it (their sites the
+      // plain projections: only whether they lie in the circle matters).
+      rimCuts.clear();
+      clipper.ForEachSiteVertex([&](int a, int b, const Eigen::Vector2d& v) {
+        RimLine line;
+        if (!line.Set(placedAt[a], placedAt[b], v, delta, tiny) || line.Closed(placedAt) ||
+          line.Closed(leftOut))
+        {
+          return;
+        }
+        const double reach = line.Reach();
+        if (reach * reach > searched2)
+        {
+          search.WithinRadius2(p, reach * reach, farIds, farD2);
+          farSites.clear();
+          for (const Index j : farIds)
+          {
+            const Eigen::Vector3d x = points.col(j) - p;
+            farSites.emplace_back(x.dot(u), x.dot(w));
+          }
+          if (line.Closed(farSites))
+          {
+            return;
+          }
+        }
+        const double chord = (placedAt[a] - placedAt[b]).norm();
+        rimCuts.emplace_back(
+          line.Normal, line.Normal.dot(placedAt[a]) + RimGap(chord, spacing[i]));
+      });
+      for (const auto& cut : rimCuts)
+      {
+        clipper.ClipHalfPlane(cut.first, cut.second, DiskLabel);
+      }
       // At a boundary p lies on the convex hull of its placed neighbours, or (a concave rim, a
       // hole, a point just inside a rim) its neighbours within delta leave an angular gap wider
       // than BoundaryGap; near one (a point a row in, between two boundary points) its cell may
@@ -524,14 +671,33 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
       }
       Eigen::Vector2d gapDirection;
       double rimOffset = 0.0;
-      const bool wideGap = WidestGap(near, gapDirection, rimOffset) > BoundaryGap;
+      const double widest = WidestGap(near, gapDirection, rimOffset);
+      bool wideGap = widest > BoundaryGap;
+      if (wideGap && sheets)
+      {
+        // A gap that holds samples of the surface within delta, left out of the cell by the
+        // sheet or path tests, is no rim: the surface turns there (a coarsely sampled thin part)
+        // and goes on. Those samples bound the cell, without a coupling, instead of a rim line.
+        const double cosHalf = std::cos(0.5 * widest);
+        for (const Candidate& candidate : candidates)
+        {
+          const double r2 = candidate.Site.squaredNorm();
+          if ((!candidate.SameSheet || candidate.Cut) && r2 <= delta * delta &&
+            candidate.Site.dot(gapDirection) > cosHalf * std::sqrt(r2))
+          {
+            wideGap = false;
+            clipper.Clip(candidate.Site, DiskLabel);
+            placedAt.push_back(candidate.Site);
+          }
+        }
+      }
       const bool onHull = HullWithOrigin(placedAt, hull, tiny);
       cells.Boundary[i] = onHull || wideGap ? 1 : 0;
       if (wideGap && !onHull)
       {
         clipper.ClipHalfPlane(gapDirection, rimOffset, DiskLabel);
       }
-      if (onHull || wideGap || clipper.TouchesBound())
+      if (onHull || wideGap || reachesBound)
       {
         for (std::size_t e = 0; e < hull.size(); ++e)
         {
@@ -540,7 +706,10 @@ Cells ComputeCells(const NeighborSearch& search, const Normals& normals, const K
           const Eigen::Vector2d outward(b.y() - a.y(), a.x() - b.x());
           if (outward.squaredNorm() > 0.0)
           {
-            clipper.ClipHalfPlane(outward, outward.dot(a), DiskLabel);
+            const double chord = outward.norm();
+            clipper.ClipHalfPlane(outward,
+              outward.dot(a) + RimGap(WidestStep(placedAt, a, b, tiny), spacing[i]) * chord,
+              DiskLabel);
           }
         }
       }

@@ -62,14 +62,26 @@
  * holds them all), or when its placed neighbours within delta leave an angular gap wider than
  * 150 degrees (concave rims such as the inner rim of an annulus and holes, and points just
  * inside an irregular rim, whose cells would otherwise bulge past it), p is a boundary point,
- * flagged in Cells::Boundary. A gap point off the hull is cut at the line across its gap through
+ * flagged in Cells::Boundary. A gap that holds a sample within delta which the sheet or path
+ * tests left out of the cell is no rim: the surface turns there and goes on (a thin part sampled
+ * coarsely, such as a random subset of a scan's vertices, whose gaps were otherwise cut as rims);
+ * the point is not flagged and those samples bound its cell, with no coupling, where a rim line
+ * would. A gap point off the hull is cut at the line across its gap through
  * the nearer of the two samples that bound the gap (not behind p). Its cell, and that of any
  * point whose cell still reaches the delta-disk (a point just inside an irregular boundary), is
  * also clipped by that hull, so that it stops at the samples' extent instead of bulging out to
  * the delta-disk (disk-bounded cells inflated the total area of an open cone by 6 %). On a regular
  * grid an edge point gets half a cell and a corner a quarter, exactly as the Voronoi diagram
  * restricted to the domain. Cells inside the disk are not clipped by the hull: next to a void it
- * can pass closer to p than the cell's true extent.
+ * can pass closer to p than the cell's true extent. A cell vertex beyond the line of the two
+ * sites whose bisectors meet there (an obtuse Delaunay triangle at p), when that line is a rim
+ * (no sample beyond it, placed or left out of the cell, and searched as far as that circle
+ * reaches, closes a circle through both smaller than the delta-disk), is cut at that line: a point half a spacing in, where a sampling with no row on its rim (a spiral, a jittered
+ * or random cloud) meets the rim between two samples, otherwise bulged past the rim. A rim line,
+ * that cut or a hull edge, lies through the samples when they are a spacing apart along it (a
+ * sampled rim); where they are two spacings apart or more, the rim was not sampled, its outermost
+ * samples lie 0 to h/2 inside it, and the line is moved outward by the mean, h/4 (linearly in
+ * between).
  *
  * Finite-volume couplings: for the edge of length l_pq on the bisector of the placed neighbour
  * q-hat at distance d_pq = |q-hat - p|, the coupling is l_pq / d_pq (the flux of a linear function
