@@ -10,14 +10,15 @@
  *   a spread across below a tenth of the spread along. A surface sampled with k = 20 neighbours
  *   has l2 / l1 of about 1 in its interior and above 0.04 even on a strip two points wide.
  * - a volume (a 3-D lattice, a filled ball, a cloud of random background points): l3 > VolumeRatio
- *   l2, a spread across above 0.7 times the spread along the second axis. (With 0.25, coarse
- *   scans of detailed surfaces, the 1839-point bunny and the 5205-point dragon, had 17 % and
- *   27 % of such points; a 90 degree crease has l3 / l2 = 0.28.) A surface of curvature
+ *   l2, a spread across above 0.7 times the spread along the second axis. (A threshold of 0.25
+ *   flagged a large share of the points of coarse scans of detailed surfaces, the bunny and the
+ *   5k dragon: README, Raw scans and bad input, has the figures; a 90 degree crease has
+ *   l3 / l2 = 0.28.) A surface of curvature
  *   radius R sampled at spacing h has l3 / l2 of about (2.6 h / R)^2 / 12 (0.003 on a unit sphere
  *   of 2000 points), noise of standard deviation s adds about (s / 1.3 h)^2 (0.06 at s = 0.3 h).
  * - a strip (a ribbon a couple of points wide): l2 < StripRatio l1, where the cells, bounded by
- *   their neighbours' hull on both sides, overestimate the area (by about 40 % on a random strip
- *   two spacings wide).
+ *   their neighbours' hull on both sides, overestimate the area (README, Raw scans and bad input,
+ *   has the figure for a random strip two spacings wide).
  * Points of a surface scan can look like a volume at its sharp corners, where three faces meet;
  * such points are few, so the filters warn only when a tenth or more of the points do not look
  * like a surface.
