@@ -105,8 +105,9 @@ inline bool OnSameSheet(
 /// normals differ by more than SurfacePathAngle (30 degrees, signs ignored), where the test must
 /// allow an offset of t tan(theta). Such a q bounds p's cell only if the surface leads there: a path over the edges between each point and its SurfacePathNeighbors nearest
 /// neighbours, inside p's neighbourhood, no longer than SurfacePathFactor |q - p|. Over a sampled
-/// surface the path follows the surface (measured on the 23k-point dragon scan: at most 1.8 |q - p|
-/// for 99.9 % of the cell couplings, mostly 1.0, a direct edge); across a gap it must go round
+/// surface the path follows the surface (on a dragon scan nearly every cell coupling's path is a
+/// direct edge and almost all stay below the factor: README, Accuracy, the table of the rules for
+/// rims and thin parts, has the figures); across a gap it must go round
 /// through the surface and is longer than twice the gap or missing. Across a crease the
 /// nearest-neighbour edges cross it, and the neighbours stay. On shapes sampled finely for their
 /// curvature no neighbours differ by that angle, and nothing changes (i.i.d. random clouds have

@@ -17,9 +17,9 @@
  *    The weights are anchored at p's plane, and the iteration starts from the PCA plane of the
  *    8 nearest neighbours, so a point next to a crease converges to its own side. Iterated until the normal moves by less than 1e-13, at most RobustIterations times.
  *    Not the default: it gives better normals next to creases, but at the crease itself it picks
- *    one face, where the PCA bisector is the better tangent plane for a cell. On a 101 x 101
- *    square folded by 120 degrees, cells on robust normals lose 1.3 % of the area and move the
- *    first ten eigenvalues by 5.0 %, against 0.5 % and 3.2 % with PCA normals.
+ *    one face, where the PCA bisector is the better tangent plane for a cell: on a square folded
+ *    by 120 degrees, cells on robust normals lose more of the area and move the first ten
+ *    eigenvalues further than cells on PCA normals (README, Accuracy: the table of the normals).
  * 3. Orientation. PCA leaves the sign free:
  *    - Consistent (default): propagated along a minimum spanning tree of the symmetrised 10-NN
  *      graph (Hoppe et al. 1992), from the highest point (largest z) of each connected component,
@@ -29,9 +29,10 @@
  *      agrees with the carried normal. On a smooth sheet that is Hoppe's rule; at the rim of a
  *      thin part, where the normal turns by 180 degrees within a spacing or two and n_p . n_q is
  *      near 0 or negative, it follows the turn instead of guessing. Edges between points not on
- *      one sheet (OnSameSheet, lboNeighbors.h: across a thin part or a gap) are left out. On the
- *      1839-point bunny scan (ears 1.6 spacings thick) 0.27 % of the normals point against the
- *      mesh's, against 3.75 % with plain n_p . n_q;
+ *      one sheet (OnSameSheet, lboNeighbors.h: across a thin part or a gap) are left out. On a
+ *      scan with thin parts (the bunny's ears, under two spacings thick) far fewer normals point
+ *      against the mesh's than with plain n_p . n_q (README, Accuracy: the table of the rules for
+ *      rims and thin parts);
  *    - Centroid: away from the centroid of the cloud (outwards on star-shaped closed surfaces);
  *    - None: the sign the eigensolver gives.
  */
