@@ -9,8 +9,8 @@
  * 1. Heat: (A + t S) u = delta, delta the indicator of the sources (one backward-Euler step of
  *    the heat flow of time t; t = h^2 by default, h the point spacing). The boundary condition is
  *    the operator's natural (Neumann) one. (Crane et al. also suggest the mean with the
- *    Dirichlet solution; on the unit square from (1/2, 1/4) it raised the mean error from 0.49 %
- *    to 0.67 % at 101 x 101 points, so it is not used.)
+ *    Dirichlet solution; on the unit square it raised the mean error, so it is not used: README,
+ *    Applications: geodesic distance, has the figures.)
  * 2. Gradient: at every point p, the weighted least-squares gradient in the tangent plane T_p,
  *    g_p = argmin_{g in T_p} sum_q w_pq (u_q - u_p - g . P_p (q - p))^2 over the neighbours q of p
  *    in S (P_p the projection on T_p): exact for functions linear in the tangent plane. The field
@@ -19,14 +19,15 @@
  *    log u is nearly linear in the distance d, whereas the fit of u is biased by its second
  *    derivatives (|u''| / |u'| ~ 1 / sqrt(t) = 1 / h) through the stencil's odd moments. On i.i.d.
  *    random clouds that bias turned X by several degrees at every point, and since only the
- *    component of a unit X along the true gradient counts, the distance came out short by about
- *    1 % everywhere, not falling with h. On a point-symmetric stencil (a lattice) the odd moments
- *    vanish and the fit of u is the better one: its differences follow the lattice's own heat
- *    kernel, whose decay depends on the direction, where log u's do not (with log u alone the
- *    error on a grid stops falling with h). So the unit directions of the two fits are mixed per point
- *    by the asymmetry a_p = |sum_q w_pq |e|^2 e| / sum_q w_pq |e|^3 (e = P_p (q - p); 0 for a
- *    symmetric stencil, 1 for a one-sided one): log u's with weight min(1, a_p /
- *    AsymmetricStencil). Where u underflowed to 0 near p, the fit of u is used.
+ *    component of a unit X along the true gradient counts, the distance came out short by a fixed
+ *    fraction everywhere, not falling with h (README, Applications: geodesic distance). On a
+ *    point-symmetric stencil (a lattice) the odd moments vanish and the fit of u is the better one:
+ *    its differences follow the lattice's own heat kernel, whose decay depends on the direction,
+ *    where log u's do not (with log u alone the error on a grid stops falling with h). So the unit
+ *    directions of the two fits are mixed per point by the asymmetry a_p = |sum_q w_pq |e|^2 e| /
+ *    sum_q w_pq |e|^3 (e = P_p (q - p); 0 for a symmetric stencil, 1 for a one-sided one): log u's
+ *    with weight min(1, a_p / AsymmetricStencil). Where u underflowed to 0 near p, the fit of u is
+ *    used.
  * 3. Divergence, paired with the same couplings: the flux of X out of the cell of p through its
  *    edge with q is approximated by w_pq ((X_p + X_q) / 2) . (q - p), so
  *    A_p (div X)_p = sum_q w_pq ((X_p + X_q) / 2) . (q - p). For a gradient field X = grad f the
@@ -36,13 +37,14 @@
  * 4. Poisson: S phi = -A div X (solved as (S + eps A) phi, eps = 1e-10 times the mean S_pp / A_p,
  *    which fixes only the free constant).
  * 5. Shift: the heat step rounds the distance's cone at a source over a few sqrt(t), and the
- *    Poisson solution keeps that rounding as a constant offset of about 0.6 h beyond it (so
- *    shifting the smallest value to 0 left every distance short by 0.6 h). Near a source the chord
- *    is the geodesic distance, so phi is shifted by its mean deviation from the chord to the
- *    nearest source on the ring RingInner sqrt(t) <= |q - s| <= RingOuter sqrt(t) (leaving out
- *    points whose phi exceeds the chord by more than sqrt(t): not on the source's sheet), clamped at
- *    0 (values within the ring's inner radius stay within about 0.3 h of the chord). On a cloud too
- *    small for the ring (no point in it) the smallest value is shifted to 0 as before.
+ *    Poisson solution keeps that rounding as a constant offset of a fraction of h beyond it (so
+ *    shifting the smallest value to 0 left every distance short by that much: README, Applications:
+ *    geodesic distance). Near a source the chord is the geodesic distance, so phi is shifted by its
+ *    mean deviation from the chord to the nearest source on the ring RingInner sqrt(t) <= |q - s|
+ *    <= RingOuter sqrt(t) (leaving out points whose phi exceeds the chord by more than sqrt(t): not
+ *    on the source's sheet), clamped at 0 (values within the ring's inner radius stay within about
+ *    0.3 h of the chord). On a cloud too small for the ring (no point in it) the smallest value is
+ *    shifted to 0 as before.
  * Both matrices are factorized once in Prepare; Distance then costs two solves per call, so new
  * sources reuse the factorizations. Steps 1-5 are written once (HeatDistance), on one process's
  * rows (lboCollective.h): serially every point, or a rank's rows of a distributed cloud, whose
@@ -104,14 +106,14 @@ private:
 };
 
 /// The asymmetry from which step 2 takes the fit of log u alone: between the regular stencils' and
-/// the random ones' (the 99th percentile of a_p is 0.06 on an 8k Fibonacci sphere, the 10th is
-/// 0.18 on an 8k i.i.d. random one; 0 on a grid's interior).
+/// the random ones' (0 on a grid's interior; README, Applications: geodesic distance, has the
+/// percentiles on uniform and random spheres).
 constexpr double AsymmetricStencil = 0.1;
 
 /// The ring of step 5 of the file comment, in multiples of sqrt(t): beyond 3 sqrt(t) the heat
-/// step's rounding of the distance at the source has settled to a constant (within 0.05 h on the
-/// sphere at t = h^2), and up to 6 sqrt(t) the chord is the geodesic distance to O(r^3 K) (K the
-/// Gauss curvature), far below h.
+/// step's rounding of the distance at the source has settled to a constant (to a small fraction of
+/// h: README, Applications: geodesic distance), and up to 6 sqrt(t) the chord is the geodesic
+/// distance to O(r^3 K) (K the Gauss curvature), far below h.
 constexpr double RingInner = 3.0;
 constexpr double RingOuter = 6.0;
 

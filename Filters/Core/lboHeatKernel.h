@@ -27,12 +27,14 @@
  * dimensions (d/dt of int u_a u_b exp(-|u|^2/4t) / (4 pi t^2) du is 0). Sampling noise in t,
  * however, unbalances the kernel's first moment and enters Delta f amplified by 1 / h; hence the
  * smoothing over the whole kernel radius (with a single k-NN mean the pointwise Delta f error on
- * the 8k Fibonacci sphere rose from 0.75 % to 2.3 %; smoothed it is unchanged).
+ * a uniform sphere about tripled; smoothed it is unchanged: README, Accuracy, the table of the
+ * heat kernel's width).
  *
  * Sampled normalisation (NormalizeKernel, default on). The constant c makes the integral of the
  * kernel's second moment exact; the sum over the samples, sum_j A_j K_ij |p_i - p_j|^2, misses it
- * by the quadrature error of the area elements, about 2 % (standard deviation 2-3 % from point to
- * point) on i.i.d. random clouds, which lowers every eigenvalue by as much. With this option c is
+ * by the quadrature error of the area elements, a few percent on i.i.d. random clouds (README,
+ * Accuracy, has the mean and its spread from point to point), which lowers every eigenvalue by as
+ * much. With this option c is
  * chosen per point, c_i = 4 / sum_j A_j K_ij |p_i - p_j|^2 (K_ij the unit-mass Gaussian), so that
  * every row is exact on quadratics, and the pair takes the mean (c_i + c_j) / 2; the cut-off
  * correction of c is then implicit. c_i is kept within 15 % of the analytic value (about five

@@ -24,12 +24,12 @@
  *   4 + 8/k times the median r_k of its k nearest neighbours is not part of the surface its
  *   neighbours sample: left in, it gets a large cell weakly coupled to the surface, that is a
  *   spurious low eigenvalue. Such a point is detached: it takes the values of its nearest
- *   remaining point and no area. On i.i.d. random, noisy and bounded clouds the ratio stays
- *   below the threshold at k = 20 and at k = 3 alike, with a margin at k = 20 (README, Raw scans
- *   and bad input, has the figures); an outlier at distance D from a surface of spacing h has a
- *   ratio of about D / (2.6 h) at k = 20, so outliers farther than about 12 h are caught. A cluster of fewer than k points far from the rest counts
- * as outliers; a larger one is a component of its own. Nothing is detached when more than half of
- *   the points would be, or fewer than 4 would remain.
+ *   remaining point and no area. On i.i.d. random, noisy and bounded clouds the ratio stays below
+ *   the threshold at k = 20 and at k = 3 alike, with a margin at k = 20 (README, Raw scans and bad
+ *   input, has the figures); an outlier at distance D from a surface of spacing h has a ratio of
+ *   about D / (2.6 h) at k = 20, so outliers farther than about 12 h are caught. A cluster of fewer
+ *   than k points far from the rest counts as outliers; a larger one is a component of its own.
+ *   Nothing is detached when more than half of the points would be, or fewer than 4 would remain.
  * - Sparse background. Scanner noise scattered through the bounding box is as sparse as its own
  *   neighbours, so the test above misses it; the off-surface points of it (lboDimension.h
  *   BackgroundOutliers) are detached with the isolated outliers, under the same limit.
