@@ -97,8 +97,9 @@ struct CorrespondenceOptions
   std::vector<std::pair<Index, Index>> Landmarks;
   Index LandmarkTimes = 5;
   /// Symmetry detection (file comment). An odd mode's projection vanishes up to the sampling's
-  /// asymmetry; 2 % flags 14 of the 19 low modes of the tests' random ellipsoid and none of the
-  /// dragon scan or the bent region (Core.Correspondence.*, RealScans.DragonCorrespondence).
+  /// asymmetry; 2 % flags most of the low modes of the tests' random ellipsoid and none of the
+  /// dragon scan or the bent region (Core.Correspondence.*, RealScans.DragonCorrespondence;
+  /// README, Correspondence between two scans, has the counts).
   double AmbiguityThreshold = 0.02;
   double RepeatedGap = 1e-3;
   ParallelFor Schedule = SerialFor;
