@@ -98,10 +98,8 @@ struct BlockKrylovResult
 /// slicing): `maxBasis` when positive, else the larger of 2 pairs and pairs + 8 blocks (few pairs
 /// need room for their blocks to converge). With thick restarts a basis about twice the wanted
 /// pairs needs about as many solves as a larger one and reads less in the orthogonalization,
-/// which is most of the time: on the 128k-point sphere 36 pairs took 216 solves and 5.4k basis
-/// columns read with 100 columns against 232 and 8.1k with the 240 of the rule before (3 pairs +
-/// 132), 100 pairs 408 and 17.6k with 200 against 424 and 25.0k with 432; 1000 pairs of the
-/// 23k-point dragon in slices of 250, 2944 solves and 362k reads with 500, 3064 and 385k with 532.
+/// which is most of the time (README, Speed: Eigensolvers, has the solves and the basis columns
+/// read on a sphere and a scan against the rule before, 3 pairs + 132).
 Index BlockBasis(Index maxBasis, Index pairs, Index blockSize = 8);
 
 /// T applied to a block: out = T in (in and out are n x b; out is sized by the callee).

@@ -21,28 +21,29 @@
  *   sides per solve, locking and thick restarts. The constant mode of every connected component
  *   (times sqrt(A)) is deflated exactly when S annihilates it (S 1 = 0 on the component to
  *   1e-10 of S's largest row sum): those eigenvalues are exactly 0 and complete, one per
- *   component, and the iteration runs on their orthogonal complement. About 0.3-0.5x the time
- *   of Spectra at 36 to 100 pairs (README, Speed).
+ *   component, and the iteration runs on their orthogonal complement. About half Spectra's time
+ *   or less at 36 to 100 pairs (README, Speed: Eigensolvers).
  *   Spectrum slicing (EigenOptions::PairsPerSlice; automatic: above 500 pairs beyond the zero
- *   modes, slices of 250): slice 0 is the solve above with PairsPerSlice pairs; every further
- *   slice takes a shift sigma_k inside the spectrum (past the largest eigenvalue found, by the
- *   density of the eigenvalues found so far, uniform on a surface by Weyl's law), factorizes the
- *   indefinite M - sigma_k I by a simplicial LDL^T (CHOLMOD's, else Eigen's SimplicialLDLT), and
- *   runs the block solver on (M - sigma_k I)^-1 for the pairs of largest |theta| =
- *   1 / |lambda - sigma_k|, on the orthogonal complement of the null modes and of every pair
- *   already accepted near the slice (so a cluster cut by a slice edge is completed, not
- *   repeated, and pairs of different slices are orthogonal). By Sylvester's law of inertia the
- *   negative entries of D count the eigenvalues below sigma_k; a slice's pairs are accepted when
- *   they lie above the last shift whose count matched, and the slicing ends when the count at a
- *   point between the last wanted eigenvalue and the next one found matches the pairs found
- *   below it exactly. A count that does not match puts another slice in between; more pairs
- *   than the count is a failure (never silently doubled). Every slice's block solver keeps a
- *   basis of BlockBasis (2 per by default, lboBlockEigensolver.h) with thick restarts: its orthogonalization, memory-bound
- *   dense products that read the basis once per block, dominates the time (about 9/10 of it at
- *   23k to 437k points), and a basis of 2 per instead of 3 per + 132 halves it (measured:
- *   EigenStatistics, README). The LDL^T's symbolic analysis is done once for all slices (the
- *   pattern is the same, only the shift changes). Memory: one slice's basis and the accepted
- *   pairs once (lboMemory.h). 1000 pairs of a 100k-point scan, 1500 of a 437k one: README, Speed.
+ *   modes, slices of 250): slice 0 is the solve above with PairsPerSlice pairs; every further slice
+ *   takes a shift sigma_k inside the spectrum (past the largest eigenvalue found, by the density of
+ *   the eigenvalues found so far, uniform on a surface by Weyl's law), factorizes the indefinite
+ *   M - sigma_k I by a simplicial LDL^T (CHOLMOD's, else Eigen's SimplicialLDLT), and runs the
+ *   block solver on (M - sigma_k I)^-1 for the pairs of largest |theta| = 1 / |lambda - sigma_k|,
+ *   on the orthogonal complement of the null modes and of every pair already accepted near the
+ *   slice (so a cluster cut by a slice edge is completed, not repeated, and pairs of different
+ *   slices are orthogonal). By Sylvester's law of inertia the negative entries of D count the
+ *   eigenvalues below sigma_k; a slice's pairs are accepted when they lie above the last shift
+ *   whose count matched, and the slicing ends when the count at a point between the last wanted
+ *   eigenvalue and the next one found matches the pairs found below it exactly. A count that does
+ *   not match puts another slice in between; more pairs than the count is a failure (never silently
+ *   doubled). Every slice's block solver keeps a basis of BlockBasis (2 per by default,
+ *   lboBlockEigensolver.h) with thick restarts: its orthogonalization, memory-bound dense products
+ *   that read the basis once per block, dominates the time, and a basis of 2 per instead of
+ *   3 per + 132 cuts it markedly (measured with EigenStatistics: README, Speed, Thousands of
+ *   eigenpairs, has the split of the time and the table of slice bases). The LDL^T's symbolic
+ *   analysis is done once for all slices (the pattern is the same, only the shift changes). Memory:
+ *   one slice's basis and the accepted pairs once (lboMemory.h). 1000 pairs of a 100k-point scan,
+ *   1500 of a 437k one: README, Speed.
  * - Spectra: Spectra's single-vector Lanczos (SymEigsShiftSolver, ncv = 2 nev + 1), the
  *   previous default, kept as a reference.
  * Both converge when the residual of the shift-inverted operator is below Tolerance times the
