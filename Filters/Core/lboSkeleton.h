@@ -19,30 +19,28 @@
  *    eigenvalues of the covariance below: its width under a tenth of its length, so it lies on a
  *    curve to about a tenth of the spacing), its W_H grows by s_L per step from then on, like
  *    W_L: the point keeps the balance W_L / W_H it had when it reached the curve. Without that,
- *    W_H is bounded by the residual thickness of the contracted curve (the sampling's
- *    irregularity leaves a_p^t / a_p^0 near 0.1, not 0) while W_L grows by s_L per step, so a part
- *    that collapsed early (a thin limb, a scan's ears) went on shortening along itself for as
- *    many steps as the thick parts still needed (measured on the 23k-point dragon scan: its
- *    nodes spanned 0.50 of its length after the 8 steps to an area ratio of 0.01, 0.90 after 2;
- *    the bunny's ears were stubs after 6 steps). The ratio is dimensionless: the rule does not
- *    depend on the scale or the sampling density.
+ *    W_H is bounded by the residual thickness of the contracted curve (the sampling's irregularity
+ *    leaves a_p^t / a_p^0 near 0.1, not 0) while W_L grows by s_L per step, so a part that
+ *    collapsed early (a thin limb, a scan's ears) went on shortening along itself for as many steps
+ *    as the thick parts still needed (a dragon scan's nodes then spanned far less of its length at
+ *    the end than after two steps, and the bunny's ears ended as stubs: README, Applications, the
+ *    Skeleton's table of the scans). The ratio is dimensionless: the rule does not depend on the
+ *    scale or the sampling density.
  *    The operator is NOT rebuilt from the contracted points (a contracted cloud is no longer a
  *    surface, so its cells cannot be computed): S keeps the weights of the input surface, and the
  *    re-weighting is carried by W_H alone. The local area a_p is measured without cells: the
  *    square root of the product of the two largest eigenvalues of the covariance of the offsets
  *    to the neighbours of p in S (a disc of spacing h gives about h^2 / 4, a curve 0), so
  *    a_p^t / a_p^0 is the shrink ratio of the neighbourhood's area.
- *    It stops when the area ratio r_t = sum_p A_p a_p^t / a_p^0 / sum_p A_p drops below
- *    AreaRatio, after MaximumIterations steps, or when a step shrinks r_t by less than 5 % after an
- *    earlier one shrank it more (converged: the held thin parts no longer shrink and the rest has
- *    settled; the 23k dragon after 8 steps, 0.86 of its length), and it undoes and stops at a step
- *    that stalls:
- *    one whose factor f_t = r_t / r_{t-1} (r_0 = 1) exceeds StallRatio after an earlier step's
- *    factor did not (the shrinking slows down after it sped up): the surface has then collapsed
- *    onto a curve (the ratio levels off at the curve's residual thickness, about 0.1 on a torus
- *    of radii 1 and 0.3), and further steps only shorten the curve along itself (measured on that
- *    torus: the nodes' mean distance to the core circle 0.013 at the stalled step's predecessor,
- *    0.11 after it, 0.48 one more).
+ *    It stops when the area ratio r_t = sum_p A_p a_p^t / a_p^0 / sum_p A_p drops below AreaRatio,
+ *    after MaximumIterations steps, or when a step shrinks r_t by less than 5 % after an earlier
+ *    one shrank it more (converged: the held thin parts no longer shrink and the rest has settled,
+ *    as on the dragon scans), and it undoes and stops at a step that stalls: one whose factor f_t =
+ *    r_t / r_{t-1} (r_0 = 1) exceeds StallRatio after an earlier step's factor did not (the
+ *    shrinking slows down after it sped up): the surface has then collapsed onto a curve (the ratio
+ *    levels off at the curve's residual thickness), and further steps only shorten the curve along
+ *    itself, moving the nodes of a torus ever farther off its core (README, Applications, the
+ *    Skeleton's table of the stall rule).
  * 2. Curve. The contracted points are covered by balls of radius SampleRadius, chosen by
  *    farthest-point sampling (each new centre is the point farthest from all centres so far,
  *    from point 0, until every point lies within the radius); every point joins its nearest
