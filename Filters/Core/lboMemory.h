@@ -8,9 +8,9 @@
  * - operator: S, its scaled copy D S D, the shifted copy that is factorized and CHOLMOD's view
  *   of it, about 12 bytes per entry each: 48 N e bytes;
  * - factorization: the sparse Cholesky factor of a surface-like graph has about
- *   0.5 e N log2 N entries with nested-dissection orderings (measured with CHOLMOD on random
- *   spheres of 8 000 to 96 000 points: 0.45-0.47 for the finite-volume operator, e = 7, and for
- *   the heat kernel, e = 110); 0.6 with 10 bytes per entry (value and index) is used;
+ *   0.5 e N log2 N entries with nested-dissection orderings, for either operator (README, Speed,
+ *   has the coefficients measured with CHOLMOD); 0.6, with a margin above them, with 10 bytes
+ *   per entry (value and index) is used;
  * - basis: for the block solver (lboBlockEigensolver.h, the default) N (MaxBasis + 2 b)
  *   doubles, MaxBasis = min(BlockBasis, N - b), b = 8, the basis and two blocks; for Spectra's
  *   Lanczos N ncv doubles, ncv = min(N, max(2 nev + 1, nev + 20));
@@ -60,8 +60,9 @@ double HeatKernelEntriesPerRow(double t, double support, double h, Index n);
 /// The memory of the neighbour structures every filter builds first, for n input points and k
 /// neighbours: the copied and merged points, the k-NN graph (an index and a squared distance per
 /// neighbour), the k-d tree, the map from input points, the spacing, the neighbourhood shapes,
-/// the normals, the cells and the output arrays: about (16 k + 240) bytes per point (a cloud of
-/// 1 000 000 points with k = 20 grew by about 420 MB before this estimate existed).
+/// the normals, the cells and the output arrays: about (16 k + 240) bytes per point (before this
+/// estimate existed that memory went uncounted, a large share of a million-point request's:
+/// README, Speed, has the figure).
 MemoryEstimate EstimateCloudMemory(Index n, Index k);
 
 /// The memory of the operator alone (for applying it).
