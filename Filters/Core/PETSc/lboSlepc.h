@@ -8,9 +8,9 @@
  * semi-definite) distributed by rows over the ranks of an MPI communicator, and A diagonal.
  * LinearSolver factorizes M = a A + b S, assembled from the rows entry by entry as
  * lbo::MassPlusStiffness computes it in serial, with a parallel direct solver (KSPPREONLY;
- * MUMPS's Cholesky by default, the matrix being symmetric positive definite: half the serial
- * run's memory per rank on 2 ranks, where SuperLU_dist's LU, without row permutation, needs 1.4
- * times; SuperLU_dist's solves are faster: README, Running in parallel), then solves for any
+ * MUMPS's Cholesky by default, the matrix being symmetric positive definite: it needs far less
+ * memory per rank than SuperLU_dist's LU without row permutation, whose solves are faster (README,
+ * Running in parallel, has the figures)), then solves for any
  * number of right-hand sides (several at once by KSPMatSolve). ProblemSolver is the core's
  * ShiftedSolver (lboCollective.h) on it, for the algorithms the core writes once: the heat
  * method, the implicit heat flow, and the shift-invert eigensolve (lbo::ShiftInvertEigenpairs
