@@ -7,8 +7,9 @@
  * Both operators are assembled in symmetric form S h = lambda A h, -Delta = A^-1 S, with
  * A = diag(AreaElement) and S a graph Laplacian (S 1 = 0, S symmetric positive semi-definite):
  * - OperatorType FiniteVolume (the default, through FromInput): on the local cells (see
- *   vtkLaplaceBeltramiAlgorithm), (Delta f)(p) = (1 / A_p) sum_j (l_pj / d_pj)(f_j - f_p), with l_pj the length of the cell edge
- *   on the bisector of neighbour j and d_pj its placed distance, symmetrised by the mean
+ *   vtkLaplaceBeltramiAlgorithm), (Delta f)(p) = (1 / A_p) sum_j (l_pj / d_pj)(f_j - f_p), with
+ *   l_pj the length of the cell edge on the bisector of neighbour j and d_pj its placed distance,
+ *   symmetrised by the mean
  *   w_pj = (l_pj / d_pj + l_jp / d_jp) / 2; about 7 entries per row. Edges on a cell's bound
  *   carry no flux (Neumann boundary). On the unit sphere its eigenvalues are the closest to
  *   l(l+1) of the operators here, on uniform, random and non-uniform samplings (README,

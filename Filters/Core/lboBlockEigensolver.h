@@ -105,9 +105,10 @@ Index BlockBasis(Index maxBasis, Index pairs, Index blockSize = 8);
 /// T applied to a block: out = T in (in and out are n x b; out is sized by the callee).
 using BlockOperator = std::function<void(const Eigen::MatrixXd& in, Eigen::MatrixXd& out)>;
 
-/// The NumberOfEigenpairs largest eigenpairs of the symmetric positive definite T on the
-/// orthogonal complement of `deflation` (n rows, this process's with options.Sum). Fails (never throws for numerical reasons)
-/// when cancelled or when MaxRestarts is reached, saying how many pairs had converged.
+/// The NumberOfEigenpairs largest eigenpairs of the symmetric positive definite T on the orthogonal
+/// complement of `deflation` (n rows, this process's with options.Sum). Fails (never throws for
+/// numerical reasons) when cancelled or when MaxRestarts is reached, saying how many pairs had
+/// converged.
 BlockKrylovResult BlockKrylovSchur(const BlockOperator& apply, Index n,
   const DisjointBasis& deflation, const BlockKrylovOptions& options);
 }

@@ -24,25 +24,24 @@
  * like a surface.
  *
  * Sparse uniform background (scanner noise: points scattered through the bounding box) is not
- * caught by the isolated-outlier test (lboMerge.h), since each background point's neighbours are
- * as sparse as itself. BackgroundOutliers() finds those off the surface: a point that lies farther
+ * caught by the isolated-outlier test (lboMerge.h), since each background point's neighbours are as
+ * sparse as itself. BackgroundOutliers() finds those off the surface: a point that lies farther
  * than OffPlaneFactor (0.6) times its neighbours' median k-th neighbour distance r from the
- * principal plane of its k neighbours (r is about 2.6 spacings at k = 20; a point of a surface
- * lies within about 0.3 r of it at a 90 degree crease or a cube corner, 0.36 r at a 60 degree
- * one, and on it at a boundary) and farther than 5 standard deviations of the neighbours' spread
- * across that plane (their noise; two sheets closer than r also spread that much); or a point
- * with a k-th neighbour distance above twice the median point's whose neighbours scatter in three
- * directions (l3 > ScatterRatio l2) or that lies
- * farther than half its own reach from its neighbours' plane. Background points within about
- * 2 r of the surface, whose neighbours mix surface and background, are not found on the whole
- * cloud; the merge (lboMerge.h, BackgroundRounds) looks again on what remains once the farther
- * background is gone, where their neighbours are the surface's, with half the off-plane factor
- * (the noise bound still protects creases and noisy surfaces) and each point's plane fitted
- * again without the neighbours far off the first fit, so that the few background points still
- * among its neighbours neither tilt the plane towards it nor widen the spread that protects it. README, Raw scans and bad input,
- * has the figures. With fewer than
- * MinimumBackgroundNeighbors neighbours the plane and the spread are too uncertain, and nothing
- * is flagged.
+ * principal plane of its k neighbours (r is about 2.6 spacings at k = 20; a point of a surface lies
+ * within about 0.3 r of it at a 90 degree crease or a cube corner, 0.36 r at a 60 degree one, and
+ * on it at a boundary) and farther than 5 standard deviations of the neighbours' spread across that
+ * plane (their noise; two sheets closer than r also spread that much); or a point with a k-th
+ * neighbour distance above twice the median point's whose neighbours scatter in three directions
+ * (l3 > ScatterRatio l2) or that lies farther than half its own reach from its neighbours' plane.
+ * Background points within about 2 r of the surface, whose neighbours mix surface and background,
+ * are not found on the whole cloud; the merge (lboMerge.h, BackgroundRounds) looks again on what
+ * remains once the farther background is gone, where their neighbours are the surface's, with half
+ * the off-plane factor (the noise bound still protects creases and noisy surfaces) and each point's
+ * plane fitted again without the neighbours far off the first fit, so that the few background
+ * points still among its neighbours neither tilt the plane towards it nor widen the spread that
+ * protects it. README, Raw scans and bad input, has the figures. With fewer than
+ * MinimumBackgroundNeighbors neighbours the plane and the spread are too uncertain, and nothing is
+ * flagged.
  */
 #ifndef lboDimension_h
 #define lboDimension_h

@@ -100,18 +100,19 @@ inline bool OnSameSheet(
   return offset <= tangential * tanTheta + tolerance;
 }
 
-/// Neighbours that the surface does not lead to. A sample on another part of the shape that
-/// comes within a few spacings (a dragon's claw against its leg) can pass OnSameSheet when the
-/// normals differ by more than SurfacePathAngle (30 degrees, signs ignored), where the test must
-/// allow an offset of t tan(theta). Such a q bounds p's cell only if the surface leads there: a path over the edges between each point and its SurfacePathNeighbors nearest
-/// neighbours, inside p's neighbourhood, no longer than SurfacePathFactor |q - p|. Over a sampled
-/// surface the path follows the surface (on a dragon scan nearly every cell coupling's path is a
-/// direct edge and almost all stay below the factor: README, Accuracy, the table of the rules for
-/// rims and thin parts, has the figures); across a gap it must go round
-/// through the surface and is longer than twice the gap or missing. Across a crease the
-/// nearest-neighbour edges cross it, and the neighbours stay. On shapes sampled finely for their
-/// curvature no neighbours differ by that angle, and nothing changes (i.i.d. random clouds have
-/// voids that such a path must go round: the test is kept to where it is needed).
+/// Neighbours that the surface does not lead to. A sample on another part of the shape that comes
+/// within a few spacings (a dragon's claw against its leg) can pass OnSameSheet when the normals
+/// differ by more than SurfacePathAngle (30 degrees, signs ignored), where the test must allow an
+/// offset of t tan(theta). Such a q bounds p's cell only if the surface leads there: a path over
+/// the edges between each point and its SurfacePathNeighbors nearest neighbours, inside p's
+/// neighbourhood, no longer than SurfacePathFactor |q - p|. Over a sampled surface the path follows
+/// the surface (on a dragon scan nearly every cell coupling's path is a direct edge and almost all
+/// stay below the factor: README, Accuracy, the table of the rules for rims and thin parts, has the
+/// figures); across a gap it must go round through the surface and is longer than twice the gap or
+/// missing. Across a crease the nearest-neighbour edges cross it, and the neighbours stay. On
+/// shapes sampled finely for their curvature no neighbours differ by that angle, and nothing
+/// changes (i.i.d. random clouds have voids that such a path must go round: the test is kept to
+/// where it is needed).
 constexpr double CosSurfacePathAngle = 0.86602540378443865;
 constexpr Index SurfacePathNeighbors = 8;
 constexpr double SurfacePathFactor = 2.0;

@@ -7,19 +7,20 @@
  *    covariance of p and its k nearest neighbours about their centroid (that of the nearest 8
  *    where the k hold two facing sheets: TwoSheetAngle below).
  * 2. Robust refinement (the paper's section 3.5 asks for a robust, iterative, convergent filter
- *    after PCA): an iteratively reweighted plane fit through p, in the spirit of mean shift.
- *    Each neighbour q gets the weight exp(-(r_q / sigma)^2) from its distance r_q = |(q - p).n| to
- *    the current tangent plane of p, with sigma = RobustScale * h_p (h_p the local spacing), and the
+ *    after PCA): an iteratively reweighted plane fit through p, in the spirit of mean shift. Each
+ *    neighbour q gets the weight exp(-(r_q / sigma)^2) from its distance r_q = |(q - p).n| to the
+ *    current tangent plane of p, with sigma = RobustScale * h_p (h_p the local spacing), and the
  *    normal becomes the least-variance direction of the weighted covariance about the weighted
- *    centroid (about the centroid, not p, so that curvature does not tilt it). Neighbours
- *    across a crease or off-surface outliers sit far from p's plane and fade out; samples of p's
- *    own smooth sheet (noise and curvature residuals well below a spacing) keep weights near 1.
- *    The weights are anchored at p's plane, and the iteration starts from the PCA plane of the
- *    8 nearest neighbours, so a point next to a crease converges to its own side. Iterated until the normal moves by less than 1e-13, at most RobustIterations times.
- *    Not the default: it gives better normals next to creases, but at the crease itself it picks
- *    one face, where the PCA bisector is the better tangent plane for a cell: on a square folded
- *    by 120 degrees, cells on robust normals lose more of the area and move the first ten
- *    eigenvalues further than cells on PCA normals (README, Accuracy: the table of the normals).
+ *    centroid (about the centroid, not p, so that curvature does not tilt it). Neighbours across a
+ *    crease or off-surface outliers sit far from p's plane and fade out; samples of p's own smooth
+ *    sheet (noise and curvature residuals well below a spacing) keep weights near 1. The weights
+ *    are anchored at p's plane, and the iteration starts from the PCA plane of the 8 nearest
+ *    neighbours, so a point next to a crease converges to its own side. Iterated until the normal
+ *    moves by less than 1e-13, at most RobustIterations times. Not the default: it gives better
+ *    normals next to creases, but at the crease itself it picks one face, where the PCA bisector is
+ *    the better tangent plane for a cell: on a square folded by 120 degrees, cells on robust
+ *    normals lose more of the area and move the first ten eigenvalues further than cells on PCA
+ *    normals (README, Accuracy: the table of the normals).
  * 3. Orientation. PCA leaves the sign free:
  *    - Consistent (default): propagated along a minimum spanning tree of the symmetrised 10-NN
  *      graph (Hoppe et al. 1992), from the highest point (largest z) of each connected component,
