@@ -40,11 +40,11 @@
  *    Poisson solution keeps that rounding as a constant offset of a fraction of h beyond it (so
  *    shifting the smallest value to 0 left every distance short by that much: README, Applications:
  *    geodesic distance). Near a source the chord is the geodesic distance, so phi is shifted by its
- *    mean deviation from the chord to the nearest source on the ring RingInner sqrt(t) <= |q - s|
- *    <= RingOuter sqrt(t) (leaving out points whose phi exceeds the chord by more than sqrt(t): not
- *    on the source's sheet), clamped at 0 (values within the ring's inner radius stay within about
- *    0.3 h of the chord). On a cloud too small for the ring (no point in it) the smallest value is
- *    shifted to 0 as before.
+ *    mean deviation from the chord to the nearest source on the ring
+ *    RingInner sqrt(t) <= |q - s| <= RingOuter sqrt(t) (leaving out points whose phi exceeds the
+ *    chord by more than sqrt(t): not on the source's sheet), clamped at 0 (values within the ring's
+ *    inner radius stay close to the chord: README, Applications: geodesic distance). On a cloud too
+ *    small for the ring (no point in it) the smallest value is shifted to 0 as before.
  * Both matrices are factorized once in Prepare; Distance then costs two solves per call, so new
  * sources reuse the factorizations. Steps 1-5 are written once (HeatDistance), on one process's
  * rows (lboCollective.h): serially every point, or a rank's rows of a distributed cloud, whose

@@ -20,12 +20,12 @@
  *    curve to about a tenth of the spacing), its W_H grows by s_L per step from then on, like
  *    W_L: the point keeps the balance W_L / W_H it had when it reached the curve. Without that,
  *    W_H is bounded by the residual thickness of the contracted curve (the sampling's irregularity
- *    leaves a_p^t / a_p^0 near 0.1, not 0) while W_L grows by s_L per step, so a part that
- *    collapsed early (a thin limb, a scan's ears) went on shortening along itself for as many steps
- *    as the thick parts still needed (a dragon scan's nodes then spanned far less of its length at
- *    the end than after two steps, and the bunny's ears ended as stubs: README, Applications, the
- *    Skeleton's table of the scans). The ratio is dimensionless: the rule does not depend on the
- *    scale or the sampling density.
+ *    leaves a_p^t / a_p^0 well above 0: README, Applications, the Skeleton section) while W_L grows
+ *    by s_L per step, so a part that collapsed early (a thin limb, a scan's ears) went on
+ *    shortening along itself for as many steps as the thick parts still needed (a dragon scan's
+ *    nodes then spanned far less of its length at the end than after two steps, and the bunny's
+ *    ears ended as stubs: README, Applications, the Skeleton's table of the scans). The ratio is
+ *    dimensionless: the rule does not depend on the scale or the sampling density.
  *    The operator is NOT rebuilt from the contracted points (a contracted cloud is no longer a
  *    surface, so its cells cannot be computed): S keeps the weights of the input surface, and the
  *    re-weighting is carried by W_H alone. The local area a_p is measured without cells: the
