@@ -61,8 +61,8 @@ double HeatKernelEntriesPerRow(double t, double support, double h, Index n);
 /// neighbours: the copied and merged points, the k-NN graph (an index and a squared distance per
 /// neighbour), the k-d tree, the map from input points, the spacing, the neighbourhood shapes,
 /// the normals, the cells and the output arrays: about (16 k + 240) bytes per point (before this
-/// estimate existed that memory went uncounted, a large share of a million-point request's:
-/// README, Speed, has the figure).
+/// estimate existed that memory went uncounted: README, Speed, has what a million-point cloud
+/// grew by).
 MemoryEstimate EstimateCloudMemory(Index n, Index k);
 
 /// The memory of the operator alone (for applying it).
