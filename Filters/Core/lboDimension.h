@@ -10,38 +10,38 @@
  *   a spread across below a tenth of the spread along. A surface sampled with k = 20 neighbours
  *   has l2 / l1 of about 1 in its interior and above 0.04 even on a strip two points wide.
  * - a volume (a 3-D lattice, a filled ball, a cloud of random background points): l3 > VolumeRatio
- *   l2, a spread across above 0.7 times the spread along the second axis. (With 0.25, coarse
- *   scans of detailed surfaces, the 1839-point bunny and the 5205-point dragon, had 17 % and
- *   27 % of such points; a 90 degree crease has l3 / l2 = 0.28.) A surface of curvature
+ *   l2, a spread across above 0.7 times the spread along the second axis. (A threshold of 0.25
+ *   flagged a large share of the points of coarse scans of detailed surfaces, the bunny and the
+ *   5k dragon: README, Raw scans and bad input, has the figures; a 90 degree crease has
+ *   l3 / l2 = 0.28.) A surface of curvature
  *   radius R sampled at spacing h has l3 / l2 of about (2.6 h / R)^2 / 12 (0.003 on a unit sphere
  *   of 2000 points), noise of standard deviation s adds about (s / 1.3 h)^2 (0.06 at s = 0.3 h).
  * - a strip (a ribbon a couple of points wide): l2 < StripRatio l1, where the cells, bounded by
- *   their neighbours' hull on both sides, overestimate the area (by about 40 % on a random strip
- *   two spacings wide).
+ *   their neighbours' hull on both sides, overestimate the area (README, Raw scans and bad input,
+ *   has the figure for a random strip two spacings wide).
  * Points of a surface scan can look like a volume at its sharp corners, where three faces meet;
  * such points are few, so the filters warn only when a tenth or more of the points do not look
  * like a surface.
  *
  * Sparse uniform background (scanner noise: points scattered through the bounding box) is not
- * caught by the isolated-outlier test (lboMerge.h), since each background point's neighbours are
- * as sparse as itself. BackgroundOutliers() finds those off the surface: a point that lies farther
+ * caught by the isolated-outlier test (lboMerge.h), since each background point's neighbours are as
+ * sparse as itself. BackgroundOutliers() finds those off the surface: a point that lies farther
  * than OffPlaneFactor (0.6) times its neighbours' median k-th neighbour distance r from the
- * principal plane of its k neighbours (r is about 2.6 spacings at k = 20; a point of a surface
- * lies within about 0.3 r of it at a 90 degree crease or a cube corner, 0.36 r at a 60 degree
- * one, and on it at a boundary) and farther than 5 standard deviations of the neighbours' spread
- * across that plane (their noise; two sheets closer than r also spread that much); or a point
- * with a k-th neighbour distance above twice the median point's whose neighbours scatter in three
- * directions (l3 > ScatterRatio l2) or that lies
- * farther than half its own reach from its neighbours' plane. Background points within about
- * 2 r of the surface, whose neighbours mix surface and background, are not found on the whole
- * cloud; the merge (lboMerge.h, BackgroundRounds) looks again on what remains once the farther
- * background is gone, where their neighbours are the surface's, with half the off-plane factor
- * (the noise bound still protects creases and noisy surfaces) and each point's plane fitted
- * again without the neighbours far off the first fit, so that the few background points still
- * among its neighbours neither tilt the plane towards it nor widen the spread that protects it. README, Raw scans and bad input,
- * has the figures. With fewer than
- * MinimumBackgroundNeighbors neighbours the plane and the spread are too uncertain, and nothing
- * is flagged.
+ * principal plane of its k neighbours (r is about 2.6 spacings at k = 20; a point of a surface lies
+ * within about 0.3 r of it at a 90 degree crease or a cube corner, 0.36 r at a 60 degree one, and
+ * on it at a boundary) and farther than 5 standard deviations of the neighbours' spread across that
+ * plane (their noise; two sheets closer than r also spread that much); or a point with a k-th
+ * neighbour distance above twice the median point's whose neighbours scatter in three directions
+ * (l3 > ScatterRatio l2) or that lies farther than half its own reach from its neighbours' plane.
+ * Background points within about 2 r of the surface, whose neighbours mix surface and background,
+ * are not found on the whole cloud; the merge (lboMerge.h, BackgroundRounds) looks again on what
+ * remains once the farther background is gone, where their neighbours are the surface's, with half
+ * the off-plane factor (the noise bound still protects creases and noisy surfaces) and each point's
+ * plane fitted again without the neighbours far off the first fit, so that the few background
+ * points still among its neighbours neither tilt the plane towards it nor widen the spread that
+ * protects it. README, Raw scans and bad input, has the figures. With fewer than
+ * MinimumBackgroundNeighbors neighbours the plane and the spread are too uncertain, and nothing is
+ * flagged.
  */
 #ifndef lboDimension_h
 #define lboDimension_h
