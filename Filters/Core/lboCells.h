@@ -21,8 +21,8 @@
  *      matters on real scans (median kappa h 0.2, a tenth of the points above 0.5) and not on
  *      finely sampled smooth shapes. The arc of the circle tangent to T_p and T_q,
  *      |q - p| (theta / 2) / sin(theta / 2) with theta the angle between the normals, was measured
- *      as well and is worse: the noise of estimated normals inflates theta (areas: bunny scan
- *      +0.50 % against -0.17 % for the chord, 120 degree fold +0.27 % against +0.16 %);
+ *      as well and is worse: the noise of estimated normals inflates theta (README, Adaptive
+ *      placement, has the areas of both on the bunny scan and the 120 degree fold);
  *      AVD stays the default: Geodesic is better on real scans and at creases with the
  *      finite-volume operator, slightly worse on fine smooth samplings and clearly on noisy
  *      ones, where the chord also measures the noise across the surface (README, Accuracy);
@@ -70,7 +70,8 @@
  * the nearer of the two samples that bound the gap (not behind p). Its cell, and that of any
  * point whose cell still reaches the delta-disk (a point just inside an irregular boundary), is
  * also clipped by that hull, so that it stops at the samples' extent instead of bulging out to
- * the delta-disk (disk-bounded cells inflated the total area of an open cone by 6 %). On a regular
+ * the delta-disk (disk-bounded cells inflated the total area of an open cone; README, Adaptive
+ * placement, has the figure). On a regular
  * grid an edge point gets half a cell and a corner a quarter, exactly as the Voronoi diagram
  * restricted to the domain. Cells inside the disk are not clipped by the hull: next to a void it
  * can pass closer to p than the cell's true extent. A cell vertex beyond the line of the two
@@ -91,9 +92,9 @@
  * Defaults: delta_p = 3 h_p, with h_p the local spacing (lboNeighbors.h). delta_p only bounds
  * the cell: a Voronoi cell of a well-spread sample reaches about one spacing from p, and the
  * elongated cells of random clouds up to about two; the widened search above finds what bounds
- * them. (A fixed neighbourhood of 3 h_p, as the paper's delta-ball, clips random cells: on an
- * i.i.d. 8000-point sphere it moved the total area by 0.1 % and the largest eigenvalue error from
- * 0.6 % to 1.3 %.) Neighbours whose tangential offset is below 1e-9 h_p
+ * them. (A fixed neighbourhood of 3 h_p, as the paper's delta-ball, clips random cells and
+ * doubled the largest eigenvalue error of an i.i.d. sphere: README, Adaptive placement.)
+ * Neighbours whose tangential offset is below 1e-9 h_p
  * (duplicates, or points straight above p) give no direction and are skipped.
  *
  * Cost: O(N m) with m the neighbourhood size (about 30-40 at the defaults).

@@ -54,16 +54,17 @@
  * K the Gaussian curvature. The two agree on a sphere (kappa_t^2 = K: the chord's cap is exact)
  * and nowhere else: <kappa_t^2> - K = 3 (kappa_1 - kappa_2)^2 / 8, so cells on cylinders and
  * saddles, the thin parts of real scans sampled coarsely, lose a relative s^2 (kappa_1 -
- * kappa_2)^2 / 32 (at 20k random vertices of the dragon the chord loses 1.7 %). The placed
+ * kappa_2)^2 / 32 (percents on coarse random subsets of a scan: README, Adaptive placement,
+ * has the figures of this and of the rules below). The placed
  * distance is c (1 + (kappa_t^2 - K) c^2 / 24), with kappa_t and K from p's large quadric fit
  * (the same fit, so a sphere gets exactly 0), the relative change capped at CurvatureCap (5 %):
- * past it the quadric of a coarse or creased neighbourhood is no reliable curvature (a cap of
- * 10 % overshot the 120 degree fold's area by 0.23 % and the bunny's mesh by 0.48 %).
+ * past it the quadric of a coarse or creased neighbourhood is no reliable curvature (a twice
+ * larger cap overshot the area of the 120 degree fold and of the bunny's mesh).
  * Adaptive also asks a surface path of cell-bounding neighbours whose normal turns more than
  * 15 degrees (AdaptiveCosPathAngle), not 30: on coarse random subsets of the dragon neighbours
- * across its thin parts at 15 to 30 degrees clipped cells (0.3 % of the area at 40k vertices),
- * while on 8k random spheres no bounding neighbour turns that far (at every angle, the path test
- * cut the voids of random spheres, +0.7 %).
+ * across its thin parts at 15 to 30 degrees clipped cells, while on random spheres no bounding
+ * neighbour turns that far (asked at every angle, the path test cut the voids of random spheres
+ * and added area).
  *
  * The cell stays the anisotropic Voronoi cell of the paper; only the distance at which a
  * neighbour is placed changes. Cost: per point, one pass over its graph neighbours accumulating
