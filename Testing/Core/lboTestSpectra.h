@@ -92,8 +92,8 @@ inline CapSpectrum CapEigenpairs(Index n, bool hemisphere, bool dirichlet, Index
 /// (Dirichlet, multiplicity l) or even (Neumann, multiplicity l + 1, beyond the zero).
 constexpr double DiskDirichlet[10] = { 5.783186, 14.681971, 14.681971, 26.374616, 26.374616,
   30.471262, 40.706466, 40.706466, 49.218456, 49.218456 };
-constexpr double DiskNeumann[10] = { 3.389957, 3.389957, 9.328363, 9.328363, 14.681971, 17.649720,
-  17.649720, 28.276371, 28.276371, 28.424221 };
+constexpr double DiskNeumann[10] = { 3.389957, 3.389957, 9.328363, 9.328363, 14.681971, 17.649989,
+  17.649989, 28.276371, 28.276371, 28.424282 };
 constexpr double HemisphereDirichlet[10] = { 2, 6, 6, 12, 12, 12, 20, 20, 20, 20 };
 constexpr double HemisphereNeumann[10] = { 2, 2, 6, 6, 6, 12, 12, 12, 12, 20 };
 
