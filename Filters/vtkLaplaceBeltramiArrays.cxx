@@ -3,6 +3,8 @@
 
 #include "vtkLaplaceBeltramiGeometry.h"
 
+#include "lboMemory.h"
+
 #include "vtkCellData.h"
 #include "vtkLaplaceBeltramiRequest.h"
 #include "vtkAlgorithm.h"
@@ -28,12 +30,6 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
-
-#include <cstdint>
-
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
 
 #include <algorithm>
 #include <atomic>
@@ -426,19 +422,8 @@ bool GetEigenbasis(vtkPointSet* input, int m, Eigen::MatrixXd& basis, std::vecto
 
 void ReleaseColumns(Eigen::MatrixXd& m, lbo::Index from)
 {
-#ifdef __linux__
-  const std::uintptr_t page = 4096;
-  const std::uintptr_t begin =
-    (reinterpret_cast<std::uintptr_t>(m.data() + from * m.rows()) + page - 1) & ~(page - 1);
-  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(m.data() + m.size()) & ~(page - 1);
-  if (end > begin)
-  {
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED); // advice only
-  }
-#else
-  (void)m;
-  (void)from;
-#endif
+  const lbo::Index first = from * m.rows();
+  lbo::ReleasePages(m.data() + first, sizeof(double) * static_cast<std::size_t>(m.size() - first));
 }
 
 namespace

@@ -21,21 +21,46 @@ double HeatKernelEntriesPerRow(double t, double support, double h, Index n)
   return std::min(static_cast<double>(n), 1.0 + disk);
 }
 
-void AdviseHugePages(void* block, std::size_t bytes)
+namespace
 {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-  if (!block || bytes < 2 * huge)
+#ifdef __linux__
+// madvise(advice) on the whole pages of `page` bytes (a power of two) inside [block, block +
+// bytes); advice only, its result ignored.
+void AdvisePages(void* block, std::size_t bytes, std::uintptr_t page, int advice)
+{
+  if (!block)
   {
     return;
   }
   const std::uintptr_t first = reinterpret_cast<std::uintptr_t>(block);
-  const std::uintptr_t begin = (first + huge - 1) & ~(huge - 1);
-  const std::uintptr_t end = (first + bytes) & ~(huge - 1);
+  const std::uintptr_t begin = (first + page - 1) & ~(page - 1);
+  const std::uintptr_t end = (first + bytes) & ~(page - 1);
   if (end > begin)
   {
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // advice only
+    madvise(reinterpret_cast<void*>(begin), end - begin, advice);
   }
+}
+#endif
+}
+
+void AdviseHugePages(void* block, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  if (bytes >= 2 * huge)
+  {
+    AdvisePages(block, bytes, huge, MADV_HUGEPAGE);
+  }
+#else
+  (void)block;
+  (void)bytes;
+#endif
+}
+
+void ReleasePages(void* block, std::size_t bytes)
+{
+#ifdef __linux__
+  AdvisePages(block, bytes, 4096, MADV_DONTNEED);
 #else
   (void)block;
   (void)bytes;

@@ -84,6 +84,11 @@ double PhysicalMemory();
 /// refused, and the block stays what it was (freed as before). Blocks under 4 MiB are left alone.
 void AdviseHugePages(void* block, std::size_t bytes);
 
+/// Returns to the system the whole 4 KiB pages inside a block that will not be read again
+/// (Linux: madvise MADV_DONTNEED, after which a page reads as zeros; elsewhere nothing). The
+/// block stays allocated and is freed as before.
+void ReleasePages(void* block, std::size_t bytes);
+
 /// "1.5 GB", "320 MB", "12 kB": bytes for a message.
 std::string FormatBytes(double bytes);
 }
