@@ -8,6 +8,73 @@
 
 namespace lbo
 {
+namespace
+{
+// The centroid and the covariance about it (divided by their count) of the rows row[j] of
+// `points` whose `keep` is unset or holds offsets[j] <= *keep; count is how many were taken.
+struct PlaneMoments
+{
+  Eigen::Vector3d Mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d Covariance = Eigen::Matrix3d::Zero();
+  Index Count = 0;
+};
+
+PlaneMoments Moments(const Points& points, const Index* row, Index k,
+  const std::vector<double>* offsets = nullptr, double keep = 0.0)
+{
+  PlaneMoments m;
+  const auto taken = [&](Index j) { return !offsets || (*offsets)[j] <= keep; };
+  for (Index j = 0; j < k; ++j)
+  {
+    if (taken(j))
+    {
+      m.Mean += points.col(row[j]);
+      ++m.Count;
+    }
+  }
+  const double count = static_cast<double>(std::max<Index>(m.Count, 1));
+  m.Mean /= count;
+  for (Index j = 0; j < k; ++j)
+  {
+    if (taken(j))
+    {
+      const Eigen::Vector3d d = points.col(row[j]) - m.Mean;
+      m.Covariance.noalias() += d * d.transpose();
+    }
+  }
+  m.Covariance /= count;
+  return m;
+}
+
+// The plane of a point's neighbours fitted again without those far off the first fit (farther
+// than three robust standard deviations, 1.4826 times the median offset, of the neighbours'
+// offsets): a few stray points among the neighbours then neither tilt the plane nor widen the
+// spread that protects noisy surfaces. The point's offset from it and the variance across it.
+Neighborhood TrimmedNeighborhood(const Points& points, const Index* row, Index k, Index self)
+{
+  const PlaneMoments all = Moments(points, row, k);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> first(all.Covariance);
+  const Eigen::Vector3d normal = first.eigenvectors().col(0);
+  std::vector<double> offsets(static_cast<std::size_t>(k));
+  for (Index j = 0; j < k; ++j)
+  {
+    offsets[j] = std::abs(normal.dot(points.col(row[j]) - all.Mean));
+  }
+  const PlaneMoments kept = Moments(points, row, k, &offsets, 3.0 * 1.4826 * Median(offsets));
+  Neighborhood out;
+  if (kept.Count < MinimumBackgroundNeighbors)
+  {
+    out.Variances = first.eigenvalues().cwiseMax(0.0).reverse();
+    out.Offset = std::abs(normal.dot(points.col(self) - all.Mean));
+    return out;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> second(kept.Covariance);
+  out.Variances = second.eigenvalues().cwiseMax(0.0).reverse();
+  out.Offset = std::abs(second.eigenvectors().col(0).dot(points.col(self) - kept.Mean));
+  return out;
+}
+}
+
 std::vector<Neighborhood> Neighborhoods(
   const Points& points, const KnnGraph& graph, const ParallelFor& pfor)
 {
@@ -18,90 +85,14 @@ std::vector<Neighborhood> Neighborhoods(
     {
       for (Index i = begin; i < end; ++i)
       {
-        const Index* row = graph.Row(i);
-        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-        for (Index k = 0; k < graph.K; ++k)
-        {
-          mean += points.col(row[k]);
-        }
-        mean /= static_cast<double>(std::max<Index>(graph.K, 1));
-        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-        for (Index k = 0; k < graph.K; ++k)
-        {
-          const Eigen::Vector3d d = points.col(row[k]) - mean;
-          cov.noalias() += d * d.transpose();
-        }
-        cov /= static_cast<double>(std::max<Index>(graph.K, 1));
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+        const PlaneMoments m = Moments(points, graph.Row(i), graph.K);
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(m.Covariance);
         // Ascending from Eigen; stored descending.
         out[i].Variances = solver.eigenvalues().cwiseMax(0.0).reverse();
-        out[i].Offset = std::abs(solver.eigenvectors().col(0).dot(points.col(i) - mean));
+        out[i].Offset = std::abs(solver.eigenvectors().col(0).dot(points.col(i) - m.Mean));
       }
     });
   return out;
-}
-
-namespace
-{
-// The plane of a point's neighbours fitted again without those far off the first fit (farther
-// than three robust standard deviations, 1.4826 times the median offset, of the neighbours'
-// offsets): a few stray points among the neighbours then neither tilt the plane nor widen the
-// spread that protects noisy surfaces. The point's offset from it and the variance across it.
-Neighborhood TrimmedNeighborhood(const Points& points, const Index* row, Index k, Index self)
-{
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (Index j = 0; j < k; ++j)
-  {
-    mean += points.col(row[j]);
-  }
-  mean /= static_cast<double>(k);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (Index j = 0; j < k; ++j)
-  {
-    const Eigen::Vector3d d = points.col(row[j]) - mean;
-    cov.noalias() += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> first(cov);
-  const Eigen::Vector3d normal = first.eigenvectors().col(0);
-  std::vector<double> offsets(static_cast<std::size_t>(k));
-  for (Index j = 0; j < k; ++j)
-  {
-    offsets[j] = std::abs(normal.dot(points.col(row[j]) - mean));
-  }
-  const double keep = 3.0 * 1.4826 * Median(offsets);
-  Eigen::Vector3d kept = Eigen::Vector3d::Zero();
-  Index count = 0;
-  for (Index j = 0; j < k; ++j)
-  {
-    if (offsets[j] <= keep)
-    {
-      kept += points.col(row[j]);
-      ++count;
-    }
-  }
-  Neighborhood out;
-  if (count < MinimumBackgroundNeighbors)
-  {
-    out.Variances = first.eigenvalues().cwiseMax(0.0).reverse() / static_cast<double>(k);
-    out.Offset = std::abs(normal.dot(points.col(self) - mean));
-    return out;
-  }
-  kept /= static_cast<double>(count);
-  cov.setZero();
-  for (Index j = 0; j < k; ++j)
-  {
-    if (offsets[j] <= keep)
-    {
-      const Eigen::Vector3d d = points.col(row[j]) - kept;
-      cov.noalias() += d * d.transpose();
-    }
-  }
-  cov /= static_cast<double>(count);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> second(cov);
-  out.Variances = second.eigenvalues().cwiseMax(0.0).reverse();
-  out.Offset = std::abs(second.eigenvectors().col(0).dot(points.col(self) - kept));
-  return out;
-}
 }
 
 LocalShape ClassifyShape(const Eigen::Vector3d& variances)
