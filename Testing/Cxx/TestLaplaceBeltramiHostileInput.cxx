@@ -581,7 +581,7 @@ bool TestRecordedSettings()
 
 // 10 % uniformly random background points in the bounding box of a unit sphere: most are
 // detached (a warning counts them). Those within about two k-th neighbour distances of the
-// surface partly stay and add area: measured +5.1 % of 4 pi at the defaults (it was +41 % in the
+// surface partly stay and add area: measured +6.1 % of 4 pi at the defaults (it was +41 % in the
 // report of issue 14, +19 % with the Adaptive placement before the merge looked for the near
 // background again, and +10.2 % before those rounds fitted trimmed planes). The bound, 10 %, is
 // a guard against a return to the untrimmed rounds, not a derived accuracy: the remaining excess
